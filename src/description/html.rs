@@ -1,0 +1,91 @@
+//! documentation/index.html of an FMU: the model's own text and a table of every variable,
+//! generated from the same declarations as modelDescription.xml.
+
+use crate::model::Model;
+use crate::variables::{Access, Causality, Var};
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn causality(v: &Var<impl Model>) -> &'static str {
+    match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculated parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+pub fn documentation_html<M: Model>() -> Result<String, String> {
+    let info = &M::INFO;
+    let guid = super::guid::<M>()?;
+    let model = M::default();
+    let vrs = super::xml::value_references::<M>();
+    let mut rows = String::new();
+    for (v, vr) in M::variables().iter().zip(vrs) {
+        let unit = match (v.unit, v.display_unit) {
+            (Some(u), Some(d)) => format!("{} (shown in {})", u.name, d),
+            (Some(u), None) => u.name.to_string(),
+            _ => String::new(),
+        };
+        let range = match (v.min, v.max) {
+            (None, None) => String::new(),
+            (lo, hi) => format!(
+                "{} .. {}",
+                lo.map(|x| x.to_string()).unwrap_or_else(|| "-inf".into()),
+                hi.map(|x| x.to_string()).unwrap_or_else(|| "+inf".into())
+            ),
+        };
+        let ty = match &v.access {
+            Access::Enumeration { ty, .. } => {
+                let items: Vec<String> = ty.items.iter().map(|(n, name, _)| format!("{n} = {name}")).collect();
+                format!("Enumeration {} ({})", ty.name, items.join(", "))
+            }
+            _ => v.base_type().name().to_string(),
+        };
+        let start = if v.has_start() { v.format_value(&model) } else { String::new() };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(v.name),
+            vr,
+            escape(&ty),
+            causality(v),
+            super::xml::variability(v.variability),
+            escape(&unit),
+            escape(&range),
+            escape(&start),
+        ));
+        rows.push_str(&format!("<tr class=\"desc\"><td></td><td colspan=\"7\">{}</td></tr>\n", escape(v.description)));
+    }
+    Ok(format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{name}</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
+table {{ border-collapse: collapse; }} td, th {{ padding: 0.2em 0.6em; text-align: left; vertical-align: top; }}
+tr.desc td {{ color: #444; font-size: 90%; border-bottom: 1px solid #ccc; }}
+code {{ background: #f4f4f4; }}
+</style></head><body>
+<h1>{name}</h1>
+<p>{desc}</p>
+<p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, version {version}, GUID <code>{guid}</code>.</p>
+{doc}
+<h2>Variables</h2>
+<p>Values are in SI units; the display unit is what importers may show. Value references count
+within each base type (Real, Integer, Boolean, String; enumerations count as Integer).</p>
+<table>
+<tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>range</th><th>start</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        name = escape(info.name),
+        desc = escape(info.description),
+        id = escape(info.identifier),
+        version = escape(info.version),
+        guid = escape(&guid),
+        doc = info.documentation,
+        rows = rows,
+    ))
+}

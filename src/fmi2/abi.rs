@@ -1,0 +1,634 @@
+//! The C side of the FMI layer: pointer checks, panic guards and conversions around
+//! `Instance`. `export_fmi2!` turns these generic functions into the exported symbols of one FMU.
+
+use super::instance::{log_categories, Instance, MAGIC};
+use super::logger::Logger;
+use super::snapshot::Snapshot;
+use super::state::{self, FmiState};
+use super::types::*;
+use super::uri::file_uri_to_path;
+use crate::model::Model;
+use std::ffi::CStr;
+use std::os::raw::{c_char, c_int};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+use std::ptr;
+
+pub const TYPES_PLATFORM: &[u8] = b"default\0";
+pub const VERSION: &[u8] = b"2.0\0";
+
+fn panic_text(p: Box<dyn std::any::Any + Send>) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `f` on the instance behind `c` if `func` may be called in its state; a panic inside
+/// becomes fmi2Fatal with its message logged, and never unwinds into the host.
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by `instantiate::<M>` and not yet freed.
+pub unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    mask: u16,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> Status {
+    if c.is_null() {
+        return Status::Error;
+    }
+    let inst = &mut *(c as *mut Instance<M>);
+    if inst.magic != MAGIC {
+        return Status::Error;
+    }
+    if inst.logger.calls_on() {
+        inst.logger.log(Status::Ok, "logCalls", &format!("{func} in state '{}'", inst.state.name()));
+    }
+    if !inst.state.is_in(mask) {
+        inst.logger.error(&format!("{func} is not allowed in state '{}'", inst.state.name()));
+        return Status::Error;
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+        Ok(s) => s,
+        Err(p) => {
+            inst.state = FmiState::Fatal;
+            inst.logger.log(Status::Fatal, "logStatusFatal", &format!("{func}: internal error: {}", panic_text(p)));
+            Status::Fatal
+        }
+    }
+}
+
+unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        CStr::from_ptr(p).to_str().ok()
+    }
+}
+
+/// The host's arrays as slices; `None` (an error) if a non-empty array is NULL.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+fn null_array<M: Model>(inst: &Instance<M>, func: &str) -> Status {
+    inst.logger.error(&format!("{func}: a NULL array was passed with a non-zero length"));
+    Status::Error
+}
+
+// ---- instance life cycle -------------------------------------------------------------------
+
+/// # Safety
+/// Arguments as in the standard: strings NUL-terminated or NULL, `functions` NULL or valid.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return ptr::null_mut();
+        }
+        let functions = *functions;
+        let name = c_str(instance_name).unwrap_or("");
+        let logger = Logger::new(
+            functions.logger,
+            functions.component_environment,
+            name,
+            &log_categories::<M>(),
+            logging_on != 0,
+        );
+        if name.is_empty() {
+            logger.error("fmi2Instantiate: instanceName must be a non-empty string");
+            return ptr::null_mut();
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            logger.error(&format!(
+                "fmi2Instantiate: {} supports co-simulation only (fmuType {fmu_type} requested)",
+                M::INFO.name
+            ));
+            return ptr::null_mut();
+        }
+        let expected = match crate::description::guid::<M>() {
+            Ok(g) => g,
+            Err(e) => {
+                logger.error(&format!("fmi2Instantiate: the model's declarations are inconsistent: {e}"));
+                return ptr::null_mut();
+            }
+        };
+        let given = if guid.is_null() { None } else { Some(CStr::from_ptr(guid).to_bytes()) };
+        if given != Some(expected.as_bytes()) {
+            let shown = given.map(|g| String::from_utf8_lossy(g).into_owned()).unwrap_or_else(|| "NULL".into());
+            logger.error(&format!(
+                "fmi2Instantiate: GUID {shown} does not match this binary's {expected}; the modelDescription.xml was not built with it"
+            ));
+            return ptr::null_mut();
+        }
+        let resource_dir = match c_str(resource_location) {
+            None if resource_location.is_null() => None,
+            None => {
+                logger.error("fmi2Instantiate: fmuResourceLocation is not valid UTF-8");
+                return ptr::null_mut();
+            }
+            Some(uri) => match file_uri_to_path(uri) {
+                Ok(p) => Some(p),
+                Err(_) if uri.starts_with('/') => {
+                    logger.warning(&format!("fmi2Instantiate: fmuResourceLocation '{uri}' is a path, not a file: URI; read as a path"));
+                    Some(PathBuf::from(uri))
+                }
+                Err(e) => {
+                    logger.error(&format!("fmi2Instantiate: fmuResourceLocation {e}"));
+                    return ptr::null_mut();
+                }
+            },
+        };
+        let inst = Instance::<M>::new(logger, logging_on != 0, resource_dir, expected);
+        Box::into_raw(Box::new(inst)) as fmi2Component
+    }));
+    made.unwrap_or(ptr::null_mut())
+}
+
+/// # Safety
+/// `c` NULL or from `instantiate::<M>`; it is invalid afterwards.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let p = c as *mut Instance<M>;
+    if (*p).magic != MAGIC {
+        return;
+    }
+    if !(*p).state.is_in(state::FREE_INSTANCE) {
+        (*p).logger.error(&format!("fmi2FreeInstance is not allowed in state '{}'", (*p).state.name()));
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(p))));
+}
+
+/// # Safety
+/// `categories` holds `n` valid strings when n > 0.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> Status {
+    with_instance::<M>(c, "fmi2SetDebugLogging", state::SET_DEBUG_LOGGING, |inst| {
+        if n == 0 {
+            inst.logger.set_all(logging_on != 0);
+            return Status::Ok;
+        }
+        let Some(list) = slice(categories, n) else { return null_array(inst, "fmi2SetDebugLogging") };
+        let mut names = Vec::with_capacity(n);
+        for p in list {
+            match c_str(*p) {
+                Some(s) => names.push(s.to_string()),
+                None => {
+                    inst.logger.error("fmi2SetDebugLogging: a category is NULL or not UTF-8");
+                    return Status::Error;
+                }
+            }
+        }
+        match inst.logger.set_categories(logging_on != 0, &names) {
+            Ok(()) => Status::Ok,
+            Err(e) => {
+                inst.logger.error(&format!("fmi2SetDebugLogging: {e}"));
+                Status::Error
+            }
+        }
+    })
+}
+
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> Status {
+    with_instance::<M>(c, "fmi2SetupExperiment", state::SETUP_EXPERIMENT, |inst| {
+        inst.setup_experiment((tolerance_defined != 0).then_some(tolerance), start, (stop_defined != 0).then_some(stop))
+    })
+}
+
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> Status {
+    with_instance::<M>(c, "fmi2EnterInitializationMode", state::ENTER_INITIALIZATION_MODE, |i| i.enter_initialization_mode())
+}
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> Status {
+    with_instance::<M>(c, "fmi2ExitInitializationMode", state::EXIT_INITIALIZATION_MODE, |i| i.exit_initialization_mode())
+}
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> Status {
+    with_instance::<M>(c, "fmi2Terminate", state::TERMINATE, |i| i.terminate())
+}
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> Status {
+    with_instance::<M>(c, "fmi2Reset", state::RESET, |i| i.reset())
+}
+
+// ---- values ------------------------------------------------------------------------------------
+
+/// # Safety
+/// Arrays of length `n` or NULL with n = 0.
+pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> Status {
+    with_instance::<M>(c, "fmi2GetReal", state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
+        (Some(vr), Some(v)) => inst.get_real(vr, v),
+        _ => null_array(inst, "fmi2GetReal"),
+    })
+}
+/// # Safety
+/// Arrays of length `n` or NULL with n = 0.
+pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> Status {
+    with_instance::<M>(c, "fmi2GetInteger", state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
+        (Some(vr), Some(v)) => inst.get_integer(vr, v),
+        _ => null_array(inst, "fmi2GetInteger"),
+    })
+}
+/// # Safety
+/// Arrays of length `n` or NULL with n = 0.
+pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> Status {
+    with_instance::<M>(c, "fmi2GetBoolean", state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
+        (Some(vr), Some(v)) => inst.get_boolean(vr, v),
+        _ => null_array(inst, "fmi2GetBoolean"),
+    })
+}
+/// # Safety
+/// Arrays of length `n` or NULL with n = 0.
+pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> Status {
+    with_instance::<M>(c, "fmi2GetString", state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
+        (Some(vr), Some(v)) => inst.get_string(vr, v),
+        _ => null_array(inst, "fmi2GetString"),
+    })
+}
+/// # Safety
+/// Arrays of length `n` or NULL with n = 0.
+pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> Status {
+    with_instance::<M>(c, "fmi2SetReal", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
+        (Some(vr), Some(v)) => inst.set_real(vr, v),
+        _ => null_array(inst, "fmi2SetReal"),
+    })
+}
+/// # Safety
+/// Arrays of length `n` or NULL with n = 0.
+pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> Status {
+    with_instance::<M>(c, "fmi2SetInteger", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
+        (Some(vr), Some(v)) => inst.set_integer(vr, v),
+        _ => null_array(inst, "fmi2SetInteger"),
+    })
+}
+/// # Safety
+/// Arrays of length `n` or NULL with n = 0.
+pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> Status {
+    with_instance::<M>(c, "fmi2SetBoolean", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
+        (Some(vr), Some(v)) => inst.set_boolean(vr, v),
+        _ => null_array(inst, "fmi2SetBoolean"),
+    })
+}
+/// # Safety
+/// Arrays of length `n` or NULL with n = 0; each string NUL-terminated.
+pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> Status {
+    with_instance::<M>(c, "fmi2SetString", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
+        (Some(vr), Some(v)) => {
+            let mut texts = Vec::with_capacity(n);
+            for (k, p) in v.iter().enumerate() {
+                match c_str(*p) {
+                    Some(s) => texts.push(s),
+                    None => {
+                        inst.logger.error(&format!("fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8", vr[k]));
+                        return Status::Error;
+                    }
+                }
+            }
+            inst.set_string(vr, &texts)
+        }
+        _ => null_array(inst, "fmi2SetString"),
+    })
+}
+
+// ---- FMU states ------------------------------------------------------------------------------
+
+fn store<M: Model>(inst: &mut Instance<M>, slot: *mut fmi2FMUstate, snap: Snapshot<M>) {
+    // SAFETY: `slot` was checked non-NULL by the caller; a pointer we own is reused in place.
+    unsafe {
+        let old = *slot as *mut Snapshot<M>;
+        if inst.owns(old) {
+            *old = snap;
+        } else {
+            let p = Box::into_raw(Box::new(snap));
+            inst.snapshots.push(p);
+            *slot = p as fmi2FMUstate;
+        }
+    }
+}
+
+fn owned<M: Model>(inst: &Instance<M>, s: fmi2FMUstate, func: &str) -> Option<*mut Snapshot<M>> {
+    let p = s as *mut Snapshot<M>;
+    if inst.owns(p) {
+        Some(p)
+    } else {
+        inst.logger.error(&format!("{func}: {s:p} is not an FMU state of this instance (NULL, freed, or another instance's)"));
+        None
+    }
+}
+
+/// # Safety
+/// `state` points to a writable fmi2FMUstate.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+    with_instance::<M>(c, "fmi2GetFMUstate", state::FMU_STATE, |inst| {
+        if state.is_null() {
+            return null_array(inst, "fmi2GetFMUstate");
+        }
+        let snap = inst.snapshot();
+        store(inst, state, snap);
+        Status::Ok
+    })
+}
+
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> Status {
+    with_instance::<M>(c, "fmi2SetFMUstate", state::FMU_STATE, |inst| match owned(inst, state, "fmi2SetFMUstate") {
+        Some(p) => {
+            let snap = (*p).clone();
+            inst.restore(&snap);
+            Status::Ok
+        }
+        None => Status::Error,
+    })
+}
+
+/// # Safety
+/// `state` points to a writable fmi2FMUstate.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+    with_instance::<M>(c, "fmi2FreeFMUstate", state::FMU_STATE, |inst| {
+        if state.is_null() || (*state).is_null() {
+            return Status::Ok;
+        }
+        match owned(inst, *state, "fmi2FreeFMUstate") {
+            Some(p) => {
+                inst.snapshots.retain(|q| *q != p);
+                drop(Box::from_raw(p));
+                *state = ptr::null_mut();
+                Status::Ok
+            }
+            None => Status::Error,
+        }
+    })
+}
+
+/// # Safety
+/// `size` points to a writable size_t.
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> Status {
+    with_instance::<M>(c, "fmi2SerializedFMUstateSize", state::FMU_STATE, |inst| {
+        let Some(p) = owned(inst, state, "fmi2SerializedFMUstateSize") else { return Status::Error };
+        if size.is_null() {
+            return null_array(inst, "fmi2SerializedFMUstateSize");
+        }
+        match (*p).serialize(&inst.guid) {
+            Ok(b) => {
+                *size = b.len();
+                Status::Ok
+            }
+            Err(e) => {
+                inst.logger.error(&format!("fmi2SerializedFMUstateSize: {e}"));
+                Status::Error
+            }
+        }
+    })
+}
+
+/// # Safety
+/// `bytes` holds `size` writable bytes.
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> Status {
+    with_instance::<M>(c, "fmi2SerializeFMUstate", state::FMU_STATE, |inst| {
+        let Some(p) = owned(inst, state, "fmi2SerializeFMUstate") else { return Status::Error };
+        let data = match (*p).serialize(&inst.guid) {
+            Ok(b) => b,
+            Err(e) => {
+                inst.logger.error(&format!("fmi2SerializeFMUstate: {e}"));
+                return Status::Error;
+            }
+        };
+        if size < data.len() {
+            inst.logger.error(&format!("fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}", data.len()));
+            return Status::Error;
+        }
+        let Some(out) = slice_mut(bytes as *mut u8, data.len()) else { return null_array(inst, "fmi2SerializeFMUstate") };
+        out.copy_from_slice(&data);
+        Status::Ok
+    })
+}
+
+/// # Safety
+/// `bytes` holds `size` readable bytes; `state` points to a writable fmi2FMUstate.
+pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> Status {
+    with_instance::<M>(c, "fmi2DeSerializeFMUstate", state::FMU_STATE, |inst| {
+        if state.is_null() {
+            return null_array(inst, "fmi2DeSerializeFMUstate");
+        }
+        let Some(data) = slice(bytes as *const u8, size) else { return null_array(inst, "fmi2DeSerializeFMUstate") };
+        match Snapshot::<M>::deserialize(data, &inst.guid) {
+            Ok(snap) => {
+                store(inst, state, snap);
+                Status::Ok
+            }
+            Err(e) => {
+                inst.logger.error(&format!("fmi2DeSerializeFMUstate: {e}"));
+                Status::Error
+            }
+        }
+    })
+}
+
+// ---- co-simulation -----------------------------------------------------------------------------
+
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_prior: fmi2Boolean) -> Status {
+    with_instance::<M>(c, "fmi2DoStep", state::DO_STEP, |inst| inst.do_step(t, h))
+}
+
+/// # Safety
+/// `value` points to writable memory of the kind's type.
+pub unsafe fn get_status_kind<M: Model, T>(
+    c: fmi2Component,
+    func: &str,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    answer: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Option<T>,
+) -> Status {
+    with_instance::<M>(c, func, state::GET_STATUS, |inst| {
+        if value.is_null() {
+            return null_array(inst, func);
+        }
+        match answer(inst, kind) {
+            Some(v) => {
+                *value = v;
+                Status::Ok
+            }
+            None => {
+                inst.logger.log(Status::Discard, "logStatusDiscard", &format!("{func}: status kind {kind} is not available"));
+                Status::Discard
+            }
+        }
+    })
+}
+
+/// A function this FMU does not provide, with the capability flag that says so.
+///
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn unsupported<M: Model>(c: fmi2Component, func: &str, why: &str) -> Status {
+    with_instance::<M>(c, func, state::ANY_BUT_FATAL, |inst| {
+        inst.logger.error(&format!("{func} is not supported: {why}"));
+        Status::Error
+    })
+}
+
+/// Exports every function of `fmi2Functions.h` for one model type.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        mod fmi2_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use super::*;
+            use std::os::raw::{c_char, c_int};
+            use $crate::fmi2::abi as a;
+            use $crate::fmi2::types::*;
+            type M = $model;
+            const ME: &str = "this FMU implements co-simulation only";
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { a::TYPES_PLATFORM.as_ptr().cast() }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char { a::VERSION.as_ptr().cast() }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> Status { a::set_debug_logging::<M>(c, on, n, cats) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: fmi2Type, guid: fmi2String, res: fmi2String, f: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging: fmi2Boolean) -> fmi2Component { a::instantiate::<M>(name, ty, guid, res, f, visible, logging) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { a::free_instance::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> Status { a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Status { a::enter_initialization_mode::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Status { a::exit_initialization_mode::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Status { a::terminate::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status { a::reset::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> Status { a::get_real::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> Status { a::get_integer::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> Status { a::get_boolean::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> Status { a::get_string::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> Status { a::set_real::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> Status { a::set_integer::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> Status { a::set_boolean::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> Status { a::set_string::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status { a::get_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> Status { a::set_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status { a::free_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> Status { a::serialized_fmu_state_size::<M>(c, s, size) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> Status { a::serialize_fmu_state::<M>(c, s, bytes, size) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> Status { a::deserialize_fmu_state::<M>(c, bytes, size, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _z: *const fmi2ValueReference, _nz: usize, _dv: *const fmi2Real, _dz: *mut fmi2Real) -> Status { a::unsupported::<M>(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false") }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> Status { a::unsupported::<M>(c, "fmi2EnterEventMode", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _e: *mut fmi2EventInfo) -> Status { a::unsupported::<M>(c, "fmi2NewDiscreteStates", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Status { a::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(c: fmi2Component, _n: fmi2Boolean, _e: *mut fmi2Boolean, _t: *mut fmi2Boolean) -> Status { a::unsupported::<M>(c, "fmi2CompletedIntegratorStep", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> Status { a::unsupported::<M>(c, "fmi2SetTime", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2SetContinuousStates", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2GetDerivatives", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2GetEventIndicators", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2GetContinuousStates", ME) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", ME) }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> Status { a::unsupported::<M>(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs is false: inputs are held constant over a step") }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> Status { a::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0") }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> Status { a::do_step::<M>(c, t, h, no_prior) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> Status { a::unsupported_in_state::<M>(c, "fmi2CancelStep") }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut c_int) -> Status { a::get_status_kind::<M, c_int>(c, "fmi2GetStatus", k, v, |_, _| None) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> Status { a::get_status_kind::<M, fmi2Real>(c, "fmi2GetRealStatus", k, v, |i, k| (k == FMI2_LAST_SUCCESSFUL_TIME).then(|| i.last_successful_time())) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Integer) -> Status { a::get_status_kind::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", k, v, |_, _| None) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> Status { a::get_status_kind::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", k, v, |i, k| (k == FMI2_TERMINATED).then(|| i.terminate_requested() as fmi2Boolean)) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2String) -> Status { a::get_status_kind::<M, fmi2String>(c, "fmi2GetStringStatus", k, v, |_, _| None) }
+        }
+    };
+}
+
+/// fmi2CancelStep: steps are synchronous, so there is never a step in progress to cancel; the
+/// state machine refuses the call with its reason.
+///
+/// # Safety
+/// See `with_instance`.
+pub unsafe fn unsupported_in_state<M: Model>(c: fmi2Component, func: &str) -> Status {
+    with_instance::<M>(c, func, state::CANCEL_STEP, |_| Status::Ok)
+}
+
+#[allow(dead_code)]
+fn _signature_check(_: c_int) {}

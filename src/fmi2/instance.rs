@@ -1,0 +1,528 @@
+//! One fmi2Component: the model, its FMI state, its logger and the buffers handed to the host.
+//! Every rule of the standard about *when* and *what* may be called is enforced here, once, for
+//! every model.
+
+use super::logger::Logger;
+use super::snapshot::Snapshot;
+use super::state::FmiState;
+use super::types::Status;
+use crate::model::{Env, Model, StepError};
+use crate::variables::{Access, BaseType, Causality, Var, Variability};
+use std::ffi::CString;
+use std::path::{Path, PathBuf};
+
+pub(crate) const MAGIC: u64 = 0x5054_464d_5532_494e; // "PTFMU2IN"
+
+/// The model's view of where it runs.
+struct ModelEnv<'a> {
+    logger: &'a Logger,
+    resource_dir: Option<&'a Path>,
+    time: f64,
+}
+
+impl Env for ModelEnv<'_> {
+    fn resource_dir(&self) -> Option<&Path> {
+        self.resource_dir
+    }
+    fn event(&self, message: &str) {
+        self.logger.log(Status::Ok, "logEvents", &format!("t = {} s: {message}", self.time));
+    }
+    fn warning(&self, message: &str) {
+        self.logger.warning(&format!("t = {} s: {message}", self.time));
+    }
+}
+
+pub struct Instance<M: Model> {
+    pub(crate) magic: u64,
+    pub(crate) model: M,
+    pub(crate) state: FmiState,
+    pub(crate) time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    terminate_requested: bool,
+    /// A value was set since the outputs were last computed.
+    dirty: bool,
+    pub(crate) logger: Logger,
+    logging_on_at_instantiation: bool,
+    resource_dir: Option<PathBuf>,
+    pub(crate) guid: String,
+    /// For each base type, value reference -> position in `M::variables()`.
+    index: [Vec<usize>; 4],
+    /// Strings handed out by fmi2GetString, alive until the next fmi2GetString.
+    strings: Vec<CString>,
+    /// FMU states allocated by this instance and not yet freed.
+    pub(crate) snapshots: Vec<*mut Snapshot<M>>,
+}
+
+pub(crate) fn log_categories<M: Model>() -> Vec<&'static str> {
+    crate::description::LOG_CATEGORIES_OF_LAYER
+        .iter()
+        .chain(M::INFO.log_categories)
+        .map(|c| c.0)
+        .collect()
+}
+
+fn state_is(inst_state: FmiState, states: &[FmiState]) -> bool {
+    states.contains(&inst_state)
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(logger: Logger, logging_on: bool, resource_dir: Option<PathBuf>, guid: String) -> Self {
+        let mut index: [Vec<usize>; 4] = Default::default();
+        for (i, v) in M::variables().iter().enumerate() {
+            index[v.base_type() as usize].push(i);
+        }
+        Instance {
+            magic: MAGIC,
+            model: M::default(),
+            state: FmiState::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            terminate_requested: false,
+            dirty: true,
+            logger,
+            logging_on_at_instantiation: logging_on,
+            resource_dir,
+            guid,
+            index,
+            strings: Vec::new(),
+            snapshots: Vec::new(),
+        }
+    }
+
+    fn env(&self) -> ModelEnv<'_> {
+        ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.time }
+    }
+
+    fn fail(&self, message: String) -> Status {
+        self.logger.error(&message);
+        Status::Error
+    }
+
+    // ---- set-up and initialization -------------------------------------------------------
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        if !start.is_finite() {
+            return self.fail(format!("fmi2SetupExperiment: startTime {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return self.fail(format!("fmi2SetupExperiment: stopTime {stop} is not a finite time after startTime {start}"));
+            }
+        }
+        if let Some(tol) = tolerance {
+            // The solvers are exact or fixed-step (see the model's documentation): nothing to tune.
+            self.logger.log(Status::Ok, "logEvents", &format!("tolerance {tol} noted; this model's solver does not use one"));
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        self.time = start;
+        self.last_successful_time = start;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.state = FmiState::InitializationMode;
+        self.dirty = true;
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        let env = ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.start_time };
+        if let Err(e) = self.model.initialize(&env) {
+            return self.fail(format!("fmi2ExitInitializationMode: {e}"));
+        }
+        self.model.update_outputs();
+        self.dirty = false;
+        self.time = self.start_time;
+        self.last_successful_time = self.start_time;
+        self.state = FmiState::StepComplete;
+        Status::Ok
+    }
+
+    /// Bring outputs up to date before they are read: in initialization mode the states follow
+    /// the parameters as they are now; afterwards only the algebraic outputs are recomputed.
+    fn refresh(&mut self) -> Result<(), String> {
+        if !self.dirty {
+            return Ok(());
+        }
+        if self.state == FmiState::InitializationMode {
+            let env = self.env();
+            let mut trial = self.model.clone();
+            trial.initialize(&env)?;
+            trial.update_outputs();
+            self.model = trial;
+        } else if self.state == FmiState::StepComplete {
+            self.model.update_outputs();
+        }
+        self.dirty = false;
+        Ok(())
+    }
+
+    // ---- getting and setting values ---------------------------------------------------------
+
+    fn lookup(&self, ty: BaseType, vr: u32, func: &str) -> Result<&'static Var<M>, String> {
+        match self.index[ty as usize].get(vr as usize) {
+            Some(&i) => Ok(&M::variables()[i]),
+            None => Err(format!("{func}: value reference {vr} is not a {} variable of {}", ty.name(), M::INFO.name)),
+        }
+    }
+
+    /// May `v` be set in the current state (FMI 2.0, section 2.2.7, table of fmi2SetXXX)?
+    fn check_settable(&self, v: &Var<M>, func: &str) -> Result<(), String> {
+        use FmiState::*;
+        let ok = match (v.causality, v.variability) {
+            (_, Variability::Constant) => false,
+            (Causality::Input, _) => state_is(self.state, &[Instantiated, InitializationMode, StepComplete]),
+            (Causality::Parameter, Variability::Tunable) => {
+                state_is(self.state, &[Instantiated, InitializationMode, StepComplete])
+            }
+            (Causality::Parameter, _) => state_is(self.state, &[Instantiated, InitializationMode]),
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let what = match (v.causality, v.variability) {
+            (Causality::Output, _) => "an output".to_string(),
+            (Causality::CalculatedParameter, _) => "a calculated parameter".to_string(),
+            (_, Variability::Constant) => "a constant".to_string(),
+            (Causality::Parameter, Variability::Fixed) => {
+                format!("a fixed parameter, which cannot change in state '{}'", self.state.name())
+            }
+            (c, _) => format!("{c:?} in state '{}'", self.state.name()),
+        };
+        Err(format!("{func}: '{}' is {what} and cannot be set", v.name))
+    }
+
+    fn check_range(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
+        if !x.is_finite() {
+            return Err(format!("{func}: '{}' = {x} rejected: not a finite number", v.name));
+        }
+        let below = v.min.is_some_and(|lo| x < lo);
+        let above = v.max.is_some_and(|hi| x > hi);
+        if below || above {
+            let unit = v.unit.map(|u| format!(" {}", u.name)).unwrap_or_default();
+            return Err(format!(
+                "{func}: '{}' = {x}{unit} rejected: outside its range [{}, {}]{unit}",
+                v.name,
+                v.min.map_or("-inf".into(), |x| x.to_string()),
+                v.max.map_or("+inf".into(), |x| x.to_string())
+            ));
+        }
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        if let Err(e) = self.refresh() {
+            return self.fail(format!("fmi2GetReal: {e}"));
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.lookup(BaseType::Real, *vr, "fmi2GetReal") {
+                Ok(Var { access: Access::Real { get, .. }, .. }) => *o = get(&self.model),
+                Ok(_) => unreachable!("the Real index holds only Real variables"),
+                Err(e) => return self.fail(e),
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        if let Err(e) = self.refresh() {
+            return self.fail(format!("fmi2GetInteger: {e}"));
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.lookup(BaseType::Integer, *vr, "fmi2GetInteger") {
+                Ok(Var { access: Access::Integer { get, .. } | Access::Enumeration { get, .. }, .. }) => {
+                    *o = get(&self.model)
+                }
+                Ok(_) => unreachable!("the Integer index holds only Integer variables"),
+                Err(e) => return self.fail(e),
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        if let Err(e) = self.refresh() {
+            return self.fail(format!("fmi2GetBoolean: {e}"));
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.lookup(BaseType::Boolean, *vr, "fmi2GetBoolean") {
+                Ok(Var { access: Access::Boolean { get, .. }, .. }) => *o = get(&self.model) as i32,
+                Ok(_) => unreachable!("the Boolean index holds only Boolean variables"),
+                Err(e) => return self.fail(e),
+            }
+        }
+        Status::Ok
+    }
+
+    /// The returned pointers stay valid until the next fmi2GetString on this instance.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const std::os::raw::c_char]) -> Status {
+        if let Err(e) = self.refresh() {
+            return self.fail(format!("fmi2GetString: {e}"));
+        }
+        let mut fresh = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            match self.lookup(BaseType::String, *vr, "fmi2GetString") {
+                Ok(Var { access: Access::String { get, .. }, .. }) => {
+                    fresh.push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default())
+                }
+                Ok(_) => unreachable!("the String index holds only String variables"),
+                Err(e) => return self.fail(e),
+            }
+        }
+        self.strings = fresh;
+        for (o, s) in out.iter_mut().zip(&self.strings) {
+            *o = s.as_ptr();
+        }
+        Status::Ok
+    }
+
+    /// Every value is checked before any is applied: a refused call changes nothing.
+    fn set_checked<T: Copy>(
+        &mut self,
+        ty: BaseType,
+        func: &str,
+        vrs: &[u32],
+        values: &[T],
+        check: impl Fn(&Var<M>, T) -> Result<(), String>,
+        apply: impl Fn(&Var<M>, &mut M, T),
+    ) -> Status {
+        let mut targets = Vec::with_capacity(vrs.len());
+        for (vr, x) in vrs.iter().zip(values) {
+            let checked = self
+                .lookup(ty, *vr, func)
+                .and_then(|v| self.check_settable(v, func).map(|_| v))
+                .and_then(|v| check(v, *x).map(|_| v));
+            match checked {
+                Ok(v) => targets.push(v),
+                Err(e) => return self.fail(e),
+            }
+        }
+        for (v, x) in targets.into_iter().zip(values) {
+            apply(v, &mut self.model, *x);
+        }
+        self.dirty = true;
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        self.set_checked(
+            BaseType::Real,
+            "fmi2SetReal",
+            vrs,
+            values,
+            |v, x| Self::check_range(v, x, "fmi2SetReal"),
+            |v, m, x| {
+                if let Access::Real { set, .. } = v.access {
+                    set(m, x)
+                }
+            },
+        )
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        self.set_checked(
+            BaseType::Integer,
+            "fmi2SetInteger",
+            vrs,
+            values,
+            |v, x| match v.access {
+                Access::Enumeration { ty, .. } if ty.item_name(x).is_none() => Err(format!(
+                    "fmi2SetInteger: '{}' = {x} rejected: not an item of enumeration {} ({})",
+                    v.name,
+                    ty.name,
+                    ty.items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect::<Vec<_>>().join(", ")
+                )),
+                _ => Self::check_range(v, x as f64, "fmi2SetInteger"),
+            },
+            |v, m, x| match v.access {
+                Access::Integer { set, .. } | Access::Enumeration { set, .. } => set(m, x),
+                _ => {}
+            },
+        )
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        self.set_checked(
+            BaseType::Boolean,
+            "fmi2SetBoolean",
+            vrs,
+            values,
+            |_, _| Ok(()),
+            |v, m, x| {
+                if let Access::Boolean { set, .. } = v.access {
+                    set(m, x != 0)
+                }
+            },
+        )
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Status {
+        self.set_checked(
+            BaseType::String,
+            "fmi2SetString",
+            vrs,
+            values,
+            |_, _| Ok(()),
+            |v, m, x| {
+                if let Access::String { set, .. } = v.access {
+                    set(m, x)
+                }
+            },
+        )
+    }
+
+    // ---- stepping -----------------------------------------------------------------------------
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if !(t.is_finite() && h.is_finite() && h > 0.0) {
+            return self.fail(format!(
+                "fmi2DoStep: currentCommunicationPoint {t} and communicationStepSize {h} must be finite, the step positive"
+            ));
+        }
+        let tol = 1e-9 * self.time.abs().max(1.0);
+        if (t - self.time).abs() > tol {
+            return self.fail(format!(
+                "fmi2DoStep: currentCommunicationPoint {t} does not continue from the last communication point {}",
+                self.time
+            ));
+        }
+        let end = t + h;
+        if let Some(stop) = self.stop_time {
+            if end > stop + 1e-9 * stop.abs().max(1.0) {
+                return self.fail(format!("fmi2DoStep: the step to {end} goes past stopTime {stop}"));
+            }
+        }
+        let max = self.model.max_internal_step();
+        let n = if max.is_finite() && max > 0.0 { (h / max).ceil().max(1.0) } else { 1.0 };
+        if n > 1e9 {
+            return self.fail(format!("fmi2DoStep: a step of {h} s would need {n} internal steps of {max} s"));
+        }
+        let n = n as u64;
+        let before = self.model.clone();
+        let mut result = Ok(());
+        for k in 0..n {
+            // Sub-step boundaries are computed from t and h each time, so the last one is t + h exactly.
+            let t0 = if k == 0 { t } else { t + h * (k as f64) / (n as f64) };
+            let t1 = if k + 1 == n { end } else { t + h * ((k + 1) as f64) / (n as f64) };
+            let env = ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: t0 };
+            result = self.model.step(t0, t1 - t0, &env);
+            if result.is_err() {
+                break;
+            }
+        }
+        if result.is_ok() {
+            self.model.update_outputs();
+            if let Some((name, bad)) = self.first_non_finite_output() {
+                result = Err(StepError::Error(format!("output '{name}' became {bad}")));
+            }
+        }
+        match result {
+            Ok(()) => {
+                self.time = end;
+                self.last_successful_time = end;
+                self.dirty = false;
+                Status::Ok
+            }
+            Err(StepError::Discard { at, reason }) => {
+                self.model.update_outputs();
+                self.time = at;
+                self.last_successful_time = at;
+                self.terminate_requested = true;
+                self.state = FmiState::StepFailed;
+                self.logger.log(
+                    Status::Discard,
+                    "logStatusDiscard",
+                    &format!("fmi2DoStep from {t} to {end}: stopped at t = {at} s: {reason}"),
+                );
+                Status::Discard
+            }
+            Err(StepError::Error(reason)) => {
+                self.model = before;
+                self.state = FmiState::Error;
+                self.fail(format!(
+                    "fmi2DoStep from {t} to {end} failed: {reason}; the state before the step is kept"
+                ))
+            }
+        }
+    }
+
+    /// A safety net under every model: a NaN or an infinity never reaches the host as an output.
+    fn first_non_finite_output(&self) -> Option<(&'static str, f64)> {
+        M::variables().iter().find_map(|v| match v.access {
+            Access::Real { get, .. } if v.causality == Causality::Output && !get(&self.model).is_finite() => {
+                Some((v.name, get(&self.model)))
+            }
+            _ => None,
+        })
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        self.state = FmiState::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        self.model = M::default();
+        self.state = FmiState::Instantiated;
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.last_successful_time = 0.0;
+        self.terminate_requested = false;
+        self.dirty = true;
+        self.logger.set_all(self.logging_on_at_instantiation);
+        Status::Ok
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+    pub fn terminate_requested(&self) -> bool {
+        self.terminate_requested
+    }
+
+    // ---- FMU states -----------------------------------------------------------------------------
+
+    pub fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            model: self.model.clone(),
+            state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            last_successful_time: self.last_successful_time,
+            terminate_requested: self.terminate_requested,
+        }
+    }
+
+    pub fn restore(&mut self, s: &Snapshot<M>) {
+        self.model = s.model.clone();
+        self.state = s.state;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.last_successful_time = s.last_successful_time;
+        self.terminate_requested = s.terminate_requested;
+        self.dirty = true;
+    }
+
+    pub fn owns(&self, p: *mut Snapshot<M>) -> bool {
+        !p.is_null() && self.snapshots.contains(&p)
+    }
+}
+
+impl<M: Model> Drop for Instance<M> {
+    fn drop(&mut self) {
+        for p in self.snapshots.drain(..) {
+            // SAFETY: every pointer in the list came from Box::into_raw and was not freed.
+            drop(unsafe { Box::from_raw(p) });
+        }
+        self.magic = 0;
+    }
+}

@@ -1,0 +1,123 @@
+//! The instance's logger: the host's callback, the categories the host switched on, and a
+//! message formatter that is safe against `%` in messages.
+
+use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
+use std::ffi::CString;
+use std::os::raw::c_int;
+
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    categories: Vec<CString>,
+    /// Bit i set: category i is switched on.
+    enabled: u64,
+    logging_on: bool,
+    /// Cached: is per-call logging on? Checked on every call, so it must cost nothing.
+    calls: bool,
+}
+
+const FORMAT: &[u8] = b"%s\0";
+
+fn c_string(s: &str) -> CString {
+    // An interior NUL would cut the message short; show it instead.
+    CString::new(s.replace('\0', "\\0")).unwrap_or_default()
+}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        categories: &[&str],
+        logging_on: bool,
+    ) -> Self {
+        let mut l = Logger {
+            callback,
+            environment,
+            instance_name: c_string(instance_name),
+            categories: categories.iter().map(|c| c_string(c)).collect(),
+            enabled: 0,
+            logging_on: false,
+            calls: false,
+        };
+        l.set_all(logging_on);
+        l
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("?")
+    }
+
+    pub fn set_all(&mut self, on: bool) {
+        self.logging_on = on;
+        self.enabled = if on { u64::MAX } else { 0 };
+        self.calls = self.index("logCalls").is_some_and(|i| self.is_on(i));
+    }
+
+    pub fn calls_on(&self) -> bool {
+        self.calls
+    }
+
+    /// fmi2SetDebugLogging with a list of categories: every name is checked before anything changes.
+    pub fn set_categories(&mut self, on: bool, names: &[String]) -> Result<(), String> {
+        let mut bits = 0u64;
+        for n in names {
+            match self.categories.iter().position(|c| c.to_str() == Ok(n.as_str())) {
+                Some(i) => bits |= 1 << i,
+                None => return Err(format!("unknown log category '{n}'")),
+            }
+        }
+        if on {
+            self.enabled |= bits;
+        } else {
+            self.enabled &= !bits;
+        }
+        self.logging_on = self.enabled != 0;
+        self.calls = self.index("logCalls").is_some_and(|i| self.is_on(i));
+        Ok(())
+    }
+
+    fn index(&self, category: &str) -> Option<usize> {
+        self.categories.iter().position(|c| c.to_str() == Ok(category))
+    }
+
+    fn is_on(&self, category: usize) -> bool {
+        let all = self.index("logAll");
+        self.logging_on && (self.enabled & (1 << category) != 0 || all.is_some_and(|a| self.enabled & (1 << a) != 0))
+    }
+
+    /// Error and fatal messages always reach the host: they explain a failing return status.
+    /// Everything else only when its category is switched on.
+    pub fn log(&self, status: Status, category: &str, message: &str) {
+        let Some(cb) = self.callback else { return };
+        let Some(i) = self.index(category) else { return };
+        if status < Status::Error && !self.is_on(i) {
+            return;
+        }
+        let msg = c_string(message);
+        // SAFETY: every pointer is a live NUL-terminated string; the format "%s" consumes exactly
+        // the one variadic argument we pass.
+        unsafe {
+            cb(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status as c_int,
+                self.categories[i].as_ptr(),
+                FORMAT.as_ptr().cast(),
+                msg.as_ptr(),
+            )
+        }
+    }
+
+    pub fn wants(&self, category: &str) -> bool {
+        self.callback.is_some() && self.index(category).is_some_and(|i| self.is_on(i))
+    }
+
+    pub fn error(&self, message: &str) {
+        self.log(Status::Error, "logStatusError", message)
+    }
+    pub fn warning(&self, message: &str) {
+        self.log(Status::Warning, "logStatusWarning", message)
+    }
+}

@@ -1,0 +1,69 @@
+//! What a model must provide to be exported as an FMI 2.0 co-simulation FMU. The FMI layer
+//! (`crate::fmi2`) is generic over this trait and never knows what the model computes.
+
+use crate::variables::{EnumType, Var};
+use serde::{de::DeserializeOwned, Serialize};
+use std::path::Path;
+
+/// Static facts about a model, written into modelDescription.xml.
+pub struct ModelInfo {
+    /// modelName, and the name of the .fmu file.
+    pub name: &'static str,
+    /// modelIdentifier: the shared library's file name inside the FMU.
+    pub identifier: &'static str,
+    pub description: &'static str,
+    pub version: &'static str,
+    pub default_start: f64,
+    pub default_stop: f64,
+    pub default_step: f64,
+    /// Log categories of the model itself, beyond the layer's status categories.
+    pub log_categories: &'static [(&'static str, &'static str)],
+    pub enum_types: &'static [&'static EnumType],
+    /// A few paragraphs of HTML for the documentation page: what the model is, its equations,
+    /// its numerics and its limits.
+    pub documentation: &'static str,
+    /// Files shipped in the FMU's resources/ folder: (name inside resources/, path in this repository).
+    pub resources: &'static [(&'static str, &'static str)],
+}
+
+/// Where the model runs: what it may read, and where it may report what happened.
+pub trait Env {
+    /// The FMU's resources/ folder, when the importer gave one.
+    fn resource_dir(&self) -> Option<&Path>;
+    /// A model event worth telling the user (a limit reached, a mode changed).
+    fn event(&self, message: &str);
+    fn warning(&self, message: &str);
+}
+
+/// Why a model could not complete a step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// The model left its domain of validity at time `at` (< the end of the step); its state is
+    /// the state at `at`, and the step is reported as fmi2Discard with fmi2LastSuccessfulTime = at.
+    Discard { at: f64, reason: String },
+    /// The step could not be computed at all; the layer restores the state before the step.
+    Error(String),
+}
+
+pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
+    const INFO: ModelInfo;
+
+    /// Every variable, once. The start values are the values of `Self::default()`.
+    fn variables() -> &'static [Var<Self>];
+
+    /// Check the parameters, read resources, and set the states from the parameters. Called when
+    /// initialization mode is entered, whenever a value set during it is read back, and on exit.
+    fn initialize(&mut self, env: &dyn Env) -> Result<(), String>;
+
+    /// Recompute the outputs from the current inputs and states, without advancing time.
+    fn update_outputs(&mut self);
+
+    /// The longest internal step with which the model's solver meets its accuracy; the layer
+    /// splits each communication step into equal sub-steps no longer than this.
+    fn max_internal_step(&self) -> f64 {
+        f64::INFINITY
+    }
+
+    /// Advance from `t` to `t + h` with the inputs held constant.
+    fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError>;
+}

@@ -1,0 +1,381 @@
+//! The Battery FMU's model: a pack of Tremblay cells (`tremblay`) with an optional one-node
+//! thermal model (`thermal`), its variables declared once.
+
+use super::thermal::ThermalNode;
+use super::tremblay::{Cell, Datasheet};
+use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::units::*;
+use crate::variables::Var;
+use crate::{boolean, integer, real, string};
+use serde::{Deserialize, Serialize};
+
+/// The default cell: Panasonic NCR18650B (Li-ion NCA, 18650, 3.2 Ah rated / 3.35 Ah typical,
+/// 3.6 V nominal, 4.2 V charge, 2.5 V cut-off). Points of its 0.2 C discharge curve at 25 degC,
+/// rounded; the internal resistance is a typical measured DC value (the datasheet gives none).
+pub const NCR18650B: Datasheet = Datasheet {
+    v_full: 4.18,
+    q_exp: 0.28 * 3600.0,
+    v_exp: 3.98,
+    q_nom: 3.0 * 3600.0,
+    v_nom: 3.40,
+    q_max: 3.35 * 3600.0,
+    r: 0.035,
+    current: 0.65,
+};
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct BatteryFmu {
+    // parameters
+    pub cell: Cell,
+    pub n_series: i32,
+    pub n_parallel: i32,
+    pub soc0: f64,
+    pub thermal_on: bool,
+    pub thermal: ThermalNode,
+    pub t0: f64,
+    pub cell_name: String,
+    // inputs
+    pub current: f64,
+    pub ambient: f64,
+    // states
+    /// Charge extracted from one cell since it was full, C.
+    pub x: f64,
+    /// Extracted charge at which E reaches 0, from the parameters.
+    pub x_empty: f64,
+    pub temperature: f64,
+    pub charge_drawn: f64,
+    pub energy_chemical: f64,
+    pub energy_terminal: f64,
+    pub energy_loss: f64,
+    // outputs and calculated parameters
+    pub voltage: f64,
+    pub ocv: f64,
+    pub soc: f64,
+    pub power: f64,
+    pub loss_power: f64,
+    pub empty: bool,
+    pub full: bool,
+    pub pack_capacity: f64,
+    pub pack_resistance: f64,
+    pub pack_voltage_full: f64,
+}
+
+impl Default for BatteryFmu {
+    fn default() -> Self {
+        let cell = NCR18650B.identify().expect("the default datasheet identifies (unit-tested)");
+        let mut b = BatteryFmu {
+            cell,
+            n_series: 96,
+            n_parallel: 10,
+            soc0: 0.9,
+            thermal_on: true,
+            thermal: ThermalNode { r_th: 0.05, tau: 2000.0 },
+            t0: ZERO_CELSIUS + 25.0,
+            cell_name: "Panasonic NCR18650B".into(),
+            current: 0.0,
+            ambient: ZERO_CELSIUS + 25.0,
+            x: 0.0,
+            x_empty: cell.q,
+            temperature: ZERO_CELSIUS + 25.0,
+            charge_drawn: 0.0,
+            energy_chemical: 0.0,
+            energy_terminal: 0.0,
+            energy_loss: 0.0,
+            voltage: 0.0,
+            ocv: 0.0,
+            soc: 0.0,
+            power: 0.0,
+            loss_power: 0.0,
+            empty: false,
+            full: false,
+            pack_capacity: 0.0,
+            pack_resistance: 0.0,
+            pack_voltage_full: 0.0,
+        };
+        b.reset_states();
+        b.update_outputs();
+        b
+    }
+}
+
+impl BatteryFmu {
+    fn cells(&self) -> f64 {
+        self.n_series as f64 * self.n_parallel as f64
+    }
+    fn cell_current(&self) -> f64 {
+        self.current / self.n_parallel as f64
+    }
+
+    fn reset_states(&mut self) {
+        self.x = (1.0 - self.soc0) * self.cell.q;
+        self.x_empty = self.cell.empty_charge();
+        self.temperature = if self.thermal_on { self.t0 } else { self.ambient };
+        self.charge_drawn = 0.0;
+        self.energy_chemical = 0.0;
+        self.energy_terminal = 0.0;
+        self.energy_loss = 0.0;
+    }
+
+    /// Advance by `dt` with the current held: every integral here is exact.
+    fn advance(&mut self, dt: f64) {
+        let i_cell = self.cell_current();
+        let dx = i_cell * dt;
+        let chemical = self.cells() * self.cell.ocv_energy(self.x, dx);
+        let loss = self.pack_resistance() * self.current * self.current * dt;
+        self.energy_chemical += chemical;
+        self.energy_loss += loss;
+        self.energy_terminal += chemical - loss;
+        self.charge_drawn += self.current * dt;
+        self.x += dx;
+        if self.thermal_on {
+            let p = self.pack_resistance() * self.current * self.current;
+            self.temperature = self.thermal.step(self.temperature, self.ambient, p, dt);
+        }
+    }
+
+    fn pack_resistance(&self) -> f64 {
+        self.cell.r * self.n_series as f64 / self.n_parallel as f64
+    }
+}
+
+impl Model for BatteryFmu {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Battery",
+        identifier: "Battery",
+        description: "Tremblay's generic battery model: a pack of Li-ion cells with SOC, open-circuit voltage, internal resistance, dissipation and an optional thermal node",
+        version: env!("CARGO_PKG_VERSION"),
+        default_start: 0.0,
+        default_stop: 3600.0,
+        default_step: 1.0,
+        log_categories: &[],
+        enum_types: &[],
+        documentation: include_str!("battery.html"),
+        resources: &[],
+    };
+
+    fn variables() -> &'static [Var<Self>] {
+        type B = BatteryFmu;
+        static VARS: &[Var<BatteryFmu>] = &[
+            // parameters of one cell
+            real!(B, "cell.E0", cell.e0).parameter().unit(&VOLT).min(0.0)
+                .describe("Battery constant voltage E0 of one cell"),
+            real!(B, "cell.K", cell.k).parameter().unit(&VOLT).min(0.0)
+                .describe("Polarization voltage K of one cell"),
+            real!(B, "cell.Q", cell.q).parameter().display(&COULOMB, "Ah").min(0.0)
+                .describe("Maximum capacity Q of one cell"),
+            real!(B, "cell.A", cell.a).parameter().unit(&VOLT).min(0.0)
+                .describe("Exponential zone amplitude A of one cell"),
+            real!(B, "cell.B", cell.b).parameter().display(&PER_COULOMB, "1/Ah").min(0.0)
+                .describe("Exponential zone time constant inverse B of one cell"),
+            real!(B, "cell.R", cell.r).parameter().display(&OHM, "mOhm").min(0.0)
+                .describe("Internal resistance R of one cell (constant, as the thesis assumes)"),
+            // pack
+            integer!(B, "pack.nSeries", n_series).parameter().range(1.0, 10000.0)
+                .describe("Number of cells in series"),
+            integer!(B, "pack.nParallel", n_parallel).parameter().range(1.0, 10000.0)
+                .describe("Number of cells in parallel"),
+            real!(B, "SOC0", soc0).parameter().display(&ONE, "%").range(0.0, 1.0)
+                .describe("Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0"),
+            // thermal node
+            boolean!(B, "thermal.enabled", thermal_on).parameter()
+                .describe("Use the thermal node; when false the temperature follows the ambient temperature"),
+            real!(B, "thermal.Rth", thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(0.0)
+                .describe("Thermal resistance from the pack to the ambient"),
+            real!(B, "thermal.tau", thermal.tau).parameter().unit(&SECOND).min(0.0)
+                .describe("Thermal time constant of the pack"),
+            real!(B, "thermal.T0", t0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
+                .describe("Initial pack temperature"),
+            string!(B, "cellName", cell_name).parameter()
+                .describe("Name of the cell the parameters describe (a label only)"),
+            // inputs
+            real!(B, "current", current).input().unit(&AMPERE)
+                .describe("Pack current, positive when discharging"),
+            real!(B, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
+                .describe("Ambient temperature"),
+            // outputs
+            real!(B, "voltage", voltage).output().unit(&VOLT).depends_on(&["current"])
+                .describe("Terminal voltage of the pack, V = E - R i (equation 3.3.2)"),
+            real!(B, "openCircuitVoltage", ocv).output().unit(&VOLT)
+                .describe("Open-circuit voltage E of the pack (equation 3.3.4)"),
+            real!(B, "SOC", soc).output().display(&ONE, "%")
+                .describe("State of charge (equation 3.3.5)"),
+            real!(B, "chargeDrawn", charge_drawn).output().display(&COULOMB, "Ah")
+                .describe("Charge drawn from the pack since the start, the integral of the current"),
+            real!(B, "power", power).output().display(&WATT, "kW").depends_on(&["current"])
+                .describe("Electric power at the terminals, positive when drawn from the battery"),
+            real!(B, "lossPower", loss_power).output().display(&WATT, "kW").depends_on(&["current"])
+                .describe("Power dissipated in the internal resistance, R i^2"),
+            real!(B, "energyChemical", energy_chemical).output().display(&JOULE, "kWh")
+                .describe("Integral of E i: energy taken from the open-circuit source since the start"),
+            real!(B, "energyTerminal", energy_terminal).output().display(&JOULE, "kWh")
+                .describe("Integral of V i: electric energy delivered at the terminals since the start"),
+            real!(B, "energyLoss", energy_loss).output().display(&JOULE, "kWh")
+                .describe("Integral of R i^2: energy dissipated since the start"),
+            real!(B, "temperature", temperature).output().display(&KELVIN, "degC").depends_on(&["ambientTemperature"])
+                .describe("Pack temperature (thermal node, equation 2.3.9 heated by R i^2)"),
+            boolean!(B, "empty", empty).output()
+                .describe("True when the open-circuit voltage has reached 0: the model's end on discharge"),
+            boolean!(B, "full", full).output()
+                .describe("True at SOC = 1: the model's end on charge"),
+            // calculated parameters
+            real!(B, "pack.capacity", pack_capacity).calculated_parameter().display(&COULOMB, "Ah")
+                .describe("Capacity of the pack, nParallel * Q"),
+            real!(B, "pack.resistance", pack_resistance).calculated_parameter().display(&OHM, "mOhm")
+                .describe("Internal resistance of the pack, nSeries / nParallel * R"),
+            real!(B, "pack.voltageFull", pack_voltage_full).calculated_parameter().unit(&VOLT)
+                .describe("Open-circuit voltage of the full pack, nSeries * (E0 - K + A)"),
+        ];
+        VARS
+    }
+
+    fn initialize(&mut self, _env: &dyn Env) -> Result<(), String> {
+        self.cell.check()?;
+        if self.thermal_on {
+            self.thermal.check()?;
+        }
+        if !(self.soc0 > 0.0) {
+            return Err(format!("SOC0 = {} is not above 0: E is singular there", self.soc0));
+        }
+        self.reset_states();
+        if self.x >= self.x_empty {
+            return Err(format!(
+                "SOC0 = {} is at or below {:.6}, where the open-circuit voltage of this cell reaches 0",
+                self.soc0,
+                self.cell.soc(self.x_empty)
+            ));
+        }
+        self.update_outputs();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        let e = self.cell.ocv(self.x);
+        let n = self.n_series as f64;
+        self.ocv = n * e;
+        self.voltage = n * (e - self.cell.r * self.cell_current());
+        self.soc = self.cell.soc(self.x);
+        self.power = self.voltage * self.current;
+        self.loss_power = self.pack_resistance() * self.current * self.current;
+        if !self.thermal_on {
+            self.temperature = self.ambient;
+        }
+        self.empty = self.x >= self.x_empty;
+        self.full = self.x <= 0.0;
+        self.pack_capacity = self.n_parallel as f64 * self.cell.q;
+        self.pack_resistance = self.pack_resistance();
+        self.pack_voltage_full = n * self.cell.ocv(0.0);
+    }
+
+    fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+        let i_cell = self.cell_current();
+        let x1 = self.x + i_cell * h;
+        // The charge is linear in time under a held current, so a boundary crossing has an
+        // exact time: the step stops there, and the FMU reports fmi2Discard.
+        let boundary = if i_cell > 0.0 && x1 >= self.x_empty {
+            Some((self.x_empty, "the open-circuit voltage reached 0 V (battery empty)"))
+        } else if i_cell < 0.0 && x1 <= 0.0 {
+            Some((0.0, "SOC reached 1 (battery full; the model does not hold SOC > 1)"))
+        } else {
+            None
+        };
+        match boundary {
+            None => {
+                self.advance(h);
+                Ok(())
+            }
+            Some((x_end, why)) => {
+                let dt = ((x_end - self.x) / i_cell).clamp(0.0, h);
+                self.advance(dt);
+                self.x = x_end;
+                env.event(why);
+                Err(StepError::Discard {
+                    at: t + dt,
+                    reason: format!("{why} with current {} A", self.current),
+                })
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Quiet;
+    impl Env for Quiet {
+        fn resource_dir(&self) -> Option<&std::path::Path> {
+            None
+        }
+        fn event(&self, _: &str) {}
+        fn warning(&self, _: &str) {}
+    }
+
+    fn battery() -> BatteryFmu {
+        let mut b = BatteryFmu::default();
+        b.initialize(&Quiet).unwrap();
+        b
+    }
+
+    #[test]
+    fn declarations_are_consistent() {
+        crate::description::check_declarations::<BatteryFmu>().unwrap();
+    }
+
+    #[test]
+    fn constant_current_discharge_matches_closed_form() {
+        let mut b = battery();
+        b.current = 33.5; // 1 C for the 10p pack
+        for k in 0..1800 {
+            b.step(k as f64, 1.0, &Quiet).unwrap();
+        }
+        b.update_outputs();
+        let c = b.cell;
+        let x = (1.0 - 0.9) * c.q + 3.35 * 1800.0;
+        let e = c.e0 - c.k * c.q / (c.q - x) + c.a * (-c.b * x).exp();
+        let v = 96.0 * (e - c.r * 3.35);
+        assert!((b.voltage - v).abs() < 1e-9 * v, "{} vs {v}", b.voltage);
+        assert!((b.soc - (0.9 - 0.5)).abs() < 1e-12);
+        assert!((b.charge_drawn - 33.5 * 1800.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn energy_balance_holds() {
+        let mut b = battery();
+        for (k, i) in [40.0, -25.0, 80.0, 0.0, -60.0, 10.0].iter().enumerate() {
+            b.current = *i;
+            b.step(k as f64 * 300.0, 300.0, &Quiet).unwrap();
+        }
+        let lhs = b.energy_chemical;
+        let rhs = b.energy_terminal + b.energy_loss;
+        assert!(((lhs - rhs) / lhs.abs()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn discharge_stops_exactly_where_e_vanishes() {
+        let mut b = battery();
+        b.current = 100.0;
+        let mut t = 0.0;
+        let at = loop {
+            match b.step(t, 60.0, &Quiet) {
+                Ok(()) => t += 60.0,
+                Err(StepError::Discard { at, .. }) => break at,
+                Err(e) => panic!("{e:?}"),
+            }
+        };
+        b.update_outputs();
+        assert!(b.empty && b.ocv.abs() < 1e-6, "E = {}", b.ocv);
+        let expected = (b.x_empty - 0.1 * b.cell.q) / 10.0;
+        assert!((at - expected).abs() < 1e-9 * expected, "{at} vs {expected}");
+    }
+
+    #[test]
+    fn charge_stops_at_full() {
+        let mut b = battery();
+        b.current = -33.5;
+        let r = b.step(0.0, 3600.0, &Quiet);
+        let at = 0.1 * b.cell.q / 3.35;
+        assert!(matches!(r, Err(StepError::Discard { at: a, .. }) if (a - at).abs() < 1e-9));
+        b.update_outputs();
+        assert!(b.full && b.soc == 1.0);
+    }
+}

@@ -1,0 +1,6 @@
+//! The physics: pure Rust, no FFI and no FMI. Component models are small modules named after
+//! what they model; an FMU's model (`battery::BatteryFmu`) composes them and declares its variables.
+
+pub mod battery;
+pub mod thermal;
+pub mod tremblay;

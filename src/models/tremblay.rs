@@ -1,0 +1,184 @@
+//! Tremblay's generic battery cell (thesis section 3.3, equations 3.3.1 to 3.3.5), written in
+//! the extracted charge x = (1 - SOC0) * Q + integral of i dt, so that
+//!   E(x) = E0 - K * Q / (Q - x) + A * exp(-B * x),   V = E - R * i,   SOC = 1 - x / Q.
+//! Charge in coulomb, B in 1/C: SI inside, Ah only at the edges.
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cell {
+    /// Battery constant voltage, V.
+    pub e0: f64,
+    /// Polarization voltage, V.
+    pub k: f64,
+    /// Maximum capacity, C.
+    pub q: f64,
+    /// Exponential zone amplitude, V.
+    pub a: f64,
+    /// Exponential zone time constant inverse, 1/C.
+    pub b: f64,
+    /// Internal resistance, ohm.
+    pub r: f64,
+}
+
+/// Points read off a manufacturer's constant-current discharge curve, the input of Tremblay's
+/// extraction procedure. Charges in C, voltages are terminal voltages at `current`.
+#[derive(Clone, Copy, Debug)]
+pub struct Datasheet {
+    pub v_full: f64,
+    pub q_exp: f64,
+    pub v_exp: f64,
+    pub q_nom: f64,
+    pub v_nom: f64,
+    pub q_max: f64,
+    pub r: f64,
+    pub current: f64,
+}
+
+impl Datasheet {
+    /// Tremblay's procedure: B = 3 / Q_exp (the exponential term has decayed to e^-3 at the end of
+    /// the exponential zone); then, instead of his approximate closed forms for A, K and E0, the
+    /// three conditions V(0) = V_full, V(Q_exp) = V_exp, V(Q_nom) = V_nom, which are linear in
+    /// (E0, K, A), are solved exactly, so the model passes through all three datasheet points.
+    pub fn identify(&self) -> Result<Cell, String> {
+        let ok = 0.0 < self.q_exp && self.q_exp < self.q_nom && self.q_nom < self.q_max;
+        if !ok {
+            return Err("datasheet charges must satisfy 0 < Q_exp < Q_nom < Q_max".into());
+        }
+        let b = 3.0 / self.q_exp;
+        let q = self.q_max;
+        let ri = self.r * self.current;
+        // Rows: [coefficient of E0, of K, of A] = V + R*i
+        let rows = [
+            ([1.0, -1.0, 1.0], self.v_full + ri),
+            ([1.0, -q / (q - self.q_exp), (-b * self.q_exp).exp()], self.v_exp + ri),
+            ([1.0, -q / (q - self.q_nom), (-b * self.q_nom).exp()], self.v_nom + ri),
+        ];
+        let [e0, k, a] = solve3(rows).ok_or("datasheet points are degenerate")?;
+        let cell = Cell { e0, k, q, a, b, r: self.r };
+        if !(e0 > 0.0 && k > 0.0 && a > 0.0) {
+            return Err(format!("identified parameters are not physical: {cell:?}"));
+        }
+        Ok(cell)
+    }
+}
+
+/// Gaussian elimination with partial pivoting for a 3x3 system.
+fn solve3(rows: [([f64; 3], f64); 3]) -> Option<[f64; 3]> {
+    let mut m: Vec<[f64; 4]> = rows.iter().map(|(c, r)| [c[0], c[1], c[2], *r]).collect();
+    for col in 0..3 {
+        let piv = (col..3).max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))?;
+        m.swap(col, piv);
+        if m[col][col].abs() < 1e-300 {
+            return None;
+        }
+        for r in 0..3 {
+            if r != col {
+                let f = m[r][col] / m[col][col];
+                for c in col..4 {
+                    m[r][c] -= f * m[col][c];
+                }
+            }
+        }
+    }
+    Some([m[0][3] / m[0][0], m[1][3] / m[1][1], m[2][3] / m[2][2]])
+}
+
+impl Cell {
+    /// Open-circuit voltage at extracted charge x (equation 3.3.4).
+    pub fn ocv(&self, x: f64) -> f64 {
+        self.e0 - self.k * self.q / (self.q - x) + self.a * (-self.b * x).exp()
+    }
+
+    pub fn soc(&self, x: f64) -> f64 {
+        1.0 - x / self.q
+    }
+
+    /// Integral of E dx from x0 to x0 + dx: the energy E delivers while the charge dx leaves,
+    /// in a form that keeps full relative precision when dx is small against x0.
+    pub fn ocv_energy(&self, x0: f64, dx: f64) -> f64 {
+        let x1 = x0 + dx;
+        self.e0 * dx - self.k * self.q * (dx / (self.q - x1)).ln_1p()
+            - self.a / self.b * (-self.b * x0).exp() * (-self.b * dx).exp_m1()
+    }
+
+    /// The extracted charge at which E falls to zero: the end of the model's validity on discharge.
+    /// E is strictly decreasing in x, so bisection between a point where E > 0 and Q converges.
+    pub fn empty_charge(&self) -> f64 {
+        let (mut lo, mut hi) = (0.0f64.min(self.q * 0.5), self.q);
+        if self.ocv(lo) <= 0.0 {
+            lo = -self.q; // start value with E > 0 even for an odd parameter set
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if self.ocv(mid) > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        lo
+    }
+
+    pub fn check(&self) -> Result<(), String> {
+        for (name, v) in [("E0", self.e0), ("Q", self.q), ("B", self.b)] {
+            if !(v > 0.0) {
+                return Err(format!("cell parameter {name} = {v} must be positive"));
+            }
+        }
+        for (name, v) in [("K", self.k), ("A", self.a), ("R", self.r)] {
+            if v < 0.0 {
+                return Err(format!("cell parameter {name} = {v} must not be negative"));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sheet() -> Datasheet {
+        Datasheet { v_full: 4.18, q_exp: 1008.0, v_exp: 3.98, q_nom: 10800.0, v_nom: 3.40, q_max: 12060.0, r: 0.035, current: 0.65 }
+    }
+
+    #[test]
+    fn identified_cell_passes_through_the_datasheet_points() {
+        let s = sheet();
+        let c = s.identify().unwrap();
+        let v = |x: f64| c.ocv(x) - c.r * s.current;
+        assert!((v(0.0) - s.v_full).abs() < 1e-12);
+        assert!((v(s.q_exp) - s.v_exp).abs() < 1e-12);
+        assert!((v(s.q_nom) - s.v_nom).abs() < 1e-12);
+        assert!((c.b * s.q_exp - 3.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn ocv_energy_matches_quadrature() {
+        let c = sheet().identify().unwrap();
+        for (x0, dx) in [(0.0, 5000.0), (3000.0, 1.0), (9000.0, 2500.0), (6000.0, -4000.0), (100.0, 1e-3)] {
+            let n = 20000;
+            let h = dx / n as f64;
+            // composite Simpson
+            let mut s = c.ocv(x0) + c.ocv(x0 + dx);
+            for i in 1..n {
+                s += c.ocv(x0 + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+            }
+            let quad = s * h / 3.0;
+            let exact = c.ocv_energy(x0, dx);
+            assert!(((exact - quad) / quad).abs() < 1e-10, "x0 {x0} dx {dx}: {exact} vs {quad}");
+        }
+    }
+
+    #[test]
+    fn empty_charge_is_where_ocv_vanishes() {
+        let c = sheet().identify().unwrap();
+        let x = c.empty_charge();
+        assert!(x < c.q && x > 0.9 * c.q);
+        assert!(c.ocv(x) > 0.0 && c.ocv(x) < 1e-9);
+    }
+}

@@ -1,0 +1,71 @@
+//! The units every model may declare: SI units with the display units people read.
+//! A display value is `factor * value + offset` (FMI 2.0, section 2.2.2).
+
+/// Exponents of the SI base units (kg, m, s, A, K, mol, cd) and rad, FMI's `BaseUnit`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Base {
+    pub kg: i8,
+    pub m: i8,
+    pub s: i8,
+    pub a: i8,
+    pub k: i8,
+    pub mol: i8,
+    pub cd: i8,
+    pub rad: i8,
+}
+
+const fn base(kg: i8, m: i8, s: i8, a: i8, k: i8, rad: i8) -> Base {
+    Base { kg, m, s, a, k, mol: 0, cd: 0, rad }
+}
+
+#[derive(Debug)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+#[derive(Debug)]
+pub struct Unit {
+    pub name: &'static str,
+    pub base: Base,
+    pub display: &'static [DisplayUnit],
+}
+
+impl Unit {
+    pub fn display_unit(&self, name: &str) -> Option<&DisplayUnit> {
+        self.display.iter().find(|d| d.name == name)
+    }
+}
+
+const fn du(name: &'static str, factor: f64, offset: f64) -> DisplayUnit {
+    DisplayUnit { name, factor, offset }
+}
+
+pub static ONE: Unit = Unit { name: "1", base: base(0, 0, 0, 0, 0, 0), display: &[du("%", 100.0, 0.0)] };
+pub static SECOND: Unit = Unit { name: "s", base: base(0, 0, 1, 0, 0, 0), display: &[du("h", 1.0 / 3600.0, 0.0)] };
+pub static AMPERE: Unit = Unit { name: "A", base: base(0, 0, 0, 1, 0, 0), display: &[] };
+pub static VOLT: Unit = Unit { name: "V", base: base(1, 2, -3, -1, 0, 0), display: &[] };
+pub static OHM: Unit = Unit { name: "Ohm", base: base(1, 2, -3, -2, 0, 0), display: &[du("mOhm", 1e3, 0.0)] };
+pub static WATT: Unit = Unit { name: "W", base: base(1, 2, -3, 0, 0, 0), display: &[du("kW", 1e-3, 0.0)] };
+pub static JOULE: Unit = Unit {
+    name: "J",
+    base: base(1, 2, -2, 0, 0, 0),
+    display: &[du("Wh", 1.0 / 3600.0, 0.0), du("kWh", 1.0 / 3.6e6, 0.0)],
+};
+pub static COULOMB: Unit = Unit {
+    name: "C",
+    base: base(0, 0, 1, 1, 0, 0),
+    display: &[du("Ah", 1.0 / 3600.0, 0.0), du("mAh", 1.0 / 3.6, 0.0)],
+};
+pub static PER_COULOMB: Unit = Unit { name: "1/C", base: base(0, 0, -1, -1, 0, 0), display: &[du("1/Ah", 3600.0, 0.0)] };
+pub static KELVIN: Unit = Unit { name: "K", base: base(0, 0, 0, 0, 1, 0), display: &[du("degC", 1.0, -273.15)] };
+pub static KELVIN_PER_WATT: Unit = Unit { name: "K/W", base: base(-1, -2, 3, 0, 1, 0), display: &[] };
+
+/// Every unit a model may use, in the order UnitDefinitions lists them.
+pub static ALL: &[&Unit] = &[
+    &ONE, &SECOND, &AMPERE, &VOLT, &OHM, &WATT, &JOULE, &COULOMB, &PER_COULOMB, &KELVIN, &KELVIN_PER_WATT,
+];
+
+/// 0 degC in kelvin, for start values written in degrees.
+pub const ZERO_CELSIUS: f64 = 273.15;
