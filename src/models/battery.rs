@@ -30,6 +30,8 @@ pub struct BatteryFmu {
     pub n_series: i32,
     pub n_parallel: i32,
     pub soc0: f64,
+    /// Open-circuit voltage per cell at which the cell counts as empty, V.
+    pub e_cutoff: f64,
     pub thermal_on: bool,
     pub thermal: ThermalNode,
     pub t0: f64,
@@ -68,6 +70,7 @@ impl Default for BatteryFmu {
             n_series: 96,
             n_parallel: 10,
             soc0: 0.9,
+            e_cutoff: 2.5,
             thermal_on: true,
             thermal: ThermalNode { r_th: 0.05, tau: 2000.0 },
             t0: ZERO_CELSIUS + 25.0,
@@ -108,7 +111,7 @@ impl BatteryFmu {
 
     fn reset_states(&mut self) {
         self.x = (1.0 - self.soc0) * self.cell.q;
-        self.x_empty = self.cell.empty_charge();
+        self.x_empty = self.cell.charge_at_ocv(self.e_cutoff).unwrap_or(0.0);
         self.temperature = if self.thermal_on { self.t0 } else { self.ambient };
         self.charge_drawn = 0.0;
         self.energy_chemical = 0.0;
@@ -174,6 +177,8 @@ impl Model for BatteryFmu {
                 .describe("Number of cells in series"),
             integer!(B, "pack.nParallel", n_parallel).parameter().range(1.0, 10000.0)
                 .describe("Number of cells in parallel"),
+            real!(B, "cell.Ecutoff", e_cutoff).parameter().unit(&VOLT).min(0.0)
+                .describe("Open-circuit voltage of one cell at which it counts as empty and the model stops; 0 V is the model's own limit"),
             real!(B, "SOC0", soc0).parameter().display(&ONE, "%").range(0.0, 1.0)
                 .describe("Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0"),
             // thermal node
@@ -214,7 +219,7 @@ impl Model for BatteryFmu {
             real!(B, "temperature", temperature).output().display(&KELVIN, "degC").depends_on(&["ambientTemperature"])
                 .describe("Pack temperature (thermal node, equation 2.3.9 heated by R i^2)"),
             boolean!(B, "empty", empty).output()
-                .describe("True when the open-circuit voltage has reached 0: the model's end on discharge"),
+                .describe("True when the open-circuit voltage of a cell has reached cell.Ecutoff: the end of discharge"),
             boolean!(B, "full", full).output()
                 .describe("True at SOC = 1: the model's end on charge"),
             // calculated parameters
@@ -237,11 +242,12 @@ impl Model for BatteryFmu {
             return Err(format!("SOC0 = {} is not above 0: E is singular there", self.soc0));
         }
         self.reset_states();
-        if self.x >= self.x_empty {
+        if self.cell.ocv(self.x) <= self.e_cutoff {
             return Err(format!(
-                "SOC0 = {} is at or below {:.6}, where the open-circuit voltage of this cell reaches 0",
+                "SOC0 = {} is at or below {:.6}, where the open-circuit voltage of a cell reaches cell.Ecutoff = {} V",
                 self.soc0,
-                self.cell.soc(self.x_empty)
+                self.cell.soc(self.x_empty),
+                self.e_cutoff
             ));
         }
         self.update_outputs();
@@ -272,7 +278,7 @@ impl Model for BatteryFmu {
         // The charge is linear in time under a held current, so a boundary crossing has an
         // exact time: the step stops there, and the FMU reports fmi2Discard.
         let boundary = if i_cell > 0.0 && x1 >= self.x_empty {
-            Some((self.x_empty, "the open-circuit voltage reached 0 V (battery empty)"))
+            Some((self.x_empty, "the open-circuit voltage reached cell.Ecutoff (battery empty)"))
         } else if i_cell < 0.0 && x1 <= 0.0 {
             Some((0.0, "SOC reached 1 (battery full; the model does not hold SOC > 1)"))
         } else {
@@ -363,7 +369,7 @@ mod tests {
             }
         };
         b.update_outputs();
-        assert!(b.empty && b.ocv.abs() < 1e-6, "E = {}", b.ocv);
+        assert!(b.empty && (b.ocv - 96.0 * 2.5).abs() < 1e-6, "E = {}", b.ocv);
         let expected = (b.x_empty - 0.1 * b.cell.q) / 10.0;
         assert!((at - expected).abs() < 1e-9 * expected, "{at} vs {expected}");
     }

@@ -102,25 +102,26 @@ impl Cell {
             - self.a / self.b * (-self.b * x0).exp() * (-self.b * dx).exp_m1()
     }
 
-    /// The extracted charge at which E falls to zero: the end of the model's validity on discharge.
-    /// E is strictly decreasing in x, so bisection between a point where E > 0 and Q converges.
-    pub fn empty_charge(&self) -> f64 {
-        let (mut lo, mut hi) = (0.0f64.min(self.q * 0.5), self.q);
-        if self.ocv(lo) <= 0.0 {
-            lo = -self.q; // start value with E > 0 even for an odd parameter set
+    /// The extracted charge at which E falls to `e_cut` (0 V is the model's own limit). E is
+    /// strictly decreasing in x and tends to -inf at Q, so bisection on [0, Q) converges; the
+    /// result is the last charge at which E is still above `e_cut`. None if E(0) is not above it.
+    pub fn charge_at_ocv(&self, e_cut: f64) -> Option<f64> {
+        let (mut lo, mut hi) = (0.0, self.q);
+        if self.ocv(lo) <= e_cut {
+            return None;
         }
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
             if mid <= lo || mid >= hi {
                 break;
             }
-            if self.ocv(mid) > 0.0 {
+            if self.ocv(mid) > e_cut {
                 lo = mid
             } else {
                 hi = mid
             }
         }
-        lo
+        Some(lo)
     }
 
     pub fn check(&self) -> Result<(), String> {
@@ -175,10 +176,13 @@ mod tests {
     }
 
     #[test]
-    fn empty_charge_is_where_ocv_vanishes() {
+    fn charge_at_ocv_is_where_e_crosses() {
         let c = sheet().identify().unwrap();
-        let x = c.empty_charge();
-        assert!(x < c.q && x > 0.9 * c.q);
-        assert!(c.ocv(x) > 0.0 && c.ocv(x) < 1e-9);
+        for cut in [0.0, 2.5, 3.6] {
+            let x = c.charge_at_ocv(cut).unwrap();
+            assert!(x < c.q && x > 0.5 * c.q);
+            assert!(c.ocv(x) > cut && c.ocv(x) - cut < 1e-9, "{cut}: {}", c.ocv(x));
+        }
+        assert!(c.charge_at_ocv(5.0).is_none());
     }
 }
