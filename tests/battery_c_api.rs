@@ -407,3 +407,22 @@ fn leak_count_inner() {
     // A cycle allocates several kB; a leak of one byte per cycle would exceed this bound.
     assert!(after <= before + 1024, "heap grew from {before} to {after} bytes over {cycles} cycles");
 }
+
+#[test]
+fn one_millisecond_and_ten_second_steps_agree_for_a_constant_input() {
+    let fine = fmu().instantiate("fine");
+    let coarse = fmu().instantiate("coarse");
+    for i in [&fine, &coarse] {
+        i.start();
+        assert_eq!(i.set("current", 42.0), OK);
+    }
+    for k in 0..100_000 {
+        assert_eq!(fine.step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    for k in 0..10 {
+        assert_eq!(coarse.step(k as f64 * 10.0, 10.0), OK);
+    }
+    for (name, a, b) in OUTPUTS.iter().map(|n| (n, fine.get(n), coarse.get(n))) {
+        assert!((a - b).abs() <= 1e-10 * a.abs().max(1.0), "{name}: {a} vs {b}");
+    }
+}

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The main job, from a fresh clone: set up, build and package every FMU, validate each with
+# fmpy, then run the Battery FMU through an hour of an urban current profile and plot it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+scripts/package.sh
+.venv/bin/python scripts/validate.py
+.venv/bin/python scripts/simulate.py build/Battery.fmu \
+    --input scripts/profiles/battery_urban.csv --stop 3600 --step 1 \
+    --outputs current voltage SOC power temperature energyLoss \
+    --csv out/battery_urban.csv --plot out/battery_urban.png

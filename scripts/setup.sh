@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs, on a fresh machine, everything the project needs, then builds it. Safe to re-run:
+# each part is skipped when it is already in place.
+#   - Debian packages: python3-venv where the interpreter lacks venv (apt-get).
+#   - A Python virtual environment in .venv (git-ignored) with the pinned packages of
+#     scripts/requirements.txt: fmpy, libcosimpy (DNV's libcosim, a second importer), numpy,
+#     matplotlib, pytest, lxml.
+#   - The Rust workspace in release mode (crates from crates.io, locked by Cargo.lock).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if ! command -v cargo >/dev/null; then
+    echo "setup: cargo is not on PATH; this project needs the Rust toolchain of its machine image" >&2
+    exit 1
+fi
+
+PY=${PYTHON:-python3}
+if ! "$PY" -c 'import venv, ensurepip' 2>/dev/null; then
+    echo "setup: installing python3-venv"
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-venv >/dev/null
+fi
+
+want=$(sha256sum scripts/requirements.txt | cut -d' ' -f1)
+stamp=.venv/.requirements.sha256
+if [[ ! -x .venv/bin/python || ! -f $stamp || $(cat "$stamp") != "$want" ]]; then
+    echo "setup: creating .venv with scripts/requirements.txt"
+    rm -rf .venv
+    "$PY" -m venv .venv
+    .venv/bin/pip install --quiet --disable-pip-version-check -r scripts/requirements.txt
+    echo "$want" > "$stamp"
+fi
+
+echo "setup: building the Rust workspace (release)"
+cargo build --release --workspace --quiet

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Runs every test: the set-up first (a no-op when done), then the Rust unit and C-API
+# integration tests, fmpy's validation of every packaged FMU, and the fmpy/libcosim tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+scripts/package.sh
+echo "== cargo test"
+cargo test --workspace --release
+echo "== fmpy validation"
+.venv/bin/python scripts/validate.py
+echo "== pytest (fmpy and libcosim)"
+.venv/bin/python -m pytest -q tests/python

@@ -1,0 +1,65 @@
+"""The same experiment run through two independent importers: fmpy's FMU2Slave and DNV's libcosim.
+Inputs are piecewise constant: `inputs(t)` gives the values held over the step that starts at t."""
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+def variables(fmu):
+    md = read_model_description(fmu)
+    return md, {v.name: v for v in md.modelVariables}
+
+def run_fmpy(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None, instance="fmpy"):
+    md, var = variables(fmu)
+    unzipdir = extract(fmu)
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName=instance)
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    for name, value in (start or {}).items():
+        slave.setReal([var[name].valueReference], [value])
+    slave.exitInitializationMode()
+    vrs = [var[n].valueReference for n in outputs]
+    rows = [[0.0] + slave.getReal(vrs)]
+    n = int(round(t_end / h))
+    for k in range(n):
+        t = k * h
+        for name, value in inputs(t).items():
+            slave.setReal([var[name].valueReference], [value])
+        slave.doStep(t, h)
+        rows.append([(k + 1) * h] + slave.getReal(vrs))
+    slave.terminate()
+    slave.freeInstance()
+    return np.array(rows)
+
+def run_libcosim(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    step_ns = int(round(h * 1e9))
+    ex = CosimExecution.from_step_size(step_ns)
+    idx = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu, instance_name="libcosim"))
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
+    observer = CosimObserver.create_last_value()
+    ex.add_observer(observer)
+    override = CosimManipulator.create_override()
+    ex.add_manipulator(override)
+    for name, value in (start or {}).items():
+        ex.real_initial_value(idx, vr[name], value)
+    for name, value in inputs(0.0).items():
+        ex.real_initial_value(idx, vr[name], value)
+    refs = [vr[n] for n in outputs]
+    rows = []
+    n = int(round(t_end / h))
+    for k in range(n):
+        t = k * h
+        if k > 0:
+            for name, value in inputs(t).items():
+                override.slave_real_values(idx, [vr[name]], [value])
+        assert ex.step(), f"libcosim step {k} failed"
+        rows.append([(k + 1) * h] + observer.last_real_values(idx, refs))
+    return np.array(rows)
