@@ -1,1 +1,81 @@
-fn main(){}
+//! Cost of the C API of the Battery FMU, against its physics called directly.
+//!     cargo bench --bench c_api
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use powertrain::model::{Env, Model};
+use powertrain::models::battery::BatteryFmu;
+
+struct Quiet;
+impl Env for Quiet {
+    fn resource_dir(&self) -> Option<&std::path::Path> {
+        None
+    }
+    fn event(&self, _: &str) {}
+    fn warning(&self, _: &str) {}
+}
+
+const TEN: [&str; 10] = [
+    "voltage", "openCircuitVoltage", "SOC", "chargeDrawn", "power", "lossPower", "energyChemical",
+    "energyTerminal", "energyLoss", "temperature",
+];
+
+/// An instance with logging off, as importers run by default.
+fn quiet(fmu: &'static common::Fmu, name: &str) -> common::Instance {
+    fmu.instantiate_with(name, &fmu.guid, None, false).unwrap()
+}
+
+fn bench(c: &mut Criterion) {
+    let fmu = common::load("battery-fmu", "Battery", "Battery");
+    // A small current: the battery must not run empty during millions of iterations.
+    for h in [1e-3, 1.0] {
+        let inst = quiet(fmu, "bench");
+        inst.start();
+        assert_eq!(inst.set("current", 1e-3), common::OK);
+        let mut t = 0.0;
+        c.bench_function(&format!("battery fmi2DoStep h={h} s"), |b| {
+            b.iter(|| {
+                let s = inst.step(t, h);
+                t += h;
+                black_box(s)
+            })
+        });
+    }
+    {
+        let mut m = BatteryFmu::default();
+        m.initialize(&Quiet).unwrap();
+        let mut t = 0.0;
+        c.bench_function("battery physics step+outputs h=1 s (no C API)", |b| {
+            b.iter(|| {
+                // Alternating sign: no net charge over millions of iterations.
+                m.current = if m.current > 0.0 { -1e-3 } else { 1e-3 };
+                m.step(t, 1.0, &Quiet).unwrap();
+                m.update_outputs();
+                t += 1.0;
+            })
+        });
+    }
+    let inst = quiet(fmu, "bench-values");
+    inst.start();
+    let vrs: Vec<u32> = TEN.iter().map(|n| fmu.vr(n)).collect();
+    let mut out = [0.0f64; 10];
+    c.bench_function("battery fmi2GetReal 10 variables", |b| {
+        b.iter(|| unsafe { (fmu.api.GetReal)(inst.c, vrs.as_ptr(), 10, out.as_mut_ptr()) })
+    });
+    let inputs: Vec<u32> = (0..10).map(|k| fmu.vr(if k % 2 == 0 { "current" } else { "ambientTemperature" })).collect();
+    let values: Vec<f64> = (0..10).map(|k| if k % 2 == 0 { 1e-3 } else { 298.15 }).collect();
+    c.bench_function("battery fmi2SetReal 10 values", |b| {
+        b.iter(|| unsafe { (fmu.api.SetReal)(inst.c, inputs.as_ptr(), 10, values.as_ptr()) })
+    });
+    c.bench_function("battery fmi2Instantiate+init+free", |b| {
+        b.iter(|| {
+            let i = quiet(fmu, "cycle");
+            i.start();
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -220,6 +220,10 @@ pub fn format_real(v: f64) -> String {
     s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
 }
 
+/// The type of a String variable's field: cloning it (every step, for the roll-back copy) must
+/// not allocate.
+pub type Text = std::sync::Arc<str>;
+
 /// Field accessors for a declaration: `real!(Battery, "cell.E0", params.e0)` and friends.
 #[macro_export]
 macro_rules! real {
@@ -242,7 +246,7 @@ macro_rules! boolean {
 #[macro_export]
 macro_rules! string {
     ($t:ty, $name:expr, $($f:ident).+) => {
-        $crate::variables::Var::<$t>::string($name, |m: &$t| m.$($f).+.as_str(), |m: &mut $t, v| m.$($f).+ = v.to_string())
+        $crate::variables::Var::<$t>::string($name, |m: &$t| &m.$($f).+, |m: &mut $t, v| m.$($f).+ = v.into())
     };
 }
 #[macro_export]

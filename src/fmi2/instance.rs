@@ -282,7 +282,8 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// Every value is checked before any is applied: a refused call changes nothing.
+    /// Every value is checked before any is applied: a refused call changes nothing. The second
+    /// pass looks each variable up again rather than allocating a list of them.
     fn set_checked<T: Copy>(
         &mut self,
         ty: BaseType,
@@ -292,18 +293,17 @@ impl<M: Model> Instance<M> {
         check: impl Fn(&Var<M>, T) -> Result<(), String>,
         apply: impl Fn(&Var<M>, &mut M, T),
     ) -> Status {
-        let mut targets = Vec::with_capacity(vrs.len());
         for (vr, x) in vrs.iter().zip(values) {
             let checked = self
                 .lookup(ty, *vr, func)
                 .and_then(|v| self.check_settable(v, func).map(|_| v))
-                .and_then(|v| check(v, *x).map(|_| v));
-            match checked {
-                Ok(v) => targets.push(v),
-                Err(e) => return self.fail(e),
+                .and_then(|v| check(v, *x));
+            if let Err(e) = checked {
+                return self.fail(e);
             }
         }
-        for (v, x) in targets.into_iter().zip(values) {
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = &M::variables()[self.index[ty as usize][*vr as usize]];
             apply(v, &mut self.model, *x);
         }
         self.dirty = true;

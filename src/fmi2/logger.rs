@@ -10,6 +10,7 @@ pub struct Logger {
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     categories: Vec<CString>,
+    names: Vec<String>,
     /// Bit i set: category i is switched on.
     enabled: u64,
     logging_on: bool,
@@ -37,6 +38,7 @@ impl Logger {
             environment,
             instance_name: c_string(instance_name),
             categories: categories.iter().map(|c| c_string(c)).collect(),
+            names: categories.iter().map(|c| c.to_string()).collect(),
             enabled: 0,
             logging_on: false,
             calls: false,
@@ -63,7 +65,7 @@ impl Logger {
     pub fn set_categories(&mut self, on: bool, names: &[String]) -> Result<(), String> {
         let mut bits = 0u64;
         for n in names {
-            match self.categories.iter().position(|c| c.to_str() == Ok(n.as_str())) {
+            match self.index(n) {
                 Some(i) => bits |= 1 << i,
                 None => return Err(format!("unknown log category '{n}'")),
             }
@@ -79,7 +81,7 @@ impl Logger {
     }
 
     fn index(&self, category: &str) -> Option<usize> {
-        self.categories.iter().position(|c| c.to_str() == Ok(category))
+        self.names.iter().position(|c| c == category)
     }
 
     fn is_on(&self, category: usize) -> bool {

@@ -5,7 +5,7 @@ use super::thermal::ThermalNode;
 use super::tremblay::{Cell, Datasheet};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
-use crate::variables::Var;
+use crate::variables::{Text, Var};
 use crate::{boolean, integer, real, string};
 use serde::{Deserialize, Serialize};
 
@@ -35,7 +35,7 @@ pub struct BatteryFmu {
     pub thermal_on: bool,
     pub thermal: ThermalNode,
     pub t0: f64,
-    pub cell_name: String,
+    pub cell_name: Text,
     // inputs
     pub current: f64,
     pub ambient: f64,

@@ -1,6 +1,6 @@
 //! A minimal FMI 2.0 importer for the integration tests: it loads a built FMU library with
 //! dlopen and calls it exactly as a host would, through the exported C symbols only.
-#![allow(dead_code, non_camel_case_types)]
+#![allow(dead_code, non_camel_case_types, non_snake_case)]
 
 use std::ffi::{c_void, CStr, CString};
 use std::os::raw::{c_char, c_int, c_uint};
