@@ -66,6 +66,8 @@ impl Logger {
         let mut bits = 0u64;
         for n in names {
             match self.index(n) {
+                // logAll stands for every category, so that one named later can still be switched.
+                Some(_) if n == "logAll" => bits = u64::MAX,
                 Some(i) => bits |= 1 << i,
                 None => return Err(format!("unknown log category '{n}'")),
             }
@@ -85,8 +87,7 @@ impl Logger {
     }
 
     fn is_on(&self, category: usize) -> bool {
-        let all = self.index("logAll");
-        self.logging_on && (self.enabled & (1 << category) != 0 || all.is_some_and(|a| self.enabled & (1 << a) != 0))
+        self.logging_on && self.enabled & (1 << category) != 0
     }
 
     /// Error and fatal messages always reach the host: they explain a failing return status.

@@ -8,3 +8,6 @@ pub mod snapshot;
 pub mod state;
 pub mod types;
 pub mod uri;
+
+#[cfg(test)]
+mod tests;
