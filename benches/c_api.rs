@@ -5,17 +5,9 @@
 mod common;
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use powertrain::model::{Env, Model};
+use powertrain::model::{Model, Silent};
 use powertrain::models::battery::BatteryFmu;
 
-struct Quiet;
-impl Env for Quiet {
-    fn resource_dir(&self) -> Option<&std::path::Path> {
-        None
-    }
-    fn event(&self, _: &str) {}
-    fn warning(&self, _: &str) {}
-}
 
 const TEN: [&str; 10] = [
     "voltage", "openCircuitVoltage", "SOC", "chargeDrawn", "power", "lossPower", "energyChemical",
@@ -45,13 +37,13 @@ fn bench(c: &mut Criterion) {
     }
     {
         let mut m = BatteryFmu::default();
-        m.initialize(&Quiet).unwrap();
+        m.initialize(&Silent).unwrap();
         let mut t = 0.0;
         c.bench_function("battery physics step+outputs h=1 s (no C API)", |b| {
             b.iter(|| {
                 // Alternating sign: no net charge over millions of iterations.
                 m.current = if m.current > 0.0 { -1e-3 } else { 1e-3 };
-                m.step(t, 1.0, &Quiet).unwrap();
+                m.step(t, 1.0, &Silent).unwrap();
                 m.update_outputs();
                 t += 1.0;
             })

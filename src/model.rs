@@ -67,3 +67,15 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// Advance from `t` to `t + h` with the inputs held constant.
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError>;
 }
+
+/// An environment that reports nothing and has no resources: for unit tests, benchmarks and
+/// tools that run a model outside an FMU.
+pub struct Silent;
+
+impl Env for Silent {
+    fn resource_dir(&self) -> Option<&Path> {
+        None
+    }
+    fn event(&self, _: &str) {}
+    fn warning(&self, _: &str) {}
+}

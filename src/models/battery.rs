@@ -306,19 +306,12 @@ impl Model for BatteryFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::Silent;
 
-    struct Quiet;
-    impl Env for Quiet {
-        fn resource_dir(&self) -> Option<&std::path::Path> {
-            None
-        }
-        fn event(&self, _: &str) {}
-        fn warning(&self, _: &str) {}
-    }
 
     fn battery() -> BatteryFmu {
         let mut b = BatteryFmu::default();
-        b.initialize(&Quiet).unwrap();
+        b.initialize(&Silent).unwrap();
         b
     }
 
@@ -332,7 +325,7 @@ mod tests {
         let mut b = battery();
         b.current = 33.5; // 1 C for the 10p pack
         for k in 0..1800 {
-            b.step(k as f64, 1.0, &Quiet).unwrap();
+            b.step(k as f64, 1.0, &Silent).unwrap();
         }
         b.update_outputs();
         let c = b.cell;
@@ -349,7 +342,7 @@ mod tests {
         let mut b = battery();
         for (k, i) in [40.0, -25.0, 80.0, 0.0, -60.0, 10.0].iter().enumerate() {
             b.current = *i;
-            b.step(k as f64 * 300.0, 300.0, &Quiet).unwrap();
+            b.step(k as f64 * 300.0, 300.0, &Silent).unwrap();
         }
         let lhs = b.energy_chemical;
         let rhs = b.energy_terminal + b.energy_loss;
@@ -362,7 +355,7 @@ mod tests {
         b.current = 100.0;
         let mut t = 0.0;
         let at = loop {
-            match b.step(t, 60.0, &Quiet) {
+            match b.step(t, 60.0, &Silent) {
                 Ok(()) => t += 60.0,
                 Err(StepError::Discard { at, .. }) => break at,
                 Err(e) => panic!("{e:?}"),
@@ -378,7 +371,7 @@ mod tests {
     fn charge_stops_at_full() {
         let mut b = battery();
         b.current = -33.5;
-        let r = b.step(0.0, 3600.0, &Quiet);
+        let r = b.step(0.0, 3600.0, &Silent);
         let at = 0.1 * b.cell.q / 3.35;
         assert!(matches!(r, Err(StepError::Discard { at: a, .. }) if (a - at).abs() < 1e-9));
         b.update_outputs();
