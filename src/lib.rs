@@ -8,6 +8,6 @@ pub mod description;
 pub mod fmi2;
 pub mod model;
 pub mod models;
+pub mod packaging;
 pub mod units;
 pub mod variables;
-pub mod packaging;

@@ -15,7 +15,16 @@ pub struct Base {
 }
 
 const fn base(kg: i8, m: i8, s: i8, a: i8, k: i8, rad: i8) -> Base {
-    Base { kg, m, s, a, k, mol: 0, cd: 0, rad }
+    Base {
+        kg,
+        m,
+        s,
+        a,
+        k,
+        mol: 0,
+        cd: 0,
+        rad,
+    }
 }
 
 #[derive(Debug)]
@@ -39,15 +48,43 @@ impl Unit {
 }
 
 const fn du(name: &'static str, factor: f64, offset: f64) -> DisplayUnit {
-    DisplayUnit { name, factor, offset }
+    DisplayUnit {
+        name,
+        factor,
+        offset,
+    }
 }
 
-pub static ONE: Unit = Unit { name: "1", base: base(0, 0, 0, 0, 0, 0), display: &[du("%", 100.0, 0.0)] };
-pub static SECOND: Unit = Unit { name: "s", base: base(0, 0, 1, 0, 0, 0), display: &[du("h", 1.0 / 3600.0, 0.0)] };
-pub static AMPERE: Unit = Unit { name: "A", base: base(0, 0, 0, 1, 0, 0), display: &[] };
-pub static VOLT: Unit = Unit { name: "V", base: base(1, 2, -3, -1, 0, 0), display: &[] };
-pub static OHM: Unit = Unit { name: "Ohm", base: base(1, 2, -3, -2, 0, 0), display: &[du("mOhm", 1e3, 0.0)] };
-pub static WATT: Unit = Unit { name: "W", base: base(1, 2, -3, 0, 0, 0), display: &[du("kW", 1e-3, 0.0)] };
+pub static ONE: Unit = Unit {
+    name: "1",
+    base: base(0, 0, 0, 0, 0, 0),
+    display: &[du("%", 100.0, 0.0)],
+};
+pub static SECOND: Unit = Unit {
+    name: "s",
+    base: base(0, 0, 1, 0, 0, 0),
+    display: &[du("h", 1.0 / 3600.0, 0.0)],
+};
+pub static AMPERE: Unit = Unit {
+    name: "A",
+    base: base(0, 0, 0, 1, 0, 0),
+    display: &[],
+};
+pub static VOLT: Unit = Unit {
+    name: "V",
+    base: base(1, 2, -3, -1, 0, 0),
+    display: &[],
+};
+pub static OHM: Unit = Unit {
+    name: "Ohm",
+    base: base(1, 2, -3, -2, 0, 0),
+    display: &[du("mOhm", 1e3, 0.0)],
+};
+pub static WATT: Unit = Unit {
+    name: "W",
+    base: base(1, 2, -3, 0, 0, 0),
+    display: &[du("kW", 1e-3, 0.0)],
+};
 pub static JOULE: Unit = Unit {
     name: "J",
     base: base(1, 2, -2, 0, 0, 0),
@@ -58,13 +95,35 @@ pub static COULOMB: Unit = Unit {
     base: base(0, 0, 1, 1, 0, 0),
     display: &[du("Ah", 1.0 / 3600.0, 0.0), du("mAh", 1.0 / 3.6, 0.0)],
 };
-pub static PER_COULOMB: Unit = Unit { name: "1/C", base: base(0, 0, -1, -1, 0, 0), display: &[du("1/Ah", 3600.0, 0.0)] };
-pub static KELVIN: Unit = Unit { name: "K", base: base(0, 0, 0, 0, 1, 0), display: &[du("degC", 1.0, -273.15)] };
-pub static KELVIN_PER_WATT: Unit = Unit { name: "K/W", base: base(-1, -2, 3, 0, 1, 0), display: &[] };
+pub static PER_COULOMB: Unit = Unit {
+    name: "1/C",
+    base: base(0, 0, -1, -1, 0, 0),
+    display: &[du("1/Ah", 3600.0, 0.0)],
+};
+pub static KELVIN: Unit = Unit {
+    name: "K",
+    base: base(0, 0, 0, 0, 1, 0),
+    display: &[du("degC", 1.0, -273.15)],
+};
+pub static KELVIN_PER_WATT: Unit = Unit {
+    name: "K/W",
+    base: base(-1, -2, 3, 0, 1, 0),
+    display: &[],
+};
 
 /// Every unit a model may use, in the order UnitDefinitions lists them.
 pub static ALL: &[&Unit] = &[
-    &ONE, &SECOND, &AMPERE, &VOLT, &OHM, &WATT, &JOULE, &COULOMB, &PER_COULOMB, &KELVIN, &KELVIN_PER_WATT,
+    &ONE,
+    &SECOND,
+    &AMPERE,
+    &VOLT,
+    &OHM,
+    &WATT,
+    &JOULE,
+    &COULOMB,
+    &PER_COULOMB,
+    &KELVIN,
+    &KELVIN_PER_WATT,
 ];
 
 /// 0 degC in kelvin, for start values written in degrees.

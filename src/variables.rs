@@ -69,11 +69,27 @@ impl EnumType {
 }
 
 pub enum Access<M: 'static> {
-    Real { get: fn(&M) -> f64, set: fn(&mut M, f64) },
-    Integer { get: fn(&M) -> i32, set: fn(&mut M, i32) },
-    Boolean { get: fn(&M) -> bool, set: fn(&mut M, bool) },
-    String { get: for<'a> fn(&'a M) -> &'a str, set: fn(&mut M, &str) },
-    Enumeration { ty: &'static EnumType, get: fn(&M) -> i32, set: fn(&mut M, i32) },
+    Real {
+        get: fn(&M) -> f64,
+        set: fn(&mut M, f64),
+    },
+    Integer {
+        get: fn(&M) -> i32,
+        set: fn(&mut M, i32),
+    },
+    Boolean {
+        get: fn(&M) -> bool,
+        set: fn(&mut M, bool),
+    },
+    String {
+        get: for<'a> fn(&'a M) -> &'a str,
+        set: fn(&mut M, &str),
+    },
+    Enumeration {
+        ty: &'static EnumType,
+        get: fn(&M) -> i32,
+        set: fn(&mut M, i32),
+    },
 }
 
 pub struct Var<M: 'static> {
@@ -116,11 +132,24 @@ impl<M: 'static> Var<M> {
     pub const fn boolean(name: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Self {
         Self::new(name, Access::Boolean { get, set }, Variability::Discrete)
     }
-    pub const fn string(name: &'static str, get: for<'a> fn(&'a M) -> &'a str, set: fn(&mut M, &str)) -> Self {
+    pub const fn string(
+        name: &'static str,
+        get: for<'a> fn(&'a M) -> &'a str,
+        set: fn(&mut M, &str),
+    ) -> Self {
         Self::new(name, Access::String { get, set }, Variability::Discrete)
     }
-    pub const fn enumeration(name: &'static str, ty: &'static EnumType, get: fn(&M) -> i32, set: fn(&mut M, i32)) -> Self {
-        Self::new(name, Access::Enumeration { ty, get, set }, Variability::Discrete)
+    pub const fn enumeration(
+        name: &'static str,
+        ty: &'static EnumType,
+        get: fn(&M) -> i32,
+        set: fn(&mut M, i32),
+    ) -> Self {
+        Self::new(
+            name,
+            Access::Enumeration { ty, get, set },
+            Variability::Discrete,
+        )
     }
 
     /// A fixed parameter: set before initialization only; its start value is exact.

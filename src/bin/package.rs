@@ -13,8 +13,11 @@ fn main() {
     if args.iter().any(|a| a == "--descriptions") {
         for spec in all() {
             let xml = (spec.model_description)().unwrap_or_else(|e| fail(&e));
-            let path = root.join("modelDescription").join(format!("{}.xml", spec.name));
-            std::fs::write(&path, xml).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+            let path = root
+                .join("modelDescription")
+                .join(format!("{}.xml", spec.name));
+            std::fs::write(&path, xml)
+                .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
             println!("wrote {}", path.display());
         }
         return;
@@ -25,7 +28,9 @@ fn main() {
         .and_then(|i| args.get(i + 1))
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("build"));
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     for spec in all() {
         let status = Command::new(&cargo)
@@ -36,7 +41,9 @@ fn main() {
         if !status.success() {
             fail(&format!("building {} failed", spec.package));
         }
-        let lib = target.join("release").join(format!("lib{}.so", spec.library));
+        let lib = target
+            .join("release")
+            .join(format!("lib{}.so", spec.library));
         let fmu = pack(&spec, &lib, &out).unwrap_or_else(|e| fail(&e));
         println!("{}", fmu.display());
     }

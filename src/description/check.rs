@@ -15,7 +15,9 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
             return Err(here("declared twice"));
         }
         if !is_structured_name(v.name) {
-            return Err(here("not a structured name (identifiers separated by dots)"));
+            return Err(here(
+                "not a structured name (identifiers separated by dots)",
+            ));
         }
         if v.description.is_empty() {
             return Err(here("has no description"));
@@ -23,23 +25,40 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
         match (v.causality, v.variability) {
             (Causality::Parameter, Variability::Fixed | Variability::Tunable)
             | (Causality::CalculatedParameter, Variability::Fixed | Variability::Tunable)
-            | (Causality::Input | Causality::Output, Variability::Discrete | Variability::Continuous)
+            | (
+                Causality::Input | Causality::Output,
+                Variability::Discrete | Variability::Continuous,
+            )
             | (Causality::Local, _) => {}
-            (c, va) => return Err(here(&format!("causality {c:?} with variability {va:?} is not allowed"))),
+            (c, va) => {
+                return Err(here(&format!(
+                    "causality {c:?} with variability {va:?} is not allowed"
+                )))
+            }
         }
         if v.variability == Variability::Continuous && !matches!(v.access, Access::Real { .. }) {
             return Err(here("only Real variables can be continuous"));
         }
         match (v.causality, v.initial) {
             (Causality::Parameter, Some(Initial::Exact)) => {}
-            (Causality::CalculatedParameter | Causality::Output, Some(Initial::Calculated | Initial::Approx)) => {}
+            (
+                Causality::CalculatedParameter | Causality::Output,
+                Some(Initial::Calculated | Initial::Approx),
+            ) => {}
             (Causality::Input, None) => {}
             (Causality::Local, _) => {}
-            (c, i) => return Err(here(&format!("causality {c:?} with initial {i:?} is not allowed"))),
+            (c, i) => {
+                return Err(here(&format!(
+                    "causality {c:?} with initial {i:?} is not allowed"
+                )))
+            }
         }
         if let (Some(unit), Some(du)) = (v.unit, v.display_unit) {
             if unit.display_unit(du).is_none() {
-                return Err(here(&format!("display unit '{du}' is not declared for unit '{}'", unit.name)));
+                return Err(here(&format!(
+                    "display unit '{du}' is not declared for unit '{}'",
+                    unit.name
+                )));
             }
         }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
@@ -60,8 +79,14 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
                 _ => None,
             };
             if let Some(x) = value {
-                if !x.is_finite() || v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
-                    return Err(here(&format!("start value {x} is outside [{:?}, {:?}]", v.min, v.max)));
+                if !x.is_finite()
+                    || v.min.is_some_and(|lo| x < lo)
+                    || v.max.is_some_and(|hi| x > hi)
+                {
+                    return Err(here(&format!(
+                        "start value {x} is outside [{:?}, {:?}]",
+                        v.min, v.max
+                    )));
                 }
             }
         }

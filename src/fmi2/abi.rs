@@ -43,17 +43,28 @@ pub unsafe fn with_instance<M: Model>(
         return Status::Error;
     }
     if inst.logger.calls_on() {
-        inst.logger.log(Status::Ok, "logCalls", &format!("{func} in state '{}'", inst.state.name()));
+        inst.logger.log(
+            Status::Ok,
+            "logCalls",
+            &format!("{func} in state '{}'", inst.state.name()),
+        );
     }
     if !inst.state.is_in(mask) {
-        inst.logger.error(&format!("{func} is not allowed in state '{}'", inst.state.name()));
+        inst.logger.error(&format!(
+            "{func} is not allowed in state '{}'",
+            inst.state.name()
+        ));
         return Status::Error;
     }
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(s) => s,
         Err(p) => {
             inst.state = FmiState::Fatal;
-            inst.logger.log(Status::Fatal, "logStatusFatal", &format!("{func}: internal error: {}", panic_text(p)));
+            inst.logger.log(
+                Status::Fatal,
+                "logStatusFatal",
+                &format!("{func}: internal error: {}", panic_text(p)),
+            );
             Status::Fatal
         }
     }
@@ -88,7 +99,9 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 }
 
 fn null_array<M: Model>(inst: &Instance<M>, func: &str) -> Status {
-    inst.logger.error(&format!("{func}: a NULL array was passed with a non-zero length"));
+    inst.logger.error(&format!(
+        "{func}: a NULL array was passed with a non-zero length"
+    ));
     Status::Error
 }
 
@@ -132,13 +145,21 @@ pub unsafe fn instantiate<M: Model>(
         let expected = match crate::description::guid::<M>() {
             Ok(g) => g,
             Err(e) => {
-                logger.error(&format!("fmi2Instantiate: the model's declarations are inconsistent: {e}"));
+                logger.error(&format!(
+                    "fmi2Instantiate: the model's declarations are inconsistent: {e}"
+                ));
                 return ptr::null_mut();
             }
         };
-        let given = if guid.is_null() { None } else { Some(CStr::from_ptr(guid).to_bytes()) };
+        let given = if guid.is_null() {
+            None
+        } else {
+            Some(CStr::from_ptr(guid).to_bytes())
+        };
         if given != Some(expected.as_bytes()) {
-            let shown = given.map(|g| String::from_utf8_lossy(g).into_owned()).unwrap_or_else(|| "NULL".into());
+            let shown = given
+                .map(|g| String::from_utf8_lossy(g).into_owned())
+                .unwrap_or_else(|| "NULL".into());
             logger.error(&format!(
                 "fmi2Instantiate: GUID {shown} does not match this binary's {expected}; the modelDescription.xml was not built with it"
             ));
@@ -179,7 +200,10 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         return;
     }
     if !(*p).state.is_in(state::FREE_INSTANCE) {
-        (*p).logger.error(&format!("fmi2FreeInstance is not allowed in state '{}'", (*p).state.name()));
+        (*p).logger.error(&format!(
+            "fmi2FreeInstance is not allowed in state '{}'",
+            (*p).state.name()
+        ));
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(p))));
@@ -198,13 +222,16 @@ pub unsafe fn set_debug_logging<M: Model>(
             inst.logger.set_all(logging_on != 0);
             return Status::Ok;
         }
-        let Some(list) = slice(categories, n) else { return null_array(inst, "fmi2SetDebugLogging") };
+        let Some(list) = slice(categories, n) else {
+            return null_array(inst, "fmi2SetDebugLogging");
+        };
         let mut names = Vec::with_capacity(n);
         for p in list {
             match c_str(*p) {
                 Some(s) => names.push(s.to_string()),
                 None => {
-                    inst.logger.error("fmi2SetDebugLogging: a category is NULL or not UTF-8");
+                    inst.logger
+                        .error("fmi2SetDebugLogging: a category is NULL or not UTF-8");
                     return Status::Error;
                 }
             }
@@ -230,19 +257,33 @@ pub unsafe fn setup_experiment<M: Model>(
     stop: fmi2Real,
 ) -> Status {
     with_instance::<M>(c, "fmi2SetupExperiment", state::SETUP_EXPERIMENT, |inst| {
-        inst.setup_experiment((tolerance_defined != 0).then_some(tolerance), start, (stop_defined != 0).then_some(stop))
+        inst.setup_experiment(
+            (tolerance_defined != 0).then_some(tolerance),
+            start,
+            (stop_defined != 0).then_some(stop),
+        )
     })
 }
 
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> Status {
-    with_instance::<M>(c, "fmi2EnterInitializationMode", state::ENTER_INITIALIZATION_MODE, |i| i.enter_initialization_mode())
+    with_instance::<M>(
+        c,
+        "fmi2EnterInitializationMode",
+        state::ENTER_INITIALIZATION_MODE,
+        |i| i.enter_initialization_mode(),
+    )
 }
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> Status {
-    with_instance::<M>(c, "fmi2ExitInitializationMode", state::EXIT_INITIALIZATION_MODE, |i| i.exit_initialization_mode())
+    with_instance::<M>(
+        c,
+        "fmi2ExitInitializationMode",
+        state::EXIT_INITIALIZATION_MODE,
+        |i| i.exit_initialization_mode(),
+    )
 }
 /// # Safety
 /// See `with_instance`.
@@ -259,78 +300,134 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> Status {
 
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> Status {
-    with_instance::<M>(c, "fmi2GetReal", state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
-        (Some(vr), Some(v)) => inst.get_real(vr, v),
-        _ => null_array(inst, "fmi2GetReal"),
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2Real,
+) -> Status {
+    with_instance::<M>(c, "fmi2GetReal", state::GET_VALUES, |inst| {
+        match (slice(vr, n), slice_mut(v, n)) {
+            (Some(vr), Some(v)) => inst.get_real(vr, v),
+            _ => null_array(inst, "fmi2GetReal"),
+        }
     })
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> Status {
-    with_instance::<M>(c, "fmi2GetInteger", state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
-        (Some(vr), Some(v)) => inst.get_integer(vr, v),
-        _ => null_array(inst, "fmi2GetInteger"),
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2Integer,
+) -> Status {
+    with_instance::<M>(c, "fmi2GetInteger", state::GET_VALUES, |inst| {
+        match (slice(vr, n), slice_mut(v, n)) {
+            (Some(vr), Some(v)) => inst.get_integer(vr, v),
+            _ => null_array(inst, "fmi2GetInteger"),
+        }
     })
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> Status {
-    with_instance::<M>(c, "fmi2GetBoolean", state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
-        (Some(vr), Some(v)) => inst.get_boolean(vr, v),
-        _ => null_array(inst, "fmi2GetBoolean"),
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2Boolean,
+) -> Status {
+    with_instance::<M>(c, "fmi2GetBoolean", state::GET_VALUES, |inst| {
+        match (slice(vr, n), slice_mut(v, n)) {
+            (Some(vr), Some(v)) => inst.get_boolean(vr, v),
+            _ => null_array(inst, "fmi2GetBoolean"),
+        }
     })
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> Status {
-    with_instance::<M>(c, "fmi2GetString", state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
-        (Some(vr), Some(v)) => inst.get_string(vr, v),
-        _ => null_array(inst, "fmi2GetString"),
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2String,
+) -> Status {
+    with_instance::<M>(c, "fmi2GetString", state::GET_VALUES, |inst| {
+        match (slice(vr, n), slice_mut(v, n)) {
+            (Some(vr), Some(v)) => inst.get_string(vr, v),
+            _ => null_array(inst, "fmi2GetString"),
+        }
     })
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> Status {
-    with_instance::<M>(c, "fmi2SetReal", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
-        (Some(vr), Some(v)) => inst.set_real(vr, v),
-        _ => null_array(inst, "fmi2SetReal"),
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2Real,
+) -> Status {
+    with_instance::<M>(c, "fmi2SetReal", state::SET_VALUES, |inst| {
+        match (slice(vr, n), slice(v, n)) {
+            (Some(vr), Some(v)) => inst.set_real(vr, v),
+            _ => null_array(inst, "fmi2SetReal"),
+        }
     })
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> Status {
-    with_instance::<M>(c, "fmi2SetInteger", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
-        (Some(vr), Some(v)) => inst.set_integer(vr, v),
-        _ => null_array(inst, "fmi2SetInteger"),
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2Integer,
+) -> Status {
+    with_instance::<M>(c, "fmi2SetInteger", state::SET_VALUES, |inst| {
+        match (slice(vr, n), slice(v, n)) {
+            (Some(vr), Some(v)) => inst.set_integer(vr, v),
+            _ => null_array(inst, "fmi2SetInteger"),
+        }
     })
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> Status {
-    with_instance::<M>(c, "fmi2SetBoolean", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
-        (Some(vr), Some(v)) => inst.set_boolean(vr, v),
-        _ => null_array(inst, "fmi2SetBoolean"),
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2Boolean,
+) -> Status {
+    with_instance::<M>(c, "fmi2SetBoolean", state::SET_VALUES, |inst| {
+        match (slice(vr, n), slice(v, n)) {
+            (Some(vr), Some(v)) => inst.set_boolean(vr, v),
+            _ => null_array(inst, "fmi2SetBoolean"),
+        }
     })
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0; each string NUL-terminated.
-pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> Status {
-    with_instance::<M>(c, "fmi2SetString", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
-        (Some(vr), Some(v)) => {
-            let mut texts = Vec::with_capacity(n);
-            for (k, p) in v.iter().enumerate() {
-                match c_str(*p) {
-                    Some(s) => texts.push(s),
-                    None => {
-                        inst.logger.error(&format!("fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8", vr[k]));
-                        return Status::Error;
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2String,
+) -> Status {
+    with_instance::<M>(c, "fmi2SetString", state::SET_VALUES, |inst| {
+        match (slice(vr, n), slice(v, n)) {
+            (Some(vr), Some(v)) => {
+                let mut texts = Vec::with_capacity(n);
+                for (k, p) in v.iter().enumerate() {
+                    match c_str(*p) {
+                        Some(s) => texts.push(s),
+                        None => {
+                            inst.logger.error(&format!("fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8", vr[k]));
+                            return Status::Error;
+                        }
                     }
                 }
+                inst.set_string(vr, &texts)
             }
-            inst.set_string(vr, &texts)
+            _ => null_array(inst, "fmi2SetString"),
         }
-        _ => null_array(inst, "fmi2SetString"),
     })
 }
 
@@ -376,13 +473,15 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> Status {
-    with_instance::<M>(c, "fmi2SetFMUstate", state::FMU_STATE, |inst| match owned(inst, state, "fmi2SetFMUstate") {
-        Some(p) => {
-            let snap = (*p).clone();
-            inst.restore(&snap);
-            Status::Ok
+    with_instance::<M>(c, "fmi2SetFMUstate", state::FMU_STATE, |inst| {
+        match owned(inst, state, "fmi2SetFMUstate") {
+            Some(p) => {
+                let snap = (*p).clone();
+                inst.restore(&snap);
+                Status::Ok
+            }
+            None => Status::Error,
         }
-        None => Status::Error,
     })
 }
 
@@ -407,9 +506,15 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 
 /// # Safety
 /// `size` points to a writable size_t.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> Status {
     with_instance::<M>(c, "fmi2SerializedFMUstateSize", state::FMU_STATE, |inst| {
-        let Some(p) = owned(inst, state, "fmi2SerializedFMUstateSize") else { return Status::Error };
+        let Some(p) = owned(inst, state, "fmi2SerializedFMUstateSize") else {
+            return Status::Error;
+        };
         if size.is_null() {
             return null_array(inst, "fmi2SerializedFMUstateSize");
         }
@@ -419,7 +524,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2F
                 Status::Ok
             }
             Err(e) => {
-                inst.logger.error(&format!("fmi2SerializedFMUstateSize: {e}"));
+                inst.logger
+                    .error(&format!("fmi2SerializedFMUstateSize: {e}"));
                 Status::Error
             }
         }
@@ -428,9 +534,16 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2F
 
 /// # Safety
 /// `bytes` holds `size` writable bytes.
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> Status {
     with_instance::<M>(c, "fmi2SerializeFMUstate", state::FMU_STATE, |inst| {
-        let Some(p) = owned(inst, state, "fmi2SerializeFMUstate") else { return Status::Error };
+        let Some(p) = owned(inst, state, "fmi2SerializeFMUstate") else {
+            return Status::Error;
+        };
         let data = match (*p).serialize(&inst.guid) {
             Ok(b) => b,
             Err(e) => {
@@ -439,10 +552,15 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstat
             }
         };
         if size < data.len() {
-            inst.logger.error(&format!("fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}", data.len()));
+            inst.logger.error(&format!(
+                "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
+                data.len()
+            ));
             return Status::Error;
         }
-        let Some(out) = slice_mut(bytes as *mut u8, data.len()) else { return null_array(inst, "fmi2SerializeFMUstate") };
+        let Some(out) = slice_mut(bytes as *mut u8, data.len()) else {
+            return null_array(inst, "fmi2SerializeFMUstate");
+        };
         out.copy_from_slice(&data);
         Status::Ok
     })
@@ -450,12 +568,19 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstat
 
 /// # Safety
 /// `bytes` holds `size` readable bytes; `state` points to a writable fmi2FMUstate.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> Status {
     with_instance::<M>(c, "fmi2DeSerializeFMUstate", state::FMU_STATE, |inst| {
         if state.is_null() {
             return null_array(inst, "fmi2DeSerializeFMUstate");
         }
-        let Some(data) = slice(bytes as *const u8, size) else { return null_array(inst, "fmi2DeSerializeFMUstate") };
+        let Some(data) = slice(bytes as *const u8, size) else {
+            return null_array(inst, "fmi2DeSerializeFMUstate");
+        };
         match Snapshot::<M>::deserialize(data, &inst.guid) {
             Ok(snap) => {
                 store(inst, state, snap);
@@ -473,7 +598,12 @@ pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fm
 
 /// # Safety
 /// See `with_instance`.
-pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_prior: fmi2Boolean) -> Status {
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_prior: fmi2Boolean,
+) -> Status {
     with_instance::<M>(c, "fmi2DoStep", state::DO_STEP, |inst| inst.do_step(t, h))
 }
 
@@ -496,7 +626,11 @@ pub unsafe fn get_status_kind<M: Model, T>(
                 Status::Ok
             }
             None => {
-                inst.logger.log(Status::Discard, "logStatusDiscard", &format!("{func}: status kind {kind} is not available"));
+                inst.logger.log(
+                    Status::Discard,
+                    "logStatusDiscard",
+                    &format!("{func}: status kind {kind} is not available"),
+                );
                 Status::Discard
             }
         }
@@ -509,7 +643,8 @@ pub unsafe fn get_status_kind<M: Model, T>(
 /// See `with_instance`.
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, func: &str, why: &str) -> Status {
     with_instance::<M>(c, func, state::ANY_BUT_FATAL, |inst| {
-        inst.logger.error(&format!("{func} is not supported: {why}"));
+        inst.logger
+            .error(&format!("{func} is not supported: {why}"));
         Status::Error
     })
 }
@@ -528,95 +663,352 @@ macro_rules! export_fmi2 {
             const ME: &str = "this FMU implements co-simulation only";
 
             #[no_mangle]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { a::TYPES_PLATFORM.as_ptr().cast() }
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                a::TYPES_PLATFORM.as_ptr().cast()
+            }
             #[no_mangle]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char { a::VERSION.as_ptr().cast() }
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                a::VERSION.as_ptr().cast()
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> Status { a::set_debug_logging::<M>(c, on, n, cats) }
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> Status {
+                a::set_debug_logging::<M>(c, on, n, cats)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: fmi2Type, guid: fmi2String, res: fmi2String, f: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging: fmi2Boolean) -> fmi2Component { a::instantiate::<M>(name, ty, guid, res, f, visible, logging) }
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: fmi2Type,
+                guid: fmi2String,
+                res: fmi2String,
+                f: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging: fmi2Boolean,
+            ) -> fmi2Component {
+                a::instantiate::<M>(name, ty, guid, res, f, visible, logging)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { a::free_instance::<M>(c) }
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                a::free_instance::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> Status { a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                stop_defined: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> Status {
+                a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Status { a::enter_initialization_mode::<M>(c) }
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Status {
+                a::enter_initialization_mode::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Status { a::exit_initialization_mode::<M>(c) }
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Status {
+                a::exit_initialization_mode::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Status { a::terminate::<M>(c) }
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Status {
+                a::terminate::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status { a::reset::<M>(c) }
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status {
+                a::reset::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> Status { a::get_real::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> Status {
+                a::get_real::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> Status { a::get_integer::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> Status {
+                a::get_integer::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> Status { a::get_boolean::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> Status {
+                a::get_boolean::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> Status { a::get_string::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> Status {
+                a::get_string::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> Status { a::set_real::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> Status {
+                a::set_real::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> Status { a::set_integer::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> Status {
+                a::set_integer::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> Status { a::set_boolean::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> Status {
+                a::set_boolean::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> Status { a::set_string::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> Status {
+                a::set_string::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status { a::get_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> Status {
+                a::get_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> Status { a::set_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> Status {
+                a::set_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status { a::free_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> Status {
+                a::free_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> Status { a::serialized_fmu_state_size::<M>(c, s, size) }
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> Status {
+                a::serialized_fmu_state_size::<M>(c, s, size)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> Status { a::serialize_fmu_state::<M>(c, s, bytes, size) }
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                bytes: *mut fmi2Byte,
+                size: usize,
+            ) -> Status {
+                a::serialize_fmu_state::<M>(c, s, bytes, size)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> Status { a::deserialize_fmu_state::<M>(c, bytes, size, s) }
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                bytes: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> Status {
+                a::deserialize_fmu_state::<M>(c, bytes, size, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _z: *const fmi2ValueReference, _nz: usize, _dv: *const fmi2Real, _dz: *mut fmi2Real) -> Status { a::unsupported::<M>(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false") }
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _z: *const fmi2ValueReference,
+                _nz: usize,
+                _dv: *const fmi2Real,
+                _dz: *mut fmi2Real,
+            ) -> Status {
+                a::unsupported::<M>(
+                    c,
+                    "fmi2GetDirectionalDerivative",
+                    "providesDirectionalDerivative is false",
+                )
+            }
 
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> Status { a::unsupported::<M>(c, "fmi2EnterEventMode", ME) }
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> Status {
+                a::unsupported::<M>(c, "fmi2EnterEventMode", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _e: *mut fmi2EventInfo) -> Status { a::unsupported::<M>(c, "fmi2NewDiscreteStates", ME) }
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                _e: *mut fmi2EventInfo,
+            ) -> Status {
+                a::unsupported::<M>(c, "fmi2NewDiscreteStates", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Status { a::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", ME) }
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Status {
+                a::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(c: fmi2Component, _n: fmi2Boolean, _e: *mut fmi2Boolean, _t: *mut fmi2Boolean) -> Status { a::unsupported::<M>(c, "fmi2CompletedIntegratorStep", ME) }
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                _n: fmi2Boolean,
+                _e: *mut fmi2Boolean,
+                _t: *mut fmi2Boolean,
+            ) -> Status {
+                a::unsupported::<M>(c, "fmi2CompletedIntegratorStep", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> Status { a::unsupported::<M>(c, "fmi2SetTime", ME) }
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> Status {
+                a::unsupported::<M>(c, "fmi2SetTime", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2SetContinuousStates", ME) }
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                _x: *const fmi2Real,
+                _n: usize,
+            ) -> Status {
+                a::unsupported::<M>(c, "fmi2SetContinuousStates", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2GetDerivatives", ME) }
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> Status {
+                a::unsupported::<M>(c, "fmi2GetDerivatives", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2GetEventIndicators", ME) }
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> Status {
+                a::unsupported::<M>(c, "fmi2GetEventIndicators", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2GetContinuousStates", ME) }
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> Status {
+                a::unsupported::<M>(c, "fmi2GetContinuousStates", ME)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> Status { a::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", ME) }
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> Status {
+                a::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", ME)
+            }
 
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> Status { a::unsupported::<M>(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs is false: inputs are held constant over a step") }
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> Status {
+                a::unsupported::<M>(
+                    c,
+                    "fmi2SetRealInputDerivatives",
+                    "canInterpolateInputs is false: inputs are held constant over a step",
+                )
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> Status { a::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0") }
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> Status {
+                a::unsupported::<M>(
+                    c,
+                    "fmi2GetRealOutputDerivatives",
+                    "maxOutputDerivativeOrder is 0",
+                )
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> Status { a::do_step::<M>(c, t, h, no_prior) }
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_prior: fmi2Boolean,
+            ) -> Status {
+                a::do_step::<M>(c, t, h, no_prior)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> Status { a::unsupported_in_state::<M>(c, "fmi2CancelStep") }
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> Status {
+                a::unsupported_in_state::<M>(c, "fmi2CancelStep")
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut c_int) -> Status { a::get_status_kind::<M, c_int>(c, "fmi2GetStatus", k, v, |_, _| None) }
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut c_int,
+            ) -> Status {
+                a::get_status_kind::<M, c_int>(c, "fmi2GetStatus", k, v, |_, _| None)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> Status { a::get_status_kind::<M, fmi2Real>(c, "fmi2GetRealStatus", k, v, |i, k| (k == FMI2_LAST_SUCCESSFUL_TIME).then(|| i.last_successful_time())) }
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> Status {
+                a::get_status_kind::<M, fmi2Real>(c, "fmi2GetRealStatus", k, v, |i, k| {
+                    (k == FMI2_LAST_SUCCESSFUL_TIME).then(|| i.last_successful_time())
+                })
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Integer) -> Status { a::get_status_kind::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", k, v, |_, _| None) }
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Integer,
+            ) -> Status {
+                a::get_status_kind::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", k, v, |_, _| None)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> Status { a::get_status_kind::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", k, v, |i, k| (k == FMI2_TERMINATED).then(|| i.terminate_requested() as fmi2Boolean)) }
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> Status {
+                a::get_status_kind::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", k, v, |i, k| {
+                    (k == FMI2_TERMINATED).then(|| i.terminate_requested() as fmi2Boolean)
+                })
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2String) -> Status { a::get_status_kind::<M, fmi2String>(c, "fmi2GetStringStatus", k, v, |_, _| None) }
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2String,
+            ) -> Status {
+                a::get_status_kind::<M, fmi2String>(c, "fmi2GetStringStatus", k, v, |_, _| None)
+            }
         }
     };
 }

@@ -25,10 +25,15 @@ impl Env for ModelEnv<'_> {
         self.resource_dir
     }
     fn event(&self, message: &str) {
-        self.logger.log(Status::Ok, "logEvents", &format!("t = {} s: {message}", self.time));
+        self.logger.log(
+            Status::Ok,
+            "logEvents",
+            &format!("t = {} s: {message}", self.time),
+        );
     }
     fn warning(&self, message: &str) {
-        self.logger.warning(&format!("t = {} s: {message}", self.time));
+        self.logger
+            .warning(&format!("t = {} s: {message}", self.time));
     }
 }
 
@@ -68,7 +73,12 @@ fn state_is(inst_state: FmiState, states: &[FmiState]) -> bool {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(logger: Logger, logging_on: bool, resource_dir: Option<PathBuf>, guid: String) -> Self {
+    pub fn new(
+        logger: Logger,
+        logging_on: bool,
+        resource_dir: Option<PathBuf>,
+        guid: String,
+    ) -> Self {
         let mut index: [Vec<usize>; 4] = Default::default();
         for (i, v) in M::variables().iter().enumerate() {
             index[v.base_type() as usize].push(i);
@@ -94,7 +104,11 @@ impl<M: Model> Instance<M> {
     }
 
     fn env(&self) -> ModelEnv<'_> {
-        ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.time }
+        ModelEnv {
+            logger: &self.logger,
+            resource_dir: self.resource_dir.as_deref(),
+            time: self.time,
+        }
     }
 
     fn fail(&self, message: String) -> Status {
@@ -104,9 +118,16 @@ impl<M: Model> Instance<M> {
 
     // ---- set-up and initialization -------------------------------------------------------
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
         if !start.is_finite() {
-            return self.fail(format!("fmi2SetupExperiment: startTime {start} is not finite"));
+            return self.fail(format!(
+                "fmi2SetupExperiment: startTime {start} is not finite"
+            ));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
@@ -115,7 +136,11 @@ impl<M: Model> Instance<M> {
         }
         if let Some(tol) = tolerance {
             // The solvers are exact or fixed-step (see the model's documentation): nothing to tune.
-            self.logger.log(Status::Ok, "logEvents", &format!("tolerance {tol} noted; this model's solver does not use one"));
+            self.logger.log(
+                Status::Ok,
+                "logEvents",
+                &format!("tolerance {tol} noted; this model's solver does not use one"),
+            );
         }
         self.start_time = start;
         self.stop_time = stop;
@@ -131,7 +156,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        let env = ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.start_time };
+        let env = ModelEnv {
+            logger: &self.logger,
+            resource_dir: self.resource_dir.as_deref(),
+            time: self.start_time,
+        };
         if let Err(e) = self.model.initialize(&env) {
             return self.fail(format!("fmi2ExitInitializationMode: {e}"));
         }
@@ -167,7 +196,11 @@ impl<M: Model> Instance<M> {
     fn lookup(&self, ty: BaseType, vr: u32, func: &str) -> Result<&'static Var<M>, String> {
         match self.index[ty as usize].get(vr as usize) {
             Some(&i) => Ok(&M::variables()[i]),
-            None => Err(format!("{func}: value reference {vr} is not a {} variable of {}", ty.name(), M::INFO.name)),
+            None => Err(format!(
+                "{func}: value reference {vr} is not a {} variable of {}",
+                ty.name(),
+                M::INFO.name
+            )),
         }
     }
 
@@ -176,10 +209,14 @@ impl<M: Model> Instance<M> {
         use FmiState::*;
         let ok = match (v.causality, v.variability) {
             (_, Variability::Constant) => false,
-            (Causality::Input, _) => state_is(self.state, &[Instantiated, InitializationMode, StepComplete]),
-            (Causality::Parameter, Variability::Tunable) => {
-                state_is(self.state, &[Instantiated, InitializationMode, StepComplete])
-            }
+            (Causality::Input, _) => state_is(
+                self.state,
+                &[Instantiated, InitializationMode, StepComplete],
+            ),
+            (Causality::Parameter, Variability::Tunable) => state_is(
+                self.state,
+                &[Instantiated, InitializationMode, StepComplete],
+            ),
             (Causality::Parameter, _) => state_is(self.state, &[Instantiated, InitializationMode]),
             _ => false,
         };
@@ -191,7 +228,10 @@ impl<M: Model> Instance<M> {
             (Causality::CalculatedParameter, _) => "a calculated parameter".to_string(),
             (_, Variability::Constant) => "a constant".to_string(),
             (Causality::Parameter, Variability::Fixed) => {
-                format!("a fixed parameter, which cannot change in state '{}'", self.state.name())
+                format!(
+                    "a fixed parameter, which cannot change in state '{}'",
+                    self.state.name()
+                )
             }
             (c, _) => format!("{c:?} in state '{}'", self.state.name()),
         };
@@ -200,7 +240,10 @@ impl<M: Model> Instance<M> {
 
     fn check_range(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
         if !x.is_finite() {
-            return Err(format!("{func}: '{}' = {x} rejected: not a finite number", v.name));
+            return Err(format!(
+                "{func}: '{}' = {x} rejected: not a finite number",
+                v.name
+            ));
         }
         let below = v.min.is_some_and(|lo| x < lo);
         let above = v.max.is_some_and(|hi| x > hi);
@@ -222,7 +265,10 @@ impl<M: Model> Instance<M> {
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.lookup(BaseType::Real, *vr, "fmi2GetReal") {
-                Ok(Var { access: Access::Real { get, .. }, .. }) => *o = get(&self.model),
+                Ok(Var {
+                    access: Access::Real { get, .. },
+                    ..
+                }) => *o = get(&self.model),
                 Ok(_) => unreachable!("the Real index holds only Real variables"),
                 Err(e) => return self.fail(e),
             }
@@ -236,9 +282,10 @@ impl<M: Model> Instance<M> {
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.lookup(BaseType::Integer, *vr, "fmi2GetInteger") {
-                Ok(Var { access: Access::Integer { get, .. } | Access::Enumeration { get, .. }, .. }) => {
-                    *o = get(&self.model)
-                }
+                Ok(Var {
+                    access: Access::Integer { get, .. } | Access::Enumeration { get, .. },
+                    ..
+                }) => *o = get(&self.model),
                 Ok(_) => unreachable!("the Integer index holds only Integer variables"),
                 Err(e) => return self.fail(e),
             }
@@ -252,7 +299,10 @@ impl<M: Model> Instance<M> {
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.lookup(BaseType::Boolean, *vr, "fmi2GetBoolean") {
-                Ok(Var { access: Access::Boolean { get, .. }, .. }) => *o = get(&self.model) as i32,
+                Ok(Var {
+                    access: Access::Boolean { get, .. },
+                    ..
+                }) => *o = get(&self.model) as i32,
                 Ok(_) => unreachable!("the Boolean index holds only Boolean variables"),
                 Err(e) => return self.fail(e),
             }
@@ -268,9 +318,11 @@ impl<M: Model> Instance<M> {
         let mut fresh = Vec::with_capacity(vrs.len());
         for vr in vrs {
             match self.lookup(BaseType::String, *vr, "fmi2GetString") {
-                Ok(Var { access: Access::String { get, .. }, .. }) => {
-                    fresh.push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default())
-                }
+                Ok(Var {
+                    access: Access::String { get, .. },
+                    ..
+                }) => fresh
+                    .push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default()),
                 Ok(_) => unreachable!("the String index holds only String variables"),
                 Err(e) => return self.fail(e),
             }
@@ -336,7 +388,11 @@ impl<M: Model> Instance<M> {
                     "fmi2SetInteger: '{}' = {x} rejected: not an item of enumeration {} ({})",
                     v.name,
                     ty.name,
-                    ty.items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect::<Vec<_>>().join(", ")
+                    ty.items
+                        .iter()
+                        .map(|i| format!("{} = {}", i.0, i.1))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 )),
                 _ => Self::check_range(v, x as f64, "fmi2SetInteger"),
             },
@@ -395,22 +451,42 @@ impl<M: Model> Instance<M> {
         let end = t + h;
         if let Some(stop) = self.stop_time {
             if end > stop + 1e-9 * stop.abs().max(1.0) {
-                return self.fail(format!("fmi2DoStep: the step to {end} goes past stopTime {stop}"));
+                return self.fail(format!(
+                    "fmi2DoStep: the step to {end} goes past stopTime {stop}"
+                ));
             }
         }
         let max = self.model.max_internal_step();
-        let n = if max.is_finite() && max > 0.0 { (h / max).ceil().max(1.0) } else { 1.0 };
+        let n = if max.is_finite() && max > 0.0 {
+            (h / max).ceil().max(1.0)
+        } else {
+            1.0
+        };
         if n > 1e9 {
-            return self.fail(format!("fmi2DoStep: a step of {h} s would need {n} internal steps of {max} s"));
+            return self.fail(format!(
+                "fmi2DoStep: a step of {h} s would need {n} internal steps of {max} s"
+            ));
         }
         let n = n as u64;
         let before = self.model.clone();
         let mut result = Ok(());
         for k in 0..n {
             // Sub-step boundaries are computed from t and h each time, so the last one is t + h exactly.
-            let t0 = if k == 0 { t } else { t + h * (k as f64) / (n as f64) };
-            let t1 = if k + 1 == n { end } else { t + h * ((k + 1) as f64) / (n as f64) };
-            let env = ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: t0 };
+            let t0 = if k == 0 {
+                t
+            } else {
+                t + h * (k as f64) / (n as f64)
+            };
+            let t1 = if k + 1 == n {
+                end
+            } else {
+                t + h * ((k + 1) as f64) / (n as f64)
+            };
+            let env = ModelEnv {
+                logger: &self.logger,
+                resource_dir: self.resource_dir.as_deref(),
+                time: t0,
+            };
             result = self.model.step(t0, t1 - t0, &env);
             if result.is_err() {
                 break;
@@ -455,7 +531,9 @@ impl<M: Model> Instance<M> {
     /// A safety net under every model: a NaN or an infinity never reaches the host as an output.
     fn first_non_finite_output(&self) -> Option<(&'static str, f64)> {
         M::variables().iter().find_map(|v| match v.access {
-            Access::Real { get, .. } if v.causality == Causality::Output && !get(&self.model).is_finite() => {
+            Access::Real { get, .. }
+                if v.causality == Causality::Output && !get(&self.model).is_finite() =>
+            {
                 Some((v.name, get(&self.model)))
             }
             _ => None,

@@ -94,7 +94,9 @@ impl Logger {
     /// Everything else only when its category is switched on.
     pub fn log(&self, status: Status, category: &str, message: &str) {
         let Some(cb) = self.callback else { return };
-        let Some(i) = self.index(category) else { return };
+        let Some(i) = self.index(category) else {
+            return;
+        };
         if status < Status::Error && !self.is_on(i) {
             return;
         }

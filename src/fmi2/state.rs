@@ -51,8 +51,16 @@ const fn bits(states: &[FmiState]) -> u16 {
 }
 
 pub const NONE: u16 = 0;
-pub const ANY_BUT_FATAL: u16 =
-    bits(&[Instantiated, InitializationMode, StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated, Error]);
+pub const ANY_BUT_FATAL: u16 = bits(&[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+]);
 pub const SET_DEBUG_LOGGING: u16 = ANY_BUT_FATAL;
 /// Releasing memory is always safe, so fmi2FreeInstance is accepted even after a fatal error.
 pub const FREE_INSTANCE: u16 = ANY_BUT_FATAL | Fatal.bit();
@@ -60,15 +68,37 @@ pub const SETUP_EXPERIMENT: u16 = bits(&[Instantiated]);
 pub const ENTER_INITIALIZATION_MODE: u16 = bits(&[Instantiated]);
 pub const EXIT_INITIALIZATION_MODE: u16 = bits(&[InitializationMode]);
 pub const TERMINATE: u16 = bits(&[StepComplete, StepFailed, StepCanceled]);
-pub const RESET: u16 = bits(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
-pub const GET_VALUES: u16 = bits(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+pub const RESET: u16 = bits(&[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+]);
+pub const GET_VALUES: u16 = bits(&[
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+]);
 pub const SET_VALUES: u16 = bits(&[Instantiated, InitializationMode, StepComplete]);
 pub const FMU_STATE: u16 = RESET;
 pub const DIRECTIONAL_DERIVATIVE: u16 = GET_VALUES;
 pub const SET_INPUT_DERIVATIVES: u16 = bits(&[Instantiated, InitializationMode, StepComplete]);
-pub const GET_OUTPUT_DERIVATIVES: u16 = bits(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+pub const GET_OUTPUT_DERIVATIVES: u16 =
+    bits(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
 pub const DO_STEP: u16 = bits(&[StepComplete]);
 pub const CANCEL_STEP: u16 = bits(&[StepInProgress]);
-pub const GET_STATUS: u16 = bits(&[StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated]);
+pub const GET_STATUS: u16 = bits(&[
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+]);
 /// Model Exchange functions: never legal on a co-simulation instance, but refused with a reason.
 pub const MODEL_EXCHANGE_ONLY: u16 = ANY_BUT_FATAL;

@@ -15,7 +15,11 @@ use std::sync::Mutex;
 static MODE: EnumType = EnumType {
     name: "Mode",
     description: "What the next step does",
-    items: &[(1, "normal", "integrate"), (2, "panic", "panic inside the step"), (3, "fail", "return an error")],
+    items: &[
+        (1, "normal", "integrate"),
+        (2, "panic", "panic inside the step"),
+        (3, "fail", "return an error"),
+    ],
 };
 
 #[derive(Clone, Serialize, Deserialize)]
@@ -28,7 +32,12 @@ struct Probe {
 
 impl Default for Probe {
     fn default() -> Self {
-        Probe { gain: 2.0, mode: 1, u: 0.0, y: 0.0 }
+        Probe {
+            gain: 2.0,
+            mode: 1,
+            u: 0.0,
+            y: 0.0,
+        }
     }
 }
 
@@ -48,10 +57,17 @@ impl Model for Probe {
     };
     fn variables() -> &'static [Var<Self>] {
         static V: &[Var<Probe>] = &[
-            real!(Probe, "gain", gain).tunable().range(0.0, 10.0).describe("dy/dt = gain * u"),
-            enumeration!(Probe, "mode", &MODE, mode).tunable().describe("behaviour of the next step"),
+            real!(Probe, "gain", gain)
+                .tunable()
+                .range(0.0, 10.0)
+                .describe("dy/dt = gain * u"),
+            enumeration!(Probe, "mode", &MODE, mode)
+                .tunable()
+                .describe("behaviour of the next step"),
             real!(Probe, "u", u).input().describe("input"),
-            real!(Probe, "y", y).output().describe("integral of gain * u"),
+            real!(Probe, "y", y)
+                .output()
+                .describe("integral of gain * u"),
         ];
         V
     }
@@ -74,7 +90,14 @@ impl Model for Probe {
 struct Lines(Mutex<Vec<(c_int, String, String)>>);
 
 /// Same registers as the variadic logger for the one pointer argument our layer passes.
-unsafe extern "C" fn record(env: *mut c_void, _: *const c_char, status: c_int, cat: *const c_char, fmt: *const c_char, msg: *const c_char) {
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    _: *const c_char,
+    status: c_int,
+    cat: *const c_char,
+    fmt: *const c_char,
+    msg: *const c_char,
+) {
     let lines = &*(env as *const Lines);
     assert_eq!(CStr::from_ptr(fmt).to_str().unwrap(), "%s");
     let s = |p| CStr::from_ptr(p).to_string_lossy().into_owned();
@@ -91,8 +114,22 @@ impl Host {
         let lines = Box::new(Lines::default());
         let logger: fmi2CallbackLogger = Some(unsafe {
             std::mem::transmute::<
-                unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char),
-                unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...),
+                unsafe extern "C" fn(
+                    *mut c_void,
+                    *const c_char,
+                    c_int,
+                    *const c_char,
+                    *const c_char,
+                    *const c_char,
+                ),
+                unsafe extern "C" fn(
+                    *mut c_void,
+                    *const c_char,
+                    c_int,
+                    *const c_char,
+                    *const c_char,
+                    ...
+                ),
             >(record)
         });
         let f = fmi2CallbackFunctions {
@@ -105,14 +142,25 @@ impl Host {
         let name = CString::new("probe").unwrap();
         let guid = CString::new(crate::description::guid::<Probe>().unwrap()).unwrap();
         let c = unsafe {
-            abi::instantiate::<Probe>(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(), &f, 0, logging_on as c_int)
+            abi::instantiate::<Probe>(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &f,
+                0,
+                logging_on as c_int,
+            )
         };
         assert!(!c.is_null());
         Host { c, lines }
     }
     fn start(&self) {
         unsafe {
-            assert_eq!(abi::setup_experiment::<Probe>(self.c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+            assert_eq!(
+                abi::setup_experiment::<Probe>(self.c, 0, 0.0, 0.0, 0, 0.0),
+                Status::Ok
+            );
             assert_eq!(abi::enter_initialization_mode::<Probe>(self.c), Status::Ok);
             assert_eq!(abi::exit_initialization_mode::<Probe>(self.c), Status::Ok);
         }
@@ -125,7 +173,10 @@ impl Host {
     }
     fn y(&self) -> f64 {
         let mut y = 0.0;
-        assert_eq!(unsafe { abi::get_real::<Probe>(self.c, &2, 1, &mut y) }, Status::Ok);
+        assert_eq!(
+            unsafe { abi::get_real::<Probe>(self.c, &2, 1, &mut y) },
+            Status::Ok
+        );
         y
     }
     fn step(&self, t: f64, h: f64) -> Status {
@@ -153,11 +204,18 @@ fn a_panic_becomes_fatal_and_never_unwinds_into_the_host() {
     let lines = h.lines();
     let last = lines.last().unwrap();
     assert_eq!(last.0, Status::Fatal as c_int);
-    assert!(last.2.contains("probe asked to panic with 100% certainty"), "{}", last.2);
+    assert!(
+        last.2.contains("probe asked to panic with 100% certainty"),
+        "{}",
+        last.2
+    );
     // After a fatal error only freeing is accepted.
     assert_eq!(h.step(0.0, 0.1), Status::Error);
     let mut y = 0.0;
-    assert_eq!(unsafe { abi::get_real::<Probe>(h.c, &2, 1, &mut y) }, Status::Error);
+    assert_eq!(
+        unsafe { abi::get_real::<Probe>(h.c, &2, 1, &mut y) },
+        Status::Error
+    );
 }
 
 #[test]
@@ -170,7 +228,11 @@ fn a_failed_step_keeps_the_last_good_state() {
     assert_eq!(h.step(1.0, 1.0), Status::Error);
     assert_eq!(h.y(), 2.0, "the state before the failed step");
     assert!(h.lines().last().unwrap().2.contains("probe asked to fail"));
-    assert_eq!(h.step(1.0, 1.0), Status::Error, "error state: no more steps");
+    assert_eq!(
+        h.step(1.0, 1.0),
+        Status::Error,
+        "error state: no more steps"
+    );
     assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
 }
 
@@ -180,11 +242,20 @@ fn tunable_parameters_change_between_steps_and_enumerations_are_checked() {
     h.start();
     assert_eq!(h.set_real(1, 1.0), Status::Ok);
     assert_eq!(h.step(0.0, 1.0), Status::Ok);
-    assert_eq!(h.set_real(0, 5.0), Status::Ok, "tunable after initialization");
+    assert_eq!(
+        h.set_real(0, 5.0),
+        Status::Ok,
+        "tunable after initialization"
+    );
     assert_eq!(h.step(1.0, 1.0), Status::Ok);
     assert_eq!(h.y(), 7.0);
     assert_eq!(h.set_int(0, 4), Status::Error);
-    assert!(h.lines().last().unwrap().2.contains("not an item of enumeration Mode"));
+    assert!(h
+        .lines()
+        .last()
+        .unwrap()
+        .2
+        .contains("not an item of enumeration Mode"));
     assert_eq!(h.set_real(2, 1.0), Status::Error, "an output");
 }
 
@@ -194,14 +265,24 @@ fn logging_follows_logging_on_and_categories_but_errors_always_arrive() {
     quiet.start();
     assert!(quiet.lines().is_empty());
     assert_eq!(quiet.set_real(0, 11.0), Status::Error);
-    assert_eq!(quiet.lines().len(), 1, "the error is logged with logging off");
+    assert_eq!(
+        quiet.lines().len(),
+        1,
+        "the error is logged with logging off"
+    );
 
     let chatty = Host::new(true);
     chatty.start();
-    assert!(chatty.lines().iter().any(|l| l.1 == "logCalls"), "every call with logging on");
+    assert!(
+        chatty.lines().iter().any(|l| l.1 == "logCalls"),
+        "every call with logging on"
+    );
     let calls = CString::new("logCalls").unwrap();
     let p = calls.as_ptr();
-    assert_eq!(unsafe { abi::set_debug_logging::<Probe>(chatty.c, 0, 1, &p) }, Status::Ok);
+    assert_eq!(
+        unsafe { abi::set_debug_logging::<Probe>(chatty.c, 0, 1, &p) },
+        Status::Ok
+    );
     let before = chatty.lines().len();
     assert_eq!(chatty.step(0.0, 0.1), Status::Ok);
     assert_eq!(chatty.lines().len(), before, "logCalls switched off");

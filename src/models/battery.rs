@@ -64,7 +64,9 @@ pub struct BatteryFmu {
 
 impl Default for BatteryFmu {
     fn default() -> Self {
-        let cell = NCR18650B.identify().expect("the default datasheet identifies (unit-tested)");
+        let cell = NCR18650B
+            .identify()
+            .expect("the default datasheet identifies (unit-tested)");
         let mut b = BatteryFmu {
             cell,
             n_series: 96,
@@ -72,7 +74,10 @@ impl Default for BatteryFmu {
             soc0: 0.9,
             e_cutoff: 2.5,
             thermal_on: true,
-            thermal: ThermalNode { r_th: 0.05, tau: 2000.0 },
+            thermal: ThermalNode {
+                r_th: 0.05,
+                tau: 2000.0,
+            },
             t0: ZERO_CELSIUS + 25.0,
             cell_name: "Panasonic NCR18650B".into(),
             current: 0.0,
@@ -112,7 +117,11 @@ impl BatteryFmu {
     fn reset_states(&mut self) {
         self.x = (1.0 - self.soc0) * self.cell.q;
         self.x_empty = self.cell.charge_at_ocv(self.e_cutoff).unwrap_or(0.0);
-        self.temperature = if self.thermal_on { self.t0 } else { self.ambient };
+        self.temperature = if self.thermal_on {
+            self.t0
+        } else {
+            self.ambient
+        };
         self.charge_drawn = 0.0;
         self.energy_chemical = 0.0;
         self.energy_terminal = 0.0;
@@ -239,7 +248,10 @@ impl Model for BatteryFmu {
             self.thermal.check()?;
         }
         if !(self.soc0 > 0.0) {
-            return Err(format!("SOC0 = {} is not above 0: E is singular there", self.soc0));
+            return Err(format!(
+                "SOC0 = {} is not above 0: E is singular there",
+                self.soc0
+            ));
         }
         self.reset_states();
         if self.cell.ocv(self.x) <= self.e_cutoff {
@@ -278,9 +290,15 @@ impl Model for BatteryFmu {
         // The charge is linear in time under a held current, so a boundary crossing has an
         // exact time: the step stops there, and the FMU reports fmi2Discard.
         let boundary = if i_cell > 0.0 && x1 >= self.x_empty {
-            Some((self.x_empty, "the open-circuit voltage reached cell.Ecutoff (battery empty)"))
+            Some((
+                self.x_empty,
+                "the open-circuit voltage reached cell.Ecutoff (battery empty)",
+            ))
         } else if i_cell < 0.0 && x1 <= 0.0 {
-            Some((0.0, "SOC reached 1 (battery full; the model does not hold SOC > 1)"))
+            Some((
+                0.0,
+                "SOC reached 1 (battery full; the model does not hold SOC > 1)",
+            ))
         } else {
             None
         };
@@ -307,7 +325,6 @@ impl Model for BatteryFmu {
 mod tests {
     use super::*;
     use crate::model::Silent;
-
 
     fn battery() -> BatteryFmu {
         let mut b = BatteryFmu::default();
@@ -362,9 +379,16 @@ mod tests {
             }
         };
         b.update_outputs();
-        assert!(b.empty && (b.ocv - 96.0 * 2.5).abs() < 1e-6, "E = {}", b.ocv);
+        assert!(
+            b.empty && (b.ocv - 96.0 * 2.5).abs() < 1e-6,
+            "E = {}",
+            b.ocv
+        );
         let expected = (b.x_empty - 0.1 * b.cell.q) / 10.0;
-        assert!((at - expected).abs() < 1e-9 * expected, "{at} vs {expected}");
+        assert!(
+            (at - expected).abs() < 1e-9 * expected,
+            "{at} vs {expected}"
+        );
     }
 
     #[test]

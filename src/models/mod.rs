@@ -2,5 +2,7 @@
 //! what they model; an FMU's model (`battery::BatteryFmu`) composes them and declares its variables.
 
 pub mod battery;
+pub mod linear2;
+pub mod table;
 pub mod thermal;
 pub mod tremblay;

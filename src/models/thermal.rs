@@ -25,10 +25,16 @@ impl ThermalNode {
 
     pub fn check(&self) -> Result<(), String> {
         if !(self.r_th > 0.0 && self.r_th.is_finite()) {
-            return Err(format!("thermal resistance {} K/W must be positive", self.r_th));
+            return Err(format!(
+                "thermal resistance {} K/W must be positive",
+                self.r_th
+            ));
         }
         if !(self.tau > 0.0 && self.tau.is_finite()) {
-            return Err(format!("thermal time constant {} s must be positive", self.tau));
+            return Err(format!(
+                "thermal time constant {} s must be positive",
+                self.tau
+            ));
         }
         Ok(())
     }
@@ -40,7 +46,10 @@ mod tests {
 
     #[test]
     fn step_matches_closed_form_for_any_split() {
-        let n = ThermalNode { r_th: 0.0352, tau: 1500.0 };
+        let n = ThermalNode {
+            r_th: 0.0352,
+            tau: 1500.0,
+        };
         let (t0, amb, p) = (293.15, 293.15, 3125.0);
         let one = n.step(t0, amb, p, 3000.0);
         let mut many = t0;
@@ -48,6 +57,9 @@ mod tests {
             many = n.step(many, amb, p, 1.0);
         }
         let exact = amb + n.r_th * p * (1.0 - (-3000.0f64 / n.tau).exp());
-        assert!((one - exact).abs() < 1e-9 && (many - exact).abs() < 1e-9, "{one} {many} {exact}");
+        assert!(
+            (one - exact).abs() < 1e-9 && (many - exact).abs() < 1e-9,
+            "{one} {many} {exact}"
+        );
     }
 }

@@ -51,11 +51,24 @@ impl Datasheet {
         // Rows: [coefficient of E0, of K, of A] = V + R*i
         let rows = [
             ([1.0, -1.0, 1.0], self.v_full + ri),
-            ([1.0, -q / (q - self.q_exp), (-b * self.q_exp).exp()], self.v_exp + ri),
-            ([1.0, -q / (q - self.q_nom), (-b * self.q_nom).exp()], self.v_nom + ri),
+            (
+                [1.0, -q / (q - self.q_exp), (-b * self.q_exp).exp()],
+                self.v_exp + ri,
+            ),
+            (
+                [1.0, -q / (q - self.q_nom), (-b * self.q_nom).exp()],
+                self.v_nom + ri,
+            ),
         ];
         let [e0, k, a] = solve3(rows).ok_or("datasheet points are degenerate")?;
-        let cell = Cell { e0, k, q, a, b, r: self.r };
+        let cell = Cell {
+            e0,
+            k,
+            q,
+            a,
+            b,
+            r: self.r,
+        };
         if !(e0 > 0.0 && k > 0.0 && a > 0.0) {
             return Err(format!("identified parameters are not physical: {cell:?}"));
         }
@@ -98,7 +111,8 @@ impl Cell {
     /// in a form that keeps full relative precision when dx is small against x0.
     pub fn ocv_energy(&self, x0: f64, dx: f64) -> f64 {
         let x1 = x0 + dx;
-        self.e0 * dx - self.k * self.q * (dx / (self.q - x1)).ln_1p()
+        self.e0 * dx
+            - self.k * self.q * (dx / (self.q - x1)).ln_1p()
             - self.a / self.b * (-self.b * x0).exp() * (-self.b * dx).exp_m1()
     }
 
@@ -144,7 +158,16 @@ mod tests {
     use super::*;
 
     fn sheet() -> Datasheet {
-        Datasheet { v_full: 4.18, q_exp: 1008.0, v_exp: 3.98, q_nom: 10800.0, v_nom: 3.40, q_max: 12060.0, r: 0.035, current: 0.65 }
+        Datasheet {
+            v_full: 4.18,
+            q_exp: 1008.0,
+            v_exp: 3.98,
+            q_nom: 10800.0,
+            v_nom: 3.40,
+            q_max: 12060.0,
+            r: 0.035,
+            current: 0.65,
+        }
     }
 
     #[test]
@@ -161,7 +184,13 @@ mod tests {
     #[test]
     fn ocv_energy_matches_quadrature() {
         let c = sheet().identify().unwrap();
-        for (x0, dx) in [(0.0, 5000.0), (3000.0, 1.0), (9000.0, 2500.0), (6000.0, -4000.0), (100.0, 1e-3)] {
+        for (x0, dx) in [
+            (0.0, 5000.0),
+            (3000.0, 1.0),
+            (9000.0, 2500.0),
+            (6000.0, -4000.0),
+            (100.0, 1e-3),
+        ] {
             let n = 20000;
             let h = dx / n as f64;
             // composite Simpson
@@ -171,7 +200,10 @@ mod tests {
             }
             let quad = s * h / 3.0;
             let exact = c.ocv_energy(x0, dx);
-            assert!(((exact - quad) / quad).abs() < 1e-10, "x0 {x0} dx {dx}: {exact} vs {quad}");
+            assert!(
+                ((exact - quad) / quad).abs() < 1e-10,
+                "x0 {x0} dx {dx}: {exact} vs {quad}"
+            );
         }
     }
 
@@ -181,7 +213,11 @@ mod tests {
         for cut in [0.0, 2.5, 3.6] {
             let x = c.charge_at_ocv(cut).unwrap();
             assert!(x < c.q && x > 0.5 * c.q);
-            assert!(c.ocv(x) > cut && c.ocv(x) - cut < 1e-9, "{cut}: {}", c.ocv(x));
+            assert!(
+                c.ocv(x) > cut && c.ocv(x) - cut < 1e-9,
+                "{cut}: {}",
+                c.ocv(x)
+            );
         }
         assert!(c.charge_at_ocv(5.0).is_none());
     }

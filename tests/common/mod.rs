@@ -17,7 +17,14 @@ pub const FATAL: c_int = 4;
 /// The logger as the FMU calls it: variadic in C. Rust cannot define a variadic function on
 /// stable, so the sink takes the one variadic argument our FMUs always pass (format "%s", then
 /// the message) as a sixth pointer argument, which is the same registers on x86-64 System V.
-type Logger = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+type Logger = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
 
 #[repr(C)]
 pub struct Callbacks {
@@ -51,11 +58,26 @@ unsafe extern "C" fn sink_logger(
     arg: *const c_char,
 ) {
     let sink = &*(env as *const Sink);
-    let s = |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
     let format = s(format);
     // Only "%s" is ever expected; anything else would mean the FMU passed a message as a format.
-    let message = if format == "%s" { s(arg) } else { format.clone() };
-    sink.lines.lock().unwrap().push(LogLine { status, category: s(category), format, message });
+    let message = if format == "%s" {
+        s(arg)
+    } else {
+        format.clone()
+    };
+    sink.lines.lock().unwrap().push(LogLine {
+        status,
+        category: s(category),
+        format,
+        message,
+    });
 }
 
 macro_rules! api {
@@ -151,14 +173,28 @@ pub fn load(package: &str, library: &str, model: &str) -> &'static Fmu {
         .expect("run cargo")
         .success();
     assert!(ok, "building {package} failed");
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"));
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"));
     let path = target.join("release").join(format!("lib{library}.so"));
     let cpath = CString::new(path.to_str().unwrap()).unwrap();
     let lib = unsafe { libc::dlopen(cpath.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
     assert!(!lib.is_null(), "dlopen {}", path.display());
-    let xml = std::fs::read_to_string(root().join("modelDescription").join(format!("{model}.xml"))).unwrap();
-    let guid = xml.split("guid=\"").nth(1).unwrap().split('"').next().unwrap().to_string();
-    let fmu: &'static Fmu = Box::leak(Box::new(Fmu { api: unsafe { Api::load(lib) }, guid, xml }));
+    let xml = std::fs::read_to_string(root().join("modelDescription").join(format!("{model}.xml")))
+        .unwrap();
+    let guid = xml
+        .split("guid=\"")
+        .nth(1)
+        .unwrap()
+        .split('"')
+        .next()
+        .unwrap()
+        .to_string();
+    let fmu: &'static Fmu = Box::leak(Box::new(Fmu {
+        api: unsafe { Api::load(lib) },
+        guid,
+        xml,
+    }));
     all.push((library.to_string(), fmu));
     fmu
 }
@@ -168,15 +204,26 @@ impl Fmu {
     /// importer would.
     pub fn vr(&self, name: &str) -> Vr {
         let key = format!("name=\"{name}\" valueReference=\"");
-        let rest = self.xml.split(&key).nth(1).unwrap_or_else(|| panic!("no variable {name}"));
+        let rest = self
+            .xml
+            .split(&key)
+            .nth(1)
+            .unwrap_or_else(|| panic!("no variable {name}"));
         rest.split('"').next().unwrap().parse().unwrap()
     }
 
     pub fn instantiate(&'static self, name: &str) -> Instance {
-        self.instantiate_with(name, &self.guid, Some("file:///tmp"), true).expect("instantiate")
+        self.instantiate_with(name, &self.guid, Some("file:///tmp"), true)
+            .expect("instantiate")
     }
 
-    pub fn instantiate_with(&'static self, name: &str, guid: &str, resources: Option<&str>, logging: bool) -> Result<Instance, Vec<LogLine>> {
+    pub fn instantiate_with(
+        &'static self,
+        name: &str,
+        guid: &str,
+        resources: Option<&str>,
+        logging: bool,
+    ) -> Result<Instance, Vec<LogLine>> {
         let sink = Box::new(Sink::default());
         let callbacks = Box::new(Callbacks {
             logger: Some(sink_logger),
@@ -189,12 +236,25 @@ impl Fmu {
         let g = CString::new(guid).unwrap();
         let r = resources.map(|r| CString::new(r).unwrap());
         let c = unsafe {
-            (self.api.Instantiate)(n.as_ptr(), 1, g.as_ptr(), r.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()), &*callbacks, 0, logging as c_int)
+            (self.api.Instantiate)(
+                n.as_ptr(),
+                1,
+                g.as_ptr(),
+                r.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
+                &*callbacks,
+                0,
+                logging as c_int,
+            )
         };
         if c.is_null() {
             return Err(sink.lines.lock().unwrap().clone());
         }
-        Ok(Instance { fmu: self, c, sink, _callbacks: callbacks })
+        Ok(Instance {
+            fmu: self,
+            c,
+            sink,
+            _callbacks: callbacks,
+        })
     }
 }
 
@@ -231,7 +291,12 @@ impl Instance {
         self.sink.lines.lock().unwrap().clear()
     }
     pub fn last_error(&self) -> String {
-        self.logs().iter().rev().find(|l| l.status >= ERROR).map(|l| l.message.clone()).unwrap_or_default()
+        self.logs()
+            .iter()
+            .rev()
+            .find(|l| l.status >= ERROR)
+            .map(|l| l.message.clone())
+            .unwrap_or_default()
     }
     pub fn setup(&self, start: f64) -> c_int {
         unsafe { (self.api().SetupExperiment)(self.c, 0, 0.0, start, 0, 0.0) }
@@ -272,13 +337,19 @@ impl Instance {
     pub fn get_int(&self, name: &str) -> c_int {
         let vr = self.fmu.vr(name);
         let mut v = 0;
-        assert_eq!(unsafe { (self.api().GetInteger)(self.c, &vr, 1, &mut v) }, OK);
+        assert_eq!(
+            unsafe { (self.api().GetInteger)(self.c, &vr, 1, &mut v) },
+            OK
+        );
         v
     }
     pub fn get_bool(&self, name: &str) -> bool {
         let vr = self.fmu.vr(name);
         let mut v = 0;
-        assert_eq!(unsafe { (self.api().GetBoolean)(self.c, &vr, 1, &mut v) }, OK);
+        assert_eq!(
+            unsafe { (self.api().GetBoolean)(self.c, &vr, 1, &mut v) },
+            OK
+        );
         v != 0
     }
     pub fn set_bool(&self, name: &str, v: bool) -> c_int {
@@ -289,7 +360,10 @@ impl Instance {
     pub fn get_string(&self, name: &str) -> String {
         let vr = self.fmu.vr(name);
         let mut p: *const c_char = std::ptr::null();
-        assert_eq!(unsafe { (self.api().GetString)(self.c, &vr, 1, &mut p) }, OK);
+        assert_eq!(
+            unsafe { (self.api().GetString)(self.c, &vr, 1, &mut p) },
+            OK
+        );
         unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string()
     }
     pub fn set_string(&self, name: &str, v: &str) -> c_int {
@@ -305,14 +379,22 @@ impl Instance {
     }
     pub fn serialize(&self, s: *mut c_void) -> Vec<u8> {
         let mut n = 0usize;
-        assert_eq!(unsafe { (self.api().SerializedFMUstateSize)(self.c, s, &mut n) }, OK);
+        assert_eq!(
+            unsafe { (self.api().SerializedFMUstateSize)(self.c, s, &mut n) },
+            OK
+        );
         let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { (self.api().SerializeFMUstate)(self.c, s, buf.as_mut_ptr().cast(), n) }, OK);
+        assert_eq!(
+            unsafe { (self.api().SerializeFMUstate)(self.c, s, buf.as_mut_ptr().cast(), n) },
+            OK
+        );
         buf
     }
     pub fn deserialize(&self, bytes: &[u8]) -> Result<*mut c_void, c_int> {
         let mut s: *mut c_void = std::ptr::null_mut();
-        let st = unsafe { (self.api().DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
+        let st = unsafe {
+            (self.api().DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s)
+        };
         if st == OK {
             Ok(s)
         } else {

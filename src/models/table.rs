@@ -1,0 +1,218 @@
+//! Lookup tables with linear and bilinear interpolation, clamped at the edges (no
+//! extrapolation), and their CSV files, whose errors name the file, the line and the problem.
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// y(x), linear between points, constant beyond the ends.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Table1 {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+}
+
+/// z(x, y) on a rectangular grid: `z[i][j]` at (x[i], y[j]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Table2 {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub z: Vec<Vec<f64>>,
+}
+
+/// The interval of a sorted axis that holds v, and the weight of its upper end, clamped.
+fn locate(axis: &[f64], v: f64) -> (usize, f64) {
+    let n = axis.len();
+    if n == 1 || v <= axis[0] {
+        return (0, 0.0);
+    }
+    if v >= axis[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let i = axis.partition_point(|a| *a <= v) - 1;
+    (i, (v - axis[i]) / (axis[i + 1] - axis[i]))
+}
+
+impl Table1 {
+    pub fn new(x: Vec<f64>, y: Vec<f64>) -> Result<Self, String> {
+        check_axis(&x, "x")?;
+        if y.len() != x.len() || y.iter().any(|v| !v.is_finite()) {
+            return Err("y must have one finite value per x".into());
+        }
+        Ok(Table1 { x, y })
+    }
+    pub fn eval(&self, v: f64) -> f64 {
+        if self.x.len() == 1 {
+            return self.y[0];
+        }
+        let (i, w) = locate(&self.x, v);
+        self.y[i] + w * (self.y[i + 1] - self.y[i])
+    }
+}
+
+impl Table2 {
+    pub fn new(x: Vec<f64>, y: Vec<f64>, z: Vec<Vec<f64>>) -> Result<Self, String> {
+        check_axis(&x, "x")?;
+        check_axis(&y, "y")?;
+        if z.len() != x.len() || z.iter().any(|r| r.len() != y.len()) {
+            return Err(format!("the grid must be {} x {}", x.len(), y.len()));
+        }
+        Ok(Table2 { x, y, z })
+    }
+    pub fn eval(&self, u: f64, v: f64) -> f64 {
+        let (i, wi) = if self.x.len() == 1 {
+            (0, 0.0)
+        } else {
+            locate(&self.x, u)
+        };
+        let (j, wj) = if self.y.len() == 1 {
+            (0, 0.0)
+        } else {
+            locate(&self.y, v)
+        };
+        let i1 = (i + 1).min(self.x.len() - 1);
+        let j1 = (j + 1).min(self.y.len() - 1);
+        let z = &self.z;
+        let lo = z[i][j] + wj * (z[i][j1] - z[i][j]);
+        let hi = z[i1][j] + wj * (z[i1][j1] - z[i1][j]);
+        lo + wi * (hi - lo)
+    }
+}
+
+fn check_axis(a: &[f64], name: &str) -> Result<(), String> {
+    if a.is_empty() {
+        return Err(format!("axis {name} is empty"));
+    }
+    if let Some(k) = a.iter().position(|v| !v.is_finite()) {
+        return Err(format!(
+            "axis {name} value {} is not a finite number",
+            k + 1
+        ));
+    }
+    if let Some(k) = a.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(format!(
+            "axis {name} is not strictly increasing at value {} ({} after {})",
+            k + 2,
+            a[k + 1],
+            a[k]
+        ));
+    }
+    Ok(())
+}
+
+/// The numeric rows of a CSV file: '#' starts a comment, the first non-comment line is a header.
+/// Errors name the file and the 1-based line.
+pub struct Csv {
+    pub path: String,
+    pub header: Vec<String>,
+    /// (line number, values)
+    pub rows: Vec<(usize, Vec<f64>)>,
+}
+
+impl Csv {
+    pub fn read(path: &Path) -> Result<Csv, String> {
+        let shown = path.display().to_string();
+        let text =
+            std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot be read: {e}"))?;
+        Self::parse(&text, &shown)
+    }
+
+    pub fn parse(text: &str, shown: &str) -> Result<Csv, String> {
+        let mut header = None;
+        let mut rows = Vec::new();
+        for (n, line) in text.lines().enumerate() {
+            let line = line.split('#').next().unwrap_or("").trim();
+            if line.is_empty() {
+                continue;
+            }
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            if header.is_none() {
+                header = Some(fields.iter().map(|s| s.to_string()).collect::<Vec<_>>());
+                continue;
+            }
+            let mut values = Vec::with_capacity(fields.len());
+            for (k, f) in fields.iter().enumerate() {
+                match f.parse::<f64>() {
+                    Ok(v) if v.is_finite() => values.push(v),
+                    _ => {
+                        return Err(format!(
+                            "{shown}, line {}: field {} '{f}' is not a finite number",
+                            n + 1,
+                            k + 1
+                        ))
+                    }
+                }
+            }
+            rows.push((n + 1, values));
+        }
+        let header = header.ok_or_else(|| format!("{shown}: no header line"))?;
+        if rows.is_empty() {
+            return Err(format!("{shown}: no data rows"));
+        }
+        for (line, r) in &rows {
+            if r.len() != header.len() {
+                return Err(format!(
+                    "{shown}, line {line}: {} fields, the header has {}",
+                    r.len(),
+                    header.len()
+                ));
+            }
+        }
+        Ok(Csv {
+            path: shown.to_string(),
+            header,
+            rows,
+        })
+    }
+
+    /// Column k as an axis or curve, with the line of the first bad value named.
+    pub fn column(&self, k: usize) -> Vec<f64> {
+        self.rows.iter().map(|(_, r)| r[k]).collect()
+    }
+
+    /// Checks that column k increases strictly, naming the line where it does not.
+    pub fn increasing(&self, k: usize) -> Result<(), String> {
+        for w in self.rows.windows(2) {
+            if w[1].1[k] <= w[0].1[k] {
+                return Err(format!(
+                    "{}, line {}: {} = {} does not increase (previous {})",
+                    self.path, w[1].0, self.header[k], w[1].1[k], w[0].1[k]
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bilinear_is_exact_at_nodes_and_between() {
+        let t = Table2::new(
+            vec![0.0, 1.0, 3.0],
+            vec![10.0, 20.0],
+            vec![vec![1.0, 2.0], vec![3.0, 5.0], vec![7.0, 11.0]],
+        )
+        .unwrap();
+        assert_eq!(t.eval(1.0, 20.0), 5.0);
+        assert_eq!(t.eval(0.5, 15.0), 0.25 * (1.0 + 2.0 + 3.0 + 5.0));
+        assert_eq!(t.eval(-5.0, 0.0), 1.0, "clamped");
+        assert_eq!(t.eval(9.0, 99.0), 11.0, "clamped");
+        let c = Table1::new(vec![0.0, 2.0], vec![0.0, 4.0]).unwrap();
+        assert_eq!(c.eval(0.5), 1.0);
+        assert_eq!(c.eval(3.0), 4.0);
+    }
+
+    #[test]
+    fn bad_files_name_the_line() {
+        let e = Csv::parse("a,b\n1,2\n3,x\n", "f.csv").err().unwrap();
+        assert_eq!(e, "f.csv, line 3: field 2 'x' is not a finite number");
+        let e = Csv::parse("a,b\n1,2\n3\n", "f.csv").err().unwrap();
+        assert!(e.contains("line 3: 1 fields"), "{e}");
+        let c = Csv::parse("# c\na,b\n1,2\n1,3\n", "f.csv").unwrap();
+        assert!(c.increasing(0).unwrap_err().contains("line 4"));
+        assert!(Csv::parse("a,b\nnan,1\n", "f.csv").is_err());
+        assert!(Table1::new(vec![0.0, 0.0], vec![1.0, 2.0]).is_err());
+    }
+}
