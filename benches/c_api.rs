@@ -72,9 +72,7 @@ fn bench(c: &mut Criterion) {
             })
         })
         .collect();
-    let values: Vec<f64> = (0..10)
-        .map(|k| if k % 2 == 0 { 1e-3 } else { 298.15 })
-        .collect();
+    let values: Vec<f64> = (0..10).map(|k| if k % 2 == 0 { 1e-3 } else { 298.15 }).collect();
     c.bench_function("battery fmi2SetReal 10 values", |b| {
         b.iter(|| unsafe { (fmu.api.SetReal)(inst.c, inputs.as_ptr(), 10, values.as_ptr()) })
     });

@@ -3,9 +3,7 @@
 mod common;
 fn main() {
     let fmu = common::load("battery-fmu", "Battery", "Battery");
-    let inst = fmu
-        .instantiate_with("profile", &fmu.guid, None, false)
-        .unwrap();
+    let inst = fmu.instantiate_with("profile", &fmu.guid, None, false).unwrap();
     inst.start();
     inst.set("current", 1e-3);
     let n: usize = std::env::args()
@@ -16,8 +14,5 @@ fn main() {
     for k in 0..n {
         assert_eq!(inst.step(k as f64, 1.0), common::OK);
     }
-    println!(
-        "{:.1} ns per doStep",
-        t0.elapsed().as_nanos() as f64 / n as f64
-    );
+    println!("{:.1} ns per doStep", t0.elapsed().as_nanos() as f64 / n as f64);
 }

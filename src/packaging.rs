@@ -68,15 +68,13 @@ pub fn pack(spec: &FmuSpec, library: &Path, out_dir: &Path) -> Result<PathBuf, S
         .map_err(err)?;
     zip.write_all(&so).map_err(io)?;
     zip.add_directory("documentation/", opts).map_err(err)?;
-    zip.start_file("documentation/index.html", opts)
-        .map_err(err)?;
+    zip.start_file("documentation/index.html", opts).map_err(err)?;
     zip.write_all(html.as_bytes()).map_err(io)?;
     zip.add_directory("resources/", opts).map_err(err)?;
     for (name, source) in spec.resources {
         let src = repository_root().join(source);
         let data = fs::read(&src).map_err(|e| format!("{}: {e}", src.display()))?;
-        zip.start_file(format!("resources/{name}"), opts)
-            .map_err(err)?;
+        zip.start_file(format!("resources/{name}"), opts).map_err(err)?;
         zip.write_all(&data).map_err(io)?;
     }
     zip.finish().map_err(err)?;

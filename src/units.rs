@@ -48,11 +48,7 @@ impl Unit {
 }
 
 const fn du(name: &'static str, factor: f64, offset: f64) -> DisplayUnit {
-    DisplayUnit {
-        name,
-        factor,
-        offset,
-    }
+    DisplayUnit { name, factor, offset }
 }
 
 pub static ONE: Unit = Unit {

@@ -145,11 +145,7 @@ impl<M: 'static> Var<M> {
         get: fn(&M) -> i32,
         set: fn(&mut M, i32),
     ) -> Self {
-        Self::new(
-            name,
-            Access::Enumeration { ty, get, set },
-            Variability::Discrete,
-        )
+        Self::new(name, Access::Enumeration { ty, get, set }, Variability::Discrete)
     }
 
     /// A fixed parameter: set before initialization only; its start value is exact.

@@ -41,10 +41,7 @@ fn run(inst: &Instance, from: f64, to: f64, h: f64) {
 fn exports_exactly_the_standard_functions_and_platform() {
     let f = fmu();
     unsafe {
-        assert_eq!(
-            CStr::from_ptr((f.api.GetVersion)()).to_str().unwrap(),
-            "2.0"
-        );
+        assert_eq!(CStr::from_ptr((f.api.GetVersion)()).to_str().unwrap(), "2.0");
         assert_eq!(
             CStr::from_ptr((f.api.GetTypesPlatform)()).to_str().unwrap(),
             "default"
@@ -81,8 +78,7 @@ fn wrong_state_calls_are_refused_and_leave_the_instance_usable() {
         assert_eq!((api.Terminate)(c), ERROR);
         assert_eq!((api.CancelStep)(c), ERROR);
         assert!(
-            inst.last_error()
-                .contains("not allowed in state 'instantiated'"),
+            inst.last_error().contains("not allowed in state 'instantiated'"),
             "{}",
             inst.last_error()
         );
@@ -109,11 +105,7 @@ fn wrong_state_calls_are_refused_and_leave_the_instance_usable() {
             inst.last_error()
         );
         assert_eq!(inst.set("voltage", 1.0), ERROR, "an output");
-        assert_eq!(
-            inst.set("pack.capacity", 1.0),
-            ERROR,
-            "a calculated parameter"
-        );
+        assert_eq!(inst.set("pack.capacity", 1.0), ERROR, "a calculated parameter");
         let mut st = 0;
         assert_eq!(
             (api.GetStatus)(c, 0, &mut st),
@@ -198,11 +190,7 @@ fn nan_infinite_and_out_of_range_values_are_refused_and_nothing_changes() {
     }
     assert_eq!(inst.get("SOC"), 0.7, "the previous value is kept");
     assert_eq!(inst.set_int("pack.nSeries", 0), ERROR);
-    assert!(
-        inst.last_error().contains("[1, 10000]"),
-        "{}",
-        inst.last_error()
-    );
+    assert!(inst.last_error().contains("[1, 10000]"), "{}", inst.last_error());
     // A refused array call changes none of its values.
     let vrs = [fmu().vr("current"), fmu().vr("ambientTemperature")];
     let vals = [12.0, f64::NAN];
@@ -287,8 +275,7 @@ fn resource_locations_of_every_legal_form() {
             .err()
             .unwrap_or_else(|| panic!("{uri} accepted"));
         assert!(
-            logs.iter()
-                .any(|l| l.message.contains("fmuResourceLocation")),
+            logs.iter().any(|l| l.message.contains("fmuResourceLocation")),
             "{uri}: {logs:?}"
         );
     }
@@ -343,18 +330,10 @@ fn fmu_state_round_trip_reproduces_the_run_bit_for_bit() {
     run(&inst, 0.0, 300.0, 1.0);
     let s = inst.get_state();
     run(&inst, 300.0, 900.0, 1.0);
-    let first: Vec<u64> = inst
-        .get_reals(OUTPUTS)
-        .iter()
-        .map(|v| v.to_bits())
-        .collect();
+    let first: Vec<u64> = inst.get_reals(OUTPUTS).iter().map(|v| v.to_bits()).collect();
     assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, s) }, OK);
     run(&inst, 300.0, 900.0, 1.0);
-    let again: Vec<u64> = inst
-        .get_reals(OUTPUTS)
-        .iter()
-        .map(|v| v.to_bits())
-        .collect();
+    let again: Vec<u64> = inst.get_reals(OUTPUTS).iter().map(|v| v.to_bits()).collect();
     assert_eq!(first, again);
 
     // Serialized, then restored into a fresh instance.
@@ -363,11 +342,7 @@ fn fmu_state_round_trip_reproduces_the_run_bit_for_bit() {
     let s2 = other.deserialize(&bytes).expect("deserialize");
     assert_eq!(unsafe { (other.api().SetFMUstate)(other.c, s2) }, OK);
     run(&other, 300.0, 900.0, 1.0);
-    let third: Vec<u64> = other
-        .get_reals(OUTPUTS)
-        .iter()
-        .map(|v| v.to_bits())
-        .collect();
+    let third: Vec<u64> = other.get_reals(OUTPUTS).iter().map(|v| v.to_bits()).collect();
     assert_eq!(first, third);
 
     // Reusing a state slot, and freeing.
@@ -395,11 +370,7 @@ fn corrupted_serialized_states_are_errors_not_crashes() {
     run(&inst, 0.0, 100.0, 1.0);
     let s = inst.get_state();
     let bytes = inst.serialize(s);
-    let before: Vec<u64> = inst
-        .get_reals(OUTPUTS)
-        .iter()
-        .map(|v| v.to_bits())
-        .collect();
+    let before: Vec<u64> = inst.get_reals(OUTPUTS).iter().map(|v| v.to_bits()).collect();
     for cut in [0, 1, 8, 20, bytes.len() / 2, bytes.len() - 1] {
         assert_eq!(
             inst.deserialize(&bytes[..cut]).err(),
@@ -416,11 +387,7 @@ fn corrupted_serialized_states_are_errors_not_crashes() {
     longer.push(0);
     assert_eq!(inst.deserialize(&longer).err(), Some(ERROR));
     assert!(inst.last_error().contains("fmi2DeSerializeFMUstate"));
-    let after: Vec<u64> = inst
-        .get_reals(OUTPUTS)
-        .iter()
-        .map(|v| v.to_bits())
-        .collect();
+    let after: Vec<u64> = inst.get_reals(OUTPUTS).iter().map(|v| v.to_bits()).collect();
     assert_eq!(before, after, "nothing changed");
     assert_eq!(inst.step(100.0, 1.0), OK);
 }
@@ -444,10 +411,7 @@ fn logger_gets_percent_signs_as_text() {
     let inst = fmu().instantiate("%s%n%d logger");
     let cat = CString::new("log%s%n%x").unwrap();
     let p = cat.as_ptr();
-    assert_eq!(
-        unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) },
-        ERROR
-    );
+    assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) }, ERROR);
     let logs = inst.logs();
     let line = logs.last().unwrap();
     assert_eq!(line.format, "%s");
@@ -456,10 +420,7 @@ fn logger_gets_percent_signs_as_text() {
     // Known categories switch on and off.
     let ev = CString::new("logEvents").unwrap();
     let p = ev.as_ptr();
-    assert_eq!(
-        unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) },
-        OK
-    );
+    assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) }, OK);
     assert_eq!(
         unsafe { (inst.api().SetDebugLogging)(inst.c, 0, 0, std::ptr::null()) },
         OK
@@ -481,10 +442,7 @@ fn empty_battery_ends_the_step_with_discard() {
     };
     assert_eq!(status, DISCARD);
     let at = inst.last_successful_time();
-    assert!(
-        at > t && at < t + 10.0,
-        "{at} within the last step from {t}"
-    );
+    assert!(at > t && at < t + 10.0, "{at} within the last step from {t}");
     let mut terminated: c_int = 0;
     assert_eq!(
         unsafe { (inst.api().GetBooleanStatus)(inst.c, 3, &mut terminated) },
@@ -536,8 +494,7 @@ fn ten_thousand_instances_leak_nothing() {
         .env("GLIBC_TUNABLES", "glibc.malloc.tcache_count=0")
         .output()
         .unwrap();
-    let text =
-        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
+    let text = String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success() && text.contains("1 passed"), "{text}");
 }
 
@@ -590,9 +547,6 @@ fn one_millisecond_and_ten_second_steps_agree_for_a_constant_input() {
         assert_eq!(coarse.step(k as f64 * 10.0, 10.0), OK);
     }
     for (name, a, b) in OUTPUTS.iter().map(|n| (n, fine.get(n), coarse.get(n))) {
-        assert!(
-            (a - b).abs() <= 1e-10 * a.abs().max(1.0),
-            "{name}: {a} vs {b}"
-        );
+        assert!((a - b).abs() <= 1e-10 * a.abs().max(1.0), "{name}: {a} vs {b}");
     }
 }

@@ -13,11 +13,8 @@ fn main() {
     if args.iter().any(|a| a == "--descriptions") {
         for spec in all() {
             let xml = (spec.model_description)().unwrap_or_else(|e| fail(&e));
-            let path = root
-                .join("modelDescription")
-                .join(format!("{}.xml", spec.name));
-            std::fs::write(&path, xml)
-                .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+            let path = root.join("modelDescription").join(format!("{}.xml", spec.name));
+            std::fs::write(&path, xml).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
             println!("wrote {}", path.display());
         }
         return;
@@ -41,9 +38,7 @@ fn main() {
         if !status.success() {
             fail(&format!("building {} failed", spec.package));
         }
-        let lib = target
-            .join("release")
-            .join(format!("lib{}.so", spec.library));
+        let lib = target.join("release").join(format!("lib{}.so", spec.library));
         let fmu = pack(&spec, &lib, &out).unwrap_or_else(|e| fail(&e));
         println!("{}", fmu.display());
     }

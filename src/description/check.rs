@@ -15,9 +15,7 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
             return Err(here("declared twice"));
         }
         if !is_structured_name(v.name) {
-            return Err(here(
-                "not a structured name (identifiers separated by dots)",
-            ));
+            return Err(here("not a structured name (identifiers separated by dots)"));
         }
         if v.description.is_empty() {
             return Err(here("has no description"));
@@ -25,10 +23,7 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
         match (v.causality, v.variability) {
             (Causality::Parameter, Variability::Fixed | Variability::Tunable)
             | (Causality::CalculatedParameter, Variability::Fixed | Variability::Tunable)
-            | (
-                Causality::Input | Causality::Output,
-                Variability::Discrete | Variability::Continuous,
-            )
+            | (Causality::Input | Causality::Output, Variability::Discrete | Variability::Continuous)
             | (Causality::Local, _) => {}
             (c, va) => {
                 return Err(here(&format!(
@@ -79,10 +74,7 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
                 _ => None,
             };
             if let Some(x) = value {
-                if !x.is_finite()
-                    || v.min.is_some_and(|lo| x < lo)
-                    || v.max.is_some_and(|hi| x > hi)
-                {
+                if !x.is_finite() || v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
                     return Err(here(&format!(
                         "start value {x} is outside [{:?}, {:?}]",
                         v.min, v.max

@@ -139,13 +139,12 @@ fn write_document<M: Model>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Result<(
                 .with_attribute(("stopTime", format_real(info.default_stop).as_str()))
                 .with_attribute(("stepSize", format_real(info.default_step).as_str()))
                 .write_empty()?;
-            w.create_element("ModelVariables")
-                .write_inner_content(|w| {
-                    for (v, vr) in vars.iter().zip(&vrs) {
-                        write_variable(w, v, *vr, &model)?;
-                    }
-                    Ok(())
-                })?;
+            w.create_element("ModelVariables").write_inner_content(|w| {
+                for (v, vr) in vars.iter().zip(&vrs) {
+                    write_variable(w, v, *vr, &model)?;
+                }
+                Ok(())
+            })?;
             write_structure(w, vars)?;
             Ok(())
         })?;
@@ -156,54 +155,50 @@ fn write_units<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Result
     let used: Vec<&Unit> = units::ALL
         .iter()
         .copied()
-        .filter(|u| {
-            vars.iter()
-                .any(|v| v.unit.is_some_and(|vu| std::ptr::eq(vu, *u)))
-        })
+        .filter(|u| vars.iter().any(|v| v.unit.is_some_and(|vu| std::ptr::eq(vu, *u))))
         .collect();
     if used.is_empty() {
         return Ok(());
     }
-    w.create_element("UnitDefinitions")
-        .write_inner_content(|w| {
-            for u in used {
-                w.create_element("Unit")
-                    .with_attribute(("name", u.name))
-                    .write_inner_content(|w| {
-                        let b = u.base;
-                        let exps = [
-                            ("kg", b.kg),
-                            ("m", b.m),
-                            ("s", b.s),
-                            ("A", b.a),
-                            ("K", b.k),
-                            ("mol", b.mol),
-                            ("cd", b.cd),
-                            ("rad", b.rad),
-                        ];
-                        let texts: Vec<(&str, String)> = exps
-                            .iter()
-                            .filter(|(_, e)| *e != 0)
-                            .map(|(n, e)| (*n, e.to_string()))
-                            .collect();
-                        w.create_element("BaseUnit")
-                            .with_attributes(texts.iter().map(|(n, e)| (*n, e.as_str())))
-                            .write_empty()?;
-                        for d in u.display {
-                            let mut el = w
-                                .create_element("DisplayUnit")
-                                .with_attribute(("name", d.name))
-                                .with_attribute(("factor", format_real(d.factor).as_str()));
-                            if d.offset != 0.0 {
-                                el = el.with_attribute(("offset", format_real(d.offset).as_str()));
-                            }
-                            el.write_empty()?;
+    w.create_element("UnitDefinitions").write_inner_content(|w| {
+        for u in used {
+            w.create_element("Unit")
+                .with_attribute(("name", u.name))
+                .write_inner_content(|w| {
+                    let b = u.base;
+                    let exps = [
+                        ("kg", b.kg),
+                        ("m", b.m),
+                        ("s", b.s),
+                        ("A", b.a),
+                        ("K", b.k),
+                        ("mol", b.mol),
+                        ("cd", b.cd),
+                        ("rad", b.rad),
+                    ];
+                    let texts: Vec<(&str, String)> = exps
+                        .iter()
+                        .filter(|(_, e)| *e != 0)
+                        .map(|(n, e)| (*n, e.to_string()))
+                        .collect();
+                    w.create_element("BaseUnit")
+                        .with_attributes(texts.iter().map(|(n, e)| (*n, e.as_str())))
+                        .write_empty()?;
+                    for d in u.display {
+                        let mut el = w
+                            .create_element("DisplayUnit")
+                            .with_attribute(("name", d.name))
+                            .with_attribute(("factor", format_real(d.factor).as_str()));
+                        if d.offset != 0.0 {
+                            el = el.with_attribute(("offset", format_real(d.offset).as_str()));
                         }
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
+                        el.write_empty()?;
+                    }
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 
@@ -212,37 +207,31 @@ fn write_types<M: Model>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     if types.is_empty() {
         return Ok(());
     }
-    w.create_element("TypeDefinitions")
-        .write_inner_content(|w| {
-            for t in types {
-                w.create_element("SimpleType")
-                    .with_attribute(("name", t.name))
-                    .with_attribute(("description", t.description))
-                    .write_inner_content(|w| {
-                        w.create_element("Enumeration").write_inner_content(|w| {
-                            for (value, name, desc) in t.items {
-                                w.create_element("Item")
-                                    .with_attribute(("name", *name))
-                                    .with_attribute(("value", value.to_string().as_str()))
-                                    .with_attribute(("description", *desc))
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
+    w.create_element("TypeDefinitions").write_inner_content(|w| {
+        for t in types {
+            w.create_element("SimpleType")
+                .with_attribute(("name", t.name))
+                .with_attribute(("description", t.description))
+                .write_inner_content(|w| {
+                    w.create_element("Enumeration").write_inner_content(|w| {
+                        for (value, name, desc) in t.items {
+                            w.create_element("Item")
+                                .with_attribute(("name", *name))
+                                .with_attribute(("value", value.to_string().as_str()))
+                                .with_attribute(("description", *desc))
+                                .write_empty()?;
+                        }
                         Ok(())
                     })?;
-            }
-            Ok(())
-        })?;
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 
-fn write_variable<M: Model>(
-    w: &mut Writer<Vec<u8>>,
-    v: &Var<M>,
-    vr: u32,
-    model: &M,
-) -> io::Result<()> {
+fn write_variable<M: Model>(w: &mut Writer<Vec<u8>>, v: &Var<M>, vr: u32, model: &M) -> io::Result<()> {
     let mut el = w
         .create_element("ScalarVariable")
         .with_attribute(("name", v.name))
@@ -305,59 +294,57 @@ fn write_variable<M: Model>(
 
 fn write_structure<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Result<()> {
     let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
-    w.create_element("ModelStructure")
-        .write_inner_content(|w| {
-            let outputs: Vec<(usize, &Var<M>)> = vars
-                .iter()
-                .enumerate()
-                .filter(|(_, v)| v.causality == Causality::Output)
-                .collect();
-            if !outputs.is_empty() {
-                w.create_element("Outputs").write_inner_content(|w| {
-                    for (i, v) in &outputs {
-                        let deps: Vec<String> = v
-                            .depends_on
-                            .iter()
-                            .filter_map(|d| index_of(d))
-                            .map(|i| i.to_string())
-                            .collect();
-                        let kinds = vec!["dependent"; deps.len()].join(" ");
-                        let mut el = w
-                            .create_element("Unknown")
-                            .with_attribute(("index", (i + 1).to_string().as_str()))
-                            .with_attribute(("dependencies", deps.join(" ").as_str()));
-                        if !deps.is_empty() {
-                            el = el.with_attribute(("dependenciesKind", kinds.as_str()));
-                        }
-                        el.write_empty()?;
+    w.create_element("ModelStructure").write_inner_content(|w| {
+        let outputs: Vec<(usize, &Var<M>)> = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output)
+            .collect();
+        if !outputs.is_empty() {
+            w.create_element("Outputs").write_inner_content(|w| {
+                for (i, v) in &outputs {
+                    let deps: Vec<String> = v
+                        .depends_on
+                        .iter()
+                        .filter_map(|d| index_of(d))
+                        .map(|i| i.to_string())
+                        .collect();
+                    let kinds = vec!["dependent"; deps.len()].join(" ");
+                    let mut el = w
+                        .create_element("Unknown")
+                        .with_attribute(("index", (i + 1).to_string().as_str()))
+                        .with_attribute(("dependencies", deps.join(" ").as_str()));
+                    if !deps.is_empty() {
+                        el = el.with_attribute(("dependenciesKind", kinds.as_str()));
                     }
-                    Ok(())
-                })?;
-            }
-            // FMI 2.0, 2.2.8: outputs with initial approx/calculated and all calculated parameters.
-            // No dependency list: each may depend on every parameter and input, which is the truth.
-            let initial: Vec<usize> = vars
-                .iter()
-                .enumerate()
-                .filter(|(_, v)| {
-                    v.causality == Causality::CalculatedParameter
-                        || (v.causality == Causality::Output
-                            && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
-                })
-                .map(|(i, _)| i + 1)
-                .collect();
-            if !initial.is_empty() {
-                w.create_element("InitialUnknowns")
-                    .write_inner_content(|w| {
-                        for i in &initial {
-                            w.create_element("Unknown")
-                                .with_attribute(("index", i.to_string().as_str()))
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
+                    el.write_empty()?;
+                }
+                Ok(())
+            })?;
+        }
+        // FMI 2.0, 2.2.8: outputs with initial approx/calculated and all calculated parameters.
+        // No dependency list: each may depend on every parameter and input, which is the truth.
+        let initial: Vec<usize> = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                v.causality == Causality::CalculatedParameter
+                    || (v.causality == Causality::Output
+                        && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
+            })
+            .map(|(i, _)| i + 1)
+            .collect();
+        if !initial.is_empty() {
+            w.create_element("InitialUnknowns").write_inner_content(|w| {
+                for i in &initial {
+                    w.create_element("Unknown")
+                        .with_attribute(("index", i.to_string().as_str()))
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }

@@ -50,10 +50,8 @@ pub unsafe fn with_instance<M: Model>(
         );
     }
     if !inst.state.is_in(mask) {
-        inst.logger.error(&format!(
-            "{func} is not allowed in state '{}'",
-            inst.state.name()
-        ));
+        inst.logger
+            .error(&format!("{func} is not allowed in state '{}'", inst.state.name()));
         return Status::Error;
     }
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
@@ -99,9 +97,8 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 }
 
 fn null_array<M: Model>(inst: &Instance<M>, func: &str) -> Status {
-    inst.logger.error(&format!(
-        "{func}: a NULL array was passed with a non-zero length"
-    ));
+    inst.logger
+        .error(&format!("{func}: a NULL array was passed with a non-zero length"));
     Status::Error
 }
 
@@ -419,7 +416,10 @@ pub unsafe fn set_string<M: Model>(
                     match c_str(*p) {
                         Some(s) => texts.push(s),
                         None => {
-                            inst.logger.error(&format!("fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8", vr[k]));
+                            inst.logger.error(&format!(
+                                "fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8",
+                                vr[k]
+                            ));
                             return Status::Error;
                         }
                     }
@@ -452,7 +452,9 @@ fn owned<M: Model>(inst: &Instance<M>, s: fmi2FMUstate, func: &str) -> Option<*m
     if inst.owns(p) {
         Some(p)
     } else {
-        inst.logger.error(&format!("{func}: {s:p} is not an FMU state of this instance (NULL, freed, or another instance's)"));
+        inst.logger.error(&format!(
+            "{func}: {s:p} is not an FMU state of this instance (NULL, freed, or another instance's)"
+        ));
         None
     }
 }
@@ -524,8 +526,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
                 Status::Ok
             }
             Err(e) => {
-                inst.logger
-                    .error(&format!("fmi2SerializedFMUstateSize: {e}"));
+                inst.logger.error(&format!("fmi2SerializedFMUstateSize: {e}"));
                 Status::Error
             }
         }
@@ -643,8 +644,7 @@ pub unsafe fn get_status_kind<M: Model, T>(
 /// See `with_instance`.
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, func: &str, why: &str) -> Status {
     with_instance::<M>(c, func, state::ANY_BUT_FATAL, |inst| {
-        inst.logger
-            .error(&format!("{func} is not supported: {why}"));
+        inst.logger.error(&format!("{func} is not supported: {why}"));
         Status::Error
     })
 }
@@ -795,10 +795,7 @@ macro_rules! export_fmi2 {
                 a::set_string::<M>(c, vr, n, v)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status {
                 a::get_fmu_state::<M>(c, s)
             }
             #[no_mangle]
@@ -806,10 +803,7 @@ macro_rules! export_fmi2 {
                 a::set_fmu_state::<M>(c, s)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status {
                 a::free_fmu_state::<M>(c, s)
             }
             #[no_mangle]

@@ -32,8 +32,7 @@ impl Env for ModelEnv<'_> {
         );
     }
     fn warning(&self, message: &str) {
-        self.logger
-            .warning(&format!("t = {} s: {message}", self.time));
+        self.logger.warning(&format!("t = {} s: {message}", self.time));
     }
 }
 
@@ -73,12 +72,7 @@ fn state_is(inst_state: FmiState, states: &[FmiState]) -> bool {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(
-        logger: Logger,
-        logging_on: bool,
-        resource_dir: Option<PathBuf>,
-        guid: String,
-    ) -> Self {
+    pub fn new(logger: Logger, logging_on: bool, resource_dir: Option<PathBuf>, guid: String) -> Self {
         let mut index: [Vec<usize>; 4] = Default::default();
         for (i, v) in M::variables().iter().enumerate() {
             index[v.base_type() as usize].push(i);
@@ -118,20 +112,15 @@ impl<M: Model> Instance<M> {
 
     // ---- set-up and initialization -------------------------------------------------------
 
-    pub fn setup_experiment(
-        &mut self,
-        tolerance: Option<f64>,
-        start: f64,
-        stop: Option<f64>,
-    ) -> Status {
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
         if !start.is_finite() {
-            return self.fail(format!(
-                "fmi2SetupExperiment: startTime {start} is not finite"
-            ));
+            return self.fail(format!("fmi2SetupExperiment: startTime {start} is not finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.fail(format!("fmi2SetupExperiment: stopTime {stop} is not a finite time after startTime {start}"));
+                return self.fail(format!(
+                    "fmi2SetupExperiment: stopTime {stop} is not a finite time after startTime {start}"
+                ));
             }
         }
         if let Some(tol) = tolerance {
@@ -209,14 +198,10 @@ impl<M: Model> Instance<M> {
         use FmiState::*;
         let ok = match (v.causality, v.variability) {
             (_, Variability::Constant) => false,
-            (Causality::Input, _) => state_is(
-                self.state,
-                &[Instantiated, InitializationMode, StepComplete],
-            ),
-            (Causality::Parameter, Variability::Tunable) => state_is(
-                self.state,
-                &[Instantiated, InitializationMode, StepComplete],
-            ),
+            (Causality::Input, _) => state_is(self.state, &[Instantiated, InitializationMode, StepComplete]),
+            (Causality::Parameter, Variability::Tunable) => {
+                state_is(self.state, &[Instantiated, InitializationMode, StepComplete])
+            }
             (Causality::Parameter, _) => state_is(self.state, &[Instantiated, InitializationMode]),
             _ => false,
         };
@@ -321,8 +306,7 @@ impl<M: Model> Instance<M> {
                 Ok(Var {
                     access: Access::String { get, .. },
                     ..
-                }) => fresh
-                    .push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default()),
+                }) => fresh.push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default()),
                 Ok(_) => unreachable!("the String index holds only String variables"),
                 Err(e) => return self.fail(e),
             }
@@ -451,9 +435,7 @@ impl<M: Model> Instance<M> {
         let end = t + h;
         if let Some(stop) = self.stop_time {
             if end > stop + 1e-9 * stop.abs().max(1.0) {
-                return self.fail(format!(
-                    "fmi2DoStep: the step to {end} goes past stopTime {stop}"
-                ));
+                return self.fail(format!("fmi2DoStep: the step to {end} goes past stopTime {stop}"));
             }
         }
         let max = self.model.max_internal_step();
@@ -531,9 +513,7 @@ impl<M: Model> Instance<M> {
     /// A safety net under every model: a NaN or an infinity never reaches the host as an output.
     fn first_non_finite_output(&self) -> Option<(&'static str, f64)> {
         M::variables().iter().find_map(|v| match v.access {
-            Access::Real { get, .. }
-                if v.causality == Causality::Output && !get(&self.model).is_finite() =>
-            {
+            Access::Real { get, .. } if v.causality == Causality::Output && !get(&self.model).is_finite() => {
                 Some((v.name, get(&self.model)))
             }
             _ => None,

@@ -89,16 +89,9 @@ pub const SET_VALUES: u16 = bits(&[Instantiated, InitializationMode, StepComplet
 pub const FMU_STATE: u16 = RESET;
 pub const DIRECTIONAL_DERIVATIVE: u16 = GET_VALUES;
 pub const SET_INPUT_DERIVATIVES: u16 = bits(&[Instantiated, InitializationMode, StepComplete]);
-pub const GET_OUTPUT_DERIVATIVES: u16 =
-    bits(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+pub const GET_OUTPUT_DERIVATIVES: u16 = bits(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
 pub const DO_STEP: u16 = bits(&[StepComplete]);
 pub const CANCEL_STEP: u16 = bits(&[StepInProgress]);
-pub const GET_STATUS: u16 = bits(&[
-    StepComplete,
-    StepInProgress,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-]);
+pub const GET_STATUS: u16 = bits(&[StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated]);
 /// Model Exchange functions: never legal on a co-simulation instance, but refused with a reason.
 pub const MODEL_EXCHANGE_ONLY: u16 = ANY_BUT_FATAL;

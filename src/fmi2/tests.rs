@@ -65,9 +65,7 @@ impl Model for Probe {
                 .tunable()
                 .describe("behaviour of the next step"),
             real!(Probe, "u", u).input().describe("input"),
-            real!(Probe, "y", y)
-                .output()
-                .describe("integral of gain * u"),
+            real!(Probe, "y", y).output().describe("integral of gain * u"),
         ];
         V
     }
@@ -122,14 +120,7 @@ impl Host {
                     *const c_char,
                     *const c_char,
                 ),
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    *const c_char,
-                    c_int,
-                    *const c_char,
-                    *const c_char,
-                    ...
-                ),
+                unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...),
             >(record)
         });
         let f = fmi2CallbackFunctions {
@@ -228,11 +219,7 @@ fn a_failed_step_keeps_the_last_good_state() {
     assert_eq!(h.step(1.0, 1.0), Status::Error);
     assert_eq!(h.y(), 2.0, "the state before the failed step");
     assert!(h.lines().last().unwrap().2.contains("probe asked to fail"));
-    assert_eq!(
-        h.step(1.0, 1.0),
-        Status::Error,
-        "error state: no more steps"
-    );
+    assert_eq!(h.step(1.0, 1.0), Status::Error, "error state: no more steps");
     assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
 }
 
@@ -242,11 +229,7 @@ fn tunable_parameters_change_between_steps_and_enumerations_are_checked() {
     h.start();
     assert_eq!(h.set_real(1, 1.0), Status::Ok);
     assert_eq!(h.step(0.0, 1.0), Status::Ok);
-    assert_eq!(
-        h.set_real(0, 5.0),
-        Status::Ok,
-        "tunable after initialization"
-    );
+    assert_eq!(h.set_real(0, 5.0), Status::Ok, "tunable after initialization");
     assert_eq!(h.step(1.0, 1.0), Status::Ok);
     assert_eq!(h.y(), 7.0);
     assert_eq!(h.set_int(0, 4), Status::Error);
@@ -265,11 +248,7 @@ fn logging_follows_logging_on_and_categories_but_errors_always_arrive() {
     quiet.start();
     assert!(quiet.lines().is_empty());
     assert_eq!(quiet.set_real(0, 11.0), Status::Error);
-    assert_eq!(
-        quiet.lines().len(),
-        1,
-        "the error is logged with logging off"
-    );
+    assert_eq!(quiet.lines().len(), 1, "the error is logged with logging off");
 
     let chatty = Host::new(true);
     chatty.start();

@@ -11,9 +11,7 @@ pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
         .split_once(':')
         .ok_or_else(|| format!("'{uri}' is not a URI (no scheme)"))?;
     if !scheme.eq_ignore_ascii_case("file") {
-        return Err(format!(
-            "'{uri}': only file: URIs can be read, not '{scheme}:'"
-        ));
+        return Err(format!("'{uri}': only file: URIs can be read, not '{scheme}:'"));
     }
     let rest = rest.split(['?', '#']).next().unwrap_or("");
     let path = if let Some(after) = rest.strip_prefix("//") {
@@ -44,9 +42,7 @@ fn percent_decode(s: &str) -> Result<Vec<u8>, String> {
     let mut i = 0;
     while i < b.len() {
         if b[i] == b'%' {
-            let hex = b
-                .get(i + 1..i + 3)
-                .and_then(|h| std::str::from_utf8(h).ok());
+            let hex = b.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
             let byte = hex
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
                 .ok_or_else(|| format!("bad percent-encoding at character {i}"))?;
@@ -75,11 +71,7 @@ mod tests {
             "file://localhost/tmp/a%20b/res",
             "FILE:///tmp/a%20b/res",
         ] {
-            assert_eq!(
-                file_uri_to_path(u).unwrap(),
-                PathBuf::from("/tmp/a b/res"),
-                "{u}"
-            );
+            assert_eq!(file_uri_to_path(u).unwrap(), PathBuf::from("/tmp/a b/res"), "{u}");
         }
         assert_eq!(
             file_uri_to_path("file:///tmp/r/").unwrap(),

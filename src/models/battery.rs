@@ -117,11 +117,7 @@ impl BatteryFmu {
     fn reset_states(&mut self) {
         self.x = (1.0 - self.soc0) * self.cell.q;
         self.x_empty = self.cell.charge_at_ocv(self.e_cutoff).unwrap_or(0.0);
-        self.temperature = if self.thermal_on {
-            self.t0
-        } else {
-            self.ambient
-        };
+        self.temperature = if self.thermal_on { self.t0 } else { self.ambient };
         self.charge_drawn = 0.0;
         self.energy_chemical = 0.0;
         self.energy_terminal = 0.0;
@@ -379,16 +375,9 @@ mod tests {
             }
         };
         b.update_outputs();
-        assert!(
-            b.empty && (b.ocv - 96.0 * 2.5).abs() < 1e-6,
-            "E = {}",
-            b.ocv
-        );
+        assert!(b.empty && (b.ocv - 96.0 * 2.5).abs() < 1e-6, "E = {}", b.ocv);
         let expected = (b.x_empty - 0.1 * b.cell.q) / 10.0;
-        assert!(
-            (at - expected).abs() < 1e-9 * expected,
-            "{at} vs {expected}"
-        );
+        assert!((at - expected).abs() < 1e-9 * expected, "{at} vs {expected}");
     }
 
     #[test]

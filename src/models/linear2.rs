@@ -7,10 +7,7 @@ pub type M2 = [[f64; 2]; 2];
 pub type V2 = [f64; 2];
 
 pub fn mul(a: &M2, x: &V2) -> V2 {
-    [
-        a[0][0] * x[0] + a[0][1] * x[1],
-        a[1][0] * x[0] + a[1][1] * x[1],
-    ]
+    [a[0][0] * x[0] + a[0][1] * x[1], a[1][0] * x[0] + a[1][1] * x[1]]
 }
 
 /// e^{At}.
@@ -94,10 +91,10 @@ mod tests {
     #[test]
     fn matches_numerical_integration_in_all_three_cases() {
         let cases: [M2; 4] = [
-            [[-500.0, 5e4], [-1.0, 0.0]], // real distinct (d = 112 1/s: both forms below)
-            [[-500.0, 7e4], [-1.0, 0.0]], // complex, fast
+            [[-500.0, 5e4], [-1.0, 0.0]],  // real distinct (d = 112 1/s: both forms below)
+            [[-500.0, 7e4], [-1.0, 0.0]],  // complex, fast
             [[-40.0, -400.0], [1.0, 0.0]], // repeated: (s+20)^2
-            [[-2.0, 50.0], [-3.0, -1.0]], // complex
+            [[-2.0, 50.0], [-3.0, -1.0]],  // complex
         ];
         for a in cases {
             let b = [3.0, -1.0];

@@ -83,10 +83,7 @@ fn check_axis(a: &[f64], name: &str) -> Result<(), String> {
         return Err(format!("axis {name} is empty"));
     }
     if let Some(k) = a.iter().position(|v| !v.is_finite()) {
-        return Err(format!(
-            "axis {name} value {} is not a finite number",
-            k + 1
-        ));
+        return Err(format!("axis {name} value {} is not a finite number", k + 1));
     }
     if let Some(k) = a.windows(2).position(|w| w[1] <= w[0]) {
         return Err(format!(
@@ -111,8 +108,7 @@ pub struct Csv {
 impl Csv {
     pub fn read(path: &Path) -> Result<Csv, String> {
         let shown = path.display().to_string();
-        let text =
-            std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot be read: {e}"))?;
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot be read: {e}"))?;
         Self::parse(&text, &shown)
     }
 

@@ -25,16 +25,10 @@ impl ThermalNode {
 
     pub fn check(&self) -> Result<(), String> {
         if !(self.r_th > 0.0 && self.r_th.is_finite()) {
-            return Err(format!(
-                "thermal resistance {} K/W must be positive",
-                self.r_th
-            ));
+            return Err(format!("thermal resistance {} K/W must be positive", self.r_th));
         }
         if !(self.tau > 0.0 && self.tau.is_finite()) {
-            return Err(format!(
-                "thermal time constant {} s must be positive",
-                self.tau
-            ));
+            return Err(format!("thermal time constant {} s must be positive", self.tau));
         }
         Ok(())
     }

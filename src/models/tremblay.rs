@@ -213,11 +213,7 @@ mod tests {
         for cut in [0.0, 2.5, 3.6] {
             let x = c.charge_at_ocv(cut).unwrap();
             assert!(x < c.q && x > 0.5 * c.q);
-            assert!(
-                c.ocv(x) > cut && c.ocv(x) - cut < 1e-9,
-                "{cut}: {}",
-                c.ocv(x)
-            );
+            assert!(c.ocv(x) > cut && c.ocv(x) - cut < 1e-9, "{cut}: {}", c.ocv(x));
         }
         assert!(c.charge_at_ocv(5.0).is_none());
     }

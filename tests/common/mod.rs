@@ -17,14 +17,8 @@ pub const FATAL: c_int = 4;
 /// The logger as the FMU calls it: variadic in C. Rust cannot define a variadic function on
 /// stable, so the sink takes the one variadic argument our FMUs always pass (format "%s", then
 /// the message) as a sixth pointer argument, which is the same registers on x86-64 System V.
-type Logger = unsafe extern "C" fn(
-    *mut c_void,
-    *const c_char,
-    c_int,
-    *const c_char,
-    *const c_char,
-    *const c_char,
-);
+type Logger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
 
 #[repr(C)]
 pub struct Callbacks {
@@ -67,11 +61,7 @@ unsafe extern "C" fn sink_logger(
     };
     let format = s(format);
     // Only "%s" is ever expected; anything else would mean the FMU passed a message as a format.
-    let message = if format == "%s" {
-        s(arg)
-    } else {
-        format.clone()
-    };
+    let message = if format == "%s" { s(arg) } else { format.clone() };
     sink.lines.lock().unwrap().push(LogLine {
         status,
         category: s(category),
@@ -180,8 +170,7 @@ pub fn load(package: &str, library: &str, model: &str) -> &'static Fmu {
     let cpath = CString::new(path.to_str().unwrap()).unwrap();
     let lib = unsafe { libc::dlopen(cpath.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
     assert!(!lib.is_null(), "dlopen {}", path.display());
-    let xml = std::fs::read_to_string(root().join("modelDescription").join(format!("{model}.xml")))
-        .unwrap();
+    let xml = std::fs::read_to_string(root().join("modelDescription").join(format!("{model}.xml"))).unwrap();
     let guid = xml
         .split("guid=\"")
         .nth(1)
@@ -337,19 +326,13 @@ impl Instance {
     pub fn get_int(&self, name: &str) -> c_int {
         let vr = self.fmu.vr(name);
         let mut v = 0;
-        assert_eq!(
-            unsafe { (self.api().GetInteger)(self.c, &vr, 1, &mut v) },
-            OK
-        );
+        assert_eq!(unsafe { (self.api().GetInteger)(self.c, &vr, 1, &mut v) }, OK);
         v
     }
     pub fn get_bool(&self, name: &str) -> bool {
         let vr = self.fmu.vr(name);
         let mut v = 0;
-        assert_eq!(
-            unsafe { (self.api().GetBoolean)(self.c, &vr, 1, &mut v) },
-            OK
-        );
+        assert_eq!(unsafe { (self.api().GetBoolean)(self.c, &vr, 1, &mut v) }, OK);
         v != 0
     }
     pub fn set_bool(&self, name: &str, v: bool) -> c_int {
@@ -360,10 +343,7 @@ impl Instance {
     pub fn get_string(&self, name: &str) -> String {
         let vr = self.fmu.vr(name);
         let mut p: *const c_char = std::ptr::null();
-        assert_eq!(
-            unsafe { (self.api().GetString)(self.c, &vr, 1, &mut p) },
-            OK
-        );
+        assert_eq!(unsafe { (self.api().GetString)(self.c, &vr, 1, &mut p) }, OK);
         unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string()
     }
     pub fn set_string(&self, name: &str, v: &str) -> c_int {
@@ -392,9 +372,8 @@ impl Instance {
     }
     pub fn deserialize(&self, bytes: &[u8]) -> Result<*mut c_void, c_int> {
         let mut s: *mut c_void = std::ptr::null_mut();
-        let st = unsafe {
-            (self.api().DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s)
-        };
+        let st =
+            unsafe { (self.api().DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
         if st == OK {
             Ok(s)
         } else {
