@@ -3,6 +3,7 @@
 
 pub mod battery;
 pub mod linear2;
+pub mod pm_motor;
 pub mod table;
 pub mod thermal;
 pub mod tremblay;

@@ -1,0 +1,502 @@
+//! The analytic permanent-magnet motor of thesis section 2.3 in its mono-phase equivalent
+//! (equations 2.3.1 to 2.3.9) with the current controller of section 2.4.
+//!
+//! Armature: L_a di1/dt = V - R_a(T) i1 - K_m w, R_a(T) = R_a0 (1 + alpha (T - T_ref)).
+//! Iron branch: L_f di2/dt = K_m w - R_f i2. Its time constant L_f/R_f is below a nanosecond,
+//! so over any step this code takes its exact exponential is e^(-10^6): i2 = K_m w / R_f exactly.
+//! Torque: T = K_m (i1 - i2) - T_loss(w), T_loss = sign(w) (T_0 + T_2 w^2).
+//! Thermal node: tau dT/dt + T - T_amb = R_th (R_a i1^2 + R_f i2^2 + w T_loss).
+
+use super::linear2::{self, GAUSS5, M2};
+use super::thermal::ThermalNode;
+use serde::{Deserialize, Serialize};
+
+/// One motor's parameters in the mono-phase equivalent, SI units.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MotorData {
+    /// Back-EMF and torque constant, V s/rad = N m/A.
+    pub k_m: f64,
+    /// Armature resistance at `theta_ref`, ohm.
+    pub r_a0: f64,
+    /// Armature inductance, H.
+    pub l_a: f64,
+    /// Iron-loss equivalent resistance and inductance, ohm and H.
+    pub r_f: f64,
+    pub l_f: f64,
+    /// Dry-friction torque, N m.
+    pub t0: f64,
+    /// Windage coefficient, N m s^2.
+    pub t2: f64,
+    pub thermal: ThermalNode,
+    /// Peak current of the mono-phase equivalent, A.
+    pub i_peak: f64,
+    /// Rotor inertia, kg m^2.
+    pub j: f64,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Maximum speed, rad/s.
+    pub omega_max: f64,
+}
+
+/// Copper temperature coefficient (thesis: 0.00392 1/degC for these motors) and the reference
+/// temperature of the datasheet resistance.
+pub const ALPHA_COPPER: f64 = 0.00392;
+pub const THETA_REF: f64 = 273.15 + 20.0;
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// The mono-phase equivalent of a datasheet (thesis Table 2.6.1). The identification, checked
+/// against the thesis' characterization points (see the FMU documentation): K_m is half the
+/// datasheet torque constant, the datasheet's P_w is the windage loss at maximum speed
+/// (T_2 = P_w / w_max^3), T_0 = 0.1 N m is assumed, and the peak current is the one that gives the
+/// datasheet's maximum torque (T_max / K_m, which equals sqrt(3)/2 I_p within 0.1 % for the -100).
+#[allow(clippy::too_many_arguments)]
+pub const fn from_datasheet(
+    k_t: f64,
+    r_s: f64,
+    l_s: f64,
+    r_i: f64,
+    l_i: f64,
+    p_w: f64,
+    tau_th: f64,
+    r_th: f64,
+    t_max: f64,
+    j: f64,
+    mass: f64,
+    rpm_max: f64,
+) -> MotorData {
+    let k_m = k_t / 2.0;
+    let w_max = rpm_max * RPM;
+    MotorData {
+        k_m,
+        r_a0: r_s,
+        l_a: l_s,
+        r_f: r_i,
+        l_f: l_i,
+        t0: 0.1,
+        t2: p_w / (w_max * w_max * w_max),
+        thermal: ThermalNode { r_th, tau: tau_th },
+        i_peak: t_max / k_m,
+        j,
+        mass,
+        omega_max: w_max,
+    }
+}
+
+pub const TMK0175_050: MotorData =
+    from_datasheet(3.86, 1.08, 7.62e-3, 1750.0, 7.62e-6, 1660.0, 100.0, 0.0643, 80.0, 7.8e-3, 15.0, 5170.0);
+pub const TMK0175_100: MotorData =
+    from_datasheet(4.04, 0.483, 4.15e-3, 972.0, 0.415e-6, 2910.0, 82.0, 0.0352, 164.0, 1.4e-2, 24.0, 4960.0);
+
+/// The temperature controller (thesis Figure 2.4.2): 1 below T_max - dT, 0 above T_max,
+/// linear between.
+pub fn derating(theta: f64, theta_max: f64, delta: f64) -> f64 {
+    if theta >= theta_max {
+        0.0
+    } else if theta <= theta_max - delta {
+        1.0
+    } else {
+        (theta_max - theta) / delta
+    }
+}
+
+/// Current-controller gains: PI on the torque-producing current with its zero on the armature
+/// pole at the reference temperature (Ki / Kp = R_a0 / L_a), so the closed loop is first order
+/// with the bandwidth asked for; the loop is integrated exactly, so any internal step is stable.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PiGains {
+    pub kp: f64,
+    pub ki: f64,
+}
+
+impl PiGains {
+    pub fn for_bandwidth(m: &MotorData, hz: f64) -> PiGains {
+        let kp = m.l_a * 2.0 * std::f64::consts::PI * hz;
+        PiGains { kp, ki: kp * m.r_a0 / m.l_a }
+    }
+}
+
+/// A steady operating point (all derivatives zero) at a given temperature.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Steady {
+    pub torque: f64,
+    pub omega: f64,
+    pub i1: f64,
+    pub i2: f64,
+    pub voltage: f64,
+    pub p_copper: f64,
+    pub p_iron: f64,
+    pub p_mech_loss: f64,
+    pub p_elec: f64,
+    pub p_mech: f64,
+    pub theta: f64,
+}
+
+impl Steady {
+    pub fn losses(&self) -> f64 {
+        self.p_copper + self.p_iron + self.p_mech_loss
+    }
+    /// Mechanical over electric power when driving, electric over mechanical when braking.
+    pub fn efficiency(&self) -> f64 {
+        efficiency(self.p_elec, self.p_mech)
+    }
+}
+
+pub fn efficiency(p_elec: f64, p_mech: f64) -> f64 {
+    if p_mech > 0.0 && p_elec > 0.0 {
+        p_mech / p_elec
+    } else if p_mech < 0.0 && p_elec < 0.0 {
+        p_elec / p_mech
+    } else {
+        0.0
+    }
+}
+
+impl MotorData {
+    pub fn r_a(&self, theta: f64) -> f64 {
+        self.r_a0 * (1.0 + ALPHA_COPPER * (theta - THETA_REF))
+    }
+    pub fn loss_torque(&self, w: f64) -> f64 {
+        if w == 0.0 {
+            0.0
+        } else {
+            w.signum() * (self.t0 + self.t2 * w * w)
+        }
+    }
+    pub fn iron_current(&self, w: f64) -> f64 {
+        self.k_m * w / self.r_f
+    }
+
+    /// The steady point that delivers shaft torque `torque` at speed `w` with the copper at `theta`.
+    pub fn steady_at(&self, torque: f64, w: f64, theta: f64) -> Steady {
+        let t_loss = self.loss_torque(w);
+        let i2 = self.iron_current(w);
+        let i1 = (torque + t_loss) / self.k_m + i2;
+        let r = self.r_a(theta);
+        let voltage = r * i1 + self.k_m * w;
+        Steady {
+            torque,
+            omega: w,
+            i1,
+            i2,
+            voltage,
+            p_copper: r * i1 * i1,
+            p_iron: self.r_f * i2 * i2,
+            p_mech_loss: w * t_loss,
+            p_elec: voltage * i1,
+            p_mech: torque * w,
+            theta,
+        }
+    }
+
+    /// The thermal steady state of a point: the copper loss rises linearly with temperature, so
+    /// the fixed point has a closed form. None if the losses outgrow the cooling (runaway).
+    pub fn steady(&self, torque: f64, w: f64, ambient: f64) -> Option<Steady> {
+        let cold = self.steady_at(torque, w, THETA_REF);
+        let i1sq = cold.i1 * cold.i1;
+        let rth = self.thermal.r_th;
+        let gain = rth * self.r_a0 * ALPHA_COPPER * i1sq;
+        if gain >= 1.0 {
+            return None;
+        }
+        let theta = (ambient + rth * (self.r_a0 * i1sq * (1.0 - ALPHA_COPPER * THETA_REF) + cold.p_iron + cold.p_mech_loss))
+            / (1.0 - gain);
+        Some(self.steady_at(torque, w, theta))
+    }
+
+    /// The largest steady shaft torque (driving, `sign` = 1, or braking, -1) at speed w, with the
+    /// current and temperature controllers and the DC-bus voltage as limits: the motor's
+    /// steady-state envelope, Figure 2.3.4a.
+    pub fn steady_limit(&self, w: f64, sign: f64, ambient: f64, v_dc: f64, theta_max: f64, delta: f64) -> Steady {
+        let ok = |i3: f64| -> Option<Steady> {
+            let torque = self.k_m * i3 - self.loss_torque(w);
+            let s = self.steady(torque, w, ambient)?;
+            let limit = self.i_peak * derating(s.theta, theta_max, delta);
+            (i3.abs() <= limit + 1e-12 && s.voltage.abs() <= v_dc).then_some(s)
+        };
+        let (mut lo, mut hi) = (0.0, self.i_peak);
+        let fallback = self.steady_at(-self.loss_torque(w), w, ambient);
+        let mut best = match ok(0.0) {
+            Some(s) => s,
+            None => return fallback,
+        };
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            match ok(sign * mid) {
+                Some(s) => {
+                    best = s;
+                    lo = mid
+                }
+                None => hi = mid,
+            }
+        }
+        best
+    }
+}
+
+/// The electrical states of the armature and its current controller.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Armature {
+    /// Armature current i1, A.
+    pub i1: f64,
+    /// Integral of the current error, A s.
+    pub z: f64,
+}
+
+/// What is held over a step.
+#[derive(Clone, Copy, Debug)]
+pub struct Held {
+    pub omega: f64,
+    pub v_dc: f64,
+    /// Reference of the torque-producing current i3 = i1 - i2, already limited.
+    pub i_ref: f64,
+    pub theta: f64,
+}
+
+/// Energies over a step, J.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Energies {
+    pub electric: f64,
+    pub copper: f64,
+    pub iron: f64,
+    pub mech_loss: f64,
+    pub mechanical: f64,
+}
+
+impl Energies {
+    pub fn add(&mut self, o: &Energies) {
+        self.electric += o.electric;
+        self.copper += o.copper;
+        self.iron += o.iron;
+        self.mech_loss += o.mech_loss;
+        self.mechanical += o.mechanical;
+    }
+    pub fn losses(&self) -> f64 {
+        self.copper + self.iron + self.mech_loss
+    }
+}
+
+/// The loop in one of its two regimes over a piece of a step.
+enum Regime {
+    /// The PI output is within +-V_dc: a linear system in (i1, z), solved exactly.
+    Linear { a: M2, eq: [f64; 2] },
+    /// The output is held at the limit `v`; i1 relaxes exponentially towards (v - K w) / R and
+    /// the integrator tracks the limit, z = (v - Kp e) / Ki (anti-windup), so the loop resumes
+    /// without a jump as soon as the linear dynamics would move the voltage back inside.
+    Saturated { v: f64 },
+}
+
+struct Loop<'a> {
+    m: &'a MotorData,
+    g: PiGains,
+    h: Held,
+    r: f64,
+    i2: f64,
+}
+
+impl Loop<'_> {
+    fn error(&self, i1: f64) -> f64 {
+        self.h.i_ref + self.i2 - i1
+    }
+
+    fn pi_output(&self, x: &Armature) -> f64 {
+        self.g.kp * self.error(x.i1) + self.g.ki * x.z
+    }
+
+    /// dV/dt of the unclamped PI output if the inverter applied `v`.
+    fn output_rate(&self, i1: f64, v: f64) -> f64 {
+        let di1 = (v - self.r * i1 - self.m.k_m * self.h.omega) / self.m.l_a;
+        -self.g.kp * di1 + self.g.ki * self.error(i1)
+    }
+
+    fn regime(&self, x: &Armature) -> Regime {
+        let v = self.pi_output(x);
+        let vdc = self.h.v_dc;
+        if v.abs() >= vdc * (1.0 - 1e-12) {
+            let lim = v.signum() * vdc;
+            if v.abs() > vdc * (1.0 + 1e-9) || lim * self.output_rate(x.i1, lim) > 0.0 {
+                return Regime::Saturated { v: lim };
+            }
+        }
+        let (l, kp, ki) = (self.m.l_a, self.g.kp, self.g.ki);
+        let a = [[-(kp + self.r) / l, ki / l], [-1.0, 0.0]];
+        let b = [(kp * (self.h.i_ref + self.i2) - self.m.k_m * self.h.omega) / l, self.h.i_ref + self.i2];
+        let eq = linear2::equilibrium(&a, &b).expect("det = Ki/L > 0");
+        Regime::Linear { a, eq }
+    }
+
+    fn state(&self, reg: &Regime, x0: &Armature, t: f64) -> (Armature, f64) {
+        match reg {
+            Regime::Linear { a, eq } => {
+                let s = linear2::state_at(a, eq, &[x0.i1, x0.z], t);
+                let x = Armature { i1: s[0], z: s[1] };
+                (x, self.pi_output(&x))
+            }
+            Regime::Saturated { v } => {
+                let inf = (v - self.m.k_m * self.h.omega) / self.r;
+                let i1 = inf + (x0.i1 - inf) * (-self.r / self.m.l_a * t).exp();
+                (Armature { i1, z: (v - self.g.kp * self.error(i1)) / self.g.ki }, *v)
+            }
+        }
+    }
+
+    /// How long the regime lasts from x0, up to `h`: until the PI output crosses the DC-bus limit
+    /// (linear), or until the loop would pull the voltage back inside (saturated); the instant
+    /// is located by bisection on the exact solution.
+    fn duration(&self, reg: &Regime, x0: &Armature, h: f64) -> f64 {
+        let leaves = |t: f64| -> bool {
+            let (x, _) = self.state(reg, x0, t);
+            match reg {
+                Regime::Linear { .. } => self.pi_output(&x).abs() > self.h.v_dc,
+                Regime::Saturated { v } => v * self.output_rate(x.i1, *v) < 0.0,
+            }
+        };
+        let probe = [0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1.0];
+        let Some(k) = probe.iter().position(|f| leaves(f * h)) else { return h };
+        let (mut lo, mut hi) = (if k == 0 { 0.0 } else { probe[k - 1] * h }, probe[k] * h);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if leaves(mid) {
+                hi = mid
+            } else {
+                lo = mid
+            }
+        }
+        // Never a zero-length piece: progress is guaranteed.
+        hi.max(h * 1e-9)
+    }
+}
+
+impl MotorData {
+    /// Advances the armature and its controller by h with `held` constant, and returns the
+    /// energies of the step, each integrated with 5-point Gauss-Legendre on the exact solution
+    /// of every piece between regime changes.
+    pub fn advance(&self, g: PiGains, held: Held, x: &mut Armature, h: f64) -> Energies {
+        let lp = Loop { m: self, g, h: held, r: self.r_a(held.theta), i2: self.iron_current(held.omega) };
+        let mut e = Energies::default();
+        let mut left = h;
+        let mut pieces = 0;
+        while left > 0.0 {
+            let reg = lp.regime(x);
+            if let Regime::Saturated { .. } = reg {
+                *x = lp.state(&reg, x, 0.0).0; // the integrator joins the tracked value
+            }
+            let d = if pieces < 64 { lp.duration(&reg, x, left) } else { left };
+            let (mut vi, mut ri2, mut i1) = (0.0, 0.0, 0.0);
+            for (node, w) in GAUSS5 {
+                let (s, v) = lp.state(&reg, x, node * d);
+                vi += w * v * s.i1;
+                ri2 += w * lp.r * s.i1 * s.i1;
+                i1 += w * s.i1;
+            }
+            let t_loss = self.loss_torque(held.omega);
+            let piece = Energies {
+                electric: vi * d,
+                copper: ri2 * d,
+                iron: self.r_f * lp.i2 * lp.i2 * d,
+                mech_loss: held.omega * t_loss * d,
+                // w * K * i3 - w * T_loss, with w K i2 = R_f i2^2
+                mechanical: held.omega * self.k_m * i1 * d - self.r_f * lp.i2 * lp.i2 * d - held.omega * t_loss * d,
+            };
+            e.add(&piece);
+            *x = lp.state(&reg, x, d).0;
+            left = if d >= left { 0.0 } else { left - d };
+            pieces += 1;
+        }
+        e
+    }
+
+    /// The PI output voltage in the state x (what the inverter applies, before the DC-bus clamp).
+    pub fn inverter_voltage(&self, g: PiGains, held: Held, x: &Armature) -> f64 {
+        let v = g.kp * (held.i_ref + self.iron_current(held.omega) - x.i1) + g.ki * x.z;
+        v.clamp(-held.v_dc, held.v_dc)
+    }
+
+    /// Steady-state limits of the torque-producing current now: the current limit and what the
+    /// DC-bus voltage allows at this speed and temperature. (driving, braking)
+    pub fn current_range(&self, w: f64, theta: f64, v_dc: f64, i_limit: f64) -> (f64, f64) {
+        let r = self.r_a(theta);
+        let i2 = self.iron_current(w);
+        let hi = ((v_dc - self.k_m * w) / r - i2).min(i_limit);
+        let lo = ((-v_dc - self.k_m * w) / r - i2).max(-i_limit);
+        (hi, lo)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    const C: f64 = 273.15;
+
+    fn at(torque: f64, rpm: f64) -> Steady {
+        TMK0175_100.steady(torque, rpm * RPM, C + 20.0).unwrap()
+    }
+
+    #[test]
+    fn characterization_points_of_the_thesis() {
+        // Section 2.3: A 164 N m at 500 rpm, about 230 degC and below 60 %; B 74 N m at 2150 rpm,
+        // about 63 degC and about 90 %; C 80 N m at 3700 rpm, about 130 degC.
+        let (a, b, c) = (at(164.0, 500.0), at(74.0, 2150.0), at(80.0, 3700.0));
+        println!("A {:.1} degC {:.1} %", a.theta - C, 100.0 * a.efficiency());
+        println!("B {:.1} degC {:.1} %", b.theta - C, 100.0 * b.efficiency());
+        println!("C {:.1} degC {:.1} %", c.theta - C, 100.0 * c.efficiency());
+        assert!((a.theta - C - 230.0).abs() <= 8.0 && a.efficiency() < 0.60 + 0.03);
+        assert!((b.theta - C - 63.0).abs() <= 8.0 && (b.efficiency() - 0.90).abs() <= 0.03);
+        assert!((c.theta - C - 130.0).abs() <= 8.0);
+    }
+
+    #[test]
+    fn thermal_step_responses_settle_at_130_degc() {
+        for (m, p) in [(TMK0175_100, 3125.0), (TMK0175_050, 1711.0)] {
+            let end = m.thermal.steady(C + 20.0, p);
+            assert!((end - (C + 130.0)).abs() < 0.5, "{}", end - C);
+        }
+    }
+
+    #[test]
+    fn derating_ramp() {
+        assert_eq!(derating(C + 100.0, C + 130.0, 10.0), 1.0);
+        assert!((derating(C + 125.0, C + 130.0, 10.0) - 0.5).abs() < 1e-12);
+        assert_eq!(derating(C + 131.0, C + 130.0, 10.0), 0.0);
+    }
+
+    #[test]
+    fn current_loop_settles_on_its_reference_and_balances_energy() {
+        let m = TMK0175_100;
+        let g = PiGains::for_bandwidth(&m, 100.0);
+        let held = Held { omega: 200.0, v_dc: 850.0, i_ref: 50.0, theta: C + 60.0 };
+        let mut x = Armature::default();
+        let mut e = Energies::default();
+        for _ in 0..200 {
+            e.add(&m.advance(g, held, &mut x, 1e-3));
+        }
+        let i3 = x.i1 - m.iron_current(200.0);
+        assert!((i3 - 50.0).abs() < 1e-6, "{i3}");
+        let magnetic = 0.5 * m.l_a * x.i1 * x.i1;
+        let rhs = e.mechanical + e.losses() + magnetic;
+        assert!(((e.electric - rhs) / e.electric).abs() < 1e-9, "{} vs {}", e.electric, rhs);
+    }
+
+    #[test]
+    fn saturation_is_located_and_independent_of_the_step() {
+        // Near the back-EMF limit the voltage saturates; 1 ms and 0.1 ms steps agree.
+        let m = TMK0175_100;
+        let g = PiGains::for_bandwidth(&m, 100.0);
+        let held = Held { omega: 405.0, v_dc: 850.0, i_ref: 80.0, theta: C + 60.0 };
+        let run = |h: f64, n: usize| {
+            let mut x = Armature::default();
+            let mut e = Energies::default();
+            for _ in 0..n {
+                e.add(&m.advance(g, held, &mut x, h));
+            }
+            (x, e)
+        };
+        let (xa, ea) = run(1e-3, 100);
+        let (xb, eb) = run(1e-4, 1000);
+        assert!((xa.i1 - xb.i1).abs() < 1e-6 * xb.i1.abs(), "{xa:?} {xb:?}");
+        assert!((ea.electric - eb.electric).abs() < 1e-6 * eb.electric.abs());
+        // The current is capped by what the bus voltage drives through the back-EMF.
+        let cap = (850.0 - m.k_m * 405.0) / m.r_a(C + 60.0);
+        assert!((xa.i1 - cap).abs() < 1e-3 * cap && xa.i1 < 80.0, "{} vs {cap}", xa.i1);
+    }
+}
