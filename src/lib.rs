@@ -4,6 +4,7 @@
 //! `model::Model`), `description` (modelDescription.xml and documentation from the declarations
 //! in `variables`), and `models` (the physics, pure Rust, unit-tested on its own).
 
+pub mod characterize;
 pub mod description;
 pub mod fmi2;
 pub mod model;

@@ -107,6 +107,21 @@ pub static KELVIN_PER_WATT: Unit = Unit {
     display: &[],
 };
 
+pub static NEWTON_METRE: Unit = Unit { name: "N.m", base: base(1, 2, -2, 0, 0, 0), display: &[] };
+pub static RAD_PER_SECOND: Unit = Unit {
+    name: "rad/s",
+    base: base(0, 0, -1, 0, 0, 1),
+    display: &[du("rpm", 30.0 / std::f64::consts::PI, 0.0)],
+};
+pub static HENRY: Unit = Unit { name: "H", base: base(1, 2, -2, -2, 0, 0), display: &[du("mH", 1e3, 0.0), du("uH", 1e6, 0.0)] };
+pub static HERTZ: Unit = Unit { name: "Hz", base: base(0, 0, -1, 0, 0, 0), display: &[] };
+pub static KILOGRAM: Unit = Unit { name: "kg", base: base(1, 0, 0, 0, 0, 0), display: &[] };
+pub static KG_M2: Unit = Unit { name: "kg.m2", base: base(1, 2, 0, 0, 0, 0), display: &[] };
+/// A torque per squared speed: the windage coefficient T_2.
+pub static N_M_S2: Unit = Unit { name: "N.m.s2", base: base(1, 2, 0, 0, 0, 0), display: &[] };
+/// Torque constant = back-EMF constant.
+pub static N_M_PER_A: Unit = Unit { name: "N.m/A", base: base(1, 2, -2, -1, 0, 0), display: &[] };
+
 /// Every unit a model may use, in the order UnitDefinitions lists them.
 pub static ALL: &[&Unit] = &[
     &ONE,
@@ -120,6 +135,14 @@ pub static ALL: &[&Unit] = &[
     &PER_COULOMB,
     &KELVIN,
     &KELVIN_PER_WATT,
+    &NEWTON_METRE,
+    &RAD_PER_SECOND,
+    &HENRY,
+    &HERTZ,
+    &KILOGRAM,
+    &KG_M2,
+    &N_M_S2,
+    &N_M_PER_A,
 ];
 
 /// 0 degC in kelvin, for start values written in degrees.

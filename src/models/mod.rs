@@ -3,6 +3,8 @@
 
 pub mod battery;
 pub mod linear2;
+pub mod motor;
+pub mod motor_map;
 pub mod pm_motor;
 pub mod table;
 pub mod thermal;

@@ -36,6 +36,10 @@ pub struct MotorData {
     pub mass: f64,
     /// Maximum speed, rad/s.
     pub omega_max: f64,
+    /// Maximum steady-state mechanical power of the datasheet, W: the constant-power part of
+    /// the steady-state torque envelope (not a limit of the dynamic model, whose current and
+    /// temperature controllers protect it).
+    pub p_max: f64,
 }
 
 /// Copper temperature coefficient (thesis: 0.00392 1/degC for these motors) and the reference
@@ -52,6 +56,7 @@ const RPM: f64 = std::f64::consts::PI / 30.0;
 /// datasheet's maximum torque (T_max / K_m, which equals sqrt(3)/2 I_p within 0.1 % for the -100).
 #[allow(clippy::too_many_arguments)]
 pub const fn from_datasheet(
+    p_max: f64,
     k_t: f64,
     r_s: f64,
     l_s: f64,
@@ -80,13 +85,14 @@ pub const fn from_datasheet(
         j,
         mass,
         omega_max: w_max,
+        p_max,
     }
 }
 
 pub const TMK0175_050: MotorData =
-    from_datasheet(3.86, 1.08, 7.62e-3, 1750.0, 7.62e-6, 1660.0, 100.0, 0.0643, 80.0, 7.8e-3, 15.0, 5170.0);
+    from_datasheet(15.9e3, 3.86, 1.08, 7.62e-3, 1750.0, 7.62e-6, 1660.0, 100.0, 0.0643, 80.0, 7.8e-3, 15.0, 5170.0);
 pub const TMK0175_100: MotorData =
-    from_datasheet(4.04, 0.483, 4.15e-3, 972.0, 0.415e-6, 2910.0, 82.0, 0.0352, 164.0, 1.4e-2, 24.0, 4960.0);
+    from_datasheet(30.9e3, 4.04, 0.483, 4.15e-3, 972.0, 0.415e-6, 2910.0, 82.0, 0.0352, 164.0, 1.4e-2, 24.0, 4960.0);
 
 /// The temperature controller (thesis Figure 2.4.2): 1 below T_max - dT, 0 above T_max,
 /// linear between.
@@ -205,8 +211,8 @@ impl MotorData {
     }
 
     /// The largest steady shaft torque (driving, `sign` = 1, or braking, -1) at speed w, with the
-    /// current and temperature controllers and the DC-bus voltage as limits: the motor's
-    /// steady-state envelope, Figure 2.3.4a.
+    /// current and temperature controllers and the DC-bus voltage as limits; with
+    /// `theta_max` = infinity, the thermal limit is left out.
     pub fn steady_limit(&self, w: f64, sign: f64, ambient: f64, v_dc: f64, theta_max: f64, delta: f64) -> Steady {
         let ok = |i3: f64| -> Option<Steady> {
             let torque = self.k_m * i3 - self.loss_torque(w);
@@ -254,7 +260,7 @@ pub struct Held {
 }
 
 /// Energies over a step, J.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Energies {
     pub electric: f64,
     pub copper: f64,
@@ -423,6 +429,21 @@ impl MotorData {
     }
 }
 
+impl MotorData {
+    /// The steady-state envelope of thesis Figure 2.3.4a at speed w: the peak current, the
+    /// datasheet's maximum steady power and the DC-bus voltage (at the point's own steady
+    /// temperature); the temperature reached on it is the thermal node's business, as at point A.
+    pub fn envelope(&self, w: f64, sign: f64, ambient: f64, v_dc: f64) -> Steady {
+        let s = self.steady_limit(w, sign, ambient, v_dc, f64::INFINITY, 1.0);
+        let cap = if w.abs() > 0.0 { self.p_max / w.abs() } else { f64::INFINITY };
+        if s.torque.abs() > cap {
+            self.steady(sign * cap, w, ambient).unwrap_or(s)
+        } else {
+            s
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -451,6 +472,21 @@ mod tests {
             let end = m.thermal.steady(C + 20.0, p);
             assert!((end - (C + 130.0)).abs() < 0.5, "{}", end - C);
         }
+    }
+
+    #[test]
+    fn envelope_has_its_three_parts() {
+        let m = TMK0175_100;
+        let amb = C + 20.0;
+        let low = m.envelope(500.0 * RPM, 1.0, amb, 850.0);
+        assert!((low.torque - (164.0 - m.loss_torque(500.0 * RPM))).abs() < 1e-6, "{}", low.torque);
+        let mid = m.envelope(3700.0 * RPM, 1.0, amb, 850.0);
+        assert!((mid.torque - 30.9e3 / (3700.0 * RPM)).abs() < 1e-6);
+        // Near 4000 rpm the back-EMF approaches 850 V and the voltage limit takes over; above
+        // 4018 rpm (K w = 850 V) the motor cannot drive at all.
+        let high = m.envelope(3950.0 * RPM, 1.0, amb, 850.0);
+        assert!(high.torque < 30.9e3 / (3950.0 * RPM) - 1.0 && (high.voltage - 850.0).abs() < 1e-6, "{high:?}");
+        assert!(m.envelope(4100.0 * RPM, 1.0, amb, 850.0).torque <= 0.0);
     }
 
     #[test]

@@ -1,0 +1,453 @@
+//! The Motor FMU's model: the analytic PM motor (`pm_motor`) or its map-based variant
+//! (`motor_map`), both with the one-node thermal model and the temperature controller.
+
+use super::motor_map::MotorMap;
+use super::pm_motor::{self, derating, Armature, Energies, Held, MotorData, PiGains, TMK0175_050, TMK0175_100};
+use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::units::*;
+use crate::variables::{EnumType, Text, Var};
+use crate::{enumeration, real, string};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+pub static MOTOR_TYPE: EnumType = EnumType {
+    name: "MotorType",
+    description: "Which motor: a preset of thesis Table 2.6.1, or the custom.* parameters",
+    items: &[
+        (1, "TMK0175_050", "ETEL TMK0175-050 (15.9 kW, 80 N.m)"),
+        (2, "TMK0175_100", "ETEL TMK0175-100 (30.9 kW, 164 N.m)"),
+        (3, "custom", "the custom.* parameters"),
+    ],
+};
+
+pub static MODEL_TYPE: EnumType = EnumType {
+    name: "MotorModel",
+    description: "Analytic mono-phase model or map-based model",
+    items: &[
+        (1, "analytic", "mono-phase equivalent with copper, iron and mechanical losses (thesis 2.3)"),
+        (2, "map", "maximum torque curves and efficiency map (thesis 3.5)"),
+    ],
+};
+
+pub static REFERENCE_TYPE: EnumType = EnumType {
+    name: "ReferenceType",
+    description: "What the controller follows",
+    items: &[(1, "torque", "torqueReference, shaft torque"), (2, "current", "currentReference, torque-producing current")],
+};
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct MotorFmu {
+    // parameters
+    pub motor_type: i32,
+    pub model_type: i32,
+    pub reference_type: i32,
+    pub custom: MotorData,
+    pub bandwidth: f64,
+    pub theta_max: f64,
+    pub delta_theta: f64,
+    pub theta0: f64,
+    pub internal_step: f64,
+    pub torque_file: Text,
+    pub efficiency_file: Text,
+    // inputs
+    pub torque_ref: f64,
+    pub current_ref: f64,
+    pub omega: f64,
+    pub v_dc: f64,
+    pub ambient: f64,
+    // from the parameters, at initialization
+    pub data: MotorData,
+    pub gains: PiGains,
+    pub map: Option<Arc<MotorMap>>,
+    // states
+    pub arm: Armature,
+    pub theta: f64,
+    pub total: Energies,
+    pub derating_on: bool,
+    // outputs
+    pub out: Outputs,
+}
+
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    pub torque: f64,
+    pub current: f64,
+    pub torque_current: f64,
+    pub voltage: f64,
+    pub p_elec: f64,
+    pub p_mech: f64,
+    pub p_copper: f64,
+    pub p_iron: f64,
+    pub p_mech_loss: f64,
+    pub p_loss: f64,
+    pub efficiency: f64,
+    pub current_limit: f64,
+    pub derating: f64,
+    pub max_torque: f64,
+    pub min_torque: f64,
+    pub e_magnetic: f64,
+    pub peak_torque: f64,
+}
+
+impl Default for MotorFmu {
+    fn default() -> Self {
+        let mut m = MotorFmu {
+            motor_type: 2,
+            model_type: 1,
+            reference_type: 1,
+            custom: TMK0175_100,
+            bandwidth: 100.0,
+            theta_max: ZERO_CELSIUS + 130.0,
+            delta_theta: 10.0,
+            theta0: ZERO_CELSIUS + 20.0,
+            internal_step: 1e-3,
+            torque_file: "".into(),
+            efficiency_file: "".into(),
+            torque_ref: 0.0,
+            current_ref: 0.0,
+            omega: 0.0,
+            v_dc: 850.0,
+            ambient: ZERO_CELSIUS + 20.0,
+            data: TMK0175_100,
+            gains: PiGains { kp: 0.0, ki: 0.0 },
+            map: None,
+            arm: Armature::default(),
+            theta: ZERO_CELSIUS + 20.0,
+            total: Energies::default(),
+            derating_on: false,
+            out: Outputs::default(),
+        };
+        m.data = m.selected();
+        m.gains = PiGains::for_bandwidth(&m.data, m.bandwidth);
+        m.theta = m.theta0;
+        m.update_outputs();
+        m
+    }
+}
+
+fn check_motor(d: &MotorData) -> Result<(), String> {
+    let positive = [
+        ("Km", d.k_m),
+        ("Ra0", d.r_a0),
+        ("La", d.l_a),
+        ("Rf", d.r_f),
+        ("Lf", d.l_f),
+        ("iPeak", d.i_peak),
+        ("J", d.j),
+        ("omegaMax", d.omega_max),
+    ];
+    for (n, v) in positive {
+        if !(v > 0.0) {
+            return Err(format!("custom.{n} = {v} must be positive"));
+        }
+    }
+    if d.t0 < 0.0 || d.t2 < 0.0 || d.mass < 0.0 {
+        return Err("custom.T0, custom.T2 and custom.mass must not be negative".into());
+    }
+    d.thermal.check()
+}
+
+impl MotorFmu {
+    fn selected(&self) -> MotorData {
+        match self.motor_type {
+            1 => TMK0175_050,
+            2 => TMK0175_100,
+            _ => self.custom,
+        }
+    }
+
+    fn preset_name(&self) -> &'static str {
+        match self.motor_type {
+            1 => "TMK0175-050",
+            _ => "TMK0175-100",
+        }
+    }
+
+    fn current_limit(&self) -> (f64, f64) {
+        let d = derating(self.theta, self.theta_max, self.delta_theta);
+        (self.data.i_peak * d, d)
+    }
+
+    /// The reference of the torque-producing current, limited by the temperature controller.
+    fn current_reference(&self, limit: f64) -> f64 {
+        let raw = match self.reference_type {
+            2 => self.current_ref,
+            _ => (self.torque_ref + self.data.loss_torque(self.omega)) / self.data.k_m,
+        };
+        raw.clamp(-limit, limit)
+    }
+
+    fn held(&self, limit: f64) -> Held {
+        Held { omega: self.omega, v_dc: self.v_dc, i_ref: self.current_reference(limit), theta: self.theta }
+    }
+
+    /// The map variant's torque now: the reference within the derated curves.
+    fn map_torque(&self, map: &MotorMap, derate: f64) -> f64 {
+        let wanted = match self.reference_type {
+            2 => self.data.k_m * self.current_ref,
+            _ => self.torque_ref,
+        };
+        let (hi, lo) = map.limits(self.omega);
+        wanted.clamp(lo * derate, hi * derate)
+    }
+
+    fn load_map(&self, env: &dyn Env) -> Result<MotorMap, String> {
+        let resource = |kind: &str| -> Result<PathBuf, String> {
+            if self.motor_type == 3 {
+                return Err(format!(
+                    "the map-based model of a custom motor needs map.{kind}File: there is no default map for it"
+                ));
+            }
+            let dir = env.resource_dir().ok_or(
+                "the map-based model reads its default maps from the FMU's resources, but no fmuResourceLocation was given",
+            )?;
+            Ok(dir.join(format!("{}_{}.csv", self.preset_name(), kind)))
+        };
+        let torque = if self.torque_file.is_empty() { resource("torque")? } else { PathBuf::from(&*self.torque_file) };
+        let eff =
+            if self.efficiency_file.is_empty() { resource("efficiency")? } else { PathBuf::from(&*self.efficiency_file) };
+        MotorMap::read(&torque, &eff)
+    }
+}
+
+impl Model for MotorFmu {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Motor",
+        identifier: "Motor",
+        description: "Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant",
+        version: env!("CARGO_PKG_VERSION"),
+        default_start: 0.0,
+        default_stop: 600.0,
+        default_step: 0.01,
+        log_categories: &[],
+        enum_types: &[&MOTOR_TYPE, &MODEL_TYPE, &REFERENCE_TYPE],
+        documentation: include_str!("motor.html"),
+        resources: &[
+            ("TMK0175-050_torque.csv", "data/motors/TMK0175-050_torque.csv"),
+            ("TMK0175-050_efficiency.csv", "data/motors/TMK0175-050_efficiency.csv"),
+            ("TMK0175-100_torque.csv", "data/motors/TMK0175-100_torque.csv"),
+            ("TMK0175-100_efficiency.csv", "data/motors/TMK0175-100_efficiency.csv"),
+        ],
+    };
+
+    fn variables() -> &'static [Var<Self>] {
+        type M = MotorFmu;
+        const INPUTS: &[&str] = &["torqueReference", "currentReference", "speed", "dcVoltage"];
+        static VARS: &[Var<MotorFmu>] = &[
+            enumeration!(M, "motorType", &MOTOR_TYPE, motor_type).parameter()
+                .describe("Which motor: a preset of thesis Table 2.6.1, or the custom.* parameters"),
+            enumeration!(M, "modelType", &MODEL_TYPE, model_type).parameter()
+                .describe("Analytic model (thesis 2.3) or map-based model (thesis 3.5)"),
+            enumeration!(M, "referenceType", &REFERENCE_TYPE, reference_type).parameter()
+                .describe("Follow torqueReference (shaft torque) or currentReference (torque-producing current)"),
+            real!(M, "custom.Km", custom.k_m).parameter().unit(&N_M_PER_A).min(0.0)
+                .describe("Torque and back-EMF constant of the mono-phase equivalent (used when motorType = custom)"),
+            real!(M, "custom.Ra0", custom.r_a0).parameter().unit(&OHM).min(0.0)
+                .describe("Armature resistance at 20 degC (custom motor)"),
+            real!(M, "custom.La", custom.l_a).parameter().display(&HENRY, "mH").min(0.0)
+                .describe("Armature inductance (custom motor)"),
+            real!(M, "custom.Rf", custom.r_f).parameter().unit(&OHM).min(0.0)
+                .describe("Iron-loss equivalent resistance (custom motor)"),
+            real!(M, "custom.Lf", custom.l_f).parameter().display(&HENRY, "uH").min(0.0)
+                .describe("Iron-loss equivalent inductance (custom motor); its branch is quasi-static"),
+            real!(M, "custom.T0", custom.t0).parameter().unit(&NEWTON_METRE).min(0.0)
+                .describe("Dry-friction torque (custom motor)"),
+            real!(M, "custom.T2", custom.t2).parameter().unit(&N_M_S2).min(0.0)
+                .describe("Windage coefficient: loss torque T0 + T2 w^2 (custom motor)"),
+            real!(M, "custom.Rth", custom.thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(0.0)
+                .describe("Thermal resistance to the ambient (custom motor)"),
+            real!(M, "custom.tauTh", custom.thermal.tau).parameter().unit(&SECOND).min(0.0)
+                .describe("Thermal time constant (custom motor)"),
+            real!(M, "custom.iPeak", custom.i_peak).parameter().unit(&AMPERE).min(0.0)
+                .describe("Peak current of the mono-phase equivalent (custom motor)"),
+            real!(M, "custom.J", custom.j).parameter().unit(&KG_M2).min(0.0)
+                .describe("Rotor inertia (custom motor)"),
+            real!(M, "custom.mass", custom.mass).parameter().unit(&KILOGRAM).min(0.0)
+                .describe("Mass (custom motor)"),
+            real!(M, "custom.omegaMax", custom.omega_max).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
+                .describe("Maximum speed (custom motor)"),
+            real!(M, "control.bandwidth", bandwidth).parameter().unit(&HERTZ).range(0.1, 10000.0)
+                .describe("Bandwidth of the current loop: Kp = La 2 pi f, Ki = Kp Ra0 / La"),
+            real!(M, "control.thetaMax", theta_max).parameter().display(&KELVIN, "degC").range(273.15, 573.15)
+                .describe("Temperature above which the current limit is zero (thesis: 130 degC)"),
+            real!(M, "control.deltaTheta", delta_theta).parameter().unit(&KELVIN).range(0.01, 200.0)
+                .describe("Width of the linear derating band below thetaMax"),
+            real!(M, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 573.15)
+                .describe("Initial motor temperature"),
+            real!(M, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-6, 0.1)
+                .describe("Longest internal step of the analytic model (its solution is exact within a regime)"),
+            string!(M, "map.torqueFile", torque_file).parameter()
+                .describe("CSV of the maximum torque curves for the map-based model; empty: the preset's file in resources/"),
+            string!(M, "map.efficiencyFile", efficiency_file).parameter()
+                .describe("CSV of the efficiency map for the map-based model; empty: the preset's file in resources/"),
+            real!(M, "torqueReference", torque_ref).input().unit(&NEWTON_METRE).range(-10000.0, 10000.0)
+                .describe("Shaft torque requested (referenceType = torque), positive driving forward"),
+            real!(M, "currentReference", current_ref).input().unit(&AMPERE).range(-10000.0, 10000.0)
+                .describe("Torque-producing current requested (referenceType = current)"),
+            real!(M, "speed", omega).input().display(&RAD_PER_SECOND, "rpm").range(-2000.0, 2000.0)
+                .describe("Shaft speed, from the driveline"),
+            real!(M, "dcVoltage", v_dc).input().unit(&VOLT).range(0.0, 10000.0)
+                .describe("DC-bus voltage that limits the inverter output (mono-phase equivalent)"),
+            real!(M, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
+                .describe("Ambient temperature"),
+            real!(M, "torque", out.torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
+                .describe("Shaft torque, positive driving forward"),
+            real!(M, "current", out.current).output().unit(&AMPERE).depends_on(INPUTS)
+                .describe("Armature current i1 (map model: torque / Km)"),
+            real!(M, "torqueCurrent", out.torque_current).output().unit(&AMPERE).depends_on(INPUTS)
+                .describe("Torque-producing current i3 = i1 - i2"),
+            real!(M, "voltage", out.voltage).output().unit(&VOLT).depends_on(INPUTS)
+                .describe("Inverter output voltage of the mono-phase equivalent (map model: 0, not modelled)"),
+            real!(M, "electricPower", out.p_elec).output().display(&WATT, "kW").depends_on(INPUTS)
+                .describe("Electric power drawn, positive when motoring"),
+            real!(M, "mechanicalPower", out.p_mech).output().display(&WATT, "kW").depends_on(INPUTS)
+                .describe("Mechanical power at the shaft, torque * speed"),
+            real!(M, "copperLoss", out.p_copper).output().unit(&WATT).depends_on(INPUTS)
+                .describe("Copper loss Ra i1^2 (map model: 0, see lossPower)"),
+            real!(M, "ironLoss", out.p_iron).output().unit(&WATT).depends_on(INPUTS)
+                .describe("Iron loss Rf i2^2 (map model: 0, see lossPower)"),
+            real!(M, "mechanicalLoss", out.p_mech_loss).output().unit(&WATT).depends_on(INPUTS)
+                .describe("Friction and windage loss w (T0 + T2 w^2) (map model: 0, see lossPower)"),
+            real!(M, "lossPower", out.p_loss).output().unit(&WATT).depends_on(INPUTS)
+                .describe("All losses, the power heating the thermal node"),
+            real!(M, "temperature", theta).output().display(&KELVIN, "degC")
+                .describe("Motor temperature (thermal node, equation 2.3.9)"),
+            real!(M, "efficiency", out.efficiency).output().display(&ONE, "%").depends_on(INPUTS)
+                .describe("Mechanical / electric power motoring, electric / mechanical braking, 0 otherwise"),
+            real!(M, "currentLimit", out.current_limit).output().unit(&AMPERE)
+                .describe("Current limit in force: iPeak times the derating factor"),
+            real!(M, "derating", out.derating).output().display(&ONE, "%")
+                .describe("Temperature controller factor: 1 below thetaMax - deltaTheta, 0 above thetaMax"),
+            real!(M, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(&["speed", "dcVoltage"])
+                .describe("Largest driving torque available now, at this speed, temperature and DC voltage"),
+            real!(M, "minTorque", out.min_torque).output().unit(&NEWTON_METRE).depends_on(&["speed", "dcVoltage"])
+                .describe("Largest braking torque available now (negative)"),
+            real!(M, "energyElectric", total.electric).output().display(&JOULE, "Wh")
+                .describe("Integral of the electric power"),
+            real!(M, "energyMechanical", total.mechanical).output().display(&JOULE, "Wh")
+                .describe("Integral of the mechanical power"),
+            real!(M, "energyCopper", total.copper).output().display(&JOULE, "Wh")
+                .describe("Integral of the copper loss"),
+            real!(M, "energyIron", total.iron).output().display(&JOULE, "Wh")
+                .describe("Integral of the iron loss"),
+            real!(M, "energyMechanicalLoss", total.mech_loss).output().display(&JOULE, "Wh")
+                .describe("Integral of friction and windage (map model: all losses are in energyCopper)"),
+            real!(M, "energyMagnetic", out.e_magnetic).output().unit(&JOULE)
+                .describe("Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance"),
+            real!(M, "Km", data.k_m).calculated_parameter().unit(&N_M_PER_A)
+                .describe("Torque constant in use"),
+            real!(M, "iPeak", data.i_peak).calculated_parameter().unit(&AMPERE)
+                .describe("Peak current in use"),
+            real!(M, "peakTorque", out.peak_torque).calculated_parameter().unit(&NEWTON_METRE)
+                .describe("Km * iPeak: the torque at the peak current, before losses"),
+            real!(M, "J", data.j).calculated_parameter().unit(&KG_M2)
+                .describe("Rotor inertia in use, for the driveline"),
+            real!(M, "mass", data.mass).calculated_parameter().unit(&KILOGRAM)
+                .describe("Motor mass in use, for the vehicle"),
+        ];
+        VARS
+    }
+
+    fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
+        self.data = self.selected();
+        if self.motor_type == 3 {
+            check_motor(&self.data)?;
+        }
+        self.gains = PiGains::for_bandwidth(&self.data, self.bandwidth);
+        self.map = if self.model_type == 2 { Some(Arc::new(self.load_map(env)?)) } else { None };
+        self.theta = self.theta0;
+        self.total = Energies::default();
+        // A running motor at zero current: the integrator holds the back-EMF.
+        self.arm = Armature { i1: 0.0, z: self.data.k_m * self.omega / self.gains.ki };
+        self.derating_on = false;
+        self.update_outputs();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        let (limit, derate) = self.current_limit();
+        let d = &self.data;
+        let mut o = Outputs::default();
+        o.current_limit = limit;
+        o.derating = derate;
+        o.peak_torque = d.k_m * d.i_peak;
+        let t_loss = d.loss_torque(self.omega);
+        if let Some(map) = &self.map {
+            let torque = self.map_torque(map, derate);
+            let (hi, lo) = map.limits(self.omega);
+            o.torque = torque;
+            o.current = torque / d.k_m;
+            o.torque_current = o.current;
+            o.voltage = 0.0;
+            o.p_mech = torque * self.omega;
+            o.p_loss = map.losses(torque, self.omega);
+            o.p_elec = o.p_mech + o.p_loss;
+            o.p_copper = 0.0;
+            o.p_iron = 0.0;
+            o.p_mech_loss = 0.0;
+            o.max_torque = hi * derate;
+            o.min_torque = lo * derate;
+            o.e_magnetic = 0.0;
+        } else {
+            let held = Held {
+                omega: self.omega,
+                v_dc: self.v_dc,
+                i_ref: self.current_reference(limit),
+                theta: self.theta,
+            };
+            let i1 = self.arm.i1;
+            let i2 = d.iron_current(self.omega);
+            o.current = i1;
+            o.torque_current = i1 - i2;
+            o.torque = d.k_m * (i1 - i2) - t_loss;
+            o.voltage = d.inverter_voltage(self.gains, held, &self.arm);
+            o.p_elec = o.voltage * i1;
+            o.p_mech = o.torque * self.omega;
+            o.p_copper = d.r_a(self.theta) * i1 * i1;
+            o.p_iron = d.r_f * i2 * i2;
+            o.p_mech_loss = self.omega * t_loss;
+            o.p_loss = o.p_copper + o.p_iron + o.p_mech_loss;
+            let (hi, lo) = d.current_range(self.omega, self.theta, self.v_dc, limit);
+            o.max_torque = d.k_m * hi - t_loss;
+            o.min_torque = d.k_m * lo - t_loss;
+            o.e_magnetic = 0.5 * d.l_a * i1 * i1;
+        }
+        o.efficiency = pm_motor::efficiency(o.p_elec, o.p_mech);
+        self.out = o;
+    }
+
+    fn max_internal_step(&self) -> f64 {
+        // The map model has no fast dynamics: with held inputs its step is exact at any length.
+        if self.map.is_some() {
+            f64::INFINITY
+        } else {
+            self.internal_step
+        }
+    }
+
+    fn step(&mut self, _t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+        let (limit, derate) = self.current_limit();
+        let on = derate < 1.0;
+        if on != self.derating_on {
+            self.derating_on = on;
+            env.event(&if on {
+                format!("temperature {:.2} degC: the current limit is derated", self.theta - ZERO_CELSIUS)
+            } else {
+                format!("temperature {:.2} degC: full current available again", self.theta - ZERO_CELSIUS)
+            });
+        }
+        let e = if let Some(map) = &self.map {
+            let torque = self.map_torque(map, derate);
+            let p_mech = torque * self.omega;
+            let p_loss = map.losses(torque, self.omega);
+            Energies { electric: (p_mech + p_loss) * h, copper: p_loss * h, iron: 0.0, mech_loss: 0.0, mechanical: p_mech * h }
+        } else {
+            let held = self.held(limit);
+            self.data.advance(self.gains, held, &mut self.arm, h)
+        };
+        self.theta = self.data.thermal.step(self.theta, self.ambient, e.losses() / h, h);
+        self.total.add(&e);
+        Ok(())
+    }
+}
