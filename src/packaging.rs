@@ -34,10 +34,10 @@ impl FmuSpec {
 }
 
 pub fn all() -> Vec<FmuSpec> {
-    vec![FmuSpec::of::<crate::models::battery::BatteryFmu>(
-        "battery-fmu",
-        "Battery",
-    )]
+    vec![
+        FmuSpec::of::<crate::models::battery::BatteryFmu>("battery-fmu", "Battery"),
+        FmuSpec::of::<crate::models::motor::MotorFmu>("motor-fmu", "Motor"),
+    ]
 }
 
 /// The repository root, where `modelDescription/` and the resource files live.

@@ -386,3 +386,4 @@ impl Instance {
         t
     }
 }
+pub mod conformance;

@@ -1,0 +1,377 @@
+//! What every FMU of this project must do through its C API, written once and run for each FMU
+//! with a `Scenario`: `conformance_tests!(SCENARIO)` in an FMU's test file expands to the tests.
+#![allow(dead_code)]
+
+use super::*;
+use std::ffi::{CStr, CString};
+
+pub struct Scenario {
+    pub package: &'static str,
+    pub library: &'static str,
+    pub model: &'static str,
+    /// Real outputs compared between runs.
+    pub outputs: &'static [&'static str],
+    /// Sets the inputs held over the step that starts at t.
+    pub drive: fn(&Instance, f64),
+    /// A fixed Real parameter, a legal value for it, and a value outside its declared range.
+    pub fixed: (&'static str, f64, f64),
+    pub calculated: &'static str,
+    /// Two Real inputs with a declared range.
+    pub inputs: [&'static str; 2],
+    pub step: f64,
+}
+
+impl Scenario {
+    pub fn fmu(&self) -> &'static Fmu {
+        load(self.package, self.library, self.model)
+    }
+    pub fn run(&self, inst: &Instance, from: f64, to: f64) {
+        let mut t = from;
+        while t < to - 1e-9 {
+            (self.drive)(inst, t);
+            assert_eq!(inst.step(t, self.step), OK, "{}", inst.last_error());
+            t += self.step;
+        }
+    }
+    fn bits(&self, inst: &Instance) -> Vec<u64> {
+        inst.get_reals(self.outputs).iter().map(|v| v.to_bits()).collect()
+    }
+}
+
+pub fn exports_and_platform(s: &Scenario) {
+    let f = s.fmu();
+    unsafe {
+        assert_eq!(CStr::from_ptr((f.api.GetVersion)()).to_str().unwrap(), "2.0");
+        assert_eq!(CStr::from_ptr((f.api.GetTypesPlatform)()).to_str().unwrap(), "default");
+    }
+}
+
+pub fn lifecycle(s: &Scenario) {
+    let inst = s.fmu().instantiate("life");
+    inst.start();
+    let before = inst.get_reals(s.outputs);
+    s.run(&inst, 0.0, 100.0 * s.step);
+    assert_ne!(before, inst.get_reals(s.outputs), "the run changed the outputs");
+    let after = inst.get_reals(s.outputs);
+    assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, OK);
+    assert_eq!(inst.get_reals(s.outputs), after, "values stay readable after terminate");
+}
+
+pub fn wrong_state_calls(s: &Scenario) {
+    let inst = s.fmu().instantiate("states");
+    let api = inst.api();
+    let c = inst.c;
+    let vr = s.fmu().vr(s.outputs[0]);
+    let mut v = 0.0;
+    unsafe {
+        // instantiated
+        assert_eq!(inst.step(0.0, 1.0), ERROR);
+        assert_eq!((api.GetReal)(c, &vr, 1, &mut v), ERROR);
+        assert_eq!(inst.exit(), ERROR);
+        assert_eq!((api.Terminate)(c), ERROR);
+        assert_eq!((api.CancelStep)(c), ERROR);
+        assert!(inst.last_error().contains("not allowed in state 'instantiated'"), "{}", inst.last_error());
+        assert_eq!(inst.setup(0.0), OK);
+        assert_eq!(inst.enter(), OK);
+        // initialization mode
+        assert_eq!(inst.setup(0.0), ERROR);
+        assert_eq!(inst.enter(), ERROR);
+        assert_eq!(inst.step(0.0, 1.0), ERROR);
+        assert_eq!((api.Terminate)(c), ERROR);
+        assert_eq!(inst.exit(), OK);
+        // step complete
+        assert_eq!(inst.setup(0.0), ERROR);
+        assert_eq!(inst.enter(), ERROR);
+        assert_eq!(inst.exit(), ERROR);
+        assert_eq!(inst.set(s.fixed.0, s.fixed.1), ERROR, "a fixed parameter after initialization");
+        assert!(inst.last_error().contains("fixed parameter"), "{}", inst.last_error());
+        assert_eq!(inst.set(s.outputs[0], 1.0), ERROR, "an output");
+        assert_eq!(inst.set(s.calculated, 1.0), ERROR, "a calculated parameter");
+        let mut st = 0;
+        assert_eq!((api.GetStatus)(c, 0, &mut st), DISCARD, "no asynchronous step to report on");
+        assert_eq!(inst.step(0.0, s.step), OK);
+        assert_eq!((api.Terminate)(c), OK);
+        // terminated
+        assert_eq!(inst.step(s.step, s.step), ERROR);
+        assert_eq!(inst.set(s.inputs[0], 1.0), ERROR);
+        assert_eq!((api.GetReal)(c, &vr, 1, &mut v), OK);
+        // model-exchange and unsupported functions are refused with a reason
+        assert_eq!((api.EnterEventMode)(c), ERROR);
+        assert!(inst.last_error().contains("co-simulation only"));
+        assert_eq!((api.GetDirectionalDerivative)(c, &vr, 1, &vr, 1, &v, &mut v), ERROR);
+        assert_eq!((api.SetRealInputDerivatives)(c, &vr, 1, &1, &v), ERROR);
+        assert_eq!((api.Reset)(c), OK);
+    }
+    inst.start();
+    assert_eq!(inst.step(0.0, s.step), OK, "usable after all of that");
+}
+
+pub fn communication_point_continuity(s: &Scenario) {
+    let inst = s.fmu().instantiate("continuity");
+    inst.start();
+    assert_eq!(inst.step(0.0, 10.0 * s.step), OK);
+    assert_eq!(inst.step(5.0 * s.step, s.step), ERROR);
+    assert!(inst.last_error().contains("does not continue"), "{}", inst.last_error());
+    let t = 10.0 * s.step;
+    assert_eq!(inst.step(t, 0.0), ERROR);
+    assert_eq!(inst.step(t, -1.0), ERROR);
+    assert_eq!(inst.step(f64::NAN, 1.0), ERROR);
+    assert_eq!(inst.step(t, f64::INFINITY), ERROR);
+    assert_eq!(inst.step(t, s.step), OK, "still usable");
+}
+
+pub fn unknown_value_references(s: &Scenario) {
+    let inst = s.fmu().instantiate("vrs");
+    inst.start();
+    let api = inst.api();
+    let bad = 10_000u32;
+    let (mut r, mut i) = (0.0, 0);
+    let mut p: *const std::os::raw::c_char = std::ptr::null();
+    unsafe {
+        assert_eq!((api.GetReal)(inst.c, &bad, 1, &mut r), ERROR);
+        assert!(inst.last_error().contains("value reference 10000"), "{}", inst.last_error());
+        assert_eq!((api.SetReal)(inst.c, &bad, 1, &1.0), ERROR);
+        assert_eq!((api.GetInteger)(inst.c, &bad, 1, &mut i), ERROR);
+        assert_eq!((api.GetBoolean)(inst.c, &bad, 1, &mut i), ERROR);
+        assert_eq!((api.GetString)(inst.c, &bad, 1, &mut p), ERROR);
+        assert_eq!((api.GetReal)(inst.c, std::ptr::null(), 1, &mut r), ERROR);
+        assert_eq!((api.GetReal)(inst.c, std::ptr::null(), 0, std::ptr::null_mut()), OK);
+    }
+}
+
+pub fn bad_values_are_refused_and_change_nothing(s: &Scenario) {
+    let inst = s.fmu().instantiate("ranges");
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    let (name, legal, outside) = s.fixed;
+    assert_eq!(inst.set(name, legal), OK);
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, outside] {
+        assert_eq!(inst.set(name, bad), ERROR, "{bad}");
+        let e = inst.last_error();
+        assert!(e.contains(name) && e.contains(&format!("{bad}")), "{e}");
+    }
+    assert_eq!(inst.get(name), legal, "the previous value is kept");
+    // A refused array call changes none of its values.
+    let [a, b] = s.inputs;
+    let (a0, b0) = (inst.get(a), inst.get(b));
+    let vrs = [s.fmu().vr(a), s.fmu().vr(b)];
+    let vals = [a0 + 1.0, f64::NAN];
+    assert_eq!(unsafe { (inst.api().SetReal)(inst.c, vrs.as_ptr(), 2, vals.as_ptr()) }, ERROR);
+    assert_eq!((inst.get(a), inst.get(b)), (a0, b0));
+    assert_eq!(inst.exit(), OK);
+    assert_eq!(inst.set(a, f64::NAN), ERROR);
+    assert_eq!(inst.set(b, 1e300), ERROR);
+    assert!(inst.last_error().contains("outside its range"), "{}", inst.last_error());
+    assert_eq!(inst.step(0.0, s.step), OK);
+}
+
+pub fn guid_and_fmu_type(s: &Scenario) {
+    let f = s.fmu();
+    let logs = f.instantiate_with("g", "{00000000-0000-0000-0000-000000000000}", None, false).err().unwrap();
+    assert!(logs.iter().any(|l| l.message.contains("does not match")), "{logs:?}");
+    let name = CString::new("me").unwrap();
+    let g = CString::new(f.guid.as_str()).unwrap();
+    let c = unsafe { (f.api.Instantiate)(name.as_ptr(), 0, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) };
+    assert!(c.is_null(), "NULL callbacks");
+}
+
+pub fn resource_locations(s: &Scenario) {
+    let f = s.fmu();
+    for uri in ["file:///tmp/some%20dir/resources", "file:/tmp/x", "file://localhost/tmp/x/", "file:///tmp/%C3%A9"] {
+        assert!(f.instantiate_with("uri", &f.guid, Some(uri), false).is_ok(), "{uri}");
+    }
+    assert!(f.instantiate_with("uri", &f.guid, None, false).is_ok(), "NULL location");
+    for uri in ["http://example.org/r", "file://server/share", "file:///bad%zz", "relative/path"] {
+        let logs = f.instantiate_with("uri", &f.guid, Some(uri), false).err().unwrap_or_else(|| panic!("{uri} accepted"));
+        assert!(logs.iter().any(|l| l.message.contains("fmuResourceLocation")), "{uri}: {logs:?}");
+    }
+}
+
+pub fn instances_are_independent(s: &Scenario) {
+    let fresh = s.fmu().instantiate("fresh");
+    fresh.start();
+    let a = s.fmu().instantiate("a");
+    let b = s.fmu().instantiate("b");
+    a.start();
+    b.start();
+    s.run(&a, 0.0, 50.0 * s.step);
+    assert_eq!(s.bits(&b), s.bits(&fresh), "b is untouched by a's run");
+    assert_ne!(s.bits(&a), s.bits(&fresh));
+}
+
+pub fn threads_are_bit_identical(s: &'static Scenario) {
+    let handles: Vec<_> = (0..8)
+        .map(|k| {
+            std::thread::spawn(move || {
+                let inst = s.fmu().instantiate(&format!("thread{k}"));
+                inst.start();
+                s.run(&inst, 0.0, 400.0 * s.step);
+                s.bits(&inst)
+            })
+        })
+        .collect();
+    let results: Vec<Vec<u64>> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+    for r in &results[1..] {
+        assert_eq!(r, &results[0]);
+    }
+}
+
+pub fn fmu_state_round_trip(s: &Scenario) {
+    let inst = s.fmu().instantiate("state");
+    inst.start();
+    s.run(&inst, 0.0, 100.0 * s.step);
+    let st = inst.get_state();
+    s.run(&inst, 100.0 * s.step, 300.0 * s.step);
+    let first = s.bits(&inst);
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK);
+    s.run(&inst, 100.0 * s.step, 300.0 * s.step);
+    assert_eq!(first, s.bits(&inst), "restored and stepped again: bit for bit");
+
+    let bytes = inst.serialize(st);
+    let other = s.fmu().instantiate("other");
+    let s2 = other.deserialize(&bytes).expect("deserialize");
+    assert_eq!(unsafe { (other.api().SetFMUstate)(other.c, s2) }, OK);
+    s.run(&other, 100.0 * s.step, 300.0 * s.step);
+    assert_eq!(first, s.bits(&other), "serialized into another instance: bit for bit");
+
+    let mut slot = st;
+    assert_eq!(unsafe { (inst.api().GetFMUstate)(inst.c, &mut slot) }, OK);
+    assert_eq!(slot, st, "the same allocation is reused");
+    assert_eq!(unsafe { (inst.api().FreeFMUstate)(inst.c, &mut slot) }, OK);
+    assert!(slot.is_null());
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, ERROR, "a freed state is refused");
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, s2) }, ERROR, "another instance's state is refused");
+}
+
+pub fn corrupted_states(s: &Scenario) {
+    let inst = s.fmu().instantiate("corrupt");
+    inst.start();
+    s.run(&inst, 0.0, 50.0 * s.step);
+    let st = inst.get_state();
+    let bytes = inst.serialize(st);
+    let before = s.bits(&inst);
+    for cut in [0, 1, 8, 20, bytes.len() / 2, bytes.len() - 1] {
+        assert_eq!(inst.deserialize(&bytes[..cut]).err(), Some(ERROR), "truncated to {cut}");
+    }
+    for i in (0..bytes.len()).step_by(7) {
+        let mut b = bytes.clone();
+        b[i] ^= 0x5a;
+        assert_eq!(inst.deserialize(&b).err(), Some(ERROR), "byte {i} flipped");
+    }
+    let mut longer = bytes.clone();
+    longer.push(0);
+    assert_eq!(inst.deserialize(&longer).err(), Some(ERROR));
+    assert!(inst.last_error().contains("fmi2DeSerializeFMUstate"));
+    assert_eq!(before, s.bits(&inst), "nothing changed");
+    assert_eq!(inst.step(50.0 * s.step, s.step), OK);
+}
+
+pub fn reset(s: &Scenario) {
+    let inst = s.fmu().instantiate("reset");
+    inst.start();
+    let initial = s.bits(&inst);
+    s.run(&inst, 0.0, 200.0 * s.step);
+    let first = s.bits(&inst);
+    assert_eq!(unsafe { (inst.api().Reset)(inst.c) }, OK);
+    inst.start();
+    assert_eq!(initial, s.bits(&inst), "start values again");
+    s.run(&inst, 0.0, 200.0 * s.step);
+    assert_eq!(first, s.bits(&inst));
+}
+
+pub fn logger_gets_percent_as_text(s: &Scenario) {
+    let inst = s.fmu().instantiate("%s%n%d logger");
+    let cat = CString::new("log%s%n%x").unwrap();
+    let p = cat.as_ptr();
+    assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) }, ERROR);
+    let line = inst.logs().last().cloned().unwrap();
+    assert_eq!(line.format, "%s");
+    assert!(line.message.contains("'log%s%n%x'"), "{}", line.message);
+    assert_eq!(line.category, "logStatusError");
+    let ev = CString::new("logEvents").unwrap();
+    let p = ev.as_ptr();
+    assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) }, OK);
+    assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 0, 0, std::ptr::null()) }, OK);
+}
+
+/// glibc's per-thread cache keeps freed chunks counted as in use, which would read as a leak;
+/// the count is exact with it off, which can only be set at process start: this re-runs the
+/// test binary for the inner test alone.
+pub fn leaks_nothing_outer() {
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--ignored", "--exact", "leak_count_inner", "--nocapture", "--test-threads=1"])
+        .env("GLIBC_TUNABLES", "glibc.malloc.tcache_count=0")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success() && text.contains("1 passed"), "{text}");
+}
+
+pub fn leaks_nothing_inner(s: &Scenario) {
+    let f = s.fmu();
+    // The process heap, shared by the test and the library (both allocate with libc malloc).
+    let allocated = || unsafe { libc::mallinfo2().uordblks };
+    let cycle = |k: usize| {
+        let i = f.instantiate("cycle");
+        i.start();
+        (s.drive)(&i, 0.0);
+        assert_eq!(i.step(0.0, s.step), OK);
+        let mut st = i.get_state();
+        let bytes = i.serialize(st);
+        let _restored = i.deserialize(&bytes).unwrap(); // freed with the instance
+        if k % 2 == 0 {
+            assert_eq!(unsafe { (i.api().FreeFMUstate)(i.c, &mut st) }, OK);
+        }
+    };
+    // Warm-up: one-time allocations of the test harness and the C runtime are not leaks.
+    (0..200).for_each(cycle);
+    let before = allocated();
+    let cycles: usize = std::env::var("LEAK_CYCLES").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
+    (0..cycles).for_each(cycle);
+    let after = allocated();
+    println!("heap in use: {before} bytes before, {after} after {cycles} cycles");
+    assert!(after <= before + 1024, "heap grew from {before} to {after} bytes over {cycles} cycles");
+}
+
+#[macro_export]
+macro_rules! conformance_tests {
+    ($s:expr) => {
+        mod conformance_suite {
+            use super::common::conformance as c;
+            use super::*;
+            #[test]
+            fn exports_and_platform() { c::exports_and_platform(&$s) }
+            #[test]
+            fn lifecycle() { c::lifecycle(&$s) }
+            #[test]
+            fn wrong_state_calls_are_refused_and_leave_the_instance_usable() { c::wrong_state_calls(&$s) }
+            #[test]
+            fn communication_point_must_continue() { c::communication_point_continuity(&$s) }
+            #[test]
+            fn unknown_value_references_are_errors() { c::unknown_value_references(&$s) }
+            #[test]
+            fn nan_infinite_and_out_of_range_values_are_refused() { c::bad_values_are_refused_and_change_nothing(&$s) }
+            #[test]
+            fn guid_mismatch_and_missing_callbacks_are_refused() { c::guid_and_fmu_type(&$s) }
+            #[test]
+            fn resource_locations_of_every_legal_form() { c::resource_locations(&$s) }
+            #[test]
+            fn two_instances_do_not_affect_each_other() { c::instances_are_independent(&$s) }
+            #[test]
+            fn eight_threads_give_bit_identical_results() { c::threads_are_bit_identical(&$s) }
+            #[test]
+            fn fmu_state_round_trip_is_bit_for_bit() { c::fmu_state_round_trip(&$s) }
+            #[test]
+            fn corrupted_serialized_states_are_errors() { c::corrupted_states(&$s) }
+            #[test]
+            fn reset_returns_to_start_values() { c::reset(&$s) }
+            #[test]
+            fn logger_gets_percent_signs_as_text() { c::logger_gets_percent_as_text(&$s) }
+            #[test]
+            fn ten_thousand_instances_leak_nothing() { c::leaks_nothing_outer() }
+        }
+        #[test]
+        #[ignore = "run by ten_thousand_instances_leak_nothing in a process of its own"]
+        fn leak_count_inner() { common::conformance::leaks_nothing_inner(&$s) }
+    };
+}

@@ -1,0 +1,118 @@
+//! The Motor FMU driven through its C API, as an importer drives it.
+
+mod common;
+use common::*;
+
+const OUTPUTS: &[&str] = &[
+    "torque",
+    "current",
+    "voltage",
+    "electricPower",
+    "mechanicalPower",
+    "temperature",
+    "efficiency",
+    "maxTorque",
+    "energyElectric",
+    "energyCopper",
+];
+
+/// Torque steps, braking included, over a speed that rises and falls.
+fn drive(inst: &Instance, t: f64) {
+    let phase = (t / 0.37).floor() as usize % 4;
+    assert_eq!(inst.set("torqueReference", [50.0, -30.0, 120.0, 0.0][phase]), OK);
+    assert_eq!(inst.set("speed", 150.0 + 100.0 * (t / 3.0).sin()), OK);
+}
+
+static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
+    package: "motor-fmu",
+    library: "Motor",
+    model: "Motor",
+    outputs: OUTPUTS,
+    drive,
+    fixed: ("theta0", 300.0, 1000.0),
+    calculated: "Km",
+    inputs: ["torqueReference", "speed"],
+    step: 0.01,
+};
+
+conformance_tests!(SCENARIO);
+
+fn fmu() -> &'static Fmu {
+    SCENARIO.fmu()
+}
+
+fn data_uri() -> String {
+    format!("file://{}/data/motors", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn communication_steps_of_10_ms_100_ms_and_1_s_agree() {
+    let run = |h: f64| {
+        let i = fmu().instantiate("steps");
+        i.start();
+        assert_eq!(i.set("torqueReference", 90.0), OK);
+        assert_eq!(i.set("speed", 250.0), OK);
+        let n = (20.0 / h).round() as usize;
+        for k in 0..n {
+            assert_eq!(i.step(k as f64 * h, h), OK);
+        }
+        i.get_reals(OUTPUTS)
+    };
+    let (a, b, c) = (run(0.01), run(0.1), run(1.0));
+    for ((name, x), (y, z)) in OUTPUTS.iter().zip(&a).zip(b.iter().zip(&c)) {
+        let tol = 1e-9 * x.abs().max(1.0);
+        assert!((x - y).abs() < tol && (x - z).abs() < tol, "{name}: {x} {y} {z}");
+    }
+}
+
+#[test]
+fn the_map_model_reads_the_shipped_maps() {
+    let inst = fmu().instantiate_with("map", &fmu().guid, Some(&data_uri()), false).unwrap();
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.set_int("modelType", 2), OK);
+    assert_eq!(inst.exit(), OK, "{}", inst.last_error());
+    assert_eq!(inst.set("torqueReference", 74.0), OK);
+    assert_eq!(inst.set("speed", 2150.0 * std::f64::consts::PI / 30.0), OK);
+    assert_eq!(inst.step(0.0, 1.0), OK);
+    assert!((inst.get("torque") - 74.0).abs() < 1e-12);
+    assert!((inst.get("efficiency") - 0.929).abs() < 0.005, "{}", inst.get("efficiency"));
+}
+
+#[test]
+fn a_map_model_without_its_files_fails_initialization_with_the_reason() {
+    // No resource location: the default maps cannot be found.
+    let inst = fmu().instantiate_with("nomap", &fmu().guid, None, false).unwrap();
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.set_int("modelType", 2), OK);
+    assert_eq!(inst.exit(), ERROR);
+    assert!(inst.last_error().contains("fmuResourceLocation"), "{}", inst.last_error());
+    // A malformed user file: the message names the file and the line.
+    let dir = std::env::temp_dir().join(format!("motor_bad_map_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("torque.csv");
+    std::fs::write(&bad, "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n50,1e999,-90\n").unwrap();
+    let eff = format!("{}/data/motors/TMK0175-100_efficiency.csv", env!("CARGO_MANIFEST_DIR"));
+    assert_eq!(inst.set_string("map.efficiencyFile", &eff), OK);
+    assert_eq!(inst.set_string("map.torqueFile", bad.to_str().unwrap()), OK);
+    assert_eq!(inst.exit(), ERROR);
+    let e = inst.last_error();
+    assert!(e.contains("torque.csv, line 3") && e.contains("1e999"), "{e}");
+    // Fixed, it initializes.
+    std::fs::write(&bad, "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n600,100,-100\n").unwrap();
+    assert_eq!(inst.exit(), OK, "{}", inst.last_error());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn enumerations_refuse_values_that_are_not_items() {
+    let inst = fmu().instantiate("enums");
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.set_int("motorType", 4), ERROR);
+    assert!(inst.last_error().contains("MotorType"), "{}", inst.last_error());
+    assert_eq!(inst.set_int("motorType", 1), OK);
+    assert_eq!(inst.exit(), OK);
+    assert!((inst.get("Km") - 1.93).abs() < 1e-12, "the TMK0175-050 preset");
+}
