@@ -451,3 +451,182 @@ impl Model for MotorFmu {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::characterize;
+    use crate::model::Silent;
+    use crate::packaging::repository_root;
+
+    const C: f64 = ZERO_CELSIUS;
+    const RPM: f64 = std::f64::consts::PI / 30.0;
+
+    fn motor(f: impl FnOnce(&mut MotorFmu)) -> MotorFmu {
+        let mut m = MotorFmu::default();
+        f(&mut m);
+        m.initialize(&Silent).unwrap();
+        m
+    }
+
+    fn run(m: &mut MotorFmu, from: f64, to: f64, h: f64, mut inputs: impl FnMut(&mut MotorFmu, f64)) {
+        let n = ((to - from) / h).round() as usize;
+        for k in 0..n {
+            let t = from + k as f64 * h;
+            inputs(m, t);
+            m.step(t, h, &Silent).unwrap();
+        }
+        m.update_outputs();
+    }
+
+    /// A test cycle: accelerate, cruise, brake, with the speed following the torque roughly.
+    fn cycle(m: &mut MotorFmu, t: f64) {
+        let phase = (t / 7.0) as usize % 4;
+        m.torque_ref = [140.0, 40.0, -100.0, 0.0][phase];
+        m.omega = 30.0 + 350.0 * (0.5 - 0.5 * (t * std::f64::consts::TAU / 28.0).cos());
+    }
+
+    #[test]
+    fn energy_balances_over_a_profile() {
+        let mut m = motor(|_| {});
+        run(&mut m, 0.0, 120.0, 1e-3, cycle);
+        let e = &m.total;
+        let rhs = e.mechanical + e.losses() + m.out.e_magnetic;
+        let scale = e.electric.abs().max(e.mechanical.abs());
+        assert!((e.electric - rhs).abs() < 1e-6 * scale, "{} vs {rhs}", e.electric);
+        assert!(e.copper > 0.0 && e.iron > 0.0 && e.mech_loss > 0.0);
+    }
+
+    #[test]
+    fn halving_the_internal_step_changes_the_energy_by_less_than_a_thousandth() {
+        let energy = |dt: f64| {
+            let mut m = motor(|m| m.internal_step = dt);
+            run(&mut m, 0.0, 120.0, 1e-3f64.max(dt), cycle);
+            (m.total.electric, m.theta)
+        };
+        let (a, ta) = energy(2e-3);
+        let (b, tb) = energy(1e-3);
+        let (c, tc) = energy(5e-4);
+        assert!(((a - b) / b).abs() < 1e-3 && ((b - c) / c).abs() < 1e-3, "{a} {b} {c}");
+        assert!((ta - tb).abs() < 0.01 && (tb - tc).abs() < 0.01, "{ta} {tb} {tc}");
+    }
+
+    #[test]
+    fn derating_follows_the_ramp_and_cuts_the_current_above_theta_max() {
+        // Initialized at speed, so the integrator already holds the back-EMF.
+        let mut m = motor(|m| {
+            m.theta0 = C + 100.0;
+            m.omega = 100.0;
+        });
+        for (theta, factor) in [(C + 100.0, 1.0), (C + 122.5, 0.75), (C + 127.0, 0.3), (C + 130.0, 0.0), (C + 140.0, 0.0)] {
+            m.theta = theta;
+            m.torque_ref = 164.0;
+            m.omega = 100.0;
+            // 30 ms: the current loop settles (1.6 ms) while the motor warms by less than 0.1 K.
+            run(&mut m, 0.0, 0.03, 1e-3, |_, _| {});
+            assert!((m.out.derating - factor).abs() < 0.01, "{}", m.out.derating);
+            assert_eq!(m.out.derating, derating(m.theta, m.theta_max, m.delta_theta));
+            let i3 = m.out.torque_current;
+            let limit = m.data.i_peak * factor;
+            assert!((i3 - limit).abs() < 0.01 * m.data.i_peak, "at {} degC: {i3} vs {limit}", theta - C);
+        }
+    }
+
+    #[test]
+    fn a_motor_held_at_full_torque_settles_at_the_temperature_limit() {
+        // Full request at low speed: the temperature rises until the derating holds it inside
+        // the band, never above thetaMax.
+        let mut m = motor(|_| {});
+        let mut peak = 0.0f64;
+        run(&mut m, 0.0, 900.0, 1e-3, |m, _| {
+            m.torque_ref = 164.0;
+            m.omega = 500.0 * RPM;
+            peak = peak.max(m.theta);
+        });
+        assert!(peak <= m.theta_max + 1e-6, "{}", peak - C);
+        assert!(m.theta > m.theta_max - m.delta_theta && m.out.torque < 164.0 * 0.9, "{} {}", m.theta - C, m.out.torque);
+    }
+
+    #[test]
+    fn no_torque_beyond_the_back_emf_limit() {
+        // Above 4018 rpm, Km w > 850 V: no positive torque, whatever the request.
+        let mut m = motor(|_| {});
+        run(&mut m, 0.0, 0.5, 1e-3, |m, _| {
+            m.torque_ref = 164.0;
+            m.omega = 4200.0 * RPM;
+        });
+        assert!(m.out.torque < 0.0 && m.out.max_torque < 0.0, "{} {}", m.out.torque, m.out.max_torque);
+        assert!((m.out.voltage - 850.0).abs() < 1e-9);
+        // Just below, the torque is what the voltage allows, not what was asked.
+        run(&mut m, 0.5, 1.0, 1e-3, |m, _| m.omega = 3950.0 * RPM);
+        let allowed = m.out.max_torque;
+        assert!(m.out.torque < 164.0 * 0.5 && (m.out.torque - allowed).abs() < 0.01 * allowed, "{} {allowed}", m.out.torque);
+    }
+
+    #[test]
+    fn points_a_b_c_through_the_dynamic_model() {
+        let targets = [(164.0, 500.0, 230.0, Some(0.60)), (74.0, 2150.0, 63.0, Some(0.90)), (80.0, 3700.0, 130.0, None)];
+        for (t, rpm, theta, eta) in targets {
+            let last = *characterize::transient(2, t, rpm * RPM, 1500.0, 5.0).last().unwrap();
+            assert!((last.1 - C - theta).abs() <= 8.0, "{t} N m at {rpm} rpm: {} degC", last.1 - C);
+            if let Some(eta) = eta {
+                // A: "below 60 %", B: "about 90 %", both within 3 points.
+                assert!((last.2 - eta).abs() <= 0.03, "{t} N m at {rpm} rpm: {}", last.2);
+            }
+        }
+    }
+
+    #[test]
+    fn the_map_model_reproduces_the_analytic_model_at_the_grid_points() {
+        let dir = repository_root().join("data/motors");
+        let map = MotorMap::read(&dir.join("TMK0175-100_torque.csv"), &dir.join("TMK0175-100_efficiency.csv")).unwrap();
+        let grid_t = &map.efficiency.x;
+        let grid_w = &map.efficiency.y;
+        let mut checked = 0;
+        for &(i, j) in &[(25usize, 8usize), (30, 12), (22, 20), (28, 4), (12, 10), (15, 16), (35, 6)] {
+            let (t, w) = (grid_t[i], grid_w[j]);
+            let (hi, lo) = map.limits(w);
+            if t > hi || t < lo || t == 0.0 {
+                continue;
+            }
+            let set = |m: &mut MotorFmu, _: f64| {
+                m.torque_ref = t;
+                m.omega = w;
+            };
+            let mut analytic = motor(|_| {});
+            let mut mapped = MotorFmu { map: Some(Arc::new(map.clone())), ..motor(|_| {}) };
+            run(&mut analytic, 0.0, 1500.0, 1e-2, set);
+            run(&mut mapped, 0.0, 1500.0, 1e-2, set);
+            let (a, b) = (&analytic.out, &mapped.out);
+            assert!((a.efficiency - b.efficiency).abs() <= 0.01 * a.efficiency, "{t} N m, {w} rad/s: {} vs {}", a.efficiency, b.efficiency);
+            assert!((a.p_loss - b.p_loss).abs() <= 0.01 * a.p_loss, "{t} N m, {w} rad/s: {} vs {}", a.p_loss, b.p_loss);
+            assert!((analytic.theta - mapped.theta).abs() < 0.5, "same temperature");
+            checked += 1;
+        }
+        assert!(checked >= 5, "{checked} points inside the envelope");
+    }
+
+    #[test]
+    fn committed_default_maps_are_what_the_characterization_makes() {
+        let dir = repository_root().join("data/motors");
+        for (name, m) in [("TMK0175-050", TMK0175_050), ("TMK0175-100", TMK0175_100)] {
+            let c = characterize::characterize(&m);
+            let read = |k: &str| std::fs::read_to_string(dir.join(format!("{name}_{k}.csv"))).unwrap();
+            assert!(read("torque") == c.torque_csv(), "{name}_torque.csv is stale: run characterize_motor");
+            assert!(read("efficiency") == c.efficiency_csv(), "{name}_efficiency.csv is stale: run characterize_motor");
+        }
+    }
+
+    #[test]
+    fn current_reference_mode_and_braking() {
+        let mut m = motor(|m| {
+            m.reference_type = 2;
+            m.omega = 300.0;
+        });
+        run(&mut m, 0.0, 0.2, 1e-3, |m, _| m.current_ref = -40.0);
+        // The resistance rises with the temperature, a ramp the PI follows with a small lag.
+        assert!((m.out.torque_current + 40.0).abs() < 1e-3, "{}", m.out.torque_current);
+        assert!(m.out.torque < 0.0 && m.out.p_elec < 0.0, "braking returns power");
+        assert!(m.out.efficiency > 0.8 && m.out.efficiency < 1.0);
+    }
+}
