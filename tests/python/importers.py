@@ -16,7 +16,9 @@ def run_fmpy(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None, instance="
     slave.instantiate()
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
-    for name, value in (start or {}).items():
+    # Inputs at t = 0 are set during initialization, as libcosim does: the initial state may
+    # depend on them (the Motor's integrator starts holding the back-EMF of the initial speed).
+    for name, value in {**(start or {}), **inputs(0.0)}.items():
         slave.setReal([var[name].valueReference], [value])
     slave.exitInitializationMode()
     vrs = [var[n].valueReference for n in outputs]

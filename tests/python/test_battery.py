@@ -4,8 +4,7 @@ import math
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
-from fmpy.validation import validate_fmu
-from importers import run_fmpy, run_libcosim, variables
+from importers import run_fmpy, variables
 
 OUT = ["voltage", "openCircuitVoltage", "SOC", "chargeDrawn", "power", "lossPower",
        "energyChemical", "energyTerminal", "energyLoss", "temperature"]
@@ -18,31 +17,6 @@ def start_values(fmu):
     _, var = variables(fmu)
     return {n: float(v.start) for n, v in var.items() if v.start is not None and v.type == "Real"} | \
            {n: int(v.start) for n, v in var.items() if v.type == "Integer"}
-
-def test_fmpy_validation_finds_no_problem(battery_fmu):
-    assert validate_fmu(battery_fmu) == []
-
-def test_committed_descriptions_validate_against_the_fmi2_schema(root):
-    import fmpy
-    from lxml import etree
-    from pathlib import Path
-    schema = etree.XMLSchema(etree.parse(str(Path(fmpy.__file__).parent / "schema" / "fmi2" / "fmi2ModelDescription.xsd")))
-    files = sorted((root / "modelDescription").glob("*.xml"))
-    assert files
-    for f in files:
-        doc = etree.parse(str(f))
-        assert schema.validate(doc), f"{f.name}: {schema.error_log}"
-
-def test_fmpy_and_libcosim_agree(battery_fmu):
-    a = run_fmpy(battery_fmu, 1500.0, 1.0, OUT, urban)
-    b = run_libcosim(battery_fmu, 1500.0, 1.0, OUT, urban)
-    a = a[1:]  # libcosim's observer starts after the first step
-    assert a.shape == b.shape
-    assert np.array_equal(a[:, 0], b[:, 0])
-    scale = np.maximum(np.abs(a[:, 1:]).max(axis=0), 1e-300)
-    rel = (np.abs(a[:, 1:] - b[:, 1:]) / scale).max()
-    assert rel < 1e-12, f"largest relative difference {rel}"
-    assert a[-1, OUT.index("SOC") + 1] < 0.9  # it did discharge
 
 def test_constant_current_discharge_matches_closed_form(battery_fmu):
     s = start_values(battery_fmu)
@@ -103,12 +77,3 @@ def test_out_of_range_input_is_reported_by_name(battery_fmu):
     with pytest.raises(FMICallException):
         simulate_fmu(battery_fmu, start_values={"SOC0": 1.5}, stop_time=10.0)
 
-def test_documentation_is_in_the_fmu(battery_fmu):
-    import zipfile
-    with zipfile.ZipFile(battery_fmu) as z:
-        html = z.read("documentation/index.html").decode()
-        names = z.namelist()
-    assert "binaries/linux64/Battery.so" in names
-    md = read_model_description(battery_fmu)
-    for v in md.modelVariables:
-        assert f"<code>{v.name}</code>" in html

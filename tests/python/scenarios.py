@@ -1,0 +1,19 @@
+"""How each FMU is driven in the importer tests: inputs held over each step, outputs to compare,
+and for the C importer an input to set and an output that integrates it."""
+import math
+
+def battery_inputs(t):
+    return {"current": [45.0, -20.0, 80.0, 0.0][int(t // 37) % 4]}
+
+def motor_inputs(t):
+    return {"torqueReference": [50.0, -30.0, 120.0, 0.0][int(t // 0.37) % 4],
+            "speed": 150.0 + 100.0 * math.sin(t / 3.0)}
+
+SCENARIOS = {
+    "Battery": dict(inputs=battery_inputs, t_end=1500.0, h=1.0, c_in="current", c_out="chargeDrawn",
+                    outputs=["voltage", "openCircuitVoltage", "SOC", "chargeDrawn", "power", "lossPower",
+                             "energyChemical", "energyTerminal", "energyLoss", "temperature"]),
+    "Motor": dict(inputs=motor_inputs, t_end=30.0, h=0.01, c_in="torqueReference", c_out="energyElectric",
+                  outputs=["torque", "current", "voltage", "electricPower", "mechanicalPower", "temperature",
+                           "efficiency", "maxTorque", "energyElectric", "energyCopper"]),
+}

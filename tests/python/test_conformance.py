@@ -1,0 +1,83 @@
+"""What every FMU must do in the hands of importers: fmpy's validation, the official schema,
+fmpy and libcosim agreeing, exactly the standard's symbols, only the system C runtime, and a C
+importer built with the standard's headers."""
+import re
+import subprocess
+import zipfile
+from pathlib import Path
+
+import fmpy
+import numpy as np
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+from importers import run_fmpy, run_libcosim
+
+HEADERS = Path(fmpy.__file__).parent / "c-code"
+ALLOWED_LIBS = {"linux-vdso.so.1", "libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2"}
+
+def test_fmpy_validation_finds_no_problem(scenario):
+    _, fmu, _ = scenario
+    assert validate_fmu(fmu) == []
+
+def test_committed_descriptions_validate_against_the_fmi2_schema(root):
+    from lxml import etree
+    schema = etree.XMLSchema(etree.parse(str(Path(fmpy.__file__).parent / "schema" / "fmi2" / "fmi2ModelDescription.xsd")))
+    files = sorted((root / "modelDescription").glob("*.xml"))
+    assert len(files) >= 2
+    for f in files:
+        assert schema.validate(etree.parse(str(f))), f"{f.name}: {schema.error_log}"
+
+def test_fmpy_and_libcosim_agree(scenario):
+    _, fmu, s = scenario
+    a = run_fmpy(fmu, s["t_end"], s["h"], s["outputs"], s["inputs"])[1:]  # libcosim observes after each step
+    b = run_libcosim(fmu, s["t_end"], s["h"], s["outputs"], s["inputs"])
+    assert a.shape == b.shape
+    np.testing.assert_allclose(a[:, 0], b[:, 0], rtol=1e-12)
+    scale = np.maximum(np.abs(a[:, 1:]).max(axis=0), 1e-300)
+    rel = (np.abs(a[:, 1:] - b[:, 1:]) / scale).max()
+    assert rel < 1e-12, f"largest relative difference {rel}"
+    assert np.ptp(a[:, 1:], axis=0).max() > 0, "the run did something"
+
+def standard_functions():
+    text = (HEADERS / "fmi2Functions.h").read_text()
+    return set(re.findall(r"FMI2_Export\s+fmi2\w+TYPE\s+(fmi2\w+)\s*;", text))
+
+def extract_library(fmu, tmp_path):
+    md = read_model_description(fmu)
+    name = f"binaries/linux64/{md.coSimulation.modelIdentifier}.so"
+    with zipfile.ZipFile(fmu) as z:
+        z.extract(name, tmp_path)
+    return tmp_path / name, md
+
+def test_exports_exactly_the_standard_functions(scenario, tmp_path):
+    so, _ = extract_library(scenario[1], tmp_path)
+    out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True, text=True).stdout
+    exported = {line.split()[-1] for line in out.splitlines() if line.strip()}
+    expected = standard_functions()
+    assert len(expected) == 44
+    assert exported == expected, f"missing {expected - exported}, extra {exported - expected}"
+
+def test_depends_only_on_the_system_c_runtime(scenario, tmp_path):
+    so, _ = extract_library(scenario[1], tmp_path)
+    out = subprocess.run(["ldd", str(so)], check=True, capture_output=True, text=True).stdout
+    libs = {Path(line.split()[0]).name for line in out.splitlines() if line.strip()}
+    assert libs <= ALLOWED_LIBS, f"unexpected dependencies: {libs - ALLOWED_LIBS}"
+
+def test_c_importer_built_with_the_standard_headers(scenario, tmp_path, root):
+    _, fmu, s = scenario
+    so, md = extract_library(fmu, tmp_path)
+    exe = tmp_path / "importer"
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Werror", "-I", str(HEADERS), "-o", str(exe),
+                    str(root / "tests" / "c" / "importer.c"), "-ldl"], check=True)
+    var = {v.name: v for v in md.modelVariables}
+    r = subprocess.run([str(exe), str(so), md.guid, str(var[s["c_in"]].valueReference), str(var[s["c_out"]].valueReference)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert " 0 failed" in r.stdout
+
+def test_documentation_lists_every_variable(scenario):
+    _, fmu, _ = scenario
+    with zipfile.ZipFile(fmu) as z:
+        html = z.read("documentation/index.html").decode()
+    for v in read_model_description(fmu).modelVariables:
+        assert f"<code>{v.name}</code>" in html
