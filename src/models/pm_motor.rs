@@ -373,13 +373,145 @@ impl Loop<'_> {
     }
 }
 
+/// The linear regime in modal form, x(t) = x* + u1 e^{l1 t} + u2 e^{l2 t}, for real distinct
+/// eigenvalues (what these gains give): energies have closed forms and the PI output has at most
+/// one extremum, so a piece needs a handful of exponentials instead of a quadrature and probes.
+struct Modal {
+    l: [f64; 2],
+    eq: [f64; 2],
+    u: [[f64; 2]; 2],
+}
+
+impl Modal {
+    fn new(a: &M2, eq: &[f64; 2], x0: &Armature) -> Option<Modal> {
+        let tr = a[0][0] + a[1][1];
+        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        let disc = 0.25 * tr * tr - det;
+        if disc <= 1e-6 * 0.25 * tr * tr {
+            return None; // complex or nearly repeated: the general path
+        }
+        let d = disc.sqrt();
+        let (l1, l2) = (0.5 * tr + d, 0.5 * tr - d);
+        let dx = [x0.i1 - eq[0], x0.z - eq[1]];
+        // Sylvester: e^{At} = [e^{l1 t} (A - l2 I) - e^{l2 t} (A - l1 I)] / (l1 - l2)
+        let m = |lam: f64| linear2::mul(&[[a[0][0] - lam, a[0][1]], [a[1][0], a[1][1] - lam]], &dx);
+        let (p, q) = (m(l2), m(l1));
+        let k = 1.0 / (l1 - l2);
+        Some(Modal { l: [l1, l2], eq: *eq, u: [[p[0] * k, p[1] * k], [-q[0] * k, -q[1] * k]] })
+    }
+}
+
+/// Integrals over [0, d] of products of (c0 + c1 e^{l1 t} + c2 e^{l2 t}): the table of
+/// int e^{(r_j + r_k) t} dt for the rates r = (0, l1, l2) is made once per piece.
+struct Products {
+    e: [[f64; 3]; 3],
+    /// e^{l1 d} and e^{l2 d}, for the state at the end of the piece.
+    end: [f64; 2],
+}
+
+impl Products {
+    fn new(l: [f64; 2], d: f64) -> Products {
+        let m1 = |lam: f64| (lam * d).exp_m1();
+        let (x1, x2) = (m1(l[0]), m1(l[1]));
+        let f = |lam: f64, x: f64| if lam == 0.0 { d } else { x / lam };
+        let (a, b) = (f(l[0], x1), f(l[1], x2));
+        // e^{2 l d} - 1 = x (x + 2); e^{(l1 + l2) d} - 1 = x1 + x2 + x1 x2
+        let (c, dd, ee) = (f(2.0 * l[0], x1 * (x1 + 2.0)), f(l[0] + l[1], x1 + x2 + x1 * x2), f(2.0 * l[1], x2 * (x2 + 2.0)));
+        Products { e: [[d, a, b], [a, c, dd], [b, dd, ee]], end: [1.0 + x1, 1.0 + x2] }
+    }
+    fn at_end(&self, c: [f64; 3]) -> f64 {
+        c[0] + c[1] * self.end[0] + c[2] * self.end[1]
+    }
+    fn of(&self, a: [f64; 3], b: [f64; 3]) -> f64 {
+        let mut sum = 0.0;
+        for j in 0..3 {
+            for k in 0..3 {
+                sum += a[j] * b[k] * self.e[j][k];
+            }
+        }
+        sum
+    }
+}
+
+impl Loop<'_> {
+    /// The energies of one piece and its final state, in closed form where the regime allows.
+    fn piece(&self, reg: &Regime, x0: &Armature, left: f64) -> (f64, Armature, [f64; 3]) {
+        let kp = self.g.kp;
+        let ki = self.g.ki;
+        match reg {
+            Regime::Linear { a, eq } => {
+                if let Some(m) = Modal::new(a, eq, x0) {
+                    // V(t) = Kp (iref + i2 - i1) + Ki z, also of modal form
+                    let v_eq = kp * (self.h.i_ref + self.i2 - m.eq[0]) + ki * m.eq[1];
+                    let p = [-kp * m.u[0][0] + ki * m.u[0][1], -kp * m.u[1][0] + ki * m.u[1][1]];
+                    let v_at = |t: f64| v_eq + p[0] * (m.l[0] * t).exp() + p[1] * (m.l[1] * t).exp();
+                    let vdc = self.h.v_dc;
+                    let mut d = left;
+                    let out = |t: f64| v_at(t).abs() > vdc;
+                    let i1 = [m.eq[0], m.u[0][0], m.u[1][0]];
+                    let z = [m.eq[1], m.u[0][1], m.u[1][1]];
+                    let v = [v_eq, p[0], p[1]];
+                    let whole = Products::new(m.l, left);
+                    // The output's only extremum, where p1 l1 e^{l1 t} + p2 l2 e^{l2 t} = 0.
+                    let ratio = -(p[1] * m.l[1]) / (p[0] * m.l[0]);
+                    let t_ext = if ratio > 0.0 { ratio.ln() / (m.l[0] - m.l[1]) } else { -1.0 };
+                    let first_out = if t_ext > 0.0 && t_ext < left && out(t_ext) {
+                        Some(t_ext)
+                    } else if whole.at_end(v).abs() > vdc {
+                        Some(left)
+                    } else {
+                        None
+                    };
+                    if let Some(hi) = first_out {
+                        // V is monotone on [0, hi]: bisect to the crossing.
+                        let (mut lo, mut hi) = (0.0, hi);
+                        for _ in 0..60 {
+                            let mid = 0.5 * (lo + hi);
+                            if out(mid) {
+                                hi = mid
+                            } else {
+                                lo = mid
+                            }
+                        }
+                        d = hi.max(left * 1e-9);
+                    }
+                    let pr = if d == left { whole } else { Products::new(m.l, d) };
+                    let ints = [pr.of(v, i1), pr.of(i1, i1), pr.of(i1, [1.0, 0.0, 0.0])];
+                    return (d, Armature { i1: pr.at_end(i1), z: pr.at_end(z) }, ints);
+                }
+            }
+            Regime::Saturated { v } => {
+                let k = self.r / self.m.l_a;
+                let inf = (v - self.m.k_m * self.h.omega) / self.r;
+                let c = x0.i1 - inf;
+                let d = self.duration(reg, x0, left);
+                let pr = Products::new([-k, 0.0], d);
+                let i1 = [inf, c, 0.0];
+                let ints = [pr.of([*v, 0.0, 0.0], i1), pr.of(i1, i1), pr.of(i1, [1.0, 0.0, 0.0])];
+                return (d, self.state(reg, x0, d).0, ints);
+            }
+        }
+        // General path: probes for the regime change, 5-point Gauss-Legendre for the energies.
+        let d = self.duration(reg, x0, left);
+        let mut ints = [0.0; 3];
+        for (node, w) in GAUSS5 {
+            let (s, v) = self.state(reg, x0, node * d);
+            ints[0] += w * v * s.i1 * d;
+            ints[1] += w * s.i1 * s.i1 * d;
+            ints[2] += w * s.i1 * d;
+        }
+        (d, self.state(reg, x0, d).0, ints)
+    }
+}
+
 impl MotorData {
     /// Advances the armature and its controller by h with `held` constant, and returns the
-    /// energies of the step, each integrated with 5-point Gauss-Legendre on the exact solution
-    /// of every piece between regime changes.
+    /// energies of the step, integrated exactly over every piece between regime changes.
     pub fn advance(&self, g: PiGains, held: Held, x: &mut Armature, h: f64) -> Energies {
         let lp = Loop { m: self, g, h: held, r: self.r_a(held.theta), i2: self.iron_current(held.omega) };
         let mut e = Energies::default();
+        let t_loss = self.loss_torque(held.omega);
+        let p_iron = self.r_f * lp.i2 * lp.i2;
         let mut left = h;
         let mut pieces = 0;
         while left > 0.0 {
@@ -387,25 +519,22 @@ impl MotorData {
             if let Regime::Saturated { .. } = reg {
                 *x = lp.state(&reg, x, 0.0).0; // the integrator joins the tracked value
             }
-            let d = if pieces < 64 { lp.duration(&reg, x, left) } else { left };
-            let (mut vi, mut ri2, mut i1) = (0.0, 0.0, 0.0);
-            for (node, w) in GAUSS5 {
-                let (s, v) = lp.state(&reg, x, node * d);
-                vi += w * v * s.i1;
-                ri2 += w * lp.r * s.i1 * s.i1;
-                i1 += w * s.i1;
-            }
-            let t_loss = self.loss_torque(held.omega);
-            let piece = Energies {
-                electric: vi * d,
-                copper: ri2 * d,
-                iron: self.r_f * lp.i2 * lp.i2 * d,
-                mech_loss: held.omega * t_loss * d,
-                // w * K * i3 - w * T_loss, with w K i2 = R_f i2^2
-                mechanical: held.omega * self.k_m * i1 * d - self.r_f * lp.i2 * lp.i2 * d - held.omega * t_loss * d,
+            let (d, end, [vi, i1sq, i1]) = if pieces < 64 {
+                lp.piece(&reg, x, left)
+            } else {
+                let (x1, _) = lp.state(&reg, x, left);
+                let (_, _, ints) = lp.piece(&reg, x, left);
+                (left, x1, ints)
             };
-            e.add(&piece);
-            *x = lp.state(&reg, x, d).0;
+            e.add(&Energies {
+                electric: vi,
+                copper: lp.r * i1sq,
+                iron: p_iron * d,
+                mech_loss: held.omega * t_loss * d,
+                // w K i3 - w T_loss, with w K i2 = R_f i2^2
+                mechanical: held.omega * self.k_m * i1 - p_iron * d - held.omega * t_loss * d,
+            });
+            *x = end;
             left = if d >= left { 0.0 } else { left - d };
             pieces += 1;
         }
