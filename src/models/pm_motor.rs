@@ -643,6 +643,31 @@ mod tests {
     }
 
     #[test]
+    fn the_general_path_for_repeated_eigenvalues_agrees_with_the_modal_one() {
+        // Kp = Ra0 (bandwidth Ra0 / (2 pi La)) gives a double eigenvalue at 20 degC: the modal form
+        // does not exist and the probing, quadrature path runs; a 1 % higher bandwidth is modal.
+        let m = TMK0175_100;
+        let f = m.r_a0 / (2.0 * std::f64::consts::PI * m.l_a);
+        let held = Held { omega: 300.0, v_dc: 850.0, i_ref: 60.0, theta: THETA_REF };
+        let run = |hz: f64, h: f64| {
+            let g = PiGains::for_bandwidth(&m, hz);
+            let mut x = Armature::default();
+            let mut e = Energies::default();
+            for _ in 0..(0.3 / h).round() as usize {
+                e.add(&m.advance(g, held, &mut x, h));
+            }
+            (x, e)
+        };
+        let (xg, eg) = run(f, 1e-3);
+        let (xf, ef) = run(f, 1e-4);
+        let (xm, _) = run(1.01 * f, 1e-3);
+        let magnetic = 0.5 * m.l_a * xg.i1 * xg.i1;
+        assert!(((eg.electric - eg.mechanical - eg.losses() - magnetic) / eg.electric).abs() < 1e-9);
+        assert!(((eg.electric - ef.electric) / ef.electric).abs() < 1e-6, "{} {}", eg.electric, ef.electric);
+        assert!((xg.i1 - xf.i1).abs() < 1e-9 * xf.i1 && (xg.i1 - xm.i1).abs() < 1e-6 * xm.i1, "{xg:?} {xf:?} {xm:?}");
+    }
+
+    #[test]
     fn saturation_is_located_and_independent_of_the_step() {
         // Near the back-EMF limit the voltage saturates; 1 ms and 0.1 ms steps agree.
         let m = TMK0175_100;
