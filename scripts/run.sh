@@ -10,3 +10,6 @@ scripts/package.sh
     --input scripts/profiles/battery_urban.csv --stop 3600 --step 1 \
     --outputs current voltage SOC power temperature energyLoss \
     --csv out/battery_urban.csv --plot out/battery_urban.png
+# The motor's characterization (thesis Figure 2.3.4): envelope, efficiency map, points A, B, C.
+cargo run --release --quiet --bin characterize_motor -- --out out/motor
+.venv/bin/python scripts/plot_motor.py --dir out/motor
