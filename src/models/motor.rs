@@ -509,6 +509,22 @@ mod tests {
         let (c, tc) = energy(5e-4);
         assert!(((a - b) / b).abs() < 1e-3 && ((b - c) / c).abs() < 1e-3, "{a} {b} {c}");
         assert!((ta - tb).abs() < 0.01 && (tb - tc).abs() < 0.01, "{ta} {tb} {tc}");
+        // The loop is solved exactly, so much longer internal steps stay close: what a vehicle
+        // study that only needs the cycle's energy can use. Inputs held over 50 ms for both.
+        let held_50ms = |dt: f64| {
+            let mut m = motor(|m| m.internal_step = dt);
+            let sub = (0.05 / dt).round() as usize;
+            for k in 0..2400 {
+                let t = k as f64 * 0.05;
+                cycle(&mut m, t);
+                for s in 0..sub {
+                    m.step(t + s as f64 * dt, dt, &Silent).unwrap();
+                }
+            }
+            m.total.electric
+        };
+        let (fine, coarse) = (held_50ms(1e-3), held_50ms(5e-2));
+        assert!(((coarse - fine) / fine).abs() < 2e-4, "50 ms: {coarse} vs 1 ms: {fine}");
     }
 
     #[test]
