@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Motor" guid="{146369d4-b5db-919b-a7ab-1403a3e90e6c}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Motor" guid="{08a2b763-c6ae-9c42-9ed5-66352a0cb89d}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Motor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -53,6 +53,7 @@
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
+      <DisplayUnit name="g" factor="1000"/>
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>

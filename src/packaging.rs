@@ -37,6 +37,7 @@ pub fn all() -> Vec<FmuSpec> {
     vec![
         FmuSpec::of::<crate::models::battery::BatteryFmu>("battery-fmu", "Battery"),
         FmuSpec::of::<crate::models::motor::MotorFmu>("motor-fmu", "Motor"),
+        FmuSpec::of::<crate::models::engine::EngineFmu>("engine-fmu", "Engine"),
     ]
 }
 

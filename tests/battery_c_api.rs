@@ -41,6 +41,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
     calculated: "pack.capacity",
     inputs: ["current", "ambientTemperature"],
     step: 1.0,
+    resources: "data",
 };
 
 conformance_tests!(SCENARIO);

@@ -33,6 +33,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
     calculated: "Km",
     inputs: ["torqueReference", "speed"],
     step: 0.01,
+    resources: "data/motors",
 };
 
 conformance_tests!(SCENARIO);

@@ -2,6 +2,8 @@
 //! what they model; an FMU's model (`battery::BatteryFmu`) composes them and declares its variables.
 
 pub mod battery;
+pub mod combustion;
+pub mod engine;
 pub mod linear2;
 pub mod motor;
 pub mod motor_map;

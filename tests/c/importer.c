@@ -1,7 +1,7 @@
 /* A C importer built against the standard's own fmi2Functions.h: it loads an FMU library with
  * dlopen, takes every function with the header's function types, and drives a short lifecycle.
  * Its logger formats with vsnprintf, as real hosts do, so a '%' passed as a format would show.
- *   importer <library.so> <guid> <real vr to set> <real vr to read>
+ *   importer <library.so> <guid> <real vr to set> <real vr to read> [resource URI]
  * Prints "N passed, M failed" and exits 1 on any failure. */
 #include <dlfcn.h>
 #include <stdarg.h>
@@ -27,7 +27,8 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
 #define LOAD(name) name##TYPE *name = (name##TYPE *)dlsym(lib, #name); CHECK(name != NULL, #name " exported")
 
 int main(int argc, char **argv) {
-    if (argc != 5) { fprintf(stderr, "usage: importer lib guid vr_in vr_out\n"); return 2; }
+    if (argc != 5 && argc != 6) { fprintf(stderr, "usage: importer lib guid vr_in vr_out [resources]\n"); return 2; }
+    const char *resources = argc == 6 ? argv[5] : "file:///tmp";
     void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
     LOAD(fmi2GetVersion); LOAD(fmi2GetTypesPlatform); LOAD(fmi2Instantiate); LOAD(fmi2FreeInstance);
@@ -40,7 +41,7 @@ int main(int argc, char **argv) {
     CHECK(strcmp(fmi2GetTypesPlatform(), fmi2TypesPlatform) == 0, "fmi2GetTypesPlatform is " fmi2TypesPlatform);
 
     fmi2CallbackFunctions cb = { logger, calloc, free, NULL, NULL };
-    fmi2Component c = fmi2Instantiate("c importer", fmi2CoSimulation, argv[2], "file:///tmp", &cb, fmi2False, fmi2False);
+    fmi2Component c = fmi2Instantiate("c importer", fmi2CoSimulation, argv[2], resources, &cb, fmi2False, fmi2False);
     CHECK(c != NULL, "instantiate");
     if (!c) return 1;
     fmi2String cats[] = { "%s%s%n%s" };
@@ -50,7 +51,7 @@ int main(int argc, char **argv) {
     CHECK(fmi2EnterInitializationMode(c) == fmi2OK, "enter initialization");
     CHECK(fmi2ExitInitializationMode(c) == fmi2OK, "exit initialization");
     fmi2ValueReference in = (fmi2ValueReference)atoi(argv[3]), out = (fmi2ValueReference)atoi(argv[4]);
-    fmi2Real one = 1.0, value = 0.0, t_ok = 0.0;
+    fmi2Real one = 0.5, value = 0.0, t_ok = 0.0;
     CHECK(fmi2SetReal(c, &in, 1, &one) == fmi2OK, "set input");
     fmi2FMUstate s = NULL;
     CHECK(fmi2GetFMUstate(c, &s) == fmi2OK && s != NULL, "get FMU state");

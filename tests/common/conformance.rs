@@ -19,11 +19,18 @@ pub struct Scenario {
     /// Two Real inputs with a declared range.
     pub inputs: [&'static str; 2],
     pub step: f64,
+    /// The folder of this repository that stands for the FMU's resources/ folder.
+    pub resources: &'static str,
 }
 
 impl Scenario {
     pub fn fmu(&self) -> &'static Fmu {
         load(self.package, self.library, self.model)
+    }
+    /// An instance with logging on and the FMU's resources where an importer would put them.
+    pub fn instance(&self, name: &str) -> Instance {
+        let uri = format!("file://{}/{}", env!("CARGO_MANIFEST_DIR"), self.resources);
+        self.fmu().instantiate_with(name, &self.fmu().guid, Some(&uri), true).expect("instantiate")
     }
     pub fn run(&self, inst: &Instance, from: f64, to: f64) {
         let mut t = from;
@@ -47,7 +54,7 @@ pub fn exports_and_platform(s: &Scenario) {
 }
 
 pub fn lifecycle(s: &Scenario) {
-    let inst = s.fmu().instantiate("life");
+    let inst = s.instance("life");
     inst.start();
     let before = inst.get_reals(s.outputs);
     s.run(&inst, 0.0, 100.0 * s.step);
@@ -58,7 +65,7 @@ pub fn lifecycle(s: &Scenario) {
 }
 
 pub fn wrong_state_calls(s: &Scenario) {
-    let inst = s.fmu().instantiate("states");
+    let inst = s.instance("states");
     let api = inst.api();
     let c = inst.c;
     let vr = s.fmu().vr(s.outputs[0]);
@@ -107,7 +114,7 @@ pub fn wrong_state_calls(s: &Scenario) {
 }
 
 pub fn communication_point_continuity(s: &Scenario) {
-    let inst = s.fmu().instantiate("continuity");
+    let inst = s.instance("continuity");
     inst.start();
     assert_eq!(inst.step(0.0, 10.0 * s.step), OK);
     assert_eq!(inst.step(5.0 * s.step, s.step), ERROR);
@@ -121,7 +128,7 @@ pub fn communication_point_continuity(s: &Scenario) {
 }
 
 pub fn unknown_value_references(s: &Scenario) {
-    let inst = s.fmu().instantiate("vrs");
+    let inst = s.instance("vrs");
     inst.start();
     let api = inst.api();
     let bad = 10_000u32;
@@ -140,7 +147,7 @@ pub fn unknown_value_references(s: &Scenario) {
 }
 
 pub fn bad_values_are_refused_and_change_nothing(s: &Scenario) {
-    let inst = s.fmu().instantiate("ranges");
+    let inst = s.instance("ranges");
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter(), OK);
     let (name, legal, outside) = s.fixed;
@@ -188,10 +195,10 @@ pub fn resource_locations(s: &Scenario) {
 }
 
 pub fn instances_are_independent(s: &Scenario) {
-    let fresh = s.fmu().instantiate("fresh");
+    let fresh = s.instance("fresh");
     fresh.start();
-    let a = s.fmu().instantiate("a");
-    let b = s.fmu().instantiate("b");
+    let a = s.instance("a");
+    let b = s.instance("b");
     a.start();
     b.start();
     s.run(&a, 0.0, 50.0 * s.step);
@@ -203,7 +210,7 @@ pub fn threads_are_bit_identical(s: &'static Scenario) {
     let handles: Vec<_> = (0..8)
         .map(|k| {
             std::thread::spawn(move || {
-                let inst = s.fmu().instantiate(&format!("thread{k}"));
+                let inst = s.instance(&format!("thread{k}"));
                 inst.start();
                 s.run(&inst, 0.0, 400.0 * s.step);
                 s.bits(&inst)
@@ -217,7 +224,7 @@ pub fn threads_are_bit_identical(s: &'static Scenario) {
 }
 
 pub fn fmu_state_round_trip(s: &Scenario) {
-    let inst = s.fmu().instantiate("state");
+    let inst = s.instance("state");
     inst.start();
     s.run(&inst, 0.0, 100.0 * s.step);
     let st = inst.get_state();
@@ -228,7 +235,7 @@ pub fn fmu_state_round_trip(s: &Scenario) {
     assert_eq!(first, s.bits(&inst), "restored and stepped again: bit for bit");
 
     let bytes = inst.serialize(st);
-    let other = s.fmu().instantiate("other");
+    let other = s.instance("other");
     let s2 = other.deserialize(&bytes).expect("deserialize");
     assert_eq!(unsafe { (other.api().SetFMUstate)(other.c, s2) }, OK);
     s.run(&other, 100.0 * s.step, 300.0 * s.step);
@@ -244,7 +251,7 @@ pub fn fmu_state_round_trip(s: &Scenario) {
 }
 
 pub fn corrupted_states(s: &Scenario) {
-    let inst = s.fmu().instantiate("corrupt");
+    let inst = s.instance("corrupt");
     inst.start();
     s.run(&inst, 0.0, 50.0 * s.step);
     let st = inst.get_state();
@@ -267,7 +274,7 @@ pub fn corrupted_states(s: &Scenario) {
 }
 
 pub fn reset(s: &Scenario) {
-    let inst = s.fmu().instantiate("reset");
+    let inst = s.instance("reset");
     inst.start();
     let initial = s.bits(&inst);
     s.run(&inst, 0.0, 200.0 * s.step);
@@ -280,7 +287,7 @@ pub fn reset(s: &Scenario) {
 }
 
 pub fn logger_gets_percent_as_text(s: &Scenario) {
-    let inst = s.fmu().instantiate("%s%n%d logger");
+    let inst = s.instance("%s%n%d logger");
     let cat = CString::new("log%s%n%x").unwrap();
     let p = cat.as_ptr();
     assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) }, ERROR);
@@ -312,7 +319,7 @@ pub fn leaks_nothing_inner(s: &Scenario) {
     // The process heap, shared by the test and the library (both allocate with libc malloc).
     let allocated = || unsafe { libc::mallinfo2().uordblks };
     let cycle = |k: usize| {
-        let i = f.instantiate("cycle");
+        let i = s.instance("cycle");
         i.start();
         (s.drive)(&i, 0.0);
         assert_eq!(i.step(0.0, s.step), OK);

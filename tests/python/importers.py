@@ -8,6 +8,12 @@ def variables(fmu):
     md = read_model_description(fmu)
     return md, {v.name: v for v in md.modelVariables}
 
+def _set(slave, var, name, value):
+    if var[name].type == "Boolean":
+        slave.setBoolean([var[name].valueReference], [bool(value)])
+    else:
+        slave.setReal([var[name].valueReference], [value])
+
 def run_fmpy(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None, instance="fmpy"):
     md, var = variables(fmu)
     unzipdir = extract(fmu)
@@ -19,7 +25,7 @@ def run_fmpy(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None, instance="
     # Inputs at t = 0 are set during initialization, as libcosim does: the initial state may
     # depend on them (the Motor's integrator starts holding the back-EMF of the initial speed).
     for name, value in {**(start or {}), **inputs(0.0)}.items():
-        slave.setReal([var[name].valueReference], [value])
+        _set(slave, var, name, value)
     slave.exitInitializationMode()
     vrs = [var[n].valueReference for n in outputs]
     rows = [[0.0] + slave.getReal(vrs)]
@@ -27,7 +33,7 @@ def run_fmpy(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None, instance="
     for k in range(n):
         t = k * h
         for name, value in inputs(t).items():
-            slave.setReal([var[name].valueReference], [value])
+            _set(slave, var, name, value)
         slave.doStep(t, h)
         rows.append([(k + 1) * h] + slave.getReal(vrs))
     slave.terminate()
@@ -46,14 +52,27 @@ def run_libcosim(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None):
     ex = CosimExecution.from_step_size(step_ns)
     idx = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu, instance_name="libcosim"))
     vr = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
+    _, var = variables(fmu)
+    boolean = {n for n, v in var.items() if v.type == "Boolean"}
+
+    def initial(name, value):
+        if name in boolean:
+            ex.boolean_initial_value(idx, vr[name], bool(value))
+        else:
+            ex.real_initial_value(idx, vr[name], value)
+
+    def override(name, value):
+        if name in boolean:
+            manipulator.slave_boolean_values(idx, [vr[name]], [bool(value)])
+        else:
+            manipulator.slave_real_values(idx, [vr[name]], [value])
+
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer)
-    override = CosimManipulator.create_override()
-    ex.add_manipulator(override)
-    for name, value in (start or {}).items():
-        ex.real_initial_value(idx, vr[name], value)
-    for name, value in inputs(0.0).items():
-        ex.real_initial_value(idx, vr[name], value)
+    manipulator = CosimManipulator.create_override()
+    ex.add_manipulator(manipulator)
+    for name, value in {**(start or {}), **inputs(0.0)}.items():
+        initial(name, value)
     refs = [vr[n] for n in outputs]
     rows = []
     n = int(round(t_end / h))
@@ -61,7 +80,7 @@ def run_libcosim(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None):
         t = k * h
         if k > 0:
             for name, value in inputs(t).items():
-                override.slave_real_values(idx, [vr[name]], [value])
+                override(name, value)
         assert ex.step(), f"libcosim step {k} failed"
         rows.append([(k + 1) * h] + observer.last_real_values(idx, refs))
     return np.array(rows)

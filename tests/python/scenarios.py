@@ -9,6 +9,11 @@ def motor_inputs(t):
     return {"torqueReference": [50.0, -30.0, 120.0, 0.0][int(t // 0.37) % 4],
             "speed": 150.0 + 100.0 * math.sin(t / 3.0)}
 
+def engine_inputs(t):
+    phase = int(t // 3.7) % 5
+    return {"throttle": [0.3, 0.8, 0.0, 1.0, 0.0][phase], "speed": 250.0 + 150.0 * math.sin(t / 9.0),
+            "engineOn": phase != 4}
+
 SCENARIOS = {
     "Battery": dict(inputs=battery_inputs, t_end=1500.0, h=1.0, c_in="current", c_out="chargeDrawn",
                     outputs=["voltage", "openCircuitVoltage", "SOC", "chargeDrawn", "power", "lossPower",
@@ -16,4 +21,7 @@ SCENARIOS = {
     "Motor": dict(inputs=motor_inputs, t_end=30.0, h=0.01, c_in="torqueReference", c_out="energyElectric",
                   outputs=["torque", "current", "voltage", "electricPower", "mechanicalPower", "temperature",
                            "efficiency", "maxTorque", "energyElectric", "energyCopper"]),
+    "Engine": dict(inputs=engine_inputs, t_end=120.0, h=0.1, c_in="throttle", c_out="fuelMass",
+                   outputs=["torque", "pme", "power", "fuelMassFlow", "BSFC", "efficiency", "fuelMass",
+                            "fuelEnergy", "positiveEnergy", "overrunEnergy"]),
 }

@@ -43,11 +43,11 @@ def standard_functions():
     return set(re.findall(r"FMI2_Export\s+fmi2\w+TYPE\s+(fmi2\w+)\s*;", text))
 
 def extract_library(fmu, tmp_path):
+    """The FMU unpacked as an importer unpacks it: the library and its resources/ folder."""
     md = read_model_description(fmu)
-    name = f"binaries/linux64/{md.coSimulation.modelIdentifier}.so"
     with zipfile.ZipFile(fmu) as z:
-        z.extract(name, tmp_path)
-    return tmp_path / name, md
+        z.extractall(tmp_path)
+    return tmp_path / f"binaries/linux64/{md.coSimulation.modelIdentifier}.so", md
 
 def test_exports_exactly_the_standard_functions(scenario, tmp_path):
     so, _ = extract_library(scenario[1], tmp_path)
@@ -70,8 +70,9 @@ def test_c_importer_built_with_the_standard_headers(scenario, tmp_path, root):
     subprocess.run(["gcc", "-std=c99", "-Wall", "-Werror", "-I", str(HEADERS), "-o", str(exe),
                     str(root / "tests" / "c" / "importer.c"), "-ldl"], check=True)
     var = {v.name: v for v in md.modelVariables}
-    r = subprocess.run([str(exe), str(so), md.guid, str(var[s["c_in"]].valueReference), str(var[s["c_out"]].valueReference)],
-                       capture_output=True, text=True)
+    resources = (tmp_path / "resources").as_uri()
+    r = subprocess.run([str(exe), str(so), md.guid, str(var[s["c_in"]].valueReference),
+                        str(var[s["c_out"]].valueReference), resources], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     assert " 0 failed" in r.stdout
 

@@ -1,0 +1,523 @@
+//! The Engine FMU's model: the map-based combustion engine (`combustion`) with its fuel
+//! accounting, idle, start&stop and over-running torque, its variables declared once.
+
+use super::combustion::{closed_throttle_torque, pme, EngineMaps, FuelModel};
+use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::units::*;
+use crate::variables::{EnumType, Text, Var};
+use crate::{boolean, enumeration, integer, real, string};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+pub static FUEL_MODEL: EnumType = EnumType {
+    name: "FuelModel",
+    description: "Where the fuel consumption comes from",
+    items: &[
+        (1, "map", "BSFC map over speed and pme, bilinear, clamped at its edges (thesis 3.4)"),
+        (2, "willans", "Willans line: T = e T_fuel - (T0 + T2 w^2)"),
+    ],
+};
+
+pub static OVERRUN_MODEL: EnumType = EnumType {
+    name: "OverrunModel",
+    description: "The resistant torque when the engine is driven with the throttle closed or switched off",
+    items: &[
+        (1, "fraction", "overrun.fraction of the wide-open-throttle torque (the thesis studies 0, 10 % and 22 %)"),
+        (2, "closedThrottle", "ADVISOR's closed-throttle motoring correlation for this displacement"),
+    ],
+};
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct EngineFmu {
+    // parameters
+    pub fuel_model: i32,
+    pub willans: Willans,
+    pub displacement: f64,
+    pub strokes: i32,
+    pub lhv: f64,
+    pub density: f64,
+    pub inertia: f64,
+    pub idle_fuel_on: bool,
+    pub idle_fuel_rate: f64,
+    pub idle_speed: f64,
+    pub stall_speed: f64,
+    pub overrun_model: i32,
+    pub overrun_fraction: f64,
+    pub restart_fuel: f64,
+    pub bsfc_file: Text,
+    pub wot_file: Text,
+    // inputs
+    pub throttle: f64,
+    pub omega: f64,
+    pub on: bool,
+    // from the parameters
+    pub maps: Option<Arc<EngineMaps>>,
+    pub w_max: f64,
+    pub best_efficiency: f64,
+    // states
+    pub was_on: bool,
+    pub stalled: bool,
+    pub restarts: i32,
+    pub fuel_mass: f64,
+    pub fuel_energy: f64,
+    pub positive_energy: f64,
+    pub overrun_energy: f64,
+    // outputs
+    pub out: Point,
+    pub fuel_volume: f64,
+}
+
+/// Willans-line parameters: T = e T_fuel - (t0 + t2 w^2).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Willans {
+    pub e: f64,
+    pub t0: f64,
+    pub t2: f64,
+}
+
+/// The operating point with the inputs as they are now.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Point {
+    pub torque: f64,
+    pub max_torque: f64,
+    pub pme: f64,
+    pub power: f64,
+    pub fuel_flow: f64,
+    pub bsfc: f64,
+    pub efficiency: f64,
+    pub fuel_power: f64,
+    pub stalled: bool,
+}
+
+impl Default for EngineFmu {
+    fn default() -> Self {
+        EngineFmu {
+            fuel_model: 1,
+            willans: Willans { e: 0.330, t0: 8.05, t2: 2.25e-5 },
+            displacement: 1.0e-3,
+            strokes: 4,
+            lhv: 42.6e6,
+            density: 749.0,
+            inertia: 0.1,
+            idle_fuel_on: true,
+            // The Willans line at 800 rpm and zero brake torque: w T0(w) / (e H_L).
+            idle_fuel_rate: 4.89e-5,
+            idle_speed: 800.0 * std::f64::consts::PI / 30.0,
+            stall_speed: 50.0,
+            overrun_model: 1,
+            overrun_fraction: 0.10,
+            restart_fuel: 0.0,
+            bsfc_file: "".into(),
+            wot_file: "".into(),
+            throttle: 0.0,
+            omega: 800.0 * std::f64::consts::PI / 30.0,
+            on: true,
+            maps: None,
+            w_max: 596.9,
+            best_efficiency: 0.0,
+            was_on: true,
+            stalled: false,
+            restarts: 0,
+            fuel_mass: 0.0,
+            fuel_energy: 0.0,
+            positive_energy: 0.0,
+            overrun_energy: 0.0,
+            out: Point::default(),
+            fuel_volume: 0.0,
+        }
+    }
+}
+
+impl EngineFmu {
+    fn fuel_model(&self) -> FuelModel {
+        match self.fuel_model {
+            2 => FuelModel::Willans { e: self.willans.e, t0: self.willans.t0, t2: self.willans.t2 },
+            _ => FuelModel::Map,
+        }
+    }
+
+    fn overrun_torque(&self, maps: &EngineMaps) -> f64 {
+        if self.omega <= 0.0 {
+            return 0.0;
+        }
+        match self.overrun_model {
+            2 => closed_throttle_torque(self.omega, self.displacement, self.w_max),
+            _ => -self.overrun_fraction * maps.wot.eval(self.omega),
+        }
+    }
+
+    /// The operating point of the held inputs: constant over a step, so every integral of it is exact.
+    pub fn point(&self) -> Point {
+        let Some(maps) = &self.maps else { return Point::default() };
+        let w = self.omega;
+        let wot = maps.wot.eval(w);
+        let mut p = Point::default();
+        if !self.on {
+            // Switched off (start&stop, or driven through the belt): it only resists.
+            p.torque = self.overrun_torque(maps);
+        } else if w < self.stall_speed {
+            // Stalled: neither torque nor fuel out of nothing; the flag tells the driveline.
+            p.stalled = true;
+        } else if self.throttle > 0.0 {
+            p.max_torque = wot;
+            p.torque = self.throttle * wot;
+            p.pme = pme(p.torque, self.displacement, self.strokes);
+            p.power = p.torque * w;
+            let (flow, bsfc) = self.fuel_model().fuel(maps, p.torque, w, p.pme, self.lhv);
+            p.fuel_flow = flow;
+            p.bsfc = bsfc;
+        } else {
+            p.max_torque = wot;
+            // Closed throttle: idling at or below the idle speed, engine braking above it.
+            p.torque = if w > self.idle_speed { self.overrun_torque(maps) } else { 0.0 };
+            p.fuel_flow = if self.idle_fuel_on { self.idle_fuel_rate } else { 0.0 };
+        }
+        if p.torque != 0.0 {
+            p.pme = pme(p.torque, self.displacement, self.strokes);
+        }
+        p.power = p.torque * w;
+        p.fuel_power = p.fuel_flow * self.lhv;
+        if p.power > 0.0 && p.fuel_power > 0.0 {
+            p.efficiency = p.power / p.fuel_power;
+        }
+        p
+    }
+
+    fn load_maps(&self, env: &dyn Env) -> Result<EngineMaps, String> {
+        let resource = |name: &str| -> Result<PathBuf, String> {
+            let dir = env.resource_dir().ok_or(
+                "the engine reads its default maps from the FMU's resources, but no fmuResourceLocation was given",
+            )?;
+            Ok(dir.join(name))
+        };
+        let bsfc = if self.bsfc_file.is_empty() { resource("fc_si41_bsfc.csv")? } else { PathBuf::from(&*self.bsfc_file) };
+        let wot =
+            if self.wot_file.is_empty() { resource("fc_si41_max_torque.csv")? } else { PathBuf::from(&*self.wot_file) };
+        EngineMaps::read(&bsfc, &wot, self.displacement, self.strokes)
+    }
+}
+
+impl Model for EngineFmu {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Engine",
+        identifier: "Engine",
+        description: "Map-based combustion engine: throttle-scaled wide-open-throttle torque, BSFC map in pme or Willans line, fuel accounting, idle, start&stop and over-running torque",
+        version: env!("CARGO_PKG_VERSION"),
+        default_start: 0.0,
+        default_stop: 100.0,
+        default_step: 0.1,
+        log_categories: &[],
+        enum_types: &[&FUEL_MODEL, &OVERRUN_MODEL],
+        documentation: include_str!("engine.html"),
+        resources: &[
+            ("fc_si41_bsfc.csv", "data/engines/fc_si41_bsfc.csv"),
+            ("fc_si41_max_torque.csv", "data/engines/fc_si41_max_torque.csv"),
+            ("README.md", "data/engines/README.md"),
+        ],
+    };
+
+    fn variables() -> &'static [Var<Self>] {
+        type E = EngineFmu;
+        const INPUTS: &[&str] = &["throttle", "speed", "engineOn"];
+        static VARS: &[Var<EngineFmu>] = &[
+            enumeration!(E, "fuelModel", &FUEL_MODEL, fuel_model).parameter()
+                .describe("BSFC map (thesis 3.4) or Willans line"),
+            real!(E, "willans.e", willans.e).parameter().display(&ONE, "%").range(0.01, 1.0)
+                .describe("Willans line: indicated efficiency e"),
+            real!(E, "willans.T0", willans.t0).parameter().unit(&NEWTON_METRE).min(0.0)
+                .describe("Willans line: friction torque at standstill"),
+            real!(E, "willans.T2", willans.t2).parameter().unit(&N_M_S2).min(0.0)
+                .describe("Willans line: friction torque rising with speed squared"),
+            real!(E, "displacement", displacement).parameter().display(&CUBIC_METRE, "l").range(1e-5, 0.1)
+                .describe("Total displacement V of equation 3.4.1"),
+            integer!(E, "strokes", strokes).parameter().range(2.0, 4.0)
+                .describe("2 or 4 strokes (i = 1 or 2 in equation 3.4.1)"),
+            real!(E, "fuel.lowerHeatingValue", lhv).parameter().display(&J_PER_KG, "MJ/kg").min(1e6)
+                .describe("Lower heating value H_L of the fuel (equation 3.4.4)"),
+            real!(E, "fuel.density", density).parameter().unit(&KG_PER_CUBIC_METRE).range(100.0, 2000.0)
+                .describe("Fuel density, for the fuel volume"),
+            real!(E, "inertia", inertia).parameter().unit(&KG_M2).min(0.0)
+                .describe("Rotating inertia of the engine, for the driveline that owns the speed"),
+            boolean!(E, "idle.fuelOn", idle_fuel_on).parameter()
+                .describe("Count idle fuel (engine on, no positive power): the thesis' switch"),
+            real!(E, "idle.fuelRate", idle_fuel_rate).parameter().display(&KG_PER_SECOND, "g/s").min(0.0)
+                .describe("Fuel flow with the engine on and no positive brake power"),
+            real!(E, "idle.speed", idle_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
+                .describe("Idle speed: with the throttle closed the engine idles at or below it and brakes above it"),
+            real!(E, "stallSpeed", stall_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
+                .describe("Below this speed a running engine stalls: no torque, no fuel, the stalled flag"),
+            enumeration!(E, "overrun.model", &OVERRUN_MODEL, overrun_model).parameter()
+                .describe("Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve"),
+            real!(E, "overrun.fraction", overrun_fraction).parameter().display(&ONE, "%").range(0.0, 1.0)
+                .describe("Over-running resistant torque as a fraction of the wide-open-throttle torque"),
+            real!(E, "fuel.perRestart", restart_fuel).parameter().display(&KILOGRAM, "g").min(0.0)
+                .describe("Fuel used by each restart (start&stop); the thesis leaves it out for lack of data"),
+            string!(E, "map.bsfcFile", bsfc_file).parameter()
+                .describe("CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv"),
+            string!(E, "map.torqueFile", wot_file).parameter()
+                .describe("CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv"),
+            real!(E, "throttle", throttle).input().display(&ONE, "%").range(0.0, 1.0)
+                .describe("Throttle: 0 closed, 1 wide open"),
+            real!(E, "speed", omega).input().display(&RAD_PER_SECOND, "rpm").range(0.0, 1200.0)
+                .describe("Engine speed, from the driveline that owns the inertia"),
+            boolean!(E, "engineOn", on).input()
+                .describe("Engine running (false: switched off by start&stop, it only resists when turned)"),
+            real!(E, "torque", out.torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
+                .describe("Brake torque; negative in over-running"),
+            real!(E, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
+                .describe("Wide-open-throttle torque at this speed (0 when off or stalled)"),
+            real!(E, "pme", out.pme).output().display(&PASCAL, "bar").depends_on(INPUTS)
+                .describe("Brake mean effective pressure, equation 3.4.1"),
+            real!(E, "power", out.power).output().display(&WATT, "kW").depends_on(INPUTS)
+                .describe("Brake power, torque * speed"),
+            real!(E, "fuelMassFlow", out.fuel_flow).output().display(&KG_PER_SECOND, "g/s").depends_on(INPUTS)
+                .describe("Fuel mass flow, equation 3.4.2 (idle rate with no positive power)"),
+            real!(E, "BSFC", out.bsfc).output().display(&KG_PER_JOULE, "g/kWh").depends_on(INPUTS)
+                .describe("Brake-specific fuel consumption in use (0 with no positive power)"),
+            real!(E, "efficiency", out.efficiency).output().display(&ONE, "%").depends_on(INPUTS)
+                .describe("Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)"),
+            real!(E, "fuelPower", out.fuel_power).output().display(&WATT, "kW").depends_on(INPUTS)
+                .describe("Chemical power of the fuel flow, mass flow * H_L"),
+            real!(E, "fuelMass", fuel_mass).output().display(&KILOGRAM, "g")
+                .describe("Cumulative fuel mass, equation 3.4.3"),
+            real!(E, "fuelVolume", fuel_volume).output().display(&CUBIC_METRE, "l")
+                .describe("Cumulative fuel volume"),
+            real!(E, "fuelEnergy", fuel_energy).output().display(&JOULE, "kWh")
+                .describe("Cumulative chemical energy of the fuel"),
+            real!(E, "positiveEnergy", positive_energy).output().display(&JOULE, "kWh")
+                .describe("Cumulative positive brake energy"),
+            real!(E, "overrunEnergy", overrun_energy).output().display(&JOULE, "kWh")
+                .describe("Cumulative energy absorbed in over-running (thesis 3.6.7)"),
+            boolean!(E, "stalled", out.stalled).output().depends_on(INPUTS)
+                .describe("True when the engine is on below stallSpeed"),
+            integer!(E, "restarts", restarts).output()
+                .describe("Number of restarts (engineOn from false to true)"),
+            real!(E, "bestEfficiency", best_efficiency).calculated_parameter().display(&ONE, "%")
+                .describe("Best efficiency of the fuel model, 1 / (H_L min BSFC) for the map"),
+        ];
+        VARS
+    }
+
+    fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
+        if self.strokes != 2 && self.strokes != 4 {
+            return Err(format!("strokes = {} must be 2 or 4", self.strokes));
+        }
+        let maps = self.load_maps(env)?;
+        self.w_max = *maps.wot.x.last().expect("a table has points");
+        self.best_efficiency = match self.fuel_model() {
+            FuelModel::Map => 1.0 / (self.lhv * maps.best_bsfc()),
+            FuelModel::Willans { e, .. } => e,
+        };
+        self.maps = Some(Arc::new(maps));
+        self.was_on = self.on;
+        self.stalled = false;
+        self.restarts = 0;
+        self.fuel_mass = 0.0;
+        self.fuel_energy = 0.0;
+        self.positive_energy = 0.0;
+        self.overrun_energy = 0.0;
+        self.update_outputs();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        self.out = self.point();
+        self.fuel_volume = self.fuel_mass / self.density;
+    }
+
+    fn step(&mut self, _t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+        if self.on && !self.was_on {
+            self.restarts += 1;
+            self.fuel_mass += self.restart_fuel;
+            self.fuel_energy += self.restart_fuel * self.lhv;
+        }
+        self.was_on = self.on;
+        let p = self.point();
+        if p.stalled != self.stalled {
+            self.stalled = p.stalled;
+            if p.stalled {
+                env.event(&format!("stalled: {:.1} rad/s is below the stall speed {} rad/s", self.omega, self.stall_speed));
+            }
+        }
+        // Every quantity is constant over the step: the integrals are exact.
+        self.fuel_mass += p.fuel_flow * h;
+        self.fuel_energy += p.fuel_power * h;
+        self.positive_energy += p.power.max(0.0) * h;
+        self.overrun_energy += (-p.power).max(0.0) * h;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Env;
+    use crate::models::combustion::G_PER_KWH;
+    use crate::packaging::repository_root;
+    use std::path::Path;
+
+    /// The shipped data, as the FMU finds them in its resources.
+    struct Resources(PathBuf);
+    impl Env for Resources {
+        fn resource_dir(&self) -> Option<&Path> {
+            Some(&self.0)
+        }
+        fn event(&self, _: &str) {}
+        fn warning(&self, _: &str) {}
+    }
+
+    fn env() -> Resources {
+        Resources(repository_root().join("data/engines"))
+    }
+
+    fn engine(f: impl FnOnce(&mut EngineFmu)) -> EngineFmu {
+        let mut e = EngineFmu::default();
+        f(&mut e);
+        e.initialize(&env()).unwrap();
+        e
+    }
+
+    fn at(e: &mut EngineFmu, throttle: f64, w: f64) -> Point {
+        e.throttle = throttle;
+        e.omega = w;
+        e.update_outputs();
+        e.out
+    }
+
+    #[test]
+    fn fuel_at_grid_points_is_power_times_bsfc_exactly() {
+        let mut e = engine(|_| {});
+        let maps = e.maps.clone().unwrap();
+        let csv = std::fs::read_to_string(repository_root().join("data/engines/fc_si41_bsfc.csv")).unwrap();
+        let rows: Vec<Vec<f64>> = csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+        let torques = [6.8, 13.6, 20.4, 27.2, 33.8, 40.6, 47.4, 54.2, 61.0, 67.8, 74.6, 81.4];
+        let mut checked = 0;
+        for r in &rows {
+            let w = r[0];
+            let wot = maps.wot.eval(w);
+            for (k, t) in torques.iter().enumerate() {
+                if *t > wot {
+                    continue; // beyond the throttle's reach at this speed
+                }
+                let p = at(&mut e, t / wot, w);
+                let expected = t * w * r[k + 1] * G_PER_KWH;
+                assert!((p.fuel_flow - expected).abs() <= 1e-12 * expected, "{w} rad/s {t} N m: {} vs {expected}", p.fuel_flow);
+                checked += 1;
+            }
+        }
+        assert!(checked > 60, "{checked}");
+    }
+
+    #[test]
+    fn between_grid_points_the_bsfc_is_bilinear() {
+        let mut e = engine(|_| {});
+        let maps = e.maps.clone().unwrap();
+        let (w0, w1, t0, t1) = (220.9, 292.5, 33.8, 40.6);
+        let g = |w: f64, t: f64| maps.bsfc.eval(w, pme(t, 1e-3, 4));
+        let (w, t) = (0.3 * w0 + 0.7 * w1, 0.6 * t0 + 0.4 * t1);
+        let bilinear = 0.3 * (0.6 * g(w0, t0) + 0.4 * g(w0, t1)) + 0.7 * (0.6 * g(w1, t0) + 0.4 * g(w1, t1));
+        let p = at(&mut e, t / maps.wot.eval(w), w);
+        assert!((p.bsfc - bilinear).abs() < 1e-12 * bilinear);
+        // Clamped, not extrapolated, beyond the map.
+        let edge = at(&mut e, 1.0, 700.0);
+        assert!((edge.bsfc - maps.bsfc.eval(596.9, edge.pme)).abs() < 1e-18);
+    }
+
+    #[test]
+    fn efficiency_never_above_the_best_and_fuel_energy_covers_brake_energy() {
+        let mut e = engine(|_| {});
+        let best = e.best_efficiency;
+        assert!((best - 1.0 / (42.6e6 * 247.9 * G_PER_KWH)).abs() < 1e-12, "{best}");
+        for k in 0..400 {
+            let p = at(&mut e, 0.05 + 0.95 * ((k * 37) % 100) as f64 / 100.0, 90.0 + (k * 13 % 500) as f64);
+            assert!(p.efficiency <= best + 1e-12, "{p:?}");
+        }
+        let mut e = engine(|_| {});
+        for k in 0..3000 {
+            e.throttle = [0.0, 0.3, 0.9, 0.6, 0.0][k / 200 % 5];
+            e.omega = 90.0 + 400.0 * ((k as f64) / 500.0).sin().abs();
+            e.step(k as f64 * 0.1, 0.1, &env()).unwrap();
+        }
+        assert!(e.fuel_energy >= e.positive_energy / best, "{} {}", e.fuel_energy, e.positive_energy / best);
+    }
+
+    #[test]
+    fn no_fuel_when_off_and_idle_fuel_follows_its_switch() {
+        let mut e = engine(|_| {});
+        e.on = false;
+        let off = at(&mut e, 0.7, 300.0);
+        assert_eq!(off.fuel_flow, 0.0);
+        assert!(off.torque < 0.0, "switched off, it resists");
+        e.on = true;
+        let w_idle = e.idle_speed;
+        let idle = at(&mut e, 0.0, w_idle);
+        assert_eq!((idle.torque, idle.fuel_flow), (0.0, 4.89e-5));
+        let mut no_idle = engine(|e| e.idle_fuel_on = false);
+        assert_eq!(at(&mut no_idle, 0.0, 83.0).fuel_flow, 0.0);
+    }
+
+    #[test]
+    fn over_running_torque_per_setting() {
+        let w = 400.0;
+        for f in [0.0, 0.10, 0.22] {
+            let mut e = engine(|e| e.overrun_fraction = f);
+            let wot = e.maps.clone().unwrap().wot.eval(w);
+            let closed = at(&mut e, 0.0, w);
+            assert!((closed.torque + f * wot).abs() < 1e-12, "fraction {f}: {}", closed.torque);
+            e.on = false;
+            assert!((at(&mut e, 0.5, w).torque + f * wot).abs() < 1e-12);
+        }
+        let mut ct = engine(|e| e.overrun_model = 2);
+        let t = at(&mut ct, 0.0, 3477.0 * std::f64::consts::PI / 30.0).torque;
+        assert!((t + 41.0).abs() < 1.0, "{t}");
+    }
+
+    #[test]
+    fn a_stalled_engine_makes_neither_torque_nor_fuel() {
+        let mut e = engine(|_| {});
+        let p = at(&mut e, 1.0, 30.0);
+        assert!(p.stalled && p.torque == 0.0 && p.fuel_flow == 0.0);
+    }
+
+    #[test]
+    fn constant_point_for_100_s_gives_the_same_fuel_with_any_step() {
+        let fuel = |h: f64| {
+            let mut e = engine(|_| {});
+            e.throttle = 0.63;
+            e.omega = 333.3;
+            let n = (100.0 / h).round() as usize;
+            for k in 0..n {
+                e.step(k as f64 * h, h, &env()).unwrap();
+            }
+            e.fuel_mass
+        };
+        let reference = fuel(100.0);
+        for h in [0.001f64, 0.01, 0.37, 1.0, 12.5] {
+            // 100 / 0.37 is not whole: that run covers 270 steps of 0.37 s = 99.9 s.
+            let covered = (100.0 / h).round() * h;
+            assert!((fuel(h) - reference * covered / 100.0).abs() <= 1e-9 * reference, "h = {h}");
+        }
+    }
+
+    #[test]
+    fn restarts_cost_their_fuel() {
+        let mut e = engine(|e| e.restart_fuel = 0.5e-3);
+        e.omega = 150.0;
+        for k in 0..10 {
+            e.on = k % 2 == 0;
+            e.step(k as f64, 1.0, &env()).unwrap();
+        }
+        assert_eq!(e.restarts, 4);
+        let idle_and_restarts = 5.0 * 4.89e-5 + 4.0 * 0.5e-3;
+        assert!((e.fuel_mass - idle_and_restarts).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_willans_option_uses_its_line() {
+        let mut e = engine(|e| e.fuel_model = 2);
+        let p = at(&mut e, 0.5, 300.0);
+        let flow = 300.0 * (p.torque + 8.05 + 2.25e-5 * 300.0 * 300.0) / (0.330 * 42.6e6);
+        assert!((p.fuel_flow - flow).abs() < 1e-15 && e.best_efficiency == 0.330);
+    }
+}

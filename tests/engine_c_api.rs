@@ -1,0 +1,93 @@
+//! The Engine FMU driven through its C API, as an importer drives it.
+
+mod common;
+use common::*;
+
+const OUTPUTS: &[&str] = &[
+    "torque",
+    "pme",
+    "power",
+    "fuelMassFlow",
+    "BSFC",
+    "efficiency",
+    "fuelMass",
+    "fuelEnergy",
+    "positiveEnergy",
+    "overrunEnergy",
+];
+
+/// Throttle steps with closed-throttle phases, over a speed sweep; a start&stop phase.
+fn drive(inst: &Instance, t: f64) {
+    let phase = (t / 3.7).floor() as usize % 5;
+    assert_eq!(inst.set("throttle", [0.3, 0.8, 0.0, 1.0, 0.0][phase]), OK);
+    assert_eq!(inst.set("speed", 250.0 + 150.0 * (t / 9.0).sin()), OK);
+    assert_eq!(inst.set_bool("engineOn", phase != 4), OK);
+}
+
+static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
+    package: "engine-fmu",
+    library: "Engine",
+    model: "Engine",
+    outputs: OUTPUTS,
+    drive,
+    fixed: ("displacement", 1.2e-3, 1.0),
+    calculated: "bestEfficiency",
+    inputs: ["throttle", "speed"],
+    step: 0.1,
+    resources: "data/engines",
+};
+
+conformance_tests!(SCENARIO);
+
+#[test]
+fn throttle_and_speed_outside_their_range_are_refused() {
+    let inst = SCENARIO.instance("ranges");
+    inst.start();
+    for (name, bad) in [("throttle", 1.2), ("throttle", -0.1), ("speed", -5.0), ("speed", f64::NAN)] {
+        assert_eq!(inst.set(name, bad), ERROR, "{name} = {bad}");
+        assert!(inst.last_error().contains(name));
+    }
+    assert_eq!(inst.step(0.0, 0.1), OK);
+}
+
+#[test]
+fn missing_resources_and_bad_maps_fail_initialization_with_the_reason() {
+    let f = SCENARIO.fmu();
+    let inst = f.instantiate_with("nores", &f.guid, None, false).unwrap();
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), ERROR);
+    assert!(inst.last_error().contains("fmuResourceLocation"), "{}", inst.last_error());
+    let dir = std::env::temp_dir().join(format!("engine_bad_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bsfc = dir.join("bsfc.csv");
+    std::fs::write(&bsfc, "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280\n").unwrap();
+    let wot = format!("{}/data/engines/fc_si41_max_torque.csv", env!("CARGO_MANIFEST_DIR"));
+    assert_eq!(inst.set_string("map.torqueFile", &wot), OK);
+    assert_eq!(inst.set_string("map.bsfcFile", bsfc.to_str().unwrap()), OK);
+    assert_eq!(inst.exit(), ERROR);
+    let e = inst.last_error();
+    assert!(e.contains("bsfc.csv, line 3"), "{e}");
+    std::fs::write(&bsfc, "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280,240\n").unwrap();
+    assert_eq!(inst.exit(), OK, "{}", inst.last_error());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_same_fuel_for_any_communication_step() {
+    let run = |h: f64| {
+        let i = SCENARIO.instance("steps");
+        i.start();
+        assert_eq!(i.set("throttle", 0.55), OK);
+        assert_eq!(i.set("speed", 380.0), OK);
+        let n = (100.0 / h).round() as usize;
+        for k in 0..n {
+            assert_eq!(i.step(k as f64 * h, h), OK);
+        }
+        i.get("fuelMass")
+    };
+    let reference = run(100.0);
+    for h in [0.01, 0.1, 1.0, 20.0] {
+        assert!((run(h) - reference).abs() <= 1e-9 * reference, "h = {h}");
+    }
+}
