@@ -13,3 +13,10 @@ scripts/package.sh
 # The motor's characterization (thesis Figure 2.3.4): envelope, efficiency map, points A, B, C.
 cargo run --release --quiet --bin characterize_motor -- --out out/motor
 .venv/bin/python scripts/plot_motor.py --dir out/motor
+# The engine through a 700 s urban profile with start&stop, its map (thesis Figure 3.4.1) and the
+# share of fuel burnt in each region of it (Figure 3.7.2).
+.venv/bin/python scripts/simulate.py build/Engine.fmu \
+    --input scripts/profiles/engine_urban.csv --stop 700 --step 0.5 \
+    --outputs speed torque power fuelMassFlow fuelMass efficiency \
+    --csv out/engine/engine_urban.csv --plot out/engine/engine_urban.png
+.venv/bin/python scripts/plot_engine.py build/Engine.fmu --result out/engine/engine_urban.csv --out out/engine
