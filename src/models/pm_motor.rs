@@ -596,10 +596,21 @@ mod tests {
     }
 
     #[test]
-    fn thermal_step_responses_settle_at_130_degc() {
+    fn thermal_step_responses_of_figures_2_3_2_and_3_7_11() {
+        // 3125 W into the TMK0175-100 and 1711 W into the TMK0175-050 from 20 degC: the closed form
+        // 20 + Rth P (1 - e^{-t/tau}), settling at 130 degC with the initial slope Rth P / tau.
         for (m, p) in [(TMK0175_100, 3125.0), (TMK0175_050, 1711.0)] {
-            let end = m.thermal.steady(C + 20.0, p);
-            assert!((end - (C + 130.0)).abs() < 0.5, "{}", end - C);
+            let (rth, tau) = (m.thermal.r_th, m.thermal.tau);
+            assert!((m.thermal.steady(C + 20.0, p) - (C + 130.0)).abs() < 0.5);
+            let mut theta = C + 20.0;
+            for k in 1..=1000 {
+                theta = m.thermal.step(theta, C + 20.0, p, 1.0);
+                let t = k as f64;
+                let closed = C + 20.0 + rth * p * (1.0 - (-t / tau).exp());
+                assert!((theta - closed).abs() < 0.5, "t = {t}: {theta} vs {closed}");
+            }
+            let first = m.thermal.step(C + 20.0, C + 20.0, p, 1e-3) - (C + 20.0);
+            assert!((first / 1e-3 - rth * p / tau).abs() < 1e-3 * rth * p / tau);
         }
     }
 
