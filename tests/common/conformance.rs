@@ -315,7 +315,6 @@ pub fn leaks_nothing_outer() {
 }
 
 pub fn leaks_nothing_inner(s: &Scenario) {
-    let f = s.fmu();
     // The process heap, shared by the test and the library (both allocate with libc malloc).
     let allocated = || unsafe { libc::mallinfo2().uordblks };
     let cycle = |k: usize| {
