@@ -3,11 +3,13 @@
 
 pub mod battery;
 pub mod combustion;
+pub mod drive_cycle;
 pub mod engine;
 pub mod linear2;
 pub mod motor;
 pub mod motor_map;
 pub mod pm_motor;
+pub mod road_load;
 pub mod table;
 pub mod thermal;
 pub mod tremblay;

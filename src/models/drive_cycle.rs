@@ -1,0 +1,129 @@
+//! Standard driving cycles as speed against time, linear between samples (so the modal cycles
+//! are reproduced exactly), repeated back to back as the thesis does (three NEDCs).
+
+use super::table::Csv;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use std::sync::Arc;
+
+/// The cycles shipped with the project (data/cycles, from the project's shared cycle data).
+pub const CYCLES: &[(&str, &str)] = &[
+    ("NEDC", "nedc.csv"),
+    ("ECE15", "ece15.csv"),
+    ("EUDC", "eudc.csv"),
+    ("NYCC", "nycc.csv"),
+    ("FTP75", "ftp75.csv"),
+    ("JPN15", "jpn15.csv"),
+    ("UDDS", "udds.csv"),
+    ("HWFET", "hwfet.csv"),
+    ("US06", "us06.csv"),
+    ("WLTC3b", "wltc3b.csv"),
+    ("JPN1015", "jpn1015.csv"),
+];
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DriveCycle {
+    /// Sample times, s, from 0, strictly increasing; speeds in m/s. Shared: cloning a model that
+    /// holds a cycle must not copy it.
+    pub time: Arc<[f64]>,
+    pub speed: Arc<[f64]>,
+    pub repetitions: u32,
+}
+
+impl DriveCycle {
+    /// Reads a `time_s,speed_kmh` CSV: errors name the file, the line and the problem.
+    pub fn read(path: &Path, repetitions: u32) -> Result<DriveCycle, String> {
+        let csv = Csv::read(path)?;
+        if csv.header.len() != 2 {
+            return Err(format!("{}: expected 2 columns (time_s, speed_kmh), found {}", csv.path, csv.header.len()));
+        }
+        csv.increasing(0)?;
+        if csv.rows[0].1[0] != 0.0 {
+            return Err(format!("{}, line {}: a cycle starts at t = 0", csv.path, csv.rows[0].0));
+        }
+        if let Some((line, r)) = csv.rows.iter().find(|(_, r)| r[1] < 0.0) {
+            return Err(format!("{}, line {line}: speed {} km/h is negative", csv.path, r[1]));
+        }
+        if repetitions == 0 {
+            return Err("a cycle is driven at least once".into());
+        }
+        let time: Vec<f64> = csv.column(0);
+        let speed: Vec<f64> = csv.column(1).iter().map(|v| v / 3.6).collect();
+        Ok(DriveCycle { time: time.into(), speed: speed.into(), repetitions })
+    }
+
+    /// Length of one pass, s.
+    pub fn period(&self) -> f64 {
+        *self.time.last().expect("a cycle has samples")
+    }
+
+    pub fn duration(&self) -> f64 {
+        self.period() * self.repetitions as f64
+    }
+
+    /// The reference speed at time t, m/s: linear between samples, 0 after the last pass.
+    pub fn speed_at(&self, t: f64) -> f64 {
+        if t < 0.0 || t >= self.duration() {
+            return if t >= self.duration() { *self.speed.last().unwrap() } else { self.speed[0] };
+        }
+        let tp = t % self.period();
+        let i = self.time.partition_point(|x| *x <= tp).clamp(1, self.time.len() - 1);
+        let (t0, t1) = (self.time[i - 1], self.time[i]);
+        let (v0, v1) = (self.speed[i - 1], self.speed[i]);
+        v0 + (v1 - v0) * (tp - t0) / (t1 - t0)
+    }
+
+    /// Distance of the whole cycle, m (the integral of the piecewise-linear speed, exact).
+    pub fn distance(&self) -> f64 {
+        let one: f64 = self.time.windows(2).zip(self.speed.windows(2)).map(|(t, v)| 0.5 * (v[0] + v[1]) * (t[1] - t[0])).sum();
+        one * self.repetitions as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::packaging::repository_root;
+
+    #[test]
+    fn shipped_cycles_have_the_published_figures() {
+        // From data/cycles/README.md (recomputed there by stats.py): duration s, distance km, max km/h.
+        let expected = [("nedc.csv", 1180.0, 11.013, 120.0), ("ece15.csv", 195.0, 1.015, 50.0), ("nycc.csv", 598.0, 1.898, 44.6)];
+        for (file, duration, km, vmax) in expected {
+            let c = DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).unwrap();
+            assert_eq!(c.duration(), duration);
+            assert!((c.distance() / 1000.0 - km).abs() < 5e-4, "{file}: {}", c.distance());
+            let top = c.speed.iter().cloned().fold(0.0, f64::max) * 3.6;
+            assert!((top - vmax).abs() < 0.05, "{file}: {top}");
+        }
+        for (_, file) in CYCLES {
+            assert!(DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).is_ok(), "{file}");
+        }
+    }
+
+    #[test]
+    fn interpolation_and_repetition() {
+        let c = DriveCycle::read(&repository_root().join("data/cycles/ece15.csv"), 3).unwrap();
+        assert_eq!(c.duration(), 585.0);
+        let t = 20.5; // within the first acceleration
+        assert!((c.speed_at(t) - c.speed_at(t + 195.0)).abs() < 1e-12);
+        assert!((c.speed_at(t + 390.0) - c.speed_at(t)).abs() < 1e-12);
+        let (a, b) = (c.speed_at(20.0), c.speed_at(21.0));
+        assert!((c.speed_at(20.5) - 0.5 * (a + b)).abs() < 1e-12);
+        let once = DriveCycle::read(&repository_root().join("data/cycles/ece15.csv"), 1).unwrap();
+        assert!((c.distance() - 3.0 * once.distance()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn malformed_cycles_name_the_line() {
+        let dir = std::env::temp_dir().join(format!("cycles_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for (text, want) in [("time_s,speed_kmh\n0,0\n1,-3\n", "line 3"), ("time_s,speed_kmh\n0,0\n0,3\n", "line 3"), ("time_s,speed_kmh\n1,0\n", "line 2")] {
+            let f = dir.join("c.csv");
+            std::fs::write(&f, text).unwrap();
+            let e = DriveCycle::read(&f, 1).unwrap_err();
+            assert!(e.contains("c.csv") && e.contains(want), "{e}");
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
