@@ -4,6 +4,7 @@
 pub mod battery;
 pub mod combustion;
 pub mod drive_cycle;
+pub mod driver;
 pub mod engine;
 pub mod linear2;
 pub mod motor;
@@ -12,4 +13,5 @@ pub mod pm_motor;
 pub mod road_load;
 pub mod table;
 pub mod thermal;
+pub mod torque_split;
 pub mod tremblay;

@@ -441,7 +441,14 @@ impl Model for MotorFmu {
             let torque = self.map_torque(map, derate);
             let p_mech = torque * self.omega;
             let p_loss = map.losses(torque, self.omega);
-            Energies { electric: (p_mech + p_loss) * h, copper: p_loss * h, iron: 0.0, mech_loss: 0.0, mechanical: p_mech * h }
+            Energies {
+                electric: (p_mech + p_loss) * h,
+                copper: p_loss * h,
+                iron: 0.0,
+                mech_loss: 0.0,
+                mechanical: p_mech * h,
+                impulse: torque * h,
+            }
         } else {
             let held = self.held(limit);
             self.data.advance(self.gains, held, &mut self.arm, h)

@@ -267,6 +267,8 @@ pub struct Energies {
     pub iron: f64,
     pub mech_loss: f64,
     pub mechanical: f64,
+    /// Integral of the shaft torque, N m s: what a driveline integrates (defined at standstill too).
+    pub impulse: f64,
 }
 
 impl Energies {
@@ -276,6 +278,7 @@ impl Energies {
         self.iron += o.iron;
         self.mech_loss += o.mech_loss;
         self.mechanical += o.mechanical;
+        self.impulse += o.impulse;
     }
     pub fn losses(&self) -> f64 {
         self.copper + self.iron + self.mech_loss
@@ -533,6 +536,7 @@ impl MotorData {
                 mech_loss: held.omega * t_loss * d,
                 // w K i3 - w T_loss, with w K i2 = R_f i2^2
                 mechanical: held.omega * self.k_m * i1 - p_iron * d - held.omega * t_loss * d,
+                impulse: self.k_m * (i1 - lp.i2 * d) - t_loss * d,
             });
             *x = end;
             left = if d >= left { 0.0 } else { left - d };
