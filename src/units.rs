@@ -131,6 +131,18 @@ pub static PASCAL: Unit = Unit { name: "Pa", base: base(1, -1, -2, 0, 0, 0), dis
 /// Heating value.
 pub static J_PER_KG: Unit = Unit { name: "J/kg", base: base(0, 2, -2, 0, 0, 0), display: &[du("MJ/kg", 1e-6, 0.0)] };
 
+pub static METRE: Unit = Unit { name: "m", base: base(0, 1, 0, 0, 0, 0), display: &[du("km", 1e-3, 0.0)] };
+pub static SQUARE_METRE: Unit = Unit { name: "m2", base: base(0, 2, 0, 0, 0, 0), display: &[] };
+pub static METRE_PER_SECOND: Unit = Unit { name: "m/s", base: base(0, 1, -1, 0, 0, 0), display: &[du("km/h", 3.6, 0.0)] };
+pub static METRE_PER_SECOND2: Unit = Unit { name: "m/s2", base: base(0, 1, -2, 0, 0, 0), display: &[] };
+/// The speed-squared rolling coefficient K.
+pub static S2_PER_M2: Unit = Unit { name: "s2/m2", base: base(0, -2, 2, 0, 0, 0), display: &[] };
+/// The driver's gains, thesis equation 2.4.1.
+pub static AMPERE_SECOND_PER_METRE: Unit = Unit { name: "A.s/m", base: base(0, -1, 1, 1, 0, 0), display: &[] };
+pub static AMPERE_PER_METRE: Unit = Unit { name: "A/m", base: base(0, -1, 0, 1, 0, 0), display: &[] };
+/// Energy per distance: 1 Wh/km = 3.6 J/m.
+pub static J_PER_M: Unit = Unit { name: "J/m", base: base(1, 1, -2, 0, 0, 0), display: &[du("Wh/km", 1.0 / 3.6, 0.0)] };
+
 /// Every unit a model may use, in the order UnitDefinitions lists them.
 pub static ALL: &[&Unit] = &[
     &ONE,
@@ -158,6 +170,14 @@ pub static ALL: &[&Unit] = &[
     &KG_PER_CUBIC_METRE,
     &PASCAL,
     &J_PER_KG,
+    &METRE,
+    &SQUARE_METRE,
+    &METRE_PER_SECOND,
+    &METRE_PER_SECOND2,
+    &S2_PER_M2,
+    &AMPERE_SECOND_PER_METRE,
+    &AMPERE_PER_METRE,
+    &J_PER_M,
 ];
 
 /// 0 degC in kelvin, for start values written in degrees.

@@ -252,32 +252,32 @@ pub type Text = std::sync::Arc<str>;
 /// Field accessors for a declaration: `real!(Battery, "cell.E0", params.e0)` and friends.
 #[macro_export]
 macro_rules! real {
-    ($t:ty, $name:expr, $($f:ident).+) => {
-        $crate::variables::Var::<$t>::real($name, |m: &$t| m.$($f).+, |m: &mut $t, v| m.$($f).+ = v)
+    ($t:ty, $name:expr, $($f:tt)+) => {
+        $crate::variables::Var::<$t>::real($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
     };
 }
 #[macro_export]
 macro_rules! integer {
-    ($t:ty, $name:expr, $($f:ident).+) => {
-        $crate::variables::Var::<$t>::integer($name, |m: &$t| m.$($f).+, |m: &mut $t, v| m.$($f).+ = v)
+    ($t:ty, $name:expr, $($f:tt)+) => {
+        $crate::variables::Var::<$t>::integer($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
     };
 }
 #[macro_export]
 macro_rules! boolean {
-    ($t:ty, $name:expr, $($f:ident).+) => {
-        $crate::variables::Var::<$t>::boolean($name, |m: &$t| m.$($f).+, |m: &mut $t, v| m.$($f).+ = v)
+    ($t:ty, $name:expr, $($f:tt)+) => {
+        $crate::variables::Var::<$t>::boolean($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
     };
 }
 #[macro_export]
 macro_rules! string {
-    ($t:ty, $name:expr, $($f:ident).+) => {
-        $crate::variables::Var::<$t>::string($name, |m: &$t| &m.$($f).+, |m: &mut $t, v| m.$($f).+ = v.into())
+    ($t:ty, $name:expr, $($f:tt)+) => {
+        $crate::variables::Var::<$t>::string($name, |m: &$t| &m.$($f)+, |m: &mut $t, v| m.$($f)+ = v.into())
     };
 }
 #[macro_export]
 macro_rules! enumeration {
-    ($t:ty, $name:expr, $ty:expr, $($f:ident).+) => {
-        $crate::variables::Var::<$t>::enumeration($name, $ty, |m: &$t| m.$($f).+,
-            |m: &mut $t, v| m.$($f).+ = v)
+    ($t:ty, $name:expr, $ty:expr, $($f:tt)+) => {
+        $crate::variables::Var::<$t>::enumeration($name, $ty, |m: &$t| m.$($f)+,
+            |m: &mut $t, v| m.$($f)+ = v)
     };
 }

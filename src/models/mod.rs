@@ -5,6 +5,7 @@ pub mod battery;
 pub mod combustion;
 pub mod drive_cycle;
 pub mod driver;
+pub mod electric_vehicle;
 pub mod engine;
 pub mod linear2;
 pub mod motor;

@@ -1,0 +1,606 @@
+//! The small urban full-electric car of thesis chapter 2: one degree of freedom (equations
+//! 2.2.1, 2.2.2), one or two analytic motors on one shaft (the Motor FMU's model, unchanged),
+//! a transmission ratio, the PI driver of section 2.4 and its torque split, friction brakes,
+//! an ideal DC bus, and every energy booked.
+//!
+//! Numerics: the motors are advanced with the shaft speed held at the predicted mid-step value
+//! (their armature and current loop are exact over any step), the shaft speed with the mean
+//! motor torque of the step; every energy is booked at that same mid-step speed, so the energy
+//! balance closes up to the predictor's error, second order in the internal step.
+
+use super::drive_cycle::{DriveCycle, CYCLES};
+use super::driver::SpeedPi;
+use super::motor::MotorFmu;
+use super::road_load::{Vehicle, CITY_CAR};
+use super::torque_split::{split, Strategy};
+use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::units::*;
+use crate::variables::{EnumType, Text, Var};
+use crate::{enumeration, integer, real, string};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use std::sync::LazyLock;
+
+pub static MOTOR_CHOICE: EnumType = EnumType {
+    name: "MotorChoice",
+    description: "A motor of thesis Table 2.6.1, or none",
+    items: &[(0, "none", "no motor"), (1, "TMK0175_050", "ETEL TMK0175-050"), (2, "TMK0175_100", "ETEL TMK0175-100")],
+};
+
+pub static STRATEGY: EnumType = EnumType {
+    name: "TorqueSplit",
+    description: "Torque split between EM1 and EM2 (thesis section 2.4)",
+    items: &[(1, "em1First", "strategy 1: saturate EM1 first, then EM2"), (2, "proportional", "strategy 2: in proportion to each motor's maximum torque")],
+};
+
+pub static SPEED_SOURCE: EnumType = EnumType {
+    name: "SpeedSource",
+    description: "Where the reference speed comes from",
+    items: &[
+        (1, "cycle", "the standard cycle named by 'cycle', repeated 'repetitions' times"),
+        (2, "file", "the CSV named by cycleFile (time_s,speed_kmh)"),
+        (3, "input", "the speedReference input, from another team's driver or route model"),
+    ],
+};
+
+pub static CYCLE: EnumType = EnumType {
+    name: "Cycle",
+    description: "Standard driving cycles shipped in resources/",
+    items: &[
+        (1, "NEDC", "New European Driving Cycle, 1180 s"),
+        (2, "ECE15", "ECE-15 urban cycle, 195 s"),
+        (3, "EUDC", "extra-urban cycle, 400 s"),
+        (4, "NYCC", "New York City Cycle, 598 s"),
+        (5, "FTP75", "EPA FTP-75, 1874 s"),
+        (6, "JPN15", "Japanese 15-mode, 231 s"),
+        (7, "UDDS", "EPA UDDS, 1369 s"),
+        (8, "HWFET", "EPA highway cycle, 765 s"),
+        (9, "US06", "EPA US06, 600 s"),
+        (10, "WLTC3b", "WLTC class 3b, 1800 s"),
+        (11, "JPN1015", "Japanese 10-15 mode, 660 s"),
+    ],
+};
+
+/// One motor place on the shaft.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Slot {
+    pub choice: i32,
+    pub motor: Option<MotorFmu>,
+    pub peak_temperature: f64,
+}
+
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Ledger {
+    /// Electric energy at the bus: all of it, only what is drawn, and the net with `regeneration`.
+    pub bus_net: f64,
+    pub bus_drawn: f64,
+    pub bus_accounted: f64,
+    pub drag: f64,
+    pub rolling: f64,
+    pub grade: f64,
+    pub friction: f64,
+    pub distance: f64,
+    pub error_max: f64,
+    pub error_sq_time: f64,
+    pub time: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ElectricVehicle {
+    // parameters
+    pub slots: [Slot; 2],
+    pub strategy: i32,
+    pub ratio: f64,
+    pub base_mass: f64,
+    pub car: Vehicle,
+    pub v_dc: f64,
+    pub regeneration: f64,
+    pub driver: SpeedPi,
+    pub source: i32,
+    pub cycle_choice: i32,
+    pub cycle_file: Text,
+    pub repetitions: i32,
+    pub internal_step: f64,
+    pub theta0: f64,
+    // inputs
+    pub grade: f64,
+    pub speed_input: f64,
+    pub ambient: f64,
+    // from the parameters
+    pub cycle: Option<DriveCycle>,
+    pub j_eq: f64,
+    pub k_request: f64,
+    // states
+    pub omega: f64,
+    pub now: f64,
+    pub ledger: Ledger,
+    // outputs
+    pub out: Outputs,
+}
+
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    pub speed: f64,
+    pub reference: f64,
+    pub acceleration: f64,
+    pub friction_power: f64,
+    pub bus_power: f64,
+    pub kinetic: f64,
+    pub wh_per_km_net: f64,
+    pub wh_per_km_drawn: f64,
+    pub efficiency: f64,
+    pub error_rms: f64,
+    pub mass: f64,
+}
+
+impl Default for ElectricVehicle {
+    fn default() -> Self {
+        let mut v = ElectricVehicle {
+            slots: [Slot { choice: 2, ..Slot::default() }, Slot::default()],
+            strategy: 1,
+            ratio: 4.5,
+            base_mass: 901.0,
+            car: CITY_CAR,
+            v_dc: 850.0,
+            regeneration: 1.0,
+            driver: SpeedPi::THESIS,
+            source: 1,
+            cycle_choice: 1,
+            cycle_file: "".into(),
+            repetitions: 1,
+            internal_step: 0.01,
+            theta0: ZERO_CELSIUS + 20.0,
+            grade: 0.0,
+            speed_input: 0.0,
+            ambient: ZERO_CELSIUS + 20.0,
+            cycle: None,
+            j_eq: 0.0,
+            k_request: 2.02,
+            omega: 0.0,
+            now: 0.0,
+            ledger: Ledger::default(),
+            out: Outputs::default(),
+        };
+        v.out.mass = v.base_mass + 24.0;
+        v
+    }
+}
+
+impl ElectricVehicle {
+    fn radius_over_ratio(&self) -> f64 {
+        self.car.radius / self.ratio
+    }
+
+    fn reference(&self, t: f64) -> f64 {
+        match (&self.cycle, self.source) {
+            (_, 3) => self.speed_input,
+            (Some(c), _) => c.speed_at(t),
+            (None, _) => 0.0,
+        }
+    }
+
+    fn motors(&self) -> impl Iterator<Item = &MotorFmu> {
+        self.slots.iter().filter_map(|s| s.motor.as_ref())
+    }
+
+    fn limits(&self) -> [(f64, f64); 2] {
+        let l = |s: &Slot| s.motor.as_ref().map_or((0.0, 0.0), |m| (m.out.max_torque, m.out.min_torque));
+        [l(&self.slots[0]), l(&self.slots[1])]
+    }
+
+    fn electric_energy(&self) -> f64 {
+        self.motors().map(|m| m.total.electric).sum()
+    }
+
+    fn load_cycle(&self, env: &dyn Env) -> Result<Option<DriveCycle>, String> {
+        let reps = self.repetitions.max(1) as u32;
+        match self.source {
+            1 => {
+                let file = CYCLES[(self.cycle_choice - 1) as usize].1;
+                let dir = env.resource_dir().ok_or(
+                    "the standard cycles are read from the FMU's resources, but no fmuResourceLocation was given",
+                )?;
+                Ok(Some(DriveCycle::read(&dir.join(file), reps)?))
+            }
+            2 => {
+                if self.cycle_file.is_empty() {
+                    return Err("speedSource = file needs cycleFile".into());
+                }
+                Ok(Some(DriveCycle::read(&PathBuf::from(&*self.cycle_file), reps)?))
+            }
+            _ => Ok(None),
+        }
+    }
+
+    /// One internal step of length dt from t.
+    fn advance(&mut self, t: f64, dt: f64, env: &dyn Env) -> Result<(), StepError> {
+        let rt = self.radius_over_ratio();
+        let v_ref = self.reference(t);
+        let v0 = self.omega * rt;
+        let error = v_ref - v0;
+        let request = self.driver.request(error) * self.k_request;
+        let limits = self.limits();
+        let strategy = if self.strategy == 2 { Strategy::Proportional } else { Strategy::Em1First };
+        let (torques, friction_request) = split(request, limits, strategy);
+        let up = request > limits[0].0.max(0.0) + limits[1].0.max(0.0);
+        let down = false; // the friction brakes take whatever braking the motors cannot
+        self.driver.integrate(error, dt, up, down);
+
+        // Predict the mid-step speed with last step's motor torque.
+        let t_prev: f64 = self.motors().map(|m| m.out.torque).sum();
+        let road0 = self.car.resistances(v0, self.grade);
+        let w_pred = self.omega + dt * (t_prev + friction_request - road0.total() * rt) / self.j_eq;
+        let w_mid = 0.5 * (self.omega + w_pred.max(0.0));
+
+        let before = self.electric_energy();
+        let mut impulse = 0.0;
+        for (slot, torque) in self.slots.iter_mut().zip(torques) {
+            if let Some(m) = slot.motor.as_mut() {
+                m.torque_ref = torque;
+                m.omega = w_mid;
+                m.v_dc = self.v_dc;
+                m.ambient = self.ambient;
+                let i0 = m.total.impulse;
+                m.step(t, dt, env)?;
+                m.update_outputs();
+                impulse += m.total.impulse - i0;
+                slot.peak_temperature = slot.peak_temperature.max(m.theta);
+            }
+        }
+        let t_motor = impulse / dt;
+        let v_mid = w_mid * rt;
+        let road = self.car.resistances(v_mid, self.grade);
+        // The motors and the grade drive either way; drag, rolling and the friction brakes (P >= 0)
+        // only ever oppose motion: they stop the car, never reverse it, and hold it at rest.
+        let active = t_motor - road.grade * rt;
+        let passive = (road.drag + road.rolling).abs() * rt - friction_request;
+        let w0 = self.omega;
+        let w1 = if w0 > 0.0 {
+            (w0 + dt * (active - passive) / self.j_eq).max(0.0)
+        } else if w0 < 0.0 {
+            (w0 + dt * (active + passive) / self.j_eq).min(0.0)
+        } else if active > passive {
+            dt * (active - passive) / self.j_eq
+        } else if active < -passive {
+            dt * (active + passive) / self.j_eq
+        } else {
+            0.0
+        };
+        let moving = w_mid.abs() > 0.0;
+        let friction = if moving { friction_request } else { 0.0 };
+        let e_bus = self.electric_energy() - before;
+        let l = &mut self.ledger;
+        l.bus_net += e_bus;
+        l.bus_drawn += e_bus.max(0.0);
+        l.bus_accounted += if e_bus > 0.0 { e_bus } else { self.regeneration * e_bus };
+        l.drag += road.drag * v_mid * dt;
+        l.rolling += road.rolling * v_mid * dt;
+        l.grade += road.grade * v_mid * dt;
+        l.friction += -friction * w_mid.abs() * dt;
+        l.distance += 0.5 * (self.omega + w1) * rt * dt;
+        let e = v0 - v_ref;
+        l.error_max = l.error_max.max(e.abs());
+        l.error_sq_time += e * e * dt;
+        l.time += dt;
+        self.out.acceleration = (w1 - self.omega) * rt / dt;
+        self.out.friction_power = -friction * w_mid.abs();
+        self.now = t + dt;
+        self.out.bus_power = e_bus / dt;
+        self.omega = w1;
+        Ok(())
+    }
+}
+
+/// The outputs of one motor place, K = 0 for EM1, 1 for EM2.
+fn motor_block<const K: usize>(names: [&'static str; 9]) -> Vec<Var<ElectricVehicle>> {
+    type V = ElectricVehicle;
+    fn m<const K: usize>(v: &V) -> Option<&MotorFmu> {
+        v.slots[K].motor.as_ref()
+    }
+    let none = |_: &mut V, _: f64| {};
+    vec![
+        Var::<V>::real(names[0], |v| m::<K>(v).map_or(0.0, |m| m.out.torque), none).output().unit(&NEWTON_METRE)
+            .describe("Shaft torque of the motor"),
+        Var::<V>::real(names[1], |v| m::<K>(v).map_or(0.0, |m| m.out.current), none).output().unit(&AMPERE)
+            .describe("Armature current of the motor"),
+        Var::<V>::real(names[2], |v| m::<K>(v).map_or(0.0, |m| m.theta), none).output().display(&KELVIN, "degC")
+            .describe("Temperature of the motor (the ambient when there is none)"),
+        Var::<V>::real(names[3], |v| m::<K>(v).map_or(0.0, |m| m.out.p_loss), none).output().unit(&WATT)
+            .describe("Loss power of the motor"),
+        Var::<V>::real(names[4], |v| m::<K>(v).map_or(0.0, |m| m.total.copper), none).output().display(&JOULE, "Wh")
+            .describe("Energy dissipated in the copper of the motor"),
+        Var::<V>::real(names[5], |v| m::<K>(v).map_or(0.0, |m| m.total.iron), none).output().display(&JOULE, "Wh")
+            .describe("Energy dissipated in the iron of the motor"),
+        Var::<V>::real(names[6], |v| m::<K>(v).map_or(0.0, |m| m.total.mech_loss), none).output().display(&JOULE, "Wh")
+            .describe("Energy dissipated by friction and windage of the motor"),
+        Var::<V>::real(names[7], |v| v.slots[K].peak_temperature, none).output().display(&KELVIN, "degC")
+            .describe("Highest temperature of the motor so far"),
+        Var::<V>::real(names[8], |v| m::<K>(v).map_or(0.0, |m| 0.5 * m.data.l_a * m.arm.i1 * m.arm.i1), none)
+            .output().unit(&JOULE).describe("Energy stored in the armature inductance of the motor"),
+    ]
+}
+
+static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
+    type V = ElectricVehicle;
+    let mut v = vec![
+        enumeration!(V, "EM1", &MOTOR_CHOICE, slots[0].choice).parameter().describe("Motor EM1"),
+        enumeration!(V, "EM2", &MOTOR_CHOICE, slots[1].choice).parameter().describe("Motor EM2, on the same shaft"),
+        enumeration!(V, "strategy", &STRATEGY, strategy).parameter().describe("Torque split between EM1 and EM2"),
+        real!(V, "transmissionRatio", ratio).parameter().unit(&ONE).range(0.5, 30.0)
+            .describe("Transmission ratio tau_T = w_motor / w_wheel (equation 2.6.1)"),
+        real!(V, "vehicle.massWithoutMotors", base_mass).parameter().unit(&KILOGRAM).range(100.0, 10000.0)
+            .describe("Vehicle mass with three passengers, without the motors (thesis: 901 kg)"),
+        real!(V, "vehicle.wheelInertia", car.wheel_inertia).parameter().unit(&KG_M2).min(0.0)
+            .describe("Inertia of one of the four wheels"),
+        real!(V, "vehicle.radius", car.radius).parameter().unit(&METRE).range(0.05, 2.0)
+            .describe("Loaded rolling radius r_L"),
+        real!(V, "vehicle.frontalArea", car.area).parameter().unit(&SQUARE_METRE).min(0.0)
+            .describe("Frontal area S"),
+        real!(V, "vehicle.cx", car.cx).parameter().unit(&ONE).min(0.0).describe("Drag coefficient C_x"),
+        real!(V, "vehicle.f0", car.f0).parameter().unit(&ONE).min(0.0).describe("Rolling coefficient f_0"),
+        real!(V, "vehicle.K", car.k).parameter().unit(&S2_PER_M2).min(0.0)
+            .describe("Speed-squared rolling coefficient K"),
+        real!(V, "vehicle.airDensity", car.rho).parameter().unit(&KG_PER_CUBIC_METRE).range(0.5, 2.0)
+            .describe("Air density"),
+        real!(V, "dcVoltage", v_dc).parameter().unit(&VOLT).range(1.0, 10000.0)
+            .describe("Voltage of the ideal DC bus (the thesis' infinite battery), mono-phase equivalent"),
+        real!(V, "regeneration", regeneration).parameter().display(&ONE, "%").range(0.0, 1.0)
+            .describe("Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)"),
+        real!(V, "driver.Kp", driver.kp).parameter().unit(&AMPERE_SECOND_PER_METRE).min(0.0)
+            .describe("Driver PI proportional gain (thesis: 400 A s/m)"),
+        real!(V, "driver.KI", driver.ki).parameter().unit(&AMPERE_PER_METRE).min(0.0)
+            .describe("Driver PI integral gain (thesis: 0.25 A/m)"),
+        enumeration!(V, "speedSource", &SPEED_SOURCE, source).parameter().describe("Where the reference speed comes from"),
+        enumeration!(V, "cycle", &CYCLE, cycle_choice).parameter().describe("Standard driving cycle"),
+        string!(V, "cycleFile", cycle_file).parameter()
+            .describe("A user's cycle, CSV time_s,speed_kmh (speedSource = file)"),
+        integer!(V, "repetitions", repetitions).parameter().range(1.0, 1000.0)
+            .describe("Passes of the cycle back to back (the thesis drives three NEDCs)"),
+        real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-4, 0.1)
+            .describe("Internal step of the vehicle, its driver and its motors"),
+        real!(V, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
+            .describe("Initial temperature of the motors"),
+        real!(V, "grade", grade).input().display(&ONE, "%").range(-100.0, 100.0)
+            .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %)"),
+        real!(V, "speedReference", speed_input).input().display(&METRE_PER_SECOND, "km/h").range(0.0, 100.0)
+            .describe("Reference speed from outside (speedSource = input)"),
+        real!(V, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
+            .describe("Ambient temperature of the motors"),
+        real!(V, "speed", out.speed).output().display(&METRE_PER_SECOND, "km/h").describe("Vehicle speed"),
+        real!(V, "referenceSpeed", out.reference).output().display(&METRE_PER_SECOND, "km/h")
+            .depends_on(&["speedReference"]).describe("Reference speed now"),
+        real!(V, "distance", ledger.distance).output().unit(&METRE).describe("Distance travelled"),
+        real!(V, "acceleration", out.acceleration).output().unit(&METRE_PER_SECOND2).describe("Mean acceleration of the last internal step"),
+        real!(V, "frictionBrakePower", out.friction_power).output().unit(&WATT).describe("Power dissipated in the friction brakes"),
+        real!(V, "busPower", out.bus_power).output().display(&WATT, "kW").describe("Mean electric power at the DC bus over the last internal step, positive drawn"),
+        real!(V, "energyBus", ledger.bus_accounted).output().display(&JOULE, "Wh")
+            .describe("Energy from the bus, counting returned energy times 'regeneration'"),
+        real!(V, "energyDrawn", ledger.bus_drawn).output().display(&JOULE, "Wh")
+            .describe("Energy drawn from the bus, no regeneration (thesis case a)"),
+        real!(V, "energyNet", ledger.bus_net).output().display(&JOULE, "Wh")
+            .describe("Net bus energy with all returned energy stored (thesis case b)"),
+        real!(V, "consumption", out.wh_per_km_net).output().display(&J_PER_M, "Wh/km")
+            .describe("energyBus per distance"),
+        real!(V, "consumptionNoRegeneration", out.wh_per_km_drawn).output().display(&J_PER_M, "Wh/km")
+            .describe("energyDrawn per distance"),
+        real!(V, "energyFrictionBrakes", ledger.friction).output().display(&JOULE, "Wh").describe("Energy dissipated in the friction brakes"),
+        real!(V, "energyDrag", ledger.drag).output().display(&JOULE, "Wh").describe("Work against aerodynamic drag"),
+        real!(V, "energyRolling", ledger.rolling).output().display(&JOULE, "Wh").describe("Work against rolling resistance"),
+        real!(V, "energyGrade", ledger.grade).output().display(&JOULE, "Wh").describe("Work against the grade (potential energy gained)"),
+        real!(V, "kineticEnergy", out.kinetic).output().display(&JOULE, "Wh")
+            .describe("Kinetic energy, translating and rotating, J_eq w^2 / 2"),
+        real!(V, "powertrainEfficiency", out.efficiency).output().display(&ONE, "%")
+            .describe("Road-load and brake work plus kinetic and potential energy gained, over energyNet"),
+        real!(V, "traceErrorMax", ledger.error_max).output().display(&METRE_PER_SECOND, "km/h")
+            .describe("Largest |v - v_ref| so far"),
+        real!(V, "traceErrorRms", out.error_rms).output().display(&METRE_PER_SECOND, "km/h")
+            .describe("Root mean square of v - v_ref so far"),
+        real!(V, "mass", out.mass).calculated_parameter().unit(&KILOGRAM)
+            .describe("Vehicle mass with its motors"),
+        real!(V, "equivalentInertia", j_eq).calculated_parameter().unit(&KG_M2)
+            .describe("J_eq of equation 2.2.2 at the motor shaft"),
+    ];
+    v.extend(motor_block::<0>([
+        "EM1.torque", "EM1.current", "EM1.temperature", "EM1.lossPower", "EM1.energyCopper", "EM1.energyIron",
+        "EM1.energyMechanicalLoss", "EM1.maxTemperature", "EM1.energyMagnetic",
+    ]));
+    v.extend(motor_block::<1>([
+        "EM2.torque", "EM2.current", "EM2.temperature", "EM2.lossPower", "EM2.energyCopper", "EM2.energyIron",
+        "EM2.energyMechanicalLoss", "EM2.maxTemperature", "EM2.energyMagnetic",
+    ]));
+    v
+});
+
+impl Model for ElectricVehicle {
+    const INFO: ModelInfo = ModelInfo {
+        name: "ElectricVehicle",
+        identifier: "ElectricVehicle",
+        description: "The small urban full-electric car of the thesis' chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked",
+        version: env!("CARGO_PKG_VERSION"),
+        default_start: 0.0,
+        default_stop: 1180.0,
+        default_step: 1.0,
+        log_categories: &[],
+        enum_types: &[&MOTOR_CHOICE, &STRATEGY, &SPEED_SOURCE, &CYCLE],
+        documentation: include_str!("electric_vehicle.html"),
+        resources: &[
+            ("nedc.csv", "data/cycles/nedc.csv"),
+            ("ece15.csv", "data/cycles/ece15.csv"),
+            ("eudc.csv", "data/cycles/eudc.csv"),
+            ("nycc.csv", "data/cycles/nycc.csv"),
+            ("ftp75.csv", "data/cycles/ftp75.csv"),
+            ("jpn15.csv", "data/cycles/jpn15.csv"),
+            ("udds.csv", "data/cycles/udds.csv"),
+            ("hwfet.csv", "data/cycles/hwfet.csv"),
+            ("us06.csv", "data/cycles/us06.csv"),
+            ("wltc3b.csv", "data/cycles/wltc3b.csv"),
+            ("jpn1015.csv", "data/cycles/jpn1015.csv"),
+            ("cycles.md", "data/cycles/README.md"),
+        ],
+    };
+
+    fn variables() -> &'static [Var<Self>] {
+        &VARS
+    }
+
+    fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
+        if self.slots.iter().all(|s| s.choice == 0) {
+            return Err("EM1 and EM2 are both 'none': the car needs a motor".into());
+        }
+        self.cycle = self.load_cycle(env)?;
+        let rt = self.radius_over_ratio();
+        self.now = 0.0;
+        self.omega = self.reference(0.0) / rt;
+        let mut j_motors = 0.0;
+        let mut motor_mass = 0.0;
+        self.k_request = 0.0;
+        for s in self.slots.iter_mut() {
+            s.motor = if s.choice == 0 {
+                None
+            } else {
+                let mut m = MotorFmu { motor_type: s.choice, theta0: self.theta0, internal_step: self.internal_step, ..MotorFmu::default() };
+                m.ambient = self.ambient;
+                m.v_dc = self.v_dc;
+                m.omega = self.omega; // its current loop starts holding the back-EMF
+                m.initialize(env)?;
+                j_motors += m.data.j;
+                motor_mass += m.data.mass;
+                if self.k_request == 0.0 {
+                    self.k_request = m.data.k_m;
+                }
+                s.peak_temperature = m.theta;
+                Some(m)
+            };
+        }
+        self.car.mass = self.base_mass + motor_mass;
+        self.out.mass = self.car.mass;
+        self.j_eq = self.car.mass * rt * rt + 4.0 * self.car.wheel_inertia / (self.ratio * self.ratio) + j_motors;
+        self.driver.integral = 0.0;
+        self.ledger = Ledger::default();
+        self.update_outputs();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        let rt = self.radius_over_ratio();
+        let reference = self.reference(self.now);
+        let o = &mut self.out;
+        o.speed = self.omega * rt;
+        o.reference = reference;
+        o.kinetic = 0.5 * self.j_eq * self.omega * self.omega;
+        let l = &self.ledger;
+        let km = l.distance;
+        o.wh_per_km_net = if km > 0.0 { l.bus_accounted / km } else { 0.0 };
+        o.wh_per_km_drawn = if km > 0.0 { l.bus_drawn / km } else { 0.0 };
+        o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
+        let useful = l.drag + l.rolling + l.grade + l.friction + o.kinetic;
+        o.efficiency = if l.bus_net > 0.0 { (useful / l.bus_net).clamp(0.0, 1.0) } else { 0.0 };
+    }
+
+    fn max_internal_step(&self) -> f64 {
+        self.internal_step
+    }
+
+    fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+        self.advance(t, h, env)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::pm_motor::PiGains;
+    use crate::packaging::repository_root;
+    use std::path::Path;
+
+    struct Cycles(PathBuf);
+    impl Env for Cycles {
+        fn resource_dir(&self) -> Option<&Path> {
+            Some(&self.0)
+        }
+        fn event(&self, _: &str) {}
+        fn warning(&self, _: &str) {}
+    }
+    fn env() -> Cycles {
+        Cycles(repository_root().join("data/cycles"))
+    }
+
+    fn car(f: impl FnOnce(&mut ElectricVehicle)) -> ElectricVehicle {
+        let mut v = ElectricVehicle::default();
+        f(&mut v);
+        v.initialize(&env()).unwrap();
+        v
+    }
+
+    /// Drives on from the model's own clock to `until`.
+    fn drive(v: &mut ElectricVehicle, until: f64) {
+        let (dt, t0) = (v.internal_step, v.now);
+        let n = ((until - t0) / dt).round() as usize;
+        for k in 0..n {
+            v.step(t0 + k as f64 * dt, dt, &env()).unwrap();
+        }
+        v.update_outputs();
+    }
+
+    #[test]
+    fn declarations_are_consistent() {
+        crate::description::check_declarations::<ElectricVehicle>().unwrap();
+    }
+
+    #[test]
+    fn energy_balance_over_the_nedc() {
+        let mut v = car(|_| {});
+        drive(&mut v, 1180.0);
+        let l = &v.ledger;
+        let motors: f64 = v.motors().map(|m| m.total.losses()).sum();
+        let magnetic: f64 = v.motors().map(|m| 0.5 * m.data.l_a * m.arm.i1 * m.arm.i1).sum();
+        let rhs = l.drag + l.rolling + l.grade + l.friction + motors + v.out.kinetic + magnetic;
+        let scale = l.bus_drawn;
+        println!("bus {} drawn {} rhs {} residual {:.3e}", l.bus_net, l.bus_drawn, rhs, (l.bus_net - rhs) / scale);
+        assert!(((l.bus_net - rhs) / scale).abs() < 1e-4, "{} vs {rhs}", l.bus_net);
+        // The thesis' low-gain driver lags the cycle a little: about 0.6 % short of its 11.013 km.
+        assert!((l.distance / 1000.0 - 11.013).abs() < 0.01 * 11.013, "{}", l.distance);
+    }
+
+    #[test]
+    fn configuration_1_follows_the_nedc_within_2_kmh_where_the_motor_is_not_at_a_limit() {
+        let mut v = car(|v| v.ratio = 4.5);
+        let dt = v.internal_step;
+        let mut worst = 0.0f64;
+        for k in 0..(1180.0 / dt) as usize {
+            let t = k as f64 * dt;
+            let m = v.slots[0].motor.as_ref().unwrap();
+            let at_limit = m.out.torque >= m.out.max_torque - 1e-6 || m.out.torque <= m.out.min_torque + 1e-6;
+            let err = (v.omega * v.radius_over_ratio() - v.reference(t)).abs();
+            if !at_limit {
+                worst = worst.max(err);
+            }
+            v.step(t, dt, &env()).unwrap();
+        }
+        println!("worst trace error off the limits: {:.3} km/h", worst * 3.6);
+        assert!(worst * 3.6 < 2.0, "{} km/h", worst * 3.6);
+    }
+
+    #[test]
+    fn flat_coast_down_from_50_kmh_matches_the_closed_form() {
+        let mut v = car(|v| {
+            v.source = 3;
+            v.speed_input = 50.0 / 3.6;
+            v.driver.kp = 0.0;
+            v.driver.ki = 0.0;
+        });
+        let m_eq = v.j_eq / (v.radius_over_ratio() * v.radius_over_ratio());
+        // With the thesis' 100 Hz current loop and no torque requested, the loop lags the falling
+        // back-EMF by about 0.01 A: a residual 0.02 N m that makes the coast 0.5 % longer at 60 s.
+        // This test is about the vehicle, so the motor's loop is made near-ideal (2 kHz; its
+        // exact solution takes any step).
+        let m = v.slots[0].motor.as_mut().unwrap();
+        m.gains = PiGains::for_bandwidth(&m.data, 2000.0);
+        for until in [10.0, 30.0, 60.0, 90.0] {
+            drive(&mut v, until);
+            let exact = v.car.coast_down(50.0 / 3.6, until, m_eq);
+            let tolerance = 1e-3 * 50.0 / 3.6; // 0.1 % of the initial speed
+            assert!((v.out.speed - exact).abs() < tolerance, "t = {until}: {} vs {exact}", v.out.speed);
+        }
+    }
+}
