@@ -14,6 +14,9 @@ def engine_inputs(t):
     return {"throttle": [0.3, 0.8, 0.0, 1.0, 0.0][phase], "speed": 250.0 + 150.0 * math.sin(t / 9.0),
             "engineOn": phase != 4}
 
+def vehicle_inputs(t):
+    return {"grade": 2.0 * math.sin(t / 40.0)}
+
 SCENARIOS = {
     "Battery": dict(inputs=battery_inputs, t_end=1500.0, h=1.0, c_in="current", c_out="chargeDrawn",
                     outputs=["voltage", "openCircuitVoltage", "SOC", "chargeDrawn", "power", "lossPower",
@@ -24,4 +27,7 @@ SCENARIOS = {
     "Engine": dict(inputs=engine_inputs, t_end=120.0, h=0.1, c_in="throttle", c_out="fuelMass",
                    outputs=["torque", "pme", "power", "fuelMassFlow", "BSFC", "efficiency", "fuelMass",
                             "fuelEnergy", "positiveEnergy", "overrunEnergy"]),
+    "ElectricVehicle": dict(inputs=vehicle_inputs, t_end=400.0, h=1.0, c_in="grade", c_out="energyBus",
+                            outputs=["speed", "distance", "EM1.torque", "EM1.temperature", "energyBus",
+                                     "energyDrawn", "energyDrag", "kineticEnergy", "traceErrorMax", "busPower"]),
 }

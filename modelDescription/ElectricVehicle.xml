@@ -1,0 +1,396 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{08af3444-f35e-5001-f4e2-56dcaf47f550}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="h" factor="0.0002777777777777778"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="Wh" factor="0.0002777777777777778"/>
+      <DisplayUnit name="kWh" factor="2.7777777777777776e-7"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1" offset="-273.15"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="g" factor="1000"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="km" factor="0.001"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="s2/m2">
+      <BaseUnit m="-2" s="2"/>
+    </Unit>
+    <Unit name="A.s/m">
+      <BaseUnit m="-1" s="1" A="1"/>
+    </Unit>
+    <Unit name="A/m">
+      <BaseUnit m="-1" A="1"/>
+    </Unit>
+    <Unit name="J/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="Wh/km" factor="0.2777777777777778"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="MotorChoice" description="A motor of thesis Table 2.6.1, or none">
+      <Enumeration>
+        <Item name="none" value="0" description="no motor"/>
+        <Item name="TMK0175_050" value="1" description="ETEL TMK0175-050"/>
+        <Item name="TMK0175_100" value="2" description="ETEL TMK0175-100"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TorqueSplit" description="Torque split between EM1 and EM2 (thesis section 2.4)">
+      <Enumeration>
+        <Item name="em1First" value="1" description="strategy 1: saturate EM1 first, then EM2"/>
+        <Item name="proportional" value="2" description="strategy 2: in proportion to each motor&apos;s maximum torque"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SpeedSource" description="Where the reference speed comes from">
+      <Enumeration>
+        <Item name="cycle" value="1" description="the standard cycle named by &apos;cycle&apos;, repeated &apos;repetitions&apos; times"/>
+        <Item name="file" value="2" description="the CSV named by cycleFile (time_s,speed_kmh)"/>
+        <Item name="input" value="3" description="the speedReference input, from another team&apos;s driver or route model"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Cycle" description="Standard driving cycles shipped in resources/">
+      <Enumeration>
+        <Item name="NEDC" value="1" description="New European Driving Cycle, 1180 s"/>
+        <Item name="ECE15" value="2" description="ECE-15 urban cycle, 195 s"/>
+        <Item name="EUDC" value="3" description="extra-urban cycle, 400 s"/>
+        <Item name="NYCC" value="4" description="New York City Cycle, 598 s"/>
+        <Item name="FTP75" value="5" description="EPA FTP-75, 1874 s"/>
+        <Item name="JPN15" value="6" description="Japanese 15-mode, 231 s"/>
+        <Item name="UDDS" value="7" description="EPA UDDS, 1369 s"/>
+        <Item name="HWFET" value="8" description="EPA highway cycle, 765 s"/>
+        <Item name="US06" value="9" description="EPA US06, 600 s"/>
+        <Item name="WLTC3b" value="10" description="WLTC class 3b, 1800 s"/>
+        <Item name="JPN1015" value="11" description="Japanese 10-15 mode, 660 s"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events: a limit reached, a mode changed"/>
+    <Category name="logStatusWarning" description="Warnings: something is not quite right, the computation goes on"/>
+    <Category name="logStatusDiscard" description="A step the model could not complete (fmi2Discard), with the time and the reason"/>
+    <Category name="logStatusError" description="Errors: a call refused or failed, with the reason"/>
+    <Category name="logStatusFatal" description="Fatal errors: the instance can no longer be used"/>
+    <Category name="logCalls" description="Every call of the FMI interface, with the state it finds"/>
+    <Category name="logAll" description="Everything above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1180" stepSize="1"/>
+  <ModelVariables>
+    <ScalarVariable name="EM1" valueReference="0" description="Motor EM1" causality="parameter" variability="fixed">
+      <Enumeration declaredType="MotorChoice" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2" valueReference="1" description="Motor EM2, on the same shaft" causality="parameter" variability="fixed">
+      <Enumeration declaredType="MotorChoice" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="strategy" valueReference="2" description="Torque split between EM1 and EM2" causality="parameter" variability="fixed">
+      <Enumeration declaredType="TorqueSplit" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="transmissionRatio" valueReference="0" description="Transmission ratio tau_T = w_motor / w_wheel (equation 2.6.1)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.5" max="30" start="4.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.massWithoutMotors" valueReference="1" description="Vehicle mass with three passengers, without the motors (thesis: 901 kg)" causality="parameter" variability="fixed">
+      <Real unit="kg" min="100" max="10000" start="901"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelInertia" valueReference="2" description="Inertia of one of the four wheels" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0.31"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.radius" valueReference="3" description="Loaded rolling radius r_L" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.05" max="2" start="0.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.frontalArea" valueReference="4" description="Frontal area S" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.cx" valueReference="5" description="Drag coefficient C_x" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" start="0.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.f0" valueReference="6" description="Rolling coefficient f_0" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" start="0.013"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.K" valueReference="7" description="Speed-squared rolling coefficient K" causality="parameter" variability="fixed">
+      <Real unit="s2/m2" min="0" start="6e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.airDensity" valueReference="8" description="Air density" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="0.5" max="2" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="dcVoltage" valueReference="9" description="Voltage of the ideal DC bus (the thesis&apos; infinite battery), mono-phase equivalent" causality="parameter" variability="fixed">
+      <Real unit="V" min="1" max="10000" start="850"/>
+    </ScalarVariable>
+    <ScalarVariable name="regeneration" valueReference="10" description="Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="driver.Kp" valueReference="11" description="Driver PI proportional gain (thesis: 400 A s/m)" causality="parameter" variability="fixed">
+      <Real unit="A.s/m" min="0" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="driver.KI" valueReference="12" description="Driver PI integral gain (thesis: 0.25 A/m)" causality="parameter" variability="fixed">
+      <Real unit="A/m" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="speedSource" valueReference="3" description="Where the reference speed comes from" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SpeedSource" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="cycle" valueReference="4" description="Standard driving cycle" causality="parameter" variability="fixed">
+      <Enumeration declaredType="Cycle" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="cycleFile" valueReference="0" description="A user&apos;s cycle, CSV time_s,speed_kmh (speedSource = file)" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="repetitions" valueReference="5" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="internalStep" valueReference="13" description="Internal step of the vehicle, its driver and its motors" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0001" max="0.1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta0" valueReference="14" description="Initial temperature of the motors" causality="parameter" variability="fixed">
+      <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="grade" valueReference="15" description="Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %)" causality="input" variability="continuous">
+      <Real unit="1" displayUnit="%" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="speedReference" valueReference="16" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambientTemperature" valueReference="17" description="Ambient temperature of the motors" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed" valueReference="18" description="Vehicle speed" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="referenceSpeed" valueReference="19" description="Reference speed now" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="distance" valueReference="20" description="Distance travelled" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="acceleration" valueReference="21" description="Mean acceleration of the last internal step" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="frictionBrakePower" valueReference="22" description="Power dissipated in the friction brakes" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="busPower" valueReference="23" description="Mean electric power at the DC bus over the last internal step, positive drawn" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyBus" valueReference="24" description="Energy from the bus, counting returned energy times &apos;regeneration&apos;" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyDrawn" valueReference="25" description="Energy drawn from the bus, no regeneration (thesis case a)" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyNet" valueReference="26" description="Net bus energy with all returned energy stored (thesis case b)" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="consumption" valueReference="27" description="energyBus per distance" causality="output" variability="continuous">
+      <Real unit="J/m" displayUnit="Wh/km"/>
+    </ScalarVariable>
+    <ScalarVariable name="consumptionNoRegeneration" valueReference="28" description="energyDrawn per distance" causality="output" variability="continuous">
+      <Real unit="J/m" displayUnit="Wh/km"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyFrictionBrakes" valueReference="29" description="Energy dissipated in the friction brakes" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyDrag" valueReference="30" description="Work against aerodynamic drag" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyRolling" valueReference="31" description="Work against rolling resistance" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyGrade" valueReference="32" description="Work against the grade (potential energy gained)" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="kineticEnergy" valueReference="33" description="Kinetic energy, translating and rotating, J_eq w^2 / 2" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="powertrainEfficiency" valueReference="34" description="Road-load and brake work plus kinetic and potential energy gained, over energyNet" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="traceErrorMax" valueReference="35" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="traceErrorRms" valueReference="36" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="37" description="Vehicle mass with its motors" causality="calculatedParameter" variability="fixed">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="equivalentInertia" valueReference="38" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.torque" valueReference="39" description="Shaft torque of the motor" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.current" valueReference="40" description="Armature current of the motor" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.temperature" valueReference="41" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.lossPower" valueReference="42" description="Loss power of the motor" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.energyCopper" valueReference="43" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.energyIron" valueReference="44" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="45" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.maxTemperature" valueReference="46" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.energyMagnetic" valueReference="47" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.torque" valueReference="48" description="Shaft torque of the motor" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.current" valueReference="49" description="Armature current of the motor" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.temperature" valueReference="50" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.lossPower" valueReference="51" description="Loss power of the motor" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.energyCopper" valueReference="52" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.energyIron" valueReference="53" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="54" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.maxTemperature" valueReference="55" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.energyMagnetic" valueReference="56" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies="24" dependenciesKind="dependent"/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
