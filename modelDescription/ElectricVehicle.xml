@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{08af3444-f35e-5001-f4e2-56dcaf47f550}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{2954713d-4128-09b1-f203-d78b0e08a2c3}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -106,6 +106,15 @@
         <Item name="JPN1015" value="11" description="Japanese 10-15 mode, 660 s"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="Mission" description="A mission of thesis section 2.5, or none (follow speedSource on the grade input)">
+      <Enumeration>
+        <Item name="none" value="0" description="follow speedSource on the grade input"/>
+        <Item name="hillStart" value="1" description="25 % slope, ramp of 1 km/h/s to 30 km/h, then hold"/>
+        <Item name="hillTravel" value="2" description="15 % slope, ramp of 1 km/h/s to 50 km/h, then hold"/>
+        <Item name="maxSpeed" value="3" description="flat road, full request"/>
+        <Item name="acceleration" value="4" description="flat road, full request from standstill: the 0-60 km/h time"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Model events: a limit reached, a mode changed"/>
@@ -184,6 +193,9 @@
     <ScalarVariable name="theta0" valueReference="14" description="Initial temperature of the motors" causality="parameter" variability="fixed">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
+    <ScalarVariable name="mission" valueReference="6" description="A mission of section 2.5 (it sets the slope and the reference), or none" causality="parameter" variability="fixed">
+      <Enumeration declaredType="Mission" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="grade" valueReference="15" description="Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %)" causality="input" variability="continuous">
       <Real unit="1" displayUnit="%" min="-100" max="100" start="0"/>
     </ScalarVariable>
@@ -250,72 +262,83 @@
     <ScalarVariable name="traceErrorRms" valueReference="36" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="37" description="Vehicle mass with its motors" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="mission.maxSpeed" valueReference="37" description="Highest speed reached" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="mission.steadySpeed" valueReference="38" description="Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="mission.timeAtTarget" valueReference="39" description="Longest time held without a break within 2 % of the mission&apos;s target speed" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="mission.time0to60" valueReference="40" description="Time at which 60 km/h was first reached in the acceleration mission (0 before)" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="41" description="Vehicle mass with its motors" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="equivalentInertia" valueReference="38" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="equivalentInertia" valueReference="42" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.torque" valueReference="39" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.torque" valueReference="43" description="Shaft torque of the motor" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.current" valueReference="40" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.current" valueReference="44" description="Armature current of the motor" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.temperature" valueReference="41" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.temperature" valueReference="45" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.lossPower" valueReference="42" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.lossPower" valueReference="46" description="Loss power of the motor" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyCopper" valueReference="43" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyCopper" valueReference="47" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyIron" valueReference="44" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyIron" valueReference="48" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="45" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="49" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.maxTemperature" valueReference="46" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.maxTemperature" valueReference="50" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMagnetic" valueReference="47" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMagnetic" valueReference="51" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.torque" valueReference="48" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.torque" valueReference="52" description="Shaft torque of the motor" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.current" valueReference="49" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.current" valueReference="53" description="Armature current of the motor" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.temperature" valueReference="50" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.temperature" valueReference="54" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.lossPower" valueReference="51" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.lossPower" valueReference="55" description="Loss power of the motor" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyCopper" valueReference="52" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyCopper" valueReference="56" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyIron" valueReference="53" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyIron" valueReference="57" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="54" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="58" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.maxTemperature" valueReference="55" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.maxTemperature" valueReference="59" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMagnetic" valueReference="56" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMagnetic" valueReference="60" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies="24" dependenciesKind="dependent"/>
-      <Unknown index="28" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies="25" dependenciesKind="dependent"/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
@@ -332,11 +355,11 @@
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
@@ -350,9 +373,13 @@
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="26"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
@@ -391,6 +418,11 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -61,6 +61,43 @@ pub static CYCLE: EnumType = EnumType {
     ],
 };
 
+pub static MISSION: EnumType = EnumType {
+    name: "Mission",
+    description: "A mission of thesis section 2.5, or none (follow speedSource on the grade input)",
+    items: &[
+        (0, "none", "follow speedSource on the grade input"),
+        (1, "hillStart", "25 % slope, ramp of 1 km/h/s to 30 km/h, then hold"),
+        (2, "hillTravel", "15 % slope, ramp of 1 km/h/s to 50 km/h, then hold"),
+        (3, "maxSpeed", "flat road, full request"),
+        (4, "acceleration", "flat road, full request from standstill: the 0-60 km/h time"),
+    ],
+};
+
+/// A mission's slope (percent), target speed (m/s), and whether it is a full-request mission.
+fn mission_profile(mission: i32) -> Option<(f64, f64, bool)> {
+    match mission {
+        1 => Some((25.0, 30.0 / 3.6, false)),
+        2 => Some((15.0, 50.0 / 3.6, false)),
+        3 => Some((0.0, f64::INFINITY, true)),
+        4 => Some((0.0, 60.0 / 3.6, true)),
+        _ => None,
+    }
+}
+
+/// What a mission measures.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct MissionResults {
+    pub max_speed: f64,
+    pub steady_speed: f64,
+    /// Time with |acceleration| below 0.005 m/s^2 without a break.
+    pub calm: f64,
+    /// Longest time without a break within 2 % of the target speed, and the current run.
+    pub held: f64,
+    pub holding: f64,
+    /// When 60 km/h was first reached (acceleration mission), 0 before.
+    pub t60: f64,
+}
+
 /// One motor place on the shaft.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Slot {
@@ -102,6 +139,7 @@ pub struct ElectricVehicle {
     pub repetitions: i32,
     pub internal_step: f64,
     pub theta0: f64,
+    pub mission: i32,
     // inputs
     pub grade: f64,
     pub speed_input: f64,
@@ -114,6 +152,7 @@ pub struct ElectricVehicle {
     pub omega: f64,
     pub now: f64,
     pub ledger: Ledger,
+    pub results: MissionResults,
     // outputs
     pub out: Outputs,
 }
@@ -150,6 +189,7 @@ impl Default for ElectricVehicle {
             repetitions: 1,
             internal_step: 0.01,
             theta0: ZERO_CELSIUS + 20.0,
+            mission: 0,
             grade: 0.0,
             speed_input: 0.0,
             ambient: ZERO_CELSIUS + 20.0,
@@ -159,6 +199,7 @@ impl Default for ElectricVehicle {
             omega: 0.0,
             now: 0.0,
             ledger: Ledger::default(),
+            results: MissionResults::default(),
             out: Outputs::default(),
         };
         v.out.mass = v.base_mass + 24.0;
@@ -172,6 +213,10 @@ impl ElectricVehicle {
     }
 
     fn reference(&self, t: f64) -> f64 {
+        if let Some((_, target, full)) = mission_profile(self.mission) {
+            // Full request: a reference the car cannot reach keeps the driver's request saturated.
+            return if full { 1e3 } else { (t / 3.6).min(target) };
+        }
         match (&self.cycle, self.source) {
             (_, 3) => self.speed_input,
             (Some(c), _) => c.speed_at(t),
@@ -228,7 +273,8 @@ impl ElectricVehicle {
 
         // Predict the mid-step speed with last step's motor torque.
         let t_prev: f64 = self.motors().map(|m| m.out.torque).sum();
-        let road0 = self.car.resistances(v0, self.grade);
+        let grade = mission_profile(self.mission).map_or(self.grade, |m| m.0);
+        let road0 = self.car.resistances(v0, grade);
         let w_pred = self.omega + dt * (t_prev + friction_request - road0.total() * rt) / self.j_eq;
         let w_mid = 0.5 * (self.omega + w_pred.max(0.0));
 
@@ -249,7 +295,7 @@ impl ElectricVehicle {
         }
         let t_motor = impulse / dt;
         let v_mid = w_mid * rt;
-        let road = self.car.resistances(v_mid, self.grade);
+        let road = self.car.resistances(v_mid, grade);
         // The motors and the grade drive either way; drag, rolling and the friction brakes (P >= 0)
         // only ever oppose motion: they stop the car, never reverse it, and hold it at rest.
         let active = t_motor - road.grade * rt;
@@ -278,11 +324,25 @@ impl ElectricVehicle {
         l.grade += road.grade * v_mid * dt;
         l.friction += -friction * w_mid.abs() * dt;
         l.distance += 0.5 * (self.omega + w1) * rt * dt;
-        let e = v0 - v_ref;
+        let e = if mission_profile(self.mission).is_some_and(|m| m.2) { 0.0 } else { v0 - v_ref };
         l.error_max = l.error_max.max(e.abs());
         l.error_sq_time += e * e * dt;
         l.time += dt;
         self.out.acceleration = (w1 - self.omega) * rt / dt;
+        let v1 = w1 * rt;
+        let r = &mut self.results;
+        r.max_speed = r.max_speed.max(v1);
+        r.calm = if self.out.acceleration.abs() < 0.005 { r.calm + dt } else { 0.0 };
+        if r.calm >= 10.0 {
+            r.steady_speed = v1;
+        }
+        if let Some((_, target, _)) = mission_profile(self.mission) {
+            r.holding = if target.is_finite() && v1 >= 0.98 * target { r.holding + dt } else { 0.0 };
+            r.held = r.held.max(r.holding);
+            if self.mission == 4 && r.t60 == 0.0 && v1 >= target {
+                r.t60 = t + dt;
+            }
+        }
         self.out.friction_power = -friction * w_mid.abs();
         self.now = t + dt;
         self.out.bus_power = e_bus / dt;
@@ -360,6 +420,8 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .describe("Internal step of the vehicle, its driver and its motors"),
         real!(V, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
             .describe("Initial temperature of the motors"),
+        enumeration!(V, "mission", &MISSION, mission).parameter()
+            .describe("A mission of section 2.5 (it sets the slope and the reference), or none"),
         real!(V, "grade", grade).input().display(&ONE, "%").range(-100.0, 100.0)
             .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %)"),
         real!(V, "speedReference", speed_input).input().display(&METRE_PER_SECOND, "km/h").range(0.0, 100.0)
@@ -395,6 +457,14 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .describe("Largest |v - v_ref| so far"),
         real!(V, "traceErrorRms", out.error_rms).output().display(&METRE_PER_SECOND, "km/h")
             .describe("Root mean square of v - v_ref so far"),
+        real!(V, "mission.maxSpeed", results.max_speed).output().display(&METRE_PER_SECOND, "km/h")
+            .describe("Highest speed reached"),
+        real!(V, "mission.steadySpeed", results.steady_speed).output().display(&METRE_PER_SECOND, "km/h")
+            .describe("Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)"),
+        real!(V, "mission.timeAtTarget", results.held).output().unit(&SECOND)
+            .describe("Longest time held without a break within 2 % of the mission's target speed"),
+        real!(V, "mission.time0to60", results.t60).output().unit(&SECOND)
+            .describe("Time at which 60 km/h was first reached in the acceleration mission (0 before)"),
         real!(V, "mass", out.mass).calculated_parameter().unit(&KILOGRAM)
             .describe("Vehicle mass with its motors"),
         real!(V, "equivalentInertia", j_eq).calculated_parameter().unit(&KG_M2)
@@ -421,7 +491,7 @@ impl Model for ElectricVehicle {
         default_stop: 1180.0,
         default_step: 1.0,
         log_categories: &[],
-        enum_types: &[&MOTOR_CHOICE, &STRATEGY, &SPEED_SOURCE, &CYCLE],
+        enum_types: &[&MOTOR_CHOICE, &STRATEGY, &SPEED_SOURCE, &CYCLE, &MISSION],
         documentation: include_str!("electric_vehicle.html"),
         resources: &[
             ("nedc.csv", "data/cycles/nedc.csv"),
@@ -450,7 +520,8 @@ impl Model for ElectricVehicle {
         self.cycle = self.load_cycle(env)?;
         let rt = self.radius_over_ratio();
         self.now = 0.0;
-        self.omega = self.reference(0.0) / rt;
+        // Missions start from standstill; a cycle or an input from its first reference speed.
+        self.omega = if mission_profile(self.mission).is_some() { 0.0 } else { self.reference(0.0) / rt };
         let mut j_motors = 0.0;
         let mut motor_mass = 0.0;
         self.k_request = 0.0;
@@ -477,6 +548,7 @@ impl Model for ElectricVehicle {
         self.j_eq = self.car.mass * rt * rt + 4.0 * self.car.wheel_inertia / (self.ratio * self.ratio) + j_motors;
         self.driver.integral = 0.0;
         self.ledger = Ledger::default();
+        self.results = MissionResults::default();
         self.update_outputs();
         Ok(())
     }
@@ -579,6 +651,54 @@ mod tests {
         }
         println!("worst trace error off the limits: {:.3} km/h", worst * 3.6);
         assert!(worst * 3.6 < 2.0, "{} km/h", worst * 3.6);
+    }
+
+    #[test]
+    fn missions_of_section_2_5_with_configuration_1() {
+        let run_at = |mission: i32, until: f64, ratio: f64| {
+            let mut v = car(|v| {
+                v.mission = mission;
+                v.ratio = ratio;
+            });
+            drive(&mut v, until);
+            v
+        };
+        let run = |mission: i32, until: f64| run_at(mission, until, 4.5);
+        let accel = run(4, 30.0);
+        println!("0-60 km/h {:.2} s", accel.results.t60);
+        assert!(accel.results.t60 > 2.0 && accel.results.t60 < 8.0, "{}", accel.results.t60);
+        let top = run(3, 300.0);
+        println!("max speed {:.1} km/h, steady {:.1} km/h", top.results.max_speed * 3.6, top.results.steady_speed * 3.6);
+        assert!(top.results.max_speed * 3.6 > 100.0 && top.results.steady_speed > 0.9 * top.results.max_speed);
+        // At tau = 4.5 the motor's 164 N m give 2236 N at the wheels, less than the 2316 N of a
+        // 25 % slope: no hill start. At tau = 6 (2982 N) it starts and holds 30 km/h.
+        let weak = run_at(1, 200.0, 4.5);
+        assert!(weak.results.held == 0.0 && weak.results.max_speed < 1.0 / 3.6, "{}", weak.results.max_speed);
+        let start = run_at(1, 200.0, 6.0);
+        println!("hill start at tau 6: held {:.0} s", start.results.held);
+        assert!(start.results.held >= 60.0, "{}", start.results.held);
+    }
+
+    #[test]
+    fn a_climb_the_powertrain_cannot_hold_ends_at_theta_max_with_the_speed_falling() {
+        // Thesis Figure 2.6.1a: the small motor alone on the 15 % hill at 50 km/h. At tau = 8 it
+        // climbs with 60 of its 80 N m, but 20 kW is above its 15.9 kW thermal rating.
+        let mut v = car(|v| {
+            v.mission = 2;
+            v.slots[0].choice = 1;
+            v.ratio = 8.0;
+        });
+        drive(&mut v, 55.0);
+        let early = v.out.speed;
+        drive(&mut v, 1500.0);
+        let m = v.slots[0].motor.as_ref().unwrap();
+        println!("50 km/h at 15 %: {:.1} km/h after 55 s, {:.1} km/h after 1500 s, {:.1} degC", early * 3.6, v.out.speed * 3.6, m.theta - ZERO_CELSIUS);
+        assert!(early > 0.97 * 50.0 / 3.6, "it reaches 50 km/h cold: {}", early * 3.6);
+        // The temperature ends in the derating band below thetaMax, never above it ...
+        assert!(m.theta >= m.theta_max - m.delta_theta && m.theta <= m.theta_max + 1e-6, "{}", m.theta - ZERO_CELSIUS);
+        assert!(v.slots[0].peak_temperature <= m.theta_max + 1e-6);
+        // ... and the speed has fallen to what the derated motor can hold.
+        assert!(v.out.speed < 0.6 * early && v.out.speed > 0.0, "{} then {}", early * 3.6, v.out.speed * 3.6);
     }
 
     #[test]
