@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{2954713d-4128-09b1-f203-d78b0e08a2c3}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{91d0f57f-40c0-8a8f-8a35-b342d88d414f}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -188,7 +188,7 @@
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="internalStep" valueReference="13" description="Internal step of the vehicle, its driver and its motors" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0001" max="0.1" start="0.01"/>
+      <Real unit="s" min="0.0001" max="0.1" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="theta0" valueReference="14" description="Initial temperature of the motors" causality="parameter" variability="fixed">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>

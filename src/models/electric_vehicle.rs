@@ -187,7 +187,9 @@ impl Default for ElectricVehicle {
             cycle_choice: 1,
             cycle_file: "".into(),
             repetitions: 1,
-            internal_step: 0.01,
+            // The driver's loop has a time constant near 85 ms (M_eq r / (Kp Km tau_T)): 20 ms
+            // samples it finely; energies change by 5e-5 from 10 ms (see the documentation).
+            internal_step: 0.02,
             theta0: ZERO_CELSIUS + 20.0,
             mission: 0,
             grade: 0.0,

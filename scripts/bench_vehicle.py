@@ -1,0 +1,87 @@
+"""The ElectricVehicle FMU through its C API (fmpy's FMU2Slave) against NREL's FASTSim 3 simulating
+its demo BEV, side by side in one process, on FTP-75 and NEDC: median wall-clock of repeated runs.
+
+    .venv/bin/python scripts/bench_vehicle.py [--runs 9]
+"""
+import argparse
+import csv
+import platform
+import statistics
+import time
+from pathlib import Path
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = Path(__file__).resolve().parent.parent
+CYCLES = {"FTP75": (5, "ftp75.csv"), "NEDC": (1, "nedc.csv")}
+
+def ours(fmu, cycle, internal_step, h, runs):
+    md = read_model_description(fmu)
+    unzipped = extract(fmu)
+    var = {v.name: v.valueReference for v in md.modelVariables}
+    duration = {"FTP75": 1874.0, "NEDC": 1180.0}[cycle]
+    times, wh = [], None
+    for _ in range(runs):
+        s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName="bench")
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.setInteger([var["cycle"]], [CYCLES[cycle][0]])
+        s.setReal([var["internalStep"]], [internal_step])
+        s.exitInitializationMode()
+        step = duration if h is None else h
+        n = int(round(duration / step))
+        t0 = time.perf_counter()
+        for k in range(n):
+            s.doStep(k * step, step)
+        times.append(time.perf_counter() - t0)
+        wh = s.getReal([var["consumption"]])[0] / 3.6
+        s.terminate()
+        s.freeInstance()
+    return statistics.median(times), wh
+
+def fastsim_cycle(fsim, name):
+    rows = list(csv.DictReader(open(ROOT / "data" / "cycles" / CYCLES[name][1])))
+    t = [float(r["time_s"]) for r in rows]
+    v = [float(r["speed_kmh"]) / 3.6 for r in rows]
+    base = fsim.Cycle.from_resource("udds.csv").to_dict()
+    n = len(t)
+    return fsim.Cycle.from_dict(dict(base, time_seconds=t, speed_meters_per_second=v, dist_meters=[0.0] * n,
+                                     grade=[0.0] * n, elev_meters=[base["init_elev_meters"]] * n,
+                                     pwr_max_chrg_watts=[0.0] * n, temp_amb_air_kelvin=[295.15] * n,
+                                     pwr_solar_load_watts=[0.0] * n))
+
+def theirs(cycle, runs):
+    import fastsim as fsim
+    veh = fsim.Vehicle.from_resource("2022_Renault_Zoe_ZE50_R135.yaml")
+    cyc = fastsim_cycle(fsim, cycle)
+    times = []
+    for _ in range(runs):
+        sd = fsim.SimDrive(veh, cyc)
+        t0 = time.perf_counter()
+        sd.run()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--runs", type=int, default=9)
+    a = ap.parse_args()
+    fmu = str(ROOT / "build" / "ElectricVehicle.fmu")
+    print(f"machine: {platform.processor() or platform.machine()}, {platform.system()} {platform.release()}, "
+          f"Python {platform.python_version()}; median of {a.runs} runs")
+    print("| cycle | model | steps | time | vs FASTSim | Wh/km |")
+    print("|---|---|---|---|---|---|")
+    for cycle in CYCLES:
+        ref = theirs(cycle, a.runs)
+        print(f"| {cycle} | FASTSim 3.1 demo BEV (Renault Zoe), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
+        for dt in (0.02, 0.05):
+            for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
+                el, wh = ours(fmu, cycle, dt, h, a.runs)
+                print(f"| {cycle} | ElectricVehicle, internal step {dt * 1e3:.0f} ms | {label} | {el * 1e3:.1f} ms | "
+                      f"{ref / el:.1f}x faster | {wh:.3f} |")
+
+if __name__ == "__main__":
+    main()
