@@ -265,7 +265,13 @@ impl ElectricVehicle {
         let v_ref = self.reference(t);
         let v0 = self.omega * rt;
         let error = v_ref - v0;
-        let request = self.driver.request(error) * self.k_request;
+        // At a stop (reference 0, car below 0.1 m/s) a driver holds the car on the brakes and
+        // lets go of what the integral had accumulated.
+        let stopped = v_ref == 0.0 && v0.abs() < 0.1;
+        if stopped {
+            self.driver.integral = 0.0;
+        }
+        let request = if stopped { self.driver.request(error).min(0.0) } else { self.driver.request(error) } * self.k_request;
         let limits = self.limits();
         let strategy = if self.strategy == 2 { Strategy::Proportional } else { Strategy::Em1First };
         let (torques, friction_request) = split(request, limits, strategy);
@@ -307,12 +313,17 @@ impl ElectricVehicle {
             (w0 + dt * (active - passive) / self.j_eq).max(0.0)
         } else if w0 < 0.0 {
             (w0 + dt * (active + passive) / self.j_eq).min(0.0)
-        } else if active > passive {
-            dt * (active - passive) / self.j_eq
-        } else if active < -passive {
-            dt * (active + passive) / self.j_eq
         } else {
-            0.0
+            // At rest the tyres resist up to the full rolling force before the car breaks away.
+            let cos = (grade / 100.0).atan().cos();
+            let hold = self.car.mass * super::road_load::G * cos * self.car.f0 * rt - friction_request;
+            if active > hold {
+                dt * (active - passive) / self.j_eq
+            } else if active < -hold {
+                dt * (active + passive) / self.j_eq
+            } else {
+                0.0
+            }
         };
         let moving = w_mid.abs() > 0.0;
         let friction = if moving { friction_request } else { 0.0 };
