@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{91d0f57f-40c0-8a8f-8a35-b342d88d414f}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{46a5c19b-185c-51d2-354c-55d304620916}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -268,7 +268,7 @@
     <ScalarVariable name="mission.steadySpeed" valueReference="38" description="Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.timeAtTarget" valueReference="39" description="Longest time held without a break within 2 % of the mission&apos;s target speed" causality="output" variability="continuous">
+    <ScalarVariable name="mission.timeAtTarget" valueReference="39" description="Longest time held without a break within 1 km/h of the mission&apos;s target speed" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
     <ScalarVariable name="mission.time0to60" valueReference="40" description="Time at which 60 km/h was first reached in the acceleration mission (0 before)" causality="output" variability="continuous">

@@ -91,7 +91,7 @@ pub struct MissionResults {
     pub steady_speed: f64,
     /// Time with |acceleration| below 0.005 m/s^2 without a break.
     pub calm: f64,
-    /// Longest time without a break within 2 % of the target speed, and the current run.
+    /// Longest time without a break within 1 km/h of the target speed, and the current run.
     pub held: f64,
     pub holding: f64,
     /// When 60 km/h was first reached (acceleration mission), 0 before.
@@ -350,7 +350,9 @@ impl ElectricVehicle {
             r.steady_speed = v1;
         }
         if let Some((_, target, _)) = mission_profile(self.mission) {
-            r.holding = if target.is_finite() && v1 >= 0.98 * target { r.holding + dt } else { 0.0 };
+            // Within 1 km/h: the thesis' driver lags up to 0.7 km/h on a 25 % slope while its small
+            // integral gain (0.25 A/m) catches up.
+            r.holding = if target.is_finite() && v1 >= target - 1.0 / 3.6 { r.holding + dt } else { 0.0 };
             r.held = r.held.max(r.holding);
             if self.mission == 4 && r.t60 == 0.0 && v1 >= target {
                 r.t60 = t + dt;
@@ -475,7 +477,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         real!(V, "mission.steadySpeed", results.steady_speed).output().display(&METRE_PER_SECOND, "km/h")
             .describe("Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)"),
         real!(V, "mission.timeAtTarget", results.held).output().unit(&SECOND)
-            .describe("Longest time held without a break within 2 % of the mission's target speed"),
+            .describe("Longest time held without a break within 1 km/h of the mission's target speed"),
         real!(V, "mission.time0to60", results.t60).output().unit(&SECOND)
             .describe("Time at which 60 km/h was first reached in the acceleration mission (0 before)"),
         real!(V, "mass", out.mass).calculated_parameter().unit(&KILOGRAM)

@@ -1,0 +1,279 @@
+"""The design study of thesis section 2.6 with the ElectricVehicle FMU, driven by fmpy on Dask.
+
+For six motor configurations it sweeps the transmission ratio tau_T, runs the four missions of
+section 2.5 (hill start, hill travel, maximum speed, 0-60 km/h) and four cycles (NEDC, NYCC,
+FTP-75, JPN 15), finds the range of tau_T that meets the requirements, and inside it the tau_T that
+minimizes the average Wh/km (equal weights), without and with regeneration. Writes a table
+(Markdown and CSV) and plots to out/study/. Results are cached in .cache/study/, keyed by the
+FMU's GUID and every parameter of a run, so a re-run only computes what changed.
+
+    .venv/bin/python scripts/study.py [--scheduler tcp://host:8786] [--workers 2] [--ratios 2.5:7:0.1]
+
+Choices the thesis leaves open, made here: every run starts with the motors at 20 degC in 20 degC
+air; missions start from standstill; the car's internal step is 50 ms (consumption within 0.03 %
+of 10 ms); hill start passes when 30 km/h is held within 1 km/h for 60 s without a break within a
+400 s mission (a marginal ratio accelerates slowly: 0.05 m/s^2 at tau_T = 4.75 for configuration 1); hill travel passes when 50 km/h is still held within 2 % after 1200 s on 15 % (thermal
+steady state: about ten motor time constants); the maximum speed is the speed once the
+acceleration stayed below 0.005 m/s^2 for 10 s on a 300 s full-request run; the 0-60 km/h time
+comes from a 30 s full-request run. Current-controller gains, T0 and the rest: see the Motor
+FMU's documentation.
+"""
+import argparse
+import csv
+import hashlib
+import json
+import os
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+FMU = ROOT / "build" / "ElectricVehicle.fmu"
+CACHE = ROOT / ".cache" / "study"
+OUT = ROOT / "out" / "study"
+
+# (label, EM1, EM2, strategy); 1 = TMK0175-050, 2 = TMK0175-100
+CONFIGURATIONS = [
+    ("1: 100", 2, 0, 1),
+    ("2: 050 + 100, s1", 1, 2, 1),
+    ("3: 100 + 050, s1", 2, 1, 1),
+    ("4: 100 + 100, s1", 2, 2, 1),
+    ("5: 100 + 050, s2", 2, 1, 2),
+    ("6: 100 + 100, s2", 2, 2, 2),
+]
+CYCLES = {"NEDC": (1, 1180.0), "NYCC": (4, 598.0), "FTP75": (5, 1874.0), "JPN15": (6, 231.0)}
+MISSIONS = {"hillStart": (1, 400.0), "hillTravel": (2, 1200.0), "maxSpeed": (3, 300.0), "acceleration": (4, 30.0)}
+OUTPUTS = ["consumption", "consumptionNoRegeneration", "mission.maxSpeed", "mission.steadySpeed",
+           "mission.timeAtTarget", "mission.time0to60", "EM1.maxTemperature", "EM2.maxTemperature", "speed",
+           "distance"]
+INTERNAL_STEP = 0.05
+
+_slave_cache = {}
+
+def fmu_guid():
+    from fmpy import read_model_description
+    return read_model_description(str(FMU)).guid
+
+def simulate(params):
+    """One run in a worker: the FMU through fmpy's FMU2Slave, one doStep for the whole run. Each
+    worker keeps one instance and resets it between runs (fmi2Reset), as an importer may."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    if "slave" not in _slave_cache:
+        md = read_model_description(str(FMU))
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(FMU)),
+                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName="study")
+        slave.instantiate()
+        _slave_cache.update(slave=slave, var={v.name: v for v in md.modelVariables})
+    else:
+        _slave_cache["slave"].reset()
+    s, var = _slave_cache["slave"], _slave_cache["var"]
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for name, value in params["set"].items():
+        v = var[name]
+        if v.type == "Real":
+            s.setReal([v.valueReference], [value])
+        else:
+            s.setInteger([v.valueReference], [int(value)])
+    s.exitInitializationMode()
+    s.doStep(0.0, params["duration"])
+    result = dict(zip(OUTPUTS, s.getReal([var[n].valueReference for n in OUTPUTS])))
+    s.terminate()
+    return result
+
+def simulate_batch(batch):
+    """Several runs in one Dask task: a task costs the scheduler far more than one of these runs."""
+    return [simulate(params) for params in batch]
+
+def runs(ratios):
+    for label, em1, em2, strategy in CONFIGURATIONS:
+        for ratio in ratios:
+            base = {"EM1": em1, "EM2": em2, "strategy": strategy, "transmissionRatio": ratio, "internalStep": INTERNAL_STEP}
+            for name, (cycle, duration) in CYCLES.items():
+                yield (label, ratio, name), {"set": dict(base, cycle=cycle), "duration": duration}
+            for name, (mission, duration) in MISSIONS.items():
+                yield (label, ratio, name), {"set": dict(base, mission=mission), "duration": duration}
+
+def configure(out, cache):
+    global OUT, CACHE
+    OUT, CACHE = Path(out), Path(cache)
+
+def key(guid, params):
+    return hashlib.sha256((guid + json.dumps(params, sort_keys=True)).encode()).hexdigest()[:32]
+
+def compute(tasks, guid, scheduler, workers):
+    CACHE.mkdir(parents=True, exist_ok=True)
+    results, todo = {}, []
+    for name, params in tasks:
+        path = CACHE / f"{key(guid, params)}.json"
+        if path.exists():
+            results[name] = json.loads(path.read_text())
+        else:
+            todo.append((name, params, path))
+    print(f"study: {len(tasks)} runs, {len(tasks) - len(todo)} from the cache, {len(todo)} to compute")
+    if todo:
+        import contextlib
+        import logging
+        from dask.distributed import Client, LocalCluster, as_completed
+        from tqdm import tqdm
+        logging.getLogger("distributed").setLevel(logging.ERROR)
+        with contextlib.ExitStack() as stack:
+            if scheduler:
+                client = stack.enter_context(Client(scheduler))
+            else:
+                cluster = stack.enter_context(LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                                           dashboard_address=None, silence_logs=logging.ERROR))
+                client = stack.enter_context(Client(cluster))
+            batches = [todo[k:k + 8] for k in range(0, len(todo), 8)]
+            futures = {client.submit(simulate_batch, [p for _, p, _ in b], pure=False): b for b in batches}
+            with tqdm(total=len(todo), unit="run", mininterval=1.0) as bar:
+                for fut in as_completed(futures):
+                    for (name, _, path), result in zip(futures[fut], fut.result()):
+                        results[name] = result
+                        path.write_text(json.dumps(result))
+                    bar.update(len(futures[fut]))
+    return results
+
+def analyse(results, ratios):
+    rows, curves = [], {}
+    for label, *_ in CONFIGURATIONS:
+        ok, per_ratio = [], []
+        for r in ratios:
+            g = lambda n, k: results[(label, r, n)][k]
+            hill_start = g("hillStart", "mission.timeAtTarget") >= 60.0
+            hill_travel = g("hillTravel", "speed") >= (50 - 1) / 3.6
+            vmax = g("maxSpeed", "mission.steadySpeed") * 3.6
+            t60 = g("acceleration", "mission.time0to60")
+            fine = hill_start and hill_travel and vmax > 100.0 and 0.0 < t60 < 8.0
+            regen = sum(g(c, "consumption") for c in CYCLES) / len(CYCLES) / 3.6
+            none = sum(g(c, "consumptionNoRegeneration") for c in CYCLES) / len(CYCLES) / 3.6
+            per_ratio.append(dict(ratio=r, fine=fine, regen=regen, none=none, vmax=vmax, t60=t60,
+                                  hill_start=g("hillStart", "mission.maxSpeed") * 3.6,
+                                  hill_travel=g("hillTravel", "speed") * 3.6,
+                                  cycles={c: (g(c, "consumptionNoRegeneration") / 3.6, g(c, "consumption") / 3.6) for c in CYCLES},
+                                  t1=max(g(c, "EM1.maxTemperature") for c in CYCLES) - 273.15,
+                                  t2=max(g(c, "EM2.maxTemperature") for c in CYCLES) - 273.15))
+            if fine:
+                ok.append(per_ratio[-1])
+        curves[label] = per_ratio
+        if not ok:
+            rows.append(dict(configuration=label, allowed="none"))
+            continue
+        best_none = min(ok, key=lambda p: p["none"])
+        best_regen = min(ok, key=lambda p: p["regen"])
+        rows.append(dict(configuration=label, allowed=f"{ok[0]['ratio']:g} - {ok[-1]['ratio']:g}",
+                         ratio_no_regen=best_none["ratio"], wh_km_no_regen=round(best_none["none"], 2),
+                         ratio_regen=best_regen["ratio"], wh_km_regen=round(best_regen["regen"], 2),
+                         t0_60_s=round(best_regen["t60"], 2), max_speed_kmh=round(best_regen["vmax"], 1),
+                         max_temp_em1_degC=round(best_regen["t1"], 1),
+                         max_temp_em2_degC=round(best_regen["t2"], 1) if CONFIGURATIONS[[c[0] for c in CONFIGURATIONS].index(label)][2] else "-"))
+    return rows, curves
+
+def plots(curves):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8), sharex=True)
+    for ax, (label, c) in zip(axes.flat, curves.items()):
+        r = [p["ratio"] for p in c]
+        for cyc in CYCLES:
+            line, = ax.plot(r, [p["cycles"][cyc][0] for p in c], lw=1, label=f"{cyc} no regen.")
+            ax.plot(r, [p["cycles"][cyc][1] for p in c], "--", lw=1, color=line.get_color(), label=f"{cyc} regen.")
+        ax.plot(r, [p["none"] for p in c], "k", lw=2.2, label="average, no regen.")
+        ax.plot(r, [p["regen"] for p in c], "k--", lw=2.2, label="average, regen.")
+        for p in c:
+            if not p["fine"]:
+                ax.axvspan(p["ratio"] - 0.05, p["ratio"] + 0.05, color="0.9", lw=0)
+        ax.set_title(f"configuration {label}")
+        ax.set_ylabel("Wh/km")
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("transmission ratio tau_T (grey: requirements not met)")
+    axes.flat[0].legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(OUT / "consumption_vs_ratio.png", dpi=100)
+    plt.close(fig)
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5), sharex=True)
+    for label, c in curves.items():
+        r = [p["ratio"] for p in c]
+        axes[0].plot(r, [p["hill_start"] for p in c], label=label)
+        axes[1].plot(r, [p["hill_travel"] for p in c], label=label)
+        axes[2].plot(r, [p["vmax"] for p in c], label=label)
+    for ax, title, req in zip(axes, ["hill start, 25 %: highest speed", "hill travel, 15 %: speed after 1200 s", "maximum speed, flat"], [30, 50, 100]):
+        ax.axhline(req, color="r", lw=1)
+        ax.set_title(title)
+        ax.set_ylabel("km/h")
+        ax.set_xlabel("tau_T")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(OUT / "missions_vs_ratio.png", dpi=100)
+    plt.close(fig)
+
+def third_nedc(rows):
+    """Efficiency and temperature along the third of three NEDCs, configurations 3 and 5, at their
+    chosen ratio (thesis section 2.6)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from fmpy import simulate_fmu
+    fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    for row in rows:
+        label = row["configuration"]
+        if not (label.startswith("3") or label.startswith("5")) or "ratio_regen" not in row:
+            continue
+        _, em1, em2, strategy = CONFIGURATIONS[[c[0] for c in CONFIGURATIONS].index(label)]
+        r = simulate_fmu(str(FMU), stop_time=3 * 1180.0, output_interval=1.0,
+                         start_values={"EM1": em1, "EM2": em2, "strategy": strategy, "repetitions": 3,
+                                       "transmissionRatio": row["ratio_regen"]},
+                         output=["EM1.temperature", "EM2.temperature", "powertrainEfficiency", "busPower", "speed"])
+        third = r["time"] >= 2 * 1180.0
+        t = r["time"][third] - 2 * 1180.0
+        axes[0].plot(t, r["EM1.temperature"][third] - 273.15, label=f"{label}: EM1")
+        axes[0].plot(t, r["EM2.temperature"][third] - 273.15, "--", label=f"{label}: EM2")
+        axes[1].plot(t, 100 * r["powertrainEfficiency"][third], label=f"{label} (cumulative)")
+    axes[0].set_ylabel("temperature [degC]")
+    axes[1].set_ylabel("powertrain efficiency [%]")
+    axes[1].set_xlabel("time in the third NEDC [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(OUT / "third_nedc_configurations_3_and_5.png", dpi=100)
+    plt.close(fig)
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--scheduler", help="address of a Dask scheduler (default: a local cluster)")
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--out", default=str(OUT), help="folder for the table and the plots")
+    ap.add_argument("--cache", default=str(CACHE), help="folder of cached runs")
+    ap.add_argument("--no-nedc-plot", action="store_true", help="skip the three-NEDC runs of configurations 3 and 5")
+    # With the thesis' 850 V bus the TMK0175-100 loses its torque at 4018 rpm, so 100 km/h needs
+    # tau_T below 5.0, while the 25 % hill start needs more than 4.66: a fine step is needed.
+    ap.add_argument("--ratios", default="2.5:7:0.1", help="first:last:step of tau_T")
+    a = ap.parse_args()
+    configure(a.out, a.cache)
+    lo, hi, step = (float(x) for x in a.ratios.split(":"))
+    ratios = [round(lo + k * step, 6) for k in range(int(round((hi - lo) / step)) + 1)]
+    OUT.mkdir(parents=True, exist_ok=True)
+    tasks = list(runs(ratios))
+    results = compute(tasks, fmu_guid(), a.scheduler, a.workers)
+    rows, curves = analyse(results, ratios)
+    fields = ["configuration", "allowed", "ratio_no_regen", "wh_km_no_regen", "ratio_regen", "wh_km_regen",
+              "t0_60_s", "max_speed_kmh", "max_temp_em1_degC", "max_temp_em2_degC"]
+    with open(OUT / "study.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+    lines = ["| " + " | ".join(fields) + " |", "|" + "---|" * len(fields)]
+    lines += ["| " + " | ".join(str(r.get(k, "")) for k in fields) + " |" for r in rows]
+    (OUT / "study.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    plots(curves)
+    if not a.no_nedc_plot:
+        third_nedc(rows)
+    print(f"study: wrote {OUT}/study.md, study.csv and the plots")
+
+if __name__ == "__main__":
+    main()
