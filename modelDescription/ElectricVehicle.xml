@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{46a5c19b-185c-51d2-354c-55d304620916}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{602d2f95-8e8b-d4ae-e4e2-2ad8717b2e0e}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -115,6 +115,12 @@
         <Item name="acceleration" value="4" description="flat road, full request from standstill: the 0-60 km/h time"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="DcBus" description="What feeds the motors">
+      <Enumeration>
+        <Item name="ideal" value="1" description="an ideal DC bus at dcVoltage: the thesis&apos; infinite battery"/>
+        <Item name="battery" value="2" description="the Battery FMU&apos;s Tremblay pack, its terminal voltage scaled by battery.voltageScale"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Model events: a limit reached, a mode changed"/>
@@ -193,157 +199,182 @@
     <ScalarVariable name="theta0" valueReference="14" description="Initial temperature of the motors" causality="parameter" variability="fixed">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="mission" valueReference="6" description="A mission of section 2.5 (it sets the slope and the reference), or none" causality="parameter" variability="fixed">
+    <ScalarVariable name="dcBus" valueReference="6" description="Ideal DC bus at dcVoltage, or the Tremblay battery" causality="parameter" variability="fixed">
+      <Enumeration declaredType="DcBus" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.SOC0" valueReference="15" description="Initial state of charge of the battery (dcBus = battery)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" max="1" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.nSeries" valueReference="7" description="Cells in series in the battery (Panasonic NCR18650B cells, as the Battery FMU)" causality="parameter" variability="fixed">
+      <Integer min="1" max="10000" start="96"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.nParallel" valueReference="8" description="Cells in parallel in the battery" causality="parameter" variability="fixed">
+      <Integer min="1" max="10000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.voltageScale" valueReference="16" description="Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.01" max="100" start="2.4594907407407405"/>
+    </ScalarVariable>
+    <ScalarVariable name="mission" valueReference="9" description="A mission of section 2.5 (it sets the slope and the reference), or none" causality="parameter" variability="fixed">
       <Enumeration declaredType="Mission" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="grade" valueReference="15" description="Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %)" causality="input" variability="continuous">
+    <ScalarVariable name="grade" valueReference="17" description="Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %)" causality="input" variability="continuous">
       <Real unit="1" displayUnit="%" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="speedReference" valueReference="16" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
+    <ScalarVariable name="speedReference" valueReference="18" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ambientTemperature" valueReference="17" description="Ambient temperature of the motors" causality="input" variability="continuous">
+    <ScalarVariable name="ambientTemperature" valueReference="19" description="Ambient temperature of the motors" causality="input" variability="continuous">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="speed" valueReference="18" description="Vehicle speed" causality="output" variability="continuous">
+    <ScalarVariable name="speed" valueReference="20" description="Vehicle speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="referenceSpeed" valueReference="19" description="Reference speed now" causality="output" variability="continuous">
+    <ScalarVariable name="referenceSpeed" valueReference="21" description="Reference speed now" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="distance" valueReference="20" description="Distance travelled" causality="output" variability="continuous">
+    <ScalarVariable name="distance" valueReference="22" description="Distance travelled" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="acceleration" valueReference="21" description="Mean acceleration of the last internal step" causality="output" variability="continuous">
+    <ScalarVariable name="acceleration" valueReference="23" description="Mean acceleration of the last internal step" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="frictionBrakePower" valueReference="22" description="Power dissipated in the friction brakes" causality="output" variability="continuous">
+    <ScalarVariable name="frictionBrakePower" valueReference="24" description="Power dissipated in the friction brakes" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="busPower" valueReference="23" description="Mean electric power at the DC bus over the last internal step, positive drawn" causality="output" variability="continuous">
+    <ScalarVariable name="busPower" valueReference="25" description="Mean electric power at the DC bus over the last internal step, positive drawn" causality="output" variability="continuous">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBus" valueReference="24" description="Energy from the bus, counting returned energy times &apos;regeneration&apos;" causality="output" variability="continuous">
+    <ScalarVariable name="energyBus" valueReference="26" description="Energy from the bus, counting returned energy times &apos;regeneration&apos;" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyDrawn" valueReference="25" description="Energy drawn from the bus, no regeneration (thesis case a)" causality="output" variability="continuous">
+    <ScalarVariable name="energyDrawn" valueReference="27" description="Energy drawn from the bus, no regeneration (thesis case a)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyNet" valueReference="26" description="Net bus energy with all returned energy stored (thesis case b)" causality="output" variability="continuous">
+    <ScalarVariable name="energyNet" valueReference="28" description="Net bus energy with all returned energy stored (thesis case b)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="consumption" valueReference="27" description="energyBus per distance" causality="output" variability="continuous">
+    <ScalarVariable name="consumption" valueReference="29" description="energyBus per distance" causality="output" variability="continuous">
       <Real unit="J/m" displayUnit="Wh/km"/>
     </ScalarVariable>
-    <ScalarVariable name="consumptionNoRegeneration" valueReference="28" description="energyDrawn per distance" causality="output" variability="continuous">
+    <ScalarVariable name="consumptionNoRegeneration" valueReference="30" description="energyDrawn per distance" causality="output" variability="continuous">
       <Real unit="J/m" displayUnit="Wh/km"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFrictionBrakes" valueReference="29" description="Energy dissipated in the friction brakes" causality="output" variability="continuous">
+    <ScalarVariable name="energyFrictionBrakes" valueReference="31" description="Energy dissipated in the friction brakes" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyDrag" valueReference="30" description="Work against aerodynamic drag" causality="output" variability="continuous">
+    <ScalarVariable name="energyDrag" valueReference="32" description="Work against aerodynamic drag" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyRolling" valueReference="31" description="Work against rolling resistance" causality="output" variability="continuous">
+    <ScalarVariable name="energyRolling" valueReference="33" description="Work against rolling resistance" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGrade" valueReference="32" description="Work against the grade (potential energy gained)" causality="output" variability="continuous">
+    <ScalarVariable name="energyGrade" valueReference="34" description="Work against the grade (potential energy gained)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="kineticEnergy" valueReference="33" description="Kinetic energy, translating and rotating, J_eq w^2 / 2" causality="output" variability="continuous">
+    <ScalarVariable name="kineticEnergy" valueReference="35" description="Kinetic energy, translating and rotating, J_eq w^2 / 2" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="powertrainEfficiency" valueReference="34" description="Road-load and brake work plus kinetic and potential energy gained, over energyNet" causality="output" variability="continuous">
+    <ScalarVariable name="powertrainEfficiency" valueReference="36" description="Road-load and brake work plus kinetic and potential energy gained, over energyNet" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorMax" valueReference="35" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorMax" valueReference="37" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorRms" valueReference="36" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorRms" valueReference="38" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.maxSpeed" valueReference="37" description="Highest speed reached" causality="output" variability="continuous">
+    <ScalarVariable name="mission.maxSpeed" valueReference="39" description="Highest speed reached" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.steadySpeed" valueReference="38" description="Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)" causality="output" variability="continuous">
+    <ScalarVariable name="mission.steadySpeed" valueReference="40" description="Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.timeAtTarget" valueReference="39" description="Longest time held without a break within 1 km/h of the mission&apos;s target speed" causality="output" variability="continuous">
+    <ScalarVariable name="mission.timeAtTarget" valueReference="41" description="Longest time held without a break within 1 km/h of the mission&apos;s target speed" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.time0to60" valueReference="40" description="Time at which 60 km/h was first reached in the acceleration mission (0 before)" causality="output" variability="continuous">
+    <ScalarVariable name="mission.time0to60" valueReference="42" description="Time at which 60 km/h was first reached in the acceleration mission (0 before)" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="41" description="Vehicle mass with its motors" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="battery.SOC" valueReference="43" description="Battery state of charge" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.voltage" valueReference="44" description="Battery terminal voltage" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.current" valueReference="45" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.temperature" valueReference="46" description="Battery temperature" causality="output" variability="continuous">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.energyLoss" valueReference="47" description="Energy dissipated in the battery&apos;s internal resistance" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="48" description="Vehicle mass with its motors" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="equivalentInertia" valueReference="42" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="equivalentInertia" valueReference="49" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.torque" valueReference="43" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.torque" valueReference="50" description="Shaft torque of the motor" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.current" valueReference="44" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.current" valueReference="51" description="Armature current of the motor" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.temperature" valueReference="45" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.temperature" valueReference="52" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.lossPower" valueReference="46" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.lossPower" valueReference="53" description="Loss power of the motor" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyCopper" valueReference="47" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyCopper" valueReference="54" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyIron" valueReference="48" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyIron" valueReference="55" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="49" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="56" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.maxTemperature" valueReference="50" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.maxTemperature" valueReference="57" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMagnetic" valueReference="51" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMagnetic" valueReference="58" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.torque" valueReference="52" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.torque" valueReference="59" description="Shaft torque of the motor" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.current" valueReference="53" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.current" valueReference="60" description="Armature current of the motor" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.temperature" valueReference="54" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.temperature" valueReference="61" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.lossPower" valueReference="55" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.lossPower" valueReference="62" description="Loss power of the motor" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyCopper" valueReference="56" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyCopper" valueReference="63" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyIron" valueReference="57" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyIron" valueReference="64" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="58" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="65" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.maxTemperature" valueReference="59" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.maxTemperature" valueReference="66" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMagnetic" valueReference="60" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMagnetic" valueReference="67" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies="25" dependenciesKind="dependent"/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
+      <Unknown index="33" dependencies="30" dependenciesKind="dependent"/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
@@ -360,6 +391,8 @@
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
@@ -368,8 +401,6 @@
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
@@ -378,13 +409,18 @@
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
@@ -423,6 +459,16 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

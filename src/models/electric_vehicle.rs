@@ -8,6 +8,7 @@
 //! motor torque of the step; every energy is booked at that same mid-step speed, so the energy
 //! balance closes up to the predictor's error, second order in the internal step.
 
+use super::battery::BatteryFmu;
 use super::drive_cycle::{DriveCycle, CYCLES};
 use super::driver::SpeedPi;
 use super::motor::MotorFmu;
@@ -98,6 +99,15 @@ pub struct MissionResults {
     pub t60: f64,
 }
 
+pub static DC_BUS: EnumType = EnumType {
+    name: "DcBus",
+    description: "What feeds the motors",
+    items: &[
+        (1, "ideal", "an ideal DC bus at dcVoltage: the thesis' infinite battery"),
+        (2, "battery", "the Battery FMU's Tremblay pack, its terminal voltage scaled by battery.voltageScale"),
+    ],
+};
+
 /// One motor place on the shaft.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Slot {
@@ -140,6 +150,10 @@ pub struct ElectricVehicle {
     pub internal_step: f64,
     pub theta0: f64,
     pub mission: i32,
+    pub bus: i32,
+    pub battery: BatteryFmu,
+    /// Mono-phase-equivalent volts per battery terminal volt.
+    pub voltage_scale: f64,
     // inputs
     pub grade: f64,
     pub speed_input: f64,
@@ -192,6 +206,10 @@ impl Default for ElectricVehicle {
             internal_step: 0.02,
             theta0: ZERO_CELSIUS + 20.0,
             mission: 0,
+            bus: 1,
+            battery: BatteryFmu::default(),
+            // The default pack's nominal 345.6 V (96 x 3.6 V) stands for the thesis' 850 V.
+            voltage_scale: 850.0 / 345.6,
             grade: 0.0,
             speed_input: 0.0,
             ambient: ZERO_CELSIUS + 20.0,
@@ -286,13 +304,14 @@ impl ElectricVehicle {
         let w_pred = self.omega + dt * (t_prev + friction_request - road0.total() * rt) / self.j_eq;
         let w_mid = 0.5 * (self.omega + w_pred.max(0.0));
 
+        let v_dc = if self.bus == 2 { self.voltage_scale * self.battery.voltage.max(0.0) } else { self.v_dc };
         let before = self.electric_energy();
         let mut impulse = 0.0;
         for (slot, torque) in self.slots.iter_mut().zip(torques) {
             if let Some(m) = slot.motor.as_mut() {
                 m.torque_ref = torque;
                 m.omega = w_mid;
-                m.v_dc = self.v_dc;
+                m.v_dc = v_dc;
                 m.ambient = self.ambient;
                 let i0 = m.total.impulse;
                 m.step(t, dt, env)?;
@@ -328,6 +347,23 @@ impl ElectricVehicle {
         let moving = w_mid.abs() > 0.0;
         let friction = if moving { friction_request } else { 0.0 };
         let e_bus = self.electric_energy() - before;
+        if self.bus == 2 {
+            // The pack delivers the bus power (returned power only as far as it is stored):
+            // P = (E - R i) i, solved for the current that flows over the step.
+            let p = if e_bus > 0.0 { e_bus / dt } else { self.regeneration * e_bus / dt };
+            let (e, r) = (self.battery.ocv, self.battery.pack_resistance);
+            let disc = e * e - 4.0 * r * p;
+            if disc < 0.0 {
+                return Err(StepError::Error(format!(
+                    "the battery cannot deliver {p:.0} W (at most E^2 / 4R = {:.0} W now)",
+                    e * e / (4.0 * r)
+                )));
+            }
+            self.battery.current = 2.0 * p / (e + disc.sqrt());
+            self.battery.ambient = self.ambient;
+            self.battery.step(t, dt, env)?;
+            self.battery.update_outputs();
+        }
         let l = &mut self.ledger;
         l.bus_net += e_bus;
         l.bus_drawn += e_bus.max(0.0);
@@ -435,6 +471,16 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .describe("Internal step of the vehicle, its driver and its motors"),
         real!(V, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
             .describe("Initial temperature of the motors"),
+        enumeration!(V, "dcBus", &DC_BUS, bus).parameter()
+            .describe("Ideal DC bus at dcVoltage, or the Tremblay battery"),
+        real!(V, "battery.SOC0", battery.soc0).parameter().display(&ONE, "%").range(0.0, 1.0)
+            .describe("Initial state of charge of the battery (dcBus = battery)"),
+        integer!(V, "battery.nSeries", battery.n_series).parameter().range(1.0, 10000.0)
+            .describe("Cells in series in the battery (Panasonic NCR18650B cells, as the Battery FMU)"),
+        integer!(V, "battery.nParallel", battery.n_parallel).parameter().range(1.0, 10000.0)
+            .describe("Cells in parallel in the battery"),
+        real!(V, "battery.voltageScale", voltage_scale).parameter().unit(&ONE).range(0.01, 100.0)
+            .describe("Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)"),
         enumeration!(V, "mission", &MISSION, mission).parameter()
             .describe("A mission of section 2.5 (it sets the slope and the reference), or none"),
         real!(V, "grade", grade).input().display(&ONE, "%").range(-100.0, 100.0)
@@ -480,6 +526,14 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .describe("Longest time held without a break within 1 km/h of the mission's target speed"),
         real!(V, "mission.time0to60", results.t60).output().unit(&SECOND)
             .describe("Time at which 60 km/h was first reached in the acceleration mission (0 before)"),
+        real!(V, "battery.SOC", battery.soc).output().display(&ONE, "%").describe("Battery state of charge"),
+        real!(V, "battery.voltage", battery.voltage).output().unit(&VOLT).describe("Battery terminal voltage"),
+        real!(V, "battery.current", battery.current).output().unit(&AMPERE)
+            .describe("Battery current over the last internal step, positive discharging"),
+        real!(V, "battery.temperature", battery.temperature).output().display(&KELVIN, "degC")
+            .describe("Battery temperature"),
+        real!(V, "battery.energyLoss", battery.energy_loss).output().display(&JOULE, "Wh")
+            .describe("Energy dissipated in the battery's internal resistance"),
         real!(V, "mass", out.mass).calculated_parameter().unit(&KILOGRAM)
             .describe("Vehicle mass with its motors"),
         real!(V, "equivalentInertia", j_eq).calculated_parameter().unit(&KG_M2)
@@ -506,7 +560,7 @@ impl Model for ElectricVehicle {
         default_stop: 1180.0,
         default_step: 1.0,
         log_categories: &[],
-        enum_types: &[&MOTOR_CHOICE, &STRATEGY, &SPEED_SOURCE, &CYCLE, &MISSION],
+        enum_types: &[&MOTOR_CHOICE, &STRATEGY, &SPEED_SOURCE, &CYCLE, &MISSION, &DC_BUS],
         documentation: include_str!("electric_vehicle.html"),
         resources: &[
             ("nedc.csv", "data/cycles/nedc.csv"),
@@ -557,6 +611,10 @@ impl Model for ElectricVehicle {
                 s.peak_temperature = m.theta;
                 Some(m)
             };
+        }
+        if self.bus == 2 {
+            self.battery.ambient = self.ambient;
+            self.battery.initialize(env)?;
         }
         self.car.mass = self.base_mass + motor_mass;
         self.out.mass = self.car.mass;
@@ -714,6 +772,23 @@ mod tests {
         assert!(v.slots[0].peak_temperature <= m.theta_max + 1e-6);
         // ... and the speed has fallen to what the derated motor can hold.
         assert!(v.out.speed < 0.6 * early && v.out.speed > 0.0, "{} then {}", early * 3.6, v.out.speed * 3.6);
+    }
+
+    #[test]
+    fn on_the_battery_the_bus_energy_is_what_the_pack_delivers() {
+        let mut v = car(|v| v.bus = 2);
+        drive(&mut v, 1180.0);
+        let b = &v.battery;
+        // What the pack delivered at its terminals is the bus energy, returned energy counted
+        // with 'regeneration' (1 by default); the current is solved with the open-circuit voltage
+        // at each step's start, which drifts by about 1e-7 of itself over a step.
+        assert!(((b.energy_terminal - v.ledger.bus_accounted) / v.ledger.bus_drawn).abs() < 1e-6,
+            "{} vs {}", b.energy_terminal, v.ledger.bus_accounted);
+        let drawn_soc = 0.9 - b.soc;
+        assert!(drawn_soc > 0.0 && (drawn_soc - b.charge_drawn / b.pack_capacity).abs() < 1e-12);
+        assert!(b.voltage > 300.0 && b.voltage < 420.0);
+        // The trip is about 11 km: the 11.6 kWh pack spends about a tenth of its charge.
+        assert!(drawn_soc > 0.05 && drawn_soc < 0.15, "{drawn_soc}");
     }
 
     #[test]
