@@ -79,3 +79,15 @@ impl Env for Silent {
     fn event(&self, _: &str) {}
     fn warning(&self, _: &str) {}
 }
+
+/// An environment with a resources folder and no reporting: for unit tests and tools that run a
+/// model reading the files an FMU would find in its resources/.
+pub struct Resources(pub std::path::PathBuf);
+
+impl Env for Resources {
+    fn resource_dir(&self) -> Option<&Path> {
+        Some(&self.0)
+    }
+    fn event(&self, _: &str) {}
+    fn warning(&self, _: &str) {}
+}

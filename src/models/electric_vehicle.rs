@@ -654,20 +654,12 @@ impl Model for ElectricVehicle {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::Resources;
     use crate::models::pm_motor::PiGains;
     use crate::packaging::repository_root;
-    use std::path::Path;
 
-    struct Cycles(PathBuf);
-    impl Env for Cycles {
-        fn resource_dir(&self) -> Option<&Path> {
-            Some(&self.0)
-        }
-        fn event(&self, _: &str) {}
-        fn warning(&self, _: &str) {}
-    }
-    fn env() -> Cycles {
-        Cycles(repository_root().join("data/cycles"))
+    fn env() -> Resources {
+        Resources(repository_root().join("data/cycles"))
     }
 
     fn car(f: impl FnOnce(&mut ElectricVehicle)) -> ElectricVehicle {

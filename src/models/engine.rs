@@ -352,21 +352,11 @@ impl Model for EngineFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Env;
+    use crate::model::Resources;
     use crate::models::combustion::G_PER_KWH;
     use crate::packaging::repository_root;
-    use std::path::Path;
 
     /// The shipped data, as the FMU finds them in its resources.
-    struct Resources(PathBuf);
-    impl Env for Resources {
-        fn resource_dir(&self) -> Option<&Path> {
-            Some(&self.0)
-        }
-        fn event(&self, _: &str) {}
-        fn warning(&self, _: &str) {}
-    }
-
     fn env() -> Resources {
         Resources(repository_root().join("data/engines"))
     }
