@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{602d2f95-8e8b-d4ae-e4e2-2ad8717b2e0e}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{b618e708-8212-ca48-dfab-d8de56bd0e6e}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -16,6 +16,10 @@
     <Unit name="V">
       <BaseUnit kg="1" m="2" s="-3" A="-1"/>
     </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+      <DisplayUnit name="mOhm" factor="1000"/>
+    </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
       <DisplayUnit name="kW" factor="0.001"/>
@@ -29,8 +33,20 @@
       <BaseUnit K="1"/>
       <DisplayUnit name="degC" factor="1" offset="-273.15"/>
     </Unit>
+    <Unit name="K/W">
+      <BaseUnit kg="-1" m="-2" s="3" K="1"/>
+    </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+      <DisplayUnit name="mH" factor="1000"/>
+      <DisplayUnit name="uH" factor="1000000"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -38,6 +54,12 @@
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m.s2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
@@ -76,6 +98,7 @@
         <Item name="none" value="0" description="no motor"/>
         <Item name="TMK0175_050" value="1" description="ETEL TMK0175-050"/>
         <Item name="TMK0175_100" value="2" description="ETEL TMK0175-100"/>
+        <Item name="custom" value="3" description="the EMk.custom.* parameters"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="TorqueSplit" description="Torque split between EM1 and EM2 (thesis section 2.4)">
@@ -316,58 +339,136 @@
     <ScalarVariable name="equivalentInertia" valueReference="49" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.torque" valueReference="50" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.custom.Km" valueReference="50" description="Custom motor: torque and back-EMF constant" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" min="0" start="2.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.Ra0" valueReference="51" description="Custom motor: armature resistance at 20 degC" causality="parameter" variability="fixed">
+      <Real unit="Ohm" min="0" start="0.483"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.La" valueReference="52" description="Custom motor: armature inductance" causality="parameter" variability="fixed">
+      <Real unit="H" displayUnit="mH" min="0" start="0.00415"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.Rf" valueReference="53" description="Custom motor: iron-loss equivalent resistance" causality="parameter" variability="fixed">
+      <Real unit="Ohm" min="0" start="972"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.Lf" valueReference="54" description="Custom motor: iron-loss equivalent inductance" causality="parameter" variability="fixed">
+      <Real unit="H" displayUnit="uH" min="0" start="4.15e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.T0" valueReference="55" description="Custom motor: dry-friction torque" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.T2" valueReference="56" description="Custom motor: windage coefficient" causality="parameter" variability="fixed">
+      <Real unit="N.m.s2" min="0" start="2.0766442580712073e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.Rth" valueReference="57" description="Custom motor: thermal resistance" causality="parameter" variability="fixed">
+      <Real unit="K/W" min="0" start="0.0352"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.tauTh" valueReference="58" description="Custom motor: thermal time constant" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="82"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.iPeak" valueReference="59" description="Custom motor: peak current of the mono-phase equivalent" causality="parameter" variability="fixed">
+      <Real unit="A" min="0" start="81.18811881188118"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.J" valueReference="60" description="Custom motor: rotor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0.014"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.mass" valueReference="61" description="Custom motor: mass, added to the vehicle&apos;s" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" start="24"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.custom.omegaMax" valueReference="62" description="Custom motor: maximum speed" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="rpm" min="0" start="519.4099853935124"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.Km" valueReference="63" description="Custom motor: torque and back-EMF constant" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" min="0" start="2.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.Ra0" valueReference="64" description="Custom motor: armature resistance at 20 degC" causality="parameter" variability="fixed">
+      <Real unit="Ohm" min="0" start="0.483"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.La" valueReference="65" description="Custom motor: armature inductance" causality="parameter" variability="fixed">
+      <Real unit="H" displayUnit="mH" min="0" start="0.00415"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.Rf" valueReference="66" description="Custom motor: iron-loss equivalent resistance" causality="parameter" variability="fixed">
+      <Real unit="Ohm" min="0" start="972"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.Lf" valueReference="67" description="Custom motor: iron-loss equivalent inductance" causality="parameter" variability="fixed">
+      <Real unit="H" displayUnit="uH" min="0" start="4.15e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.T0" valueReference="68" description="Custom motor: dry-friction torque" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.T2" valueReference="69" description="Custom motor: windage coefficient" causality="parameter" variability="fixed">
+      <Real unit="N.m.s2" min="0" start="2.0766442580712073e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.Rth" valueReference="70" description="Custom motor: thermal resistance" causality="parameter" variability="fixed">
+      <Real unit="K/W" min="0" start="0.0352"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.tauTh" valueReference="71" description="Custom motor: thermal time constant" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="82"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.iPeak" valueReference="72" description="Custom motor: peak current of the mono-phase equivalent" causality="parameter" variability="fixed">
+      <Real unit="A" min="0" start="81.18811881188118"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.J" valueReference="73" description="Custom motor: rotor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0.014"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.mass" valueReference="74" description="Custom motor: mass, added to the vehicle&apos;s" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" start="24"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.custom.omegaMax" valueReference="75" description="Custom motor: maximum speed" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="rpm" min="0" start="519.4099853935124"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.torque" valueReference="76" description="Shaft torque of the motor" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.current" valueReference="51" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.current" valueReference="77" description="Armature current of the motor" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.temperature" valueReference="52" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.temperature" valueReference="78" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.lossPower" valueReference="53" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.lossPower" valueReference="79" description="Loss power of the motor" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyCopper" valueReference="54" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyCopper" valueReference="80" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyIron" valueReference="55" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyIron" valueReference="81" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="56" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="82" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.maxTemperature" valueReference="57" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.maxTemperature" valueReference="83" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMagnetic" valueReference="58" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMagnetic" valueReference="84" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.torque" valueReference="59" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.torque" valueReference="85" description="Shaft torque of the motor" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.current" valueReference="60" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.current" valueReference="86" description="Armature current of the motor" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.temperature" valueReference="61" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.temperature" valueReference="87" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.lossPower" valueReference="62" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.lossPower" valueReference="88" description="Loss power of the motor" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyCopper" valueReference="63" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyCopper" valueReference="89" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyIron" valueReference="64" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyIron" valueReference="90" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="65" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="91" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.maxTemperature" valueReference="66" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.maxTemperature" valueReference="92" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMagnetic" valueReference="67" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMagnetic" valueReference="93" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
@@ -401,24 +502,24 @@
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="32"/>
@@ -451,24 +552,24 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,6 +12,7 @@ use super::battery::BatteryFmu;
 use super::drive_cycle::{DriveCycle, CYCLES};
 use super::driver::SpeedPi;
 use super::motor::MotorFmu;
+use super::pm_motor::{MotorData, TMK0175_100};
 use super::road_load::{Vehicle, CITY_CAR};
 use super::torque_split::{split, Strategy};
 use crate::model::{Env, Model, ModelInfo, StepError};
@@ -25,7 +26,12 @@ use std::sync::LazyLock;
 pub static MOTOR_CHOICE: EnumType = EnumType {
     name: "MotorChoice",
     description: "A motor of thesis Table 2.6.1, or none",
-    items: &[(0, "none", "no motor"), (1, "TMK0175_050", "ETEL TMK0175-050"), (2, "TMK0175_100", "ETEL TMK0175-100")],
+    items: &[
+        (0, "none", "no motor"),
+        (1, "TMK0175_050", "ETEL TMK0175-050"),
+        (2, "TMK0175_100", "ETEL TMK0175-100"),
+        (3, "custom", "the EMk.custom.* parameters"),
+    ],
 };
 
 pub static STRATEGY: EnumType = EnumType {
@@ -109,11 +115,19 @@ pub static DC_BUS: EnumType = EnumType {
 };
 
 /// One motor place on the shaft.
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Slot {
     pub choice: i32,
+    /// The motor used when `choice` is custom.
+    pub custom: MotorData,
     pub motor: Option<MotorFmu>,
     pub peak_temperature: f64,
+}
+
+impl Default for Slot {
+    fn default() -> Self {
+        Slot { choice: 0, custom: TMK0175_100, motor: None, peak_temperature: 0.0 }
+    }
 }
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -431,6 +445,40 @@ fn motor_block<const K: usize>(names: [&'static str; 9]) -> Vec<Var<ElectricVehi
     ]
 }
 
+/// The custom-motor parameters of one motor place, K = 0 for EM1, 1 for EM2 (used when EMk is
+/// custom; see the Motor FMU for their meaning).
+fn custom_block<const K: usize>(names: [&'static str; 13]) -> Vec<Var<ElectricVehicle>> {
+    type V = ElectricVehicle;
+    vec![
+        Var::<V>::real(names[0], |v| v.slots[K].custom.k_m, |v, x| v.slots[K].custom.k_m = x).parameter()
+            .unit(&N_M_PER_A).min(0.0).describe("Custom motor: torque and back-EMF constant"),
+        Var::<V>::real(names[1], |v| v.slots[K].custom.r_a0, |v, x| v.slots[K].custom.r_a0 = x).parameter()
+            .unit(&OHM).min(0.0).describe("Custom motor: armature resistance at 20 degC"),
+        Var::<V>::real(names[2], |v| v.slots[K].custom.l_a, |v, x| v.slots[K].custom.l_a = x).parameter()
+            .display(&HENRY, "mH").min(0.0).describe("Custom motor: armature inductance"),
+        Var::<V>::real(names[3], |v| v.slots[K].custom.r_f, |v, x| v.slots[K].custom.r_f = x).parameter()
+            .unit(&OHM).min(0.0).describe("Custom motor: iron-loss equivalent resistance"),
+        Var::<V>::real(names[4], |v| v.slots[K].custom.l_f, |v, x| v.slots[K].custom.l_f = x).parameter()
+            .display(&HENRY, "uH").min(0.0).describe("Custom motor: iron-loss equivalent inductance"),
+        Var::<V>::real(names[5], |v| v.slots[K].custom.t0, |v, x| v.slots[K].custom.t0 = x).parameter()
+            .unit(&NEWTON_METRE).min(0.0).describe("Custom motor: dry-friction torque"),
+        Var::<V>::real(names[6], |v| v.slots[K].custom.t2, |v, x| v.slots[K].custom.t2 = x).parameter()
+            .unit(&N_M_S2).min(0.0).describe("Custom motor: windage coefficient"),
+        Var::<V>::real(names[7], |v| v.slots[K].custom.thermal.r_th, |v, x| v.slots[K].custom.thermal.r_th = x)
+            .parameter().unit(&KELVIN_PER_WATT).min(0.0).describe("Custom motor: thermal resistance"),
+        Var::<V>::real(names[8], |v| v.slots[K].custom.thermal.tau, |v, x| v.slots[K].custom.thermal.tau = x)
+            .parameter().unit(&SECOND).min(0.0).describe("Custom motor: thermal time constant"),
+        Var::<V>::real(names[9], |v| v.slots[K].custom.i_peak, |v, x| v.slots[K].custom.i_peak = x).parameter()
+            .unit(&AMPERE).min(0.0).describe("Custom motor: peak current of the mono-phase equivalent"),
+        Var::<V>::real(names[10], |v| v.slots[K].custom.j, |v, x| v.slots[K].custom.j = x).parameter()
+            .unit(&KG_M2).min(0.0).describe("Custom motor: rotor inertia"),
+        Var::<V>::real(names[11], |v| v.slots[K].custom.mass, |v, x| v.slots[K].custom.mass = x).parameter()
+            .unit(&KILOGRAM).min(0.0).describe("Custom motor: mass, added to the vehicle's"),
+        Var::<V>::real(names[12], |v| v.slots[K].custom.omega_max, |v, x| v.slots[K].custom.omega_max = x)
+            .parameter().display(&RAD_PER_SECOND, "rpm").min(0.0).describe("Custom motor: maximum speed"),
+    ]
+}
+
 static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
     type V = ElectricVehicle;
     let mut v = vec![
@@ -539,6 +587,16 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         real!(V, "equivalentInertia", j_eq).calculated_parameter().unit(&KG_M2)
             .describe("J_eq of equation 2.2.2 at the motor shaft"),
     ];
+    v.extend(custom_block::<0>([
+        "EM1.custom.Km", "EM1.custom.Ra0", "EM1.custom.La", "EM1.custom.Rf", "EM1.custom.Lf", "EM1.custom.T0",
+        "EM1.custom.T2", "EM1.custom.Rth", "EM1.custom.tauTh", "EM1.custom.iPeak", "EM1.custom.J",
+        "EM1.custom.mass", "EM1.custom.omegaMax",
+    ]));
+    v.extend(custom_block::<1>([
+        "EM2.custom.Km", "EM2.custom.Ra0", "EM2.custom.La", "EM2.custom.Rf", "EM2.custom.Lf", "EM2.custom.T0",
+        "EM2.custom.T2", "EM2.custom.Rth", "EM2.custom.tauTh", "EM2.custom.iPeak", "EM2.custom.J",
+        "EM2.custom.mass", "EM2.custom.omegaMax",
+    ]));
     v.extend(motor_block::<0>([
         "EM1.torque", "EM1.current", "EM1.temperature", "EM1.lossPower", "EM1.energyCopper", "EM1.energyIron",
         "EM1.energyMechanicalLoss", "EM1.maxTemperature", "EM1.energyMagnetic",
@@ -594,15 +652,21 @@ impl Model for ElectricVehicle {
         let mut j_motors = 0.0;
         let mut motor_mass = 0.0;
         self.k_request = 0.0;
-        for s in self.slots.iter_mut() {
+        for (k, s) in self.slots.iter_mut().enumerate() {
             s.motor = if s.choice == 0 {
                 None
             } else {
-                let mut m = MotorFmu { motor_type: s.choice, theta0: self.theta0, internal_step: self.internal_step, ..MotorFmu::default() };
+                let mut m = MotorFmu {
+                    motor_type: s.choice,
+                    custom: s.custom,
+                    theta0: self.theta0,
+                    internal_step: self.internal_step,
+                    ..MotorFmu::default()
+                };
                 m.ambient = self.ambient;
                 m.v_dc = self.v_dc;
                 m.omega = self.omega; // its current loop starts holding the back-EMF
-                m.initialize(env)?;
+                m.initialize(env).map_err(|e| format!("EM{}: {e}", k + 1))?;
                 j_motors += m.data.j;
                 motor_mass += m.data.mass;
                 if self.k_request == 0.0 {
@@ -781,6 +845,27 @@ mod tests {
         assert!(b.voltage > 300.0 && b.voltage < 420.0);
         // The trip is about 11 km: the 11.6 kWh pack spends about a tenth of its charge.
         assert!(drawn_soc > 0.05 && drawn_soc < 0.15, "{drawn_soc}");
+    }
+
+    #[test]
+    fn a_custom_motor_with_the_presets_data_drives_exactly_like_the_preset() {
+        let preset = {
+            let mut v = car(|_| {});
+            drive(&mut v, 300.0);
+            v
+        };
+        let custom = {
+            let mut v = car(|v| v.slots[0].choice = 3);
+            drive(&mut v, 300.0);
+            v
+        };
+        assert_eq!(preset.ledger.bus_net.to_bits(), custom.ledger.bus_net.to_bits());
+        assert_eq!(preset.omega.to_bits(), custom.omega.to_bits());
+        let mut bad = ElectricVehicle::default();
+        bad.slots[1].choice = 3;
+        bad.slots[1].custom.k_m = 0.0;
+        let e = bad.initialize(&env()).unwrap_err();
+        assert!(e.starts_with("EM2:") && e.contains("Km"), "{e}");
     }
 
     #[test]
