@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{b618e708-8212-ca48-dfab-d8de56bd0e6e}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{f8e4b3d0-567c-6657-b2fa-89052c36d38d}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -279,196 +279,199 @@
     <ScalarVariable name="consumption" valueReference="29" description="energyBus per distance" causality="output" variability="continuous">
       <Real unit="J/m" displayUnit="Wh/km"/>
     </ScalarVariable>
-    <ScalarVariable name="consumptionNoRegeneration" valueReference="30" description="energyDrawn per distance" causality="output" variability="continuous">
+    <ScalarVariable name="consumptionNoRegeneration" valueReference="30" description="energyDrawn per distance (thesis case a)" causality="output" variability="continuous">
       <Real unit="J/m" displayUnit="Wh/km"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFrictionBrakes" valueReference="31" description="Energy dissipated in the friction brakes" causality="output" variability="continuous">
+    <ScalarVariable name="consumptionFullRegeneration" valueReference="31" description="energyNet per distance (thesis case b)" causality="output" variability="continuous">
+      <Real unit="J/m" displayUnit="Wh/km"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyFrictionBrakes" valueReference="32" description="Energy dissipated in the friction brakes" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyDrag" valueReference="32" description="Work against aerodynamic drag" causality="output" variability="continuous">
+    <ScalarVariable name="energyDrag" valueReference="33" description="Work against aerodynamic drag" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyRolling" valueReference="33" description="Work against rolling resistance" causality="output" variability="continuous">
+    <ScalarVariable name="energyRolling" valueReference="34" description="Work against rolling resistance" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGrade" valueReference="34" description="Work against the grade (potential energy gained)" causality="output" variability="continuous">
+    <ScalarVariable name="energyGrade" valueReference="35" description="Work against the grade (potential energy gained)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="kineticEnergy" valueReference="35" description="Kinetic energy, translating and rotating, J_eq w^2 / 2" causality="output" variability="continuous">
+    <ScalarVariable name="kineticEnergy" valueReference="36" description="Kinetic energy, translating and rotating, J_eq w^2 / 2" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="powertrainEfficiency" valueReference="36" description="Road-load and brake work plus kinetic and potential energy gained, over energyNet" causality="output" variability="continuous">
+    <ScalarVariable name="powertrainEfficiency" valueReference="37" description="Road-load and brake work plus kinetic and potential energy gained, over energyNet" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorMax" valueReference="37" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorMax" valueReference="38" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorRms" valueReference="38" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorRms" valueReference="39" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.maxSpeed" valueReference="39" description="Highest speed reached" causality="output" variability="continuous">
+    <ScalarVariable name="mission.maxSpeed" valueReference="40" description="Highest speed reached" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.steadySpeed" valueReference="40" description="Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)" causality="output" variability="continuous">
+    <ScalarVariable name="mission.steadySpeed" valueReference="41" description="Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.timeAtTarget" valueReference="41" description="Longest time held without a break within 1 km/h of the mission&apos;s target speed" causality="output" variability="continuous">
+    <ScalarVariable name="mission.timeAtTarget" valueReference="42" description="Longest time held without a break within 1 km/h of the mission&apos;s target speed" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="mission.time0to60" valueReference="42" description="Time at which 60 km/h was first reached in the acceleration mission (0 before)" causality="output" variability="continuous">
+    <ScalarVariable name="mission.time0to60" valueReference="43" description="Time at which 60 km/h was first reached in the acceleration mission (0 before)" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC" valueReference="43" description="Battery state of charge" causality="output" variability="continuous">
+    <ScalarVariable name="battery.SOC" valueReference="44" description="Battery state of charge" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.voltage" valueReference="44" description="Battery terminal voltage" causality="output" variability="continuous">
+    <ScalarVariable name="battery.voltage" valueReference="45" description="Battery terminal voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.current" valueReference="45" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
+    <ScalarVariable name="battery.current" valueReference="46" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.temperature" valueReference="46" description="Battery temperature" causality="output" variability="continuous">
+    <ScalarVariable name="battery.temperature" valueReference="47" description="Battery temperature" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.energyLoss" valueReference="47" description="Energy dissipated in the battery&apos;s internal resistance" causality="output" variability="continuous">
+    <ScalarVariable name="battery.energyLoss" valueReference="48" description="Energy dissipated in the battery&apos;s internal resistance" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="48" description="Vehicle mass with its motors" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="mass" valueReference="49" description="Vehicle mass with its motors" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="equivalentInertia" valueReference="49" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="equivalentInertia" valueReference="50" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Km" valueReference="50" description="Custom motor: torque and back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Km" valueReference="51" description="Custom motor: torque and back-EMF constant" causality="parameter" variability="fixed">
       <Real unit="N.m/A" min="0" start="2.02"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Ra0" valueReference="51" description="Custom motor: armature resistance at 20 degC" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Ra0" valueReference="52" description="Custom motor: armature resistance at 20 degC" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="0.483"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.La" valueReference="52" description="Custom motor: armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.La" valueReference="53" description="Custom motor: armature inductance" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="mH" min="0" start="0.00415"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Rf" valueReference="53" description="Custom motor: iron-loss equivalent resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Rf" valueReference="54" description="Custom motor: iron-loss equivalent resistance" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="972"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Lf" valueReference="54" description="Custom motor: iron-loss equivalent inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Lf" valueReference="55" description="Custom motor: iron-loss equivalent inductance" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="uH" min="0" start="4.15e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.T0" valueReference="55" description="Custom motor: dry-friction torque" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.T0" valueReference="56" description="Custom motor: dry-friction torque" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.T2" valueReference="56" description="Custom motor: windage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.T2" valueReference="57" description="Custom motor: windage coefficient" causality="parameter" variability="fixed">
       <Real unit="N.m.s2" min="0" start="2.0766442580712073e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Rth" valueReference="57" description="Custom motor: thermal resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Rth" valueReference="58" description="Custom motor: thermal resistance" causality="parameter" variability="fixed">
       <Real unit="K/W" min="0" start="0.0352"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.tauTh" valueReference="58" description="Custom motor: thermal time constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.tauTh" valueReference="59" description="Custom motor: thermal time constant" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="82"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.iPeak" valueReference="59" description="Custom motor: peak current of the mono-phase equivalent" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.iPeak" valueReference="60" description="Custom motor: peak current of the mono-phase equivalent" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="81.18811881188118"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.J" valueReference="60" description="Custom motor: rotor inertia" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.J" valueReference="61" description="Custom motor: rotor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.014"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.mass" valueReference="61" description="Custom motor: mass, added to the vehicle&apos;s" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.mass" valueReference="62" description="Custom motor: mass, added to the vehicle&apos;s" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="24"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.omegaMax" valueReference="62" description="Custom motor: maximum speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.omegaMax" valueReference="63" description="Custom motor: maximum speed" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="0" start="519.4099853935124"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Km" valueReference="63" description="Custom motor: torque and back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Km" valueReference="64" description="Custom motor: torque and back-EMF constant" causality="parameter" variability="fixed">
       <Real unit="N.m/A" min="0" start="2.02"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Ra0" valueReference="64" description="Custom motor: armature resistance at 20 degC" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Ra0" valueReference="65" description="Custom motor: armature resistance at 20 degC" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="0.483"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.La" valueReference="65" description="Custom motor: armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.La" valueReference="66" description="Custom motor: armature inductance" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="mH" min="0" start="0.00415"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Rf" valueReference="66" description="Custom motor: iron-loss equivalent resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Rf" valueReference="67" description="Custom motor: iron-loss equivalent resistance" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="972"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Lf" valueReference="67" description="Custom motor: iron-loss equivalent inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Lf" valueReference="68" description="Custom motor: iron-loss equivalent inductance" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="uH" min="0" start="4.15e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.T0" valueReference="68" description="Custom motor: dry-friction torque" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.T0" valueReference="69" description="Custom motor: dry-friction torque" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.T2" valueReference="69" description="Custom motor: windage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.T2" valueReference="70" description="Custom motor: windage coefficient" causality="parameter" variability="fixed">
       <Real unit="N.m.s2" min="0" start="2.0766442580712073e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Rth" valueReference="70" description="Custom motor: thermal resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Rth" valueReference="71" description="Custom motor: thermal resistance" causality="parameter" variability="fixed">
       <Real unit="K/W" min="0" start="0.0352"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.tauTh" valueReference="71" description="Custom motor: thermal time constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.tauTh" valueReference="72" description="Custom motor: thermal time constant" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="82"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.iPeak" valueReference="72" description="Custom motor: peak current of the mono-phase equivalent" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.iPeak" valueReference="73" description="Custom motor: peak current of the mono-phase equivalent" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="81.18811881188118"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.J" valueReference="73" description="Custom motor: rotor inertia" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.J" valueReference="74" description="Custom motor: rotor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.014"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.mass" valueReference="74" description="Custom motor: mass, added to the vehicle&apos;s" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.mass" valueReference="75" description="Custom motor: mass, added to the vehicle&apos;s" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="24"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.omegaMax" valueReference="75" description="Custom motor: maximum speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.omegaMax" valueReference="76" description="Custom motor: maximum speed" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="0" start="519.4099853935124"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.torque" valueReference="76" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.torque" valueReference="77" description="Shaft torque of the motor" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.current" valueReference="77" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.current" valueReference="78" description="Armature current of the motor" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.temperature" valueReference="78" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.temperature" valueReference="79" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.lossPower" valueReference="79" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.lossPower" valueReference="80" description="Loss power of the motor" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyCopper" valueReference="80" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyCopper" valueReference="81" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyIron" valueReference="81" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyIron" valueReference="82" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="82" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="83" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.maxTemperature" valueReference="83" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.maxTemperature" valueReference="84" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMagnetic" valueReference="84" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMagnetic" valueReference="85" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.torque" valueReference="85" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.torque" valueReference="86" description="Shaft torque of the motor" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.current" valueReference="86" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.current" valueReference="87" description="Armature current of the motor" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.temperature" valueReference="87" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.temperature" valueReference="88" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.lossPower" valueReference="88" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.lossPower" valueReference="89" description="Loss power of the motor" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyCopper" valueReference="89" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyCopper" valueReference="90" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyIron" valueReference="90" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyIron" valueReference="91" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="91" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="92" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.maxTemperature" valueReference="92" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.maxTemperature" valueReference="93" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMagnetic" valueReference="93" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMagnetic" valueReference="94" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
@@ -502,7 +505,7 @@
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
@@ -520,6 +523,7 @@
       <Unknown index="103" dependencies=""/>
       <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="32"/>
@@ -552,7 +556,7 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
-      <Unknown index="88"/>
+      <Unknown index="62"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
@@ -570,6 +574,7 @@
       <Unknown index="103"/>
       <Unknown index="104"/>
       <Unknown index="105"/>
+      <Unknown index="106"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

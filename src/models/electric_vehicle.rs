@@ -195,6 +195,7 @@ pub struct Outputs {
     pub kinetic: f64,
     pub wh_per_km_net: f64,
     pub wh_per_km_drawn: f64,
+    pub wh_per_km_full: f64,
     pub efficiency: f64,
     pub error_rms: f64,
     pub mass: f64,
@@ -553,7 +554,9 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         real!(V, "consumption", out.wh_per_km_net).output().display(&J_PER_M, "Wh/km")
             .describe("energyBus per distance"),
         real!(V, "consumptionNoRegeneration", out.wh_per_km_drawn).output().display(&J_PER_M, "Wh/km")
-            .describe("energyDrawn per distance"),
+            .describe("energyDrawn per distance (thesis case a)"),
+        real!(V, "consumptionFullRegeneration", out.wh_per_km_full).output().display(&J_PER_M, "Wh/km")
+            .describe("energyNet per distance (thesis case b)"),
         real!(V, "energyFrictionBrakes", ledger.friction).output().display(&JOULE, "Wh").describe("Energy dissipated in the friction brakes"),
         real!(V, "energyDrag", ledger.drag).output().display(&JOULE, "Wh").describe("Work against aerodynamic drag"),
         real!(V, "energyRolling", ledger.rolling).output().display(&JOULE, "Wh").describe("Work against rolling resistance"),
@@ -701,6 +704,7 @@ impl Model for ElectricVehicle {
         let km = l.distance;
         o.wh_per_km_net = if km > 0.0 { l.bus_accounted / km } else { 0.0 };
         o.wh_per_km_drawn = if km > 0.0 { l.bus_drawn / km } else { 0.0 };
+        o.wh_per_km_full = if km > 0.0 { l.bus_net / km } else { 0.0 };
         o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
         let useful = l.drag + l.rolling + l.grade + l.friction + o.kinetic;
         o.efficiency = if l.bus_net > 0.0 { (useful / l.bus_net).clamp(0.0, 1.0) } else { 0.0 };
