@@ -63,11 +63,26 @@ impl DriveCycle {
 
     /// The reference speed at time t, m/s: linear between samples, 0 after the last pass.
     pub fn speed_at(&self, t: f64) -> f64 {
+        self.speed_near(t, &mut 1)
+    }
+
+    /// `speed_at` for a caller that moves forward in time: `hint` keeps the sample interval of
+    /// the last call, so the next lookup usually costs a comparison instead of a search.
+    pub fn speed_near(&self, t: f64, hint: &mut usize) -> f64 {
         if t < 0.0 || t >= self.duration() {
             return if t >= self.duration() { *self.speed.last().unwrap() } else { self.speed[0] };
         }
-        let tp = t % self.period();
-        let i = self.time.partition_point(|x| *x <= tp).clamp(1, self.time.len() - 1);
+        let tp = if t < self.period() { t } else { t % self.period() };
+        let n = self.time.len();
+        let h = (*hint).clamp(1, n - 1);
+        let i = if self.time[h - 1] <= tp && tp < self.time[h] {
+            h
+        } else if h + 1 < n && self.time[h] <= tp && tp < self.time[h + 1] {
+            h + 1
+        } else {
+            self.time.partition_point(|x| *x <= tp).clamp(1, n - 1)
+        };
+        *hint = i;
         let (t0, t1) = (self.time[i - 1], self.time[i]);
         let (v0, v1) = (self.speed[i - 1], self.speed[i]);
         v0 + (v1 - v0) * (tp - t0) / (t1 - t0)

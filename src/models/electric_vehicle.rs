@@ -13,7 +13,7 @@ use super::drive_cycle::{DriveCycle, CYCLES};
 use super::driver::SpeedPi;
 use super::motor::MotorFmu;
 use super::pm_motor::{MotorData, TMK0175_100};
-use super::road_load::{Vehicle, CITY_CAR};
+use super::road_load::{Slope, Vehicle, CITY_CAR, G};
 use super::torque_split::{split, Strategy};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
@@ -179,6 +179,9 @@ pub struct ElectricVehicle {
     // states
     pub omega: f64,
     pub now: f64,
+    /// Where the last reference lookup was in the cycle, and the slope last worked out.
+    pub cursor: usize,
+    pub slope: Slope,
     pub ledger: Ledger,
     pub results: MissionResults,
     // outputs
@@ -233,6 +236,8 @@ impl Default for ElectricVehicle {
             k_request: 2.02,
             omega: 0.0,
             now: 0.0,
+            cursor: 1,
+            slope: Slope::new(0.0),
             ledger: Ledger::default(),
             results: MissionResults::default(),
             out: Outputs::default(),
@@ -245,6 +250,16 @@ impl Default for ElectricVehicle {
 impl ElectricVehicle {
     fn radius_over_ratio(&self) -> f64 {
         self.car.radius / self.ratio
+    }
+
+    /// The reference at t in a step (moving forward: the cursor makes the lookup cheap).
+    fn reference_stepping(&mut self, t: f64) -> f64 {
+        if mission_profile(self.mission).is_none() && self.source != 3 {
+            if let Some(c) = &self.cycle {
+                return c.speed_near(t, &mut self.cursor);
+            }
+        }
+        self.reference(t)
     }
 
     fn reference(&self, t: f64) -> f64 {
@@ -295,7 +310,7 @@ impl ElectricVehicle {
     /// One internal step of length dt from t.
     fn advance(&mut self, t: f64, dt: f64, env: &dyn Env) -> Result<(), StepError> {
         let rt = self.radius_over_ratio();
-        let v_ref = self.reference(t);
+        let v_ref = self.reference_stepping(t);
         let v0 = self.omega * rt;
         let error = v_ref - v0;
         // At a stop (reference 0, car below 0.1 m/s) a driver holds the car on the brakes and
@@ -315,7 +330,11 @@ impl ElectricVehicle {
         // Predict the mid-step speed with last step's motor torque.
         let t_prev: f64 = self.motors().map(|m| m.out.torque).sum();
         let grade = mission_profile(self.mission).map_or(self.grade, |m| m.0);
-        let road0 = self.car.resistances(v0, grade);
+        if grade != self.slope.percent {
+            self.slope = Slope::new(grade);
+        }
+        let slope = self.slope;
+        let road0 = self.car.resistances_on(v0, &slope);
         let w_pred = self.omega + dt * (t_prev + friction_request - road0.total() * rt) / self.j_eq;
         let w_mid = 0.5 * (self.omega + w_pred.max(0.0));
 
@@ -330,14 +349,14 @@ impl ElectricVehicle {
                 m.ambient = self.ambient;
                 let i0 = m.total.impulse;
                 m.step(t, dt, env)?;
-                m.update_outputs();
+                m.update_drive();
                 impulse += m.total.impulse - i0;
                 slot.peak_temperature = slot.peak_temperature.max(m.theta);
             }
         }
         let t_motor = impulse / dt;
         let v_mid = w_mid * rt;
-        let road = self.car.resistances(v_mid, grade);
+        let road = self.car.resistances_on(v_mid, &slope);
         // The motors and the grade drive either way; drag, rolling and the friction brakes (P >= 0)
         // only ever oppose motion: they stop the car, never reverse it, and hold it at rest.
         let active = t_motor - road.grade * rt;
@@ -349,8 +368,7 @@ impl ElectricVehicle {
             (w0 + dt * (active + passive) / self.j_eq).min(0.0)
         } else {
             // At rest the tyres resist up to the full rolling force before the car breaks away.
-            let cos = (grade / 100.0).atan().cos();
-            let hold = self.car.mass * super::road_load::G * cos * self.car.f0 * rt - friction_request;
+            let hold = self.car.mass * G * slope.cos * self.car.f0 * rt - friction_request;
             if active > hold {
                 dt * (active - passive) / self.j_eq
             } else if active < -hold {
@@ -687,6 +705,8 @@ impl Model for ElectricVehicle {
         self.out.mass = self.car.mass;
         self.j_eq = self.car.mass * rt * rt + 4.0 * self.car.wheel_inertia / (self.ratio * self.ratio) + j_motors;
         self.driver.integral = 0.0;
+        self.cursor = 1;
+        self.slope = Slope::new(self.grade);
         self.ledger = Ledger::default();
         self.results = MissionResults::default();
         self.update_outputs();
@@ -694,6 +714,9 @@ impl Model for ElectricVehicle {
     }
 
     fn update_outputs(&mut self) {
+        for m in self.slots.iter_mut().filter_map(|s| s.motor.as_mut()) {
+            m.update_outputs();
+        }
         let rt = self.radius_over_ratio();
         let reference = self.reference(self.now);
         let o = &mut self.out;

@@ -69,6 +69,16 @@ pub struct MotorFmu {
     pub out: Outputs,
 }
 
+/// What the controllers give and allow now.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Drive {
+    pub torque: f64,
+    pub max_torque: f64,
+    pub min_torque: f64,
+    pub limit: f64,
+    pub derate: f64,
+}
+
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Outputs {
     pub torque: f64,
@@ -190,6 +200,35 @@ impl MotorFmu {
         };
         let (hi, lo) = map.limits(self.omega);
         wanted.clamp(lo * derate, hi * derate)
+    }
+
+    /// The shaft torque now and what the controllers allow: what a driveline needs every
+    /// internal step (the other outputs wait for `update_outputs`).
+    pub fn drive(&self) -> Drive {
+        let (limit, derate) = self.current_limit();
+        let d = &self.data;
+        if let Some(map) = &self.map {
+            let (hi, lo) = map.limits(self.omega);
+            let torque = self.map_torque(map, derate);
+            return Drive { torque, max_torque: hi * derate, min_torque: lo * derate, limit, derate };
+        }
+        let t_loss = d.loss_torque(self.omega);
+        let (hi, lo) = d.current_range(self.omega, self.theta, self.v_dc, limit);
+        Drive {
+            torque: d.k_m * (self.arm.i1 - d.iron_current(self.omega)) - t_loss,
+            max_torque: d.k_m * hi - t_loss,
+            min_torque: d.k_m * lo - t_loss,
+            limit,
+            derate,
+        }
+    }
+
+    /// `drive()` into the outputs it feeds.
+    pub fn update_drive(&mut self) {
+        let drive = self.drive();
+        self.out.torque = drive.torque;
+        self.out.max_torque = drive.max_torque;
+        self.out.min_torque = drive.min_torque;
     }
 
     fn load_map(&self, env: &dyn Env) -> Result<MotorMap, String> {
@@ -366,51 +405,36 @@ impl Model for MotorFmu {
     }
 
     fn update_outputs(&mut self) {
-        let (limit, derate) = self.current_limit();
+        let drive = self.drive();
         let d = &self.data;
-        let mut o = Outputs::default();
-        o.current_limit = limit;
-        o.derating = derate;
-        o.peak_torque = d.k_m * d.i_peak;
-        let t_loss = d.loss_torque(self.omega);
+        let mut o = Outputs {
+            torque: drive.torque,
+            max_torque: drive.max_torque,
+            min_torque: drive.min_torque,
+            current_limit: drive.limit,
+            derating: drive.derate,
+            peak_torque: d.k_m * d.i_peak,
+            ..Outputs::default()
+        };
         if let Some(map) = &self.map {
-            let torque = self.map_torque(map, derate);
-            let (hi, lo) = map.limits(self.omega);
-            o.torque = torque;
-            o.current = torque / d.k_m;
+            o.current = o.torque / d.k_m;
             o.torque_current = o.current;
-            o.voltage = 0.0;
-            o.p_mech = torque * self.omega;
-            o.p_loss = map.losses(torque, self.omega);
+            o.p_mech = o.torque * self.omega;
+            o.p_loss = map.losses(o.torque, self.omega);
             o.p_elec = o.p_mech + o.p_loss;
-            o.p_copper = 0.0;
-            o.p_iron = 0.0;
-            o.p_mech_loss = 0.0;
-            o.max_torque = hi * derate;
-            o.min_torque = lo * derate;
-            o.e_magnetic = 0.0;
         } else {
-            let held = Held {
-                omega: self.omega,
-                v_dc: self.v_dc,
-                i_ref: self.current_reference(limit),
-                theta: self.theta,
-            };
+            let held = self.held(drive.limit);
             let i1 = self.arm.i1;
             let i2 = d.iron_current(self.omega);
             o.current = i1;
             o.torque_current = i1 - i2;
-            o.torque = d.k_m * (i1 - i2) - t_loss;
             o.voltage = d.inverter_voltage(self.gains, held, &self.arm);
             o.p_elec = o.voltage * i1;
             o.p_mech = o.torque * self.omega;
             o.p_copper = d.r_a(self.theta) * i1 * i1;
             o.p_iron = d.r_f * i2 * i2;
-            o.p_mech_loss = self.omega * t_loss;
+            o.p_mech_loss = self.omega * d.loss_torque(self.omega);
             o.p_loss = o.p_copper + o.p_iron + o.p_mech_loss;
-            let (hi, lo) = d.current_range(self.omega, self.theta, self.v_dc, limit);
-            o.max_torque = d.k_m * hi - t_loss;
-            o.min_torque = d.k_m * lo - t_loss;
             o.e_magnetic = 0.5 * d.l_a * i1 * i1;
         }
         o.efficiency = pm_motor::efficiency(o.p_elec, o.p_mech);

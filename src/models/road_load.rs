@@ -28,7 +28,22 @@ pub struct Vehicle {
 pub const CITY_CAR: Vehicle =
     Vehicle { mass: 925.0, wheel_inertia: 0.31, radius: 0.33, area: 2.0, cx: 0.35, f0: 0.013, k: 6e-6, rho: 1.2 };
 
-/// The forces opposing motion at speed v on a grade given in percent (25 % = tan a of 0.25), N.
+/// A grade given in percent (25 % = tan a of 0.25), with its sine and cosine worked out once.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Slope {
+    pub percent: f64,
+    pub sin: f64,
+    pub cos: f64,
+}
+
+impl Slope {
+    pub fn new(percent: f64) -> Slope {
+        let (sin, cos) = (percent / 100.0).atan().sin_cos();
+        Slope { percent, sin, cos }
+    }
+}
+
+/// The forces opposing motion at speed v on a slope, N.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Resistances {
     pub drag: f64,
@@ -54,8 +69,11 @@ impl Vehicle {
     /// rolling terms act only while the car moves (or is pushed by the grade), always against
     /// the motion.
     pub fn resistances(&self, v: f64, grade_percent: f64) -> Resistances {
-        let alpha = (grade_percent / 100.0).atan();
-        let (s, c) = alpha.sin_cos();
+        self.resistances_on(v, &Slope::new(grade_percent))
+    }
+
+    pub fn resistances_on(&self, v: f64, slope: &Slope) -> Resistances {
+        let (s, c) = (slope.sin, slope.cos);
         let sign = if v > 0.0 { 1.0 } else if v < 0.0 { -1.0 } else { 0.0 };
         Resistances {
             drag: sign * 0.5 * self.rho * self.cx * self.area * v * v,
