@@ -71,10 +71,13 @@ impl Characterization {
 /// controller out of the way (as in thesis Figure 2.3.4b, where point A reaches 230 degC):
 /// (time, temperature, efficiency) every `every` seconds.
 pub fn transient(motor_type: i32, torque: f64, omega: f64, duration: f64, every: f64) -> Vec<(f64, f64, f64)> {
-    let mut m = MotorFmu { motor_type, theta_max: f64::INFINITY, ..MotorFmu::default() };
-    m.torque_ref = torque;
-    m.omega = omega;
-    m.initialize(&Silent).expect("presets initialize");
+    let mut m = crate::model::initialized(&Silent, |m: &mut MotorFmu| {
+        m.motor_type = motor_type;
+        m.theta_max = f64::INFINITY;
+        m.torque_ref = torque;
+        m.omega = omega;
+    })
+    .expect("presets initialize");
     let mut rows = vec![(0.0, m.theta, m.out.efficiency)];
     let n = (duration / every).round() as usize;
     let sub = (every / m.internal_step).round().max(1.0) as usize;

@@ -91,3 +91,12 @@ impl Env for Resources {
     fn event(&self, _: &str) {}
     fn warning(&self, _: &str) {}
 }
+
+/// A model from its start values, adjusted by `f` and initialized: how tests and tools set one up
+/// outside an FMU.
+pub fn initialized<M: Model>(env: &dyn Env, f: impl FnOnce(&mut M)) -> Result<M, String> {
+    let mut m = M::default();
+    f(&mut m);
+    m.initialize(env)?;
+    Ok(m)
+}

@@ -754,10 +754,7 @@ mod tests {
     }
 
     fn car(f: impl FnOnce(&mut ElectricVehicle)) -> ElectricVehicle {
-        let mut v = ElectricVehicle::default();
-        f(&mut v);
-        v.initialize(&env()).unwrap();
-        v
+        crate::model::initialized(&env(), f).unwrap()
     }
 
     /// Drives on from the model's own clock to `until`.

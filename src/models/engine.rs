@@ -362,10 +362,7 @@ mod tests {
     }
 
     fn engine(f: impl FnOnce(&mut EngineFmu)) -> EngineFmu {
-        let mut e = EngineFmu::default();
-        f(&mut e);
-        e.initialize(&env()).unwrap();
-        e
+        crate::model::initialized(&env(), f).unwrap()
     }
 
     fn at(e: &mut EngineFmu, throttle: f64, w: f64) -> Point {

@@ -494,10 +494,7 @@ mod tests {
     const RPM: f64 = std::f64::consts::PI / 30.0;
 
     fn motor(f: impl FnOnce(&mut MotorFmu)) -> MotorFmu {
-        let mut m = MotorFmu::default();
-        f(&mut m);
-        m.initialize(&Silent).unwrap();
-        m
+        crate::model::initialized(&Silent, f).unwrap()
     }
 
     fn run(m: &mut MotorFmu, from: f64, to: f64, h: f64, mut inputs: impl FnMut(&mut MotorFmu, f64)) {
