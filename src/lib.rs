@@ -2,13 +2,17 @@
 //!
 //! Layers, from the host inward: `fmi2` (the C ABI, the state machine, FMU states; generic over
 //! `model::Model`), `description` (modelDescription.xml and documentation from the declarations
-//! in `variables`), and `models` (the physics, pure Rust, unit-tested on its own).
+//! in `variables`), `models` (one FMU model per file), `physics` and `numerics` (pure Rust,
+//! unit-tested on their own). `tools` (packager, characterization) is build-time only.
+//! ARCHITECTURE.md at the repository root is the map.
 
-pub mod characterize;
 pub mod description;
 pub mod fmi2;
 pub mod model;
 pub mod models;
-pub mod packaging;
+pub mod numerics;
+pub mod physics;
+#[cfg(feature = "tools")]
+pub mod tools;
 pub mod units;
 pub mod variables;

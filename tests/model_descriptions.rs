@@ -2,7 +2,7 @@
 //! in review, and a stale copy fails here. Regenerate with
 //! `cargo run --release --bin package -- --descriptions`.
 
-use powertrain::packaging::{all, repository_root};
+use powertrain::tools::packaging::{all, repository_root};
 
 #[test]
 fn committed_model_descriptions_are_current() {

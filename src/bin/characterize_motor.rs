@@ -6,9 +6,9 @@
 //!
 //!     cargo run --release --bin characterize_motor [-- --out out/motor]
 
-use powertrain::characterize::{characterize, transient, AMBIENT};
-use powertrain::models::pm_motor::{TMK0175_050, TMK0175_100};
-use powertrain::packaging::repository_root;
+use powertrain::tools::characterize::{characterize, transient, AMBIENT};
+use powertrain::physics::pm_motor::{TMK0175_050, TMK0175_100};
+use powertrain::tools::packaging::repository_root;
 use std::path::PathBuf;
 
 const RPM: f64 = std::f64::consts::PI / 30.0;

@@ -3,7 +3,7 @@
 //!
 //!     cargo run --release --bin package [-- --out DIR] [-- --descriptions]
 
-use powertrain::packaging::{all, pack, repository_root};
+use powertrain::tools::packaging::{all, pack, repository_root};
 use std::path::PathBuf;
 use std::process::{exit, Command};
 

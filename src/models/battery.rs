@@ -1,8 +1,8 @@
 //! The Battery FMU's model: a pack of Tremblay cells (`tremblay`) with an optional one-node
 //! thermal model (`thermal`), its variables declared once.
 
-use super::thermal::ThermalNode;
-use super::tremblay::{Cell, Datasheet};
+use crate::physics::thermal::ThermalNode;
+use crate::physics::tremblay::{Cell, Datasheet};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
 use crate::variables::{Text, Var};

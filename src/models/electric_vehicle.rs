@@ -9,12 +9,12 @@
 //! balance closes up to the predictor's error, second order in the internal step.
 
 use super::battery::BatteryFmu;
-use super::drive_cycle::{DriveCycle, CYCLES};
-use super::driver::SpeedPi;
+use crate::physics::drive_cycle::{DriveCycle, CYCLES};
+use crate::physics::driver::SpeedPi;
 use super::motor::MotorFmu;
-use super::pm_motor::{MotorData, TMK0175_100};
-use super::road_load::{Slope, Vehicle, CITY_CAR, G};
-use super::torque_split::{split, Strategy};
+use crate::physics::pm_motor::{MotorData, TMK0175_100};
+use crate::physics::road_load::{Slope, Vehicle, CITY_CAR, G};
+use crate::physics::torque_split::{split, Strategy};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
 use crate::variables::{EnumType, Text, Var};
@@ -746,8 +746,8 @@ impl Model for ElectricVehicle {
 mod tests {
     use super::*;
     use crate::model::Resources;
-    use crate::models::pm_motor::PiGains;
-    use crate::packaging::repository_root;
+    use crate::physics::pm_motor::PiGains;
+    use crate::tools::packaging::repository_root;
 
     fn env() -> Resources {
         Resources(repository_root().join("data/cycles"))

@@ -1,7 +1,7 @@
 //! The Engine FMU's model: the map-based combustion engine (`combustion`) with its fuel
 //! accounting, idle, start&stop and over-running torque, its variables declared once.
 
-use super::combustion::{closed_throttle_torque, pme, EngineMaps, FuelModel};
+use crate::physics::combustion::{closed_throttle_torque, pme, EngineMaps, FuelModel};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
 use crate::variables::{EnumType, Text, Var};
@@ -353,8 +353,8 @@ impl Model for EngineFmu {
 mod tests {
     use super::*;
     use crate::model::Resources;
-    use crate::models::combustion::G_PER_KWH;
-    use crate::packaging::repository_root;
+    use crate::physics::combustion::G_PER_KWH;
+    use crate::tools::packaging::repository_root;
 
     /// The shipped data, as the FMU finds them in its resources.
     fn env() -> Resources {

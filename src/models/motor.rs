@@ -1,8 +1,8 @@
 //! The Motor FMU's model: the analytic PM motor (`pm_motor`) or its map-based variant
 //! (`motor_map`), both with the one-node thermal model and the temperature controller.
 
-use super::motor_map::MotorMap;
-use super::pm_motor::{self, derating, Armature, Energies, Held, MotorData, PiGains, TMK0175_050, TMK0175_100};
+use crate::physics::motor_map::MotorMap;
+use crate::physics::pm_motor::{self, derating, Armature, Energies, Held, MotorData, PiGains, TMK0175_050, TMK0175_100};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
 use crate::variables::{EnumType, Text, Var};
@@ -486,9 +486,9 @@ impl Model for MotorFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::characterize;
+    use crate::tools::characterize;
     use crate::model::Silent;
-    use crate::packaging::repository_root;
+    use crate::tools::packaging::repository_root;
 
     const C: f64 = ZERO_CELSIUS;
     const RPM: f64 = std::f64::consts::PI / 30.0;

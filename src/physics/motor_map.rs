@@ -7,7 +7,7 @@
 //!   efficiency:    header `torque_Nm\speed_rad_s,w1,w2,...`, then one row per torque (increasing):
 //!                  the torque and the efficiency (0..1) at each speed.
 
-use super::table::{Csv, Table1, Table2};
+use crate::numerics::table::{Csv, Table1, Table2};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 

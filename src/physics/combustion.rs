@@ -2,7 +2,7 @@
 //! throttle from the wide-open-throttle curve, fuel from a BSFC map in brake mean effective
 //! pressure (equations 3.4.1 to 3.4.4) or from a Willans line, an over-running resistant torque.
 
-use super::table::{Csv, Table1, Table2};
+use crate::numerics::table::{Csv, Table1, Table2};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -105,7 +105,7 @@ impl FuelModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::packaging::repository_root;
+    use crate::tools::packaging::repository_root;
 
     fn maps() -> EngineMaps {
         let d = repository_root().join("data/engines");

@@ -4,8 +4,8 @@
 
 use crate::model::{Model, Silent};
 use crate::models::motor::MotorFmu;
-use crate::models::motor_map::MotorMap;
-use crate::models::pm_motor::MotorData;
+use crate::physics::motor_map::MotorMap;
+use crate::physics::pm_motor::MotorData;
 use crate::units::ZERO_CELSIUS;
 
 pub const AMBIENT: f64 = ZERO_CELSIUS + 20.0;

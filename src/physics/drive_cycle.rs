@@ -1,7 +1,7 @@
 //! Standard driving cycles as speed against time, linear between samples (so the modal cycles
 //! are reproduced exactly), repeated back to back as the thesis does (three NEDCs).
 
-use super::table::Csv;
+use crate::numerics::table::Csv;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -98,7 +98,7 @@ impl DriveCycle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::packaging::repository_root;
+    use crate::tools::packaging::repository_root;
 
     #[test]
     fn shipped_cycles_have_the_published_figures() {

@@ -7,7 +7,7 @@
 //! Torque: T = K_m (i1 - i2) - T_loss(w), T_loss = sign(w) (T_0 + T_2 w^2).
 //! Thermal node: tau dT/dt + T - T_amb = R_th (R_a i1^2 + R_f i2^2 + w T_loss).
 
-use super::linear2::{self, GAUSS5, M2};
+use crate::numerics::linear2::{self, GAUSS5, M2};
 use super::thermal::ThermalNode;
 use serde::{Deserialize, Serialize};
 

@@ -1,0 +1,12 @@
+//! The physics: pure Rust components named after what they model, with no FFI and no FMI types.
+//! The FMU models in `crate::models` compose them; tests check them on their own.
+
+pub mod combustion;
+pub mod drive_cycle;
+pub mod driver;
+pub mod motor_map;
+pub mod pm_motor;
+pub mod road_load;
+pub mod thermal;
+pub mod torque_split;
+pub mod tremblay;

@@ -1,0 +1,6 @@
+//! Build-time tooling, not linked into the FMU binaries: the list of FMUs and the packager, and
+//! the motor's steady-state characterization (the default maps). Behind the `tools` feature,
+//! which the `fmus/` crates turn off.
+
+pub mod characterize;
+pub mod packaging;
