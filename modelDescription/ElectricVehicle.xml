@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{f8e4b3d0-567c-6657-b2fa-89052c36d38d}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{8e881951-2a35-9fa8-efa4-fae7b2718f05}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -225,13 +225,13 @@
     <ScalarVariable name="dcBus" valueReference="6" description="Ideal DC bus at dcVoltage, or the Tremblay battery" causality="parameter" variability="fixed">
       <Enumeration declaredType="DcBus" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC0" valueReference="15" description="Initial state of charge of the battery (dcBus = battery)" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.SOC0" valueReference="15" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.nSeries" valueReference="7" description="Cells in series in the battery (Panasonic NCR18650B cells, as the Battery FMU)" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.pack.nSeries" valueReference="7" description="Number of cells in series" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="96"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.nParallel" valueReference="8" description="Cells in parallel in the battery" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.pack.nParallel" valueReference="8" description="Number of cells in parallel" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="battery.voltageScale" valueReference="16" description="Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)" causality="parameter" variability="fixed">
@@ -321,20 +321,20 @@
     <ScalarVariable name="mission.time0to60" valueReference="43" description="Time at which 60 km/h was first reached in the acceleration mission (0 before)" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC" valueReference="44" description="Battery state of charge" causality="output" variability="continuous">
+    <ScalarVariable name="battery.SOC" valueReference="44" description="State of charge (equation 3.3.5)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.voltage" valueReference="45" description="Battery terminal voltage" causality="output" variability="continuous">
+    <ScalarVariable name="battery.voltage" valueReference="45" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <ScalarVariable name="battery.current" valueReference="46" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.temperature" valueReference="47" description="Battery temperature" causality="output" variability="continuous">
+    <ScalarVariable name="battery.temperature" valueReference="47" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.energyLoss" valueReference="48" description="Energy dissipated in the battery&apos;s internal resistance" causality="output" variability="continuous">
-      <Real unit="J" displayUnit="Wh"/>
+    <ScalarVariable name="battery.energyLoss" valueReference="48" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
     <ScalarVariable name="mass" valueReference="49" description="Vehicle mass with its motors" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
@@ -342,136 +342,136 @@
     <ScalarVariable name="equivalentInertia" valueReference="50" description="J_eq of equation 2.2.2 at the motor shaft" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Km" valueReference="51" description="Custom motor: torque and back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Km" valueReference="51" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m/A" min="0" start="2.02"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Ra0" valueReference="52" description="Custom motor: armature resistance at 20 degC" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Ra0" valueReference="52" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="0.483"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.La" valueReference="53" description="Custom motor: armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.La" valueReference="53" description="Armature inductance (custom motor)" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="mH" min="0" start="0.00415"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Rf" valueReference="54" description="Custom motor: iron-loss equivalent resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Rf" valueReference="54" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="972"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Lf" valueReference="55" description="Custom motor: iron-loss equivalent inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Lf" valueReference="55" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="uH" min="0" start="4.15e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.T0" valueReference="56" description="Custom motor: dry-friction torque" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.T0" valueReference="56" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.T2" valueReference="57" description="Custom motor: windage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.T2" valueReference="57" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m.s2" min="0" start="2.0766442580712073e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.Rth" valueReference="58" description="Custom motor: thermal resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.Rth" valueReference="58" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed">
       <Real unit="K/W" min="0" start="0.0352"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.tauTh" valueReference="59" description="Custom motor: thermal time constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.tauTh" valueReference="59" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="82"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.iPeak" valueReference="60" description="Custom motor: peak current of the mono-phase equivalent" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.iPeak" valueReference="60" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="81.18811881188118"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.J" valueReference="61" description="Custom motor: rotor inertia" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.J" valueReference="61" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.014"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.mass" valueReference="62" description="Custom motor: mass, added to the vehicle&apos;s" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.mass" valueReference="62" description="Mass (custom motor)" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="24"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.custom.omegaMax" valueReference="63" description="Custom motor: maximum speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM1.custom.omegaMax" valueReference="63" description="Maximum speed (custom motor)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="0" start="519.4099853935124"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Km" valueReference="64" description="Custom motor: torque and back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Km" valueReference="64" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m/A" min="0" start="2.02"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Ra0" valueReference="65" description="Custom motor: armature resistance at 20 degC" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Ra0" valueReference="65" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="0.483"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.La" valueReference="66" description="Custom motor: armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.La" valueReference="66" description="Armature inductance (custom motor)" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="mH" min="0" start="0.00415"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Rf" valueReference="67" description="Custom motor: iron-loss equivalent resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Rf" valueReference="67" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="972"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Lf" valueReference="68" description="Custom motor: iron-loss equivalent inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Lf" valueReference="68" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="uH" min="0" start="4.15e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.T0" valueReference="69" description="Custom motor: dry-friction torque" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.T0" valueReference="69" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.T2" valueReference="70" description="Custom motor: windage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.T2" valueReference="70" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m.s2" min="0" start="2.0766442580712073e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.Rth" valueReference="71" description="Custom motor: thermal resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.Rth" valueReference="71" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed">
       <Real unit="K/W" min="0" start="0.0352"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.tauTh" valueReference="72" description="Custom motor: thermal time constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.tauTh" valueReference="72" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="82"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.iPeak" valueReference="73" description="Custom motor: peak current of the mono-phase equivalent" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.iPeak" valueReference="73" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="81.18811881188118"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.J" valueReference="74" description="Custom motor: rotor inertia" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.J" valueReference="74" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.014"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.mass" valueReference="75" description="Custom motor: mass, added to the vehicle&apos;s" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.mass" valueReference="75" description="Mass (custom motor)" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="24"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.custom.omegaMax" valueReference="76" description="Custom motor: maximum speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM2.custom.omegaMax" valueReference="76" description="Maximum speed (custom motor)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="0" start="519.4099853935124"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.torque" valueReference="77" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.torque" valueReference="77" description="Shaft torque, positive driving forward" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.current" valueReference="78" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.current" valueReference="78" description="Armature current i1 (map model: torque / Km)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.temperature" valueReference="79" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.temperature" valueReference="79" description="Motor temperature (thermal node, equation 2.3.9)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.lossPower" valueReference="80" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.lossPower" valueReference="80" description="All losses, the power heating the thermal node" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyCopper" valueReference="81" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyCopper" valueReference="81" description="Integral of the copper loss" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyIron" valueReference="82" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyIron" valueReference="82" description="Integral of the iron loss" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="83" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMechanicalLoss" valueReference="83" description="Integral of friction and windage (map model: all losses are in energyCopper)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
     <ScalarVariable name="EM1.maxTemperature" valueReference="84" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.energyMagnetic" valueReference="85" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.energyMagnetic" valueReference="85" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.torque" valueReference="86" description="Shaft torque of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.torque" valueReference="86" description="Shaft torque, positive driving forward" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.current" valueReference="87" description="Armature current of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.current" valueReference="87" description="Armature current i1 (map model: torque / Km)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.temperature" valueReference="88" description="Temperature of the motor (the ambient when there is none)" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.temperature" valueReference="88" description="Motor temperature (thermal node, equation 2.3.9)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.lossPower" valueReference="89" description="Loss power of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.lossPower" valueReference="89" description="All losses, the power heating the thermal node" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyCopper" valueReference="90" description="Energy dissipated in the copper of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyCopper" valueReference="90" description="Integral of the copper loss" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyIron" valueReference="91" description="Energy dissipated in the iron of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyIron" valueReference="91" description="Integral of the iron loss" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="92" description="Energy dissipated by friction and windage of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMechanicalLoss" valueReference="92" description="Integral of friction and windage (map model: all losses are in energyCopper)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
     <ScalarVariable name="EM2.maxTemperature" valueReference="93" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.energyMagnetic" valueReference="94" description="Energy stored in the armature inductance of the motor" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.energyMagnetic" valueReference="94" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>

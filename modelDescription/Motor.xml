@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Motor" guid="{08a2b763-c6ae-9c42-9ed5-66352a0cb89d}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Motor" guid="{e8ad6f83-81da-d3ee-dae7-f517fea381aa}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Motor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -106,7 +106,7 @@
     <ScalarVariable name="referenceType" valueReference="2" description="Follow torqueReference (shaft torque) or currentReference (torque-producing current)" causality="parameter" variability="fixed">
       <Enumeration declaredType="ReferenceType" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="custom.Km" valueReference="0" description="Torque and back-EMF constant of the mono-phase equivalent (used when motorType = custom)" causality="parameter" variability="fixed">
+    <ScalarVariable name="custom.Km" valueReference="0" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m/A" min="0" start="2.02"/>
     </ScalarVariable>
     <ScalarVariable name="custom.Ra0" valueReference="1" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed">

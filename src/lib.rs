@@ -16,3 +16,6 @@ pub mod physics;
 pub mod tools;
 pub mod units;
 pub mod variables;
+pub mod vehicle;
+#[doc(hidden)]
+pub use serde as __serde;

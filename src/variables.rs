@@ -7,6 +7,7 @@
 //! Appending a variable therefore never changes an existing reference.
 
 use crate::units::Unit;
+use std::borrow::Cow;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -68,32 +69,32 @@ impl EnumType {
     }
 }
 
+/// Reads a field of the model; the same for every base type, boxed so that a component's
+/// declaration can be reached through its container (see `Var::child`).
+pub type Get<M, T> = Box<dyn Fn(&M) -> T + Send + Sync>;
+pub type Set<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
+pub type GetStr<M> = Box<dyn for<'a> Fn(&'a M) -> &'a str + Send + Sync>;
+pub type SetStr<M> = Box<dyn Fn(&mut M, &str) + Send + Sync>;
+
 pub enum Access<M: 'static> {
-    Real {
-        get: fn(&M) -> f64,
-        set: fn(&mut M, f64),
-    },
-    Integer {
-        get: fn(&M) -> i32,
-        set: fn(&mut M, i32),
-    },
-    Boolean {
-        get: fn(&M) -> bool,
-        set: fn(&mut M, bool),
-    },
-    String {
-        get: for<'a> fn(&'a M) -> &'a str,
-        set: fn(&mut M, &str),
-    },
-    Enumeration {
-        ty: &'static EnumType,
-        get: fn(&M) -> i32,
-        set: fn(&mut M, i32),
-    },
+    Real { get: Get<M, f64>, set: Set<M, f64> },
+    Integer { get: Get<M, i32>, set: Set<M, i32> },
+    Boolean { get: Get<M, bool>, set: Set<M, bool> },
+    String { get: GetStr<M>, set: SetStr<M> },
+    /// Read and written as the FMI Integer of the item; the layer only ever sets an item of `ty`.
+    Enumeration { ty: &'static EnumType, get: Get<M, i32>, set: Set<M, i32> },
+}
+
+/// A Rust enum that is an FMI enumeration: declared with `fmi_enum!`, which writes both.
+pub trait FmiEnum: Copy + Send + Sync + 'static {
+    const TYPE: &'static EnumType;
+    fn to_i32(self) -> i32;
+    fn from_i32(value: i32) -> Option<Self>;
 }
 
 pub struct Var<M: 'static> {
-    pub name: &'static str,
+    /// `Cow` because a component's variable seen through its container gets a prefixed name.
+    pub name: Cow<'static, str>,
     pub description: &'static str,
     pub causality: Causality,
     pub variability: Variability,
@@ -108,9 +109,9 @@ pub struct Var<M: 'static> {
 }
 
 impl<M: 'static> Var<M> {
-    const fn new(name: &'static str, access: Access<M>, variability: Variability) -> Self {
+    fn new(name: &'static str, access: Access<M>, variability: Variability) -> Self {
         Var {
-            name,
+            name: Cow::Borrowed(name),
             description: "",
             causality: Causality::Local,
             variability,
@@ -123,91 +124,172 @@ impl<M: 'static> Var<M> {
             depends_on: &[],
         }
     }
-    pub const fn real(name: &'static str, get: fn(&M) -> f64, set: fn(&mut M, f64)) -> Self {
-        Self::new(name, Access::Real { get, set }, Variability::Continuous)
-    }
-    pub const fn integer(name: &'static str, get: fn(&M) -> i32, set: fn(&mut M, i32)) -> Self {
-        Self::new(name, Access::Integer { get, set }, Variability::Discrete)
-    }
-    pub const fn boolean(name: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Self {
-        Self::new(name, Access::Boolean { get, set }, Variability::Discrete)
-    }
-    pub const fn string(
+    pub fn real(
         name: &'static str,
-        get: for<'a> fn(&'a M) -> &'a str,
-        set: fn(&mut M, &str),
+        get: impl Fn(&M) -> f64 + Send + Sync + 'static,
+        set: impl Fn(&mut M, f64) + Send + Sync + 'static,
     ) -> Self {
-        Self::new(name, Access::String { get, set }, Variability::Discrete)
+        Self::new(name, Access::Real { get: Box::new(get), set: Box::new(set) }, Variability::Continuous)
     }
-    pub const fn enumeration(
+    pub fn integer(
         name: &'static str,
-        ty: &'static EnumType,
-        get: fn(&M) -> i32,
-        set: fn(&mut M, i32),
+        get: impl Fn(&M) -> i32 + Send + Sync + 'static,
+        set: impl Fn(&mut M, i32) + Send + Sync + 'static,
     ) -> Self {
-        Self::new(name, Access::Enumeration { ty, get, set }, Variability::Discrete)
+        Self::new(name, Access::Integer { get: Box::new(get), set: Box::new(set) }, Variability::Discrete)
+    }
+    pub fn boolean(
+        name: &'static str,
+        get: impl Fn(&M) -> bool + Send + Sync + 'static,
+        set: impl Fn(&mut M, bool) + Send + Sync + 'static,
+    ) -> Self {
+        Self::new(name, Access::Boolean { get: Box::new(get), set: Box::new(set) }, Variability::Discrete)
+    }
+    pub fn string(
+        name: &'static str,
+        get: impl for<'a> Fn(&'a M) -> &'a str + Send + Sync + 'static,
+        set: impl Fn(&mut M, &str) + Send + Sync + 'static,
+    ) -> Self {
+        Self::new(name, Access::String { get: Box::new(get), set: Box::new(set) }, Variability::Discrete)
+    }
+    /// An enumeration held in the model as its Rust enum `E`.
+    pub fn enumeration<E: FmiEnum>(
+        name: &'static str,
+        get: impl Fn(&M) -> E + Send + Sync + 'static,
+        set: impl Fn(&mut M, E) + Send + Sync + 'static,
+    ) -> Self {
+        let set = move |m: &mut M, v: i32| {
+            if let Some(e) = E::from_i32(v) {
+                set(m, e)
+            }
+        };
+        let access = Access::Enumeration { ty: E::TYPE, get: Box::new(move |m| get(m).to_i32()), set: Box::new(set) };
+        Self::new(name, access, Variability::Discrete)
+    }
+
+    /// The variable `name` of a component `C` that the model holds (`part` and `part_mut` find
+    /// it), declared in the model as `prefix.name` with the component's own unit, range and
+    /// description, so that a car and its component FMUs name a quantity alike. The component's
+    /// direct dependencies are dropped: its inputs are driven inside the model.
+    ///
+    /// Panics if `C` declares no variable `name`: declaration tables are built once, and
+    /// `check_declarations` runs over every model in the tests.
+    pub fn child<C: 'static>(
+        prefix: &str,
+        part: fn(&M) -> &C,
+        part_mut: fn(&mut M) -> &mut C,
+        of: &'static [Var<C>],
+        name: &str,
+    ) -> Self {
+        let c = of
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("the component has no variable '{name}' for '{prefix}.{name}'"));
+        let access = match &c.access {
+            Access::Real { get, set } => {
+                Access::Real { get: Box::new(move |m| get(part(m))), set: Box::new(move |m, x| set(part_mut(m), x)) }
+            }
+            Access::Integer { get, set } => {
+                Access::Integer { get: Box::new(move |m| get(part(m))), set: Box::new(move |m, x| set(part_mut(m), x)) }
+            }
+            Access::Boolean { get, set } => {
+                Access::Boolean { get: Box::new(move |m| get(part(m))), set: Box::new(move |m, x| set(part_mut(m), x)) }
+            }
+            Access::String { get, set } => {
+                Access::String { get: Box::new(move |m| get(part(m))), set: Box::new(move |m, x| set(part_mut(m), x)) }
+            }
+            Access::Enumeration { ty, get, set } => Access::Enumeration {
+                ty,
+                get: Box::new(move |m| get(part(m))),
+                set: Box::new(move |m, x| set(part_mut(m), x)),
+            },
+        };
+        Var {
+            name: Cow::Owned(format!("{prefix}.{name}")),
+            description: c.description,
+            causality: c.causality,
+            variability: c.variability,
+            initial: c.initial,
+            access,
+            unit: c.unit,
+            display_unit: c.display_unit,
+            min: c.min,
+            max: c.max,
+            depends_on: &[],
+        }
+    }
+
+    /// `child` for several names of one component, in the order given.
+    pub fn children<C: 'static>(
+        prefix: &str,
+        part: fn(&M) -> &C,
+        part_mut: fn(&mut M) -> &mut C,
+        of: &'static [Var<C>],
+        names: &[&str],
+    ) -> Vec<Self> {
+        names.iter().map(|n| Self::child(prefix, part, part_mut, of, n)).collect()
     }
 
     /// A fixed parameter: set before initialization only; its start value is exact.
-    pub const fn parameter(mut self) -> Self {
+    pub fn parameter(mut self) -> Self {
         self.causality = Causality::Parameter;
         self.variability = Variability::Fixed;
         self.initial = Some(Initial::Exact);
         self
     }
     /// A tunable parameter: may also be changed between communication steps.
-    pub const fn tunable(mut self) -> Self {
+    pub fn tunable(mut self) -> Self {
         self.causality = Causality::Parameter;
         self.variability = Variability::Tunable;
         self.initial = Some(Initial::Exact);
         self
     }
     /// Computed from the parameters during initialization.
-    pub const fn calculated_parameter(mut self) -> Self {
+    pub fn calculated_parameter(mut self) -> Self {
         self.causality = Causality::CalculatedParameter;
         self.variability = Variability::Fixed;
         self.initial = Some(Initial::Calculated);
         self
     }
-    pub const fn input(mut self) -> Self {
+    pub fn input(mut self) -> Self {
         self.causality = Causality::Input;
         self.initial = None;
         self
     }
-    pub const fn output(mut self) -> Self {
+    pub fn output(mut self) -> Self {
         self.causality = Causality::Output;
         self.initial = Some(Initial::Calculated);
         self
     }
-    pub const fn discrete(mut self) -> Self {
+    pub fn discrete(mut self) -> Self {
         self.variability = Variability::Discrete;
         self
     }
-    pub const fn unit(mut self, unit: &'static Unit) -> Self {
+    pub fn unit(mut self, unit: &'static Unit) -> Self {
         self.unit = Some(unit);
         self
     }
-    pub const fn display(mut self, unit: &'static Unit, display_unit: &'static str) -> Self {
+    pub fn display(mut self, unit: &'static Unit, display_unit: &'static str) -> Self {
         self.unit = Some(unit);
         self.display_unit = Some(display_unit);
         self
     }
-    pub const fn min(mut self, min: f64) -> Self {
+    pub fn min(mut self, min: f64) -> Self {
         self.min = Some(min);
         self
     }
-    pub const fn max(mut self, max: f64) -> Self {
+    pub fn max(mut self, max: f64) -> Self {
         self.max = Some(max);
         self
     }
-    pub const fn range(self, min: f64, max: f64) -> Self {
+    pub fn range(self, min: f64, max: f64) -> Self {
         self.min(min).max(max)
     }
-    pub const fn describe(mut self, description: &'static str) -> Self {
+    pub fn describe(mut self, description: &'static str) -> Self {
         self.description = description;
         self
     }
-    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
+    pub fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
         self.depends_on = inputs;
         self
     }
@@ -274,10 +356,88 @@ macro_rules! string {
         $crate::variables::Var::<$t>::string($name, |m: &$t| &m.$($f)+, |m: &mut $t, v| m.$($f)+ = v.into())
     };
 }
+/// An enumeration field: its type, declared with `fmi_enum!`, gives the FMI enumeration type.
 #[macro_export]
 macro_rules! enumeration {
-    ($t:ty, $name:expr, $ty:expr, $($f:tt)+) => {
-        $crate::variables::Var::<$t>::enumeration($name, $ty, |m: &$t| m.$($f)+,
-            |m: &mut $t, v| m.$($f)+ = v)
+    ($t:ty, $name:expr, $($f:tt)+) => {
+        $crate::variables::Var::<$t>::enumeration($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
+    };
+}
+
+/// Declares a `#[repr(i32)]` Rust enum and its FMI enumeration type together, so that the model
+/// matches on names and the modelDescription.xml lists the same items with the same numbers:
+///
+/// ```ignore
+/// fmi_enum! {
+///     /// Where the reference speed comes from.
+///     pub enum SpeedSource: SPEED_SOURCE = "SpeedSource", "Where the reference speed comes from" {
+///         Cycle = 1, "cycle", "a standard cycle";
+///         Input = 3, "input", "the speedReference input";
+///     }
+/// }
+/// ```
+///
+/// The enum serializes as its i32, so an FMU state holds the same bytes as an integer would.
+#[macro_export]
+macro_rules! fmi_enum {
+    (
+        $(#[$meta:meta])*
+        $vis:vis enum $name:ident : $ty:ident = $fmi_name:literal, $description:literal {
+            $($(#[$vmeta:meta])* $variant:ident = $value:literal, $item:literal, $item_description:literal;)+
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        #[repr(i32)]
+        $vis enum $name {
+            $($(#[$vmeta])* $variant = $value,)+
+        }
+
+        $vis static $ty: $crate::variables::EnumType = $crate::variables::EnumType {
+            name: $fmi_name,
+            description: $description,
+            items: &[$(($value, $item, $item_description),)+],
+        };
+
+        impl $crate::variables::FmiEnum for $name {
+            const TYPE: &'static $crate::variables::EnumType = &$ty;
+            fn to_i32(self) -> i32 {
+                self as i32
+            }
+            fn from_i32(value: i32) -> Option<Self> {
+                match value {
+                    $($value => Some($name::$variant),)+
+                    _ => None,
+                }
+            }
+        }
+
+        #[allow(dead_code)]
+        impl $name {
+            /// The item's name in the model description.
+            pub fn item(self) -> &'static str {
+                match self {
+                    $($name::$variant => $item,)+
+                }
+            }
+        }
+
+        impl $crate::__serde::Serialize for $name {
+            fn serialize<S: $crate::__serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                s.serialize_i32(*self as i32)
+            }
+        }
+
+        impl<'de> $crate::__serde::Deserialize<'de> for $name {
+            fn deserialize<D: $crate::__serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                let v = <i32 as $crate::__serde::Deserialize>::deserialize(d)?;
+                <$name as $crate::variables::FmiEnum>::from_i32(v).ok_or_else(|| {
+                    <D::Error as $crate::__serde::de::Error>::custom(format!(
+                        "{v} is not an item of enumeration {}",
+                        $fmi_name
+                    ))
+                })
+            }
+        }
     };
 }

@@ -11,10 +11,10 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
     let mut names = HashSet::new();
     for v in vars {
         let here = |msg: &str| format!("variable '{}': {msg}", v.name);
-        if !names.insert(v.name) {
+        if !names.insert(&*v.name) {
             return Err(here("declared twice"));
         }
-        if !is_structured_name(v.name) {
+        if !is_structured_name(&v.name) {
             return Err(here("not a structured name (identifiers separated by dots)"));
         }
         if v.description.is_empty() {

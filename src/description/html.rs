@@ -59,7 +59,7 @@ pub fn documentation_html<M: Model>() -> Result<String, String> {
         };
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            escape(v.name),
+            escape(&v.name),
             vr,
             escape(&ty),
             causality(v),

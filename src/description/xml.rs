@@ -234,7 +234,7 @@ fn write_types<M: Model>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 fn write_variable<M: Model>(w: &mut Writer<Vec<u8>>, v: &Var<M>, vr: u32, model: &M) -> io::Result<()> {
     let mut el = w
         .create_element("ScalarVariable")
-        .with_attribute(("name", v.name))
+        .with_attribute(("name", &*v.name))
         .with_attribute(("valueReference", vr.to_string().as_str()))
         .with_attribute(("description", v.description))
         .with_attribute(("causality", causality(v.causality)))

@@ -1,7 +1,7 @@
 //! The C side of the FMI layer: pointer checks, panic guards and conversions around
 //! `Instance`. `export_fmi2!` turns these generic functions into the exported symbols of one FMU.
 
-use super::instance::{log_categories, Instance, MAGIC};
+use super::instance::{log_categories, Instance, Kind, MAGIC};
 use super::logger::Logger;
 use super::snapshot::Snapshot;
 use super::state::{self, FmiState};
@@ -9,7 +9,7 @@ use super::types::*;
 use super::uri::file_uri_to_path;
 use crate::model::Model;
 use std::ffi::CStr;
-use std::os::raw::{c_char, c_int};
+use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 use std::ptr;
@@ -104,9 +104,15 @@ fn null_array<M: Model>(inst: &Instance<M>, func: &str) -> Status {
 
 // ---- instance life cycle -------------------------------------------------------------------
 
+/// The GUID of a model's description, computed once per process: `export_fmi2!` keeps one of
+/// these per FMU, since a generic function cannot own a static per model type.
+pub type GuidCache = std::sync::OnceLock<Result<String, String>>;
+
 /// # Safety
 /// Arguments as in the standard: strings NUL-terminated or NULL, `functions` NULL or valid.
+#[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: Model>(
+    guid_cache: &GuidCache,
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
@@ -139,8 +145,8 @@ pub unsafe fn instantiate<M: Model>(
             ));
             return ptr::null_mut();
         }
-        let expected = match crate::description::guid::<M>() {
-            Ok(g) => g,
+        let expected = match guid_cache.get_or_init(crate::description::guid::<M>) {
+            Ok(g) => g.clone(),
             Err(e) => {
                 logger.error(&format!(
                     "fmi2Instantiate: the model's declarations are inconsistent: {e}"
@@ -295,50 +301,23 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> Status {
 
 // ---- values ------------------------------------------------------------------------------------
 
+/// fmi2GetReal, fmi2GetInteger and fmi2GetBoolean, `K` saying which.
+///
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn get_real<M: Model>(
+pub unsafe fn get_values<M: Model, K: Kind>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
-    v: *mut fmi2Real,
+    v: *mut K::C,
 ) -> Status {
-    with_instance::<M>(c, "fmi2GetReal", state::GET_VALUES, |inst| {
-        match (slice(vr, n), slice_mut(v, n)) {
-            (Some(vr), Some(v)) => inst.get_real(vr, v),
-            _ => null_array(inst, "fmi2GetReal"),
-        }
-    })
-}
-/// # Safety
-/// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn get_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    v: *mut fmi2Integer,
-) -> Status {
-    with_instance::<M>(c, "fmi2GetInteger", state::GET_VALUES, |inst| {
-        match (slice(vr, n), slice_mut(v, n)) {
-            (Some(vr), Some(v)) => inst.get_integer(vr, v),
-            _ => null_array(inst, "fmi2GetInteger"),
-        }
-    })
-}
-/// # Safety
-/// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn get_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    v: *mut fmi2Boolean,
-) -> Status {
-    with_instance::<M>(c, "fmi2GetBoolean", state::GET_VALUES, |inst| {
-        match (slice(vr, n), slice_mut(v, n)) {
-            (Some(vr), Some(v)) => inst.get_boolean(vr, v),
-            _ => null_array(inst, "fmi2GetBoolean"),
-        }
-    })
+    // SAFETY: `c` as the caller promises; the arrays are the host's, of length n.
+    unsafe {
+        with_instance::<M>(c, K::GET, state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
+            (Some(vr), Some(v)) => inst.get_values::<K>(vr, v),
+            _ => null_array(inst, K::GET),
+        })
+    }
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
@@ -355,50 +334,23 @@ pub unsafe fn get_string<M: Model>(
         }
     })
 }
+/// fmi2SetReal, fmi2SetInteger and fmi2SetBoolean, `K` saying which.
+///
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn set_real<M: Model>(
+pub unsafe fn set_values<M: Model, K: Kind>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
-    v: *const fmi2Real,
+    v: *const K::C,
 ) -> Status {
-    with_instance::<M>(c, "fmi2SetReal", state::SET_VALUES, |inst| {
-        match (slice(vr, n), slice(v, n)) {
-            (Some(vr), Some(v)) => inst.set_real(vr, v),
-            _ => null_array(inst, "fmi2SetReal"),
-        }
-    })
-}
-/// # Safety
-/// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn set_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    v: *const fmi2Integer,
-) -> Status {
-    with_instance::<M>(c, "fmi2SetInteger", state::SET_VALUES, |inst| {
-        match (slice(vr, n), slice(v, n)) {
-            (Some(vr), Some(v)) => inst.set_integer(vr, v),
-            _ => null_array(inst, "fmi2SetInteger"),
-        }
-    })
-}
-/// # Safety
-/// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn set_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    v: *const fmi2Boolean,
-) -> Status {
-    with_instance::<M>(c, "fmi2SetBoolean", state::SET_VALUES, |inst| {
-        match (slice(vr, n), slice(v, n)) {
-            (Some(vr), Some(v)) => inst.set_boolean(vr, v),
-            _ => null_array(inst, "fmi2SetBoolean"),
-        }
-    })
+    // SAFETY: `c` as the caller promises; the arrays are the host's, of length n.
+    unsafe {
+        with_instance::<M>(c, K::SET, state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
+            (Some(vr), Some(v)) => inst.set_values::<K>(vr, v),
+            _ => null_array(inst, K::SET),
+        })
+    }
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0; each string NUL-terminated.
@@ -649,364 +601,6 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, func: &str, why: &str) -> 
     })
 }
 
-/// Exports every function of `fmi2Functions.h` for one model type.
-#[macro_export]
-macro_rules! export_fmi2 {
-    ($model:ty) => {
-        mod fmi2_exports {
-            #![allow(non_snake_case, clippy::missing_safety_doc)]
-            use super::*;
-            use std::os::raw::{c_char, c_int};
-            use $crate::fmi2::abi as a;
-            use $crate::fmi2::types::*;
-            type M = $model;
-            const ME: &str = "this FMU implements co-simulation only";
-
-            #[no_mangle]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
-                a::TYPES_PLATFORM.as_ptr().cast()
-            }
-            #[no_mangle]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char {
-                a::VERSION.as_ptr().cast()
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                on: fmi2Boolean,
-                n: usize,
-                cats: *const fmi2String,
-            ) -> Status {
-                a::set_debug_logging::<M>(c, on, n, cats)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                name: fmi2String,
-                ty: fmi2Type,
-                guid: fmi2String,
-                res: fmi2String,
-                f: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                logging: fmi2Boolean,
-            ) -> fmi2Component {
-                a::instantiate::<M>(name, ty, guid, res, f, visible, logging)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                a::free_instance::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                tol_defined: fmi2Boolean,
-                tol: fmi2Real,
-                start: fmi2Real,
-                stop_defined: fmi2Boolean,
-                stop: fmi2Real,
-            ) -> Status {
-                a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Status {
-                a::enter_initialization_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Status {
-                a::exit_initialization_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Status {
-                a::terminate::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status {
-                a::reset::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Real,
-            ) -> Status {
-                a::get_real::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Integer,
-            ) -> Status {
-                a::get_integer::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Boolean,
-            ) -> Status {
-                a::get_boolean::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2String,
-            ) -> Status {
-                a::get_string::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Real,
-            ) -> Status {
-                a::set_real::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Integer,
-            ) -> Status {
-                a::set_integer::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Boolean,
-            ) -> Status {
-                a::set_boolean::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2String,
-            ) -> Status {
-                a::set_string::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status {
-                a::get_fmu_state::<M>(c, s)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> Status {
-                a::set_fmu_state::<M>(c, s)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status {
-                a::free_fmu_state::<M>(c, s)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                size: *mut usize,
-            ) -> Status {
-                a::serialized_fmu_state_size::<M>(c, s, size)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                bytes: *mut fmi2Byte,
-                size: usize,
-            ) -> Status {
-                a::serialize_fmu_state::<M>(c, s, bytes, size)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                bytes: *const fmi2Byte,
-                size: usize,
-                s: *mut fmi2FMUstate,
-            ) -> Status {
-                a::deserialize_fmu_state::<M>(c, bytes, size, s)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _z: *const fmi2ValueReference,
-                _nz: usize,
-                _dv: *const fmi2Real,
-                _dz: *mut fmi2Real,
-            ) -> Status {
-                a::unsupported::<M>(
-                    c,
-                    "fmi2GetDirectionalDerivative",
-                    "providesDirectionalDerivative is false",
-                )
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> Status {
-                a::unsupported::<M>(c, "fmi2EnterEventMode", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(
-                c: fmi2Component,
-                _e: *mut fmi2EventInfo,
-            ) -> Status {
-                a::unsupported::<M>(c, "fmi2NewDiscreteStates", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Status {
-                a::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-                c: fmi2Component,
-                _n: fmi2Boolean,
-                _e: *mut fmi2Boolean,
-                _t: *mut fmi2Boolean,
-            ) -> Status {
-                a::unsupported::<M>(c, "fmi2CompletedIntegratorStep", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> Status {
-                a::unsupported::<M>(c, "fmi2SetTime", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(
-                c: fmi2Component,
-                _x: *const fmi2Real,
-                _n: usize,
-            ) -> Status {
-                a::unsupported::<M>(c, "fmi2SetContinuousStates", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDerivatives(
-                c: fmi2Component,
-                _x: *mut fmi2Real,
-                _n: usize,
-            ) -> Status {
-                a::unsupported::<M>(c, "fmi2GetDerivatives", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(
-                c: fmi2Component,
-                _x: *mut fmi2Real,
-                _n: usize,
-            ) -> Status {
-                a::unsupported::<M>(c, "fmi2GetEventIndicators", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(
-                c: fmi2Component,
-                _x: *mut fmi2Real,
-                _n: usize,
-            ) -> Status {
-                a::unsupported::<M>(c, "fmi2GetContinuousStates", ME)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: fmi2Component,
-                _x: *mut fmi2Real,
-                _n: usize,
-            ) -> Status {
-                a::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", ME)
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _o: *const fmi2Integer,
-                _v: *const fmi2Real,
-            ) -> Status {
-                a::unsupported::<M>(
-                    c,
-                    "fmi2SetRealInputDerivatives",
-                    "canInterpolateInputs is false: inputs are held constant over a step",
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _o: *const fmi2Integer,
-                _v: *mut fmi2Real,
-            ) -> Status {
-                a::unsupported::<M>(
-                    c,
-                    "fmi2GetRealOutputDerivatives",
-                    "maxOutputDerivativeOrder is 0",
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                no_prior: fmi2Boolean,
-            ) -> Status {
-                a::do_step::<M>(c, t, h, no_prior)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> Status {
-                a::unsupported_in_state::<M>(c, "fmi2CancelStep")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut c_int,
-            ) -> Status {
-                a::get_status_kind::<M, c_int>(c, "fmi2GetStatus", k, v, |_, _| None)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Real,
-            ) -> Status {
-                a::get_status_kind::<M, fmi2Real>(c, "fmi2GetRealStatus", k, v, |i, k| {
-                    (k == FMI2_LAST_SUCCESSFUL_TIME).then(|| i.last_successful_time())
-                })
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Integer,
-            ) -> Status {
-                a::get_status_kind::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", k, v, |_, _| None)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Boolean,
-            ) -> Status {
-                a::get_status_kind::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", k, v, |i, k| {
-                    (k == FMI2_TERMINATED).then(|| i.terminate_requested() as fmi2Boolean)
-                })
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2String,
-            ) -> Status {
-                a::get_status_kind::<M, fmi2String>(c, "fmi2GetStringStatus", k, v, |_, _| None)
-            }
-        }
-    };
-}
-
 /// fmi2CancelStep: steps are synchronous, so there is never a step in progress to cancel; the
 /// state machine refuses the call with its reason.
 ///
@@ -1016,5 +610,3 @@ pub unsafe fn unsupported_in_state<M: Model>(c: fmi2Component, func: &str) -> St
     with_instance::<M>(c, func, state::CANCEL_STEP, |_| Status::Ok)
 }
 
-#[allow(dead_code)]
-fn _signature_check(_: c_int) {}

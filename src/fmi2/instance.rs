@@ -223,72 +223,14 @@ impl<M: Model> Instance<M> {
         Err(format!("{func}: '{}' is {what} and cannot be set", v.name))
     }
 
-    fn check_range(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
-        if !x.is_finite() {
-            return Err(format!(
-                "{func}: '{}' = {x} rejected: not a finite number",
-                v.name
-            ));
-        }
-        let below = v.min.is_some_and(|lo| x < lo);
-        let above = v.max.is_some_and(|hi| x > hi);
-        if below || above {
-            let unit = v.unit.map(|u| format!(" {}", u.name)).unwrap_or_default();
-            return Err(format!(
-                "{func}: '{}' = {x}{unit} rejected: outside its range [{}, {}]{unit}",
-                v.name,
-                v.min.map_or("-inf".into(), |x| x.to_string()),
-                v.max.map_or("+inf".into(), |x| x.to_string())
-            ));
-        }
-        Ok(())
-    }
-
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+    /// fmi2GetReal, fmi2GetInteger and fmi2GetBoolean: one path, `K` says which.
+    pub fn get_values<K: Kind>(&mut self, vrs: &[u32], out: &mut [K::C]) -> Status {
         if let Err(e) = self.refresh() {
-            return self.fail(format!("fmi2GetReal: {e}"));
+            return self.fail(format!("{}: {e}", K::GET));
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.lookup(BaseType::Real, *vr, "fmi2GetReal") {
-                Ok(Var {
-                    access: Access::Real { get, .. },
-                    ..
-                }) => *o = get(&self.model),
-                Ok(_) => unreachable!("the Real index holds only Real variables"),
-                Err(e) => return self.fail(e),
-            }
-        }
-        Status::Ok
-    }
-
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        if let Err(e) = self.refresh() {
-            return self.fail(format!("fmi2GetInteger: {e}"));
-        }
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.lookup(BaseType::Integer, *vr, "fmi2GetInteger") {
-                Ok(Var {
-                    access: Access::Integer { get, .. } | Access::Enumeration { get, .. },
-                    ..
-                }) => *o = get(&self.model),
-                Ok(_) => unreachable!("the Integer index holds only Integer variables"),
-                Err(e) => return self.fail(e),
-            }
-        }
-        Status::Ok
-    }
-
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        if let Err(e) = self.refresh() {
-            return self.fail(format!("fmi2GetBoolean: {e}"));
-        }
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.lookup(BaseType::Boolean, *vr, "fmi2GetBoolean") {
-                Ok(Var {
-                    access: Access::Boolean { get, .. },
-                    ..
-                }) => *o = get(&self.model) as i32,
-                Ok(_) => unreachable!("the Boolean index holds only Boolean variables"),
+            match self.lookup(K::BASE, *vr, K::GET) {
+                Ok(v) => *o = K::read(&v.access, &self.model),
                 Err(e) => return self.fail(e),
             }
         }
@@ -303,10 +245,9 @@ impl<M: Model> Instance<M> {
         let mut fresh = Vec::with_capacity(vrs.len());
         for vr in vrs {
             match self.lookup(BaseType::String, *vr, "fmi2GetString") {
-                Ok(Var {
-                    access: Access::String { get, .. },
-                    ..
-                }) => fresh.push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default()),
+                Ok(Var { access: Access::String { get, .. }, .. }) => {
+                    fresh.push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default())
+                }
                 Ok(_) => unreachable!("the String index holds only String variables"),
                 Err(e) => return self.fail(e),
             }
@@ -327,7 +268,7 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         values: &[T],
         check: impl Fn(&Var<M>, T) -> Result<(), String>,
-        apply: impl Fn(&Var<M>, &mut M, T),
+        apply: impl Fn(&Access<M>, &mut M, T),
     ) -> Status {
         for (vr, x) in vrs.iter().zip(values) {
             let checked = self
@@ -340,81 +281,23 @@ impl<M: Model> Instance<M> {
         }
         for (vr, x) in vrs.iter().zip(values) {
             let v = &M::variables()[self.index[ty as usize][*vr as usize]];
-            apply(v, &mut self.model, *x);
+            apply(&v.access, &mut self.model, *x);
         }
         self.dirty = true;
         Status::Ok
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        self.set_checked(
-            BaseType::Real,
-            "fmi2SetReal",
-            vrs,
-            values,
-            |v, x| Self::check_range(v, x, "fmi2SetReal"),
-            |v, m, x| {
-                if let Access::Real { set, .. } = v.access {
-                    set(m, x)
-                }
-            },
-        )
-    }
-
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        self.set_checked(
-            BaseType::Integer,
-            "fmi2SetInteger",
-            vrs,
-            values,
-            |v, x| match v.access {
-                Access::Enumeration { ty, .. } if ty.item_name(x).is_none() => Err(format!(
-                    "fmi2SetInteger: '{}' = {x} rejected: not an item of enumeration {} ({})",
-                    v.name,
-                    ty.name,
-                    ty.items
-                        .iter()
-                        .map(|i| format!("{} = {}", i.0, i.1))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )),
-                _ => Self::check_range(v, x as f64, "fmi2SetInteger"),
-            },
-            |v, m, x| match v.access {
-                Access::Integer { set, .. } | Access::Enumeration { set, .. } => set(m, x),
-                _ => {}
-            },
-        )
-    }
-
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        self.set_checked(
-            BaseType::Boolean,
-            "fmi2SetBoolean",
-            vrs,
-            values,
-            |_, _| Ok(()),
-            |v, m, x| {
-                if let Access::Boolean { set, .. } = v.access {
-                    set(m, x != 0)
-                }
-            },
-        )
+    /// fmi2SetReal, fmi2SetInteger and fmi2SetBoolean: one path, `K` says which.
+    pub fn set_values<K: Kind>(&mut self, vrs: &[u32], values: &[K::C]) -> Status {
+        self.set_checked(K::BASE, K::SET, vrs, values, K::check, K::write)
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Status {
-        self.set_checked(
-            BaseType::String,
-            "fmi2SetString",
-            vrs,
-            values,
-            |_, _| Ok(()),
-            |v, m, x| {
-                if let Access::String { set, .. } = v.access {
-                    set(m, x)
-                }
-            },
-        )
+        self.set_checked(BaseType::String, "fmi2SetString", vrs, values, |_, _| Ok(()), |a, m, x| {
+            if let Access::String { set, .. } = a {
+                set(m, x)
+            }
+        })
     }
 
     // ---- stepping -----------------------------------------------------------------------------
@@ -510,9 +393,9 @@ impl<M: Model> Instance<M> {
 
     /// A safety net under every model: a NaN or an infinity never reaches the host as an output.
     fn first_non_finite_output(&self) -> Option<(&'static str, f64)> {
-        M::variables().iter().find_map(|v| match v.access {
+        M::variables().iter().find_map(|v| match &v.access {
             Access::Real { get, .. } if v.causality == Causality::Output && !get(&self.model).is_finite() => {
-                Some((v.name, get(&self.model)))
+                Some((&*v.name, get(&self.model)))
             }
             _ => None,
         })
@@ -580,5 +463,116 @@ impl<M: Model> Drop for Instance<M> {
             drop(unsafe { Box::from_raw(p) });
         }
         self.magic = 0;
+    }
+}
+
+fn check_range<M>(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
+    if !x.is_finite() {
+        return Err(format!(
+            "{func}: '{}' = {x} rejected: not a finite number",
+            v.name
+        ));
+    }
+    let below = v.min.is_some_and(|lo| x < lo);
+    let above = v.max.is_some_and(|hi| x > hi);
+    if below || above {
+        let unit = v.unit.map(|u| format!(" {}", u.name)).unwrap_or_default();
+        return Err(format!(
+            "{func}: '{}' = {x}{unit} rejected: outside its range [{}, {}]{unit}",
+            v.name,
+            v.min.map_or("-inf".into(), |x| x.to_string()),
+            v.max.map_or("+inf".into(), |x| x.to_string())
+        ));
+    }
+    Ok(())
+}
+
+/// An FMI base type as the C API passes it (fmi2Integer and fmi2Boolean are both C ints, so the
+/// kind is a marker type, not the C type): how a variable is read into it, checked and written.
+pub trait Kind {
+    type C: Copy;
+    const BASE: BaseType;
+    const GET: &'static str;
+    const SET: &'static str;
+    fn read<M>(access: &Access<M>, model: &M) -> Self::C;
+    fn check<M>(v: &Var<M>, x: Self::C) -> Result<(), String>;
+    fn write<M>(access: &Access<M>, model: &mut M, x: Self::C);
+}
+
+pub struct Real;
+pub struct Integer;
+pub struct Boolean;
+
+const WRONG_INDEX: &str = "a value-reference index holds only variables of its base type";
+
+impl Kind for Real {
+    type C = f64;
+    const BASE: BaseType = BaseType::Real;
+    const GET: &'static str = "fmi2GetReal";
+    const SET: &'static str = "fmi2SetReal";
+    fn read<M>(access: &Access<M>, model: &M) -> f64 {
+        match access {
+            Access::Real { get, .. } => get(model),
+            _ => unreachable!("{WRONG_INDEX}"),
+        }
+    }
+    fn check<M>(v: &Var<M>, x: f64) -> Result<(), String> {
+        check_range(v, x, Self::SET)
+    }
+    fn write<M>(access: &Access<M>, model: &mut M, x: f64) {
+        if let Access::Real { set, .. } = access {
+            set(model, x)
+        }
+    }
+}
+
+impl Kind for Integer {
+    type C = i32;
+    const BASE: BaseType = BaseType::Integer;
+    const GET: &'static str = "fmi2GetInteger";
+    const SET: &'static str = "fmi2SetInteger";
+    fn read<M>(access: &Access<M>, model: &M) -> i32 {
+        match access {
+            Access::Integer { get, .. } | Access::Enumeration { get, .. } => get(model),
+            _ => unreachable!("{WRONG_INDEX}"),
+        }
+    }
+    fn check<M>(v: &Var<M>, x: i32) -> Result<(), String> {
+        match &v.access {
+            Access::Enumeration { ty, .. } if ty.item_name(x).is_none() => Err(format!(
+                "{}: '{}' = {x} rejected: not an item of enumeration {} ({})",
+                Self::SET,
+                v.name,
+                ty.name,
+                ty.items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect::<Vec<_>>().join(", ")
+            )),
+            _ => check_range(v, x as f64, Self::SET),
+        }
+    }
+    fn write<M>(access: &Access<M>, model: &mut M, x: i32) {
+        if let Access::Integer { set, .. } | Access::Enumeration { set, .. } = access {
+            set(model, x)
+        }
+    }
+}
+
+impl Kind for Boolean {
+    type C = i32;
+    const BASE: BaseType = BaseType::Boolean;
+    const GET: &'static str = "fmi2GetBoolean";
+    const SET: &'static str = "fmi2SetBoolean";
+    fn read<M>(access: &Access<M>, model: &M) -> i32 {
+        match access {
+            Access::Boolean { get, .. } => get(model) as i32,
+            _ => unreachable!("{WRONG_INDEX}"),
+        }
+    }
+    fn check<M>(_: &Var<M>, _: i32) -> Result<(), String> {
+        Ok(())
+    }
+    fn write<M>(access: &Access<M>, model: &mut M, x: i32) {
+        if let Access::Boolean { set, .. } = access {
+            set(model, x != 0)
+        }
     }
 }

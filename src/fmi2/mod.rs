@@ -2,6 +2,8 @@
 //! any type implementing `crate::model::Model` becomes an FMU through `export_fmi2!`.
 
 pub mod abi;
+#[macro_use]
+pub mod export;
 pub mod instance;
 pub mod logger;
 pub mod snapshot;

@@ -3,29 +3,31 @@
 //! calls, with a logger that records what the host would see.
 
 use super::abi;
+use super::instance::{Integer, Real};
+
+static GUID: abi::GuidCache = abi::GuidCache::new();
 use super::types::*;
 use crate::model::{Env, Model, ModelInfo, StepError};
-use crate::variables::{EnumType, Var};
-use crate::{enumeration, real};
+use crate::variables::Var;
+use crate::{enumeration, fmi_enum, real};
+use std::sync::LazyLock;
 use serde::{Deserialize, Serialize};
 use std::ffi::{c_void, CStr, CString};
 use std::os::raw::{c_char, c_int};
 use std::sync::Mutex;
 
-static MODE: EnumType = EnumType {
-    name: "Mode",
-    description: "What the next step does",
-    items: &[
-        (1, "normal", "integrate"),
-        (2, "panic", "panic inside the step"),
-        (3, "fail", "return an error"),
-    ],
-};
+fmi_enum! {
+    enum Mode: MODE = "Mode", "What the next step does" {
+        Normal = 1, "normal", "integrate";
+        Panic = 2, "panic", "panic inside the step";
+        Fail = 3, "fail", "return an error";
+    }
+}
 
 #[derive(Clone, Serialize, Deserialize)]
 struct Probe {
     gain: f64,
-    mode: i32,
+    mode: Mode,
     u: f64,
     y: f64,
 }
@@ -34,7 +36,7 @@ impl Default for Probe {
     fn default() -> Self {
         Probe {
             gain: 2.0,
-            mode: 1,
+            mode: Mode::Normal,
             u: 0.0,
             y: 0.0,
         }
@@ -56,18 +58,20 @@ impl Model for Probe {
         resources: &[],
     };
     fn variables() -> &'static [Var<Self>] {
-        static V: &[Var<Probe>] = &[
+        static V: LazyLock<Vec<Var<Probe>>> = LazyLock::new(|| {
+            vec![
             real!(Probe, "gain", gain)
                 .tunable()
                 .range(0.0, 10.0)
                 .describe("dy/dt = gain * u"),
-            enumeration!(Probe, "mode", &MODE, mode)
+            enumeration!(Probe, "mode", mode)
                 .tunable()
                 .describe("behaviour of the next step"),
             real!(Probe, "u", u).input().describe("input"),
             real!(Probe, "y", y).output().describe("integral of gain * u"),
-        ];
-        V
+            ]
+        });
+        &V
     }
     fn initialize(&mut self, _: &dyn Env) -> Result<(), String> {
         self.y = 0.0;
@@ -77,9 +81,9 @@ impl Model for Probe {
     fn step(&mut self, _t: f64, h: f64, _: &dyn Env) -> Result<(), StepError> {
         self.y += self.gain * self.u * h;
         match self.mode {
-            2 => panic!("probe asked to panic with 100% certainty"),
-            3 => Err(StepError::Error("probe asked to fail".into())),
-            _ => Ok(()),
+            Mode::Panic => panic!("probe asked to panic with 100% certainty"),
+            Mode::Fail => Err(StepError::Error("probe asked to fail".into())),
+            Mode::Normal => Ok(()),
         }
     }
 }
@@ -134,6 +138,7 @@ impl Host {
         let guid = CString::new(crate::description::guid::<Probe>().unwrap()).unwrap();
         let c = unsafe {
             abi::instantiate::<Probe>(
+                &GUID,
                 name.as_ptr(),
                 FMI2_CO_SIMULATION,
                 guid.as_ptr(),
@@ -157,15 +162,15 @@ impl Host {
         }
     }
     fn set_real(&self, vr: u32, v: f64) -> Status {
-        unsafe { abi::set_real::<Probe>(self.c, &vr, 1, &v) }
+        unsafe { abi::set_values::<Probe, Real>(self.c, &vr, 1, &v) }
     }
     fn set_int(&self, vr: u32, v: i32) -> Status {
-        unsafe { abi::set_integer::<Probe>(self.c, &vr, 1, &v) }
+        unsafe { abi::set_values::<Probe, Integer>(self.c, &vr, 1, &v) }
     }
     fn y(&self) -> f64 {
         let mut y = 0.0;
         assert_eq!(
-            unsafe { abi::get_real::<Probe>(self.c, &2, 1, &mut y) },
+            unsafe { abi::get_values::<Probe, Real>(self.c, &2, 1, &mut y) },
             Status::Ok
         );
         y
@@ -204,7 +209,7 @@ fn a_panic_becomes_fatal_and_never_unwinds_into_the_host() {
     assert_eq!(h.step(0.0, 0.1), Status::Error);
     let mut y = 0.0;
     assert_eq!(
-        unsafe { abi::get_real::<Probe>(h.c, &2, 1, &mut y) },
+        unsafe { abi::get_values::<Probe, Real>(h.c, &2, 1, &mut y) },
         Status::Error
     );
 }

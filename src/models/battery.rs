@@ -8,6 +8,7 @@ use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::{boolean, integer, real, string};
 use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
 
 /// The default cell: Panasonic NCR18650B (Li-ion NCA, 18650, 3.2 Ah rated / 3.35 Ah typical,
 /// 3.6 V nominal, 4.2 V charge, 2.5 V cut-off). Points of its 0.2 C discharge curve at 25 degC,
@@ -107,6 +108,21 @@ impl Default for BatteryFmu {
 }
 
 impl BatteryFmu {
+    /// The current that delivers the terminal power `p` (W, negative charging) with the
+    /// open-circuit voltage and resistance of now: P = (E - R i) i, on the root that tends to
+    /// p / E for small p. A power above E^2 / 4R cannot be delivered at all.
+    pub fn current_for_power(&self, p: f64) -> Result<f64, String> {
+        let (e, r) = (self.ocv, self.pack_resistance);
+        let disc = e * e - 4.0 * r * p;
+        if disc < 0.0 {
+            return Err(format!(
+                "the battery cannot deliver {p:.0} W (at most E^2 / 4R = {:.0} W now)",
+                e * e / (4.0 * r)
+            ));
+        }
+        Ok(2.0 * p / (e + disc.sqrt()))
+    }
+
     fn cells(&self) -> f64 {
         self.n_series as f64 * self.n_parallel as f64
     }
@@ -146,6 +162,82 @@ impl BatteryFmu {
     }
 }
 
+static VARS: LazyLock<Vec<Var<BatteryFmu>>> = LazyLock::new(|| {
+    type B = BatteryFmu;
+    vec![
+        // parameters of one cell
+        real!(B, "cell.E0", cell.e0).parameter().unit(&VOLT).min(0.0)
+            .describe("Battery constant voltage E0 of one cell"),
+        real!(B, "cell.K", cell.k).parameter().unit(&VOLT).min(0.0)
+            .describe("Polarization voltage K of one cell"),
+        real!(B, "cell.Q", cell.q).parameter().display(&COULOMB, "Ah").min(0.0)
+            .describe("Maximum capacity Q of one cell"),
+        real!(B, "cell.A", cell.a).parameter().unit(&VOLT).min(0.0)
+            .describe("Exponential zone amplitude A of one cell"),
+        real!(B, "cell.B", cell.b).parameter().display(&PER_COULOMB, "1/Ah").min(0.0)
+            .describe("Exponential zone time constant inverse B of one cell"),
+        real!(B, "cell.R", cell.r).parameter().display(&OHM, "mOhm").min(0.0)
+            .describe("Internal resistance R of one cell (constant, as the thesis assumes)"),
+        // pack
+        integer!(B, "pack.nSeries", n_series).parameter().range(1.0, 10000.0)
+            .describe("Number of cells in series"),
+        integer!(B, "pack.nParallel", n_parallel).parameter().range(1.0, 10000.0)
+            .describe("Number of cells in parallel"),
+        real!(B, "cell.Ecutoff", e_cutoff).parameter().unit(&VOLT).min(0.0)
+            .describe("Open-circuit voltage of one cell at which it counts as empty and the model stops; 0 V is the model's own limit"),
+        real!(B, "SOC0", soc0).parameter().display(&ONE, "%").range(0.0, 1.0)
+            .describe("Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0"),
+        // thermal node
+        boolean!(B, "thermal.enabled", thermal_on).parameter()
+            .describe("Use the thermal node; when false the temperature follows the ambient temperature"),
+        real!(B, "thermal.Rth", thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(0.0)
+            .describe("Thermal resistance from the pack to the ambient"),
+        real!(B, "thermal.tau", thermal.tau).parameter().unit(&SECOND).min(0.0)
+            .describe("Thermal time constant of the pack"),
+        real!(B, "thermal.T0", t0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
+            .describe("Initial pack temperature"),
+        string!(B, "cellName", cell_name).parameter()
+            .describe("Name of the cell the parameters describe (a label only)"),
+        // inputs
+        real!(B, "current", current).input().unit(&AMPERE)
+            .describe("Pack current, positive when discharging"),
+        real!(B, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
+            .describe("Ambient temperature"),
+        // outputs
+        real!(B, "voltage", voltage).output().unit(&VOLT).depends_on(&["current"])
+            .describe("Terminal voltage of the pack, V = E - R i (equation 3.3.2)"),
+        real!(B, "openCircuitVoltage", ocv).output().unit(&VOLT)
+            .describe("Open-circuit voltage E of the pack (equation 3.3.4)"),
+        real!(B, "SOC", soc).output().display(&ONE, "%")
+            .describe("State of charge (equation 3.3.5)"),
+        real!(B, "chargeDrawn", charge_drawn).output().display(&COULOMB, "Ah")
+            .describe("Charge drawn from the pack since the start, the integral of the current"),
+        real!(B, "power", power).output().display(&WATT, "kW").depends_on(&["current"])
+            .describe("Electric power at the terminals, positive when drawn from the battery"),
+        real!(B, "lossPower", loss_power).output().display(&WATT, "kW").depends_on(&["current"])
+            .describe("Power dissipated in the internal resistance, R i^2"),
+        real!(B, "energyChemical", energy_chemical).output().display(&JOULE, "kWh")
+            .describe("Integral of E i: energy taken from the open-circuit source since the start"),
+        real!(B, "energyTerminal", energy_terminal).output().display(&JOULE, "kWh")
+            .describe("Integral of V i: electric energy delivered at the terminals since the start"),
+        real!(B, "energyLoss", energy_loss).output().display(&JOULE, "kWh")
+            .describe("Integral of R i^2: energy dissipated since the start"),
+        real!(B, "temperature", temperature).output().display(&KELVIN, "degC").depends_on(&["ambientTemperature"])
+            .describe("Pack temperature (thermal node, equation 2.3.9 heated by R i^2)"),
+        boolean!(B, "empty", empty).output()
+            .describe("True when the open-circuit voltage of a cell has reached cell.Ecutoff: the end of discharge"),
+        boolean!(B, "full", full).output()
+            .describe("True at SOC = 1: the model's end on charge"),
+        // calculated parameters
+        real!(B, "pack.capacity", pack_capacity).calculated_parameter().display(&COULOMB, "Ah")
+            .describe("Capacity of the pack, nParallel * Q"),
+        real!(B, "pack.resistance", pack_resistance).calculated_parameter().display(&OHM, "mOhm")
+            .describe("Internal resistance of the pack, nSeries / nParallel * R"),
+        real!(B, "pack.voltageFull", pack_voltage_full).calculated_parameter().unit(&VOLT)
+            .describe("Open-circuit voltage of the full pack, nSeries * (E0 - K + A)"),
+    ]
+});
+
 impl Model for BatteryFmu {
     const INFO: ModelInfo = ModelInfo {
         name: "Battery",
@@ -162,80 +254,7 @@ impl Model for BatteryFmu {
     };
 
     fn variables() -> &'static [Var<Self>] {
-        type B = BatteryFmu;
-        static VARS: &[Var<BatteryFmu>] = &[
-            // parameters of one cell
-            real!(B, "cell.E0", cell.e0).parameter().unit(&VOLT).min(0.0)
-                .describe("Battery constant voltage E0 of one cell"),
-            real!(B, "cell.K", cell.k).parameter().unit(&VOLT).min(0.0)
-                .describe("Polarization voltage K of one cell"),
-            real!(B, "cell.Q", cell.q).parameter().display(&COULOMB, "Ah").min(0.0)
-                .describe("Maximum capacity Q of one cell"),
-            real!(B, "cell.A", cell.a).parameter().unit(&VOLT).min(0.0)
-                .describe("Exponential zone amplitude A of one cell"),
-            real!(B, "cell.B", cell.b).parameter().display(&PER_COULOMB, "1/Ah").min(0.0)
-                .describe("Exponential zone time constant inverse B of one cell"),
-            real!(B, "cell.R", cell.r).parameter().display(&OHM, "mOhm").min(0.0)
-                .describe("Internal resistance R of one cell (constant, as the thesis assumes)"),
-            // pack
-            integer!(B, "pack.nSeries", n_series).parameter().range(1.0, 10000.0)
-                .describe("Number of cells in series"),
-            integer!(B, "pack.nParallel", n_parallel).parameter().range(1.0, 10000.0)
-                .describe("Number of cells in parallel"),
-            real!(B, "cell.Ecutoff", e_cutoff).parameter().unit(&VOLT).min(0.0)
-                .describe("Open-circuit voltage of one cell at which it counts as empty and the model stops; 0 V is the model's own limit"),
-            real!(B, "SOC0", soc0).parameter().display(&ONE, "%").range(0.0, 1.0)
-                .describe("Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0"),
-            // thermal node
-            boolean!(B, "thermal.enabled", thermal_on).parameter()
-                .describe("Use the thermal node; when false the temperature follows the ambient temperature"),
-            real!(B, "thermal.Rth", thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(0.0)
-                .describe("Thermal resistance from the pack to the ambient"),
-            real!(B, "thermal.tau", thermal.tau).parameter().unit(&SECOND).min(0.0)
-                .describe("Thermal time constant of the pack"),
-            real!(B, "thermal.T0", t0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
-                .describe("Initial pack temperature"),
-            string!(B, "cellName", cell_name).parameter()
-                .describe("Name of the cell the parameters describe (a label only)"),
-            // inputs
-            real!(B, "current", current).input().unit(&AMPERE)
-                .describe("Pack current, positive when discharging"),
-            real!(B, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
-                .describe("Ambient temperature"),
-            // outputs
-            real!(B, "voltage", voltage).output().unit(&VOLT).depends_on(&["current"])
-                .describe("Terminal voltage of the pack, V = E - R i (equation 3.3.2)"),
-            real!(B, "openCircuitVoltage", ocv).output().unit(&VOLT)
-                .describe("Open-circuit voltage E of the pack (equation 3.3.4)"),
-            real!(B, "SOC", soc).output().display(&ONE, "%")
-                .describe("State of charge (equation 3.3.5)"),
-            real!(B, "chargeDrawn", charge_drawn).output().display(&COULOMB, "Ah")
-                .describe("Charge drawn from the pack since the start, the integral of the current"),
-            real!(B, "power", power).output().display(&WATT, "kW").depends_on(&["current"])
-                .describe("Electric power at the terminals, positive when drawn from the battery"),
-            real!(B, "lossPower", loss_power).output().display(&WATT, "kW").depends_on(&["current"])
-                .describe("Power dissipated in the internal resistance, R i^2"),
-            real!(B, "energyChemical", energy_chemical).output().display(&JOULE, "kWh")
-                .describe("Integral of E i: energy taken from the open-circuit source since the start"),
-            real!(B, "energyTerminal", energy_terminal).output().display(&JOULE, "kWh")
-                .describe("Integral of V i: electric energy delivered at the terminals since the start"),
-            real!(B, "energyLoss", energy_loss).output().display(&JOULE, "kWh")
-                .describe("Integral of R i^2: energy dissipated since the start"),
-            real!(B, "temperature", temperature).output().display(&KELVIN, "degC").depends_on(&["ambientTemperature"])
-                .describe("Pack temperature (thermal node, equation 2.3.9 heated by R i^2)"),
-            boolean!(B, "empty", empty).output()
-                .describe("True when the open-circuit voltage of a cell has reached cell.Ecutoff: the end of discharge"),
-            boolean!(B, "full", full).output()
-                .describe("True at SOC = 1: the model's end on charge"),
-            // calculated parameters
-            real!(B, "pack.capacity", pack_capacity).calculated_parameter().display(&COULOMB, "Ah")
-                .describe("Capacity of the pack, nParallel * Q"),
-            real!(B, "pack.resistance", pack_resistance).calculated_parameter().display(&OHM, "mOhm")
-                .describe("Internal resistance of the pack, nSeries / nParallel * R"),
-            real!(B, "pack.voltageFull", pack_voltage_full).calculated_parameter().unit(&VOLT)
-                .describe("Open-circuit voltage of the full pack, nSeries * (E0 - K + A)"),
-        ];
-        VARS
+        &VARS
     }
 
     fn initialize(&mut self, _env: &dyn Env) -> Result<(), String> {

@@ -4,34 +4,31 @@
 use crate::physics::combustion::{closed_throttle_torque, pme, EngineMaps, FuelModel};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
-use crate::variables::{EnumType, Text, Var};
-use crate::{boolean, enumeration, integer, real, string};
+use crate::variables::{Text, Var};
+use crate::{boolean, enumeration, fmi_enum, integer, real, string};
 use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-pub static FUEL_MODEL: EnumType = EnumType {
-    name: "FuelModel",
-    description: "Where the fuel consumption comes from",
-    items: &[
-        (1, "map", "BSFC map over speed and pme, bilinear, clamped at its edges (thesis 3.4)"),
-        (2, "willans", "Willans line: T = e T_fuel - (T0 + T2 w^2)"),
-    ],
-};
+fmi_enum! {
+    pub enum FuelChoice: FUEL_MODEL = "FuelModel", "Where the fuel consumption comes from" {
+        Map = 1, "map", "BSFC map over speed and pme, bilinear, clamped at its edges (thesis 3.4)";
+        Willans = 2, "willans", "Willans line: T = e T_fuel - (T0 + T2 w^2)";
+    }
+}
 
-pub static OVERRUN_MODEL: EnumType = EnumType {
-    name: "OverrunModel",
-    description: "The resistant torque when the engine is driven with the throttle closed or switched off",
-    items: &[
-        (1, "fraction", "overrun.fraction of the wide-open-throttle torque (the thesis studies 0, 10 % and 22 %)"),
-        (2, "closedThrottle", "ADVISOR's closed-throttle motoring correlation for this displacement"),
-    ],
-};
+fmi_enum! {
+    pub enum OverrunModel: OVERRUN_MODEL = "OverrunModel", "The resistant torque when the engine is driven with the throttle closed or switched off" {
+        Fraction = 1, "fraction", "overrun.fraction of the wide-open-throttle torque (the thesis studies 0, 10 % and 22 %)";
+        ClosedThrottle = 2, "closedThrottle", "ADVISOR's closed-throttle motoring correlation for this displacement";
+    }
+}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct EngineFmu {
     // parameters
-    pub fuel_model: i32,
+    pub fuel_model: FuelChoice,
     pub willans: Willans,
     pub displacement: f64,
     pub strokes: i32,
@@ -42,7 +39,7 @@ pub struct EngineFmu {
     pub idle_fuel_rate: f64,
     pub idle_speed: f64,
     pub stall_speed: f64,
-    pub overrun_model: i32,
+    pub overrun_model: OverrunModel,
     pub overrun_fraction: f64,
     pub restart_fuel: f64,
     pub bsfc_file: Text,
@@ -93,7 +90,7 @@ pub struct Point {
 impl Default for EngineFmu {
     fn default() -> Self {
         EngineFmu {
-            fuel_model: 1,
+            fuel_model: FuelChoice::Map,
             willans: Willans { e: 0.330, t0: 8.05, t2: 2.25e-5 },
             displacement: 1.0e-3,
             strokes: 4,
@@ -105,7 +102,7 @@ impl Default for EngineFmu {
             idle_fuel_rate: 4.89e-5,
             idle_speed: 800.0 * std::f64::consts::PI / 30.0,
             stall_speed: 50.0,
-            overrun_model: 1,
+            overrun_model: OverrunModel::Fraction,
             overrun_fraction: 0.10,
             restart_fuel: 0.0,
             bsfc_file: "".into(),
@@ -132,8 +129,8 @@ impl Default for EngineFmu {
 impl EngineFmu {
     fn fuel_model(&self) -> FuelModel {
         match self.fuel_model {
-            2 => FuelModel::Willans { e: self.willans.e, t0: self.willans.t0, t2: self.willans.t2 },
-            _ => FuelModel::Map,
+            FuelChoice::Willans => FuelModel::Willans { e: self.willans.e, t0: self.willans.t0, t2: self.willans.t2 },
+            FuelChoice::Map => FuelModel::Map,
         }
     }
 
@@ -142,8 +139,8 @@ impl EngineFmu {
             return 0.0;
         }
         match self.overrun_model {
-            2 => closed_throttle_torque(self.omega, self.displacement, self.w_max),
-            _ => -self.overrun_fraction * maps.wot.eval(self.omega),
+            OverrunModel::ClosedThrottle => closed_throttle_torque(self.omega, self.displacement, self.w_max),
+            OverrunModel::Fraction => -self.overrun_fraction * maps.wot.eval(self.omega),
         }
     }
 
@@ -198,6 +195,87 @@ impl EngineFmu {
     }
 }
 
+static VARS: LazyLock<Vec<Var<EngineFmu>>> = LazyLock::new(|| {
+    type E = EngineFmu;
+    const INPUTS: &[&str] = &["throttle", "speed", "engineOn"];
+    vec![
+        enumeration!(E, "fuelModel", fuel_model).parameter()
+            .describe("BSFC map (thesis 3.4) or Willans line"),
+        real!(E, "willans.e", willans.e).parameter().display(&ONE, "%").range(0.01, 1.0)
+            .describe("Willans line: indicated efficiency e"),
+        real!(E, "willans.T0", willans.t0).parameter().unit(&NEWTON_METRE).min(0.0)
+            .describe("Willans line: friction torque at standstill"),
+        real!(E, "willans.T2", willans.t2).parameter().unit(&N_M_S2).min(0.0)
+            .describe("Willans line: friction torque rising with speed squared"),
+        real!(E, "displacement", displacement).parameter().display(&CUBIC_METRE, "l").range(1e-5, 0.1)
+            .describe("Total displacement V of equation 3.4.1"),
+        integer!(E, "strokes", strokes).parameter().range(2.0, 4.0)
+            .describe("2 or 4 strokes (i = 1 or 2 in equation 3.4.1)"),
+        real!(E, "fuel.lowerHeatingValue", lhv).parameter().display(&J_PER_KG, "MJ/kg").min(1e6)
+            .describe("Lower heating value H_L of the fuel (equation 3.4.4)"),
+        real!(E, "fuel.density", density).parameter().unit(&KG_PER_CUBIC_METRE).range(100.0, 2000.0)
+            .describe("Fuel density, for the fuel volume"),
+        real!(E, "inertia", inertia).parameter().unit(&KG_M2).min(0.0)
+            .describe("Rotating inertia of the engine, for the driveline that owns the speed"),
+        boolean!(E, "idle.fuelOn", idle_fuel_on).parameter()
+            .describe("Count idle fuel (engine on, no positive power): the thesis' switch"),
+        real!(E, "idle.fuelRate", idle_fuel_rate).parameter().display(&KG_PER_SECOND, "g/s").min(0.0)
+            .describe("Fuel flow with the engine on and no positive brake power"),
+        real!(E, "idle.speed", idle_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
+            .describe("Idle speed: with the throttle closed the engine idles at or below it and brakes above it"),
+        real!(E, "stallSpeed", stall_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
+            .describe("Below this speed a running engine stalls: no torque, no fuel, the stalled flag"),
+        enumeration!(E, "overrun.model", overrun_model).parameter()
+            .describe("Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve"),
+        real!(E, "overrun.fraction", overrun_fraction).parameter().display(&ONE, "%").range(0.0, 1.0)
+            .describe("Over-running resistant torque as a fraction of the wide-open-throttle torque"),
+        real!(E, "fuel.perRestart", restart_fuel).parameter().display(&KILOGRAM, "g").min(0.0)
+            .describe("Fuel used by each restart (start&stop); the thesis leaves it out for lack of data"),
+        string!(E, "map.bsfcFile", bsfc_file).parameter()
+            .describe("CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv"),
+        string!(E, "map.torqueFile", wot_file).parameter()
+            .describe("CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv"),
+        real!(E, "throttle", throttle).input().display(&ONE, "%").range(0.0, 1.0)
+            .describe("Throttle: 0 closed, 1 wide open"),
+        real!(E, "speed", omega).input().display(&RAD_PER_SECOND, "rpm").range(0.0, 1200.0)
+            .describe("Engine speed, from the driveline that owns the inertia"),
+        boolean!(E, "engineOn", on).input()
+            .describe("Engine running (false: switched off by start&stop, it only resists when turned)"),
+        real!(E, "torque", out.torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
+            .describe("Brake torque; negative in over-running"),
+        real!(E, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
+            .describe("Wide-open-throttle torque at this speed (0 when off or stalled)"),
+        real!(E, "pme", out.pme).output().display(&PASCAL, "bar").depends_on(INPUTS)
+            .describe("Brake mean effective pressure, equation 3.4.1"),
+        real!(E, "power", out.power).output().display(&WATT, "kW").depends_on(INPUTS)
+            .describe("Brake power, torque * speed"),
+        real!(E, "fuelMassFlow", out.fuel_flow).output().display(&KG_PER_SECOND, "g/s").depends_on(INPUTS)
+            .describe("Fuel mass flow, equation 3.4.2 (idle rate with no positive power)"),
+        real!(E, "BSFC", out.bsfc).output().display(&KG_PER_JOULE, "g/kWh").depends_on(INPUTS)
+            .describe("Brake-specific fuel consumption in use (0 with no positive power)"),
+        real!(E, "efficiency", out.efficiency).output().display(&ONE, "%").depends_on(INPUTS)
+            .describe("Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)"),
+        real!(E, "fuelPower", out.fuel_power).output().display(&WATT, "kW").depends_on(INPUTS)
+            .describe("Chemical power of the fuel flow, mass flow * H_L"),
+        real!(E, "fuelMass", fuel_mass).output().display(&KILOGRAM, "g")
+            .describe("Cumulative fuel mass, equation 3.4.3"),
+        real!(E, "fuelVolume", fuel_volume).output().display(&CUBIC_METRE, "l")
+            .describe("Cumulative fuel volume"),
+        real!(E, "fuelEnergy", fuel_energy).output().display(&JOULE, "kWh")
+            .describe("Cumulative chemical energy of the fuel"),
+        real!(E, "positiveEnergy", positive_energy).output().display(&JOULE, "kWh")
+            .describe("Cumulative positive brake energy"),
+        real!(E, "overrunEnergy", overrun_energy).output().display(&JOULE, "kWh")
+            .describe("Cumulative energy absorbed in over-running (thesis 3.6.7)"),
+        boolean!(E, "stalled", out.stalled).output().depends_on(INPUTS)
+            .describe("True when the engine is on below stallSpeed"),
+        integer!(E, "restarts", restarts).output()
+            .describe("Number of restarts (engineOn from false to true)"),
+        real!(E, "bestEfficiency", best_efficiency).calculated_parameter().display(&ONE, "%")
+            .describe("Best efficiency of the fuel model, 1 / (H_L min BSFC) for the map"),
+    ]
+});
+
 impl Model for EngineFmu {
     const INFO: ModelInfo = ModelInfo {
         name: "Engine",
@@ -218,85 +296,7 @@ impl Model for EngineFmu {
     };
 
     fn variables() -> &'static [Var<Self>] {
-        type E = EngineFmu;
-        const INPUTS: &[&str] = &["throttle", "speed", "engineOn"];
-        static VARS: &[Var<EngineFmu>] = &[
-            enumeration!(E, "fuelModel", &FUEL_MODEL, fuel_model).parameter()
-                .describe("BSFC map (thesis 3.4) or Willans line"),
-            real!(E, "willans.e", willans.e).parameter().display(&ONE, "%").range(0.01, 1.0)
-                .describe("Willans line: indicated efficiency e"),
-            real!(E, "willans.T0", willans.t0).parameter().unit(&NEWTON_METRE).min(0.0)
-                .describe("Willans line: friction torque at standstill"),
-            real!(E, "willans.T2", willans.t2).parameter().unit(&N_M_S2).min(0.0)
-                .describe("Willans line: friction torque rising with speed squared"),
-            real!(E, "displacement", displacement).parameter().display(&CUBIC_METRE, "l").range(1e-5, 0.1)
-                .describe("Total displacement V of equation 3.4.1"),
-            integer!(E, "strokes", strokes).parameter().range(2.0, 4.0)
-                .describe("2 or 4 strokes (i = 1 or 2 in equation 3.4.1)"),
-            real!(E, "fuel.lowerHeatingValue", lhv).parameter().display(&J_PER_KG, "MJ/kg").min(1e6)
-                .describe("Lower heating value H_L of the fuel (equation 3.4.4)"),
-            real!(E, "fuel.density", density).parameter().unit(&KG_PER_CUBIC_METRE).range(100.0, 2000.0)
-                .describe("Fuel density, for the fuel volume"),
-            real!(E, "inertia", inertia).parameter().unit(&KG_M2).min(0.0)
-                .describe("Rotating inertia of the engine, for the driveline that owns the speed"),
-            boolean!(E, "idle.fuelOn", idle_fuel_on).parameter()
-                .describe("Count idle fuel (engine on, no positive power): the thesis' switch"),
-            real!(E, "idle.fuelRate", idle_fuel_rate).parameter().display(&KG_PER_SECOND, "g/s").min(0.0)
-                .describe("Fuel flow with the engine on and no positive brake power"),
-            real!(E, "idle.speed", idle_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
-                .describe("Idle speed: with the throttle closed the engine idles at or below it and brakes above it"),
-            real!(E, "stallSpeed", stall_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
-                .describe("Below this speed a running engine stalls: no torque, no fuel, the stalled flag"),
-            enumeration!(E, "overrun.model", &OVERRUN_MODEL, overrun_model).parameter()
-                .describe("Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve"),
-            real!(E, "overrun.fraction", overrun_fraction).parameter().display(&ONE, "%").range(0.0, 1.0)
-                .describe("Over-running resistant torque as a fraction of the wide-open-throttle torque"),
-            real!(E, "fuel.perRestart", restart_fuel).parameter().display(&KILOGRAM, "g").min(0.0)
-                .describe("Fuel used by each restart (start&stop); the thesis leaves it out for lack of data"),
-            string!(E, "map.bsfcFile", bsfc_file).parameter()
-                .describe("CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv"),
-            string!(E, "map.torqueFile", wot_file).parameter()
-                .describe("CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv"),
-            real!(E, "throttle", throttle).input().display(&ONE, "%").range(0.0, 1.0)
-                .describe("Throttle: 0 closed, 1 wide open"),
-            real!(E, "speed", omega).input().display(&RAD_PER_SECOND, "rpm").range(0.0, 1200.0)
-                .describe("Engine speed, from the driveline that owns the inertia"),
-            boolean!(E, "engineOn", on).input()
-                .describe("Engine running (false: switched off by start&stop, it only resists when turned)"),
-            real!(E, "torque", out.torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
-                .describe("Brake torque; negative in over-running"),
-            real!(E, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
-                .describe("Wide-open-throttle torque at this speed (0 when off or stalled)"),
-            real!(E, "pme", out.pme).output().display(&PASCAL, "bar").depends_on(INPUTS)
-                .describe("Brake mean effective pressure, equation 3.4.1"),
-            real!(E, "power", out.power).output().display(&WATT, "kW").depends_on(INPUTS)
-                .describe("Brake power, torque * speed"),
-            real!(E, "fuelMassFlow", out.fuel_flow).output().display(&KG_PER_SECOND, "g/s").depends_on(INPUTS)
-                .describe("Fuel mass flow, equation 3.4.2 (idle rate with no positive power)"),
-            real!(E, "BSFC", out.bsfc).output().display(&KG_PER_JOULE, "g/kWh").depends_on(INPUTS)
-                .describe("Brake-specific fuel consumption in use (0 with no positive power)"),
-            real!(E, "efficiency", out.efficiency).output().display(&ONE, "%").depends_on(INPUTS)
-                .describe("Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)"),
-            real!(E, "fuelPower", out.fuel_power).output().display(&WATT, "kW").depends_on(INPUTS)
-                .describe("Chemical power of the fuel flow, mass flow * H_L"),
-            real!(E, "fuelMass", fuel_mass).output().display(&KILOGRAM, "g")
-                .describe("Cumulative fuel mass, equation 3.4.3"),
-            real!(E, "fuelVolume", fuel_volume).output().display(&CUBIC_METRE, "l")
-                .describe("Cumulative fuel volume"),
-            real!(E, "fuelEnergy", fuel_energy).output().display(&JOULE, "kWh")
-                .describe("Cumulative chemical energy of the fuel"),
-            real!(E, "positiveEnergy", positive_energy).output().display(&JOULE, "kWh")
-                .describe("Cumulative positive brake energy"),
-            real!(E, "overrunEnergy", overrun_energy).output().display(&JOULE, "kWh")
-                .describe("Cumulative energy absorbed in over-running (thesis 3.6.7)"),
-            boolean!(E, "stalled", out.stalled).output().depends_on(INPUTS)
-                .describe("True when the engine is on below stallSpeed"),
-            integer!(E, "restarts", restarts).output()
-                .describe("Number of restarts (engineOn from false to true)"),
-            real!(E, "bestEfficiency", best_efficiency).calculated_parameter().display(&ONE, "%")
-                .describe("Best efficiency of the fuel model, 1 / (H_L min BSFC) for the map"),
-        ];
-        VARS
+        &VARS
     }
 
     fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
@@ -455,7 +455,7 @@ mod tests {
             e.on = false;
             assert!((at(&mut e, 0.5, w).torque + f * wot).abs() < 1e-12);
         }
-        let mut ct = engine(|e| e.overrun_model = 2);
+        let mut ct = engine(|e| e.overrun_model = OverrunModel::ClosedThrottle);
         let t = at(&mut ct, 0.0, 3477.0 * std::f64::consts::PI / 30.0).torque;
         assert!((t + 41.0).abs() < 1.0, "{t}");
     }
@@ -502,7 +502,7 @@ mod tests {
 
     #[test]
     fn the_willans_option_uses_its_line() {
-        let mut e = engine(|e| e.fuel_model = 2);
+        let mut e = engine(|e| e.fuel_model = FuelChoice::Willans);
         let p = at(&mut e, 0.5, 300.0);
         let flow = 300.0 * (p.torque + 8.05 + 2.25e-5 * 300.0 * 300.0) / (0.330 * 42.6e6);
         assert!((p.fuel_flow - flow).abs() < 1e-15 && e.best_efficiency == 0.330);

@@ -5,43 +5,42 @@ use crate::physics::motor_map::MotorMap;
 use crate::physics::pm_motor::{self, derating, Armature, Energies, Held, MotorData, PiGains, TMK0175_050, TMK0175_100};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
-use crate::variables::{EnumType, Text, Var};
-use crate::{enumeration, real, string};
+use crate::variables::{Text, Var};
+use crate::{enumeration, fmi_enum, real, string};
 use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-pub static MOTOR_TYPE: EnumType = EnumType {
-    name: "MotorType",
-    description: "Which motor: a preset of thesis Table 2.6.1, or the custom.* parameters",
-    items: &[
-        (1, "TMK0175_050", "ETEL TMK0175-050 (15.9 kW, 80 N.m)"),
-        (2, "TMK0175_100", "ETEL TMK0175-100 (30.9 kW, 164 N.m)"),
-        (3, "custom", "the custom.* parameters"),
-    ],
-};
+fmi_enum! {
+    /// Which motor the model is.
+    pub enum MotorType: MOTOR_TYPE = "MotorType", "Which motor: a preset of thesis Table 2.6.1, or the custom.* parameters" {
+        Tmk0175_050 = 1, "TMK0175_050", "ETEL TMK0175-050 (15.9 kW, 80 N.m)";
+        Tmk0175_100 = 2, "TMK0175_100", "ETEL TMK0175-100 (30.9 kW, 164 N.m)";
+        Custom = 3, "custom", "the custom.* parameters";
+    }
+}
 
-pub static MODEL_TYPE: EnumType = EnumType {
-    name: "MotorModel",
-    description: "Analytic mono-phase model or map-based model",
-    items: &[
-        (1, "analytic", "mono-phase equivalent with copper, iron and mechanical losses (thesis 2.3)"),
-        (2, "map", "maximum torque curves and efficiency map (thesis 3.5)"),
-    ],
-};
+fmi_enum! {
+    pub enum ModelType: MODEL_TYPE = "MotorModel", "Analytic mono-phase model or map-based model" {
+        Analytic = 1, "analytic", "mono-phase equivalent with copper, iron and mechanical losses (thesis 2.3)";
+        Map = 2, "map", "maximum torque curves and efficiency map (thesis 3.5)";
+    }
+}
 
-pub static REFERENCE_TYPE: EnumType = EnumType {
-    name: "ReferenceType",
-    description: "What the controller follows",
-    items: &[(1, "torque", "torqueReference, shaft torque"), (2, "current", "currentReference, torque-producing current")],
-};
+fmi_enum! {
+    pub enum ReferenceType: REFERENCE_TYPE = "ReferenceType", "What the controller follows" {
+        Torque = 1, "torque", "torqueReference, shaft torque";
+        Current = 2, "current", "currentReference, torque-producing current";
+    }
+}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct MotorFmu {
     // parameters
-    pub motor_type: i32,
-    pub model_type: i32,
-    pub reference_type: i32,
+    pub motor_type: MotorType,
+    pub model_type: ModelType,
+    pub reference_type: ReferenceType,
     pub custom: MotorData,
     pub bandwidth: f64,
     pub theta_max: f64,
@@ -103,9 +102,9 @@ pub struct Outputs {
 impl Default for MotorFmu {
     fn default() -> Self {
         let mut m = MotorFmu {
-            motor_type: 2,
-            model_type: 1,
-            reference_type: 1,
+            motor_type: MotorType::Tmk0175_100,
+            model_type: ModelType::Analytic,
+            reference_type: ReferenceType::Torque,
             custom: TMK0175_100,
             bandwidth: 100.0,
             theta_max: ZERO_CELSIUS + 130.0,
@@ -161,15 +160,15 @@ fn check_motor(d: &MotorData) -> Result<(), String> {
 impl MotorFmu {
     fn selected(&self) -> MotorData {
         match self.motor_type {
-            1 => TMK0175_050,
-            2 => TMK0175_100,
-            _ => self.custom,
+            MotorType::Tmk0175_050 => TMK0175_050,
+            MotorType::Tmk0175_100 => TMK0175_100,
+            MotorType::Custom => self.custom,
         }
     }
 
     fn preset_name(&self) -> &'static str {
         match self.motor_type {
-            1 => "TMK0175-050",
+            MotorType::Tmk0175_050 => "TMK0175-050",
             _ => "TMK0175-100",
         }
     }
@@ -182,8 +181,8 @@ impl MotorFmu {
     /// The reference of the torque-producing current, limited by the temperature controller.
     fn current_reference(&self, limit: f64) -> f64 {
         let raw = match self.reference_type {
-            2 => self.current_ref,
-            _ => (self.torque_ref + self.data.loss_torque(self.omega)) / self.data.k_m,
+            ReferenceType::Current => self.current_ref,
+            ReferenceType::Torque => (self.torque_ref + self.data.loss_torque(self.omega)) / self.data.k_m,
         };
         raw.clamp(-limit, limit)
     }
@@ -195,8 +194,8 @@ impl MotorFmu {
     /// The map variant's torque now: the reference within the derated curves.
     fn map_torque(&self, map: &MotorMap, derate: f64) -> f64 {
         let wanted = match self.reference_type {
-            2 => self.data.k_m * self.current_ref,
-            _ => self.torque_ref,
+            ReferenceType::Current => self.data.k_m * self.current_ref,
+            ReferenceType::Torque => self.torque_ref,
         };
         let (hi, lo) = map.limits(self.omega);
         wanted.clamp(lo * derate, hi * derate)
@@ -233,7 +232,7 @@ impl MotorFmu {
 
     fn load_map(&self, env: &dyn Env) -> Result<MotorMap, String> {
         let resource = |kind: &str| -> Result<PathBuf, String> {
-            if self.motor_type == 3 {
+            if self.motor_type == MotorType::Custom {
                 return Err(format!(
                     "the map-based model of a custom motor needs map.{kind}File: there is no default map for it"
                 ));
@@ -249,6 +248,123 @@ impl MotorFmu {
         MotorMap::read(&torque, &eff)
     }
 }
+
+static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
+    type M = MotorFmu;
+    const INPUTS: &[&str] = &["torqueReference", "currentReference", "speed", "dcVoltage"];
+    vec![
+        enumeration!(M, "motorType", motor_type).parameter()
+            .describe("Which motor: a preset of thesis Table 2.6.1, or the custom.* parameters"),
+        enumeration!(M, "modelType", model_type).parameter()
+            .describe("Analytic model (thesis 2.3) or map-based model (thesis 3.5)"),
+        enumeration!(M, "referenceType", reference_type).parameter()
+            .describe("Follow torqueReference (shaft torque) or currentReference (torque-producing current)"),
+        real!(M, "custom.Km", custom.k_m).parameter().unit(&N_M_PER_A).min(0.0)
+            .describe("Torque and back-EMF constant of the mono-phase equivalent (custom motor)"),
+        real!(M, "custom.Ra0", custom.r_a0).parameter().unit(&OHM).min(0.0)
+            .describe("Armature resistance at 20 degC (custom motor)"),
+        real!(M, "custom.La", custom.l_a).parameter().display(&HENRY, "mH").min(0.0)
+            .describe("Armature inductance (custom motor)"),
+        real!(M, "custom.Rf", custom.r_f).parameter().unit(&OHM).min(0.0)
+            .describe("Iron-loss equivalent resistance (custom motor)"),
+        real!(M, "custom.Lf", custom.l_f).parameter().display(&HENRY, "uH").min(0.0)
+            .describe("Iron-loss equivalent inductance (custom motor); its branch is quasi-static"),
+        real!(M, "custom.T0", custom.t0).parameter().unit(&NEWTON_METRE).min(0.0)
+            .describe("Dry-friction torque (custom motor)"),
+        real!(M, "custom.T2", custom.t2).parameter().unit(&N_M_S2).min(0.0)
+            .describe("Windage coefficient: loss torque T0 + T2 w^2 (custom motor)"),
+        real!(M, "custom.Rth", custom.thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(0.0)
+            .describe("Thermal resistance to the ambient (custom motor)"),
+        real!(M, "custom.tauTh", custom.thermal.tau).parameter().unit(&SECOND).min(0.0)
+            .describe("Thermal time constant (custom motor)"),
+        real!(M, "custom.iPeak", custom.i_peak).parameter().unit(&AMPERE).min(0.0)
+            .describe("Peak current of the mono-phase equivalent (custom motor)"),
+        real!(M, "custom.J", custom.j).parameter().unit(&KG_M2).min(0.0)
+            .describe("Rotor inertia (custom motor)"),
+        real!(M, "custom.mass", custom.mass).parameter().unit(&KILOGRAM).min(0.0)
+            .describe("Mass (custom motor)"),
+        real!(M, "custom.omegaMax", custom.omega_max).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
+            .describe("Maximum speed (custom motor)"),
+        real!(M, "control.bandwidth", bandwidth).parameter().unit(&HERTZ).range(0.1, 10000.0)
+            .describe("Bandwidth of the current loop: Kp = La 2 pi f, Ki = Kp Ra0 / La"),
+        real!(M, "control.thetaMax", theta_max).parameter().display(&KELVIN, "degC").range(273.15, 573.15)
+            .describe("Temperature above which the current limit is zero (thesis: 130 degC)"),
+        real!(M, "control.deltaTheta", delta_theta).parameter().unit(&KELVIN).range(0.01, 200.0)
+            .describe("Width of the linear derating band below thetaMax"),
+        real!(M, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 573.15)
+            .describe("Initial motor temperature"),
+        real!(M, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-6, 0.1)
+            .describe("Longest internal step of the analytic model (its solution is exact within a regime)"),
+        string!(M, "map.torqueFile", torque_file).parameter()
+            .describe("CSV of the maximum torque curves for the map-based model; empty: the preset's file in resources/"),
+        string!(M, "map.efficiencyFile", efficiency_file).parameter()
+            .describe("CSV of the efficiency map for the map-based model; empty: the preset's file in resources/"),
+        real!(M, "torqueReference", torque_ref).input().unit(&NEWTON_METRE).range(-10000.0, 10000.0)
+            .describe("Shaft torque requested (referenceType = torque), positive driving forward"),
+        real!(M, "currentReference", current_ref).input().unit(&AMPERE).range(-10000.0, 10000.0)
+            .describe("Torque-producing current requested (referenceType = current)"),
+        real!(M, "speed", omega).input().display(&RAD_PER_SECOND, "rpm").range(-2000.0, 2000.0)
+            .describe("Shaft speed, from the driveline"),
+        real!(M, "dcVoltage", v_dc).input().unit(&VOLT).range(0.0, 10000.0)
+            .describe("DC-bus voltage that limits the inverter output (mono-phase equivalent)"),
+        real!(M, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
+            .describe("Ambient temperature"),
+        real!(M, "torque", out.torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
+            .describe("Shaft torque, positive driving forward"),
+        real!(M, "current", out.current).output().unit(&AMPERE).depends_on(INPUTS)
+            .describe("Armature current i1 (map model: torque / Km)"),
+        real!(M, "torqueCurrent", out.torque_current).output().unit(&AMPERE).depends_on(INPUTS)
+            .describe("Torque-producing current i3 = i1 - i2"),
+        real!(M, "voltage", out.voltage).output().unit(&VOLT).depends_on(INPUTS)
+            .describe("Inverter output voltage of the mono-phase equivalent (map model: 0, not modelled)"),
+        real!(M, "electricPower", out.p_elec).output().display(&WATT, "kW").depends_on(INPUTS)
+            .describe("Electric power drawn, positive when motoring"),
+        real!(M, "mechanicalPower", out.p_mech).output().display(&WATT, "kW").depends_on(INPUTS)
+            .describe("Mechanical power at the shaft, torque * speed"),
+        real!(M, "copperLoss", out.p_copper).output().unit(&WATT).depends_on(INPUTS)
+            .describe("Copper loss Ra i1^2 (map model: 0, see lossPower)"),
+        real!(M, "ironLoss", out.p_iron).output().unit(&WATT).depends_on(INPUTS)
+            .describe("Iron loss Rf i2^2 (map model: 0, see lossPower)"),
+        real!(M, "mechanicalLoss", out.p_mech_loss).output().unit(&WATT).depends_on(INPUTS)
+            .describe("Friction and windage loss w (T0 + T2 w^2) (map model: 0, see lossPower)"),
+        real!(M, "lossPower", out.p_loss).output().unit(&WATT).depends_on(INPUTS)
+            .describe("All losses, the power heating the thermal node"),
+        real!(M, "temperature", theta).output().display(&KELVIN, "degC")
+            .describe("Motor temperature (thermal node, equation 2.3.9)"),
+        real!(M, "efficiency", out.efficiency).output().display(&ONE, "%").depends_on(INPUTS)
+            .describe("Mechanical / electric power motoring, electric / mechanical braking, 0 otherwise"),
+        real!(M, "currentLimit", out.current_limit).output().unit(&AMPERE)
+            .describe("Current limit in force: iPeak times the derating factor"),
+        real!(M, "derating", out.derating).output().display(&ONE, "%")
+            .describe("Temperature controller factor: 1 below thetaMax - deltaTheta, 0 above thetaMax"),
+        real!(M, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(&["speed", "dcVoltage"])
+            .describe("Largest driving torque available now, at this speed, temperature and DC voltage"),
+        real!(M, "minTorque", out.min_torque).output().unit(&NEWTON_METRE).depends_on(&["speed", "dcVoltage"])
+            .describe("Largest braking torque available now (negative)"),
+        real!(M, "energyElectric", total.electric).output().display(&JOULE, "Wh")
+            .describe("Integral of the electric power"),
+        real!(M, "energyMechanical", total.mechanical).output().display(&JOULE, "Wh")
+            .describe("Integral of the mechanical power"),
+        real!(M, "energyCopper", total.copper).output().display(&JOULE, "Wh")
+            .describe("Integral of the copper loss"),
+        real!(M, "energyIron", total.iron).output().display(&JOULE, "Wh")
+            .describe("Integral of the iron loss"),
+        real!(M, "energyMechanicalLoss", total.mech_loss).output().display(&JOULE, "Wh")
+            .describe("Integral of friction and windage (map model: all losses are in energyCopper)"),
+        real!(M, "energyMagnetic", out.e_magnetic).output().unit(&JOULE)
+            .describe("Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance"),
+        real!(M, "Km", data.k_m).calculated_parameter().unit(&N_M_PER_A)
+            .describe("Torque constant in use"),
+        real!(M, "iPeak", data.i_peak).calculated_parameter().unit(&AMPERE)
+            .describe("Peak current in use"),
+        real!(M, "peakTorque", out.peak_torque).calculated_parameter().unit(&NEWTON_METRE)
+            .describe("Km * iPeak: the torque at the peak current, before losses"),
+        real!(M, "J", data.j).calculated_parameter().unit(&KG_M2)
+            .describe("Rotor inertia in use, for the driveline"),
+        real!(M, "mass", data.mass).calculated_parameter().unit(&KILOGRAM)
+            .describe("Motor mass in use, for the vehicle"),
+    ]
+});
 
 impl Model for MotorFmu {
     const INFO: ModelInfo = ModelInfo {
@@ -271,130 +387,16 @@ impl Model for MotorFmu {
     };
 
     fn variables() -> &'static [Var<Self>] {
-        type M = MotorFmu;
-        const INPUTS: &[&str] = &["torqueReference", "currentReference", "speed", "dcVoltage"];
-        static VARS: &[Var<MotorFmu>] = &[
-            enumeration!(M, "motorType", &MOTOR_TYPE, motor_type).parameter()
-                .describe("Which motor: a preset of thesis Table 2.6.1, or the custom.* parameters"),
-            enumeration!(M, "modelType", &MODEL_TYPE, model_type).parameter()
-                .describe("Analytic model (thesis 2.3) or map-based model (thesis 3.5)"),
-            enumeration!(M, "referenceType", &REFERENCE_TYPE, reference_type).parameter()
-                .describe("Follow torqueReference (shaft torque) or currentReference (torque-producing current)"),
-            real!(M, "custom.Km", custom.k_m).parameter().unit(&N_M_PER_A).min(0.0)
-                .describe("Torque and back-EMF constant of the mono-phase equivalent (used when motorType = custom)"),
-            real!(M, "custom.Ra0", custom.r_a0).parameter().unit(&OHM).min(0.0)
-                .describe("Armature resistance at 20 degC (custom motor)"),
-            real!(M, "custom.La", custom.l_a).parameter().display(&HENRY, "mH").min(0.0)
-                .describe("Armature inductance (custom motor)"),
-            real!(M, "custom.Rf", custom.r_f).parameter().unit(&OHM).min(0.0)
-                .describe("Iron-loss equivalent resistance (custom motor)"),
-            real!(M, "custom.Lf", custom.l_f).parameter().display(&HENRY, "uH").min(0.0)
-                .describe("Iron-loss equivalent inductance (custom motor); its branch is quasi-static"),
-            real!(M, "custom.T0", custom.t0).parameter().unit(&NEWTON_METRE).min(0.0)
-                .describe("Dry-friction torque (custom motor)"),
-            real!(M, "custom.T2", custom.t2).parameter().unit(&N_M_S2).min(0.0)
-                .describe("Windage coefficient: loss torque T0 + T2 w^2 (custom motor)"),
-            real!(M, "custom.Rth", custom.thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(0.0)
-                .describe("Thermal resistance to the ambient (custom motor)"),
-            real!(M, "custom.tauTh", custom.thermal.tau).parameter().unit(&SECOND).min(0.0)
-                .describe("Thermal time constant (custom motor)"),
-            real!(M, "custom.iPeak", custom.i_peak).parameter().unit(&AMPERE).min(0.0)
-                .describe("Peak current of the mono-phase equivalent (custom motor)"),
-            real!(M, "custom.J", custom.j).parameter().unit(&KG_M2).min(0.0)
-                .describe("Rotor inertia (custom motor)"),
-            real!(M, "custom.mass", custom.mass).parameter().unit(&KILOGRAM).min(0.0)
-                .describe("Mass (custom motor)"),
-            real!(M, "custom.omegaMax", custom.omega_max).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
-                .describe("Maximum speed (custom motor)"),
-            real!(M, "control.bandwidth", bandwidth).parameter().unit(&HERTZ).range(0.1, 10000.0)
-                .describe("Bandwidth of the current loop: Kp = La 2 pi f, Ki = Kp Ra0 / La"),
-            real!(M, "control.thetaMax", theta_max).parameter().display(&KELVIN, "degC").range(273.15, 573.15)
-                .describe("Temperature above which the current limit is zero (thesis: 130 degC)"),
-            real!(M, "control.deltaTheta", delta_theta).parameter().unit(&KELVIN).range(0.01, 200.0)
-                .describe("Width of the linear derating band below thetaMax"),
-            real!(M, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 573.15)
-                .describe("Initial motor temperature"),
-            real!(M, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-6, 0.1)
-                .describe("Longest internal step of the analytic model (its solution is exact within a regime)"),
-            string!(M, "map.torqueFile", torque_file).parameter()
-                .describe("CSV of the maximum torque curves for the map-based model; empty: the preset's file in resources/"),
-            string!(M, "map.efficiencyFile", efficiency_file).parameter()
-                .describe("CSV of the efficiency map for the map-based model; empty: the preset's file in resources/"),
-            real!(M, "torqueReference", torque_ref).input().unit(&NEWTON_METRE).range(-10000.0, 10000.0)
-                .describe("Shaft torque requested (referenceType = torque), positive driving forward"),
-            real!(M, "currentReference", current_ref).input().unit(&AMPERE).range(-10000.0, 10000.0)
-                .describe("Torque-producing current requested (referenceType = current)"),
-            real!(M, "speed", omega).input().display(&RAD_PER_SECOND, "rpm").range(-2000.0, 2000.0)
-                .describe("Shaft speed, from the driveline"),
-            real!(M, "dcVoltage", v_dc).input().unit(&VOLT).range(0.0, 10000.0)
-                .describe("DC-bus voltage that limits the inverter output (mono-phase equivalent)"),
-            real!(M, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
-                .describe("Ambient temperature"),
-            real!(M, "torque", out.torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
-                .describe("Shaft torque, positive driving forward"),
-            real!(M, "current", out.current).output().unit(&AMPERE).depends_on(INPUTS)
-                .describe("Armature current i1 (map model: torque / Km)"),
-            real!(M, "torqueCurrent", out.torque_current).output().unit(&AMPERE).depends_on(INPUTS)
-                .describe("Torque-producing current i3 = i1 - i2"),
-            real!(M, "voltage", out.voltage).output().unit(&VOLT).depends_on(INPUTS)
-                .describe("Inverter output voltage of the mono-phase equivalent (map model: 0, not modelled)"),
-            real!(M, "electricPower", out.p_elec).output().display(&WATT, "kW").depends_on(INPUTS)
-                .describe("Electric power drawn, positive when motoring"),
-            real!(M, "mechanicalPower", out.p_mech).output().display(&WATT, "kW").depends_on(INPUTS)
-                .describe("Mechanical power at the shaft, torque * speed"),
-            real!(M, "copperLoss", out.p_copper).output().unit(&WATT).depends_on(INPUTS)
-                .describe("Copper loss Ra i1^2 (map model: 0, see lossPower)"),
-            real!(M, "ironLoss", out.p_iron).output().unit(&WATT).depends_on(INPUTS)
-                .describe("Iron loss Rf i2^2 (map model: 0, see lossPower)"),
-            real!(M, "mechanicalLoss", out.p_mech_loss).output().unit(&WATT).depends_on(INPUTS)
-                .describe("Friction and windage loss w (T0 + T2 w^2) (map model: 0, see lossPower)"),
-            real!(M, "lossPower", out.p_loss).output().unit(&WATT).depends_on(INPUTS)
-                .describe("All losses, the power heating the thermal node"),
-            real!(M, "temperature", theta).output().display(&KELVIN, "degC")
-                .describe("Motor temperature (thermal node, equation 2.3.9)"),
-            real!(M, "efficiency", out.efficiency).output().display(&ONE, "%").depends_on(INPUTS)
-                .describe("Mechanical / electric power motoring, electric / mechanical braking, 0 otherwise"),
-            real!(M, "currentLimit", out.current_limit).output().unit(&AMPERE)
-                .describe("Current limit in force: iPeak times the derating factor"),
-            real!(M, "derating", out.derating).output().display(&ONE, "%")
-                .describe("Temperature controller factor: 1 below thetaMax - deltaTheta, 0 above thetaMax"),
-            real!(M, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(&["speed", "dcVoltage"])
-                .describe("Largest driving torque available now, at this speed, temperature and DC voltage"),
-            real!(M, "minTorque", out.min_torque).output().unit(&NEWTON_METRE).depends_on(&["speed", "dcVoltage"])
-                .describe("Largest braking torque available now (negative)"),
-            real!(M, "energyElectric", total.electric).output().display(&JOULE, "Wh")
-                .describe("Integral of the electric power"),
-            real!(M, "energyMechanical", total.mechanical).output().display(&JOULE, "Wh")
-                .describe("Integral of the mechanical power"),
-            real!(M, "energyCopper", total.copper).output().display(&JOULE, "Wh")
-                .describe("Integral of the copper loss"),
-            real!(M, "energyIron", total.iron).output().display(&JOULE, "Wh")
-                .describe("Integral of the iron loss"),
-            real!(M, "energyMechanicalLoss", total.mech_loss).output().display(&JOULE, "Wh")
-                .describe("Integral of friction and windage (map model: all losses are in energyCopper)"),
-            real!(M, "energyMagnetic", out.e_magnetic).output().unit(&JOULE)
-                .describe("Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance"),
-            real!(M, "Km", data.k_m).calculated_parameter().unit(&N_M_PER_A)
-                .describe("Torque constant in use"),
-            real!(M, "iPeak", data.i_peak).calculated_parameter().unit(&AMPERE)
-                .describe("Peak current in use"),
-            real!(M, "peakTorque", out.peak_torque).calculated_parameter().unit(&NEWTON_METRE)
-                .describe("Km * iPeak: the torque at the peak current, before losses"),
-            real!(M, "J", data.j).calculated_parameter().unit(&KG_M2)
-                .describe("Rotor inertia in use, for the driveline"),
-            real!(M, "mass", data.mass).calculated_parameter().unit(&KILOGRAM)
-                .describe("Motor mass in use, for the vehicle"),
-        ];
-        VARS
+        &VARS
     }
 
     fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
         self.data = self.selected();
-        if self.motor_type == 3 {
+        if self.motor_type == MotorType::Custom {
             check_motor(&self.data)?;
         }
         self.gains = PiGains::for_bandwidth(&self.data, self.bandwidth);
-        self.map = if self.model_type == 2 { Some(Arc::new(self.load_map(env)?)) } else { None };
+        self.map = if self.model_type == ModelType::Map { Some(Arc::new(self.load_map(env)?)) } else { None };
         self.theta = self.theta0;
         self.total = Energies::default();
         // A running motor at zero current: the integrator holds the back-EMF.
@@ -611,7 +613,7 @@ mod tests {
     fn points_a_b_c_through_the_dynamic_model() {
         let targets = [(164.0, 500.0, 230.0, Some(0.60)), (74.0, 2150.0, 63.0, Some(0.90)), (80.0, 3700.0, 130.0, None)];
         for (t, rpm, theta, eta) in targets {
-            let last = *characterize::transient(2, t, rpm * RPM, 1500.0, 5.0).last().unwrap();
+            let last = *characterize::transient(MotorType::Tmk0175_100, t, rpm * RPM, 1500.0, 5.0).last().unwrap();
             assert!((last.1 - C - theta).abs() <= 8.0, "{t} N m at {rpm} rpm: {} degC", last.1 - C);
             if let Some(eta) = eta {
                 // A: "below 60 %", B: "about 90 %", both within 3 points.
@@ -664,7 +666,7 @@ mod tests {
     #[test]
     fn current_reference_mode_and_braking() {
         let mut m = motor(|m| {
-            m.reference_type = 2;
+            m.reference_type = ReferenceType::Current;
             m.omega = 300.0;
         });
         run(&mut m, 0.0, 0.2, 1e-3, |m, _| m.current_ref = -40.0);

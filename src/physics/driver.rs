@@ -18,6 +18,20 @@ impl SpeedPi {
         self.kp * error + self.ki * self.integral
     }
 
+    /// The request for reference `v_ref` at speed `v`. At a stop (reference 0, car below
+    /// 0.1 m/s) a driver holds the car on the brakes and lets go of what the integral had
+    /// accumulated: without that the integral creeps the car and chatters after a stop.
+    pub fn request_at(&mut self, v_ref: f64, v: f64) -> f64 {
+        let error = v_ref - v;
+        let stopped = v_ref == 0.0 && v.abs() < 0.1;
+        if stopped {
+            self.integral = 0.0;
+            self.request(error).min(0.0)
+        } else {
+            self.request(error)
+        }
+    }
+
     /// Integrates the error held over dt, except while the powertrain is saturated in the
     /// direction the error asks for (conditional integration: no wind-up on a hill the car
     /// cannot climb).

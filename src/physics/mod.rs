@@ -3,6 +3,7 @@
 
 pub mod combustion;
 pub mod drive_cycle;
+pub mod driveline;
 pub mod driver;
 pub mod motor_map;
 pub mod pm_motor;

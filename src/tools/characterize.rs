@@ -3,7 +3,7 @@
 //! efficiency transients at operating points. The map-based model's default files are made here.
 
 use crate::model::{Model, Silent};
-use crate::models::motor::MotorFmu;
+use crate::models::motor::{MotorFmu, MotorType};
 use crate::physics::motor_map::MotorMap;
 use crate::physics::pm_motor::MotorData;
 use crate::units::ZERO_CELSIUS;
@@ -70,7 +70,7 @@ impl Characterization {
 /// The analytic Motor model at a fixed torque and speed from `theta0`, with the temperature
 /// controller out of the way (as in thesis Figure 2.3.4b, where point A reaches 230 degC):
 /// (time, temperature, efficiency) every `every` seconds.
-pub fn transient(motor_type: i32, torque: f64, omega: f64, duration: f64, every: f64) -> Vec<(f64, f64, f64)> {
+pub fn transient(motor_type: MotorType, torque: f64, omega: f64, duration: f64, every: f64) -> Vec<(f64, f64, f64)> {
     let mut m = crate::model::initialized(&Silent, |m: &mut MotorFmu| {
         m.motor_type = motor_type;
         m.theta_max = f64::INFINITY;

@@ -1,0 +1,95 @@
+//! The driveline of a car with one rigid shaft (thesis equations 2.2.1 and 2.2.2): the motor
+//! shaft, a fixed transmission ratio, the wheels and the car's mass reported to the shaft as
+//! J_eq, with the road load at the wheels. A gearbox or a slipping clutch adds shafts beside it.
+//!
+//! Numerics: explicit over an internal step with the road load at a predicted mid-step speed,
+//! the same speed at which the motors are advanced and every energy is booked, so the books
+//! close to the predictor's error (second order in the step).
+
+use super::road_load::{Resistances, Slope, Vehicle, G};
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Driveline {
+    pub car: Vehicle,
+    /// tau_T = w_shaft / w_wheel
+    pub ratio: f64,
+    /// Shaft speed, rad/s.
+    pub omega: f64,
+    /// Inertia of everything on the shaft, the car's mass included, kg m^2.
+    pub j_eq: f64,
+    /// The slope last worked out (its sine and cosine cost a few transcendental calls).
+    pub slope: Slope,
+}
+
+/// What one step did: the speeds at its ends and the road load at its mid-step speed.
+#[derive(Clone, Copy, Debug)]
+pub struct Motion {
+    pub w0: f64,
+    pub w1: f64,
+    pub road: Resistances,
+}
+
+impl Driveline {
+    pub fn new(car: Vehicle, ratio: f64) -> Self {
+        Driveline { car, ratio, omega: 0.0, j_eq: 0.0, slope: Slope::new(0.0) }
+    }
+
+    pub fn radius_over_ratio(&self) -> f64 {
+        self.car.radius / self.ratio
+    }
+
+    /// J_eq of equation 2.2.2 at the shaft, with the inertia of the machines on it.
+    pub fn set_inertia(&mut self, j_machines: f64) {
+        let rt = self.radius_over_ratio();
+        self.j_eq =
+            self.car.mass * rt * rt + 4.0 * self.car.wheel_inertia / (self.ratio * self.ratio) + j_machines;
+    }
+
+    pub fn set_grade(&mut self, percent: f64) {
+        if percent != self.slope.percent {
+            self.slope = Slope::new(percent);
+        }
+    }
+
+    pub fn kinetic_energy(&self) -> f64 {
+        0.5 * self.j_eq * self.omega * self.omega
+    }
+
+    /// The shaft speed at mid-step if `torque` were held over dt against the road load now.
+    pub fn predict_mid(&self, torque: f64, dt: f64) -> f64 {
+        let rt = self.radius_over_ratio();
+        let road0 = self.car.resistances_on(self.omega * rt, &self.slope);
+        let w_pred = self.omega + dt * (torque - road0.total() * rt) / self.j_eq;
+        0.5 * (self.omega + w_pred.max(0.0))
+    }
+
+    /// Advances the shaft over dt with the machines' mean torque and the friction brakes'
+    /// (<= 0), the road load taken at `w_mid`.
+    pub fn advance(&mut self, t_machines: f64, friction: f64, w_mid: f64, dt: f64) -> Motion {
+        let rt = self.radius_over_ratio();
+        let road = self.car.resistances_on(w_mid * rt, &self.slope);
+        // The machines and the grade drive either way; drag, rolling and the friction brakes
+        // (P >= 0) only ever oppose motion: they stop the car, never reverse it, and hold it at rest.
+        let active = t_machines - road.grade * rt;
+        let passive = (road.drag + road.rolling).abs() * rt - friction;
+        let w0 = self.omega;
+        let w1 = if w0 > 0.0 {
+            (w0 + dt * (active - passive) / self.j_eq).max(0.0)
+        } else if w0 < 0.0 {
+            (w0 + dt * (active + passive) / self.j_eq).min(0.0)
+        } else {
+            // At rest the tyres resist up to the full rolling force before the car breaks away.
+            let hold = self.car.mass * G * self.slope.cos * self.car.f0 * rt - friction;
+            if active > hold {
+                dt * (active - passive) / self.j_eq
+            } else if active < -hold {
+                dt * (active + passive) / self.j_eq
+            } else {
+                0.0
+            }
+        };
+        self.omega = w1;
+        Motion { w0, w1, road }
+    }
+}

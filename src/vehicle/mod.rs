@@ -1,0 +1,10 @@
+//! The parts the car FMUs share, between the FMU models and the physics: where the reference
+//! speed comes from, the missions, the motor places, the DC link, and the energy ledger. They
+//! compose physics components and component FMU models (Motor, Battery) unchanged, and know
+//! nothing about C.
+
+pub mod dc_link;
+pub mod ledger;
+pub mod mission;
+pub mod motors;
+pub mod reference;
