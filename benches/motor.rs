@@ -37,7 +37,10 @@ fn bench(c: &mut Criterion) {
             let h = 0.01;
             for k in 0..120_000 {
                 let t = k as f64 * h;
-                let vals = [[120.0, 40.0, -80.0, 0.0][(t / 9.0) as usize % 4], 20.0 + 380.0 * (0.5 - 0.5 * (t / 60.0).cos())];
+                let vals = [
+                    [120.0, 40.0, -80.0, 0.0][(t / 9.0) as usize % 4],
+                    20.0 + 380.0 * (0.5 - 0.5 * (t / 60.0).cos()),
+                ];
                 unsafe { (fmu.api.SetReal)(inst.c, [tq, w].as_ptr(), 2, vals.as_ptr()) };
                 assert_eq!(inst.step(t, h), common::OK);
             }

@@ -4,9 +4,15 @@ mod common;
 fn main() {
     let fmu = common::load("electric-vehicle-fmu", "ElectricVehicle", "ElectricVehicle");
     let uri = format!("file://{}/data/cycles", env!("CARGO_MANIFEST_DIR"));
-    let inst = fmu.instantiate_with("profile", &fmu.guid, Some(&uri), false).unwrap();
+    let inst = fmu
+        .instantiate_with("profile", &fmu.guid, Some(&uri), false)
+        .unwrap();
     inst.start();
     let t0 = std::time::Instant::now();
     assert_eq!(inst.step(0.0, 1180.0), common::OK);
-    println!("NEDC in one doStep: {:.1} ms, {} Wh/km", t0.elapsed().as_secs_f64() * 1e3, inst.get("consumption") / 3.6);
+    println!(
+        "NEDC in one doStep: {:.1} ms, {} Wh/km",
+        t0.elapsed().as_secs_f64() * 1e3,
+        inst.get("consumption") / 3.6
+    );
 }

@@ -14,6 +14,12 @@ if ! command -v cargo >/dev/null; then
     exit 1
 fi
 
+# The test command checks formatting and lints; both tools ship with the machine's toolchain.
+if ! cargo fmt --version >/dev/null 2>&1 || ! cargo clippy --version >/dev/null 2>&1; then
+    echo "setup: adding rustfmt and clippy to the toolchain"
+    rustup component add rustfmt clippy
+fi
+
 PY=${PYTHON:-python3}
 if ! "$PY" -c 'import venv, ensurepip' 2>/dev/null; then
     echo "setup: installing python3-venv"

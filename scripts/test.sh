@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# Runs every test: the set-up first (a no-op when done), then the Rust unit and C-API
-# integration tests, fmpy's validation of every packaged FMU, and the fmpy/libcosim tests.
+# Runs every test: the set-up first (a no-op when done), the formatting and lint checks, then the
+# Rust unit and C-API integration tests, fmpy's validation of every packaged FMU, and the
+# fmpy/libcosim tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/package.sh
+echo "== cargo fmt --check, cargo clippy -D warnings"
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --release --quiet -- -D warnings
 echo "== cargo test"
 cargo test --workspace --release
 echo "== fmpy validation"

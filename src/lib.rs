@@ -6,6 +6,10 @@
 //! unit-tested on their own). `tools` (packager, characterization) is build-time only.
 //! ARCHITECTURE.md at the repository root is the map.
 
+#![deny(unsafe_op_in_unsafe_fn)]
+// `!(x > 0.0)` is how the parameter checks refuse NaN as well as the values out of range.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod description;
 pub mod fmi2;
 pub mod model;

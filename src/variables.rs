@@ -77,12 +77,28 @@ pub type GetStr<M> = Box<dyn for<'a> Fn(&'a M) -> &'a str + Send + Sync>;
 pub type SetStr<M> = Box<dyn Fn(&mut M, &str) + Send + Sync>;
 
 pub enum Access<M: 'static> {
-    Real { get: Get<M, f64>, set: Set<M, f64> },
-    Integer { get: Get<M, i32>, set: Set<M, i32> },
-    Boolean { get: Get<M, bool>, set: Set<M, bool> },
-    String { get: GetStr<M>, set: SetStr<M> },
+    Real {
+        get: Get<M, f64>,
+        set: Set<M, f64>,
+    },
+    Integer {
+        get: Get<M, i32>,
+        set: Set<M, i32>,
+    },
+    Boolean {
+        get: Get<M, bool>,
+        set: Set<M, bool>,
+    },
+    String {
+        get: GetStr<M>,
+        set: SetStr<M>,
+    },
     /// Read and written as the FMI Integer of the item; the layer only ever sets an item of `ty`.
-    Enumeration { ty: &'static EnumType, get: Get<M, i32>, set: Set<M, i32> },
+    Enumeration {
+        ty: &'static EnumType,
+        get: Get<M, i32>,
+        set: Set<M, i32>,
+    },
 }
 
 /// A Rust enum that is an FMI enumeration: declared with `fmi_enum!`, which writes both.
@@ -129,28 +145,56 @@ impl<M: 'static> Var<M> {
         get: impl Fn(&M) -> f64 + Send + Sync + 'static,
         set: impl Fn(&mut M, f64) + Send + Sync + 'static,
     ) -> Self {
-        Self::new(name, Access::Real { get: Box::new(get), set: Box::new(set) }, Variability::Continuous)
+        Self::new(
+            name,
+            Access::Real {
+                get: Box::new(get),
+                set: Box::new(set),
+            },
+            Variability::Continuous,
+        )
     }
     pub fn integer(
         name: &'static str,
         get: impl Fn(&M) -> i32 + Send + Sync + 'static,
         set: impl Fn(&mut M, i32) + Send + Sync + 'static,
     ) -> Self {
-        Self::new(name, Access::Integer { get: Box::new(get), set: Box::new(set) }, Variability::Discrete)
+        Self::new(
+            name,
+            Access::Integer {
+                get: Box::new(get),
+                set: Box::new(set),
+            },
+            Variability::Discrete,
+        )
     }
     pub fn boolean(
         name: &'static str,
         get: impl Fn(&M) -> bool + Send + Sync + 'static,
         set: impl Fn(&mut M, bool) + Send + Sync + 'static,
     ) -> Self {
-        Self::new(name, Access::Boolean { get: Box::new(get), set: Box::new(set) }, Variability::Discrete)
+        Self::new(
+            name,
+            Access::Boolean {
+                get: Box::new(get),
+                set: Box::new(set),
+            },
+            Variability::Discrete,
+        )
     }
     pub fn string(
         name: &'static str,
         get: impl for<'a> Fn(&'a M) -> &'a str + Send + Sync + 'static,
         set: impl Fn(&mut M, &str) + Send + Sync + 'static,
     ) -> Self {
-        Self::new(name, Access::String { get: Box::new(get), set: Box::new(set) }, Variability::Discrete)
+        Self::new(
+            name,
+            Access::String {
+                get: Box::new(get),
+                set: Box::new(set),
+            },
+            Variability::Discrete,
+        )
     }
     /// An enumeration held in the model as its Rust enum `E`.
     pub fn enumeration<E: FmiEnum>(
@@ -163,7 +207,11 @@ impl<M: 'static> Var<M> {
                 set(m, e)
             }
         };
-        let access = Access::Enumeration { ty: E::TYPE, get: Box::new(move |m| get(m).to_i32()), set: Box::new(set) };
+        let access = Access::Enumeration {
+            ty: E::TYPE,
+            get: Box::new(move |m| get(m).to_i32()),
+            set: Box::new(set),
+        };
         Self::new(name, access, Variability::Discrete)
     }
 
@@ -186,18 +234,22 @@ impl<M: 'static> Var<M> {
             .find(|v| v.name == name)
             .unwrap_or_else(|| panic!("the component has no variable '{name}' for '{prefix}.{name}'"));
         let access = match &c.access {
-            Access::Real { get, set } => {
-                Access::Real { get: Box::new(move |m| get(part(m))), set: Box::new(move |m, x| set(part_mut(m), x)) }
-            }
-            Access::Integer { get, set } => {
-                Access::Integer { get: Box::new(move |m| get(part(m))), set: Box::new(move |m, x| set(part_mut(m), x)) }
-            }
-            Access::Boolean { get, set } => {
-                Access::Boolean { get: Box::new(move |m| get(part(m))), set: Box::new(move |m, x| set(part_mut(m), x)) }
-            }
-            Access::String { get, set } => {
-                Access::String { get: Box::new(move |m| get(part(m))), set: Box::new(move |m, x| set(part_mut(m), x)) }
-            }
+            Access::Real { get, set } => Access::Real {
+                get: Box::new(move |m| get(part(m))),
+                set: Box::new(move |m, x| set(part_mut(m), x)),
+            },
+            Access::Integer { get, set } => Access::Integer {
+                get: Box::new(move |m| get(part(m))),
+                set: Box::new(move |m, x| set(part_mut(m), x)),
+            },
+            Access::Boolean { get, set } => Access::Boolean {
+                get: Box::new(move |m| get(part(m))),
+                set: Box::new(move |m, x| set(part_mut(m), x)),
+            },
+            Access::String { get, set } => Access::String {
+                get: Box::new(move |m| get(part(m))),
+                set: Box::new(move |m, x| set(part_mut(m), x)),
+            },
             Access::Enumeration { ty, get, set } => Access::Enumeration {
                 ty,
                 get: Box::new(move |m| get(part(m))),
@@ -227,7 +279,10 @@ impl<M: 'static> Var<M> {
         of: &'static [Var<C>],
         names: &[&str],
     ) -> Vec<Self> {
-        names.iter().map(|n| Self::child(prefix, part, part_mut, of, n)).collect()
+        names
+            .iter()
+            .map(|n| Self::child(prefix, part, part_mut, of, n))
+            .collect()
     }
 
     /// A fixed parameter: set before initialization only; its start value is exact.

@@ -6,9 +6,9 @@
 //!
 //!     cargo run --release --bin characterize_motor [-- --out out/motor]
 
-use powertrain::tools::characterize::{characterize, transient, AMBIENT};
-use powertrain::physics::pm_motor::{TMK0175_050, TMK0175_100};
 use powertrain::models::motor::MotorType;
+use powertrain::physics::pm_motor::{TMK0175_050, TMK0175_100};
+use powertrain::tools::characterize::{characterize, transient, AMBIENT};
 use powertrain::tools::packaging::repository_root;
 use std::path::PathBuf;
 
@@ -36,7 +36,10 @@ fn main() {
         write(out.join(format!("{name}_map.csv")), c.long_csv());
     }
     let points = [("A", 164.0, 500.0), ("B", 74.0, 2150.0), ("C", 80.0, 3700.0)];
-    let runs: Vec<_> = points.iter().map(|(_, t, rpm)| transient(MotorType::Tmk0175_100, *t, rpm * RPM, 900.0, 1.0)).collect();
+    let runs: Vec<_> = points
+        .iter()
+        .map(|(_, t, rpm)| transient(MotorType::Tmk0175_100, *t, rpm * RPM, 900.0, 1.0))
+        .collect();
     let mut csv = String::from("time_s");
     for (p, ..) in &points {
         csv.push_str(&format!(",temperature_{p}_K,efficiency_{p}"));

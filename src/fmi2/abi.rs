@@ -38,7 +38,10 @@ pub unsafe fn with_instance<M: Model>(
     if c.is_null() {
         return Status::Error;
     }
-    let inst = &mut *(c as *mut Instance<M>);
+    // SAFETY: the caller promises `c` is NULL (handled above) or a pointer from
+    // `instantiate::<M>` not yet freed, so it points to a live Instance<M>; the magic number
+    // catches a wrong model type or a freed instance that the allocator has not reused yet.
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
     if inst.magic != MAGIC {
         return Status::Error;
     }
@@ -72,7 +75,8 @@ unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
-        CStr::from_ptr(p).to_str().ok()
+        // SAFETY: non-NULL, and the standard requires the host's strings to be NUL-terminated.
+        unsafe { CStr::from_ptr(p) }.to_str().ok()
     }
 }
 
@@ -83,7 +87,8 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     } else if p.is_null() {
         None
     } else {
-        Some(std::slice::from_raw_parts(p, n))
+        // SAFETY: non-NULL; the standard requires the host's array to hold n elements.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
     }
 }
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
@@ -92,7 +97,8 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     } else if p.is_null() {
         None
     } else {
-        Some(std::slice::from_raw_parts_mut(p, n))
+        // SAFETY: non-NULL; the standard requires the host's array to hold n writable elements.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
     }
 }
 
@@ -125,8 +131,10 @@ pub unsafe fn instantiate<M: Model>(
         if functions.is_null() {
             return ptr::null_mut();
         }
-        let functions = *functions;
-        let name = c_str(instance_name).unwrap_or("");
+        // SAFETY: non-NULL, and the standard requires a valid callback table.
+        let functions = unsafe { *functions };
+        // SAFETY: the standard requires the host's strings to be NULL or NUL-terminated.
+        let name = unsafe { c_str(instance_name) }.unwrap_or("");
         let logger = Logger::new(
             functions.logger,
             functions.component_environment,
@@ -157,7 +165,8 @@ pub unsafe fn instantiate<M: Model>(
         let given = if guid.is_null() {
             None
         } else {
-            Some(CStr::from_ptr(guid).to_bytes())
+            // SAFETY: non-NULL and, as the standard requires, NUL-terminated.
+            Some(unsafe { CStr::from_ptr(guid) }.to_bytes())
         };
         if given != Some(expected.as_bytes()) {
             let shown = given
@@ -168,7 +177,8 @@ pub unsafe fn instantiate<M: Model>(
             ));
             return ptr::null_mut();
         }
-        let resource_dir = match c_str(resource_location) {
+        // SAFETY: as for the name.
+        let resource_dir = match unsafe { c_str(resource_location) } {
             None if resource_location.is_null() => None,
             None => {
                 logger.error("fmi2Instantiate: fmuResourceLocation is not valid UTF-8");
@@ -195,21 +205,25 @@ pub unsafe fn instantiate<M: Model>(
 /// # Safety
 /// `c` NULL or from `instantiate::<M>`; it is invalid afterwards.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if c.is_null() {
-        return;
+    // SAFETY: `c` is NULL (handled above) or a live instance of M; after the check of its magic
+    // number and state it is dropped once, here, and the host may not use it again.
+    unsafe {
+        if c.is_null() {
+            return;
+        }
+        let p = c as *mut Instance<M>;
+        if (*p).magic != MAGIC {
+            return;
+        }
+        if !(*p).state.is_in(state::FREE_INSTANCE) {
+            (*p).logger.error(&format!(
+                "fmi2FreeInstance is not allowed in state '{}'",
+                (*p).state.name()
+            ));
+            return;
+        }
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(p))));
     }
-    let p = c as *mut Instance<M>;
-    if (*p).magic != MAGIC {
-        return;
-    }
-    if !(*p).state.is_in(state::FREE_INSTANCE) {
-        (*p).logger.error(&format!(
-            "fmi2FreeInstance is not allowed in state '{}'",
-            (*p).state.name()
-        ));
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(p))));
 }
 
 /// # Safety
@@ -220,33 +234,37 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const fmi2String,
 ) -> Status {
-    with_instance::<M>(c, "fmi2SetDebugLogging", state::SET_DEBUG_LOGGING, |inst| {
-        if n == 0 {
-            inst.logger.set_all(logging_on != 0);
-            return Status::Ok;
-        }
-        let Some(list) = slice(categories, n) else {
-            return null_array(inst, "fmi2SetDebugLogging");
-        };
-        let mut names = Vec::with_capacity(n);
-        for p in list {
-            match c_str(*p) {
-                Some(s) => names.push(s.to_string()),
-                None => {
-                    inst.logger
-                        .error("fmi2SetDebugLogging: a category is NULL or not UTF-8");
-                    return Status::Error;
+    // SAFETY: `c` as `with_instance` requires; `categories` holds n strings, as the standard
+    // requires of the host.
+    unsafe {
+        with_instance::<M>(c, "fmi2SetDebugLogging", state::SET_DEBUG_LOGGING, |inst| {
+            if n == 0 {
+                inst.logger.set_all(logging_on != 0);
+                return Status::Ok;
+            }
+            let Some(list) = slice(categories, n) else {
+                return null_array(inst, "fmi2SetDebugLogging");
+            };
+            let mut names = Vec::with_capacity(n);
+            for p in list {
+                match c_str(*p) {
+                    Some(s) => names.push(s.to_string()),
+                    None => {
+                        inst.logger
+                            .error("fmi2SetDebugLogging: a category is NULL or not UTF-8");
+                        return Status::Error;
+                    }
                 }
             }
-        }
-        match inst.logger.set_categories(logging_on != 0, &names) {
-            Ok(()) => Status::Ok,
-            Err(e) => {
-                inst.logger.error(&format!("fmi2SetDebugLogging: {e}"));
-                Status::Error
+            match inst.logger.set_categories(logging_on != 0, &names) {
+                Ok(()) => Status::Ok,
+                Err(e) => {
+                    inst.logger.error(&format!("fmi2SetDebugLogging: {e}"));
+                    Status::Error
+                }
             }
-        }
-    })
+        })
+    }
 }
 
 /// # Safety
@@ -259,44 +277,60 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_defined: fmi2Boolean,
     stop: fmi2Real,
 ) -> Status {
-    with_instance::<M>(c, "fmi2SetupExperiment", state::SETUP_EXPERIMENT, |inst| {
-        inst.setup_experiment(
-            (tolerance_defined != 0).then_some(tolerance),
-            start,
-            (stop_defined != 0).then_some(stop),
-        )
-    })
+    // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
+    // promises.
+    unsafe {
+        with_instance::<M>(c, "fmi2SetupExperiment", state::SETUP_EXPERIMENT, |inst| {
+            inst.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start,
+                (stop_defined != 0).then_some(stop),
+            )
+        })
+    }
 }
 
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> Status {
-    with_instance::<M>(
-        c,
-        "fmi2EnterInitializationMode",
-        state::ENTER_INITIALIZATION_MODE,
-        |i| i.enter_initialization_mode(),
-    )
+    // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
+    // promises.
+    unsafe {
+        with_instance::<M>(
+            c,
+            "fmi2EnterInitializationMode",
+            state::ENTER_INITIALIZATION_MODE,
+            |i| i.enter_initialization_mode(),
+        )
+    }
 }
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> Status {
-    with_instance::<M>(
-        c,
-        "fmi2ExitInitializationMode",
-        state::EXIT_INITIALIZATION_MODE,
-        |i| i.exit_initialization_mode(),
-    )
+    // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
+    // promises.
+    unsafe {
+        with_instance::<M>(
+            c,
+            "fmi2ExitInitializationMode",
+            state::EXIT_INITIALIZATION_MODE,
+            |i| i.exit_initialization_mode(),
+        )
+    }
 }
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> Status {
-    with_instance::<M>(c, "fmi2Terminate", state::TERMINATE, |i| i.terminate())
+    // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
+    // promises.
+    unsafe { with_instance::<M>(c, "fmi2Terminate", state::TERMINATE, |i| i.terminate()) }
 }
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> Status {
-    with_instance::<M>(c, "fmi2Reset", state::RESET, |i| i.reset())
+    // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
+    // promises.
+    unsafe { with_instance::<M>(c, "fmi2Reset", state::RESET, |i| i.reset()) }
 }
 
 // ---- values ------------------------------------------------------------------------------------
@@ -313,9 +347,11 @@ pub unsafe fn get_values<M: Model, K: Kind>(
 ) -> Status {
     // SAFETY: `c` as the caller promises; the arrays are the host's, of length n.
     unsafe {
-        with_instance::<M>(c, K::GET, state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
-            (Some(vr), Some(v)) => inst.get_values::<K>(vr, v),
-            _ => null_array(inst, K::GET),
+        with_instance::<M>(c, K::GET, state::GET_VALUES, |inst| {
+            match (slice(vr, n), slice_mut(v, n)) {
+                (Some(vr), Some(v)) => inst.get_values::<K>(vr, v),
+                _ => null_array(inst, K::GET),
+            }
         })
     }
 }
@@ -327,12 +363,15 @@ pub unsafe fn get_string<M: Model>(
     n: usize,
     v: *mut fmi2String,
 ) -> Status {
-    with_instance::<M>(c, "fmi2GetString", state::GET_VALUES, |inst| {
-        match (slice(vr, n), slice_mut(v, n)) {
-            (Some(vr), Some(v)) => inst.get_string(vr, v),
-            _ => null_array(inst, "fmi2GetString"),
-        }
-    })
+    // SAFETY: `c` as `with_instance` requires; the arrays are the host's, of length n.
+    unsafe {
+        with_instance::<M>(c, "fmi2GetString", state::GET_VALUES, |inst| {
+            match (slice(vr, n), slice_mut(v, n)) {
+                (Some(vr), Some(v)) => inst.get_string(vr, v),
+                _ => null_array(inst, "fmi2GetString"),
+            }
+        })
+    }
 }
 /// fmi2SetReal, fmi2SetInteger and fmi2SetBoolean, `K` saying which.
 ///
@@ -346,9 +385,11 @@ pub unsafe fn set_values<M: Model, K: Kind>(
 ) -> Status {
     // SAFETY: `c` as the caller promises; the arrays are the host's, of length n.
     unsafe {
-        with_instance::<M>(c, K::SET, state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
-            (Some(vr), Some(v)) => inst.set_values::<K>(vr, v),
-            _ => null_array(inst, K::SET),
+        with_instance::<M>(c, K::SET, state::SET_VALUES, |inst| {
+            match (slice(vr, n), slice(v, n)) {
+                (Some(vr), Some(v)) => inst.set_values::<K>(vr, v),
+                _ => null_array(inst, K::SET),
+            }
         })
     }
 }
@@ -360,27 +401,31 @@ pub unsafe fn set_string<M: Model>(
     n: usize,
     v: *const fmi2String,
 ) -> Status {
-    with_instance::<M>(c, "fmi2SetString", state::SET_VALUES, |inst| {
-        match (slice(vr, n), slice(v, n)) {
-            (Some(vr), Some(v)) => {
-                let mut texts = Vec::with_capacity(n);
-                for (k, p) in v.iter().enumerate() {
-                    match c_str(*p) {
-                        Some(s) => texts.push(s),
-                        None => {
-                            inst.logger.error(&format!(
-                                "fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8",
-                                vr[k]
-                            ));
-                            return Status::Error;
+    // SAFETY: `c` as `with_instance` requires; the arrays are the host's, of length n, each string
+    // NUL-terminated.
+    unsafe {
+        with_instance::<M>(c, "fmi2SetString", state::SET_VALUES, |inst| {
+            match (slice(vr, n), slice(v, n)) {
+                (Some(vr), Some(v)) => {
+                    let mut texts = Vec::with_capacity(n);
+                    for (k, p) in v.iter().enumerate() {
+                        match c_str(*p) {
+                            Some(s) => texts.push(s),
+                            None => {
+                                inst.logger.error(&format!(
+                                    "fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8",
+                                    vr[k]
+                                ));
+                                return Status::Error;
+                            }
                         }
                     }
+                    inst.set_string(vr, &texts)
                 }
-                inst.set_string(vr, &texts)
+                _ => null_array(inst, "fmi2SetString"),
             }
-            _ => null_array(inst, "fmi2SetString"),
-        }
-    })
+        })
+    }
 }
 
 // ---- FMU states ------------------------------------------------------------------------------
@@ -414,48 +459,61 @@ fn owned<M: Model>(inst: &Instance<M>, s: fmi2FMUstate, func: &str) -> Option<*m
 /// # Safety
 /// `state` points to a writable fmi2FMUstate.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
-    with_instance::<M>(c, "fmi2GetFMUstate", state::FMU_STATE, |inst| {
-        if state.is_null() {
-            return null_array(inst, "fmi2GetFMUstate");
-        }
-        let snap = inst.snapshot();
-        store(inst, state, snap);
-        Status::Ok
-    })
+    // SAFETY: `c` as `with_instance` requires; `state` is checked for NULL and then points to the
+    // host's writable fmi2FMUstate.
+    unsafe {
+        with_instance::<M>(c, "fmi2GetFMUstate", state::FMU_STATE, |inst| {
+            if state.is_null() {
+                return null_array(inst, "fmi2GetFMUstate");
+            }
+            let snap = inst.snapshot();
+            store(inst, state, snap);
+            Status::Ok
+        })
+    }
 }
 
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> Status {
-    with_instance::<M>(c, "fmi2SetFMUstate", state::FMU_STATE, |inst| {
-        match owned(inst, state, "fmi2SetFMUstate") {
-            Some(p) => {
-                let snap = (*p).clone();
-                inst.restore(&snap);
-                Status::Ok
+    // SAFETY: `c` as `with_instance` requires; `state` is dereferenced only after `owned` found it
+    // in this instance's list of live states.
+    unsafe {
+        with_instance::<M>(c, "fmi2SetFMUstate", state::FMU_STATE, |inst| {
+            match owned(inst, state, "fmi2SetFMUstate") {
+                Some(p) => {
+                    let snap = (*p).clone();
+                    inst.restore(&snap);
+                    Status::Ok
+                }
+                None => Status::Error,
             }
-            None => Status::Error,
-        }
-    })
+        })
+    }
 }
 
 /// # Safety
 /// `state` points to a writable fmi2FMUstate.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
-    with_instance::<M>(c, "fmi2FreeFMUstate", state::FMU_STATE, |inst| {
-        if state.is_null() || (*state).is_null() {
-            return Status::Ok;
-        }
-        match owned(inst, *state, "fmi2FreeFMUstate") {
-            Some(p) => {
-                inst.snapshots.retain(|q| *q != p);
-                drop(Box::from_raw(p));
-                *state = ptr::null_mut();
-                Status::Ok
+    // SAFETY: `c` as `with_instance` requires; `*state` is read after the NULL check, and freed
+    // only when `owned` found it in this instance's list (it is then removed from the list, so
+    // never freed twice).
+    unsafe {
+        with_instance::<M>(c, "fmi2FreeFMUstate", state::FMU_STATE, |inst| {
+            if state.is_null() || (*state).is_null() {
+                return Status::Ok;
             }
-            None => Status::Error,
-        }
-    })
+            match owned(inst, *state, "fmi2FreeFMUstate") {
+                Some(p) => {
+                    inst.snapshots.retain(|q| *q != p);
+                    drop(Box::from_raw(p));
+                    *state = ptr::null_mut();
+                    Status::Ok
+                }
+                None => Status::Error,
+            }
+        })
+    }
 }
 
 /// # Safety
@@ -465,24 +523,28 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> Status {
-    with_instance::<M>(c, "fmi2SerializedFMUstateSize", state::FMU_STATE, |inst| {
-        let Some(p) = owned(inst, state, "fmi2SerializedFMUstateSize") else {
-            return Status::Error;
-        };
-        if size.is_null() {
-            return null_array(inst, "fmi2SerializedFMUstateSize");
-        }
-        match (*p).serialize(&inst.guid) {
-            Ok(b) => {
-                *size = b.len();
-                Status::Ok
+    // SAFETY: `c` as `with_instance` requires; the state is one of this instance's (`owned`),
+    // `size` is checked for NULL.
+    unsafe {
+        with_instance::<M>(c, "fmi2SerializedFMUstateSize", state::FMU_STATE, |inst| {
+            let Some(p) = owned(inst, state, "fmi2SerializedFMUstateSize") else {
+                return Status::Error;
+            };
+            if size.is_null() {
+                return null_array(inst, "fmi2SerializedFMUstateSize");
             }
-            Err(e) => {
-                inst.logger.error(&format!("fmi2SerializedFMUstateSize: {e}"));
-                Status::Error
+            match (*p).serialize(&inst.guid) {
+                Ok(b) => {
+                    *size = b.len();
+                    Status::Ok
+                }
+                Err(e) => {
+                    inst.logger.error(&format!("fmi2SerializedFMUstateSize: {e}"));
+                    Status::Error
+                }
             }
-        }
-    })
+        })
+    }
 }
 
 /// # Safety
@@ -493,30 +555,34 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> Status {
-    with_instance::<M>(c, "fmi2SerializeFMUstate", state::FMU_STATE, |inst| {
-        let Some(p) = owned(inst, state, "fmi2SerializeFMUstate") else {
-            return Status::Error;
-        };
-        let data = match (*p).serialize(&inst.guid) {
-            Ok(b) => b,
-            Err(e) => {
-                inst.logger.error(&format!("fmi2SerializeFMUstate: {e}"));
+    // SAFETY: `c` as `with_instance` requires; the state is one of this instance's (`owned`), and
+    // `bytes` holds `size` bytes, as the standard requires of the host.
+    unsafe {
+        with_instance::<M>(c, "fmi2SerializeFMUstate", state::FMU_STATE, |inst| {
+            let Some(p) = owned(inst, state, "fmi2SerializeFMUstate") else {
+                return Status::Error;
+            };
+            let data = match (*p).serialize(&inst.guid) {
+                Ok(b) => b,
+                Err(e) => {
+                    inst.logger.error(&format!("fmi2SerializeFMUstate: {e}"));
+                    return Status::Error;
+                }
+            };
+            if size < data.len() {
+                inst.logger.error(&format!(
+                    "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
+                    data.len()
+                ));
                 return Status::Error;
             }
-        };
-        if size < data.len() {
-            inst.logger.error(&format!(
-                "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
-                data.len()
-            ));
-            return Status::Error;
-        }
-        let Some(out) = slice_mut(bytes as *mut u8, data.len()) else {
-            return null_array(inst, "fmi2SerializeFMUstate");
-        };
-        out.copy_from_slice(&data);
-        Status::Ok
-    })
+            let Some(out) = slice_mut(bytes as *mut u8, data.len()) else {
+                return null_array(inst, "fmi2SerializeFMUstate");
+            };
+            out.copy_from_slice(&data);
+            Status::Ok
+        })
+    }
 }
 
 /// # Safety
@@ -527,24 +593,28 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> Status {
-    with_instance::<M>(c, "fmi2DeSerializeFMUstate", state::FMU_STATE, |inst| {
-        if state.is_null() {
-            return null_array(inst, "fmi2DeSerializeFMUstate");
-        }
-        let Some(data) = slice(bytes as *const u8, size) else {
-            return null_array(inst, "fmi2DeSerializeFMUstate");
-        };
-        match Snapshot::<M>::deserialize(data, &inst.guid) {
-            Ok(snap) => {
-                store(inst, state, snap);
-                Status::Ok
+    // SAFETY: `c` as `with_instance` requires; `bytes` holds `size` readable bytes, `state` is
+    // checked for NULL.
+    unsafe {
+        with_instance::<M>(c, "fmi2DeSerializeFMUstate", state::FMU_STATE, |inst| {
+            if state.is_null() {
+                return null_array(inst, "fmi2DeSerializeFMUstate");
             }
-            Err(e) => {
-                inst.logger.error(&format!("fmi2DeSerializeFMUstate: {e}"));
-                Status::Error
+            let Some(data) = slice(bytes as *const u8, size) else {
+                return null_array(inst, "fmi2DeSerializeFMUstate");
+            };
+            match Snapshot::<M>::deserialize(data, &inst.guid) {
+                Ok(snap) => {
+                    store(inst, state, snap);
+                    Status::Ok
+                }
+                Err(e) => {
+                    inst.logger.error(&format!("fmi2DeSerializeFMUstate: {e}"));
+                    Status::Error
+                }
             }
-        }
-    })
+        })
+    }
 }
 
 // ---- co-simulation -----------------------------------------------------------------------------
@@ -557,7 +627,9 @@ pub unsafe fn do_step<M: Model>(
     h: fmi2Real,
     _no_prior: fmi2Boolean,
 ) -> Status {
-    with_instance::<M>(c, "fmi2DoStep", state::DO_STEP, |inst| inst.do_step(t, h))
+    // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
+    // promises.
+    unsafe { with_instance::<M>(c, "fmi2DoStep", state::DO_STEP, |inst| inst.do_step(t, h)) }
 }
 
 /// # Safety
@@ -569,25 +641,29 @@ pub unsafe fn get_status_kind<M: Model, T>(
     value: *mut T,
     answer: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Option<T>,
 ) -> Status {
-    with_instance::<M>(c, func, state::GET_STATUS, |inst| {
-        if value.is_null() {
-            return null_array(inst, func);
-        }
-        match answer(inst, kind) {
-            Some(v) => {
-                *value = v;
-                Status::Ok
+    // SAFETY: `c` as `with_instance` requires; `value` is checked for NULL and then points to the
+    // host's writable value.
+    unsafe {
+        with_instance::<M>(c, func, state::GET_STATUS, |inst| {
+            if value.is_null() {
+                return null_array(inst, func);
             }
-            None => {
-                inst.logger.log(
-                    Status::Discard,
-                    "logStatusDiscard",
-                    &format!("{func}: status kind {kind} is not available"),
-                );
-                Status::Discard
+            match answer(inst, kind) {
+                Some(v) => {
+                    *value = v;
+                    Status::Ok
+                }
+                None => {
+                    inst.logger.log(
+                        Status::Discard,
+                        "logStatusDiscard",
+                        &format!("{func}: status kind {kind} is not available"),
+                    );
+                    Status::Discard
+                }
             }
-        }
-    })
+        })
+    }
 }
 
 /// A function this FMU does not provide, with the capability flag that says so.
@@ -595,10 +671,14 @@ pub unsafe fn get_status_kind<M: Model, T>(
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, func: &str, why: &str) -> Status {
-    with_instance::<M>(c, func, state::ANY_BUT_FATAL, |inst| {
-        inst.logger.error(&format!("{func} is not supported: {why}"));
-        Status::Error
-    })
+    // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
+    // promises.
+    unsafe {
+        with_instance::<M>(c, func, state::ANY_BUT_FATAL, |inst| {
+            inst.logger.error(&format!("{func} is not supported: {why}"));
+            Status::Error
+        })
+    }
 }
 
 /// fmi2CancelStep: steps are synchronous, so there is never a step in progress to cancel; the
@@ -607,6 +687,7 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, func: &str, why: &str) -> 
 /// # Safety
 /// See `with_instance`.
 pub unsafe fn unsupported_in_state<M: Model>(c: fmi2Component, func: &str) -> Status {
-    with_instance::<M>(c, func, state::CANCEL_STEP, |_| Status::Ok)
+    // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
+    // promises.
+    unsafe { with_instance::<M>(c, func, state::CANCEL_STEP, |_| Status::Ok) }
 }
-

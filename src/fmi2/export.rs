@@ -8,6 +8,7 @@ macro_rules! export_fmi2 {
     ($model:ty) => {
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
+            #![deny(unsafe_op_in_unsafe_fn)]
             use super::*;
             use std::os::raw::{c_char, c_int};
             use $crate::fmi2::abi as a;
@@ -30,7 +31,8 @@ macro_rules! export_fmi2 {
                 n: usize,
                 cats: *const fmi2String,
             ) -> Status {
-                a::set_debug_logging::<M>(c, on, n, cats)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::set_debug_logging::<M>(c, on, n, cats) }
             }
             static GUID: a::GuidCache = a::GuidCache::new();
 
@@ -44,11 +46,13 @@ macro_rules! export_fmi2 {
                 visible: fmi2Boolean,
                 logging: fmi2Boolean,
             ) -> fmi2Component {
-                a::instantiate::<M>(&GUID, name, ty, guid, res, f, visible, logging)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::instantiate::<M>(&GUID, name, ty, guid, res, f, visible, logging) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                a::free_instance::<M>(c)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::free_instance::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -59,23 +63,28 @@ macro_rules! export_fmi2 {
                 stop_defined: fmi2Boolean,
                 stop: fmi2Real,
             ) -> Status {
-                a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Status {
-                a::enter_initialization_mode::<M>(c)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::enter_initialization_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Status {
-                a::exit_initialization_mode::<M>(c)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::exit_initialization_mode::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Status {
-                a::terminate::<M>(c)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::terminate::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status {
-                a::reset::<M>(c)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::reset::<M>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -84,7 +93,8 @@ macro_rules! export_fmi2 {
                 n: usize,
                 v: *mut fmi2Real,
             ) -> Status {
-                a::get_values::<M, $crate::fmi2::instance::Real>(c, vr, n, v)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::get_values::<M, $crate::fmi2::instance::Real>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetInteger(
@@ -93,7 +103,8 @@ macro_rules! export_fmi2 {
                 n: usize,
                 v: *mut fmi2Integer,
             ) -> Status {
-                a::get_values::<M, $crate::fmi2::instance::Integer>(c, vr, n, v)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::get_values::<M, $crate::fmi2::instance::Integer>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBoolean(
@@ -102,7 +113,8 @@ macro_rules! export_fmi2 {
                 n: usize,
                 v: *mut fmi2Boolean,
             ) -> Status {
-                a::get_values::<M, $crate::fmi2::instance::Boolean>(c, vr, n, v)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::get_values::<M, $crate::fmi2::instance::Boolean>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetString(
@@ -111,7 +123,8 @@ macro_rules! export_fmi2 {
                 n: usize,
                 v: *mut fmi2String,
             ) -> Status {
-                a::get_string::<M>(c, vr, n, v)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::get_string::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetReal(
@@ -120,7 +133,8 @@ macro_rules! export_fmi2 {
                 n: usize,
                 v: *const fmi2Real,
             ) -> Status {
-                a::set_values::<M, $crate::fmi2::instance::Real>(c, vr, n, v)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::set_values::<M, $crate::fmi2::instance::Real>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetInteger(
@@ -129,7 +143,8 @@ macro_rules! export_fmi2 {
                 n: usize,
                 v: *const fmi2Integer,
             ) -> Status {
-                a::set_values::<M, $crate::fmi2::instance::Integer>(c, vr, n, v)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::set_values::<M, $crate::fmi2::instance::Integer>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetBoolean(
@@ -138,7 +153,8 @@ macro_rules! export_fmi2 {
                 n: usize,
                 v: *const fmi2Boolean,
             ) -> Status {
-                a::set_values::<M, $crate::fmi2::instance::Boolean>(c, vr, n, v)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::set_values::<M, $crate::fmi2::instance::Boolean>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetString(
@@ -147,19 +163,23 @@ macro_rules! export_fmi2 {
                 n: usize,
                 v: *const fmi2String,
             ) -> Status {
-                a::set_string::<M>(c, vr, n, v)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::set_string::<M>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status {
-                a::get_fmu_state::<M>(c, s)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::get_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> Status {
-                a::set_fmu_state::<M>(c, s)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::set_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status {
-                a::free_fmu_state::<M>(c, s)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::free_fmu_state::<M>(c, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
@@ -167,7 +187,8 @@ macro_rules! export_fmi2 {
                 s: fmi2FMUstate,
                 size: *mut usize,
             ) -> Status {
-                a::serialized_fmu_state_size::<M>(c, s, size)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
@@ -176,7 +197,8 @@ macro_rules! export_fmi2 {
                 bytes: *mut fmi2Byte,
                 size: usize,
             ) -> Status {
-                a::serialize_fmu_state::<M>(c, s, bytes, size)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::serialize_fmu_state::<M>(c, s, bytes, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
@@ -185,7 +207,8 @@ macro_rules! export_fmi2 {
                 size: usize,
                 s: *mut fmi2FMUstate,
             ) -> Status {
-                a::deserialize_fmu_state::<M>(c, bytes, size, s)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::deserialize_fmu_state::<M>(c, bytes, size, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -197,27 +220,33 @@ macro_rules! export_fmi2 {
                 _dv: *const fmi2Real,
                 _dz: *mut fmi2Real,
             ) -> Status {
-                a::unsupported::<M>(
-                    c,
-                    "fmi2GetDirectionalDerivative",
-                    "providesDirectionalDerivative is false",
-                )
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe {
+                    a::unsupported::<M>(
+                        c,
+                        "fmi2GetDirectionalDerivative",
+                        "providesDirectionalDerivative is false",
+                    )
+                }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> Status {
-                a::unsupported::<M>(c, "fmi2EnterEventMode", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2EnterEventMode", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 c: fmi2Component,
                 _e: *mut fmi2EventInfo,
             ) -> Status {
-                a::unsupported::<M>(c, "fmi2NewDiscreteStates", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2NewDiscreteStates", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Status {
-                a::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -226,11 +255,13 @@ macro_rules! export_fmi2 {
                 _e: *mut fmi2Boolean,
                 _t: *mut fmi2Boolean,
             ) -> Status {
-                a::unsupported::<M>(c, "fmi2CompletedIntegratorStep", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2CompletedIntegratorStep", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> Status {
-                a::unsupported::<M>(c, "fmi2SetTime", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2SetTime", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetContinuousStates(
@@ -238,7 +269,8 @@ macro_rules! export_fmi2 {
                 _x: *const fmi2Real,
                 _n: usize,
             ) -> Status {
-                a::unsupported::<M>(c, "fmi2SetContinuousStates", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2SetContinuousStates", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDerivatives(
@@ -246,7 +278,8 @@ macro_rules! export_fmi2 {
                 _x: *mut fmi2Real,
                 _n: usize,
             ) -> Status {
-                a::unsupported::<M>(c, "fmi2GetDerivatives", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2GetDerivatives", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetEventIndicators(
@@ -254,7 +287,8 @@ macro_rules! export_fmi2 {
                 _x: *mut fmi2Real,
                 _n: usize,
             ) -> Status {
-                a::unsupported::<M>(c, "fmi2GetEventIndicators", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2GetEventIndicators", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetContinuousStates(
@@ -262,7 +296,8 @@ macro_rules! export_fmi2 {
                 _x: *mut fmi2Real,
                 _n: usize,
             ) -> Status {
-                a::unsupported::<M>(c, "fmi2GetContinuousStates", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2GetContinuousStates", ME) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
@@ -270,7 +305,8 @@ macro_rules! export_fmi2 {
                 _x: *mut fmi2Real,
                 _n: usize,
             ) -> Status {
-                a::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", ME)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", ME) }
             }
 
             #[no_mangle]
@@ -281,11 +317,14 @@ macro_rules! export_fmi2 {
                 _o: *const fmi2Integer,
                 _v: *const fmi2Real,
             ) -> Status {
-                a::unsupported::<M>(
-                    c,
-                    "fmi2SetRealInputDerivatives",
-                    "canInterpolateInputs is false: inputs are held constant over a step",
-                )
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe {
+                    a::unsupported::<M>(
+                        c,
+                        "fmi2SetRealInputDerivatives",
+                        "canInterpolateInputs is false: inputs are held constant over a step",
+                    )
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
@@ -295,11 +334,14 @@ macro_rules! export_fmi2 {
                 _o: *const fmi2Integer,
                 _v: *mut fmi2Real,
             ) -> Status {
-                a::unsupported::<M>(
-                    c,
-                    "fmi2GetRealOutputDerivatives",
-                    "maxOutputDerivativeOrder is 0",
-                )
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe {
+                    a::unsupported::<M>(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        "maxOutputDerivativeOrder is 0",
+                    )
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -308,11 +350,13 @@ macro_rules! export_fmi2 {
                 h: fmi2Real,
                 no_prior: fmi2Boolean,
             ) -> Status {
-                a::do_step::<M>(c, t, h, no_prior)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::do_step::<M>(c, t, h, no_prior) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> Status {
-                a::unsupported_in_state::<M>(c, "fmi2CancelStep")
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::unsupported_in_state::<M>(c, "fmi2CancelStep") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStatus(
@@ -320,7 +364,8 @@ macro_rules! export_fmi2 {
                 k: fmi2StatusKind,
                 v: *mut c_int,
             ) -> Status {
-                a::get_status_kind::<M, c_int>(c, "fmi2GetStatus", k, v, |_, _| None)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::get_status_kind::<M, c_int>(c, "fmi2GetStatus", k, v, |_, _| None) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealStatus(
@@ -328,9 +373,12 @@ macro_rules! export_fmi2 {
                 k: fmi2StatusKind,
                 v: *mut fmi2Real,
             ) -> Status {
-                a::get_status_kind::<M, fmi2Real>(c, "fmi2GetRealStatus", k, v, |i, k| {
-                    (k == FMI2_LAST_SUCCESSFUL_TIME).then(|| i.last_successful_time())
-                })
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe {
+                    a::get_status_kind::<M, fmi2Real>(c, "fmi2GetRealStatus", k, v, |i, k| {
+                        (k == FMI2_LAST_SUCCESSFUL_TIME).then(|| i.last_successful_time())
+                    })
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetIntegerStatus(
@@ -338,7 +386,8 @@ macro_rules! export_fmi2 {
                 k: fmi2StatusKind,
                 v: *mut fmi2Integer,
             ) -> Status {
-                a::get_status_kind::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", k, v, |_, _| None)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::get_status_kind::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", k, v, |_, _| None) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
@@ -346,9 +395,12 @@ macro_rules! export_fmi2 {
                 k: fmi2StatusKind,
                 v: *mut fmi2Boolean,
             ) -> Status {
-                a::get_status_kind::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", k, v, |i, k| {
-                    (k == FMI2_TERMINATED).then(|| i.terminate_requested() as fmi2Boolean)
-                })
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe {
+                    a::get_status_kind::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", k, v, |i, k| {
+                        (k == FMI2_TERMINATED).then(|| i.terminate_requested() as fmi2Boolean)
+                    })
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStringStatus(
@@ -356,9 +408,9 @@ macro_rules! export_fmi2 {
                 k: fmi2StatusKind,
                 v: *mut fmi2String,
             ) -> Status {
-                a::get_status_kind::<M, fmi2String>(c, "fmi2GetStringStatus", k, v, |_, _| None)
+                // SAFETY: the host's arguments, passed on unchanged under the same contract.
+                unsafe { a::get_status_kind::<M, fmi2String>(c, "fmi2GetStringStatus", k, v, |_, _| None) }
             }
         }
     };
 }
-

@@ -245,9 +245,10 @@ impl<M: Model> Instance<M> {
         let mut fresh = Vec::with_capacity(vrs.len());
         for vr in vrs {
             match self.lookup(BaseType::String, *vr, "fmi2GetString") {
-                Ok(Var { access: Access::String { get, .. }, .. }) => {
-                    fresh.push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default())
-                }
+                Ok(Var {
+                    access: Access::String { get, .. },
+                    ..
+                }) => fresh.push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default()),
                 Ok(_) => unreachable!("the String index holds only String variables"),
                 Err(e) => return self.fail(e),
             }
@@ -293,11 +294,18 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Status {
-        self.set_checked(BaseType::String, "fmi2SetString", vrs, values, |_, _| Ok(()), |a, m, x| {
-            if let Access::String { set, .. } = a {
-                set(m, x)
-            }
-        })
+        self.set_checked(
+            BaseType::String,
+            "fmi2SetString",
+            vrs,
+            values,
+            |_, _| Ok(()),
+            |a, m, x| {
+                if let Access::String { set, .. } = a {
+                    set(m, x)
+                }
+            },
+        )
     }
 
     // ---- stepping -----------------------------------------------------------------------------
@@ -324,7 +332,11 @@ impl<M: Model> Instance<M> {
         let max = self.model.max_internal_step();
         // An importer's h may differ from a round value in its last bits (libcosim's, converted
         // from integer nanoseconds): that must not add a sub-step, so h/max is rounded first.
-        let n = if max.is_finite() && max > 0.0 { ((h / max) * (1.0 - 1e-12)).ceil().max(1.0) } else { 1.0 };
+        let n = if max.is_finite() && max > 0.0 {
+            ((h / max) * (1.0 - 1e-12)).ceil().max(1.0)
+        } else {
+            1.0
+        };
         if n > 1e9 {
             return self.fail(format!(
                 "fmi2DoStep: a step of {h} s would need {n} internal steps of {max} s"
@@ -544,7 +556,11 @@ impl Kind for Integer {
                 Self::SET,
                 v.name,
                 ty.name,
-                ty.items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect::<Vec<_>>().join(", ")
+                ty.items
+                    .iter()
+                    .map(|i| format!("{} = {}", i.0, i.1))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )),
             _ => check_range(v, x as f64, Self::SET),
         }

@@ -10,6 +10,3 @@ pub mod snapshot;
 pub mod state;
 pub mod types;
 pub mod uri;
-
-#[cfg(test)]
-mod tests;

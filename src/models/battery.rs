@@ -1,9 +1,9 @@
 //! The Battery FMU's model: a pack of Tremblay cells (`tremblay`) with an optional one-node
 //! thermal model (`thermal`), its variables declared once.
 
+use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::physics::thermal::ThermalNode;
 use crate::physics::tremblay::{Cell, Datasheet};
-use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::{boolean, integer, real, string};

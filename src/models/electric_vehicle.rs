@@ -20,7 +20,7 @@ use crate::variables::Var;
 use crate::vehicle::dc_link::{DcLink, DC_BUS};
 use crate::vehicle::ledger::{Account, Balance};
 use crate::vehicle::mission::{Mission, MissionResults, MISSION};
-use crate::vehicle::motors::{MotorChoice, Slot, MOTOR_CHOICE};
+use crate::vehicle::motors::{MotorChoice, Slot, Surroundings, MOTOR_CHOICE};
 use crate::vehicle::reference::{Reference, CYCLE, CYCLE_RESOURCES, SPEED_SOURCE};
 use crate::{enumeration, fmi_enum, integer, real, string};
 use serde::{Deserialize, Serialize};
@@ -159,7 +159,9 @@ impl ElectricVehicle {
             .spent("friction brakes", l.friction.energy)
             .spent("kinetic", self.out.kinetic);
         for m in self.active_motors() {
-            b = b.spent("motor losses", m.total.losses()).spent("motor magnetic", m.out.e_magnetic);
+            b = b
+                .spent("motor losses", m.total.losses())
+                .spent("motor magnetic", m.out.e_magnetic);
         }
         b
     }
@@ -184,18 +186,24 @@ impl ElectricVehicle {
 
         // The motors run at the mid-step speed predicted with last step's torque.
         let t_prev: f64 = self.active_motors().map(|m| m.out.torque).sum();
-        self.driveline.set_grade(profile.map_or(self.grade, |p| p.grade_percent));
+        self.driveline
+            .set_grade(profile.map_or(self.grade, |p| p.grade_percent));
         let w_mid = self.driveline.predict_mid(t_prev + friction_request, dt);
-        let v_dc = self.dc.voltage();
+        let at = Surroundings {
+            omega: w_mid,
+            v_dc: self.dc.voltage(),
+            ambient: self.ambient,
+        };
         let before = self.electric_energy();
         let mut impulse = 0.0;
         for (slot, torque) in self.motors.iter_mut().zip(torques) {
-            impulse += slot.drive(torque, w_mid, v_dc, self.ambient, t, dt, env)?;
+            impulse += slot.drive(torque, at, t, dt, env)?;
         }
         let motion = self.driveline.advance(impulse / dt, friction_request, w_mid, dt);
         let friction = if w_mid.abs() > 0.0 { friction_request } else { 0.0 };
         let e_bus = self.electric_energy() - before;
-        self.dc.deliver(e_bus, self.regeneration, self.ambient, t, dt, env)?;
+        self.dc
+            .deliver(e_bus, self.regeneration, self.ambient, t, dt, env)?;
 
         // The books, all at the mid-step speed.
         let v_mid = w_mid * rt;
@@ -203,18 +211,27 @@ impl ElectricVehicle {
         let l = &mut self.ledger;
         l.bus.book_energy(e_bus, dt);
         l.bus_drawn += e_bus.max(0.0);
-        l.bus_accounted += if e_bus > 0.0 { e_bus } else { self.regeneration * e_bus };
+        l.bus_accounted += if e_bus > 0.0 {
+            e_bus
+        } else {
+            self.regeneration * e_bus
+        };
         l.drag.book_power(road.drag * v_mid, dt);
         l.rolling.book_power(road.rolling * v_mid, dt);
         l.grade.book_power(road.grade * v_mid, dt);
         l.friction.book_power(-friction * w_mid.abs(), dt);
         l.distance += 0.5 * (w0 + w1) * rt * dt;
-        let e = if profile.is_some_and(|p| p.full_request) { 0.0 } else { v0 - v_ref };
+        let e = if profile.is_some_and(|p| p.full_request) {
+            0.0
+        } else {
+            v0 - v_ref
+        };
         l.error_max = l.error_max.max(e.abs());
         l.error_sq_time += e * e * dt;
         l.time += dt;
         self.out.acceleration = (w1 - w0) * rt / dt;
-        self.results.record(self.mission, t + dt, dt, w1 * rt, self.out.acceleration);
+        self.results
+            .record(self.mission, t + dt, dt, w1 * rt, self.out.acceleration);
         self.now = t + dt;
         Ok(())
     }
@@ -223,7 +240,15 @@ impl ElectricVehicle {
 static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
     type V = ElectricVehicle;
     // The car's battery.* variables are the Battery FMU's own (the pack of dcBus = battery).
-    let battery = |name| Var::child("battery", |v: &V| &v.dc.battery, |v| &mut v.dc.battery, BatteryFmu::variables(), name);
+    let battery = |name| {
+        Var::child(
+            "battery",
+            |v: &V| &v.dc.battery,
+            |v| &mut v.dc.battery,
+            BatteryFmu::variables(),
+            name,
+        )
+    };
     // EMk.* are the Motor FMU's variables of motor place k.
     fn motor(k: usize, prefix: &str, names: &[&str]) -> Vec<Var<V>> {
         type Part = (fn(&V) -> &MotorFmu, fn(&mut V) -> &mut MotorFmu);
@@ -235,11 +260,28 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         Var::children(prefix, part, part_mut, MotorFmu::variables(), names)
     }
     const CUSTOM: &[&str] = &[
-        "custom.Km", "custom.Ra0", "custom.La", "custom.Rf", "custom.Lf", "custom.T0", "custom.T2", "custom.Rth",
-        "custom.tauTh", "custom.iPeak", "custom.J", "custom.mass", "custom.omegaMax",
+        "custom.Km",
+        "custom.Ra0",
+        "custom.La",
+        "custom.Rf",
+        "custom.Lf",
+        "custom.T0",
+        "custom.T2",
+        "custom.Rth",
+        "custom.tauTh",
+        "custom.iPeak",
+        "custom.J",
+        "custom.mass",
+        "custom.omegaMax",
     ];
     const OUTPUTS: &[&str] = &[
-        "torque", "current", "temperature", "lossPower", "energyCopper", "energyIron", "energyMechanicalLoss",
+        "torque",
+        "current",
+        "temperature",
+        "lossPower",
+        "energyCopper",
+        "energyIron",
+        "energyMechanicalLoss",
         "energyMagnetic",
     ];
     fn peak_temperature(k: usize) -> Var<V> {
@@ -248,7 +290,9 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         } else {
             Var::<V>::real("EM2.maxTemperature", |v| v.motors[1].peak_temperature, |_, _| {})
         };
-        var.output().display(&KELVIN, "degC").describe("Highest temperature of the motor so far")
+        var.output()
+            .display(&KELVIN, "degC")
+            .describe("Highest temperature of the motor so far")
     }
     let mut v = vec![
         enumeration!(V, "EM1", motors[0].choice).parameter().describe("Motor EM1"),
@@ -391,12 +435,21 @@ impl Model for ElectricVehicle {
         self.now = 0.0;
         // Missions start from standstill; a cycle or an input from its first reference speed.
         let rt = self.driveline.radius_over_ratio();
-        self.driveline.omega = if self.mission.profile().is_some() { 0.0 } else { self.reference.at(0.0) / rt };
+        self.driveline.omega = if self.mission.profile().is_some() {
+            0.0
+        } else {
+            self.reference.at(0.0) / rt
+        };
         let (mut j_motors, mut motor_mass) = (0.0, 0.0);
         self.k_request = 0.0;
+        // Each current loop starts holding the back-EMF of the initial speed.
+        let at = Surroundings {
+            omega: self.driveline.omega,
+            v_dc: self.dc.v_dc,
+            ambient: self.ambient,
+        };
         for (k, s) in self.motors.iter_mut().enumerate() {
-            // Each current loop starts holding the back-EMF of the initial speed.
-            s.initialize(self.theta0, self.internal_step, self.ambient, self.dc.v_dc, self.driveline.omega, env)
+            s.initialize(self.theta0, self.internal_step, at, env)
                 .map_err(|e| format!("EM{}: {e}", k + 1))?;
             if let Some(m) = s.active() {
                 j_motors += m.data.j;
@@ -433,9 +486,17 @@ impl Model for ElectricVehicle {
         o.wh_per_km_net = if km > 0.0 { l.bus_accounted / km } else { 0.0 };
         o.wh_per_km_drawn = if km > 0.0 { l.bus_drawn / km } else { 0.0 };
         o.wh_per_km_full = if km > 0.0 { l.bus.energy / km } else { 0.0 };
-        o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
+        o.error_rms = if l.time > 0.0 {
+            (l.error_sq_time / l.time).sqrt()
+        } else {
+            0.0
+        };
         let useful = l.drag.energy + l.rolling.energy + l.grade.energy + l.friction.energy + o.kinetic;
-        o.efficiency = if l.bus.energy > 0.0 { (useful / l.bus.energy).clamp(0.0, 1.0) } else { 0.0 };
+        o.efficiency = if l.bus.energy > 0.0 {
+            (useful / l.bus.energy).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
     }
 
     fn max_internal_step(&self) -> f64 {
@@ -452,9 +513,9 @@ mod tests {
     use super::*;
     use crate::model::Resources;
     use crate::physics::pm_motor::PiGains;
+    use crate::tools::packaging::repository_root;
     use crate::vehicle::dc_link::DcBus;
     use crate::vehicle::reference::SpeedSource;
-    use crate::tools::packaging::repository_root;
 
     fn env() -> Resources {
         Resources(repository_root().join("data/cycles"))
@@ -485,16 +546,42 @@ mod tests {
         drive(&mut v, 1180.0);
         let l = &v.ledger;
         let motors: f64 = v.active_motors().map(|m| m.total.losses()).sum();
-        let magnetic: f64 = v.active_motors().map(|m| 0.5 * m.data.l_a * m.arm.i1 * m.arm.i1).sum();
-        let rhs = l.drag.energy + l.rolling.energy + l.grade.energy + l.friction.energy + motors + v.out.kinetic + magnetic;
+        let magnetic: f64 = v
+            .active_motors()
+            .map(|m| 0.5 * m.data.l_a * m.arm.i1 * m.arm.i1)
+            .sum();
+        let rhs = l.drag.energy
+            + l.rolling.energy
+            + l.grade.energy
+            + l.friction.energy
+            + motors
+            + v.out.kinetic
+            + magnetic;
         let scale = l.bus_drawn;
-        println!("bus {} drawn {} rhs {} residual {:.3e}", l.bus.energy, l.bus_drawn, rhs, (l.bus.energy - rhs) / scale);
-        assert!(((l.bus.energy - rhs) / scale).abs() < 1e-4, "{} vs {rhs}", l.bus.energy);
+        println!(
+            "bus {} drawn {} rhs {} residual {:.3e}",
+            l.bus.energy,
+            l.bus_drawn,
+            rhs,
+            (l.bus.energy - rhs) / scale
+        );
+        assert!(
+            ((l.bus.energy - rhs) / scale).abs() < 1e-4,
+            "{} vs {rhs}",
+            l.bus.energy
+        );
         // The model's own books say the same.
         let books = v.balance();
-        assert!((books.residual() - (l.bus.energy - rhs)).abs() < 1e-9 * scale, "{books}");
+        assert!(
+            (books.residual() - (l.bus.energy - rhs)).abs() < 1e-9 * scale,
+            "{books}"
+        );
         // The thesis' low-gain driver lags the cycle a little: about 0.6 % short of its 11.013 km.
-        assert!((l.distance / 1000.0 - 11.013).abs() < 0.01 * 11.013, "{}", l.distance);
+        assert!(
+            (l.distance / 1000.0 - 11.013).abs() < 0.01 * 11.013,
+            "{}",
+            l.distance
+        );
     }
 
     #[test]
@@ -529,14 +616,28 @@ mod tests {
         let run = |mission: Mission, until: f64| run_at(mission, until, 4.5);
         let accel = run(Mission::Acceleration, 30.0);
         println!("0-60 km/h {:.2} s", accel.results.t60);
-        assert!(accel.results.t60 > 2.0 && accel.results.t60 < 8.0, "{}", accel.results.t60);
+        assert!(
+            accel.results.t60 > 2.0 && accel.results.t60 < 8.0,
+            "{}",
+            accel.results.t60
+        );
         let top = run(Mission::MaxSpeed, 300.0);
-        println!("max speed {:.1} km/h, steady {:.1} km/h", top.results.max_speed * 3.6, top.results.steady_speed * 3.6);
-        assert!(top.results.max_speed * 3.6 > 100.0 && top.results.steady_speed > 0.9 * top.results.max_speed);
+        println!(
+            "max speed {:.1} km/h, steady {:.1} km/h",
+            top.results.max_speed * 3.6,
+            top.results.steady_speed * 3.6
+        );
+        assert!(
+            top.results.max_speed * 3.6 > 100.0 && top.results.steady_speed > 0.9 * top.results.max_speed
+        );
         // At tau = 4.5 the motor's 164 N m give 2236 N at the wheels, less than the 2316 N of a
         // 25 % slope: no hill start. At tau = 6 (2982 N) it starts and holds 30 km/h.
         let weak = run_at(Mission::HillStart, 200.0, 4.5);
-        assert!(weak.results.held == 0.0 && weak.results.max_speed < 1.0 / 3.6, "{}", weak.results.max_speed);
+        assert!(
+            weak.results.held == 0.0 && weak.results.max_speed < 1.0 / 3.6,
+            "{}",
+            weak.results.max_speed
+        );
         let start = run_at(Mission::HillStart, 200.0, 6.0);
         println!("hill start at tau 6: held {:.0} s", start.results.held);
         assert!(start.results.held >= 60.0, "{}", start.results.held);
@@ -555,13 +656,31 @@ mod tests {
         let early = v.out.speed;
         drive(&mut v, 1500.0);
         let m = &v.motors[0].motor;
-        println!("50 km/h at 15 %: {:.1} km/h after 55 s, {:.1} km/h after 1500 s, {:.1} degC", early * 3.6, v.out.speed * 3.6, m.theta - ZERO_CELSIUS);
-        assert!(early > 0.97 * 50.0 / 3.6, "it reaches 50 km/h cold: {}", early * 3.6);
+        println!(
+            "50 km/h at 15 %: {:.1} km/h after 55 s, {:.1} km/h after 1500 s, {:.1} degC",
+            early * 3.6,
+            v.out.speed * 3.6,
+            m.theta - ZERO_CELSIUS
+        );
+        assert!(
+            early > 0.97 * 50.0 / 3.6,
+            "it reaches 50 km/h cold: {}",
+            early * 3.6
+        );
         // The temperature ends in the derating band below thetaMax, never above it ...
-        assert!(m.theta >= m.theta_max - m.delta_theta && m.theta <= m.theta_max + 1e-6, "{}", m.theta - ZERO_CELSIUS);
+        assert!(
+            m.theta >= m.theta_max - m.delta_theta && m.theta <= m.theta_max + 1e-6,
+            "{}",
+            m.theta - ZERO_CELSIUS
+        );
         assert!(v.motors[0].peak_temperature <= m.theta_max + 1e-6);
         // ... and the speed has fallen to what the derated motor can hold.
-        assert!(v.out.speed < 0.6 * early && v.out.speed > 0.0, "{} then {}", early * 3.6, v.out.speed * 3.6);
+        assert!(
+            v.out.speed < 0.6 * early && v.out.speed > 0.0,
+            "{} then {}",
+            early * 3.6,
+            v.out.speed * 3.6
+        );
     }
 
     #[test]
@@ -572,8 +691,12 @@ mod tests {
         // What the pack delivered at its terminals is the bus energy, returned energy counted
         // with 'regeneration' (1 by default); the current is solved with the open-circuit voltage
         // at each step's start, which drifts by about 1e-7 of itself over a step.
-        assert!(((b.energy_terminal - v.ledger.bus_accounted) / v.ledger.bus_drawn).abs() < 1e-6,
-            "{} vs {}", b.energy_terminal, v.ledger.bus_accounted);
+        assert!(
+            ((b.energy_terminal - v.ledger.bus_accounted) / v.ledger.bus_drawn).abs() < 1e-6,
+            "{} vs {}",
+            b.energy_terminal,
+            v.ledger.bus_accounted
+        );
         let drawn_soc = 0.9 - b.soc;
         assert!(drawn_soc > 0.0 && (drawn_soc - b.charge_drawn / b.pack_capacity).abs() < 1e-12);
         assert!(b.voltage > 300.0 && b.voltage < 420.0);
@@ -593,7 +716,10 @@ mod tests {
             drive(&mut v, 300.0);
             v
         };
-        assert_eq!(preset.ledger.bus.energy.to_bits(), custom.ledger.bus.energy.to_bits());
+        assert_eq!(
+            preset.ledger.bus.energy.to_bits(),
+            custom.ledger.bus.energy.to_bits()
+        );
         assert_eq!(preset.driveline.omega.to_bits(), custom.driveline.omega.to_bits());
         let mut bad = ElectricVehicle::default();
         bad.motors[1].choice = MotorChoice::Custom;
@@ -621,7 +747,11 @@ mod tests {
             drive(&mut v, until);
             let exact = v.driveline.car.coast_down(50.0 / 3.6, until, m_eq);
             let tolerance = 1e-3 * 50.0 / 3.6; // 0.1 % of the initial speed
-            assert!((v.out.speed - exact).abs() < tolerance, "t = {until}: {} vs {exact}", v.out.speed);
+            assert!(
+                (v.out.speed - exact).abs() < tolerance,
+                "t = {until}: {} vs {exact}",
+                v.out.speed
+            );
         }
     }
 }

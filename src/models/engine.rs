@@ -1,15 +1,15 @@
 //! The Engine FMU's model: the map-based combustion engine (`combustion`) with its fuel
 //! accounting, idle, start&stop and over-running torque, its variables declared once.
 
-use crate::physics::combustion::{closed_throttle_torque, pme, EngineMaps, FuelModel};
 use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::physics::combustion::{closed_throttle_torque, pme, EngineMaps, FuelModel};
 use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::{boolean, enumeration, fmi_enum, integer, real, string};
 use serde::{Deserialize, Serialize};
-use std::sync::LazyLock;
 use std::path::PathBuf;
 use std::sync::Arc;
+use std::sync::LazyLock;
 
 fmi_enum! {
     pub enum FuelChoice: FUEL_MODEL = "FuelModel", "Where the fuel consumption comes from" {
@@ -91,7 +91,11 @@ impl Default for EngineFmu {
     fn default() -> Self {
         EngineFmu {
             fuel_model: FuelChoice::Map,
-            willans: Willans { e: 0.330, t0: 8.05, t2: 2.25e-5 },
+            willans: Willans {
+                e: 0.330,
+                t0: 8.05,
+                t2: 2.25e-5,
+            },
             displacement: 1.0e-3,
             strokes: 4,
             lhv: 42.6e6,
@@ -129,7 +133,11 @@ impl Default for EngineFmu {
 impl EngineFmu {
     fn fuel_model(&self) -> FuelModel {
         match self.fuel_model {
-            FuelChoice::Willans => FuelModel::Willans { e: self.willans.e, t0: self.willans.t0, t2: self.willans.t2 },
+            FuelChoice::Willans => FuelModel::Willans {
+                e: self.willans.e,
+                t0: self.willans.t0,
+                t2: self.willans.t2,
+            },
             FuelChoice::Map => FuelModel::Map,
         }
     }
@@ -146,7 +154,9 @@ impl EngineFmu {
 
     /// The operating point of the held inputs: constant over a step, so every integral of it is exact.
     pub fn point(&self) -> Point {
-        let Some(maps) = &self.maps else { return Point::default() };
+        let Some(maps) = &self.maps else {
+            return Point::default();
+        };
         let w = self.omega;
         let wot = maps.wot.eval(w);
         let mut p = Point::default();
@@ -167,8 +177,16 @@ impl EngineFmu {
         } else {
             p.max_torque = wot;
             // Closed throttle: idling at or below the idle speed, engine braking above it.
-            p.torque = if w > self.idle_speed { self.overrun_torque(maps) } else { 0.0 };
-            p.fuel_flow = if self.idle_fuel_on { self.idle_fuel_rate } else { 0.0 };
+            p.torque = if w > self.idle_speed {
+                self.overrun_torque(maps)
+            } else {
+                0.0
+            };
+            p.fuel_flow = if self.idle_fuel_on {
+                self.idle_fuel_rate
+            } else {
+                0.0
+            };
         }
         if p.torque != 0.0 {
             p.pme = pme(p.torque, self.displacement, self.strokes);
@@ -188,9 +206,16 @@ impl EngineFmu {
             )?;
             Ok(dir.join(name))
         };
-        let bsfc = if self.bsfc_file.is_empty() { resource("fc_si41_bsfc.csv")? } else { PathBuf::from(&*self.bsfc_file) };
-        let wot =
-            if self.wot_file.is_empty() { resource("fc_si41_max_torque.csv")? } else { PathBuf::from(&*self.wot_file) };
+        let bsfc = if self.bsfc_file.is_empty() {
+            resource("fc_si41_bsfc.csv")?
+        } else {
+            PathBuf::from(&*self.bsfc_file)
+        };
+        let wot = if self.wot_file.is_empty() {
+            resource("fc_si41_max_torque.csv")?
+        } else {
+            PathBuf::from(&*self.wot_file)
+        };
         EngineMaps::read(&bsfc, &wot, self.displacement, self.strokes)
     }
 }
@@ -199,79 +224,172 @@ static VARS: LazyLock<Vec<Var<EngineFmu>>> = LazyLock::new(|| {
     type E = EngineFmu;
     const INPUTS: &[&str] = &["throttle", "speed", "engineOn"];
     vec![
-        enumeration!(E, "fuelModel", fuel_model).parameter()
+        enumeration!(E, "fuelModel", fuel_model)
+            .parameter()
             .describe("BSFC map (thesis 3.4) or Willans line"),
-        real!(E, "willans.e", willans.e).parameter().display(&ONE, "%").range(0.01, 1.0)
+        real!(E, "willans.e", willans.e)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.01, 1.0)
             .describe("Willans line: indicated efficiency e"),
-        real!(E, "willans.T0", willans.t0).parameter().unit(&NEWTON_METRE).min(0.0)
+        real!(E, "willans.T0", willans.t0)
+            .parameter()
+            .unit(&NEWTON_METRE)
+            .min(0.0)
             .describe("Willans line: friction torque at standstill"),
-        real!(E, "willans.T2", willans.t2).parameter().unit(&N_M_S2).min(0.0)
+        real!(E, "willans.T2", willans.t2)
+            .parameter()
+            .unit(&N_M_S2)
+            .min(0.0)
             .describe("Willans line: friction torque rising with speed squared"),
-        real!(E, "displacement", displacement).parameter().display(&CUBIC_METRE, "l").range(1e-5, 0.1)
+        real!(E, "displacement", displacement)
+            .parameter()
+            .display(&CUBIC_METRE, "l")
+            .range(1e-5, 0.1)
             .describe("Total displacement V of equation 3.4.1"),
-        integer!(E, "strokes", strokes).parameter().range(2.0, 4.0)
+        integer!(E, "strokes", strokes)
+            .parameter()
+            .range(2.0, 4.0)
             .describe("2 or 4 strokes (i = 1 or 2 in equation 3.4.1)"),
-        real!(E, "fuel.lowerHeatingValue", lhv).parameter().display(&J_PER_KG, "MJ/kg").min(1e6)
+        real!(E, "fuel.lowerHeatingValue", lhv)
+            .parameter()
+            .display(&J_PER_KG, "MJ/kg")
+            .min(1e6)
             .describe("Lower heating value H_L of the fuel (equation 3.4.4)"),
-        real!(E, "fuel.density", density).parameter().unit(&KG_PER_CUBIC_METRE).range(100.0, 2000.0)
+        real!(E, "fuel.density", density)
+            .parameter()
+            .unit(&KG_PER_CUBIC_METRE)
+            .range(100.0, 2000.0)
             .describe("Fuel density, for the fuel volume"),
-        real!(E, "inertia", inertia).parameter().unit(&KG_M2).min(0.0)
+        real!(E, "inertia", inertia)
+            .parameter()
+            .unit(&KG_M2)
+            .min(0.0)
             .describe("Rotating inertia of the engine, for the driveline that owns the speed"),
-        boolean!(E, "idle.fuelOn", idle_fuel_on).parameter()
+        boolean!(E, "idle.fuelOn", idle_fuel_on)
+            .parameter()
             .describe("Count idle fuel (engine on, no positive power): the thesis' switch"),
-        real!(E, "idle.fuelRate", idle_fuel_rate).parameter().display(&KG_PER_SECOND, "g/s").min(0.0)
+        real!(E, "idle.fuelRate", idle_fuel_rate)
+            .parameter()
+            .display(&KG_PER_SECOND, "g/s")
+            .min(0.0)
             .describe("Fuel flow with the engine on and no positive brake power"),
-        real!(E, "idle.speed", idle_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
-            .describe("Idle speed: with the throttle closed the engine idles at or below it and brakes above it"),
-        real!(E, "stallSpeed", stall_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
+        real!(E, "idle.speed", idle_speed)
+            .parameter()
+            .display(&RAD_PER_SECOND, "rpm")
+            .min(0.0)
+            .describe(
+                "Idle speed: with the throttle closed the engine idles at or below it and brakes above it",
+            ),
+        real!(E, "stallSpeed", stall_speed)
+            .parameter()
+            .display(&RAD_PER_SECOND, "rpm")
+            .min(0.0)
             .describe("Below this speed a running engine stalls: no torque, no fuel, the stalled flag"),
-        enumeration!(E, "overrun.model", overrun_model).parameter()
-            .describe("Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve"),
-        real!(E, "overrun.fraction", overrun_fraction).parameter().display(&ONE, "%").range(0.0, 1.0)
+        enumeration!(E, "overrun.model", overrun_model)
+            .parameter()
+            .describe(
+            "Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve",
+        ),
+        real!(E, "overrun.fraction", overrun_fraction)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
             .describe("Over-running resistant torque as a fraction of the wide-open-throttle torque"),
-        real!(E, "fuel.perRestart", restart_fuel).parameter().display(&KILOGRAM, "g").min(0.0)
+        real!(E, "fuel.perRestart", restart_fuel)
+            .parameter()
+            .display(&KILOGRAM, "g")
+            .min(0.0)
             .describe("Fuel used by each restart (start&stop); the thesis leaves it out for lack of data"),
-        string!(E, "map.bsfcFile", bsfc_file).parameter()
+        string!(E, "map.bsfcFile", bsfc_file)
+            .parameter()
             .describe("CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv"),
-        string!(E, "map.torqueFile", wot_file).parameter()
+        string!(E, "map.torqueFile", wot_file)
+            .parameter()
             .describe("CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv"),
-        real!(E, "throttle", throttle).input().display(&ONE, "%").range(0.0, 1.0)
+        real!(E, "throttle", throttle)
+            .input()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
             .describe("Throttle: 0 closed, 1 wide open"),
-        real!(E, "speed", omega).input().display(&RAD_PER_SECOND, "rpm").range(0.0, 1200.0)
+        real!(E, "speed", omega)
+            .input()
+            .display(&RAD_PER_SECOND, "rpm")
+            .range(0.0, 1200.0)
             .describe("Engine speed, from the driveline that owns the inertia"),
-        boolean!(E, "engineOn", on).input()
+        boolean!(E, "engineOn", on)
+            .input()
             .describe("Engine running (false: switched off by start&stop, it only resists when turned)"),
-        real!(E, "torque", out.torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
+        real!(E, "torque", out.torque)
+            .output()
+            .unit(&NEWTON_METRE)
+            .depends_on(INPUTS)
             .describe("Brake torque; negative in over-running"),
-        real!(E, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
+        real!(E, "maxTorque", out.max_torque)
+            .output()
+            .unit(&NEWTON_METRE)
+            .depends_on(INPUTS)
             .describe("Wide-open-throttle torque at this speed (0 when off or stalled)"),
-        real!(E, "pme", out.pme).output().display(&PASCAL, "bar").depends_on(INPUTS)
+        real!(E, "pme", out.pme)
+            .output()
+            .display(&PASCAL, "bar")
+            .depends_on(INPUTS)
             .describe("Brake mean effective pressure, equation 3.4.1"),
-        real!(E, "power", out.power).output().display(&WATT, "kW").depends_on(INPUTS)
+        real!(E, "power", out.power)
+            .output()
+            .display(&WATT, "kW")
+            .depends_on(INPUTS)
             .describe("Brake power, torque * speed"),
-        real!(E, "fuelMassFlow", out.fuel_flow).output().display(&KG_PER_SECOND, "g/s").depends_on(INPUTS)
+        real!(E, "fuelMassFlow", out.fuel_flow)
+            .output()
+            .display(&KG_PER_SECOND, "g/s")
+            .depends_on(INPUTS)
             .describe("Fuel mass flow, equation 3.4.2 (idle rate with no positive power)"),
-        real!(E, "BSFC", out.bsfc).output().display(&KG_PER_JOULE, "g/kWh").depends_on(INPUTS)
+        real!(E, "BSFC", out.bsfc)
+            .output()
+            .display(&KG_PER_JOULE, "g/kWh")
+            .depends_on(INPUTS)
             .describe("Brake-specific fuel consumption in use (0 with no positive power)"),
-        real!(E, "efficiency", out.efficiency).output().display(&ONE, "%").depends_on(INPUTS)
+        real!(E, "efficiency", out.efficiency)
+            .output()
+            .display(&ONE, "%")
+            .depends_on(INPUTS)
             .describe("Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)"),
-        real!(E, "fuelPower", out.fuel_power).output().display(&WATT, "kW").depends_on(INPUTS)
+        real!(E, "fuelPower", out.fuel_power)
+            .output()
+            .display(&WATT, "kW")
+            .depends_on(INPUTS)
             .describe("Chemical power of the fuel flow, mass flow * H_L"),
-        real!(E, "fuelMass", fuel_mass).output().display(&KILOGRAM, "g")
+        real!(E, "fuelMass", fuel_mass)
+            .output()
+            .display(&KILOGRAM, "g")
             .describe("Cumulative fuel mass, equation 3.4.3"),
-        real!(E, "fuelVolume", fuel_volume).output().display(&CUBIC_METRE, "l")
+        real!(E, "fuelVolume", fuel_volume)
+            .output()
+            .display(&CUBIC_METRE, "l")
             .describe("Cumulative fuel volume"),
-        real!(E, "fuelEnergy", fuel_energy).output().display(&JOULE, "kWh")
+        real!(E, "fuelEnergy", fuel_energy)
+            .output()
+            .display(&JOULE, "kWh")
             .describe("Cumulative chemical energy of the fuel"),
-        real!(E, "positiveEnergy", positive_energy).output().display(&JOULE, "kWh")
+        real!(E, "positiveEnergy", positive_energy)
+            .output()
+            .display(&JOULE, "kWh")
             .describe("Cumulative positive brake energy"),
-        real!(E, "overrunEnergy", overrun_energy).output().display(&JOULE, "kWh")
+        real!(E, "overrunEnergy", overrun_energy)
+            .output()
+            .display(&JOULE, "kWh")
             .describe("Cumulative energy absorbed in over-running (thesis 3.6.7)"),
-        boolean!(E, "stalled", out.stalled).output().depends_on(INPUTS)
+        boolean!(E, "stalled", out.stalled)
+            .output()
+            .depends_on(INPUTS)
             .describe("True when the engine is on below stallSpeed"),
-        integer!(E, "restarts", restarts).output()
+        integer!(E, "restarts", restarts)
+            .output()
             .describe("Number of restarts (engineOn from false to true)"),
-        real!(E, "bestEfficiency", best_efficiency).calculated_parameter().display(&ONE, "%")
+        real!(E, "bestEfficiency", best_efficiency)
+            .calculated_parameter()
+            .display(&ONE, "%")
             .describe("Best efficiency of the fuel model, 1 / (H_L min BSFC) for the map"),
     ]
 });
@@ -337,7 +455,10 @@ impl Model for EngineFmu {
         if p.stalled != self.stalled {
             self.stalled = p.stalled;
             if p.stalled {
-                env.event(&format!("stalled: {:.1} rad/s is below the stall speed {} rad/s", self.omega, self.stall_speed));
+                env.event(&format!(
+                    "stalled: {:.1} rad/s is below the stall speed {} rad/s",
+                    self.omega, self.stall_speed
+                ));
             }
         }
         // Every quantity is constant over the step: the integrals are exact.
@@ -377,8 +498,14 @@ mod tests {
         let mut e = engine(|_| {});
         let maps = e.maps.clone().unwrap();
         let csv = std::fs::read_to_string(repository_root().join("data/engines/fc_si41_bsfc.csv")).unwrap();
-        let rows: Vec<Vec<f64>> = csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
-        let torques = [6.8, 13.6, 20.4, 27.2, 33.8, 40.6, 47.4, 54.2, 61.0, 67.8, 74.6, 81.4];
+        let rows: Vec<Vec<f64>> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        let torques = [
+            6.8, 13.6, 20.4, 27.2, 33.8, 40.6, 47.4, 54.2, 61.0, 67.8, 74.6, 81.4,
+        ];
         let mut checked = 0;
         for r in &rows {
             let w = r[0];
@@ -389,7 +516,11 @@ mod tests {
                 }
                 let p = at(&mut e, t / wot, w);
                 let expected = t * w * r[k + 1] * G_PER_KWH;
-                assert!((p.fuel_flow - expected).abs() <= 1e-12 * expected, "{w} rad/s {t} N m: {} vs {expected}", p.fuel_flow);
+                assert!(
+                    (p.fuel_flow - expected).abs() <= 1e-12 * expected,
+                    "{w} rad/s {t} N m: {} vs {expected}",
+                    p.fuel_flow
+                );
                 checked += 1;
             }
         }
@@ -415,9 +546,16 @@ mod tests {
     fn efficiency_never_above_the_best_and_fuel_energy_covers_brake_energy() {
         let mut e = engine(|_| {});
         let best = e.best_efficiency;
-        assert!((best - 1.0 / (42.6e6 * 247.9 * G_PER_KWH)).abs() < 1e-12, "{best}");
+        assert!(
+            (best - 1.0 / (42.6e6 * 247.9 * G_PER_KWH)).abs() < 1e-12,
+            "{best}"
+        );
         for k in 0..400 {
-            let p = at(&mut e, 0.05 + 0.95 * ((k * 37) % 100) as f64 / 100.0, 90.0 + (k * 13 % 500) as f64);
+            let p = at(
+                &mut e,
+                0.05 + 0.95 * ((k * 37) % 100) as f64 / 100.0,
+                90.0 + (k * 13 % 500) as f64,
+            );
             assert!(p.efficiency <= best + 1e-12, "{p:?}");
         }
         let mut e = engine(|_| {});
@@ -426,7 +564,12 @@ mod tests {
             e.omega = 90.0 + 400.0 * ((k as f64) / 500.0).sin().abs();
             e.step(k as f64 * 0.1, 0.1, &env()).unwrap();
         }
-        assert!(e.fuel_energy >= e.positive_energy / best, "{} {}", e.fuel_energy, e.positive_energy / best);
+        assert!(
+            e.fuel_energy >= e.positive_energy / best,
+            "{} {}",
+            e.fuel_energy,
+            e.positive_energy / best
+        );
     }
 
     #[test]
@@ -451,7 +594,11 @@ mod tests {
             let mut e = engine(|e| e.overrun_fraction = f);
             let wot = e.maps.clone().unwrap().wot.eval(w);
             let closed = at(&mut e, 0.0, w);
-            assert!((closed.torque + f * wot).abs() < 1e-12, "fraction {f}: {}", closed.torque);
+            assert!(
+                (closed.torque + f * wot).abs() < 1e-12,
+                "fraction {f}: {}",
+                closed.torque
+            );
             e.on = false;
             assert!((at(&mut e, 0.5, w).torque + f * wot).abs() < 1e-12);
         }
@@ -483,7 +630,10 @@ mod tests {
         for h in [0.001f64, 0.01, 0.37, 1.0, 12.5] {
             // 100 / 0.37 is not whole: that run covers 270 steps of 0.37 s = 99.9 s.
             let covered = (100.0 / h).round() * h;
-            assert!((fuel(h) - reference * covered / 100.0).abs() <= 1e-9 * reference, "h = {h}");
+            assert!(
+                (fuel(h) - reference * covered / 100.0).abs() <= 1e-9 * reference,
+                "h = {h}"
+            );
         }
     }
 

@@ -34,15 +34,27 @@ pub fn pme(torque: f64, displacement: f64, strokes: i32) -> f64 {
 
 impl EngineMaps {
     /// Reads the two CSV files (see data/engines/README.md): errors name the file and the line.
-    pub fn read(bsfc_file: &Path, wot_file: &Path, displacement: f64, strokes: i32) -> Result<EngineMaps, String> {
+    pub fn read(
+        bsfc_file: &Path,
+        wot_file: &Path,
+        displacement: f64,
+        strokes: i32,
+    ) -> Result<EngineMaps, String> {
         let wot = Csv::read(wot_file)?;
         if wot.header.len() != 2 {
-            return Err(format!("{}: expected 2 columns (speed, max torque), found {}", wot.path, wot.header.len()));
+            return Err(format!(
+                "{}: expected 2 columns (speed, max torque), found {}",
+                wot.path,
+                wot.header.len()
+            ));
         }
         wot.increasing(0)?;
         for (line, r) in &wot.rows {
             if r[1] <= 0.0 || r[0] < 0.0 {
-                return Err(format!("{}, line {line}: speed and wide-open-throttle torque must be positive", wot.path));
+                return Err(format!(
+                    "{}, line {line}: speed and wide-open-throttle torque must be positive",
+                    wot.path
+                ));
             }
         }
         let b = Csv::read(bsfc_file)?;
@@ -54,18 +66,32 @@ impl EngineMaps {
                     .and_then(|s| s.strip_suffix("_Nm"))
                     .and_then(|s| s.parse::<f64>().ok())
                     .filter(|v| v.is_finite())
-                    .ok_or_else(|| format!("{}: header field {} '{h}' is not of the form torque_<N.m>_Nm", b.path, k + 2))
+                    .ok_or_else(|| {
+                        format!(
+                            "{}: header field {} '{h}' is not of the form torque_<N.m>_Nm",
+                            b.path,
+                            k + 2
+                        )
+                    })
             })
             .collect();
         let torques = torques?;
         b.increasing(0)?;
         for (line, r) in &b.rows {
             if let Some(k) = r[1..].iter().position(|v| *v <= 0.0) {
-                return Err(format!("{}, line {line}: BSFC {} g/kWh is not positive", b.path, r[k + 1]));
+                return Err(format!(
+                    "{}, line {line}: BSFC {} g/kWh is not positive",
+                    b.path,
+                    r[k + 1]
+                ));
             }
         }
         let pmes: Vec<f64> = torques.iter().map(|t| pme(*t, displacement, strokes)).collect();
-        let grid = b.rows.iter().map(|(_, r)| r[1..].iter().map(|g| g * G_PER_KWH).collect()).collect();
+        let grid = b
+            .rows
+            .iter()
+            .map(|(_, r)| r[1..].iter().map(|g| g * G_PER_KWH).collect())
+            .collect();
         Ok(EngineMaps {
             wot: Table1::new(wot.column(0), wot.column(1)).map_err(|e| format!("{}: {e}", wot.path))?,
             bsfc: Table2::new(b.column(0), pmes, grid).map_err(|e| format!("{}: {e}", b.path))?,
@@ -74,7 +100,12 @@ impl EngineMaps {
 
     /// The lowest BSFC of the map, kg/J: the engine's best efficiency is 1 / (H_L * this).
     pub fn best_bsfc(&self) -> f64 {
-        self.bsfc.z.iter().flatten().copied().fold(f64::INFINITY, f64::min)
+        self.bsfc
+            .z
+            .iter()
+            .flatten()
+            .copied()
+            .fold(f64::INFINITY, f64::min)
     }
 }
 
@@ -109,7 +140,13 @@ mod tests {
 
     fn maps() -> EngineMaps {
         let d = repository_root().join("data/engines");
-        EngineMaps::read(&d.join("fc_si41_bsfc.csv"), &d.join("fc_si41_max_torque.csv"), 1.0e-3, 4).unwrap()
+        EngineMaps::read(
+            &d.join("fc_si41_bsfc.csv"),
+            &d.join("fc_si41_max_torque.csv"),
+            1.0e-3,
+            4,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -121,7 +158,9 @@ mod tests {
         assert!((m.wot.eval(364.1) - 80.9).abs() < 1e-12);
         // pme of 54.2 N m in a 1.0 l 4-stroke: 4 pi T / V = 6.81 bar
         assert!((pme(54.2, 1e-3, 4) - 4.0 * std::f64::consts::PI * 54.2 / 1e-3).abs() < 1e-6);
-        assert!((closed_throttle_torque(3477.0 * std::f64::consts::PI / 30.0, 1e-3, 596.9) + 41.0).abs() < 1.0);
+        assert!(
+            (closed_throttle_torque(3477.0 * std::f64::consts::PI / 30.0, 1e-3, 596.9) + 41.0).abs() < 1.0
+        );
     }
 
     #[test]
@@ -131,9 +170,18 @@ mod tests {
         let wot = dir.join("wot.csv");
         std::fs::write(&wot, "speed_rad_s,max_torque_Nm\n100,60\n200,70\n").unwrap();
         let cases = [
-            ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,300\n", "line 3"),
-            ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n90,300,250\n", "line 3"),
-            ("speed_rad_s,torque_10_Nm,torque_x_Nm\n100,300,250\n", "header field 3"),
+            (
+                "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,300\n",
+                "line 3",
+            ),
+            (
+                "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n90,300,250\n",
+                "line 3",
+            ),
+            (
+                "speed_rad_s,torque_10_Nm,torque_x_Nm\n100,300,250\n",
+                "header field 3",
+            ),
             ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,-5\n", "line 2"),
             ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,NaN\n", "line 2"),
         ];

@@ -35,21 +35,35 @@ impl DriveCycle {
     pub fn read(path: &Path, repetitions: u32) -> Result<DriveCycle, String> {
         let csv = Csv::read(path)?;
         if csv.header.len() != 2 {
-            return Err(format!("{}: expected 2 columns (time_s, speed_kmh), found {}", csv.path, csv.header.len()));
+            return Err(format!(
+                "{}: expected 2 columns (time_s, speed_kmh), found {}",
+                csv.path,
+                csv.header.len()
+            ));
         }
         csv.increasing(0)?;
         if csv.rows[0].1[0] != 0.0 {
-            return Err(format!("{}, line {}: a cycle starts at t = 0", csv.path, csv.rows[0].0));
+            return Err(format!(
+                "{}, line {}: a cycle starts at t = 0",
+                csv.path, csv.rows[0].0
+            ));
         }
         if let Some((line, r)) = csv.rows.iter().find(|(_, r)| r[1] < 0.0) {
-            return Err(format!("{}, line {line}: speed {} km/h is negative", csv.path, r[1]));
+            return Err(format!(
+                "{}, line {line}: speed {} km/h is negative",
+                csv.path, r[1]
+            ));
         }
         if repetitions == 0 {
             return Err("a cycle is driven at least once".into());
         }
         let time: Vec<f64> = csv.column(0);
         let speed: Vec<f64> = csv.column(1).iter().map(|v| v / 3.6).collect();
-        Ok(DriveCycle { time: time.into(), speed: speed.into(), repetitions })
+        Ok(DriveCycle {
+            time: time.into(),
+            speed: speed.into(),
+            repetitions,
+        })
     }
 
     /// Length of one pass, s.
@@ -70,7 +84,11 @@ impl DriveCycle {
     /// the last call, so the next lookup usually costs a comparison instead of a search.
     pub fn speed_near(&self, t: f64, hint: &mut usize) -> f64 {
         if t < 0.0 || t >= self.duration() {
-            return if t >= self.duration() { *self.speed.last().unwrap() } else { self.speed[0] };
+            return if t >= self.duration() {
+                *self.speed.last().unwrap()
+            } else {
+                self.speed[0]
+            };
         }
         let tp = if t < self.period() { t } else { t % self.period() };
         let n = self.time.len();
@@ -90,7 +108,12 @@ impl DriveCycle {
 
     /// Distance of the whole cycle, m (the integral of the piecewise-linear speed, exact).
     pub fn distance(&self) -> f64 {
-        let one: f64 = self.time.windows(2).zip(self.speed.windows(2)).map(|(t, v)| 0.5 * (v[0] + v[1]) * (t[1] - t[0])).sum();
+        let one: f64 = self
+            .time
+            .windows(2)
+            .zip(self.speed.windows(2))
+            .map(|(t, v)| 0.5 * (v[0] + v[1]) * (t[1] - t[0]))
+            .sum();
         one * self.repetitions as f64
     }
 }
@@ -103,16 +126,27 @@ mod tests {
     #[test]
     fn shipped_cycles_have_the_published_figures() {
         // From data/cycles/README.md (recomputed there by stats.py): duration s, distance km, max km/h.
-        let expected = [("nedc.csv", 1180.0, 11.013, 120.0), ("ece15.csv", 195.0, 1.015, 50.0), ("nycc.csv", 598.0, 1.898, 44.6)];
+        let expected = [
+            ("nedc.csv", 1180.0, 11.013, 120.0),
+            ("ece15.csv", 195.0, 1.015, 50.0),
+            ("nycc.csv", 598.0, 1.898, 44.6),
+        ];
         for (file, duration, km, vmax) in expected {
             let c = DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).unwrap();
             assert_eq!(c.duration(), duration);
-            assert!((c.distance() / 1000.0 - km).abs() < 5e-4, "{file}: {}", c.distance());
+            assert!(
+                (c.distance() / 1000.0 - km).abs() < 5e-4,
+                "{file}: {}",
+                c.distance()
+            );
             let top = c.speed.iter().cloned().fold(0.0, f64::max) * 3.6;
             assert!((top - vmax).abs() < 0.05, "{file}: {top}");
         }
         for (_, file) in CYCLES {
-            assert!(DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).is_ok(), "{file}");
+            assert!(
+                DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).is_ok(),
+                "{file}"
+            );
         }
     }
 
@@ -133,7 +167,11 @@ mod tests {
     fn malformed_cycles_name_the_line() {
         let dir = std::env::temp_dir().join(format!("cycles_{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        for (text, want) in [("time_s,speed_kmh\n0,0\n1,-3\n", "line 3"), ("time_s,speed_kmh\n0,0\n0,3\n", "line 3"), ("time_s,speed_kmh\n1,0\n", "line 2")] {
+        for (text, want) in [
+            ("time_s,speed_kmh\n0,0\n1,-3\n", "line 3"),
+            ("time_s,speed_kmh\n0,0\n0,3\n", "line 3"),
+            ("time_s,speed_kmh\n1,0\n", "line 2"),
+        ] {
             let f = dir.join("c.csv");
             std::fs::write(&f, text).unwrap();
             let e = DriveCycle::read(&f, 1).unwrap_err();

@@ -32,7 +32,13 @@ pub struct Motion {
 
 impl Driveline {
     pub fn new(car: Vehicle, ratio: f64) -> Self {
-        Driveline { car, ratio, omega: 0.0, j_eq: 0.0, slope: Slope::new(0.0) }
+        Driveline {
+            car,
+            ratio,
+            omega: 0.0,
+            j_eq: 0.0,
+            slope: Slope::new(0.0),
+        }
     }
 
     pub fn radius_over_ratio(&self) -> f64 {

@@ -12,7 +12,11 @@ pub struct SpeedPi {
 }
 
 impl SpeedPi {
-    pub const THESIS: SpeedPi = SpeedPi { kp: 400.0, ki: 0.25, integral: 0.0 };
+    pub const THESIS: SpeedPi = SpeedPi {
+        kp: 400.0,
+        ki: 0.25,
+        integral: 0.0,
+    };
 
     pub fn request(&self, error: f64) -> f64 {
         self.kp * error + self.ki * self.integral

@@ -23,15 +23,25 @@ impl MotorMap {
     pub fn read(torque_file: &Path, efficiency_file: &Path) -> Result<MotorMap, String> {
         let curves = Csv::read(torque_file)?;
         if curves.header.len() != 3 {
-            return Err(format!("{}: expected 3 columns (speed, max torque, min torque), found {}", curves.path, curves.header.len()));
+            return Err(format!(
+                "{}: expected 3 columns (speed, max torque, min torque), found {}",
+                curves.path,
+                curves.header.len()
+            ));
         }
         curves.increasing(0)?;
         if curves.rows[0].1[0] != 0.0 {
-            return Err(format!("{}, line {}: the speed axis must start at 0 rad/s", curves.path, curves.rows[0].0));
+            return Err(format!(
+                "{}, line {}: the speed axis must start at 0 rad/s",
+                curves.path, curves.rows[0].0
+            ));
         }
         for (line, r) in &curves.rows {
             if r[1] < 0.0 || r[2] > 0.0 {
-                return Err(format!("{}, line {line}: max torque must be >= 0 and min torque <= 0", curves.path));
+                return Err(format!(
+                    "{}, line {line}: max torque must be >= 0 and min torque <= 0",
+                    curves.path
+                ));
             }
         }
         let eff = Csv::read(efficiency_file)?;
@@ -39,24 +49,31 @@ impl MotorMap {
             .iter()
             .enumerate()
             .map(|(k, s)| {
-                s.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
-                    format!("{}: header field {} '{s}' is not a speed", eff.path, k + 2)
-                })
+                s.parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| format!("{}: header field {} '{s}' is not a speed", eff.path, k + 2))
             })
             .collect();
         let speeds = speeds?;
         eff.increasing(0)?;
         for (line, r) in &eff.rows {
             if let Some(k) = r[1..].iter().position(|e| !(0.0..=1.0).contains(e)) {
-                return Err(format!("{}, line {line}: efficiency {} is outside 0..1", eff.path, r[k + 1]));
+                return Err(format!(
+                    "{}, line {line}: efficiency {} is outside 0..1",
+                    eff.path,
+                    r[k + 1]
+                ));
             }
         }
         let torques = eff.column(0);
         let grid = eff.rows.iter().map(|(_, r)| r[1..].to_vec()).collect();
         let at = |e: String| format!("{}: {e}", eff.path);
         Ok(MotorMap {
-            max_torque: Table1::new(curves.column(0), curves.column(1)).map_err(|e| format!("{}: {e}", curves.path))?,
-            min_torque: Table1::new(curves.column(0), curves.column(2)).map_err(|e| format!("{}: {e}", curves.path))?,
+            max_torque: Table1::new(curves.column(0), curves.column(1))
+                .map_err(|e| format!("{}: {e}", curves.path))?,
+            min_torque: Table1::new(curves.column(0), curves.column(2))
+                .map_err(|e| format!("{}: {e}", curves.path))?,
             efficiency: Table2::new(torques, speeds, grid).map_err(at)?,
         })
     }
@@ -142,11 +159,27 @@ mod tests {
         assert!((m.losses(100.0, 100.0) - 10000.0 * (1.0 / 0.9 - 1.0)).abs() < 1e-9);
 
         let bad = [
-            ("speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n0,90,-90\n", good_e, "line 3"),
-            ("speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,nan,-90\n", good_e, "line 3"),
+            (
+                "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n0,90,-90\n",
+                good_e,
+                "line 3",
+            ),
+            (
+                "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,nan,-90\n",
+                good_e,
+                "line 3",
+            ),
             (good_t, "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8\n", "line 2"),
-            (good_t, "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8,1.5\n", "outside 0..1"),
-            (good_t, "torque_Nm\\speed_rad_s,0,x,200\n-100,0,0.8,0.9\n", "header field 3"),
+            (
+                good_t,
+                "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8,1.5\n",
+                "outside 0..1",
+            ),
+            (
+                good_t,
+                "torque_Nm\\speed_rad_s,0,x,200\n-100,0,0.8,0.9\n",
+                "header field 3",
+            ),
         ];
         for (t, e, want) in bad {
             let (a, b) = files(&dir, t, e);
@@ -154,7 +187,10 @@ mod tests {
             assert!(err.contains(want) && err.contains(".csv"), "{err}");
         }
         let missing = MotorMap::read(&dir.join("none.csv"), &b).unwrap_err();
-        assert!(missing.contains("none.csv") && missing.contains("cannot be read"), "{missing}");
+        assert!(
+            missing.contains("none.csv") && missing.contains("cannot be read"),
+            "{missing}"
+        );
         std::fs::remove_dir_all(&dir).ok();
     }
 }

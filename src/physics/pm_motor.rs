@@ -7,8 +7,8 @@
 //! Torque: T = K_m (i1 - i2) - T_loss(w), T_loss = sign(w) (T_0 + T_2 w^2).
 //! Thermal node: tau dT/dt + T - T_amb = R_th (R_a i1^2 + R_f i2^2 + w T_loss).
 
-use crate::numerics::linear2::{self, GAUSS5, M2};
 use super::thermal::ThermalNode;
+use crate::numerics::linear2::{self, GAUSS5, M2};
 use serde::{Deserialize, Serialize};
 
 /// One motor's parameters in the mono-phase equivalent, SI units.
@@ -89,10 +89,12 @@ pub const fn from_datasheet(
     }
 }
 
-pub const TMK0175_050: MotorData =
-    from_datasheet(15.9e3, 3.86, 1.08, 7.62e-3, 1750.0, 7.62e-6, 1660.0, 100.0, 0.0643, 80.0, 7.8e-3, 15.0, 5170.0);
-pub const TMK0175_100: MotorData =
-    from_datasheet(30.9e3, 4.04, 0.483, 4.15e-3, 972.0, 0.415e-6, 2910.0, 82.0, 0.0352, 164.0, 1.4e-2, 24.0, 4960.0);
+pub const TMK0175_050: MotorData = from_datasheet(
+    15.9e3, 3.86, 1.08, 7.62e-3, 1750.0, 7.62e-6, 1660.0, 100.0, 0.0643, 80.0, 7.8e-3, 15.0, 5170.0,
+);
+pub const TMK0175_100: MotorData = from_datasheet(
+    30.9e3, 4.04, 0.483, 4.15e-3, 972.0, 0.415e-6, 2910.0, 82.0, 0.0352, 164.0, 1.4e-2, 24.0, 4960.0,
+);
 
 /// The temperature controller (thesis Figure 2.4.2): 1 below T_max - dT, 0 above T_max,
 /// linear between.
@@ -118,7 +120,10 @@ pub struct PiGains {
 impl PiGains {
     pub fn for_bandwidth(m: &MotorData, hz: f64) -> PiGains {
         let kp = m.l_a * 2.0 * std::f64::consts::PI * hz;
-        PiGains { kp, ki: kp * m.r_a0 / m.l_a }
+        PiGains {
+            kp,
+            ki: kp * m.r_a0 / m.l_a,
+        }
     }
 }
 
@@ -205,7 +210,8 @@ impl MotorData {
         if gain >= 1.0 {
             return None;
         }
-        let theta = (ambient + rth * (self.r_a0 * i1sq * (1.0 - ALPHA_COPPER * THETA_REF) + cold.p_iron + cold.p_mech_loss))
+        let theta = (ambient
+            + rth * (self.r_a0 * i1sq * (1.0 - ALPHA_COPPER * THETA_REF) + cold.p_iron + cold.p_mech_loss))
             / (1.0 - gain);
         Some(self.steady_at(torque, w, theta))
     }
@@ -213,7 +219,15 @@ impl MotorData {
     /// The largest steady shaft torque (driving, `sign` = 1, or braking, -1) at speed w, with the
     /// current and temperature controllers and the DC-bus voltage as limits; with
     /// `theta_max` = infinity, the thermal limit is left out.
-    pub fn steady_limit(&self, w: f64, sign: f64, ambient: f64, v_dc: f64, theta_max: f64, delta: f64) -> Steady {
+    pub fn steady_limit(
+        &self,
+        w: f64,
+        sign: f64,
+        ambient: f64,
+        v_dc: f64,
+        theta_max: f64,
+        delta: f64,
+    ) -> Steady {
         let ok = |i3: f64| -> Option<Steady> {
             let torque = self.k_m * i3 - self.loss_torque(w);
             let s = self.steady(torque, w, ambient)?;
@@ -329,7 +343,10 @@ impl Loop<'_> {
         }
         let (l, kp, ki) = (self.m.l_a, self.g.kp, self.g.ki);
         let a = [[-(kp + self.r) / l, ki / l], [-1.0, 0.0]];
-        let b = [(kp * (self.h.i_ref + self.i2) - self.m.k_m * self.h.omega) / l, self.h.i_ref + self.i2];
+        let b = [
+            (kp * (self.h.i_ref + self.i2) - self.m.k_m * self.h.omega) / l,
+            self.h.i_ref + self.i2,
+        ];
         let eq = linear2::equilibrium(&a, &b).expect("det = Ki/L > 0");
         Regime::Linear { a, eq }
     }
@@ -344,7 +361,13 @@ impl Loop<'_> {
             Regime::Saturated { v } => {
                 let inf = (v - self.m.k_m * self.h.omega) / self.r;
                 let i1 = inf + (x0.i1 - inf) * (-self.r / self.m.l_a * t).exp();
-                (Armature { i1, z: (v - self.g.kp * self.error(i1)) / self.g.ki }, *v)
+                (
+                    Armature {
+                        i1,
+                        z: (v - self.g.kp * self.error(i1)) / self.g.ki,
+                    },
+                    *v,
+                )
             }
         }
     }
@@ -361,7 +384,9 @@ impl Loop<'_> {
             }
         };
         let probe = [0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1.0];
-        let Some(k) = probe.iter().position(|f| leaves(f * h)) else { return h };
+        let Some(k) = probe.iter().position(|f| leaves(f * h)) else {
+            return h;
+        };
         let (mut lo, mut hi) = (if k == 0 { 0.0 } else { probe[k - 1] * h }, probe[k] * h);
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
@@ -400,7 +425,11 @@ impl Modal {
         let m = |lam: f64| linear2::mul(&[[a[0][0] - lam, a[0][1]], [a[1][0], a[1][1] - lam]], &dx);
         let (p, q) = (m(l2), m(l1));
         let k = 1.0 / (l1 - l2);
-        Some(Modal { l: [l1, l2], eq: *eq, u: [[p[0] * k, p[1] * k], [-q[0] * k, -q[1] * k]] })
+        Some(Modal {
+            l: [l1, l2],
+            eq: *eq,
+            u: [[p[0] * k, p[1] * k], [-q[0] * k, -q[1] * k]],
+        })
     }
 }
 
@@ -419,20 +448,25 @@ impl Products {
         let f = |lam: f64, x: f64| if lam == 0.0 { d } else { x / lam };
         let (a, b) = (f(l[0], x1), f(l[1], x2));
         // e^{2 l d} - 1 = x (x + 2); e^{(l1 + l2) d} - 1 = x1 + x2 + x1 x2
-        let (c, dd, ee) = (f(2.0 * l[0], x1 * (x1 + 2.0)), f(l[0] + l[1], x1 + x2 + x1 * x2), f(2.0 * l[1], x2 * (x2 + 2.0)));
-        Products { e: [[d, a, b], [a, c, dd], [b, dd, ee]], end: [1.0 + x1, 1.0 + x2] }
+        let (c, dd, ee) = (
+            f(2.0 * l[0], x1 * (x1 + 2.0)),
+            f(l[0] + l[1], x1 + x2 + x1 * x2),
+            f(2.0 * l[1], x2 * (x2 + 2.0)),
+        );
+        Products {
+            e: [[d, a, b], [a, c, dd], [b, dd, ee]],
+            end: [1.0 + x1, 1.0 + x2],
+        }
     }
     fn at_end(&self, c: [f64; 3]) -> f64 {
         c[0] + c[1] * self.end[0] + c[2] * self.end[1]
     }
+    /// a^T E b, summed in row order (the order fixes the last bits of every motor energy).
     fn of(&self, a: [f64; 3], b: [f64; 3]) -> f64 {
-        let mut sum = 0.0;
-        for j in 0..3 {
-            for k in 0..3 {
-                sum += a[j] * b[k] * self.e[j][k];
-            }
-        }
-        sum
+        a.iter()
+            .zip(&self.e)
+            .flat_map(|(aj, row)| b.iter().zip(row).map(move |(bk, e)| aj * bk * e))
+            .fold(0.0, |sum, x| sum + x)
     }
 }
 
@@ -457,7 +491,11 @@ impl Loop<'_> {
                     let whole = Products::new(m.l, left);
                     // The output's only extremum, where p1 l1 e^{l1 t} + p2 l2 e^{l2 t} = 0.
                     let ratio = -(p[1] * m.l[1]) / (p[0] * m.l[0]);
-                    let t_ext = if ratio > 0.0 { ratio.ln() / (m.l[0] - m.l[1]) } else { -1.0 };
+                    let t_ext = if ratio > 0.0 {
+                        ratio.ln() / (m.l[0] - m.l[1])
+                    } else {
+                        -1.0
+                    };
                     let first_out = if t_ext > 0.0 && t_ext < left && out(t_ext) {
                         Some(t_ext)
                     } else if whole.at_end(v).abs() > vdc {
@@ -480,7 +518,14 @@ impl Loop<'_> {
                     }
                     let pr = if d == left { whole } else { Products::new(m.l, d) };
                     let ints = [pr.of(v, i1), pr.of(i1, i1), pr.of(i1, [1.0, 0.0, 0.0])];
-                    return (d, Armature { i1: pr.at_end(i1), z: pr.at_end(z) }, ints);
+                    return (
+                        d,
+                        Armature {
+                            i1: pr.at_end(i1),
+                            z: pr.at_end(z),
+                        },
+                        ints,
+                    );
                 }
             }
             Regime::Saturated { v } => {
@@ -490,7 +535,11 @@ impl Loop<'_> {
                 let d = self.duration(reg, x0, left);
                 let pr = Products::new([-k, 0.0], d);
                 let i1 = [inf, c, 0.0];
-                let ints = [pr.of([*v, 0.0, 0.0], i1), pr.of(i1, i1), pr.of(i1, [1.0, 0.0, 0.0])];
+                let ints = [
+                    pr.of([*v, 0.0, 0.0], i1),
+                    pr.of(i1, i1),
+                    pr.of(i1, [1.0, 0.0, 0.0]),
+                ];
                 return (d, self.state(reg, x0, d).0, ints);
             }
         }
@@ -511,7 +560,13 @@ impl MotorData {
     /// Advances the armature and its controller by h with `held` constant, and returns the
     /// energies of the step, integrated exactly over every piece between regime changes.
     pub fn advance(&self, g: PiGains, held: Held, x: &mut Armature, h: f64) -> Energies {
-        let lp = Loop { m: self, g, h: held, r: self.r_a(held.theta), i2: self.iron_current(held.omega) };
+        let lp = Loop {
+            m: self,
+            g,
+            h: held,
+            r: self.r_a(held.theta),
+            i2: self.iron_current(held.omega),
+        };
         let mut e = Energies::default();
         let t_loss = self.loss_torque(held.omega);
         let p_iron = self.r_f * lp.i2 * lp.i2;
@@ -568,7 +623,11 @@ impl MotorData {
     /// temperature); the temperature reached on it is the thermal node's business, as at point A.
     pub fn envelope(&self, w: f64, sign: f64, ambient: f64, v_dc: f64) -> Steady {
         let s = self.steady_limit(w, sign, ambient, v_dc, f64::INFINITY, 1.0);
-        let cap = if w.abs() > 0.0 { self.p_max / w.abs() } else { f64::INFINITY };
+        let cap = if w.abs() > 0.0 {
+            self.p_max / w.abs()
+        } else {
+            f64::INFINITY
+        };
         if s.torque.abs() > cap {
             self.steady(sign * cap, w, ambient).unwrap_or(s)
         } else {
@@ -623,13 +682,20 @@ mod tests {
         let m = TMK0175_100;
         let amb = C + 20.0;
         let low = m.envelope(500.0 * RPM, 1.0, amb, 850.0);
-        assert!((low.torque - (164.0 - m.loss_torque(500.0 * RPM))).abs() < 1e-6, "{}", low.torque);
+        assert!(
+            (low.torque - (164.0 - m.loss_torque(500.0 * RPM))).abs() < 1e-6,
+            "{}",
+            low.torque
+        );
         let mid = m.envelope(3700.0 * RPM, 1.0, amb, 850.0);
         assert!((mid.torque - 30.9e3 / (3700.0 * RPM)).abs() < 1e-6);
         // Near 4000 rpm the back-EMF approaches 850 V and the voltage limit takes over; above
         // 4018 rpm (K w = 850 V) the motor cannot drive at all.
         let high = m.envelope(3950.0 * RPM, 1.0, amb, 850.0);
-        assert!(high.torque < 30.9e3 / (3950.0 * RPM) - 1.0 && (high.voltage - 850.0).abs() < 1e-6, "{high:?}");
+        assert!(
+            high.torque < 30.9e3 / (3950.0 * RPM) - 1.0 && (high.voltage - 850.0).abs() < 1e-6,
+            "{high:?}"
+        );
         assert!(m.envelope(4100.0 * RPM, 1.0, amb, 850.0).torque <= 0.0);
     }
 
@@ -644,7 +710,12 @@ mod tests {
     fn current_loop_settles_on_its_reference_and_balances_energy() {
         let m = TMK0175_100;
         let g = PiGains::for_bandwidth(&m, 100.0);
-        let held = Held { omega: 200.0, v_dc: 850.0, i_ref: 50.0, theta: C + 60.0 };
+        let held = Held {
+            omega: 200.0,
+            v_dc: 850.0,
+            i_ref: 50.0,
+            theta: C + 60.0,
+        };
         let mut x = Armature::default();
         let mut e = Energies::default();
         for _ in 0..200 {
@@ -654,7 +725,12 @@ mod tests {
         assert!((i3 - 50.0).abs() < 1e-6, "{i3}");
         let magnetic = 0.5 * m.l_a * x.i1 * x.i1;
         let rhs = e.mechanical + e.losses() + magnetic;
-        assert!(((e.electric - rhs) / e.electric).abs() < 1e-9, "{} vs {}", e.electric, rhs);
+        assert!(
+            ((e.electric - rhs) / e.electric).abs() < 1e-9,
+            "{} vs {}",
+            e.electric,
+            rhs
+        );
     }
 
     #[test]
@@ -663,7 +739,12 @@ mod tests {
         // does not exist and the probing, quadrature path runs; a 1 % higher bandwidth is modal.
         let m = TMK0175_100;
         let f = m.r_a0 / (2.0 * std::f64::consts::PI * m.l_a);
-        let held = Held { omega: 300.0, v_dc: 850.0, i_ref: 60.0, theta: THETA_REF };
+        let held = Held {
+            omega: 300.0,
+            v_dc: 850.0,
+            i_ref: 60.0,
+            theta: THETA_REF,
+        };
         let run = |hz: f64, h: f64| {
             let g = PiGains::for_bandwidth(&m, hz);
             let mut x = Armature::default();
@@ -678,8 +759,16 @@ mod tests {
         let (xm, _) = run(1.01 * f, 1e-3);
         let magnetic = 0.5 * m.l_a * xg.i1 * xg.i1;
         assert!(((eg.electric - eg.mechanical - eg.losses() - magnetic) / eg.electric).abs() < 1e-9);
-        assert!(((eg.electric - ef.electric) / ef.electric).abs() < 1e-6, "{} {}", eg.electric, ef.electric);
-        assert!((xg.i1 - xf.i1).abs() < 1e-9 * xf.i1 && (xg.i1 - xm.i1).abs() < 1e-6 * xm.i1, "{xg:?} {xf:?} {xm:?}");
+        assert!(
+            ((eg.electric - ef.electric) / ef.electric).abs() < 1e-6,
+            "{} {}",
+            eg.electric,
+            ef.electric
+        );
+        assert!(
+            (xg.i1 - xf.i1).abs() < 1e-9 * xf.i1 && (xg.i1 - xm.i1).abs() < 1e-6 * xm.i1,
+            "{xg:?} {xf:?} {xm:?}"
+        );
     }
 
     #[test]
@@ -687,7 +776,12 @@ mod tests {
         // Near the back-EMF limit the voltage saturates; 1 ms and 0.1 ms steps agree.
         let m = TMK0175_100;
         let g = PiGains::for_bandwidth(&m, 100.0);
-        let held = Held { omega: 405.0, v_dc: 850.0, i_ref: 80.0, theta: C + 60.0 };
+        let held = Held {
+            omega: 405.0,
+            v_dc: 850.0,
+            i_ref: 80.0,
+            theta: C + 60.0,
+        };
         let run = |h: f64, n: usize| {
             let mut x = Armature::default();
             let mut e = Energies::default();
@@ -702,6 +796,10 @@ mod tests {
         assert!((ea.electric - eb.electric).abs() < 1e-6 * eb.electric.abs());
         // The current is capped by what the bus voltage drives through the back-EMF.
         let cap = (850.0 - m.k_m * 405.0) / m.r_a(C + 60.0);
-        assert!((xa.i1 - cap).abs() < 1e-3 * cap && xa.i1 < 80.0, "{} vs {cap}", xa.i1);
+        assert!(
+            (xa.i1 - cap).abs() < 1e-3 * cap && xa.i1 < 80.0,
+            "{} vs {cap}",
+            xa.i1
+        );
     }
 }

@@ -25,8 +25,16 @@ pub struct Vehicle {
 }
 
 /// Thesis Table 2.2.1: the small urban car, 901 kg without motors (925 kg with one TMK0175-100).
-pub const CITY_CAR: Vehicle =
-    Vehicle { mass: 925.0, wheel_inertia: 0.31, radius: 0.33, area: 2.0, cx: 0.35, f0: 0.013, k: 6e-6, rho: 1.2 };
+pub const CITY_CAR: Vehicle = Vehicle {
+    mass: 925.0,
+    wheel_inertia: 0.31,
+    radius: 0.33,
+    area: 2.0,
+    cx: 0.35,
+    f0: 0.013,
+    k: 6e-6,
+    rho: 1.2,
+};
 
 /// A grade given in percent (25 % = tan a of 0.25), with its sine and cosine worked out once.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -74,7 +82,13 @@ impl Vehicle {
 
     pub fn resistances_on(&self, v: f64, slope: &Slope) -> Resistances {
         let (s, c) = (slope.sin, slope.cos);
-        let sign = if v > 0.0 { 1.0 } else if v < 0.0 { -1.0 } else { 0.0 };
+        let sign = if v > 0.0 {
+            1.0
+        } else if v < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
         Resistances {
             drag: sign * 0.5 * self.rho * self.cx * self.area * v * v,
             rolling: sign * self.mass * G * c * (self.f0 + self.k * v * v),

@@ -23,16 +23,29 @@ pub fn split(request: f64, limits: [Limits; 2], strategy: Strategy) -> ([f64; 2]
             [t1, clamp(request - t1, limits[1])]
         }
         Strategy::Proportional => {
-            let pick = |l: Limits| if request >= 0.0 { l.0.max(0.0) } else { l.1.min(0.0) };
+            let pick = |l: Limits| {
+                if request >= 0.0 {
+                    l.0.max(0.0)
+                } else {
+                    l.1.min(0.0)
+                }
+            };
             let total = pick(limits[0]) + pick(limits[1]);
             if total == 0.0 {
                 [0.0, 0.0]
             } else {
-                [clamp(request * pick(limits[0]) / total, limits[0]), clamp(request * pick(limits[1]) / total, limits[1])]
+                [
+                    clamp(request * pick(limits[0]) / total, limits[0]),
+                    clamp(request * pick(limits[1]) / total, limits[1]),
+                ]
             }
         }
     };
-    let friction = if request < 0.0 { (request - torques[0] - torques[1]).min(0.0) } else { 0.0 };
+    let friction = if request < 0.0 {
+        (request - torques[0] - torques[1]).min(0.0)
+    } else {
+        0.0
+    };
     (torques, friction)
 }
 
@@ -52,7 +65,9 @@ mod tests {
     #[test]
     fn proportional_split_follows_the_maximum_torques() {
         let ([a, b], f) = split(122.0, L, Strategy::Proportional);
-        assert!((a - 122.0 * 80.0 / 244.0).abs() < 1e-12 && (b - 122.0 * 164.0 / 244.0).abs() < 1e-12 && f == 0.0);
+        assert!(
+            (a - 122.0 * 80.0 / 244.0).abs() < 1e-12 && (b - 122.0 * 164.0 / 244.0).abs() < 1e-12 && f == 0.0
+        );
         let ([a, b], f) = split(-400.0, L, Strategy::Proportional);
         assert!((a + 80.0).abs() < 1e-12 && (b + 164.0).abs() < 1e-12 && (f + 156.0).abs() < 1e-12);
     }

@@ -3,6 +3,7 @@
 //!   E(x) = E0 - K * Q / (Q - x) + A * exp(-B * x),   V = E - R * i,   SOC = 1 - x / Q.
 //! Charge in coulomb, B in 1/C: SI inside, Ah only at the edges.
 
+use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -76,25 +77,12 @@ impl Datasheet {
     }
 }
 
-/// Gaussian elimination with partial pivoting for a 3x3 system.
+/// The 3x3 system of the identification, by LU decomposition with partial pivoting.
 fn solve3(rows: [([f64; 3], f64); 3]) -> Option<[f64; 3]> {
-    let mut m: Vec<[f64; 4]> = rows.iter().map(|(c, r)| [c[0], c[1], c[2], *r]).collect();
-    for col in 0..3 {
-        let piv = (col..3).max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))?;
-        m.swap(col, piv);
-        if m[col][col].abs() < 1e-300 {
-            return None;
-        }
-        for r in 0..3 {
-            if r != col {
-                let f = m[r][col] / m[col][col];
-                for c in col..4 {
-                    m[r][c] -= f * m[col][c];
-                }
-            }
-        }
-    }
-    Some([m[0][3] / m[0][0], m[1][3] / m[1][1], m[2][3] / m[2][2]])
+    let a = Matrix3::from_fn(|i, j| rows[i].0[j]);
+    let b = Vector3::from_fn(|i, _| rows[i].1);
+    let x = a.lu().solve(&b)?;
+    x.iter().all(|v| v.is_finite()).then(|| [x[0], x[1], x[2]])
 }
 
 impl Cell {

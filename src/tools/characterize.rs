@@ -24,11 +24,21 @@ pub struct Characterization {
 }
 
 pub fn characterize(m: &MotorData) -> Characterization {
-    let speeds: Vec<f64> = (0..SPEEDS).map(|k| m.omega_max * k as f64 / (SPEEDS - 1) as f64).collect();
-    let max_torque: Vec<f64> = speeds.iter().map(|w| m.envelope(*w, 1.0, AMBIENT, V_DC).torque.max(0.0)).collect();
-    let min_torque: Vec<f64> = speeds.iter().map(|w| m.envelope(*w, -1.0, AMBIENT, V_DC).torque.min(0.0)).collect();
+    let speeds: Vec<f64> = (0..SPEEDS)
+        .map(|k| m.omega_max * k as f64 / (SPEEDS - 1) as f64)
+        .collect();
+    let max_torque: Vec<f64> = speeds
+        .iter()
+        .map(|w| m.envelope(*w, 1.0, AMBIENT, V_DC).torque.max(0.0))
+        .collect();
+    let min_torque: Vec<f64> = speeds
+        .iter()
+        .map(|w| m.envelope(*w, -1.0, AMBIENT, V_DC).torque.min(0.0))
+        .collect();
     let peak = m.k_m * m.i_peak;
-    let torques: Vec<f64> = (0..TORQUES).map(|k| -peak + 2.0 * peak * k as f64 / (TORQUES - 1) as f64).collect();
+    let torques: Vec<f64> = (0..TORQUES)
+        .map(|k| -peak + 2.0 * peak * k as f64 / (TORQUES - 1) as f64)
+        .collect();
     let mut efficiency = vec![vec![0.0; SPEEDS]; TORQUES];
     let mut temperature = vec![vec![AMBIENT; SPEEDS]; TORQUES];
     for (i, t) in torques.iter().enumerate() {
@@ -42,7 +52,14 @@ pub fn characterize(m: &MotorData) -> Characterization {
             }
         }
     }
-    Characterization { speeds, max_torque, min_torque, torques, efficiency, temperature }
+    Characterization {
+        speeds,
+        max_torque,
+        min_torque,
+        torques,
+        efficiency,
+        temperature,
+    }
 }
 
 impl Characterization {
@@ -54,7 +71,8 @@ impl Characterization {
     }
     /// One row per grid point, for plots.
     pub fn long_csv(&self) -> String {
-        let mut s = String::from("torque_Nm,speed_rad_s,efficiency,temperature_K,max_torque_Nm,min_torque_Nm\n");
+        let mut s =
+            String::from("torque_Nm,speed_rad_s,efficiency,temperature_K,max_torque_Nm,min_torque_Nm\n");
         for (i, t) in self.torques.iter().enumerate() {
             for (j, w) in self.speeds.iter().enumerate() {
                 s.push_str(&format!(
@@ -70,7 +88,13 @@ impl Characterization {
 /// The analytic Motor model at a fixed torque and speed from `theta0`, with the temperature
 /// controller out of the way (as in thesis Figure 2.3.4b, where point A reaches 230 degC):
 /// (time, temperature, efficiency) every `every` seconds.
-pub fn transient(motor_type: MotorType, torque: f64, omega: f64, duration: f64, every: f64) -> Vec<(f64, f64, f64)> {
+pub fn transient(
+    motor_type: MotorType,
+    torque: f64,
+    omega: f64,
+    duration: f64,
+    every: f64,
+) -> Vec<(f64, f64, f64)> {
     let mut m = crate::model::initialized(&Silent, |m: &mut MotorFmu| {
         m.motor_type = motor_type;
         m.theta_max = f64::INFINITY;
@@ -84,7 +108,8 @@ pub fn transient(motor_type: MotorType, torque: f64, omega: f64, duration: f64, 
     for k in 0..n {
         for s in 0..sub {
             let t = k as f64 * every + s as f64 * every / sub as f64;
-            m.step(t, every / sub as f64, &Silent).expect("no limits in a characterization");
+            m.step(t, every / sub as f64, &Silent)
+                .expect("no limits in a characterization");
         }
         m.update_outputs();
         rows.push(((k + 1) as f64 * every, m.theta, m.out.efficiency));

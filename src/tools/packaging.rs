@@ -38,7 +38,10 @@ pub fn all() -> Vec<FmuSpec> {
         FmuSpec::of::<crate::models::battery::BatteryFmu>("battery-fmu", "Battery"),
         FmuSpec::of::<crate::models::motor::MotorFmu>("motor-fmu", "Motor"),
         FmuSpec::of::<crate::models::engine::EngineFmu>("engine-fmu", "Engine"),
-        FmuSpec::of::<crate::models::electric_vehicle::ElectricVehicle>("electric-vehicle-fmu", "ElectricVehicle"),
+        FmuSpec::of::<crate::models::electric_vehicle::ElectricVehicle>(
+            "electric-vehicle-fmu",
+            "ElectricVehicle",
+        ),
     ]
 }
 

@@ -65,7 +65,11 @@ impl DcLink {
         env: &dyn Env,
     ) -> Result<(), StepError> {
         if self.kind == DcBus::Battery {
-            let p = if energy > 0.0 { energy / dt } else { regeneration * energy / dt };
+            let p = if energy > 0.0 {
+                energy / dt
+            } else {
+                regeneration * energy / dt
+            };
             self.battery.current = self.battery.current_for_power(p).map_err(StepError::Error)?;
             self.battery.ambient = ambient;
             self.battery.step(t, dt, env)?;

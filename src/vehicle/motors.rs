@@ -27,6 +27,14 @@ impl MotorChoice {
     }
 }
 
+/// What a motor runs in over a step, held: the shaft speed, the bus voltage, the air around it.
+#[derive(Clone, Copy, Debug)]
+pub struct Surroundings {
+    pub omega: f64,
+    pub v_dc: f64,
+    pub ambient: f64,
+}
+
 /// One motor place. The motor is always there, so that its parameters can be set before the
 /// choice is known; a place whose choice is none takes no part and reports its motor at rest.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -38,7 +46,11 @@ pub struct Slot {
 
 impl Slot {
     pub fn new(choice: MotorChoice) -> Self {
-        Slot { choice, motor: MotorFmu::default(), peak_temperature: 0.0 }
+        Slot {
+            choice,
+            motor: MotorFmu::default(),
+            peak_temperature: 0.0,
+        }
     }
 
     pub fn active(&self) -> Option<&MotorFmu> {
@@ -51,23 +63,21 @@ impl Slot {
         &mut self,
         theta0: f64,
         internal_step: f64,
-        ambient: f64,
-        v_dc: f64,
-        omega: f64,
+        at: Surroundings,
         env: &dyn Env,
     ) -> Result<(), String> {
         let Some(motor_type) = self.choice.motor_type() else {
             // An empty place reads as a motor at rest in the ambient air.
-            self.motor.theta = ambient;
+            self.motor.theta = at.ambient;
             return Ok(());
         };
         let m = &mut self.motor;
         m.motor_type = motor_type;
         m.theta0 = theta0;
         m.internal_step = internal_step;
-        m.ambient = ambient;
-        m.v_dc = v_dc;
-        m.omega = omega;
+        m.ambient = at.ambient;
+        m.v_dc = at.v_dc;
+        m.omega = at.omega;
         m.torque_ref = 0.0;
         m.initialize(env)?;
         self.peak_temperature = m.theta;
@@ -76,17 +86,16 @@ impl Slot {
 
     /// What the motor can give now (nothing for an empty place).
     pub fn limits(&self) -> Limits {
-        self.active().map_or((0.0, 0.0), |m| (m.out.max_torque, m.out.min_torque))
+        self.active()
+            .map_or((0.0, 0.0), |m| (m.out.max_torque, m.out.min_torque))
     }
 
-    /// Runs the motor over dt at shaft speed `omega` with torque reference `torque`; returns the
-    /// torque impulse it gave the shaft.
+    /// Runs the motor over dt with torque reference `torque`; returns the torque impulse it
+    /// gave the shaft.
     pub fn drive(
         &mut self,
         torque: f64,
-        omega: f64,
-        v_dc: f64,
-        ambient: f64,
+        at: Surroundings,
         t: f64,
         dt: f64,
         env: &dyn Env,
@@ -96,9 +105,9 @@ impl Slot {
         }
         let m = &mut self.motor;
         m.torque_ref = torque;
-        m.omega = omega;
-        m.v_dc = v_dc;
-        m.ambient = ambient;
+        m.omega = at.omega;
+        m.v_dc = at.v_dc;
+        m.ambient = at.ambient;
         let i0 = m.total.impulse;
         m.step(t, dt, env)?;
         m.update_drive();

@@ -14,15 +14,12 @@ pub const DISCARD: c_int = 2;
 pub const ERROR: c_int = 3;
 pub const FATAL: c_int = 4;
 
-/// The logger as the FMU calls it: variadic in C. Rust cannot define a variadic function on
-/// stable, so the sink takes the one variadic argument our FMUs always pass (format "%s", then
-/// the message) as a sixth pointer argument, which is the same registers on x86-64 System V.
-type Logger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+pub mod host_logger;
 
 #[repr(C)]
 pub struct Callbacks {
-    logger: Option<Logger>,
+    /// The variadic fmi2CallbackLogger: `host_logger::forward_logger`, written in C.
+    logger: *mut c_void,
     allocate: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
     free: Option<unsafe extern "C" fn(*mut c_void)>,
     step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
@@ -43,9 +40,9 @@ pub struct Sink {
     pub lines: Mutex<Vec<LogLine>>,
 }
 
+/// Where `forward_logger` delivers each message of an instance.
 unsafe extern "C" fn sink_logger(
     env: *mut c_void,
-    _name: *const c_char,
     status: c_int,
     category: *const c_char,
     format: *const c_char,
@@ -214,12 +211,16 @@ impl Fmu {
         logging: bool,
     ) -> Result<Instance, Vec<LogLine>> {
         let sink = Box::new(Sink::default());
+        let forward = Box::new(host_logger::Forward {
+            sink: sink_logger,
+            env: &*sink as *const Sink as *mut c_void,
+        });
         let callbacks = Box::new(Callbacks {
-            logger: Some(sink_logger),
+            logger: host_logger::forward_logger(),
             allocate: Some(calloc_cb),
             free: Some(free_cb),
             step_finished: None,
-            env: &*sink as *const Sink as *mut c_void,
+            env: &*forward as *const host_logger::Forward as *mut c_void,
         });
         let n = CString::new(name).unwrap();
         let g = CString::new(guid).unwrap();
@@ -242,6 +243,7 @@ impl Fmu {
             fmu: self,
             c,
             sink,
+            _forward: forward,
             _callbacks: callbacks,
         })
     }
@@ -258,6 +260,7 @@ pub struct Instance {
     pub fmu: &'static Fmu,
     pub c: Component,
     pub sink: Box<Sink>,
+    _forward: Box<host_logger::Forward>,
     _callbacks: Box<Callbacks>,
 }
 

@@ -1,19 +1,22 @@
-//! The layer's rules on a model made to exercise them: a tunable parameter, an enumeration, and
+//! The FMI layer's rules on a model made to exercise them: a tunable parameter, an enumeration, and
 //! a step that panics or fails on request. Driven through the same functions the export macro
 //! calls, with a logger that records what the host would see.
 
-use super::abi;
-use super::instance::{Integer, Real};
+mod common;
+
+use common::host_logger::{forward_logger, Forward};
+use powertrain::fmi2::abi;
+use powertrain::fmi2::instance::{Integer, Real};
 
 static GUID: abi::GuidCache = abi::GuidCache::new();
-use super::types::*;
-use crate::model::{Env, Model, ModelInfo, StepError};
-use crate::variables::Var;
-use crate::{enumeration, fmi_enum, real};
-use std::sync::LazyLock;
+use powertrain::fmi2::types::*;
+use powertrain::model::{Env, Model, ModelInfo, StepError};
+use powertrain::variables::Var;
+use powertrain::{enumeration, fmi_enum, real};
 use serde::{Deserialize, Serialize};
 use std::ffi::{c_void, CStr, CString};
 use std::os::raw::{c_char, c_int};
+use std::sync::LazyLock;
 use std::sync::Mutex;
 
 fmi_enum! {
@@ -60,15 +63,15 @@ impl Model for Probe {
     fn variables() -> &'static [Var<Self>] {
         static V: LazyLock<Vec<Var<Probe>>> = LazyLock::new(|| {
             vec![
-            real!(Probe, "gain", gain)
-                .tunable()
-                .range(0.0, 10.0)
-                .describe("dy/dt = gain * u"),
-            enumeration!(Probe, "mode", mode)
-                .tunable()
-                .describe("behaviour of the next step"),
-            real!(Probe, "u", u).input().describe("input"),
-            real!(Probe, "y", y).output().describe("integral of gain * u"),
+                real!(Probe, "gain", gain)
+                    .tunable()
+                    .range(0.0, 10.0)
+                    .describe("dy/dt = gain * u"),
+                enumeration!(Probe, "mode", mode)
+                    .tunable()
+                    .describe("behaviour of the next step"),
+                real!(Probe, "u", u).input().describe("input"),
+                real!(Probe, "y", y).output().describe("integral of gain * u"),
             ]
         });
         &V
@@ -91,51 +94,54 @@ impl Model for Probe {
 #[derive(Default)]
 struct Lines(Mutex<Vec<(c_int, String, String)>>);
 
-/// Same registers as the variadic logger for the one pointer argument our layer passes.
+/// Where the C logger delivers each message.
 unsafe extern "C" fn record(
     env: *mut c_void,
-    _: *const c_char,
     status: c_int,
     cat: *const c_char,
     fmt: *const c_char,
     msg: *const c_char,
 ) {
-    let lines = &*(env as *const Lines);
-    assert_eq!(CStr::from_ptr(fmt).to_str().unwrap(), "%s");
-    let s = |p| CStr::from_ptr(p).to_string_lossy().into_owned();
+    // SAFETY: `env` is the `Lines` of the Host that gave it, alive as long as the instance; the
+    // strings come from the layer's logger, NUL-terminated.
+    let (lines, s) = unsafe {
+        (&*(env as *const Lines), |p| {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        })
+    };
+    assert_eq!(s(fmt), "%s");
     lines.0.lock().unwrap().push((status, s(cat), s(msg)));
 }
 
 struct Host {
     c: fmi2Component,
     lines: Box<Lines>,
+    _forward: Box<Forward>,
 }
 
 impl Host {
     fn new(logging_on: bool) -> Host {
         let lines = Box::new(Lines::default());
+        let forward = Box::new(Forward {
+            sink: record,
+            env: &*lines as *const Lines as *mut c_void,
+        });
+        // SAFETY: forward_logger is a C function with the signature of fmi2CallbackLogger.
         let logger: fmi2CallbackLogger = Some(unsafe {
             std::mem::transmute::<
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    *const c_char,
-                    c_int,
-                    *const c_char,
-                    *const c_char,
-                    *const c_char,
-                ),
+                *mut c_void,
                 unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...),
-            >(record)
+            >(forward_logger())
         });
         let f = fmi2CallbackFunctions {
             logger,
             allocate_memory: None,
             free_memory: None,
             step_finished: None,
-            component_environment: &*lines as *const Lines as *mut c_void,
+            component_environment: &*forward as *const Forward as *mut c_void,
         };
         let name = CString::new("probe").unwrap();
-        let guid = CString::new(crate::description::guid::<Probe>().unwrap()).unwrap();
+        let guid = CString::new(powertrain::description::guid::<Probe>().unwrap()).unwrap();
         let c = unsafe {
             abi::instantiate::<Probe>(
                 &GUID,
@@ -149,7 +155,11 @@ impl Host {
             )
         };
         assert!(!c.is_null());
-        Host { c, lines }
+        Host {
+            c,
+            lines,
+            _forward: forward,
+        }
     }
     fn start(&self) {
         unsafe {
@@ -274,7 +284,7 @@ fn logging_follows_logging_on_and_categories_but_errors_always_arrive() {
 
 #[test]
 fn enumerations_appear_in_the_model_description() {
-    let xml = crate::description::model_description::<Probe>().unwrap();
+    let xml = powertrain::description::model_description::<Probe>().unwrap();
     assert!(xml.contains("<SimpleType name=\"Mode\""));
     assert!(xml.contains("<Item name=\"panic\" value=\"2\""));
     assert!(xml.contains("<Enumeration declaredType=\"Mode\" start=\"1\"/>"));
