@@ -10,40 +10,32 @@ import statistics
 import time
 from pathlib import Path
 
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmu import Slave
 
 ROOT = Path(__file__).resolve().parent.parent
-CYCLES = {"FTP75": (5, "ftp75.csv"), "NEDC": (1, "nedc.csv")}
+# item of the 'cycle' enumeration, file in data/cycles
+CYCLES = {"FTP75": "ftp75.csv", "NEDC": "nedc.csv"}
 
 def ours(fmu, cycle, internal_step, h, runs):
-    md = read_model_description(fmu)
-    unzipped = extract(fmu)
-    var = {v.name: v.valueReference for v in md.modelVariables}
     duration = {"FTP75": 1874.0, "NEDC": 1180.0}[cycle]
     times, wh = [], None
     for _ in range(runs):
-        s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                      instanceName="bench")
-        s.instantiate()
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        s.setInteger([var["cycle"]], [CYCLES[cycle][0]])
-        s.setReal([var["internalStep"]], [internal_step])
-        s.exitInitializationMode()
+        s = Slave(fmu, instance_name="bench")
+        s.initialize({"cycle": cycle, "internalStep": internal_step})
         step = duration if h is None else h
         n = int(round(duration / step))
+        do_step = s.slave.doStep  # the bare fmpy call in the timed loop, as before
         t0 = time.perf_counter()
         for k in range(n):
-            s.doStep(k * step, step)
+            do_step(k * step, step)
         times.append(time.perf_counter() - t0)
-        wh = s.getReal([var["consumption"]])[0] / 3.6
+        wh = s.get("consumption") / 3.6
         s.terminate()
-        s.freeInstance()
+        s.free()
     return statistics.median(times), wh
 
 def fastsim_cycle(fsim, name):
-    rows = list(csv.DictReader(open(ROOT / "data" / "cycles" / CYCLES[name][1])))
+    rows = list(csv.DictReader(open(ROOT / "data" / "cycles" / CYCLES[name])))
     t = [float(r["time_s"]) for r in rows]
     v = [float(r["speed_kmh"]) / 3.6 for r in rows]
     base = fsim.Cycle.from_resource("udds.csv").to_dict()

@@ -3,6 +3,9 @@ CSV of inputs (a 'time' column, then one column per input, repeated times for st
 the result as CSV and as a PNG plot.
 
     python scripts/simulate.py build/Battery.fmu --input profile.csv --csv out/r.csv --plot out/r.png
+    python scripts/simulate.py build/ElectricVehicle.fmu --start cycle=FTP75 EM2=TMK0175_050 --plot out/ftp.png
+
+Enumerations take their item's name (cycle=FTP75) or number.
 """
 import argparse
 import sys
@@ -60,6 +63,7 @@ def display_units(md, names):
 
 def main(argv=None):
     from fmpy import read_model_description, simulate_fmu
+    from fmu import start_values
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("fmu")
     ap.add_argument("--input", help="CSV of inputs")
@@ -75,7 +79,7 @@ def main(argv=None):
     signals = read_input(a.input) if a.input else None
     result = simulate_fmu(
         a.fmu,
-        start_values=parse_start(a.start),
+        start_values=start_values(a.fmu, parse_start(a.start)),
         stop_time=a.stop,
         output_interval=a.step,
         input=signals,

@@ -31,17 +31,20 @@ FMU = ROOT / "build" / "ElectricVehicle.fmu"
 CACHE = ROOT / ".cache" / "study"
 OUT = ROOT / "out" / "study"
 
-# (label, EM1, EM2, strategy); 1 = TMK0175-050, 2 = TMK0175-100
+# (label, EM1, EM2, strategy), by the items of the FMU's enumerations
+A, B = "TMK0175_050", "TMK0175_100"
 CONFIGURATIONS = [
-    ("1: 100", 2, 0, 1),
-    ("2: 050 + 100, s1", 1, 2, 1),
-    ("3: 100 + 050, s1", 2, 1, 1),
-    ("4: 100 + 100, s1", 2, 2, 1),
-    ("5: 100 + 050, s2", 2, 1, 2),
-    ("6: 100 + 100, s2", 2, 2, 2),
+    ("1: 100", B, "none", "em1First"),
+    ("2: 050 + 100, s1", A, B, "em1First"),
+    ("3: 100 + 050, s1", B, A, "em1First"),
+    ("4: 100 + 100, s1", B, B, "em1First"),
+    ("5: 100 + 050, s2", B, A, "proportional"),
+    ("6: 100 + 100, s2", B, B, "proportional"),
 ]
-CYCLES = {"NEDC": (1, 1180.0), "NYCC": (4, 598.0), "FTP75": (5, 1874.0), "JPN15": (6, 231.0)}
-MISSIONS = {"hillStart": (1, 400.0), "hillTravel": (2, 1200.0), "maxSpeed": (3, 300.0), "acceleration": (4, 30.0)}
+# item of the 'cycle' enumeration and duration, s
+CYCLES = {"NEDC": 1180.0, "NYCC": 598.0, "FTP75": 1874.0, "JPN15": 231.0}
+# item of the 'mission' enumeration and duration, s
+MISSIONS = {"hillStart": 400.0, "hillTravel": 1200.0, "maxSpeed": 300.0, "acceleration": 30.0}
 OUTPUTS = ["consumption", "consumptionNoRegeneration", "mission.maxSpeed", "mission.steadySpeed",
            "mission.timeAtTarget", "mission.time0to60", "EM1.maxTemperature", "EM2.maxTemperature", "speed",
            "distance"]
@@ -56,28 +59,16 @@ def fmu_guid():
 def simulate(params):
     """One run in a worker: the FMU through fmpy's FMU2Slave, one doStep for the whole run. Each
     worker keeps one instance and resets it between runs (fmi2Reset), as an importer may."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
     if "slave" not in _slave_cache:
-        md = read_model_description(str(FMU))
-        slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(FMU)),
-                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName="study")
-        slave.instantiate()
-        _slave_cache.update(slave=slave, var={v.name: v for v in md.modelVariables})
+        sys.path.insert(0, str(ROOT / "scripts"))
+        from fmu import Slave
+        _slave_cache["slave"] = Slave(FMU, instance_name="study")
     else:
         _slave_cache["slave"].reset()
-    s, var = _slave_cache["slave"], _slave_cache["var"]
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    for name, value in params["set"].items():
-        v = var[name]
-        if v.type == "Real":
-            s.setReal([v.valueReference], [value])
-        else:
-            s.setInteger([v.valueReference], [int(value)])
-    s.exitInitializationMode()
-    s.doStep(0.0, params["duration"])
-    result = dict(zip(OUTPUTS, s.getReal([var[n].valueReference for n in OUTPUTS])))
+    s = _slave_cache["slave"]
+    s.initialize(params["set"])
+    s.do_step(0.0, params["duration"])
+    result = dict(zip(OUTPUTS, s.get(*OUTPUTS)))
     s.terminate()
     return result
 
@@ -89,10 +80,10 @@ def runs(ratios):
     for label, em1, em2, strategy in CONFIGURATIONS:
         for ratio in ratios:
             base = {"EM1": em1, "EM2": em2, "strategy": strategy, "transmissionRatio": ratio, "internalStep": INTERNAL_STEP}
-            for name, (cycle, duration) in CYCLES.items():
-                yield (label, ratio, name), {"set": dict(base, cycle=cycle), "duration": duration}
-            for name, (mission, duration) in MISSIONS.items():
-                yield (label, ratio, name), {"set": dict(base, mission=mission), "duration": duration}
+            for name, duration in CYCLES.items():
+                yield (label, ratio, name), {"set": dict(base, cycle=name), "duration": duration}
+            for name, duration in MISSIONS.items():
+                yield (label, ratio, name), {"set": dict(base, mission=name), "duration": duration}
 
 def configure(out, cache):
     global OUT, CACHE
@@ -217,6 +208,8 @@ def third_nedc(rows):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from fmpy import simulate_fmu
+    sys.path.insert(0, str(ROOT / "scripts"))
+    from fmu import start_values
     fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
     for row in rows:
         label = row["configuration"]
@@ -224,8 +217,8 @@ def third_nedc(rows):
             continue
         _, em1, em2, strategy = CONFIGURATIONS[[c[0] for c in CONFIGURATIONS].index(label)]
         r = simulate_fmu(str(FMU), stop_time=3 * 1180.0, output_interval=1.0,
-                         start_values={"EM1": em1, "EM2": em2, "strategy": strategy, "repetitions": 3,
-                                       "transmissionRatio": row["ratio_regen"]},
+                         start_values=start_values(FMU, {"EM1": em1, "EM2": em2, "strategy": strategy,
+                                                         "repetitions": 3, "transmissionRatio": row["ratio_regen"]}),
                          output=["EM1.temperature", "EM2.temperature", "powertrainEfficiency", "busPower", "speed"])
         third = r["time"] >= 2 * 1180.0
         t = r["time"][third] - 2 * 1180.0

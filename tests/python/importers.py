@@ -1,44 +1,32 @@
 """The same experiment run through two independent importers: fmpy's FMU2Slave and DNV's libcosim.
 Inputs are piecewise constant: `inputs(t)` gives the values held over the step that starts at t."""
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmpy import read_model_description
+from fmu import Slave
 
 def variables(fmu):
     md = read_model_description(fmu)
     return md, {v.name: v for v in md.modelVariables}
 
-def _set(slave, var, name, value):
-    if var[name].type == "Boolean":
-        slave.setBoolean([var[name].valueReference], [bool(value)])
-    else:
-        slave.setReal([var[name].valueReference], [value])
-
 def run_fmpy(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None, instance="fmpy"):
-    md, var = variables(fmu)
-    unzipdir = extract(fmu)
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
-                      instanceName=instance)
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
+    s = Slave(fmu, instance_name=instance)
     # Inputs at t = 0 are set during initialization, as libcosim does: the initial state may
     # depend on them (the Motor's integrator starts holding the back-EMF of the initial speed).
-    for name, value in {**(start or {}), **inputs(0.0)}.items():
-        _set(slave, var, name, value)
-    slave.exitInitializationMode()
-    vrs = [var[n].valueReference for n in outputs]
-    rows = [[0.0] + slave.getReal(vrs)]
+    s.initialize({**(start or {}), **inputs(0.0)})
+    rows = [[0.0] + _row(s, outputs)]
     n = int(round(t_end / h))
     for k in range(n):
         t = k * h
-        for name, value in inputs(t).items():
-            _set(slave, var, name, value)
-        slave.doStep(t, h)
-        rows.append([(k + 1) * h] + slave.getReal(vrs))
-    slave.terminate()
-    slave.freeInstance()
+        s.set(inputs(t))
+        s.do_step(t, h)
+        rows.append([(k + 1) * h] + _row(s, outputs))
+    s.terminate()
+    s.free()
     return np.array(rows)
+
+def _row(s, outputs):
+    values = s.get(*outputs)
+    return list(values) if len(outputs) > 1 else [values]
 
 def run_libcosim(fmu, t_end, h, outputs, inputs=lambda t: {}, start=None):
     from libcosimpy.CosimExecution import CosimExecution
