@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{8e881951-2a35-9fa8-efa4-fae7b2718f05}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{fb63c61b-0ddc-c6b7-1ea5-7438b163f2a1}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -129,6 +129,12 @@
         <Item name="JPN1015" value="11" description="Japanese 10-15 mode, 660 s"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="DcBus" description="What feeds the motors">
+      <Enumeration>
+        <Item name="ideal" value="1" description="an ideal DC bus at dcVoltage: the thesis&apos; infinite battery"/>
+        <Item name="battery" value="2" description="the Battery FMU&apos;s Tremblay pack, its terminal voltage scaled by battery.voltageScale"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="Mission" description="A mission of thesis section 2.5, or none (follow speedSource on the grade input)">
       <Enumeration>
         <Item name="none" value="0" description="follow speedSource on the grade input"/>
@@ -136,12 +142,6 @@
         <Item name="hillTravel" value="2" description="15 % slope, ramp of 1 km/h/s to 50 km/h, then hold"/>
         <Item name="maxSpeed" value="3" description="flat road, full request"/>
         <Item name="acceleration" value="4" description="flat road, full request from standstill: the 0-60 km/h time"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="DcBus" description="What feeds the motors">
-      <Enumeration>
-        <Item name="ideal" value="1" description="an ideal DC bus at dcVoltage: the thesis&apos; infinite battery"/>
-        <Item name="battery" value="2" description="the Battery FMU&apos;s Tremblay pack, its terminal voltage scaled by battery.voltageScale"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -240,8 +240,8 @@
     <ScalarVariable name="mission" valueReference="9" description="A mission of section 2.5 (it sets the slope and the reference), or none" causality="parameter" variability="fixed">
       <Enumeration declaredType="Mission" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="grade" valueReference="17" description="Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %)" causality="input" variability="continuous">
-      <Real unit="1" displayUnit="%" min="-100" max="100" start="0"/>
+    <ScalarVariable name="grade" valueReference="17" description="Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %); ignored by the missions, which set their own" causality="input" variability="continuous">
+      <Real unit="1" displayUnit="%" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="speedReference" valueReference="18" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>

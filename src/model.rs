@@ -1,7 +1,7 @@
 //! What a model must provide to be exported as an FMI 2.0 co-simulation FMU. The FMI layer
 //! (`crate::fmi2`) is generic over this trait and never knows what the model computes.
 
-use crate::variables::{EnumType, Var};
+use crate::variables::Var;
 use serde::{de::DeserializeOwned, Serialize};
 use std::path::Path;
 
@@ -18,7 +18,6 @@ pub struct ModelInfo {
     pub default_step: f64,
     /// Log categories of the model itself, beyond the layer's status categories.
     pub log_categories: &'static [(&'static str, &'static str)],
-    pub enum_types: &'static [&'static EnumType],
     /// A few paragraphs of HTML for the documentation page: what the model is, its equations,
     /// its numerics and its limits.
     pub documentation: &'static str,

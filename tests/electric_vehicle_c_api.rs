@@ -18,7 +18,7 @@ const OUTPUTS: &[&str] = &[
 
 /// The NEDC (the default reference) over rolling hills.
 fn drive(inst: &Instance, t: f64) {
-    assert_eq!(inst.set("grade", 2.0 * (t / 40.0).sin()), OK);
+    assert_eq!(inst.set("grade", 0.02 * (t / 40.0).sin()), OK);
 }
 
 static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {

@@ -56,7 +56,6 @@ impl Model for Probe {
         default_stop: 1.0,
         default_step: 0.1,
         log_categories: &[],
-        enum_types: &[&MODE],
         documentation: "",
         resources: &[],
     };

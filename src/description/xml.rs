@@ -2,7 +2,7 @@
 
 use crate::model::Model;
 use crate::units::{self, Unit};
-use crate::variables::{format_real, Access, Causality, Initial, Var, Variability};
+use crate::variables::{format_real, Access, Causality, EnumType, Initial, Var, Variability};
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
@@ -202,8 +202,22 @@ fn write_units<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Result
     Ok(())
 }
 
+/// The enumeration types the variables use, each once, in the order they first appear: the
+/// declarations are the only list of them.
+fn enum_types<M: Model>() -> Vec<&'static EnumType> {
+    let mut types: Vec<&'static EnumType> = Vec::new();
+    for v in M::variables() {
+        if let Access::Enumeration { ty, .. } = &v.access {
+            if !types.iter().any(|t| std::ptr::eq(*t, *ty)) {
+                types.push(ty);
+            }
+        }
+    }
+    types
+}
+
 fn write_types<M: Model>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let types = M::INFO.enum_types;
+    let types = enum_types::<M>();
     if types.is_empty() {
         return Ok(());
     }

@@ -248,7 +248,6 @@ impl Model for BatteryFmu {
         default_stop: 3600.0,
         default_step: 1.0,
         log_categories: &[],
-        enum_types: &[],
         documentation: include_str!("battery.html"),
         resources: &[],
     };

@@ -17,11 +17,11 @@ use crate::physics::road_load::CITY_CAR;
 use crate::physics::torque_split::{split, Strategy};
 use crate::units::*;
 use crate::variables::Var;
-use crate::vehicle::dc_link::{DcLink, DC_BUS};
+use crate::vehicle::dc_link::DcLink;
 use crate::vehicle::ledger::{Account, Balance};
-use crate::vehicle::mission::{Mission, MissionResults, MISSION};
-use crate::vehicle::motors::{MotorChoice, Slot, Surroundings, MOTOR_CHOICE};
-use crate::vehicle::reference::{Reference, CYCLE, CYCLE_RESOURCES, SPEED_SOURCE};
+use crate::vehicle::mission::{Mission, MissionResults};
+use crate::vehicle::motors::{MotorChoice, Slot, Surroundings};
+use crate::vehicle::reference::{Reference, CYCLE_RESOURCES};
 use crate::{enumeration, fmi_enum, integer, real, string};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
@@ -187,7 +187,7 @@ impl ElectricVehicle {
         // The motors run at the mid-step speed predicted with last step's torque.
         let t_prev: f64 = self.active_motors().map(|m| m.out.torque).sum();
         self.driveline
-            .set_grade(profile.map_or(self.grade, |p| p.grade_percent));
+            .set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
         let w_mid = self.driveline.predict_mid(t_prev + friction_request, dt);
         let at = Surroundings {
             omega: w_mid,
@@ -341,8 +341,8 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .describe("Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)"),
         enumeration!(V, "mission", mission).parameter()
             .describe("A mission of section 2.5 (it sets the slope and the reference), or none"),
-        real!(V, "grade", grade).input().display(&ONE, "%").range(-100.0, 100.0)
-            .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %)"),
+        real!(V, "grade", grade).input().display(&ONE, "%").range(-1.0, 1.0)
+            .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %); ignored by the missions, which set their own"),
         real!(V, "speedReference", reference.input).input().display(&METRE_PER_SECOND, "km/h").range(0.0, 100.0)
             .describe("Reference speed from outside (speedSource = input)"),
         real!(V, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
@@ -418,7 +418,6 @@ impl Model for ElectricVehicle {
         default_stop: 1180.0,
         default_step: 1.0,
         log_categories: &[],
-        enum_types: &[&MOTOR_CHOICE, &STRATEGY, &SPEED_SOURCE, &CYCLE, &MISSION, &DC_BUS],
         documentation: include_str!("electric_vehicle.html"),
         resources: CYCLE_RESOURCES,
     };
@@ -464,7 +463,7 @@ impl Model for ElectricVehicle {
         self.out.mass = self.driveline.car.mass;
         self.driveline.set_inertia(j_motors);
         self.driver.integral = 0.0;
-        self.driveline.slope = crate::physics::road_load::Slope::new(self.grade);
+        self.driveline.slope = crate::physics::road_load::Slope::new(100.0 * self.grade);
         self.ledger = Ledger::default();
         self.results = MissionResults::default();
         self.update_outputs();
@@ -726,6 +725,27 @@ mod tests {
         bad.motors[1].motor.custom.k_m = 0.0;
         let e = bad.initialize(&env()).unwrap_err();
         assert!(e.starts_with("EM2:") && e.contains("Km"), "{e}");
+    }
+
+    #[test]
+    fn the_grade_input_is_a_slope_as_declared() {
+        // grade is declared in unit 1 with display unit %: 0.1 is a 10 % slope, whose force on
+        // the car is m g sin(atan 0.1). (It was once read as percent, a slope a hundred times less.)
+        let mut v = car(|v| {
+            v.reference.source = SpeedSource::Input;
+            v.reference.input = 30.0 / 3.6;
+            v.grade = 0.1;
+        });
+        drive(&mut v, 1.0);
+        let m = v.driveline.car.mass;
+        let force = v.ledger.grade.power / v.out.speed.max(1e-9);
+        let exact = m * crate::physics::road_load::G * 0.1f64.atan().sin();
+        // The grade force is booked at the mid-step speed, the speed read at the step's end: they
+        // differ by the step's acceleration times dt / 2, well under 1 %.
+        assert!(
+            (force - exact).abs() < 0.01 * exact,
+            "{force} N against {exact} N"
+        );
     }
 
     #[test]

@@ -404,7 +404,6 @@ impl Model for EngineFmu {
         default_stop: 100.0,
         default_step: 0.1,
         log_categories: &[],
-        enum_types: &[&FUEL_MODEL, &OVERRUN_MODEL],
         documentation: include_str!("engine.html"),
         resources: &[
             ("fc_si41_bsfc.csv", "data/engines/fc_si41_bsfc.csv"),

@@ -396,7 +396,6 @@ impl Model for MotorFmu {
         default_stop: 600.0,
         default_step: 0.01,
         log_categories: &[],
-        enum_types: &[&MOTOR_TYPE, &MODEL_TYPE, &REFERENCE_TYPE],
         documentation: include_str!("motor.html"),
         resources: &[
             ("TMK0175-050_torque.csv", "data/motors/TMK0175-050_torque.csv"),

@@ -15,7 +15,7 @@ def engine_inputs(t):
             "engineOn": phase != 4}
 
 def vehicle_inputs(t):
-    return {"grade": 2.0 * math.sin(t / 40.0)}
+    return {"grade": 0.02 * math.sin(t / 40.0)}
 
 SCENARIOS = {
     "Battery": dict(inputs=battery_inputs, t_end=1500.0, h=1.0, c_in="current", c_out="chargeDrawn",
