@@ -19,8 +19,9 @@ use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::dc_link::DcLink;
 use crate::vehicle::ledger::{Account, Balance};
+use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use crate::vehicle::mission::{Mission, MissionResults};
-use crate::vehicle::motors::{MotorChoice, Slot, Surroundings};
+use crate::vehicle::motors::{MotorChoice, Slot};
 use crate::vehicle::reference::{Reference, CYCLE_RESOURCES};
 use crate::{enumeration, fmi_enum, integer, real, string};
 use serde::{Deserialize, Serialize};
@@ -450,8 +451,8 @@ impl Model for ElectricVehicle {
         for (k, s) in self.motors.iter_mut().enumerate() {
             s.initialize(self.theta0, self.internal_step, at, env)
                 .map_err(|e| format!("EM{}: {e}", k + 1))?;
+            j_motors += s.inertia();
             if let Some(m) = s.active() {
-                j_motors += m.data.j;
                 motor_mass += m.data.mass;
                 if self.k_request == 0.0 {
                     self.k_request = m.data.k_m;

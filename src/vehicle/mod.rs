@@ -5,6 +5,7 @@
 
 pub mod dc_link;
 pub mod ledger;
+pub mod machine;
 pub mod mission;
 pub mod motors;
 pub mod reference;

@@ -5,6 +5,7 @@ use crate::fmi_enum;
 use crate::model::{Env, Model, StepError};
 use crate::models::motor::{MotorFmu, MotorType};
 use crate::physics::torque_split::Limits;
+use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use serde::{Deserialize, Serialize};
 
 fmi_enum! {
@@ -25,14 +26,6 @@ impl MotorChoice {
             MotorChoice::Custom => Some(MotorType::Custom),
         }
     }
-}
-
-/// What a motor runs in over a step, held: the shaft speed, the bus voltage, the air around it.
-#[derive(Clone, Copy, Debug)]
-pub struct Surroundings {
-    pub omega: f64,
-    pub v_dc: f64,
-    pub ambient: f64,
 }
 
 /// One motor place. The motor is always there, so that its parameters can be set before the
@@ -83,16 +76,18 @@ impl Slot {
         self.peak_temperature = m.theta;
         Ok(())
     }
+}
 
+impl ShaftMachine for Slot {
     /// What the motor can give now (nothing for an empty place).
-    pub fn limits(&self) -> Limits {
+    fn limits(&self) -> Limits {
         self.active()
             .map_or((0.0, 0.0), |m| (m.out.max_torque, m.out.min_torque))
     }
 
     /// Runs the motor over dt with torque reference `torque`; returns the torque impulse it
     /// gave the shaft.
-    pub fn drive(
+    fn drive(
         &mut self,
         torque: f64,
         at: Surroundings,
@@ -113,5 +108,9 @@ impl Slot {
         m.update_drive();
         self.peak_temperature = self.peak_temperature.max(m.theta);
         Ok(m.total.impulse - i0)
+    }
+
+    fn inertia(&self) -> f64 {
+        self.active().map_or(0.0, |m| m.data.j)
     }
 }
