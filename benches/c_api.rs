@@ -63,15 +63,8 @@ fn bench(c: &mut Criterion) {
     c.bench_function("battery fmi2GetReal 10 variables", |b| {
         b.iter(|| unsafe { (fmu.api.GetReal)(inst.c, vrs.as_ptr(), 10, out.as_mut_ptr()) })
     });
-    let inputs: Vec<u32> = (0..10)
-        .map(|k| {
-            fmu.vr(if k % 2 == 0 {
-                "current"
-            } else {
-                "ambientTemperature"
-            })
-        })
-        .collect();
+    let inputs: Vec<u32> =
+        (0..10).map(|k| fmu.vr(if k % 2 == 0 { "current" } else { "ambientTemperature" })).collect();
     let values: Vec<f64> = (0..10).map(|k| if k % 2 == 0 { 1e-3 } else { 298.15 }).collect();
     c.bench_function("battery fmi2SetReal 10 values", |b| {
         b.iter(|| unsafe { (fmu.api.SetReal)(inst.c, inputs.as_ptr(), 10, values.as_ptr()) })

@@ -10,9 +10,7 @@ fn bench(c: &mut Criterion) {
     let fmu = common::load("engine-fmu", "Engine", "Engine");
     let uri = format!("file://{}/data/engines", env!("CARGO_MANIFEST_DIR"));
     for h in [1e-2, 1.0] {
-        let inst = fmu
-            .instantiate_with("bench", &fmu.guid, Some(&uri), false)
-            .unwrap();
+        let inst = fmu.instantiate_with("bench", &fmu.guid, Some(&uri), false).unwrap();
         inst.start();
         assert_eq!(inst.set("throttle", 0.45), common::OK);
         assert_eq!(inst.set("speed", 314.0), common::OK);

@@ -16,9 +16,7 @@ fn bench(c: &mut Criterion) {
         for (label, h) in [("doStep per second", 1.0), ("one doStep", duration)] {
             group.bench_function(format!("{name}, {label}"), |b| {
                 b.iter(|| {
-                    let i = fmu
-                        .instantiate_with("bench", &fmu.guid, Some(&uri), false)
-                        .unwrap();
+                    let i = fmu.instantiate_with("bench", &fmu.guid, Some(&uri), false).unwrap();
                     assert_eq!(i.setup(0.0), common::OK);
                     assert_eq!(i.enter(), common::OK);
                     assert_eq!(i.set_int("cycle", cycle), common::OK);

@@ -6,10 +6,7 @@ fn main() {
     let inst = fmu.instantiate_with("profile", &fmu.guid, None, false).unwrap();
     inst.start();
     inst.set("current", 1e-3);
-    let n: usize = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(100_000);
+    let n: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(100_000);
     let t0 = std::time::Instant::now();
     for k in 0..n {
         assert_eq!(inst.step(k as f64, 1.0), common::OK);

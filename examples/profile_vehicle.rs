@@ -4,9 +4,7 @@ mod common;
 fn main() {
     let fmu = common::load("electric-vehicle-fmu", "ElectricVehicle", "ElectricVehicle");
     let uri = format!("file://{}/data/cycles", env!("CARGO_MANIFEST_DIR"));
-    let inst = fmu
-        .instantiate_with("profile", &fmu.guid, Some(&uri), false)
-        .unwrap();
+    let inst = fmu.instantiate_with("profile", &fmu.guid, Some(&uri), false).unwrap();
     inst.start();
     let t0 = std::time::Instant::now();
     assert_eq!(inst.step(0.0, 1180.0), common::OK);

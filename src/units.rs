@@ -15,16 +15,7 @@ pub struct Base {
 }
 
 const fn base(kg: i8, m: i8, s: i8, a: i8, k: i8, rad: i8) -> Base {
-    Base {
-        kg,
-        m,
-        s,
-        a,
-        k,
-        mol: 0,
-        cd: 0,
-        rad,
-    }
+    Base { kg, m, s, a, k, mol: 0, cd: 0, rad }
 }
 
 #[derive(Debug)]
@@ -51,36 +42,13 @@ const fn du(name: &'static str, factor: f64, offset: f64) -> DisplayUnit {
     DisplayUnit { name, factor, offset }
 }
 
-pub static ONE: Unit = Unit {
-    name: "1",
-    base: base(0, 0, 0, 0, 0, 0),
-    display: &[du("%", 100.0, 0.0)],
-};
-pub static SECOND: Unit = Unit {
-    name: "s",
-    base: base(0, 0, 1, 0, 0, 0),
-    display: &[du("h", 1.0 / 3600.0, 0.0)],
-};
-pub static AMPERE: Unit = Unit {
-    name: "A",
-    base: base(0, 0, 0, 1, 0, 0),
-    display: &[],
-};
-pub static VOLT: Unit = Unit {
-    name: "V",
-    base: base(1, 2, -3, -1, 0, 0),
-    display: &[],
-};
-pub static OHM: Unit = Unit {
-    name: "Ohm",
-    base: base(1, 2, -3, -2, 0, 0),
-    display: &[du("mOhm", 1e3, 0.0)],
-};
-pub static WATT: Unit = Unit {
-    name: "W",
-    base: base(1, 2, -3, 0, 0, 0),
-    display: &[du("kW", 1e-3, 0.0)],
-};
+pub static ONE: Unit = Unit { name: "1", base: base(0, 0, 0, 0, 0, 0), display: &[du("%", 100.0, 0.0)] };
+pub static SECOND: Unit =
+    Unit { name: "s", base: base(0, 0, 1, 0, 0, 0), display: &[du("h", 1.0 / 3600.0, 0.0)] };
+pub static AMPERE: Unit = Unit { name: "A", base: base(0, 0, 0, 1, 0, 0), display: &[] };
+pub static VOLT: Unit = Unit { name: "V", base: base(1, 2, -3, -1, 0, 0), display: &[] };
+pub static OHM: Unit = Unit { name: "Ohm", base: base(1, 2, -3, -2, 0, 0), display: &[du("mOhm", 1e3, 0.0)] };
+pub static WATT: Unit = Unit { name: "W", base: base(1, 2, -3, 0, 0, 0), display: &[du("kW", 1e-3, 0.0)] };
 pub static JOULE: Unit = Unit {
     name: "J",
     base: base(1, 2, -2, 0, 0, 0),
@@ -91,141 +59,56 @@ pub static COULOMB: Unit = Unit {
     base: base(0, 0, 1, 1, 0, 0),
     display: &[du("Ah", 1.0 / 3600.0, 0.0), du("mAh", 1.0 / 3.6, 0.0)],
 };
-pub static PER_COULOMB: Unit = Unit {
-    name: "1/C",
-    base: base(0, 0, -1, -1, 0, 0),
-    display: &[du("1/Ah", 3600.0, 0.0)],
-};
-pub static KELVIN: Unit = Unit {
-    name: "K",
-    base: base(0, 0, 0, 0, 1, 0),
-    display: &[du("degC", 1.0, -273.15)],
-};
-pub static KELVIN_PER_WATT: Unit = Unit {
-    name: "K/W",
-    base: base(-1, -2, 3, 0, 1, 0),
-    display: &[],
-};
+pub static PER_COULOMB: Unit =
+    Unit { name: "1/C", base: base(0, 0, -1, -1, 0, 0), display: &[du("1/Ah", 3600.0, 0.0)] };
+pub static KELVIN: Unit =
+    Unit { name: "K", base: base(0, 0, 0, 0, 1, 0), display: &[du("degC", 1.0, -273.15)] };
+pub static KELVIN_PER_WATT: Unit = Unit { name: "K/W", base: base(-1, -2, 3, 0, 1, 0), display: &[] };
 
-pub static NEWTON_METRE: Unit = Unit {
-    name: "N.m",
-    base: base(1, 2, -2, 0, 0, 0),
-    display: &[],
-};
+pub static NEWTON_METRE: Unit = Unit { name: "N.m", base: base(1, 2, -2, 0, 0, 0), display: &[] };
 pub static RAD_PER_SECOND: Unit = Unit {
     name: "rad/s",
     base: base(0, 0, -1, 0, 0, 1),
     display: &[du("rpm", 30.0 / std::f64::consts::PI, 0.0)],
 };
-pub static HENRY: Unit = Unit {
-    name: "H",
-    base: base(1, 2, -2, -2, 0, 0),
-    display: &[du("mH", 1e3, 0.0), du("uH", 1e6, 0.0)],
-};
-pub static HERTZ: Unit = Unit {
-    name: "Hz",
-    base: base(0, 0, -1, 0, 0, 0),
-    display: &[],
-};
-pub static KILOGRAM: Unit = Unit {
-    name: "kg",
-    base: base(1, 0, 0, 0, 0, 0),
-    display: &[du("g", 1e3, 0.0)],
-};
-pub static KG_M2: Unit = Unit {
-    name: "kg.m2",
-    base: base(1, 2, 0, 0, 0, 0),
-    display: &[],
-};
+pub static HENRY: Unit =
+    Unit { name: "H", base: base(1, 2, -2, -2, 0, 0), display: &[du("mH", 1e3, 0.0), du("uH", 1e6, 0.0)] };
+pub static HERTZ: Unit = Unit { name: "Hz", base: base(0, 0, -1, 0, 0, 0), display: &[] };
+pub static KILOGRAM: Unit = Unit { name: "kg", base: base(1, 0, 0, 0, 0, 0), display: &[du("g", 1e3, 0.0)] };
+pub static KG_M2: Unit = Unit { name: "kg.m2", base: base(1, 2, 0, 0, 0, 0), display: &[] };
 /// A torque per squared speed: the windage coefficient T_2.
-pub static N_M_S2: Unit = Unit {
-    name: "N.m.s2",
-    base: base(1, 2, 0, 0, 0, 0),
-    display: &[],
-};
+pub static N_M_S2: Unit = Unit { name: "N.m.s2", base: base(1, 2, 0, 0, 0, 0), display: &[] };
 /// Torque constant = back-EMF constant.
-pub static N_M_PER_A: Unit = Unit {
-    name: "N.m/A",
-    base: base(1, 2, -2, -1, 0, 0),
-    display: &[],
-};
+pub static N_M_PER_A: Unit = Unit { name: "N.m/A", base: base(1, 2, -2, -1, 0, 0), display: &[] };
 
-pub static KG_PER_SECOND: Unit = Unit {
-    name: "kg/s",
-    base: base(1, 0, -1, 0, 0, 0),
-    display: &[du("g/s", 1e3, 0.0)],
-};
+pub static KG_PER_SECOND: Unit =
+    Unit { name: "kg/s", base: base(1, 0, -1, 0, 0, 0), display: &[du("g/s", 1e3, 0.0)] };
 /// Brake-specific fuel consumption.
-pub static KG_PER_JOULE: Unit = Unit {
-    name: "kg/J",
-    base: base(0, -2, 2, 0, 0, 0),
-    display: &[du("g/kWh", 3.6e9, 0.0)],
-};
-pub static CUBIC_METRE: Unit = Unit {
-    name: "m3",
-    base: base(0, 3, 0, 0, 0, 0),
-    display: &[du("l", 1e3, 0.0)],
-};
-pub static KG_PER_CUBIC_METRE: Unit = Unit {
-    name: "kg/m3",
-    base: base(1, -3, 0, 0, 0, 0),
-    display: &[],
-};
-pub static PASCAL: Unit = Unit {
-    name: "Pa",
-    base: base(1, -1, -2, 0, 0, 0),
-    display: &[du("bar", 1e-5, 0.0)],
-};
+pub static KG_PER_JOULE: Unit =
+    Unit { name: "kg/J", base: base(0, -2, 2, 0, 0, 0), display: &[du("g/kWh", 3.6e9, 0.0)] };
+pub static CUBIC_METRE: Unit =
+    Unit { name: "m3", base: base(0, 3, 0, 0, 0, 0), display: &[du("l", 1e3, 0.0)] };
+pub static KG_PER_CUBIC_METRE: Unit = Unit { name: "kg/m3", base: base(1, -3, 0, 0, 0, 0), display: &[] };
+pub static PASCAL: Unit =
+    Unit { name: "Pa", base: base(1, -1, -2, 0, 0, 0), display: &[du("bar", 1e-5, 0.0)] };
 /// Heating value.
-pub static J_PER_KG: Unit = Unit {
-    name: "J/kg",
-    base: base(0, 2, -2, 0, 0, 0),
-    display: &[du("MJ/kg", 1e-6, 0.0)],
-};
+pub static J_PER_KG: Unit =
+    Unit { name: "J/kg", base: base(0, 2, -2, 0, 0, 0), display: &[du("MJ/kg", 1e-6, 0.0)] };
 
-pub static METRE: Unit = Unit {
-    name: "m",
-    base: base(0, 1, 0, 0, 0, 0),
-    display: &[du("km", 1e-3, 0.0)],
-};
-pub static SQUARE_METRE: Unit = Unit {
-    name: "m2",
-    base: base(0, 2, 0, 0, 0, 0),
-    display: &[],
-};
-pub static METRE_PER_SECOND: Unit = Unit {
-    name: "m/s",
-    base: base(0, 1, -1, 0, 0, 0),
-    display: &[du("km/h", 3.6, 0.0)],
-};
-pub static METRE_PER_SECOND2: Unit = Unit {
-    name: "m/s2",
-    base: base(0, 1, -2, 0, 0, 0),
-    display: &[],
-};
+pub static METRE: Unit = Unit { name: "m", base: base(0, 1, 0, 0, 0, 0), display: &[du("km", 1e-3, 0.0)] };
+pub static SQUARE_METRE: Unit = Unit { name: "m2", base: base(0, 2, 0, 0, 0, 0), display: &[] };
+pub static METRE_PER_SECOND: Unit =
+    Unit { name: "m/s", base: base(0, 1, -1, 0, 0, 0), display: &[du("km/h", 3.6, 0.0)] };
+pub static METRE_PER_SECOND2: Unit = Unit { name: "m/s2", base: base(0, 1, -2, 0, 0, 0), display: &[] };
 /// The speed-squared rolling coefficient K.
-pub static S2_PER_M2: Unit = Unit {
-    name: "s2/m2",
-    base: base(0, -2, 2, 0, 0, 0),
-    display: &[],
-};
+pub static S2_PER_M2: Unit = Unit { name: "s2/m2", base: base(0, -2, 2, 0, 0, 0), display: &[] };
 /// The driver's gains, thesis equation 2.4.1.
-pub static AMPERE_SECOND_PER_METRE: Unit = Unit {
-    name: "A.s/m",
-    base: base(0, -1, 1, 1, 0, 0),
-    display: &[],
-};
-pub static AMPERE_PER_METRE: Unit = Unit {
-    name: "A/m",
-    base: base(0, -1, 0, 1, 0, 0),
-    display: &[],
-};
+pub static AMPERE_SECOND_PER_METRE: Unit =
+    Unit { name: "A.s/m", base: base(0, -1, 1, 1, 0, 0), display: &[] };
+pub static AMPERE_PER_METRE: Unit = Unit { name: "A/m", base: base(0, -1, 0, 1, 0, 0), display: &[] };
 /// Energy per distance: 1 Wh/km = 3.6 J/m.
-pub static J_PER_M: Unit = Unit {
-    name: "J/m",
-    base: base(1, 1, -2, 0, 0, 0),
-    display: &[du("Wh/km", 1.0 / 3.6, 0.0)],
-};
+pub static J_PER_M: Unit =
+    Unit { name: "J/m", base: base(1, 1, -2, 0, 0, 0), display: &[du("Wh/km", 1.0 / 3.6, 0.0)] };
 
 /// Every unit a model may use, in the order UnitDefinitions lists them.
 pub static ALL: &[&Unit] = &[

@@ -69,12 +69,70 @@ impl EnumType {
     }
 }
 
-/// Reads a field of the model; the same for every base type, boxed so that a component's
-/// declaration can be reached through its container (see `Var::child`).
-pub type Get<M, T> = Box<dyn Fn(&M) -> T + Send + Sync>;
-pub type Set<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
-pub type GetStr<M> = Box<dyn for<'a> Fn(&'a M) -> &'a str + Send + Sync>;
-pub type SetStr<M> = Box<dyn Fn(&mut M, &str) + Send + Sync>;
+/// Reads a field of the model: a plain function for the model's own fields (one indirect call,
+/// as cheap as it gets on fmi2GetReal's path), or a boxed closure for a component's field reached
+/// through its container (see `Var::child`).
+pub enum Get<M: 'static, T: 'static> {
+    Fn(fn(&M) -> T),
+    Boxed(Box<dyn Fn(&M) -> T + Send + Sync>),
+}
+
+type Writer<M, T> = dyn Fn(&mut M, T) + Send + Sync;
+type StrWriter<M> = dyn Fn(&mut M, &str) + Send + Sync;
+
+/// Writes a field of the model; as `Get`.
+pub enum Set<M: 'static, T: 'static> {
+    Fn(fn(&mut M, T)),
+    Boxed(Box<Writer<M, T>>),
+}
+
+pub enum GetStr<M: 'static> {
+    Fn(for<'a> fn(&'a M) -> &'a str),
+    Boxed(Box<dyn for<'a> Fn(&'a M) -> &'a str + Send + Sync>),
+}
+
+pub enum SetStr<M: 'static> {
+    Fn(fn(&mut M, &str)),
+    Boxed(Box<StrWriter<M>>),
+}
+
+impl<M, T> Get<M, T> {
+    #[inline(always)]
+    pub fn call(&self, m: &M) -> T {
+        match self {
+            Get::Fn(f) => f(m),
+            Get::Boxed(f) => f(m),
+        }
+    }
+}
+
+impl<M, T> Set<M, T> {
+    #[inline(always)]
+    pub fn call(&self, m: &mut M, x: T) {
+        match self {
+            Set::Fn(f) => f(m, x),
+            Set::Boxed(f) => f(m, x),
+        }
+    }
+}
+
+impl<M> GetStr<M> {
+    pub fn call<'a>(&self, m: &'a M) -> &'a str {
+        match self {
+            GetStr::Fn(f) => f(m),
+            GetStr::Boxed(f) => f(m),
+        }
+    }
+}
+
+impl<M> SetStr<M> {
+    pub fn call(&self, m: &mut M, x: &str) {
+        match self {
+            SetStr::Fn(f) => f(m, x),
+            SetStr::Boxed(f) => f(m, x),
+        }
+    }
+}
 
 pub enum Access<M: 'static> {
     Real {
@@ -140,68 +198,20 @@ impl<M: 'static> Var<M> {
             depends_on: &[],
         }
     }
-    pub fn real(
-        name: &'static str,
-        get: impl Fn(&M) -> f64 + Send + Sync + 'static,
-        set: impl Fn(&mut M, f64) + Send + Sync + 'static,
-    ) -> Self {
-        Self::new(
-            name,
-            Access::Real {
-                get: Box::new(get),
-                set: Box::new(set),
-            },
-            Variability::Continuous,
-        )
+    pub fn real(name: &'static str, get: fn(&M) -> f64, set: fn(&mut M, f64)) -> Self {
+        Self::new(name, Access::Real { get: Get::Fn(get), set: Set::Fn(set) }, Variability::Continuous)
     }
-    pub fn integer(
-        name: &'static str,
-        get: impl Fn(&M) -> i32 + Send + Sync + 'static,
-        set: impl Fn(&mut M, i32) + Send + Sync + 'static,
-    ) -> Self {
-        Self::new(
-            name,
-            Access::Integer {
-                get: Box::new(get),
-                set: Box::new(set),
-            },
-            Variability::Discrete,
-        )
+    pub fn integer(name: &'static str, get: fn(&M) -> i32, set: fn(&mut M, i32)) -> Self {
+        Self::new(name, Access::Integer { get: Get::Fn(get), set: Set::Fn(set) }, Variability::Discrete)
     }
-    pub fn boolean(
-        name: &'static str,
-        get: impl Fn(&M) -> bool + Send + Sync + 'static,
-        set: impl Fn(&mut M, bool) + Send + Sync + 'static,
-    ) -> Self {
-        Self::new(
-            name,
-            Access::Boolean {
-                get: Box::new(get),
-                set: Box::new(set),
-            },
-            Variability::Discrete,
-        )
+    pub fn boolean(name: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Self {
+        Self::new(name, Access::Boolean { get: Get::Fn(get), set: Set::Fn(set) }, Variability::Discrete)
     }
-    pub fn string(
-        name: &'static str,
-        get: impl for<'a> Fn(&'a M) -> &'a str + Send + Sync + 'static,
-        set: impl Fn(&mut M, &str) + Send + Sync + 'static,
-    ) -> Self {
-        Self::new(
-            name,
-            Access::String {
-                get: Box::new(get),
-                set: Box::new(set),
-            },
-            Variability::Discrete,
-        )
+    pub fn string(name: &'static str, get: for<'a> fn(&'a M) -> &'a str, set: fn(&mut M, &str)) -> Self {
+        Self::new(name, Access::String { get: GetStr::Fn(get), set: SetStr::Fn(set) }, Variability::Discrete)
     }
     /// An enumeration held in the model as its Rust enum `E`.
-    pub fn enumeration<E: FmiEnum>(
-        name: &'static str,
-        get: impl Fn(&M) -> E + Send + Sync + 'static,
-        set: impl Fn(&mut M, E) + Send + Sync + 'static,
-    ) -> Self {
+    pub fn enumeration<E: FmiEnum>(name: &'static str, get: fn(&M) -> E, set: fn(&mut M, E)) -> Self {
         let set = move |m: &mut M, v: i32| {
             if let Some(e) = E::from_i32(v) {
                 set(m, e)
@@ -209,8 +219,8 @@ impl<M: 'static> Var<M> {
         };
         let access = Access::Enumeration {
             ty: E::TYPE,
-            get: Box::new(move |m| get(m).to_i32()),
-            set: Box::new(set),
+            get: Get::Boxed(Box::new(move |m| get(m).to_i32())),
+            set: Set::Boxed(Box::new(set)),
         };
         Self::new(name, access, Variability::Discrete)
     }
@@ -235,25 +245,25 @@ impl<M: 'static> Var<M> {
             .unwrap_or_else(|| panic!("the component has no variable '{name}' for '{prefix}.{name}'"));
         let access = match &c.access {
             Access::Real { get, set } => Access::Real {
-                get: Box::new(move |m| get(part(m))),
-                set: Box::new(move |m, x| set(part_mut(m), x)),
+                get: Get::Boxed(Box::new(move |m| get.call(part(m)))),
+                set: Set::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
             },
             Access::Integer { get, set } => Access::Integer {
-                get: Box::new(move |m| get(part(m))),
-                set: Box::new(move |m, x| set(part_mut(m), x)),
+                get: Get::Boxed(Box::new(move |m| get.call(part(m)))),
+                set: Set::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
             },
             Access::Boolean { get, set } => Access::Boolean {
-                get: Box::new(move |m| get(part(m))),
-                set: Box::new(move |m, x| set(part_mut(m), x)),
+                get: Get::Boxed(Box::new(move |m| get.call(part(m)))),
+                set: Set::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
             },
             Access::String { get, set } => Access::String {
-                get: Box::new(move |m| get(part(m))),
-                set: Box::new(move |m, x| set(part_mut(m), x)),
+                get: GetStr::Boxed(Box::new(move |m| get.call(part(m)))),
+                set: SetStr::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
             },
             Access::Enumeration { ty, get, set } => Access::Enumeration {
                 ty,
-                get: Box::new(move |m| get(part(m))),
-                set: Box::new(move |m, x| set(part_mut(m), x)),
+                get: Get::Boxed(Box::new(move |m| get.call(part(m)))),
+                set: Set::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
             },
         };
         Var {
@@ -279,10 +289,7 @@ impl<M: 'static> Var<M> {
         of: &'static [Var<C>],
         names: &[&str],
     ) -> Vec<Self> {
-        names
-            .iter()
-            .map(|n| Self::child(prefix, part, part_mut, of, n))
-            .collect()
+        names.iter().map(|n| Self::child(prefix, part, part_mut, of, n)).collect()
     }
 
     /// A fixed parameter: set before initialization only; its start value is exact.
@@ -368,10 +375,10 @@ impl<M: 'static> Var<M> {
     /// The value as the model holds it now, formatted for XML and documentation.
     pub fn format_value(&self, model: &M) -> String {
         match &self.access {
-            Access::Real { get, .. } => format_real(get(model)),
-            Access::Integer { get, .. } | Access::Enumeration { get, .. } => get(model).to_string(),
-            Access::Boolean { get, .. } => get(model).to_string(),
-            Access::String { get, .. } => get(model).to_string(),
+            Access::Real { get, .. } => format_real(get.call(model)),
+            Access::Integer { get, .. } | Access::Enumeration { get, .. } => get.call(model).to_string(),
+            Access::Boolean { get, .. } => get.call(model).to_string(),
+            Access::String { get, .. } => get.call(model).to_string(),
         }
     }
 }

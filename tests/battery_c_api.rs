@@ -53,11 +53,7 @@ fn inconsistent_parameters_fail_initialization_but_can_be_fixed() {
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.set("SOC0", 0.01), OK);
     assert_eq!(inst.exit(), ERROR);
-    assert!(
-        inst.last_error().contains("cell.Ecutoff"),
-        "{}",
-        inst.last_error()
-    );
+    assert!(inst.last_error().contains("cell.Ecutoff"), "{}", inst.last_error());
     assert_eq!(inst.set("SOC0", 0.5), OK);
     assert_eq!(inst.exit(), OK);
 }
@@ -79,10 +75,7 @@ fn empty_battery_ends_the_step_with_discard() {
     let at = inst.last_successful_time();
     assert!(at > t && at < t + 10.0, "{at} within the last step from {t}");
     let mut terminated: c_int = 0;
-    assert_eq!(
-        unsafe { (inst.api().GetBooleanStatus)(inst.c, 3, &mut terminated) },
-        OK
-    );
+    assert_eq!(unsafe { (inst.api().GetBooleanStatus)(inst.c, 3, &mut terminated) }, OK);
     assert_eq!(terminated, 1);
     assert!(inst.get_bool("empty"));
     assert!((inst.get("openCircuitVoltage") - 96.0 * 2.5).abs() < 1e-6);
@@ -101,16 +94,8 @@ fn strings_and_booleans() {
     assert_eq!(inst.set_bool("thermal.enabled", false), OK);
     assert_eq!(inst.exit(), OK);
     assert_eq!(inst.set("ambientTemperature", 300.0), OK);
-    assert_eq!(
-        inst.get("temperature"),
-        300.0,
-        "follows the ambient with the node off"
-    );
-    assert_eq!(
-        inst.set_string("cellName", "x"),
-        ERROR,
-        "fixed after initialization"
-    );
+    assert_eq!(inst.get("temperature"), 300.0, "follows the ambient with the node off");
+    assert_eq!(inst.set_string("cellName", "x"), ERROR, "fixed after initialization");
 }
 
 #[test]

@@ -50,10 +50,7 @@ fn consumption_does_not_depend_on_the_communication_step() {
     let (a, a0) = run(0.01);
     for h in [0.1, 1.0, 1180.0] {
         let (b, b0) = run(h);
-        assert!(
-            ((a - b) / a).abs() < 1e-3 && ((a0 - b0) / a0).abs() < 1e-3,
-            "h = {h}: {b} vs {a}"
-        );
+        assert!(((a - b) / a).abs() < 1e-3 && ((a0 - b0) / a0).abs() < 1e-3, "h = {h}: {b} vs {a}");
     }
     // A plausible figure for this car on the NEDC with full regeneration: tens of Wh/km.
     assert!(a / 3.6 > 40.0 && a / 3.6 < 200.0, "{} Wh/km", a / 3.6);
@@ -73,15 +70,8 @@ fn two_motors_and_the_external_reference() {
         assert_eq!(inst.set("speedReference", (k as f64).min(30.0) / 3.6), OK);
         assert_eq!(inst.step(k as f64, 1.0), OK);
     }
-    assert!(
-        (inst.get("speed") - 30.0 / 3.6).abs() < 0.5 / 3.6,
-        "{}",
-        inst.get("speed") * 3.6
-    );
-    assert!(
-        inst.get("EM2.energyCopper") > 0.0,
-        "strategy 1 uses EM2 once EM1 saturates"
-    );
+    assert!((inst.get("speed") - 30.0 / 3.6).abs() < 0.5 / 3.6, "{}", inst.get("speed") * 3.6);
+    assert!(inst.get("EM2.energyCopper") > 0.0, "strategy 1 uses EM2 once EM1 saturates");
 }
 
 #[test]
@@ -96,9 +86,5 @@ fn a_car_without_motors_or_with_a_bad_cycle_file_is_refused() {
     assert_eq!(inst.set_int("speedSource", 2), OK);
     assert_eq!(inst.set_string("cycleFile", "/nonexistent/cycle.csv"), OK);
     assert_eq!(inst.exit(), ERROR);
-    assert!(
-        inst.last_error().contains("/nonexistent/cycle.csv"),
-        "{}",
-        inst.last_error()
-    );
+    assert!(inst.last_error().contains("/nonexistent/cycle.csv"), "{}", inst.last_error());
 }

@@ -43,12 +43,7 @@ conformance_tests!(SCENARIO);
 fn throttle_and_speed_outside_their_range_are_refused() {
     let inst = SCENARIO.instance("ranges");
     inst.start();
-    for (name, bad) in [
-        ("throttle", 1.2),
-        ("throttle", -0.1),
-        ("speed", -5.0),
-        ("speed", f64::NAN),
-    ] {
+    for (name, bad) in [("throttle", 1.2), ("throttle", -0.1), ("speed", -5.0), ("speed", f64::NAN)] {
         assert_eq!(inst.set(name, bad), ERROR, "{name} = {bad}");
         assert!(inst.last_error().contains(name));
     }
@@ -62,33 +57,18 @@ fn missing_resources_and_bad_maps_fail_initialization_with_the_reason() {
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.exit(), ERROR);
-    assert!(
-        inst.last_error().contains("fmuResourceLocation"),
-        "{}",
-        inst.last_error()
-    );
+    assert!(inst.last_error().contains("fmuResourceLocation"), "{}", inst.last_error());
     let dir = std::env::temp_dir().join(format!("engine_bad_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bsfc = dir.join("bsfc.csv");
-    std::fs::write(
-        &bsfc,
-        "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280\n",
-    )
-    .unwrap();
-    let wot = format!(
-        "{}/data/engines/fc_si41_max_torque.csv",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    std::fs::write(&bsfc, "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280\n").unwrap();
+    let wot = format!("{}/data/engines/fc_si41_max_torque.csv", env!("CARGO_MANIFEST_DIR"));
     assert_eq!(inst.set_string("map.torqueFile", &wot), OK);
     assert_eq!(inst.set_string("map.bsfcFile", bsfc.to_str().unwrap()), OK);
     assert_eq!(inst.exit(), ERROR);
     let e = inst.last_error();
     assert!(e.contains("bsfc.csv, line 3"), "{e}");
-    std::fs::write(
-        &bsfc,
-        "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280,240\n",
-    )
-    .unwrap();
+    std::fs::write(&bsfc, "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280,240\n").unwrap();
     assert_eq!(inst.exit(), OK, "{}", inst.last_error());
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -37,12 +37,7 @@ struct Probe {
 
 impl Default for Probe {
     fn default() -> Self {
-        Probe {
-            gain: 2.0,
-            mode: Mode::Normal,
-            u: 0.0,
-            y: 0.0,
-        }
+        Probe { gain: 2.0, mode: Mode::Normal, u: 0.0, y: 0.0 }
     }
 }
 
@@ -62,13 +57,8 @@ impl Model for Probe {
     fn variables() -> &'static [Var<Self>] {
         static V: LazyLock<Vec<Var<Probe>>> = LazyLock::new(|| {
             vec![
-                real!(Probe, "gain", gain)
-                    .tunable()
-                    .range(0.0, 10.0)
-                    .describe("dy/dt = gain * u"),
-                enumeration!(Probe, "mode", mode)
-                    .tunable()
-                    .describe("behaviour of the next step"),
+                real!(Probe, "gain", gain).tunable().range(0.0, 10.0).describe("dy/dt = gain * u"),
+                enumeration!(Probe, "mode", mode).tunable().describe("behaviour of the next step"),
                 real!(Probe, "u", u).input().describe("input"),
                 real!(Probe, "y", y).output().describe("integral of gain * u"),
             ]
@@ -103,11 +93,8 @@ unsafe extern "C" fn record(
 ) {
     // SAFETY: `env` is the `Lines` of the Host that gave it, alive as long as the instance; the
     // strings come from the layer's logger, NUL-terminated.
-    let (lines, s) = unsafe {
-        (&*(env as *const Lines), |p| {
-            CStr::from_ptr(p).to_string_lossy().into_owned()
-        })
-    };
+    let (lines, s) =
+        unsafe { (&*(env as *const Lines), |p| CStr::from_ptr(p).to_string_lossy().into_owned()) };
     assert_eq!(s(fmt), "%s");
     lines.0.lock().unwrap().push((status, s(cat), s(msg)));
 }
@@ -121,10 +108,7 @@ struct Host {
 impl Host {
     fn new(logging_on: bool) -> Host {
         let lines = Box::new(Lines::default());
-        let forward = Box::new(Forward {
-            sink: record,
-            env: &*lines as *const Lines as *mut c_void,
-        });
+        let forward = Box::new(Forward { sink: record, env: &*lines as *const Lines as *mut c_void });
         // SAFETY: forward_logger is a C function with the signature of fmi2CallbackLogger.
         let logger: fmi2CallbackLogger = Some(unsafe {
             std::mem::transmute::<
@@ -154,18 +138,11 @@ impl Host {
             )
         };
         assert!(!c.is_null());
-        Host {
-            c,
-            lines,
-            _forward: forward,
-        }
+        Host { c, lines, _forward: forward }
     }
     fn start(&self) {
         unsafe {
-            assert_eq!(
-                abi::setup_experiment::<Probe>(self.c, 0, 0.0, 0.0, 0, 0.0),
-                Status::Ok
-            );
+            assert_eq!(abi::setup_experiment::<Probe>(self.c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
             assert_eq!(abi::enter_initialization_mode::<Probe>(self.c), Status::Ok);
             assert_eq!(abi::exit_initialization_mode::<Probe>(self.c), Status::Ok);
         }
@@ -178,10 +155,7 @@ impl Host {
     }
     fn y(&self) -> f64 {
         let mut y = 0.0;
-        assert_eq!(
-            unsafe { abi::get_values::<Probe, Real>(self.c, &2, 1, &mut y) },
-            Status::Ok
-        );
+        assert_eq!(unsafe { abi::get_values::<Probe, Real>(self.c, &2, 1, &mut y) }, Status::Ok);
         y
     }
     fn step(&self, t: f64, h: f64) -> Status {
@@ -209,18 +183,11 @@ fn a_panic_becomes_fatal_and_never_unwinds_into_the_host() {
     let lines = h.lines();
     let last = lines.last().unwrap();
     assert_eq!(last.0, Status::Fatal as c_int);
-    assert!(
-        last.2.contains("probe asked to panic with 100% certainty"),
-        "{}",
-        last.2
-    );
+    assert!(last.2.contains("probe asked to panic with 100% certainty"), "{}", last.2);
     // After a fatal error only freeing is accepted.
     assert_eq!(h.step(0.0, 0.1), Status::Error);
     let mut y = 0.0;
-    assert_eq!(
-        unsafe { abi::get_values::<Probe, Real>(h.c, &2, 1, &mut y) },
-        Status::Error
-    );
+    assert_eq!(unsafe { abi::get_values::<Probe, Real>(h.c, &2, 1, &mut y) }, Status::Error);
 }
 
 #[test]
@@ -247,12 +214,7 @@ fn tunable_parameters_change_between_steps_and_enumerations_are_checked() {
     assert_eq!(h.step(1.0, 1.0), Status::Ok);
     assert_eq!(h.y(), 7.0);
     assert_eq!(h.set_int(0, 4), Status::Error);
-    assert!(h
-        .lines()
-        .last()
-        .unwrap()
-        .2
-        .contains("not an item of enumeration Mode"));
+    assert!(h.lines().last().unwrap().2.contains("not an item of enumeration Mode"));
     assert_eq!(h.set_real(2, 1.0), Status::Error, "an output");
 }
 
@@ -266,16 +228,10 @@ fn logging_follows_logging_on_and_categories_but_errors_always_arrive() {
 
     let chatty = Host::new(true);
     chatty.start();
-    assert!(
-        chatty.lines().iter().any(|l| l.1 == "logCalls"),
-        "every call with logging on"
-    );
+    assert!(chatty.lines().iter().any(|l| l.1 == "logCalls"), "every call with logging on");
     let calls = CString::new("logCalls").unwrap();
     let p = calls.as_ptr();
-    assert_eq!(
-        unsafe { abi::set_debug_logging::<Probe>(chatty.c, 0, 1, &p) },
-        Status::Ok
-    );
+    assert_eq!(unsafe { abi::set_debug_logging::<Probe>(chatty.c, 0, 1, &p) }, Status::Ok);
     let before = chatty.lines().len();
     assert_eq!(chatty.step(0.0, 0.1), Status::Ok);
     assert_eq!(chatty.lines().len(), before, "logCalls switched off");

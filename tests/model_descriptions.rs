@@ -8,9 +8,7 @@ use powertrain::tools::packaging::{all, repository_root};
 fn committed_model_descriptions_are_current() {
     for spec in all() {
         let generated = (spec.model_description)().unwrap();
-        let path = repository_root()
-            .join("modelDescription")
-            .join(format!("{}.xml", spec.name));
+        let path = repository_root().join("modelDescription").join(format!("{}.xml", spec.name));
         let committed = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(
             generated == committed,

@@ -68,9 +68,7 @@ fn communication_steps_of_10_ms_100_ms_and_1_s_agree() {
 
 #[test]
 fn the_map_model_reads_the_shipped_maps() {
-    let inst = fmu()
-        .instantiate_with("map", &fmu().guid, Some(&data_uri()), false)
-        .unwrap();
+    let inst = fmu().instantiate_with("map", &fmu().guid, Some(&data_uri()), false).unwrap();
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.set_int("modelType", 2), OK);
@@ -79,11 +77,7 @@ fn the_map_model_reads_the_shipped_maps() {
     assert_eq!(inst.set("speed", 2150.0 * std::f64::consts::PI / 30.0), OK);
     assert_eq!(inst.step(0.0, 1.0), OK);
     assert!((inst.get("torque") - 74.0).abs() < 1e-12);
-    assert!(
-        (inst.get("efficiency") - 0.929).abs() < 0.005,
-        "{}",
-        inst.get("efficiency")
-    );
+    assert!((inst.get("efficiency") - 0.929).abs() < 0.005, "{}", inst.get("efficiency"));
 }
 
 #[test]
@@ -94,35 +88,20 @@ fn a_map_model_without_its_files_fails_initialization_with_the_reason() {
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.set_int("modelType", 2), OK);
     assert_eq!(inst.exit(), ERROR);
-    assert!(
-        inst.last_error().contains("fmuResourceLocation"),
-        "{}",
-        inst.last_error()
-    );
+    assert!(inst.last_error().contains("fmuResourceLocation"), "{}", inst.last_error());
     // A malformed user file: the message names the file and the line.
     let dir = std::env::temp_dir().join(format!("motor_bad_map_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("torque.csv");
-    std::fs::write(
-        &bad,
-        "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n50,1e999,-90\n",
-    )
-    .unwrap();
-    let eff = format!(
-        "{}/data/motors/TMK0175-100_efficiency.csv",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    std::fs::write(&bad, "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n50,1e999,-90\n").unwrap();
+    let eff = format!("{}/data/motors/TMK0175-100_efficiency.csv", env!("CARGO_MANIFEST_DIR"));
     assert_eq!(inst.set_string("map.efficiencyFile", &eff), OK);
     assert_eq!(inst.set_string("map.torqueFile", bad.to_str().unwrap()), OK);
     assert_eq!(inst.exit(), ERROR);
     let e = inst.last_error();
     assert!(e.contains("torque.csv, line 3") && e.contains("1e999"), "{e}");
     // Fixed, it initializes.
-    std::fs::write(
-        &bad,
-        "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n600,100,-100\n",
-    )
-    .unwrap();
+    std::fs::write(&bad, "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n600,100,-100\n").unwrap();
     assert_eq!(inst.exit(), OK, "{}", inst.last_error());
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -25,11 +25,7 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
             | (Causality::CalculatedParameter, Variability::Fixed | Variability::Tunable)
             | (Causality::Input | Causality::Output, Variability::Discrete | Variability::Continuous)
             | (Causality::Local, _) => {}
-            (c, va) => {
-                return Err(here(&format!(
-                    "causality {c:?} with variability {va:?} is not allowed"
-                )))
-            }
+            (c, va) => return Err(here(&format!("causality {c:?} with variability {va:?} is not allowed"))),
         }
         if v.variability == Variability::Continuous && !matches!(v.access, Access::Real { .. }) {
             return Err(here("only Real variables can be continuous"));
@@ -42,18 +38,11 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
             ) => {}
             (Causality::Input, None) => {}
             (Causality::Local, _) => {}
-            (c, i) => {
-                return Err(here(&format!(
-                    "causality {c:?} with initial {i:?} is not allowed"
-                )))
-            }
+            (c, i) => return Err(here(&format!("causality {c:?} with initial {i:?} is not allowed"))),
         }
         if let (Some(unit), Some(du)) = (v.unit, v.display_unit) {
             if unit.display_unit(du).is_none() {
-                return Err(here(&format!(
-                    "display unit '{du}' is not declared for unit '{}'",
-                    unit.name
-                )));
+                return Err(here(&format!("display unit '{du}' is not declared for unit '{}'", unit.name)));
             }
         }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
@@ -63,10 +52,10 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
         }
         if v.has_start() {
             let value = match &v.access {
-                Access::Real { get, .. } => Some(get(&model)),
-                Access::Integer { get, .. } => Some(get(&model) as f64),
+                Access::Real { get, .. } => Some(get.call(&model)),
+                Access::Integer { get, .. } => Some(get.call(&model) as f64),
                 Access::Enumeration { ty, get, .. } => {
-                    if ty.item_name(get(&model)).is_none() {
+                    if ty.item_name(get.call(&model)).is_none() {
                         return Err(here("start value is not an item of its enumeration"));
                     }
                     None
@@ -75,10 +64,7 @@ pub fn check_declarations<M: Model>() -> Result<(), String> {
             };
             if let Some(x) = value {
                 if !x.is_finite() || v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
-                    return Err(here(&format!(
-                        "start value {x} is outside [{:?}, {:?}]",
-                        v.min, v.max
-                    )));
+                    return Err(here(&format!("start value {x} is outside [{:?}, {:?}]", v.min, v.max)));
                 }
             }
         }

@@ -5,10 +5,7 @@ use crate::model::Model;
 use crate::variables::{Access, Causality, Var};
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 fn causality(v: &Var<impl Model>) -> &'static str {
@@ -43,20 +40,13 @@ pub fn documentation_html<M: Model>() -> Result<String, String> {
         };
         let ty = match &v.access {
             Access::Enumeration { ty, .. } => {
-                let items: Vec<String> = ty
-                    .items
-                    .iter()
-                    .map(|(n, name, _)| format!("{n} = {name}"))
-                    .collect();
+                let items: Vec<String> =
+                    ty.items.iter().map(|(n, name, _)| format!("{n} = {name}")).collect();
                 format!("Enumeration {} ({})", ty.name, items.join(", "))
             }
             _ => v.base_type().name().to_string(),
         };
-        let start = if v.has_start() {
-            v.format_value(&model)
-        } else {
-            String::new()
-        };
+        let start = if v.has_start() { v.format_value(&model) } else { String::new() };
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(&v.name),

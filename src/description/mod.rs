@@ -23,12 +23,5 @@ pub fn guid<M: Model>() -> Result<String, String> {
 pub(crate) fn guid_of(unguided_xml: &str) -> String {
     let d = Sha256::digest(unguided_xml.as_bytes());
     let h: String = d.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &h[0..8],
-        &h[8..12],
-        &h[12..16],
-        &h[16..20],
-        &h[20..32]
-    )
+    format!("{{{}-{}-{}-{}-{}}}", &h[0..8], &h[8..12], &h[12..16], &h[16..20], &h[20..32])
 }

@@ -10,26 +10,11 @@ use std::io;
 /// Log categories every FMU of this project has, from the FMI layer.
 pub const LOG_CATEGORIES_OF_LAYER: &[(&str, &str)] = &[
     ("logEvents", "Model events: a limit reached, a mode changed"),
-    (
-        "logStatusWarning",
-        "Warnings: something is not quite right, the computation goes on",
-    ),
-    (
-        "logStatusDiscard",
-        "A step the model could not complete (fmi2Discard), with the time and the reason",
-    ),
-    (
-        "logStatusError",
-        "Errors: a call refused or failed, with the reason",
-    ),
-    (
-        "logStatusFatal",
-        "Fatal errors: the instance can no longer be used",
-    ),
-    (
-        "logCalls",
-        "Every call of the FMI interface, with the state it finds",
-    ),
+    ("logStatusWarning", "Warnings: something is not quite right, the computation goes on"),
+    ("logStatusDiscard", "A step the model could not complete (fmi2Discard), with the time and the reason"),
+    ("logStatusError", "Errors: a call refused or failed, with the reason"),
+    ("logStatusFatal", "Fatal errors: the instance can no longer be used"),
+    ("logCalls", "Every call of the FMI interface, with the state it finds"),
     ("logAll", "Everything above"),
 ];
 
@@ -102,10 +87,7 @@ fn write_document<M: Model>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Result<(
         .with_attribute(("guid", guid))
         .with_attribute(("description", info.description))
         .with_attribute(("version", info.version))
-        .with_attribute((
-            "generationTool",
-            concat!("powertrain ", env!("CARGO_PKG_VERSION")),
-        ))
+        .with_attribute(("generationTool", concat!("powertrain ", env!("CARGO_PKG_VERSION"))))
         .with_attribute(("variableNamingConvention", "structured"))
         .with_attribute(("numberOfEventIndicators", "0"))
         .write_inner_content(|w| {
@@ -162,40 +144,35 @@ fn write_units<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Result
     }
     w.create_element("UnitDefinitions").write_inner_content(|w| {
         for u in used {
-            w.create_element("Unit")
-                .with_attribute(("name", u.name))
-                .write_inner_content(|w| {
-                    let b = u.base;
-                    let exps = [
-                        ("kg", b.kg),
-                        ("m", b.m),
-                        ("s", b.s),
-                        ("A", b.a),
-                        ("K", b.k),
-                        ("mol", b.mol),
-                        ("cd", b.cd),
-                        ("rad", b.rad),
-                    ];
-                    let texts: Vec<(&str, String)> = exps
-                        .iter()
-                        .filter(|(_, e)| *e != 0)
-                        .map(|(n, e)| (*n, e.to_string()))
-                        .collect();
-                    w.create_element("BaseUnit")
-                        .with_attributes(texts.iter().map(|(n, e)| (*n, e.as_str())))
-                        .write_empty()?;
-                    for d in u.display {
-                        let mut el = w
-                            .create_element("DisplayUnit")
-                            .with_attribute(("name", d.name))
-                            .with_attribute(("factor", format_real(d.factor).as_str()));
-                        if d.offset != 0.0 {
-                            el = el.with_attribute(("offset", format_real(d.offset).as_str()));
-                        }
-                        el.write_empty()?;
+            w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
+                let b = u.base;
+                let exps = [
+                    ("kg", b.kg),
+                    ("m", b.m),
+                    ("s", b.s),
+                    ("A", b.a),
+                    ("K", b.k),
+                    ("mol", b.mol),
+                    ("cd", b.cd),
+                    ("rad", b.rad),
+                ];
+                let texts: Vec<(&str, String)> =
+                    exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
+                w.create_element("BaseUnit")
+                    .with_attributes(texts.iter().map(|(n, e)| (*n, e.as_str())))
+                    .write_empty()?;
+                for d in u.display {
+                    let mut el = w
+                        .create_element("DisplayUnit")
+                        .with_attribute(("name", d.name))
+                        .with_attribute(("factor", format_real(d.factor).as_str()));
+                    if d.offset != 0.0 {
+                        el = el.with_attribute(("offset", format_real(d.offset).as_str()));
                     }
-                    Ok(())
-                })?;
+                    el.write_empty()?;
+                }
+                Ok(())
+            })?;
         }
         Ok(())
     })?;
@@ -309,20 +286,13 @@ fn write_variable<M: Model>(w: &mut Writer<Vec<u8>>, v: &Var<M>, vr: u32, model:
 fn write_structure<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Result<()> {
     let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
     w.create_element("ModelStructure").write_inner_content(|w| {
-        let outputs: Vec<(usize, &Var<M>)> = vars
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == Causality::Output)
-            .collect();
+        let outputs: Vec<(usize, &Var<M>)> =
+            vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
         if !outputs.is_empty() {
             w.create_element("Outputs").write_inner_content(|w| {
                 for (i, v) in &outputs {
-                    let deps: Vec<String> = v
-                        .depends_on
-                        .iter()
-                        .filter_map(|d| index_of(d))
-                        .map(|i| i.to_string())
-                        .collect();
+                    let deps: Vec<String> =
+                        v.depends_on.iter().filter_map(|d| index_of(d)).map(|i| i.to_string()).collect();
                     let kinds = vec!["dependent"; deps.len()].join(" ");
                     let mut el = w
                         .create_element("Unknown")

@@ -46,15 +46,10 @@ pub unsafe fn with_instance<M: Model>(
         return Status::Error;
     }
     if inst.logger.calls_on() {
-        inst.logger.log(
-            Status::Ok,
-            "logCalls",
-            &format!("{func} in state '{}'", inst.state.name()),
-        );
+        inst.logger.log(Status::Ok, "logCalls", &format!("{func} in state '{}'", inst.state.name()));
     }
     if !inst.state.is_in(mask) {
-        inst.logger
-            .error(&format!("{func} is not allowed in state '{}'", inst.state.name()));
+        inst.logger.error(&format!("{func} is not allowed in state '{}'", inst.state.name()));
         return Status::Error;
     }
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
@@ -103,8 +98,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 }
 
 fn null_array<M: Model>(inst: &Instance<M>, func: &str) -> Status {
-    inst.logger
-        .error(&format!("{func}: a NULL array was passed with a non-zero length"));
+    inst.logger.error(&format!("{func}: a NULL array was passed with a non-zero length"));
     Status::Error
 }
 
@@ -156,9 +150,7 @@ pub unsafe fn instantiate<M: Model>(
         let expected = match guid_cache.get_or_init(crate::description::guid::<M>) {
             Ok(g) => g.clone(),
             Err(e) => {
-                logger.error(&format!(
-                    "fmi2Instantiate: the model's declarations are inconsistent: {e}"
-                ));
+                logger.error(&format!("fmi2Instantiate: the model's declarations are inconsistent: {e}"));
                 return ptr::null_mut();
             }
         };
@@ -169,9 +161,8 @@ pub unsafe fn instantiate<M: Model>(
             Some(unsafe { CStr::from_ptr(guid) }.to_bytes())
         };
         if given != Some(expected.as_bytes()) {
-            let shown = given
-                .map(|g| String::from_utf8_lossy(g).into_owned())
-                .unwrap_or_else(|| "NULL".into());
+            let shown =
+                given.map(|g| String::from_utf8_lossy(g).into_owned()).unwrap_or_else(|| "NULL".into());
             logger.error(&format!(
                 "fmi2Instantiate: GUID {shown} does not match this binary's {expected}; the modelDescription.xml was not built with it"
             ));
@@ -216,10 +207,7 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
             return;
         }
         if !(*p).state.is_in(state::FREE_INSTANCE) {
-            (*p).logger.error(&format!(
-                "fmi2FreeInstance is not allowed in state '{}'",
-                (*p).state.name()
-            ));
+            (*p).logger.error(&format!("fmi2FreeInstance is not allowed in state '{}'", (*p).state.name()));
             return;
         }
         let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(p))));
@@ -250,8 +238,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                 match c_str(*p) {
                     Some(s) => names.push(s.to_string()),
                     None => {
-                        inst.logger
-                            .error("fmi2SetDebugLogging: a category is NULL or not UTF-8");
+                        inst.logger.error("fmi2SetDebugLogging: a category is NULL or not UTF-8");
                         return Status::Error;
                     }
                 }
@@ -296,12 +283,9 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> Status {
     // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
     // promises.
     unsafe {
-        with_instance::<M>(
-            c,
-            "fmi2EnterInitializationMode",
-            state::ENTER_INITIALIZATION_MODE,
-            |i| i.enter_initialization_mode(),
-        )
+        with_instance::<M>(c, "fmi2EnterInitializationMode", state::ENTER_INITIALIZATION_MODE, |i| {
+            i.enter_initialization_mode()
+        })
     }
 }
 /// # Safety
@@ -310,12 +294,9 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> Status {
     // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
     // promises.
     unsafe {
-        with_instance::<M>(
-            c,
-            "fmi2ExitInitializationMode",
-            state::EXIT_INITIALIZATION_MODE,
-            |i| i.exit_initialization_mode(),
-        )
+        with_instance::<M>(c, "fmi2ExitInitializationMode", state::EXIT_INITIALIZATION_MODE, |i| {
+            i.exit_initialization_mode()
+        })
     }
 }
 /// # Safety
@@ -347,11 +328,9 @@ pub unsafe fn get_values<M: Model, K: Kind>(
 ) -> Status {
     // SAFETY: `c` as the caller promises; the arrays are the host's, of length n.
     unsafe {
-        with_instance::<M>(c, K::GET, state::GET_VALUES, |inst| {
-            match (slice(vr, n), slice_mut(v, n)) {
-                (Some(vr), Some(v)) => inst.get_values::<K>(vr, v),
-                _ => null_array(inst, K::GET),
-            }
+        with_instance::<M>(c, K::GET, state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
+            (Some(vr), Some(v)) => inst.get_values::<K>(vr, v),
+            _ => null_array(inst, K::GET),
         })
     }
 }
@@ -385,11 +364,9 @@ pub unsafe fn set_values<M: Model, K: Kind>(
 ) -> Status {
     // SAFETY: `c` as the caller promises; the arrays are the host's, of length n.
     unsafe {
-        with_instance::<M>(c, K::SET, state::SET_VALUES, |inst| {
-            match (slice(vr, n), slice(v, n)) {
-                (Some(vr), Some(v)) => inst.set_values::<K>(vr, v),
-                _ => null_array(inst, K::SET),
-            }
+        with_instance::<M>(c, K::SET, state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
+            (Some(vr), Some(v)) => inst.set_values::<K>(vr, v),
+            _ => null_array(inst, K::SET),
         })
     }
 }
@@ -404,26 +381,24 @@ pub unsafe fn set_string<M: Model>(
     // SAFETY: `c` as `with_instance` requires; the arrays are the host's, of length n, each string
     // NUL-terminated.
     unsafe {
-        with_instance::<M>(c, "fmi2SetString", state::SET_VALUES, |inst| {
-            match (slice(vr, n), slice(v, n)) {
-                (Some(vr), Some(v)) => {
-                    let mut texts = Vec::with_capacity(n);
-                    for (k, p) in v.iter().enumerate() {
-                        match c_str(*p) {
-                            Some(s) => texts.push(s),
-                            None => {
-                                inst.logger.error(&format!(
-                                    "fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8",
-                                    vr[k]
-                                ));
-                                return Status::Error;
-                            }
+        with_instance::<M>(c, "fmi2SetString", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
+            (Some(vr), Some(v)) => {
+                let mut texts = Vec::with_capacity(n);
+                for (k, p) in v.iter().enumerate() {
+                    match c_str(*p) {
+                        Some(s) => texts.push(s),
+                        None => {
+                            inst.logger.error(&format!(
+                                "fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8",
+                                vr[k]
+                            ));
+                            return Status::Error;
                         }
                     }
-                    inst.set_string(vr, &texts)
                 }
-                _ => null_array(inst, "fmi2SetString"),
+                inst.set_string(vr, &texts)
             }
+            _ => null_array(inst, "fmi2SetString"),
         })
     }
 }

@@ -336,11 +336,7 @@ macro_rules! export_fmi2 {
             ) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
                 unsafe {
-                    a::unsupported::<M>(
-                        c,
-                        "fmi2GetRealOutputDerivatives",
-                        "maxOutputDerivativeOrder is 0",
-                    )
+                    a::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0")
                 }
             }
             #[no_mangle]

@@ -25,11 +25,7 @@ impl Env for ModelEnv<'_> {
         self.resource_dir
     }
     fn event(&self, message: &str) {
-        self.logger.log(
-            Status::Ok,
-            "logEvents",
-            &format!("t = {} s: {message}", self.time),
-        );
+        self.logger.log(Status::Ok, "logEvents", &format!("t = {} s: {message}", self.time));
     }
     fn warning(&self, message: &str) {
         self.logger.warning(&format!("t = {} s: {message}", self.time));
@@ -51,8 +47,11 @@ pub struct Instance<M: Model> {
     logging_on_at_instantiation: bool,
     resource_dir: Option<PathBuf>,
     pub(crate) guid: String,
-    /// For each base type, value reference -> position in `M::variables()`.
-    index: [Vec<usize>; 4],
+    /// For each base type, value reference -> its declaration (resolved once: the declarations
+    /// sit behind a LazyLock, whose check would otherwise run for every value).
+    index: [Vec<&'static Var<M>>; 4],
+    /// The Real outputs, which must be finite after every step.
+    real_outputs: Vec<&'static Var<M>>,
     /// Strings handed out by fmi2GetString, alive until the next fmi2GetString.
     strings: Vec<CString>,
     /// FMU states allocated by this instance and not yet freed.
@@ -60,23 +59,19 @@ pub struct Instance<M: Model> {
 }
 
 pub(crate) fn log_categories<M: Model>() -> Vec<&'static str> {
-    crate::description::LOG_CATEGORIES_OF_LAYER
-        .iter()
-        .chain(M::INFO.log_categories)
-        .map(|c| c.0)
-        .collect()
-}
-
-fn state_is(inst_state: FmiState, states: &[FmiState]) -> bool {
-    states.contains(&inst_state)
+    crate::description::LOG_CATEGORIES_OF_LAYER.iter().chain(M::INFO.log_categories).map(|c| c.0).collect()
 }
 
 impl<M: Model> Instance<M> {
     pub fn new(logger: Logger, logging_on: bool, resource_dir: Option<PathBuf>, guid: String) -> Self {
-        let mut index: [Vec<usize>; 4] = Default::default();
-        for (i, v) in M::variables().iter().enumerate() {
-            index[v.base_type() as usize].push(i);
+        let mut index: [Vec<&'static Var<M>>; 4] = Default::default();
+        for v in M::variables() {
+            index[v.base_type() as usize].push(v);
         }
+        let real_outputs = M::variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Output && matches!(v.access, Access::Real { .. }))
+            .collect();
         Instance {
             magic: MAGIC,
             model: M::default(),
@@ -92,17 +87,14 @@ impl<M: Model> Instance<M> {
             resource_dir,
             guid,
             index,
+            real_outputs,
             strings: Vec::new(),
             snapshots: Vec::new(),
         }
     }
 
     fn env(&self) -> ModelEnv<'_> {
-        ModelEnv {
-            logger: &self.logger,
-            resource_dir: self.resource_dir.as_deref(),
-            time: self.time,
-        }
+        ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.time }
     }
 
     fn fail(&self, message: String) -> Status {
@@ -184,7 +176,7 @@ impl<M: Model> Instance<M> {
 
     fn lookup(&self, ty: BaseType, vr: u32, func: &str) -> Result<&'static Var<M>, String> {
         match self.index[ty as usize].get(vr as usize) {
-            Some(&i) => Ok(&M::variables()[i]),
+            Some(v) => Ok(v),
             None => Err(format!(
                 "{func}: value reference {vr} is not a {} variable of {}",
                 ty.name(),
@@ -196,13 +188,14 @@ impl<M: Model> Instance<M> {
     /// May `v` be set in the current state (FMI 2.0, section 2.2.7, table of fmi2SetXXX)?
     fn check_settable(&self, v: &Var<M>, func: &str) -> Result<(), String> {
         use FmiState::*;
+        const WHILE_RUNNING: u16 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit();
+        const BEFORE_RUNNING: u16 = Instantiated.bit() | InitializationMode.bit();
         let ok = match (v.causality, v.variability) {
             (_, Variability::Constant) => false,
-            (Causality::Input, _) => state_is(self.state, &[Instantiated, InitializationMode, StepComplete]),
-            (Causality::Parameter, Variability::Tunable) => {
-                state_is(self.state, &[Instantiated, InitializationMode, StepComplete])
+            (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => {
+                self.state.is_in(WHILE_RUNNING)
             }
-            (Causality::Parameter, _) => state_is(self.state, &[Instantiated, InitializationMode]),
+            (Causality::Parameter, _) => self.state.is_in(BEFORE_RUNNING),
             _ => false,
         };
         if ok {
@@ -213,10 +206,7 @@ impl<M: Model> Instance<M> {
             (Causality::CalculatedParameter, _) => "a calculated parameter".to_string(),
             (_, Variability::Constant) => "a constant".to_string(),
             (Causality::Parameter, Variability::Fixed) => {
-                format!(
-                    "a fixed parameter, which cannot change in state '{}'",
-                    self.state.name()
-                )
+                format!("a fixed parameter, which cannot change in state '{}'", self.state.name())
             }
             (c, _) => format!("{c:?} in state '{}'", self.state.name()),
         };
@@ -228,13 +218,22 @@ impl<M: Model> Instance<M> {
         if let Err(e) = self.refresh() {
             return self.fail(format!("{}: {e}", K::GET));
         }
+        let index = &self.index[K::BASE as usize];
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.lookup(K::BASE, *vr, K::GET) {
-                Ok(v) => *o = K::read(&v.access, &self.model),
-                Err(e) => return self.fail(e),
+            match index.get(*vr as usize) {
+                Some(v) => *o = K::read(&v.access, &self.model),
+                None => return self.unknown_reference(K::BASE, *vr, K::GET),
             }
         }
         Status::Ok
+    }
+
+    #[cold]
+    fn unknown_reference(&self, ty: BaseType, vr: u32, func: &str) -> Status {
+        match self.lookup(ty, vr, func) {
+            Err(e) => self.fail(e),
+            Ok(_) => unreachable!("called for a reference the index does not hold"),
+        }
     }
 
     /// The returned pointers stay valid until the next fmi2GetString on this instance.
@@ -245,10 +244,9 @@ impl<M: Model> Instance<M> {
         let mut fresh = Vec::with_capacity(vrs.len());
         for vr in vrs {
             match self.lookup(BaseType::String, *vr, "fmi2GetString") {
-                Ok(Var {
-                    access: Access::String { get, .. },
-                    ..
-                }) => fresh.push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default()),
+                Ok(Var { access: Access::String { get, .. }, .. }) => {
+                    fresh.push(CString::new(get.call(&self.model).replace('\0', " ")).unwrap_or_default())
+                }
                 Ok(_) => unreachable!("the String index holds only String variables"),
                 Err(e) => return self.fail(e),
             }
@@ -271,18 +269,17 @@ impl<M: Model> Instance<M> {
         check: impl Fn(&Var<M>, T) -> Result<(), String>,
         apply: impl Fn(&Access<M>, &mut M, T),
     ) -> Status {
+        let index = &self.index[ty as usize];
         for (vr, x) in vrs.iter().zip(values) {
-            let checked = self
-                .lookup(ty, *vr, func)
-                .and_then(|v| self.check_settable(v, func).map(|_| v))
-                .and_then(|v| check(v, *x));
-            if let Err(e) = checked {
+            let Some(v) = index.get(*vr as usize) else {
+                return self.unknown_reference(ty, *vr, func);
+            };
+            if let Err(e) = self.check_settable(v, func).and_then(|_| check(v, *x)) {
                 return self.fail(e);
             }
         }
         for (vr, x) in vrs.iter().zip(values) {
-            let v = &M::variables()[self.index[ty as usize][*vr as usize]];
-            apply(&v.access, &mut self.model, *x);
+            apply(&index[*vr as usize].access, &mut self.model, *x);
         }
         self.dirty = true;
         Status::Ok
@@ -302,7 +299,7 @@ impl<M: Model> Instance<M> {
             |_, _| Ok(()),
             |a, m, x| {
                 if let Access::String { set, .. } = a {
-                    set(m, x)
+                    set.call(m, x)
                 }
             },
         )
@@ -332,36 +329,19 @@ impl<M: Model> Instance<M> {
         let max = self.model.max_internal_step();
         // An importer's h may differ from a round value in its last bits (libcosim's, converted
         // from integer nanoseconds): that must not add a sub-step, so h/max is rounded first.
-        let n = if max.is_finite() && max > 0.0 {
-            ((h / max) * (1.0 - 1e-12)).ceil().max(1.0)
-        } else {
-            1.0
-        };
+        let n = if max.is_finite() && max > 0.0 { ((h / max) * (1.0 - 1e-12)).ceil().max(1.0) } else { 1.0 };
         if n > 1e9 {
-            return self.fail(format!(
-                "fmi2DoStep: a step of {h} s would need {n} internal steps of {max} s"
-            ));
+            return self
+                .fail(format!("fmi2DoStep: a step of {h} s would need {n} internal steps of {max} s"));
         }
         let n = n as u64;
         let before = self.model.clone();
         let mut result = Ok(());
         for k in 0..n {
             // Sub-step boundaries are computed from t and h each time, so the last one is t + h exactly.
-            let t0 = if k == 0 {
-                t
-            } else {
-                t + h * (k as f64) / (n as f64)
-            };
-            let t1 = if k + 1 == n {
-                end
-            } else {
-                t + h * ((k + 1) as f64) / (n as f64)
-            };
-            let env = ModelEnv {
-                logger: &self.logger,
-                resource_dir: self.resource_dir.as_deref(),
-                time: t0,
-            };
+            let t0 = if k == 0 { t } else { t + h * (k as f64) / (n as f64) };
+            let t1 = if k + 1 == n { end } else { t + h * ((k + 1) as f64) / (n as f64) };
+            let env = ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: t0 };
             result = self.model.step(t0, t1 - t0, &env);
             if result.is_err() {
                 break;
@@ -405,9 +385,9 @@ impl<M: Model> Instance<M> {
 
     /// A safety net under every model: a NaN or an infinity never reaches the host as an output.
     fn first_non_finite_output(&self) -> Option<(&'static str, f64)> {
-        M::variables().iter().find_map(|v| match &v.access {
-            Access::Real { get, .. } if v.causality == Causality::Output && !get(&self.model).is_finite() => {
-                Some((&*v.name, get(&self.model)))
+        self.real_outputs.iter().find_map(|v| match &v.access {
+            Access::Real { get, .. } if !get.call(&self.model).is_finite() => {
+                Some((&*v.name, get.call(&self.model)))
             }
             _ => None,
         })
@@ -480,10 +460,7 @@ impl<M: Model> Drop for Instance<M> {
 
 fn check_range<M>(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
     if !x.is_finite() {
-        return Err(format!(
-            "{func}: '{}' = {x} rejected: not a finite number",
-            v.name
-        ));
+        return Err(format!("{func}: '{}' = {x} rejected: not a finite number", v.name));
     }
     let below = v.min.is_some_and(|lo| x < lo);
     let above = v.max.is_some_and(|hi| x > hi);
@@ -524,7 +501,7 @@ impl Kind for Real {
     const SET: &'static str = "fmi2SetReal";
     fn read<M>(access: &Access<M>, model: &M) -> f64 {
         match access {
-            Access::Real { get, .. } => get(model),
+            Access::Real { get, .. } => get.call(model),
             _ => unreachable!("{WRONG_INDEX}"),
         }
     }
@@ -533,7 +510,7 @@ impl Kind for Real {
     }
     fn write<M>(access: &Access<M>, model: &mut M, x: f64) {
         if let Access::Real { set, .. } = access {
-            set(model, x)
+            set.call(model, x)
         }
     }
 }
@@ -545,7 +522,7 @@ impl Kind for Integer {
     const SET: &'static str = "fmi2SetInteger";
     fn read<M>(access: &Access<M>, model: &M) -> i32 {
         match access {
-            Access::Integer { get, .. } | Access::Enumeration { get, .. } => get(model),
+            Access::Integer { get, .. } | Access::Enumeration { get, .. } => get.call(model),
             _ => unreachable!("{WRONG_INDEX}"),
         }
     }
@@ -556,18 +533,14 @@ impl Kind for Integer {
                 Self::SET,
                 v.name,
                 ty.name,
-                ty.items
-                    .iter()
-                    .map(|i| format!("{} = {}", i.0, i.1))
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                ty.items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect::<Vec<_>>().join(", ")
             )),
             _ => check_range(v, x as f64, Self::SET),
         }
     }
     fn write<M>(access: &Access<M>, model: &mut M, x: i32) {
         if let Access::Integer { set, .. } | Access::Enumeration { set, .. } = access {
-            set(model, x)
+            set.call(model, x)
         }
     }
 }
@@ -579,7 +552,7 @@ impl Kind for Boolean {
     const SET: &'static str = "fmi2SetBoolean";
     fn read<M>(access: &Access<M>, model: &M) -> i32 {
         match access {
-            Access::Boolean { get, .. } => get(model) as i32,
+            Access::Boolean { get, .. } => get.call(model) as i32,
             _ => unreachable!("{WRONG_INDEX}"),
         }
     }
@@ -588,7 +561,7 @@ impl Kind for Boolean {
     }
     fn write<M>(access: &Access<M>, model: &mut M, x: i32) {
         if let Access::Boolean { set, .. } = access {
-            set(model, x != 0)
+            set.call(model, x != 0)
         }
     }
 }

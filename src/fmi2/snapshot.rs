@@ -33,10 +33,7 @@ pub struct Snapshot<M: Model> {
 }
 
 fn codec() -> impl Options {
-    bincode::DefaultOptions::new()
-        .with_fixint_encoding()
-        .with_little_endian()
-        .reject_trailing_bytes()
+    bincode::DefaultOptions::new().with_fixint_encoding().with_little_endian().reject_trailing_bytes()
 }
 
 fn guid_bytes(guid: &str) -> [u8; GUID_LEN] {
@@ -49,9 +46,7 @@ fn guid_bytes(guid: &str) -> [u8; GUID_LEN] {
 
 impl<M: Model> Snapshot<M> {
     pub fn serialize(&self, guid: &str) -> Result<Vec<u8>, String> {
-        let payload = codec()
-            .serialize(self)
-            .map_err(|e| format!("cannot encode the state: {e}"))?;
+        let payload = codec().serialize(self).map_err(|e| format!("cannot encode the state: {e}"))?;
         let mut out = Vec::with_capacity(HEADER + payload.len() + 4);
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&VERSION.to_le_bytes());
@@ -65,19 +60,14 @@ impl<M: Model> Snapshot<M> {
 
     pub fn deserialize(bytes: &[u8], guid: &str) -> Result<Self, String> {
         if bytes.len() < HEADER + 4 {
-            return Err(format!(
-                "serialized state is {} bytes, shorter than its header",
-                bytes.len()
-            ));
+            return Err(format!("serialized state is {} bytes, shorter than its header", bytes.len()));
         }
         if &bytes[..8] != MAGIC {
             return Err("these bytes are not a serialized state of this project's FMUs".into());
         }
         let version = u16::from_le_bytes([bytes[8], bytes[9]]);
         if version != VERSION {
-            return Err(format!(
-                "serialized state has format version {version}, this FMU reads {VERSION}"
-            ));
+            return Err(format!("serialized state has format version {version}, this FMU reads {VERSION}"));
         }
         let (body, crc) = bytes.split_at(bytes.len() - 4);
         if crc32fast::hash(body) != u32::from_le_bytes(crc.try_into().expect("4 bytes")) {
@@ -85,10 +75,7 @@ impl<M: Model> Snapshot<M> {
         }
         if bytes[10..10 + GUID_LEN] != guid_bytes(guid) {
             let theirs = String::from_utf8_lossy(&bytes[10..10 + GUID_LEN]);
-            return Err(format!(
-                "serialized state belongs to FMU {}, not to {guid}",
-                theirs.trim()
-            ));
+            return Err(format!("serialized state belongs to FMU {}, not to {guid}", theirs.trim()));
         }
         let n = u64::from_le_bytes(bytes[10 + GUID_LEN..HEADER].try_into().expect("8 bytes"));
         if n != (body.len() - HEADER) as u64 {

@@ -68,23 +68,10 @@ pub const SETUP_EXPERIMENT: u16 = bits(&[Instantiated]);
 pub const ENTER_INITIALIZATION_MODE: u16 = bits(&[Instantiated]);
 pub const EXIT_INITIALIZATION_MODE: u16 = bits(&[InitializationMode]);
 pub const TERMINATE: u16 = bits(&[StepComplete, StepFailed, StepCanceled]);
-pub const RESET: u16 = bits(&[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
-pub const GET_VALUES: u16 = bits(&[
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
+pub const RESET: u16 =
+    bits(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+pub const GET_VALUES: u16 =
+    bits(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
 pub const SET_VALUES: u16 = bits(&[Instantiated, InitializationMode, StepComplete]);
 pub const FMU_STATE: u16 = RESET;
 pub const DIRECTIONAL_DERIVATIVE: u16 = GET_VALUES;

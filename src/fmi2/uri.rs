@@ -7,9 +7,7 @@ use std::path::PathBuf;
 /// Accepts `file:///abs`, `file:/abs`, `file://localhost/abs`, percent-encoded characters, with
 /// or without a trailing slash. A query or fragment is not part of the path and is dropped.
 pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
-    let (scheme, rest) = uri
-        .split_once(':')
-        .ok_or_else(|| format!("'{uri}' is not a URI (no scheme)"))?;
+    let (scheme, rest) = uri.split_once(':').ok_or_else(|| format!("'{uri}' is not a URI (no scheme)"))?;
     if !scheme.eq_ignore_ascii_case("file") {
         return Err(format!("'{uri}': only file: URIs can be read, not '{scheme}:'"));
     }
@@ -20,17 +18,13 @@ pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
             None => return Err(format!("'{uri}' has no path after the host")),
         };
         if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return Err(format!(
-                "'{uri}' names the remote host '{host}'; only local files can be read"
-            ));
+            return Err(format!("'{uri}' names the remote host '{host}'; only local files can be read"));
         }
         path
     } else if rest.starts_with('/') {
         rest
     } else {
-        return Err(format!(
-            "'{uri}' has a relative path; a file URI must hold an absolute path"
-        ));
+        return Err(format!("'{uri}' has a relative path; a file URI must hold an absolute path"));
     };
     let bytes = percent_decode(path).map_err(|e| format!("'{uri}': {e}"))?;
     Ok(PathBuf::from(OsString::from_vec(bytes)))
@@ -73,18 +67,9 @@ mod tests {
         ] {
             assert_eq!(file_uri_to_path(u).unwrap(), PathBuf::from("/tmp/a b/res"), "{u}");
         }
-        assert_eq!(
-            file_uri_to_path("file:///tmp/r/").unwrap(),
-            PathBuf::from("/tmp/r/")
-        );
-        assert_eq!(
-            file_uri_to_path("file:///tmp/%C3%A9t%C3%A9").unwrap(),
-            PathBuf::from("/tmp/été")
-        );
-        assert_eq!(
-            file_uri_to_path("file:///tmp/x?q=1#f").unwrap(),
-            PathBuf::from("/tmp/x")
-        );
+        assert_eq!(file_uri_to_path("file:///tmp/r/").unwrap(), PathBuf::from("/tmp/r/"));
+        assert_eq!(file_uri_to_path("file:///tmp/%C3%A9t%C3%A9").unwrap(), PathBuf::from("/tmp/été"));
+        assert_eq!(file_uri_to_path("file:///tmp/x?q=1#f").unwrap(), PathBuf::from("/tmp/x"));
     }
 
     #[test]

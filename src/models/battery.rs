@@ -65,9 +65,7 @@ pub struct BatteryFmu {
 
 impl Default for BatteryFmu {
     fn default() -> Self {
-        let cell = NCR18650B
-            .identify()
-            .expect("the default datasheet identifies (unit-tested)");
+        let cell = NCR18650B.identify().expect("the default datasheet identifies (unit-tested)");
         let mut b = BatteryFmu {
             cell,
             n_series: 96,
@@ -75,10 +73,7 @@ impl Default for BatteryFmu {
             soc0: 0.9,
             e_cutoff: 2.5,
             thermal_on: true,
-            thermal: ThermalNode {
-                r_th: 0.05,
-                tau: 2000.0,
-            },
+            thermal: ThermalNode { r_th: 0.05, tau: 2000.0 },
             t0: ZERO_CELSIUS + 25.0,
             cell_name: "Panasonic NCR18650B".into(),
             current: 0.0,
@@ -262,10 +257,7 @@ impl Model for BatteryFmu {
             self.thermal.check()?;
         }
         if !(self.soc0 > 0.0) {
-            return Err(format!(
-                "SOC0 = {} is not above 0: E is singular there",
-                self.soc0
-            ));
+            return Err(format!("SOC0 = {} is not above 0: E is singular there", self.soc0));
         }
         self.reset_states();
         if self.cell.ocv(self.x) <= self.e_cutoff {
@@ -304,15 +296,9 @@ impl Model for BatteryFmu {
         // The charge is linear in time under a held current, so a boundary crossing has an
         // exact time: the step stops there, and the FMU reports fmi2Discard.
         let boundary = if i_cell > 0.0 && x1 >= self.x_empty {
-            Some((
-                self.x_empty,
-                "the open-circuit voltage reached cell.Ecutoff (battery empty)",
-            ))
+            Some((self.x_empty, "the open-circuit voltage reached cell.Ecutoff (battery empty)"))
         } else if i_cell < 0.0 && x1 <= 0.0 {
-            Some((
-                0.0,
-                "SOC reached 1 (battery full; the model does not hold SOC > 1)",
-            ))
+            Some((0.0, "SOC reached 1 (battery full; the model does not hold SOC > 1)"))
         } else {
             None
         };

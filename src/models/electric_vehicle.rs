@@ -160,9 +160,7 @@ impl ElectricVehicle {
             .spent("friction brakes", l.friction.energy)
             .spent("kinetic", self.out.kinetic);
         for m in self.active_motors() {
-            b = b
-                .spent("motor losses", m.total.losses())
-                .spent("motor magnetic", m.out.e_magnetic);
+            b = b.spent("motor losses", m.total.losses()).spent("motor magnetic", m.out.e_magnetic);
         }
         b
     }
@@ -187,14 +185,9 @@ impl ElectricVehicle {
 
         // The motors run at the mid-step speed predicted with last step's torque.
         let t_prev: f64 = self.active_motors().map(|m| m.out.torque).sum();
-        self.driveline
-            .set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
+        self.driveline.set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
         let w_mid = self.driveline.predict_mid(t_prev + friction_request, dt);
-        let at = Surroundings {
-            omega: w_mid,
-            v_dc: self.dc.voltage(),
-            ambient: self.ambient,
-        };
+        let at = Surroundings { omega: w_mid, v_dc: self.dc.voltage(), ambient: self.ambient };
         let before = self.electric_energy();
         let mut impulse = 0.0;
         for (slot, torque) in self.motors.iter_mut().zip(torques) {
@@ -203,8 +196,7 @@ impl ElectricVehicle {
         let motion = self.driveline.advance(impulse / dt, friction_request, w_mid, dt);
         let friction = if w_mid.abs() > 0.0 { friction_request } else { 0.0 };
         let e_bus = self.electric_energy() - before;
-        self.dc
-            .deliver(e_bus, self.regeneration, self.ambient, t, dt, env)?;
+        self.dc.deliver(e_bus, self.regeneration, self.ambient, t, dt, env)?;
 
         // The books, all at the mid-step speed.
         let v_mid = w_mid * rt;
@@ -212,27 +204,18 @@ impl ElectricVehicle {
         let l = &mut self.ledger;
         l.bus.book_energy(e_bus, dt);
         l.bus_drawn += e_bus.max(0.0);
-        l.bus_accounted += if e_bus > 0.0 {
-            e_bus
-        } else {
-            self.regeneration * e_bus
-        };
+        l.bus_accounted += if e_bus > 0.0 { e_bus } else { self.regeneration * e_bus };
         l.drag.book_power(road.drag * v_mid, dt);
         l.rolling.book_power(road.rolling * v_mid, dt);
         l.grade.book_power(road.grade * v_mid, dt);
         l.friction.book_power(-friction * w_mid.abs(), dt);
         l.distance += 0.5 * (w0 + w1) * rt * dt;
-        let e = if profile.is_some_and(|p| p.full_request) {
-            0.0
-        } else {
-            v0 - v_ref
-        };
+        let e = if profile.is_some_and(|p| p.full_request) { 0.0 } else { v0 - v_ref };
         l.error_max = l.error_max.max(e.abs());
         l.error_sq_time += e * e * dt;
         l.time += dt;
         self.out.acceleration = (w1 - w0) * rt / dt;
-        self.results
-            .record(self.mission, t + dt, dt, w1 * rt, self.out.acceleration);
+        self.results.record(self.mission, t + dt, dt, w1 * rt, self.out.acceleration);
         self.now = t + dt;
         Ok(())
     }
@@ -242,13 +225,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
     type V = ElectricVehicle;
     // The car's battery.* variables are the Battery FMU's own (the pack of dcBus = battery).
     let battery = |name| {
-        Var::child(
-            "battery",
-            |v: &V| &v.dc.battery,
-            |v| &mut v.dc.battery,
-            BatteryFmu::variables(),
-            name,
-        )
+        Var::child("battery", |v: &V| &v.dc.battery, |v| &mut v.dc.battery, BatteryFmu::variables(), name)
     };
     // EMk.* are the Motor FMU's variables of motor place k.
     fn motor(k: usize, prefix: &str, names: &[&str]) -> Vec<Var<V>> {
@@ -291,9 +268,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         } else {
             Var::<V>::real("EM2.maxTemperature", |v| v.motors[1].peak_temperature, |_, _| {})
         };
-        var.output()
-            .display(&KELVIN, "degC")
-            .describe("Highest temperature of the motor so far")
+        var.output().display(&KELVIN, "degC").describe("Highest temperature of the motor so far")
     }
     let mut v = vec![
         enumeration!(V, "EM1", motors[0].choice).parameter().describe("Motor EM1"),
@@ -435,19 +410,12 @@ impl Model for ElectricVehicle {
         self.now = 0.0;
         // Missions start from standstill; a cycle or an input from its first reference speed.
         let rt = self.driveline.radius_over_ratio();
-        self.driveline.omega = if self.mission.profile().is_some() {
-            0.0
-        } else {
-            self.reference.at(0.0) / rt
-        };
+        self.driveline.omega =
+            if self.mission.profile().is_some() { 0.0 } else { self.reference.at(0.0) / rt };
         let (mut j_motors, mut motor_mass) = (0.0, 0.0);
         self.k_request = 0.0;
         // Each current loop starts holding the back-EMF of the initial speed.
-        let at = Surroundings {
-            omega: self.driveline.omega,
-            v_dc: self.dc.v_dc,
-            ambient: self.ambient,
-        };
+        let at = Surroundings { omega: self.driveline.omega, v_dc: self.dc.v_dc, ambient: self.ambient };
         for (k, s) in self.motors.iter_mut().enumerate() {
             s.initialize(self.theta0, self.internal_step, at, env)
                 .map_err(|e| format!("EM{}: {e}", k + 1))?;
@@ -486,17 +454,9 @@ impl Model for ElectricVehicle {
         o.wh_per_km_net = if km > 0.0 { l.bus_accounted / km } else { 0.0 };
         o.wh_per_km_drawn = if km > 0.0 { l.bus_drawn / km } else { 0.0 };
         o.wh_per_km_full = if km > 0.0 { l.bus.energy / km } else { 0.0 };
-        o.error_rms = if l.time > 0.0 {
-            (l.error_sq_time / l.time).sqrt()
-        } else {
-            0.0
-        };
+        o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
         let useful = l.drag.energy + l.rolling.energy + l.grade.energy + l.friction.energy + o.kinetic;
-        o.efficiency = if l.bus.energy > 0.0 {
-            (useful / l.bus.energy).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
+        o.efficiency = if l.bus.energy > 0.0 { (useful / l.bus.energy).clamp(0.0, 1.0) } else { 0.0 };
     }
 
     fn max_internal_step(&self) -> f64 {
@@ -546,10 +506,7 @@ mod tests {
         drive(&mut v, 1180.0);
         let l = &v.ledger;
         let motors: f64 = v.active_motors().map(|m| m.total.losses()).sum();
-        let magnetic: f64 = v
-            .active_motors()
-            .map(|m| 0.5 * m.data.l_a * m.arm.i1 * m.arm.i1)
-            .sum();
+        let magnetic: f64 = v.active_motors().map(|m| 0.5 * m.data.l_a * m.arm.i1 * m.arm.i1).sum();
         let rhs = l.drag.energy
             + l.rolling.energy
             + l.grade.energy
@@ -565,23 +522,12 @@ mod tests {
             rhs,
             (l.bus.energy - rhs) / scale
         );
-        assert!(
-            ((l.bus.energy - rhs) / scale).abs() < 1e-4,
-            "{} vs {rhs}",
-            l.bus.energy
-        );
+        assert!(((l.bus.energy - rhs) / scale).abs() < 1e-4, "{} vs {rhs}", l.bus.energy);
         // The model's own books say the same.
         let books = v.balance();
-        assert!(
-            (books.residual() - (l.bus.energy - rhs)).abs() < 1e-9 * scale,
-            "{books}"
-        );
+        assert!((books.residual() - (l.bus.energy - rhs)).abs() < 1e-9 * scale, "{books}");
         // The thesis' low-gain driver lags the cycle a little: about 0.6 % short of its 11.013 km.
-        assert!(
-            (l.distance / 1000.0 - 11.013).abs() < 0.01 * 11.013,
-            "{}",
-            l.distance
-        );
+        assert!((l.distance / 1000.0 - 11.013).abs() < 0.01 * 11.013, "{}", l.distance);
     }
 
     #[test]
@@ -616,11 +562,7 @@ mod tests {
         let run = |mission: Mission, until: f64| run_at(mission, until, 4.5);
         let accel = run(Mission::Acceleration, 30.0);
         println!("0-60 km/h {:.2} s", accel.results.t60);
-        assert!(
-            accel.results.t60 > 2.0 && accel.results.t60 < 8.0,
-            "{}",
-            accel.results.t60
-        );
+        assert!(accel.results.t60 > 2.0 && accel.results.t60 < 8.0, "{}", accel.results.t60);
         let top = run(Mission::MaxSpeed, 300.0);
         println!(
             "max speed {:.1} km/h, steady {:.1} km/h",
@@ -633,11 +575,7 @@ mod tests {
         // At tau = 4.5 the motor's 164 N m give 2236 N at the wheels, less than the 2316 N of a
         // 25 % slope: no hill start. At tau = 6 (2982 N) it starts and holds 30 km/h.
         let weak = run_at(Mission::HillStart, 200.0, 4.5);
-        assert!(
-            weak.results.held == 0.0 && weak.results.max_speed < 1.0 / 3.6,
-            "{}",
-            weak.results.max_speed
-        );
+        assert!(weak.results.held == 0.0 && weak.results.max_speed < 1.0 / 3.6, "{}", weak.results.max_speed);
         let start = run_at(Mission::HillStart, 200.0, 6.0);
         println!("hill start at tau 6: held {:.0} s", start.results.held);
         assert!(start.results.held >= 60.0, "{}", start.results.held);
@@ -662,11 +600,7 @@ mod tests {
             v.out.speed * 3.6,
             m.theta - ZERO_CELSIUS
         );
-        assert!(
-            early > 0.97 * 50.0 / 3.6,
-            "it reaches 50 km/h cold: {}",
-            early * 3.6
-        );
+        assert!(early > 0.97 * 50.0 / 3.6, "it reaches 50 km/h cold: {}", early * 3.6);
         // The temperature ends in the derating band below thetaMax, never above it ...
         assert!(
             m.theta >= m.theta_max - m.delta_theta && m.theta <= m.theta_max + 1e-6,
@@ -675,12 +609,7 @@ mod tests {
         );
         assert!(v.motors[0].peak_temperature <= m.theta_max + 1e-6);
         // ... and the speed has fallen to what the derated motor can hold.
-        assert!(
-            v.out.speed < 0.6 * early && v.out.speed > 0.0,
-            "{} then {}",
-            early * 3.6,
-            v.out.speed * 3.6
-        );
+        assert!(v.out.speed < 0.6 * early && v.out.speed > 0.0, "{} then {}", early * 3.6, v.out.speed * 3.6);
     }
 
     #[test]
@@ -716,10 +645,7 @@ mod tests {
             drive(&mut v, 300.0);
             v
         };
-        assert_eq!(
-            preset.ledger.bus.energy.to_bits(),
-            custom.ledger.bus.energy.to_bits()
-        );
+        assert_eq!(preset.ledger.bus.energy.to_bits(), custom.ledger.bus.energy.to_bits());
         assert_eq!(preset.driveline.omega.to_bits(), custom.driveline.omega.to_bits());
         let mut bad = ElectricVehicle::default();
         bad.motors[1].choice = MotorChoice::Custom;
@@ -743,10 +669,7 @@ mod tests {
         let exact = m * crate::physics::road_load::G * 0.1f64.atan().sin();
         // The grade force is booked at the mid-step speed, the speed read at the step's end: they
         // differ by the step's acceleration times dt / 2, well under 1 %.
-        assert!(
-            (force - exact).abs() < 0.01 * exact,
-            "{force} N against {exact} N"
-        );
+        assert!((force - exact).abs() < 0.01 * exact, "{force} N against {exact} N");
     }
 
     #[test]
@@ -768,11 +691,7 @@ mod tests {
             drive(&mut v, until);
             let exact = v.driveline.car.coast_down(50.0 / 3.6, until, m_eq);
             let tolerance = 1e-3 * 50.0 / 3.6; // 0.1 % of the initial speed
-            assert!(
-                (v.out.speed - exact).abs() < tolerance,
-                "t = {until}: {} vs {exact}",
-                v.out.speed
-            );
+            assert!((v.out.speed - exact).abs() < tolerance, "t = {until}: {} vs {exact}", v.out.speed);
         }
     }
 }

@@ -91,11 +91,7 @@ impl Default for EngineFmu {
     fn default() -> Self {
         EngineFmu {
             fuel_model: FuelChoice::Map,
-            willans: Willans {
-                e: 0.330,
-                t0: 8.05,
-                t2: 2.25e-5,
-            },
+            willans: Willans { e: 0.330, t0: 8.05, t2: 2.25e-5 },
             displacement: 1.0e-3,
             strokes: 4,
             lhv: 42.6e6,
@@ -133,11 +129,9 @@ impl Default for EngineFmu {
 impl EngineFmu {
     fn fuel_model(&self) -> FuelModel {
         match self.fuel_model {
-            FuelChoice::Willans => FuelModel::Willans {
-                e: self.willans.e,
-                t0: self.willans.t0,
-                t2: self.willans.t2,
-            },
+            FuelChoice::Willans => {
+                FuelModel::Willans { e: self.willans.e, t0: self.willans.t0, t2: self.willans.t2 }
+            }
             FuelChoice::Map => FuelModel::Map,
         }
     }
@@ -177,16 +171,8 @@ impl EngineFmu {
         } else {
             p.max_torque = wot;
             // Closed throttle: idling at or below the idle speed, engine braking above it.
-            p.torque = if w > self.idle_speed {
-                self.overrun_torque(maps)
-            } else {
-                0.0
-            };
-            p.fuel_flow = if self.idle_fuel_on {
-                self.idle_fuel_rate
-            } else {
-                0.0
-            };
+            p.torque = if w > self.idle_speed { self.overrun_torque(maps) } else { 0.0 };
+            p.fuel_flow = if self.idle_fuel_on { self.idle_fuel_rate } else { 0.0 };
         }
         if p.torque != 0.0 {
             p.pme = pme(p.torque, self.displacement, self.strokes);
@@ -274,21 +260,15 @@ static VARS: LazyLock<Vec<Var<EngineFmu>>> = LazyLock::new(|| {
             .display(&KG_PER_SECOND, "g/s")
             .min(0.0)
             .describe("Fuel flow with the engine on and no positive brake power"),
-        real!(E, "idle.speed", idle_speed)
-            .parameter()
-            .display(&RAD_PER_SECOND, "rpm")
-            .min(0.0)
-            .describe(
-                "Idle speed: with the throttle closed the engine idles at or below it and brakes above it",
-            ),
+        real!(E, "idle.speed", idle_speed).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0).describe(
+            "Idle speed: with the throttle closed the engine idles at or below it and brakes above it",
+        ),
         real!(E, "stallSpeed", stall_speed)
             .parameter()
             .display(&RAD_PER_SECOND, "rpm")
             .min(0.0)
             .describe("Below this speed a running engine stalls: no torque, no fuel, the stalled flag"),
-        enumeration!(E, "overrun.model", overrun_model)
-            .parameter()
-            .describe(
+        enumeration!(E, "overrun.model", overrun_model).parameter().describe(
             "Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve",
         ),
         real!(E, "overrun.fraction", overrun_fraction)
@@ -497,14 +477,9 @@ mod tests {
         let mut e = engine(|_| {});
         let maps = e.maps.clone().unwrap();
         let csv = std::fs::read_to_string(repository_root().join("data/engines/fc_si41_bsfc.csv")).unwrap();
-        let rows: Vec<Vec<f64>> = csv
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-            .collect();
-        let torques = [
-            6.8, 13.6, 20.4, 27.2, 33.8, 40.6, 47.4, 54.2, 61.0, 67.8, 74.6, 81.4,
-        ];
+        let rows: Vec<Vec<f64>> =
+            csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+        let torques = [6.8, 13.6, 20.4, 27.2, 33.8, 40.6, 47.4, 54.2, 61.0, 67.8, 74.6, 81.4];
         let mut checked = 0;
         for r in &rows {
             let w = r[0];
@@ -545,16 +520,9 @@ mod tests {
     fn efficiency_never_above_the_best_and_fuel_energy_covers_brake_energy() {
         let mut e = engine(|_| {});
         let best = e.best_efficiency;
-        assert!(
-            (best - 1.0 / (42.6e6 * 247.9 * G_PER_KWH)).abs() < 1e-12,
-            "{best}"
-        );
+        assert!((best - 1.0 / (42.6e6 * 247.9 * G_PER_KWH)).abs() < 1e-12, "{best}");
         for k in 0..400 {
-            let p = at(
-                &mut e,
-                0.05 + 0.95 * ((k * 37) % 100) as f64 / 100.0,
-                90.0 + (k * 13 % 500) as f64,
-            );
+            let p = at(&mut e, 0.05 + 0.95 * ((k * 37) % 100) as f64 / 100.0, 90.0 + (k * 13 % 500) as f64);
             assert!(p.efficiency <= best + 1e-12, "{p:?}");
         }
         let mut e = engine(|_| {});
@@ -563,12 +531,7 @@ mod tests {
             e.omega = 90.0 + 400.0 * ((k as f64) / 500.0).sin().abs();
             e.step(k as f64 * 0.1, 0.1, &env()).unwrap();
         }
-        assert!(
-            e.fuel_energy >= e.positive_energy / best,
-            "{} {}",
-            e.fuel_energy,
-            e.positive_energy / best
-        );
+        assert!(e.fuel_energy >= e.positive_energy / best, "{} {}", e.fuel_energy, e.positive_energy / best);
     }
 
     #[test]
@@ -593,11 +556,7 @@ mod tests {
             let mut e = engine(|e| e.overrun_fraction = f);
             let wot = e.maps.clone().unwrap().wot.eval(w);
             let closed = at(&mut e, 0.0, w);
-            assert!(
-                (closed.torque + f * wot).abs() < 1e-12,
-                "fraction {f}: {}",
-                closed.torque
-            );
+            assert!((closed.torque + f * wot).abs() < 1e-12, "fraction {f}: {}", closed.torque);
             e.on = false;
             assert!((at(&mut e, 0.5, w).torque + f * wot).abs() < 1e-12);
         }
@@ -629,10 +588,7 @@ mod tests {
         for h in [0.001f64, 0.01, 0.37, 1.0, 12.5] {
             // 100 / 0.37 is not whole: that run covers 270 steps of 0.37 s = 99.9 s.
             let covered = (100.0 / h).round() * h;
-            assert!(
-                (fuel(h) - reference * covered / 100.0).abs() <= 1e-9 * reference,
-                "h = {h}"
-            );
+            assert!((fuel(h) - reference * covered / 100.0).abs() <= 1e-9 * reference, "h = {h}");
         }
     }
 

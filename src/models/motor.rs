@@ -190,12 +190,7 @@ impl MotorFmu {
     }
 
     fn held(&self, limit: f64) -> Held {
-        Held {
-            omega: self.omega,
-            v_dc: self.v_dc,
-            i_ref: self.current_reference(limit),
-            theta: self.theta,
-        }
+        Held { omega: self.omega, v_dc: self.v_dc, i_ref: self.current_reference(limit), theta: self.theta }
     }
 
     /// The map variant's torque now: the reference within the derated curves.
@@ -216,13 +211,7 @@ impl MotorFmu {
         if let Some(map) = &self.map {
             let (hi, lo) = map.limits(self.omega);
             let torque = self.map_torque(map, derate);
-            return Drive {
-                torque,
-                max_torque: hi * derate,
-                min_torque: lo * derate,
-                limit,
-                derate,
-            };
+            return Drive { torque, max_torque: hi * derate, min_torque: lo * derate, limit, derate };
         }
         let t_loss = d.loss_torque(self.omega);
         let (hi, lo) = d.current_range(self.omega, self.theta, self.v_dc, limit);
@@ -255,11 +244,8 @@ impl MotorFmu {
             )?;
             Ok(dir.join(format!("{}_{}.csv", self.preset_name(), kind)))
         };
-        let torque = if self.torque_file.is_empty() {
-            resource("torque")?
-        } else {
-            PathBuf::from(&*self.torque_file)
-        };
+        let torque =
+            if self.torque_file.is_empty() { resource("torque")? } else { PathBuf::from(&*self.torque_file) };
         let eff = if self.efficiency_file.is_empty() {
             resource("efficiency")?
         } else {
@@ -415,18 +401,11 @@ impl Model for MotorFmu {
             check_motor(&self.data)?;
         }
         self.gains = PiGains::for_bandwidth(&self.data, self.bandwidth);
-        self.map = if self.model_type == ModelType::Map {
-            Some(Arc::new(self.load_map(env)?))
-        } else {
-            None
-        };
+        self.map = if self.model_type == ModelType::Map { Some(Arc::new(self.load_map(env)?)) } else { None };
         self.theta = self.theta0;
         self.total = Energies::default();
         // A running motor at zero current: the integrator holds the back-EMF.
-        self.arm = Armature {
-            i1: 0.0,
-            z: self.data.k_m * self.omega / self.gains.ki,
-        };
+        self.arm = Armature { i1: 0.0, z: self.data.k_m * self.omega / self.gains.ki };
         self.derating_on = false;
         self.update_outputs();
         Ok(())
@@ -484,15 +463,9 @@ impl Model for MotorFmu {
         if on != self.derating_on {
             self.derating_on = on;
             env.event(&if on {
-                format!(
-                    "temperature {:.2} degC: the current limit is derated",
-                    self.theta - ZERO_CELSIUS
-                )
+                format!("temperature {:.2} degC: the current limit is derated", self.theta - ZERO_CELSIUS)
             } else {
-                format!(
-                    "temperature {:.2} degC: full current available again",
-                    self.theta - ZERO_CELSIUS
-                )
+                format!("temperature {:.2} degC: full current available again", self.theta - ZERO_CELSIUS)
             });
         }
         let e = if let Some(map) = &self.map {
@@ -511,10 +484,7 @@ impl Model for MotorFmu {
             let held = self.held(limit);
             self.data.advance(self.gains, held, &mut self.arm, h)
         };
-        self.theta = self
-            .data
-            .thermal
-            .step(self.theta, self.ambient, e.losses() / h, h);
+        self.theta = self.data.thermal.step(self.theta, self.ambient, e.losses() / h, h);
         self.total.add(&e);
         Ok(())
     }
@@ -572,10 +542,7 @@ mod tests {
         let (a, ta) = energy(2e-3);
         let (b, tb) = energy(1e-3);
         let (c, tc) = energy(5e-4);
-        assert!(
-            ((a - b) / b).abs() < 1e-3 && ((b - c) / c).abs() < 1e-3,
-            "{a} {b} {c}"
-        );
+        assert!(((a - b) / b).abs() < 1e-3 && ((b - c) / c).abs() < 1e-3, "{a} {b} {c}");
         assert!((ta - tb).abs() < 0.01 && (tb - tc).abs() < 0.01, "{ta} {tb} {tc}");
         // The loop is solved exactly, so much longer internal steps stay close: what a vehicle
         // study that only needs the cycle's energy can use. Inputs held over 50 ms for both.
@@ -592,10 +559,7 @@ mod tests {
             m.total.electric
         };
         let (fine, coarse) = (held_50ms(1e-3), held_50ms(5e-2));
-        assert!(
-            ((coarse - fine) / fine).abs() < 2e-4,
-            "50 ms: {coarse} vs 1 ms: {fine}"
-        );
+        assert!(((coarse - fine) / fine).abs() < 2e-4, "50 ms: {coarse} vs 1 ms: {fine}");
     }
 
     #[test]
@@ -605,13 +569,9 @@ mod tests {
             m.theta0 = C + 100.0;
             m.omega = 100.0;
         });
-        for (theta, factor) in [
-            (C + 100.0, 1.0),
-            (C + 122.5, 0.75),
-            (C + 127.0, 0.3),
-            (C + 130.0, 0.0),
-            (C + 140.0, 0.0),
-        ] {
+        for (theta, factor) in
+            [(C + 100.0, 1.0), (C + 122.5, 0.75), (C + 127.0, 0.3), (C + 130.0, 0.0), (C + 140.0, 0.0)]
+        {
             m.theta = theta;
             m.torque_ref = 164.0;
             m.omega = 100.0;
@@ -621,11 +581,7 @@ mod tests {
             assert_eq!(m.out.derating, derating(m.theta, m.theta_max, m.delta_theta));
             let i3 = m.out.torque_current;
             let limit = m.data.i_peak * factor;
-            assert!(
-                (i3 - limit).abs() < 0.01 * m.data.i_peak,
-                "at {} degC: {i3} vs {limit}",
-                theta - C
-            );
+            assert!((i3 - limit).abs() < 0.01 * m.data.i_peak, "at {} degC: {i3} vs {limit}", theta - C);
         }
     }
 
@@ -657,12 +613,7 @@ mod tests {
             m.torque_ref = 164.0;
             m.omega = 4200.0 * RPM;
         });
-        assert!(
-            m.out.torque < 0.0 && m.out.max_torque < 0.0,
-            "{} {}",
-            m.out.torque,
-            m.out.max_torque
-        );
+        assert!(m.out.torque < 0.0 && m.out.max_torque < 0.0, "{} {}", m.out.torque, m.out.max_torque);
         assert!((m.out.voltage - 850.0).abs() < 1e-9);
         // Just below, the torque is what the voltage allows, not what was asked.
         run(&mut m, 0.5, 1.0, 1e-3, |m, _| m.omega = 3950.0 * RPM);
@@ -682,14 +633,9 @@ mod tests {
             (80.0, 3700.0, 130.0, None),
         ];
         for (t, rpm, theta, eta) in targets {
-            let last = *characterize::transient(MotorType::Tmk0175_100, t, rpm * RPM, 1500.0, 5.0)
-                .last()
-                .unwrap();
-            assert!(
-                (last.1 - C - theta).abs() <= 8.0,
-                "{t} N m at {rpm} rpm: {} degC",
-                last.1 - C
-            );
+            let last =
+                *characterize::transient(MotorType::Tmk0175_100, t, rpm * RPM, 1500.0, 5.0).last().unwrap();
+            assert!((last.1 - C - theta).abs() <= 8.0, "{t} N m at {rpm} rpm: {} degC", last.1 - C);
             if let Some(eta) = eta {
                 // A: "below 60 %", B: "about 90 %", both within 3 points.
                 assert!((last.2 - eta).abs() <= 0.03, "{t} N m at {rpm} rpm: {}", last.2);
@@ -700,23 +646,13 @@ mod tests {
     #[test]
     fn the_map_model_reproduces_the_analytic_model_at_the_grid_points() {
         let dir = repository_root().join("data/motors");
-        let map = MotorMap::read(
-            &dir.join("TMK0175-100_torque.csv"),
-            &dir.join("TMK0175-100_efficiency.csv"),
-        )
-        .unwrap();
+        let map =
+            MotorMap::read(&dir.join("TMK0175-100_torque.csv"), &dir.join("TMK0175-100_efficiency.csv"))
+                .unwrap();
         let grid_t = &map.efficiency.x;
         let grid_w = &map.efficiency.y;
         let mut checked = 0;
-        for &(i, j) in &[
-            (25usize, 8usize),
-            (30, 12),
-            (22, 20),
-            (28, 4),
-            (12, 10),
-            (15, 16),
-            (35, 6),
-        ] {
+        for &(i, j) in &[(25usize, 8usize), (30, 12), (22, 20), (28, 4), (12, 10), (15, 16), (35, 6)] {
             let (t, w) = (grid_t[i], grid_w[j]);
             let (hi, lo) = map.limits(w);
             if t > hi || t < lo || t == 0.0 {
@@ -727,10 +663,7 @@ mod tests {
                 m.omega = w;
             };
             let mut analytic = motor(|_| {});
-            let mut mapped = MotorFmu {
-                map: Some(Arc::new(map.clone())),
-                ..motor(|_| {})
-            };
+            let mut mapped = MotorFmu { map: Some(Arc::new(map.clone())), ..motor(|_| {}) };
             run(&mut analytic, 0.0, 1500.0, 1e-2, set);
             run(&mut mapped, 0.0, 1500.0, 1e-2, set);
             let (a, b) = (&analytic.out, &mapped.out);
@@ -758,10 +691,7 @@ mod tests {
         for (name, m) in [("TMK0175-050", TMK0175_050), ("TMK0175-100", TMK0175_100)] {
             let c = characterize::characterize(&m);
             let read = |k: &str| std::fs::read_to_string(dir.join(format!("{name}_{k}.csv"))).unwrap();
-            assert!(
-                read("torque") == c.torque_csv(),
-                "{name}_torque.csv is stale: run characterize_motor"
-            );
+            assert!(read("torque") == c.torque_csv(), "{name}_torque.csv is stale: run characterize_motor");
             assert!(
                 read("efficiency") == c.efficiency_csv(),
                 "{name}_efficiency.csv is stale: run characterize_motor"
@@ -777,11 +707,7 @@ mod tests {
         });
         run(&mut m, 0.0, 0.2, 1e-3, |m, _| m.current_ref = -40.0);
         // The resistance rises with the temperature, a ramp the PI follows with a small lag.
-        assert!(
-            (m.out.torque_current + 40.0).abs() < 1e-3,
-            "{}",
-            m.out.torque_current
-        );
+        assert!((m.out.torque_current + 40.0).abs() < 1e-3, "{}", m.out.torque_current);
         assert!(m.out.torque < 0.0 && m.out.p_elec < 0.0, "braking returns power");
         assert!(m.out.efficiency > 0.8 && m.out.efficiency < 1.0);
     }

@@ -30,10 +30,7 @@ pub fn expm(a: &M2, t: f64) -> M2 {
     } else {
         ((s * t).exp(), 1.0, t)
     };
-    [
-        [e * (c + g * (a[0][0] - s)), e * g * a[0][1]],
-        [e * g * a[1][0], e * (c + g * (a[1][1] - s))],
-    ]
+    [[e * (c + g * (a[0][0] - s)), e * g * a[0][1]], [e * g * a[1][0], e * (c + g * (a[1][1] - s))]]
 }
 
 /// The equilibrium x* = -A^{-1} b, if A is invertible.
@@ -42,10 +39,7 @@ pub fn equilibrium(a: &M2, b: &V2) -> Option<V2> {
     if det.abs() < 1e-300 {
         return None;
     }
-    Some([
-        (-a[1][1] * b[0] + a[0][1] * b[1]) / det,
-        (a[1][0] * b[0] - a[0][0] * b[1]) / det,
-    ])
+    Some([(-a[1][1] * b[0] + a[0][1] * b[1]) / det, (a[1][0] * b[0] - a[0][0] * b[1]) / det])
 }
 
 /// The state at time t from x0, given the equilibrium.

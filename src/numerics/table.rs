@@ -59,16 +59,8 @@ impl Table2 {
         Ok(Table2 { x, y, z })
     }
     pub fn eval(&self, u: f64, v: f64) -> f64 {
-        let (i, wi) = if self.x.len() == 1 {
-            (0, 0.0)
-        } else {
-            locate(&self.x, u)
-        };
-        let (j, wj) = if self.y.len() == 1 {
-            (0, 0.0)
-        } else {
-            locate(&self.y, v)
-        };
+        let (i, wi) = if self.x.len() == 1 { (0, 0.0) } else { locate(&self.x, u) };
+        let (j, wj) = if self.y.len() == 1 { (0, 0.0) } else { locate(&self.y, v) };
         let i1 = (i + 1).min(self.x.len() - 1);
         let j1 = (j + 1).min(self.y.len() - 1);
         let z = &self.z;
@@ -153,11 +145,7 @@ impl Csv {
                 ));
             }
         }
-        Ok(Csv {
-            path: shown.to_string(),
-            header,
-            rows,
-        })
+        Ok(Csv { path: shown.to_string(), header, rows })
     }
 
     /// Column k as an axis or curve, with the line of the first bad value named.

@@ -67,11 +67,7 @@ impl EngineMaps {
                     .and_then(|s| s.parse::<f64>().ok())
                     .filter(|v| v.is_finite())
                     .ok_or_else(|| {
-                        format!(
-                            "{}: header field {} '{h}' is not of the form torque_<N.m>_Nm",
-                            b.path,
-                            k + 2
-                        )
+                        format!("{}: header field {} '{h}' is not of the form torque_<N.m>_Nm", b.path, k + 2)
                     })
             })
             .collect();
@@ -79,19 +75,11 @@ impl EngineMaps {
         b.increasing(0)?;
         for (line, r) in &b.rows {
             if let Some(k) = r[1..].iter().position(|v| *v <= 0.0) {
-                return Err(format!(
-                    "{}, line {line}: BSFC {} g/kWh is not positive",
-                    b.path,
-                    r[k + 1]
-                ));
+                return Err(format!("{}, line {line}: BSFC {} g/kWh is not positive", b.path, r[k + 1]));
             }
         }
         let pmes: Vec<f64> = torques.iter().map(|t| pme(*t, displacement, strokes)).collect();
-        let grid = b
-            .rows
-            .iter()
-            .map(|(_, r)| r[1..].iter().map(|g| g * G_PER_KWH).collect())
-            .collect();
+        let grid = b.rows.iter().map(|(_, r)| r[1..].iter().map(|g| g * G_PER_KWH).collect()).collect();
         Ok(EngineMaps {
             wot: Table1::new(wot.column(0), wot.column(1)).map_err(|e| format!("{}: {e}", wot.path))?,
             bsfc: Table2::new(b.column(0), pmes, grid).map_err(|e| format!("{}: {e}", b.path))?,
@@ -100,12 +88,7 @@ impl EngineMaps {
 
     /// The lowest BSFC of the map, kg/J: the engine's best efficiency is 1 / (H_L * this).
     pub fn best_bsfc(&self) -> f64 {
-        self.bsfc
-            .z
-            .iter()
-            .flatten()
-            .copied()
-            .fold(f64::INFINITY, f64::min)
+        self.bsfc.z.iter().flatten().copied().fold(f64::INFINITY, f64::min)
     }
 }
 
@@ -140,13 +123,7 @@ mod tests {
 
     fn maps() -> EngineMaps {
         let d = repository_root().join("data/engines");
-        EngineMaps::read(
-            &d.join("fc_si41_bsfc.csv"),
-            &d.join("fc_si41_max_torque.csv"),
-            1.0e-3,
-            4,
-        )
-        .unwrap()
+        EngineMaps::read(&d.join("fc_si41_bsfc.csv"), &d.join("fc_si41_max_torque.csv"), 1.0e-3, 4).unwrap()
     }
 
     #[test]
@@ -170,18 +147,9 @@ mod tests {
         let wot = dir.join("wot.csv");
         std::fs::write(&wot, "speed_rad_s,max_torque_Nm\n100,60\n200,70\n").unwrap();
         let cases = [
-            (
-                "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,300\n",
-                "line 3",
-            ),
-            (
-                "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n90,300,250\n",
-                "line 3",
-            ),
-            (
-                "speed_rad_s,torque_10_Nm,torque_x_Nm\n100,300,250\n",
-                "header field 3",
-            ),
+            ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,300\n", "line 3"),
+            ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n90,300,250\n", "line 3"),
+            ("speed_rad_s,torque_10_Nm,torque_x_Nm\n100,300,250\n", "header field 3"),
             ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,-5\n", "line 2"),
             ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,NaN\n", "line 2"),
         ];

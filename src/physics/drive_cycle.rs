@@ -43,27 +43,17 @@ impl DriveCycle {
         }
         csv.increasing(0)?;
         if csv.rows[0].1[0] != 0.0 {
-            return Err(format!(
-                "{}, line {}: a cycle starts at t = 0",
-                csv.path, csv.rows[0].0
-            ));
+            return Err(format!("{}, line {}: a cycle starts at t = 0", csv.path, csv.rows[0].0));
         }
         if let Some((line, r)) = csv.rows.iter().find(|(_, r)| r[1] < 0.0) {
-            return Err(format!(
-                "{}, line {line}: speed {} km/h is negative",
-                csv.path, r[1]
-            ));
+            return Err(format!("{}, line {line}: speed {} km/h is negative", csv.path, r[1]));
         }
         if repetitions == 0 {
             return Err("a cycle is driven at least once".into());
         }
         let time: Vec<f64> = csv.column(0);
         let speed: Vec<f64> = csv.column(1).iter().map(|v| v / 3.6).collect();
-        Ok(DriveCycle {
-            time: time.into(),
-            speed: speed.into(),
-            repetitions,
-        })
+        Ok(DriveCycle { time: time.into(), speed: speed.into(), repetitions })
     }
 
     /// Length of one pass, s.
@@ -84,11 +74,7 @@ impl DriveCycle {
     /// the last call, so the next lookup usually costs a comparison instead of a search.
     pub fn speed_near(&self, t: f64, hint: &mut usize) -> f64 {
         if t < 0.0 || t >= self.duration() {
-            return if t >= self.duration() {
-                *self.speed.last().unwrap()
-            } else {
-                self.speed[0]
-            };
+            return if t >= self.duration() { *self.speed.last().unwrap() } else { self.speed[0] };
         }
         let tp = if t < self.period() { t } else { t % self.period() };
         let n = self.time.len();
@@ -134,19 +120,12 @@ mod tests {
         for (file, duration, km, vmax) in expected {
             let c = DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).unwrap();
             assert_eq!(c.duration(), duration);
-            assert!(
-                (c.distance() / 1000.0 - km).abs() < 5e-4,
-                "{file}: {}",
-                c.distance()
-            );
+            assert!((c.distance() / 1000.0 - km).abs() < 5e-4, "{file}: {}", c.distance());
             let top = c.speed.iter().cloned().fold(0.0, f64::max) * 3.6;
             assert!((top - vmax).abs() < 0.05, "{file}: {top}");
         }
         for (_, file) in CYCLES {
-            assert!(
-                DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).is_ok(),
-                "{file}"
-            );
+            assert!(DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).is_ok(), "{file}");
         }
     }
 

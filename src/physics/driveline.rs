@@ -32,15 +32,10 @@ pub struct Motion {
 
 impl Driveline {
     pub fn new(car: Vehicle, ratio: f64) -> Self {
-        Driveline {
-            car,
-            ratio,
-            omega: 0.0,
-            j_eq: 0.0,
-            slope: Slope::new(0.0),
-        }
+        Driveline { car, ratio, omega: 0.0, j_eq: 0.0, slope: Slope::new(0.0) }
     }
 
+    #[inline]
     pub fn radius_over_ratio(&self) -> f64 {
         self.car.radius / self.ratio
     }
@@ -52,6 +47,7 @@ impl Driveline {
             self.car.mass * rt * rt + 4.0 * self.car.wheel_inertia / (self.ratio * self.ratio) + j_machines;
     }
 
+    #[inline]
     pub fn set_grade(&mut self, percent: f64) {
         if percent != self.slope.percent {
             self.slope = Slope::new(percent);
@@ -63,6 +59,7 @@ impl Driveline {
     }
 
     /// The shaft speed at mid-step if `torque` were held over dt against the road load now.
+    #[inline]
     pub fn predict_mid(&self, torque: f64, dt: f64) -> f64 {
         let rt = self.radius_over_ratio();
         let road0 = self.car.resistances_on(self.omega * rt, &self.slope);
@@ -72,6 +69,7 @@ impl Driveline {
 
     /// Advances the shaft over dt with the machines' mean torque and the friction brakes'
     /// (<= 0), the road load taken at `w_mid`.
+    #[inline]
     pub fn advance(&mut self, t_machines: f64, friction: f64, w_mid: f64, dt: f64) -> Motion {
         let rt = self.radius_over_ratio();
         let road = self.car.resistances_on(w_mid * rt, &self.slope);

@@ -12,11 +12,7 @@ pub struct SpeedPi {
 }
 
 impl SpeedPi {
-    pub const THESIS: SpeedPi = SpeedPi {
-        kp: 400.0,
-        ki: 0.25,
-        integral: 0.0,
-    };
+    pub const THESIS: SpeedPi = SpeedPi { kp: 400.0, ki: 0.25, integral: 0.0 };
 
     pub fn request(&self, error: f64) -> f64 {
         self.kp * error + self.ki * self.integral
@@ -25,6 +21,7 @@ impl SpeedPi {
     /// The request for reference `v_ref` at speed `v`. At a stop (reference 0, car below
     /// 0.1 m/s) a driver holds the car on the brakes and lets go of what the integral had
     /// accumulated: without that the integral creeps the car and chatters after a stop.
+    #[inline]
     pub fn request_at(&mut self, v_ref: f64, v: f64) -> f64 {
         let error = v_ref - v;
         let stopped = v_ref == 0.0 && v.abs() < 0.1;

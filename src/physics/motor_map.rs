@@ -59,11 +59,7 @@ impl MotorMap {
         eff.increasing(0)?;
         for (line, r) in &eff.rows {
             if let Some(k) = r[1..].iter().position(|e| !(0.0..=1.0).contains(e)) {
-                return Err(format!(
-                    "{}, line {line}: efficiency {} is outside 0..1",
-                    eff.path,
-                    r[k + 1]
-                ));
+                return Err(format!("{}, line {line}: efficiency {} is outside 0..1", eff.path, r[k + 1]));
             }
         }
         let torques = eff.column(0);
@@ -159,27 +155,11 @@ mod tests {
         assert!((m.losses(100.0, 100.0) - 10000.0 * (1.0 / 0.9 - 1.0)).abs() < 1e-9);
 
         let bad = [
-            (
-                "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n0,90,-90\n",
-                good_e,
-                "line 3",
-            ),
-            (
-                "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,nan,-90\n",
-                good_e,
-                "line 3",
-            ),
+            ("speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n0,90,-90\n", good_e, "line 3"),
+            ("speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,nan,-90\n", good_e, "line 3"),
             (good_t, "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8\n", "line 2"),
-            (
-                good_t,
-                "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8,1.5\n",
-                "outside 0..1",
-            ),
-            (
-                good_t,
-                "torque_Nm\\speed_rad_s,0,x,200\n-100,0,0.8,0.9\n",
-                "header field 3",
-            ),
+            (good_t, "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8,1.5\n", "outside 0..1"),
+            (good_t, "torque_Nm\\speed_rad_s,0,x,200\n-100,0,0.8,0.9\n", "header field 3"),
         ];
         for (t, e, want) in bad {
             let (a, b) = files(&dir, t, e);
@@ -187,10 +167,7 @@ mod tests {
             assert!(err.contains(want) && err.contains(".csv"), "{err}");
         }
         let missing = MotorMap::read(&dir.join("none.csv"), &b).unwrap_err();
-        assert!(
-            missing.contains("none.csv") && missing.contains("cannot be read"),
-            "{missing}"
-        );
+        assert!(missing.contains("none.csv") && missing.contains("cannot be read"), "{missing}");
         std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -120,10 +120,7 @@ pub struct PiGains {
 impl PiGains {
     pub fn for_bandwidth(m: &MotorData, hz: f64) -> PiGains {
         let kp = m.l_a * 2.0 * std::f64::consts::PI * hz;
-        PiGains {
-            kp,
-            ki: kp * m.r_a0 / m.l_a,
-        }
+        PiGains { kp, ki: kp * m.r_a0 / m.l_a }
     }
 }
 
@@ -343,10 +340,7 @@ impl Loop<'_> {
         }
         let (l, kp, ki) = (self.m.l_a, self.g.kp, self.g.ki);
         let a = [[-(kp + self.r) / l, ki / l], [-1.0, 0.0]];
-        let b = [
-            (kp * (self.h.i_ref + self.i2) - self.m.k_m * self.h.omega) / l,
-            self.h.i_ref + self.i2,
-        ];
+        let b = [(kp * (self.h.i_ref + self.i2) - self.m.k_m * self.h.omega) / l, self.h.i_ref + self.i2];
         let eq = linear2::equilibrium(&a, &b).expect("det = Ki/L > 0");
         Regime::Linear { a, eq }
     }
@@ -361,13 +355,7 @@ impl Loop<'_> {
             Regime::Saturated { v } => {
                 let inf = (v - self.m.k_m * self.h.omega) / self.r;
                 let i1 = inf + (x0.i1 - inf) * (-self.r / self.m.l_a * t).exp();
-                (
-                    Armature {
-                        i1,
-                        z: (v - self.g.kp * self.error(i1)) / self.g.ki,
-                    },
-                    *v,
-                )
+                (Armature { i1, z: (v - self.g.kp * self.error(i1)) / self.g.ki }, *v)
             }
         }
     }
@@ -425,11 +413,7 @@ impl Modal {
         let m = |lam: f64| linear2::mul(&[[a[0][0] - lam, a[0][1]], [a[1][0], a[1][1] - lam]], &dx);
         let (p, q) = (m(l2), m(l1));
         let k = 1.0 / (l1 - l2);
-        Some(Modal {
-            l: [l1, l2],
-            eq: *eq,
-            u: [[p[0] * k, p[1] * k], [-q[0] * k, -q[1] * k]],
-        })
+        Some(Modal { l: [l1, l2], eq: *eq, u: [[p[0] * k, p[1] * k], [-q[0] * k, -q[1] * k]] })
     }
 }
 
@@ -453,10 +437,7 @@ impl Products {
             f(l[0] + l[1], x1 + x2 + x1 * x2),
             f(2.0 * l[1], x2 * (x2 + 2.0)),
         );
-        Products {
-            e: [[d, a, b], [a, c, dd], [b, dd, ee]],
-            end: [1.0 + x1, 1.0 + x2],
-        }
+        Products { e: [[d, a, b], [a, c, dd], [b, dd, ee]], end: [1.0 + x1, 1.0 + x2] }
     }
     fn at_end(&self, c: [f64; 3]) -> f64 {
         c[0] + c[1] * self.end[0] + c[2] * self.end[1]
@@ -491,11 +472,7 @@ impl Loop<'_> {
                     let whole = Products::new(m.l, left);
                     // The output's only extremum, where p1 l1 e^{l1 t} + p2 l2 e^{l2 t} = 0.
                     let ratio = -(p[1] * m.l[1]) / (p[0] * m.l[0]);
-                    let t_ext = if ratio > 0.0 {
-                        ratio.ln() / (m.l[0] - m.l[1])
-                    } else {
-                        -1.0
-                    };
+                    let t_ext = if ratio > 0.0 { ratio.ln() / (m.l[0] - m.l[1]) } else { -1.0 };
                     let first_out = if t_ext > 0.0 && t_ext < left && out(t_ext) {
                         Some(t_ext)
                     } else if whole.at_end(v).abs() > vdc {
@@ -518,14 +495,7 @@ impl Loop<'_> {
                     }
                     let pr = if d == left { whole } else { Products::new(m.l, d) };
                     let ints = [pr.of(v, i1), pr.of(i1, i1), pr.of(i1, [1.0, 0.0, 0.0])];
-                    return (
-                        d,
-                        Armature {
-                            i1: pr.at_end(i1),
-                            z: pr.at_end(z),
-                        },
-                        ints,
-                    );
+                    return (d, Armature { i1: pr.at_end(i1), z: pr.at_end(z) }, ints);
                 }
             }
             Regime::Saturated { v } => {
@@ -535,11 +505,7 @@ impl Loop<'_> {
                 let d = self.duration(reg, x0, left);
                 let pr = Products::new([-k, 0.0], d);
                 let i1 = [inf, c, 0.0];
-                let ints = [
-                    pr.of([*v, 0.0, 0.0], i1),
-                    pr.of(i1, i1),
-                    pr.of(i1, [1.0, 0.0, 0.0]),
-                ];
+                let ints = [pr.of([*v, 0.0, 0.0], i1), pr.of(i1, i1), pr.of(i1, [1.0, 0.0, 0.0])];
                 return (d, self.state(reg, x0, d).0, ints);
             }
         }
@@ -560,13 +526,7 @@ impl MotorData {
     /// Advances the armature and its controller by h with `held` constant, and returns the
     /// energies of the step, integrated exactly over every piece between regime changes.
     pub fn advance(&self, g: PiGains, held: Held, x: &mut Armature, h: f64) -> Energies {
-        let lp = Loop {
-            m: self,
-            g,
-            h: held,
-            r: self.r_a(held.theta),
-            i2: self.iron_current(held.omega),
-        };
+        let lp = Loop { m: self, g, h: held, r: self.r_a(held.theta), i2: self.iron_current(held.omega) };
         let mut e = Energies::default();
         let t_loss = self.loss_torque(held.omega);
         let p_iron = self.r_f * lp.i2 * lp.i2;
@@ -623,11 +583,7 @@ impl MotorData {
     /// temperature); the temperature reached on it is the thermal node's business, as at point A.
     pub fn envelope(&self, w: f64, sign: f64, ambient: f64, v_dc: f64) -> Steady {
         let s = self.steady_limit(w, sign, ambient, v_dc, f64::INFINITY, 1.0);
-        let cap = if w.abs() > 0.0 {
-            self.p_max / w.abs()
-        } else {
-            f64::INFINITY
-        };
+        let cap = if w.abs() > 0.0 { self.p_max / w.abs() } else { f64::INFINITY };
         if s.torque.abs() > cap {
             self.steady(sign * cap, w, ambient).unwrap_or(s)
         } else {
@@ -682,11 +638,7 @@ mod tests {
         let m = TMK0175_100;
         let amb = C + 20.0;
         let low = m.envelope(500.0 * RPM, 1.0, amb, 850.0);
-        assert!(
-            (low.torque - (164.0 - m.loss_torque(500.0 * RPM))).abs() < 1e-6,
-            "{}",
-            low.torque
-        );
+        assert!((low.torque - (164.0 - m.loss_torque(500.0 * RPM))).abs() < 1e-6, "{}", low.torque);
         let mid = m.envelope(3700.0 * RPM, 1.0, amb, 850.0);
         assert!((mid.torque - 30.9e3 / (3700.0 * RPM)).abs() < 1e-6);
         // Near 4000 rpm the back-EMF approaches 850 V and the voltage limit takes over; above
@@ -710,12 +662,7 @@ mod tests {
     fn current_loop_settles_on_its_reference_and_balances_energy() {
         let m = TMK0175_100;
         let g = PiGains::for_bandwidth(&m, 100.0);
-        let held = Held {
-            omega: 200.0,
-            v_dc: 850.0,
-            i_ref: 50.0,
-            theta: C + 60.0,
-        };
+        let held = Held { omega: 200.0, v_dc: 850.0, i_ref: 50.0, theta: C + 60.0 };
         let mut x = Armature::default();
         let mut e = Energies::default();
         for _ in 0..200 {
@@ -725,12 +672,7 @@ mod tests {
         assert!((i3 - 50.0).abs() < 1e-6, "{i3}");
         let magnetic = 0.5 * m.l_a * x.i1 * x.i1;
         let rhs = e.mechanical + e.losses() + magnetic;
-        assert!(
-            ((e.electric - rhs) / e.electric).abs() < 1e-9,
-            "{} vs {}",
-            e.electric,
-            rhs
-        );
+        assert!(((e.electric - rhs) / e.electric).abs() < 1e-9, "{} vs {}", e.electric, rhs);
     }
 
     #[test]
@@ -739,12 +681,7 @@ mod tests {
         // does not exist and the probing, quadrature path runs; a 1 % higher bandwidth is modal.
         let m = TMK0175_100;
         let f = m.r_a0 / (2.0 * std::f64::consts::PI * m.l_a);
-        let held = Held {
-            omega: 300.0,
-            v_dc: 850.0,
-            i_ref: 60.0,
-            theta: THETA_REF,
-        };
+        let held = Held { omega: 300.0, v_dc: 850.0, i_ref: 60.0, theta: THETA_REF };
         let run = |hz: f64, h: f64| {
             let g = PiGains::for_bandwidth(&m, hz);
             let mut x = Armature::default();
@@ -759,12 +696,7 @@ mod tests {
         let (xm, _) = run(1.01 * f, 1e-3);
         let magnetic = 0.5 * m.l_a * xg.i1 * xg.i1;
         assert!(((eg.electric - eg.mechanical - eg.losses() - magnetic) / eg.electric).abs() < 1e-9);
-        assert!(
-            ((eg.electric - ef.electric) / ef.electric).abs() < 1e-6,
-            "{} {}",
-            eg.electric,
-            ef.electric
-        );
+        assert!(((eg.electric - ef.electric) / ef.electric).abs() < 1e-6, "{} {}", eg.electric, ef.electric);
         assert!(
             (xg.i1 - xf.i1).abs() < 1e-9 * xf.i1 && (xg.i1 - xm.i1).abs() < 1e-6 * xm.i1,
             "{xg:?} {xf:?} {xm:?}"
@@ -776,12 +708,7 @@ mod tests {
         // Near the back-EMF limit the voltage saturates; 1 ms and 0.1 ms steps agree.
         let m = TMK0175_100;
         let g = PiGains::for_bandwidth(&m, 100.0);
-        let held = Held {
-            omega: 405.0,
-            v_dc: 850.0,
-            i_ref: 80.0,
-            theta: C + 60.0,
-        };
+        let held = Held { omega: 405.0, v_dc: 850.0, i_ref: 80.0, theta: C + 60.0 };
         let run = |h: f64, n: usize| {
             let mut x = Armature::default();
             let mut e = Energies::default();
@@ -796,10 +723,6 @@ mod tests {
         assert!((ea.electric - eb.electric).abs() < 1e-6 * eb.electric.abs());
         // The current is capped by what the bus voltage drives through the back-EMF.
         let cap = (850.0 - m.k_m * 405.0) / m.r_a(C + 60.0);
-        assert!(
-            (xa.i1 - cap).abs() < 1e-3 * cap && xa.i1 < 80.0,
-            "{} vs {cap}",
-            xa.i1
-        );
+        assert!((xa.i1 - cap).abs() < 1e-3 * cap && xa.i1 < 80.0, "{} vs {cap}", xa.i1);
     }
 }

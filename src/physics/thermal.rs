@@ -40,10 +40,7 @@ mod tests {
 
     #[test]
     fn step_matches_closed_form_for_any_split() {
-        let n = ThermalNode {
-            r_th: 0.0352,
-            tau: 1500.0,
-        };
+        let n = ThermalNode { r_th: 0.0352, tau: 1500.0 };
         let (t0, amb, p) = (293.15, 293.15, 3125.0);
         let one = n.step(t0, amb, p, 3000.0);
         let mut many = t0;
@@ -51,9 +48,6 @@ mod tests {
             many = n.step(many, amb, p, 1.0);
         }
         let exact = amb + n.r_th * p * (1.0 - (-3000.0f64 / n.tau).exp());
-        assert!(
-            (one - exact).abs() < 1e-9 && (many - exact).abs() < 1e-9,
-            "{one} {many} {exact}"
-        );
+        assert!((one - exact).abs() < 1e-9 && (many - exact).abs() < 1e-9, "{one} {many} {exact}");
     }
 }

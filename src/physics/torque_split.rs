@@ -41,11 +41,7 @@ pub fn split(request: f64, limits: [Limits; 2], strategy: Strategy) -> ([f64; 2]
             }
         }
     };
-    let friction = if request < 0.0 {
-        (request - torques[0] - torques[1]).min(0.0)
-    } else {
-        0.0
-    };
+    let friction = if request < 0.0 { (request - torques[0] - torques[1]).min(0.0) } else { 0.0 };
     (torques, friction)
 }
 

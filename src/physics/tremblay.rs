@@ -52,24 +52,11 @@ impl Datasheet {
         // Rows: [coefficient of E0, of K, of A] = V + R*i
         let rows = [
             ([1.0, -1.0, 1.0], self.v_full + ri),
-            (
-                [1.0, -q / (q - self.q_exp), (-b * self.q_exp).exp()],
-                self.v_exp + ri,
-            ),
-            (
-                [1.0, -q / (q - self.q_nom), (-b * self.q_nom).exp()],
-                self.v_nom + ri,
-            ),
+            ([1.0, -q / (q - self.q_exp), (-b * self.q_exp).exp()], self.v_exp + ri),
+            ([1.0, -q / (q - self.q_nom), (-b * self.q_nom).exp()], self.v_nom + ri),
         ];
         let [e0, k, a] = solve3(rows).ok_or("datasheet points are degenerate")?;
-        let cell = Cell {
-            e0,
-            k,
-            q,
-            a,
-            b,
-            r: self.r,
-        };
+        let cell = Cell { e0, k, q, a, b, r: self.r };
         if !(e0 > 0.0 && k > 0.0 && a > 0.0) {
             return Err(format!("identified parameters are not physical: {cell:?}"));
         }
@@ -172,13 +159,7 @@ mod tests {
     #[test]
     fn ocv_energy_matches_quadrature() {
         let c = sheet().identify().unwrap();
-        for (x0, dx) in [
-            (0.0, 5000.0),
-            (3000.0, 1.0),
-            (9000.0, 2500.0),
-            (6000.0, -4000.0),
-            (100.0, 1e-3),
-        ] {
+        for (x0, dx) in [(0.0, 5000.0), (3000.0, 1.0), (9000.0, 2500.0), (6000.0, -4000.0), (100.0, 1e-3)] {
             let n = 20000;
             let h = dx / n as f64;
             // composite Simpson
@@ -188,10 +169,7 @@ mod tests {
             }
             let quad = s * h / 3.0;
             let exact = c.ocv_energy(x0, dx);
-            assert!(
-                ((exact - quad) / quad).abs() < 1e-10,
-                "x0 {x0} dx {dx}: {exact} vs {quad}"
-            );
+            assert!(((exact - quad) / quad).abs() < 1e-10, "x0 {x0} dx {dx}: {exact} vs {quad}");
         }
     }
 

@@ -24,21 +24,14 @@ pub struct Characterization {
 }
 
 pub fn characterize(m: &MotorData) -> Characterization {
-    let speeds: Vec<f64> = (0..SPEEDS)
-        .map(|k| m.omega_max * k as f64 / (SPEEDS - 1) as f64)
-        .collect();
-    let max_torque: Vec<f64> = speeds
-        .iter()
-        .map(|w| m.envelope(*w, 1.0, AMBIENT, V_DC).torque.max(0.0))
-        .collect();
-    let min_torque: Vec<f64> = speeds
-        .iter()
-        .map(|w| m.envelope(*w, -1.0, AMBIENT, V_DC).torque.min(0.0))
-        .collect();
+    let speeds: Vec<f64> = (0..SPEEDS).map(|k| m.omega_max * k as f64 / (SPEEDS - 1) as f64).collect();
+    let max_torque: Vec<f64> =
+        speeds.iter().map(|w| m.envelope(*w, 1.0, AMBIENT, V_DC).torque.max(0.0)).collect();
+    let min_torque: Vec<f64> =
+        speeds.iter().map(|w| m.envelope(*w, -1.0, AMBIENT, V_DC).torque.min(0.0)).collect();
     let peak = m.k_m * m.i_peak;
-    let torques: Vec<f64> = (0..TORQUES)
-        .map(|k| -peak + 2.0 * peak * k as f64 / (TORQUES - 1) as f64)
-        .collect();
+    let torques: Vec<f64> =
+        (0..TORQUES).map(|k| -peak + 2.0 * peak * k as f64 / (TORQUES - 1) as f64).collect();
     let mut efficiency = vec![vec![0.0; SPEEDS]; TORQUES];
     let mut temperature = vec![vec![AMBIENT; SPEEDS]; TORQUES];
     for (i, t) in torques.iter().enumerate() {
@@ -52,14 +45,7 @@ pub fn characterize(m: &MotorData) -> Characterization {
             }
         }
     }
-    Characterization {
-        speeds,
-        max_torque,
-        min_torque,
-        torques,
-        efficiency,
-        temperature,
-    }
+    Characterization { speeds, max_torque, min_torque, torques, efficiency, temperature }
 }
 
 impl Characterization {
@@ -108,8 +94,7 @@ pub fn transient(
     for k in 0..n {
         for s in 0..sub {
             let t = k as f64 * every + s as f64 * every / sub as f64;
-            m.step(t, every / sub as f64, &Silent)
-                .expect("no limits in a characterization");
+            m.step(t, every / sub as f64, &Silent).expect("no limits in a characterization");
         }
         m.update_outputs();
         rows.push(((k + 1) as f64 * every, m.theta, m.out.efficiency));

@@ -69,8 +69,7 @@ pub fn pack(spec: &FmuSpec, library: &Path, out_dir: &Path) -> Result<PathBuf, S
     zip.start_file("modelDescription.xml", opts).map_err(err)?;
     zip.write_all(xml.as_bytes()).map_err(io)?;
     zip.add_directory("binaries/linux64/", opts).map_err(err)?;
-    zip.start_file(format!("binaries/linux64/{}.so", spec.identifier), exe)
-        .map_err(err)?;
+    zip.start_file(format!("binaries/linux64/{}.so", spec.identifier), exe).map_err(err)?;
     zip.write_all(&so).map_err(io)?;
     zip.add_directory("documentation/", opts).map_err(err)?;
     zip.start_file("documentation/index.html", opts).map_err(err)?;

@@ -46,6 +46,7 @@ impl DcLink {
     }
 
     /// The voltage the motors' inverters see now.
+    #[inline]
     pub fn voltage(&self) -> f64 {
         match self.kind {
             DcBus::Ideal => self.v_dc,
@@ -55,6 +56,7 @@ impl DcLink {
 
     /// The motors drew `energy` over dt (negative: they returned it); the store takes what is
     /// returned only as far as `regeneration` says.
+    #[inline]
     pub fn deliver(
         &mut self,
         energy: f64,
@@ -65,11 +67,7 @@ impl DcLink {
         env: &dyn Env,
     ) -> Result<(), StepError> {
         if self.kind == DcBus::Battery {
-            let p = if energy > 0.0 {
-                energy / dt
-            } else {
-                regeneration * energy / dt
-            };
+            let p = if energy > 0.0 { energy / dt } else { regeneration * energy / dt };
             self.battery.current = self.battery.current_for_power(p).map_err(StepError::Error)?;
             self.battery.ambient = ambient;
             self.battery.step(t, dt, env)?;

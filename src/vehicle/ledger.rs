@@ -13,11 +13,13 @@ pub struct Account {
 
 impl Account {
     /// A power held over dt.
+    #[inline]
     pub fn book_power(&mut self, power: f64, dt: f64) {
         self.power = power;
         self.energy += power * dt;
     }
     /// An energy that flowed during dt (from an exact integral, such as a motor's).
+    #[inline]
     pub fn book_energy(&mut self, energy: f64, dt: f64) {
         self.power = energy / dt;
         self.energy += energy;
@@ -60,12 +62,7 @@ impl std::fmt::Display for Balance {
         for (name, e) in &self.terms {
             write!(f, "{name} {:+.1} Wh, ", e / 3600.0)?;
         }
-        write!(
-            f,
-            "residual {:.3e} J ({:.2e} of the largest term)",
-            self.residual(),
-            self.relative_residual()
-        )
+        write!(f, "residual {:.3e} J ({:.2e} of the largest term)", self.residual(), self.relative_residual())
     }
 }
 
@@ -79,10 +76,7 @@ mod tests {
         a.book_power(100.0, 0.5);
         a.book_energy(30.0, 0.5);
         assert_eq!((a.power, a.energy), (60.0, 80.0));
-        let b = Balance::default()
-            .supplied("in", 80.0)
-            .spent("heat", 50.0)
-            .spent("kinetic", 29.0);
+        let b = Balance::default().supplied("in", 80.0).spent("heat", 50.0).spent("kinetic", 29.0);
         assert_eq!(b.residual(), 1.0);
         assert_eq!(b.relative_residual(), 1.0 / 80.0);
         assert!(b.to_string().contains("heat -0.0 Wh"), "{b}");

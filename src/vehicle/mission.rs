@@ -24,14 +24,9 @@ pub struct Profile {
 }
 
 impl Mission {
+    #[inline]
     pub fn profile(self) -> Option<Profile> {
-        let p = |grade_percent, target, full_request| {
-            Some(Profile {
-                grade_percent,
-                target,
-                full_request,
-            })
-        };
+        let p = |grade_percent, target, full_request| Some(Profile { grade_percent, target, full_request });
         match self {
             Mission::None => None,
             Mission::HillStart => p(25.0, 30.0 / 3.6, false),
@@ -45,6 +40,7 @@ impl Mission {
 impl Profile {
     /// The mission's reference at time t: a ramp of 1 km/h per second to the target, or, for a
     /// full request, a speed the car cannot reach, which keeps the driver's request saturated.
+    #[inline]
     pub fn reference(&self, t: f64) -> f64 {
         if self.full_request {
             1e3
@@ -70,24 +66,18 @@ pub struct MissionResults {
 
 impl MissionResults {
     /// Books the end of an internal step: speed `v1` at time `t1` after a mean `acceleration`.
+    #[inline]
     pub fn record(&mut self, mission: Mission, t1: f64, dt: f64, v1: f64, acceleration: f64) {
         self.max_speed = self.max_speed.max(v1);
-        self.calm = if acceleration.abs() < 0.005 {
-            self.calm + dt
-        } else {
-            0.0
-        };
+        self.calm = if acceleration.abs() < 0.005 { self.calm + dt } else { 0.0 };
         if self.calm >= 10.0 {
             self.steady_speed = v1;
         }
         if let Some(p) = mission.profile() {
             // Within 1 km/h: the thesis' driver lags up to 0.7 km/h on a 25 % slope while its small
             // integral gain (0.25 A/m) catches up.
-            self.holding = if p.target.is_finite() && v1 >= p.target - 1.0 / 3.6 {
-                self.holding + dt
-            } else {
-                0.0
-            };
+            self.holding =
+                if p.target.is_finite() && v1 >= p.target - 1.0 / 3.6 { self.holding + dt } else { 0.0 };
             self.held = self.held.max(self.holding);
             if mission == Mission::Acceleration && self.t60 == 0.0 && v1 >= p.target {
                 self.t60 = t1;

@@ -39,13 +39,10 @@ pub struct Slot {
 
 impl Slot {
     pub fn new(choice: MotorChoice) -> Self {
-        Slot {
-            choice,
-            motor: MotorFmu::default(),
-            peak_temperature: 0.0,
-        }
+        Slot { choice, motor: MotorFmu::default(), peak_temperature: 0.0 }
     }
 
+    #[inline]
     pub fn active(&self) -> Option<&MotorFmu> {
         (self.choice != MotorChoice::None).then_some(&self.motor)
     }
@@ -80,13 +77,14 @@ impl Slot {
 
 impl ShaftMachine for Slot {
     /// What the motor can give now (nothing for an empty place).
+    #[inline]
     fn limits(&self) -> Limits {
-        self.active()
-            .map_or((0.0, 0.0), |m| (m.out.max_torque, m.out.min_torque))
+        self.active().map_or((0.0, 0.0), |m| (m.out.max_torque, m.out.min_torque))
     }
 
     /// Runs the motor over dt with torque reference `torque`; returns the torque impulse it
     /// gave the shaft.
+    #[inline]
     fn drive(
         &mut self,
         torque: f64,

@@ -110,6 +110,7 @@ impl Reference {
     }
 
     /// The reference at time t, m/s.
+    #[inline]
     pub fn at(&self, t: f64) -> f64 {
         match (&self.cycle, self.source) {
             (_, SpeedSource::Input) => self.input,
@@ -119,6 +120,7 @@ impl Reference {
     }
 
     /// `at` for a caller moving forward in time.
+    #[inline]
     pub fn stepping(&mut self, t: f64) -> f64 {
         match (&self.cycle, self.source) {
             (Some(c), SpeedSource::Cycle | SpeedSource::File) => c.speed_near(t, &mut self.cursor),

@@ -30,9 +30,7 @@ impl Scenario {
     /// An instance with logging on and the FMU's resources where an importer would put them.
     pub fn instance(&self, name: &str) -> Instance {
         let uri = format!("file://{}/{}", env!("CARGO_MANIFEST_DIR"), self.resources);
-        self.fmu()
-            .instantiate_with(name, &self.fmu().guid, Some(&uri), true)
-            .expect("instantiate")
+        self.fmu().instantiate_with(name, &self.fmu().guid, Some(&uri), true).expect("instantiate")
     }
     pub fn run(&self, inst: &Instance, from: f64, to: f64) {
         let mut t = from;
@@ -51,10 +49,7 @@ pub fn exports_and_platform(s: &Scenario) {
     let f = s.fmu();
     unsafe {
         assert_eq!(CStr::from_ptr((f.api.GetVersion)()).to_str().unwrap(), "2.0");
-        assert_eq!(
-            CStr::from_ptr((f.api.GetTypesPlatform)()).to_str().unwrap(),
-            "default"
-        );
+        assert_eq!(CStr::from_ptr((f.api.GetTypesPlatform)()).to_str().unwrap(), "default");
     }
 }
 
@@ -66,11 +61,7 @@ pub fn lifecycle(s: &Scenario) {
     assert_ne!(before, inst.get_reals(s.outputs), "the run changed the outputs");
     let after = inst.get_reals(s.outputs);
     assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, OK);
-    assert_eq!(
-        inst.get_reals(s.outputs),
-        after,
-        "values stay readable after terminate"
-    );
+    assert_eq!(inst.get_reals(s.outputs), after, "values stay readable after terminate");
 }
 
 pub fn wrong_state_calls(s: &Scenario) {
@@ -86,11 +77,7 @@ pub fn wrong_state_calls(s: &Scenario) {
         assert_eq!(inst.exit(), ERROR);
         assert_eq!((api.Terminate)(c), ERROR);
         assert_eq!((api.CancelStep)(c), ERROR);
-        assert!(
-            inst.last_error().contains("not allowed in state 'instantiated'"),
-            "{}",
-            inst.last_error()
-        );
+        assert!(inst.last_error().contains("not allowed in state 'instantiated'"), "{}", inst.last_error());
         assert_eq!(inst.setup(0.0), OK);
         assert_eq!(inst.enter(), OK);
         // initialization mode
@@ -103,24 +90,12 @@ pub fn wrong_state_calls(s: &Scenario) {
         assert_eq!(inst.setup(0.0), ERROR);
         assert_eq!(inst.enter(), ERROR);
         assert_eq!(inst.exit(), ERROR);
-        assert_eq!(
-            inst.set(s.fixed.0, s.fixed.1),
-            ERROR,
-            "a fixed parameter after initialization"
-        );
-        assert!(
-            inst.last_error().contains("fixed parameter"),
-            "{}",
-            inst.last_error()
-        );
+        assert_eq!(inst.set(s.fixed.0, s.fixed.1), ERROR, "a fixed parameter after initialization");
+        assert!(inst.last_error().contains("fixed parameter"), "{}", inst.last_error());
         assert_eq!(inst.set(s.outputs[0], 1.0), ERROR, "an output");
         assert_eq!(inst.set(s.calculated, 1.0), ERROR, "a calculated parameter");
         let mut st = 0;
-        assert_eq!(
-            (api.GetStatus)(c, 0, &mut st),
-            DISCARD,
-            "no asynchronous step to report on"
-        );
+        assert_eq!((api.GetStatus)(c, 0, &mut st), DISCARD, "no asynchronous step to report on");
         assert_eq!(inst.step(0.0, s.step), OK);
         assert_eq!((api.Terminate)(c), OK);
         // terminated
@@ -130,10 +105,7 @@ pub fn wrong_state_calls(s: &Scenario) {
         // model-exchange and unsupported functions are refused with a reason
         assert_eq!((api.EnterEventMode)(c), ERROR);
         assert!(inst.last_error().contains("co-simulation only"));
-        assert_eq!(
-            (api.GetDirectionalDerivative)(c, &vr, 1, &vr, 1, &v, &mut v),
-            ERROR
-        );
+        assert_eq!((api.GetDirectionalDerivative)(c, &vr, 1, &vr, 1, &v, &mut v), ERROR);
         assert_eq!((api.SetRealInputDerivatives)(c, &vr, 1, &1, &v), ERROR);
         assert_eq!((api.Reset)(c), OK);
     }
@@ -146,11 +118,7 @@ pub fn communication_point_continuity(s: &Scenario) {
     inst.start();
     assert_eq!(inst.step(0.0, 10.0 * s.step), OK);
     assert_eq!(inst.step(5.0 * s.step, s.step), ERROR);
-    assert!(
-        inst.last_error().contains("does not continue"),
-        "{}",
-        inst.last_error()
-    );
+    assert!(inst.last_error().contains("does not continue"), "{}", inst.last_error());
     let t = 10.0 * s.step;
     assert_eq!(inst.step(t, 0.0), ERROR);
     assert_eq!(inst.step(t, -1.0), ERROR);
@@ -168,20 +136,13 @@ pub fn unknown_value_references(s: &Scenario) {
     let mut p: *const std::os::raw::c_char = std::ptr::null();
     unsafe {
         assert_eq!((api.GetReal)(inst.c, &bad, 1, &mut r), ERROR);
-        assert!(
-            inst.last_error().contains("value reference 10000"),
-            "{}",
-            inst.last_error()
-        );
+        assert!(inst.last_error().contains("value reference 10000"), "{}", inst.last_error());
         assert_eq!((api.SetReal)(inst.c, &bad, 1, &1.0), ERROR);
         assert_eq!((api.GetInteger)(inst.c, &bad, 1, &mut i), ERROR);
         assert_eq!((api.GetBoolean)(inst.c, &bad, 1, &mut i), ERROR);
         assert_eq!((api.GetString)(inst.c, &bad, 1, &mut p), ERROR);
         assert_eq!((api.GetReal)(inst.c, std::ptr::null(), 1, &mut r), ERROR);
-        assert_eq!(
-            (api.GetReal)(inst.c, std::ptr::null(), 0, std::ptr::null_mut()),
-            OK
-        );
+        assert_eq!((api.GetReal)(inst.c, std::ptr::null(), 0, std::ptr::null_mut()), OK);
     }
 }
 
@@ -202,79 +163,41 @@ pub fn bad_values_are_refused_and_change_nothing(s: &Scenario) {
     let (a0, b0) = (inst.get(a), inst.get(b));
     let vrs = [s.fmu().vr(a), s.fmu().vr(b)];
     let vals = [a0 + 1.0, f64::NAN];
-    assert_eq!(
-        unsafe { (inst.api().SetReal)(inst.c, vrs.as_ptr(), 2, vals.as_ptr()) },
-        ERROR
-    );
+    assert_eq!(unsafe { (inst.api().SetReal)(inst.c, vrs.as_ptr(), 2, vals.as_ptr()) }, ERROR);
     assert_eq!((inst.get(a), inst.get(b)), (a0, b0));
     assert_eq!(inst.exit(), OK);
     assert_eq!(inst.set(a, f64::NAN), ERROR);
     assert_eq!(inst.set(b, 1e300), ERROR);
-    assert!(
-        inst.last_error().contains("outside its range"),
-        "{}",
-        inst.last_error()
-    );
+    assert!(inst.last_error().contains("outside its range"), "{}", inst.last_error());
     assert_eq!(inst.step(0.0, s.step), OK);
 }
 
 pub fn guid_and_fmu_type(s: &Scenario) {
     let f = s.fmu();
-    let logs = f
-        .instantiate_with("g", "{00000000-0000-0000-0000-000000000000}", None, false)
-        .err()
-        .unwrap();
-    assert!(
-        logs.iter().any(|l| l.message.contains("does not match")),
-        "{logs:?}"
-    );
+    let logs = f.instantiate_with("g", "{00000000-0000-0000-0000-000000000000}", None, false).err().unwrap();
+    assert!(logs.iter().any(|l| l.message.contains("does not match")), "{logs:?}");
     let name = CString::new("me").unwrap();
     let g = CString::new(f.guid.as_str()).unwrap();
     let c = unsafe {
-        (f.api.Instantiate)(
-            name.as_ptr(),
-            0,
-            g.as_ptr(),
-            std::ptr::null(),
-            std::ptr::null(),
-            0,
-            0,
-        )
+        (f.api.Instantiate)(name.as_ptr(), 0, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0)
     };
     assert!(c.is_null(), "NULL callbacks");
 }
 
 pub fn resource_locations(s: &Scenario) {
     let f = s.fmu();
-    for uri in [
-        "file:///tmp/some%20dir/resources",
-        "file:/tmp/x",
-        "file://localhost/tmp/x/",
-        "file:///tmp/%C3%A9",
-    ] {
-        assert!(
-            f.instantiate_with("uri", &f.guid, Some(uri), false).is_ok(),
-            "{uri}"
-        );
+    for uri in
+        ["file:///tmp/some%20dir/resources", "file:/tmp/x", "file://localhost/tmp/x/", "file:///tmp/%C3%A9"]
+    {
+        assert!(f.instantiate_with("uri", &f.guid, Some(uri), false).is_ok(), "{uri}");
     }
-    assert!(
-        f.instantiate_with("uri", &f.guid, None, false).is_ok(),
-        "NULL location"
-    );
-    for uri in [
-        "http://example.org/r",
-        "file://server/share",
-        "file:///bad%zz",
-        "relative/path",
-    ] {
+    assert!(f.instantiate_with("uri", &f.guid, None, false).is_ok(), "NULL location");
+    for uri in ["http://example.org/r", "file://server/share", "file:///bad%zz", "relative/path"] {
         let logs = f
             .instantiate_with("uri", &f.guid, Some(uri), false)
             .err()
             .unwrap_or_else(|| panic!("{uri} accepted"));
-        assert!(
-            logs.iter().any(|l| l.message.contains("fmuResourceLocation")),
-            "{uri}: {logs:?}"
-        );
+        assert!(logs.iter().any(|l| l.message.contains("fmuResourceLocation")), "{uri}: {logs:?}");
     }
 }
 
@@ -323,27 +246,15 @@ pub fn fmu_state_round_trip(s: &Scenario) {
     let s2 = other.deserialize(&bytes).expect("deserialize");
     assert_eq!(unsafe { (other.api().SetFMUstate)(other.c, s2) }, OK);
     s.run(&other, 100.0 * s.step, 300.0 * s.step);
-    assert_eq!(
-        first,
-        s.bits(&other),
-        "serialized into another instance: bit for bit"
-    );
+    assert_eq!(first, s.bits(&other), "serialized into another instance: bit for bit");
 
     let mut slot = st;
     assert_eq!(unsafe { (inst.api().GetFMUstate)(inst.c, &mut slot) }, OK);
     assert_eq!(slot, st, "the same allocation is reused");
     assert_eq!(unsafe { (inst.api().FreeFMUstate)(inst.c, &mut slot) }, OK);
     assert!(slot.is_null());
-    assert_eq!(
-        unsafe { (inst.api().SetFMUstate)(inst.c, st) },
-        ERROR,
-        "a freed state is refused"
-    );
-    assert_eq!(
-        unsafe { (inst.api().SetFMUstate)(inst.c, s2) },
-        ERROR,
-        "another instance's state is refused"
-    );
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, ERROR, "a freed state is refused");
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, s2) }, ERROR, "another instance's state is refused");
 }
 
 pub fn corrupted_states(s: &Scenario) {
@@ -354,11 +265,7 @@ pub fn corrupted_states(s: &Scenario) {
     let bytes = inst.serialize(st);
     let before = s.bits(&inst);
     for cut in [0, 1, 8, 20, bytes.len() / 2, bytes.len() - 1] {
-        assert_eq!(
-            inst.deserialize(&bytes[..cut]).err(),
-            Some(ERROR),
-            "truncated to {cut}"
-        );
+        assert_eq!(inst.deserialize(&bytes[..cut]).err(), Some(ERROR), "truncated to {cut}");
     }
     for i in (0..bytes.len()).step_by(7) {
         let mut b = bytes.clone();
@@ -398,10 +305,7 @@ pub fn logger_gets_percent_as_text(s: &Scenario) {
     let ev = CString::new("logEvents").unwrap();
     let p = ev.as_ptr();
     assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) }, OK);
-    assert_eq!(
-        unsafe { (inst.api().SetDebugLogging)(inst.c, 0, 0, std::ptr::null()) },
-        OK
-    );
+    assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 0, 0, std::ptr::null()) }, OK);
 }
 
 /// glibc's per-thread cache keeps freed chunks counted as in use, which would read as a leak;
@@ -409,13 +313,7 @@ pub fn logger_gets_percent_as_text(s: &Scenario) {
 /// test binary for the inner test alone.
 pub fn leaks_nothing_outer() {
     let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--ignored",
-            "--exact",
-            "leak_count_inner",
-            "--nocapture",
-            "--test-threads=1",
-        ])
+        .args(["--ignored", "--exact", "leak_count_inner", "--nocapture", "--test-threads=1"])
         .env("GLIBC_TUNABLES", "glibc.malloc.tcache_count=0")
         .output()
         .unwrap();
@@ -441,17 +339,11 @@ pub fn leaks_nothing_inner(s: &Scenario) {
     // Warm-up: one-time allocations of the test harness and the C runtime are not leaks.
     (0..200).for_each(cycle);
     let before = allocated();
-    let cycles: usize = std::env::var("LEAK_CYCLES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(10_000);
+    let cycles: usize = std::env::var("LEAK_CYCLES").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
     (0..cycles).for_each(cycle);
     let after = allocated();
     println!("heap in use: {before} bytes before, {after} after {cycles} cycles");
-    assert!(
-        after <= before + 1024,
-        "heap grew from {before} to {after} bytes over {cycles} cycles"
-    );
+    assert!(after <= before + 1024, "heap grew from {before} to {after} bytes over {cycles} cycles");
 }
 
 #[macro_export]

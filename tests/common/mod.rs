@@ -59,12 +59,7 @@ unsafe extern "C" fn sink_logger(
     let format = s(format);
     // Only "%s" is ever expected; anything else would mean the FMU passed a message as a format.
     let message = if format == "%s" { s(arg) } else { format.clone() };
-    sink.lines.lock().unwrap().push(LogLine {
-        status,
-        category: s(category),
-        format,
-        message,
-    });
+    sink.lines.lock().unwrap().push(LogLine { status, category: s(category), format, message });
 }
 
 macro_rules! api {
@@ -160,27 +155,15 @@ pub fn load(package: &str, library: &str, model: &str) -> &'static Fmu {
         .expect("run cargo")
         .success();
     assert!(ok, "building {package} failed");
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target"));
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"));
     let path = target.join("release").join(format!("lib{library}.so"));
     let cpath = CString::new(path.to_str().unwrap()).unwrap();
     let lib = unsafe { libc::dlopen(cpath.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
     assert!(!lib.is_null(), "dlopen {}", path.display());
     let xml = std::fs::read_to_string(root().join("modelDescription").join(format!("{model}.xml"))).unwrap();
-    let guid = xml
-        .split("guid=\"")
-        .nth(1)
-        .unwrap()
-        .split('"')
-        .next()
-        .unwrap()
-        .to_string();
-    let fmu: &'static Fmu = Box::leak(Box::new(Fmu {
-        api: unsafe { Api::load(lib) },
-        guid,
-        xml,
-    }));
+    let guid = xml.split("guid=\"").nth(1).unwrap().split('"').next().unwrap().to_string();
+    let fmu: &'static Fmu = Box::leak(Box::new(Fmu { api: unsafe { Api::load(lib) }, guid, xml }));
     all.push((library.to_string(), fmu));
     fmu
 }
@@ -190,17 +173,12 @@ impl Fmu {
     /// importer would.
     pub fn vr(&self, name: &str) -> Vr {
         let key = format!("name=\"{name}\" valueReference=\"");
-        let rest = self
-            .xml
-            .split(&key)
-            .nth(1)
-            .unwrap_or_else(|| panic!("no variable {name}"));
+        let rest = self.xml.split(&key).nth(1).unwrap_or_else(|| panic!("no variable {name}"));
         rest.split('"').next().unwrap().parse().unwrap()
     }
 
     pub fn instantiate(&'static self, name: &str) -> Instance {
-        self.instantiate_with(name, &self.guid, Some("file:///tmp"), true)
-            .expect("instantiate")
+        self.instantiate_with(name, &self.guid, Some("file:///tmp"), true).expect("instantiate")
     }
 
     pub fn instantiate_with(
@@ -211,10 +189,8 @@ impl Fmu {
         logging: bool,
     ) -> Result<Instance, Vec<LogLine>> {
         let sink = Box::new(Sink::default());
-        let forward = Box::new(host_logger::Forward {
-            sink: sink_logger,
-            env: &*sink as *const Sink as *mut c_void,
-        });
+        let forward =
+            Box::new(host_logger::Forward { sink: sink_logger, env: &*sink as *const Sink as *mut c_void });
         let callbacks = Box::new(Callbacks {
             logger: host_logger::forward_logger(),
             allocate: Some(calloc_cb),
@@ -239,13 +215,7 @@ impl Fmu {
         if c.is_null() {
             return Err(sink.lines.lock().unwrap().clone());
         }
-        Ok(Instance {
-            fmu: self,
-            c,
-            sink,
-            _forward: forward,
-            _callbacks: callbacks,
-        })
+        Ok(Instance { fmu: self, c, sink, _forward: forward, _callbacks: callbacks })
     }
 }
 
@@ -283,12 +253,7 @@ impl Instance {
         self.sink.lines.lock().unwrap().clear()
     }
     pub fn last_error(&self) -> String {
-        self.logs()
-            .iter()
-            .rev()
-            .find(|l| l.status >= ERROR)
-            .map(|l| l.message.clone())
-            .unwrap_or_default()
+        self.logs().iter().rev().find(|l| l.status >= ERROR).map(|l| l.message.clone()).unwrap_or_default()
     }
     pub fn setup(&self, start: f64) -> c_int {
         unsafe { (self.api().SetupExperiment)(self.c, 0, 0.0, start, 0, 0.0) }
@@ -362,15 +327,9 @@ impl Instance {
     }
     pub fn serialize(&self, s: *mut c_void) -> Vec<u8> {
         let mut n = 0usize;
-        assert_eq!(
-            unsafe { (self.api().SerializedFMUstateSize)(self.c, s, &mut n) },
-            OK
-        );
+        assert_eq!(unsafe { (self.api().SerializedFMUstateSize)(self.c, s, &mut n) }, OK);
         let mut buf = vec![0u8; n];
-        assert_eq!(
-            unsafe { (self.api().SerializeFMUstate)(self.c, s, buf.as_mut_ptr().cast(), n) },
-            OK
-        );
+        assert_eq!(unsafe { (self.api().SerializeFMUstate)(self.c, s, buf.as_mut_ptr().cast(), n) }, OK);
         buf
     }
     pub fn deserialize(&self, bytes: &[u8]) -> Result<*mut c_void, c_int> {
