@@ -47,13 +47,16 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 conformance_tests!(SCENARIO);
 
 #[test]
-fn inconsistent_parameters_fail_initialization_but_can_be_fixed() {
+fn inconsistent_parameters_fail_initialization_and_a_restored_state_can_fix_them() {
     let inst = fmu().instantiate("init");
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter(), OK);
+    let st = inst.get_state();
     assert_eq!(inst.set("SOC0", 0.01), OK);
     assert_eq!(inst.exit(), ERROR);
     assert!(inst.last_error().contains("cell.Ecutoff"), "{}", inst.last_error());
+    assert_eq!(inst.set("SOC0", 0.5), ERROR, "the error state takes no values");
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK, "back in initialization mode");
     assert_eq!(inst.set("SOC0", 0.5), OK);
     assert_eq!(inst.exit(), OK);
 }
@@ -79,8 +82,11 @@ fn empty_battery_ends_the_step_with_discard() {
     assert_eq!(terminated, 1);
     assert!(inst.get_bool("empty"));
     assert!((inst.get("openCircuitVoltage") - 96.0 * 2.5).abs() < 1e-6);
+    let failed = inst.get_state();
     assert_eq!(inst.step(at, 1.0), ERROR, "step failed: no further step");
-    assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, OK);
+    assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, ERROR, "and that error is the error state");
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, failed) }, OK);
+    assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, OK, "from step failed, terminate");
 }
 
 #[test]

@@ -79,9 +79,15 @@ fn a_car_without_motors_or_with_a_bad_cycle_file_is_refused() {
     let inst = SCENARIO.instance("none");
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter(), OK);
+    let st = inst.get_state();
     assert_eq!(inst.set_int("EM1", 0), OK);
     assert_eq!(inst.exit(), ERROR);
     assert!(inst.last_error().contains("needs a motor"));
+    assert_eq!(
+        unsafe { (inst.api().SetFMUstate)(inst.c, st) },
+        OK,
+        "after the error, back in initialization mode"
+    );
     assert_eq!(inst.set_int("EM1", 2), OK);
     assert_eq!(inst.set_int("speedSource", 2), OK);
     assert_eq!(inst.set_string("cycleFile", "/nonexistent/cycle.csv"), OK);

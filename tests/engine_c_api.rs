@@ -43,9 +43,11 @@ conformance_tests!(SCENARIO);
 fn throttle_and_speed_outside_their_range_are_refused() {
     let inst = SCENARIO.instance("ranges");
     inst.start();
+    let st = inst.get_state();
     for (name, bad) in [("throttle", 1.2), ("throttle", -0.1), ("speed", -5.0), ("speed", f64::NAN)] {
         assert_eq!(inst.set(name, bad), ERROR, "{name} = {bad}");
         assert!(inst.last_error().contains(name));
+        assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK);
     }
     assert_eq!(inst.step(0.0, 0.1), OK);
 }
@@ -56,8 +58,14 @@ fn missing_resources_and_bad_maps_fail_initialization_with_the_reason() {
     let inst = f.instantiate_with("nores", &f.guid, None, false).unwrap();
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter(), OK);
+    let st = inst.get_state();
     assert_eq!(inst.exit(), ERROR);
     assert!(inst.last_error().contains("fmuResourceLocation"), "{}", inst.last_error());
+    assert_eq!(
+        unsafe { (inst.api().SetFMUstate)(inst.c, st) },
+        OK,
+        "after the error, back in initialization mode"
+    );
     let dir = std::env::temp_dir().join(format!("engine_bad_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bsfc = dir.join("bsfc.csv");
@@ -65,9 +73,15 @@ fn missing_resources_and_bad_maps_fail_initialization_with_the_reason() {
     let wot = format!("{}/data/engines/fc_si41_max_torque.csv", env!("CARGO_MANIFEST_DIR"));
     assert_eq!(inst.set_string("map.torqueFile", &wot), OK);
     assert_eq!(inst.set_string("map.bsfcFile", bsfc.to_str().unwrap()), OK);
+    let st = inst.get_state();
     assert_eq!(inst.exit(), ERROR);
     let e = inst.last_error();
     assert!(e.contains("bsfc.csv, line 3"), "{e}");
+    assert_eq!(
+        unsafe { (inst.api().SetFMUstate)(inst.c, st) },
+        OK,
+        "after the error, back in initialization mode"
+    );
     std::fs::write(&bsfc, "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280,240\n").unwrap();
     assert_eq!(inst.exit(), OK, "{}", inst.last_error());
     std::fs::remove_dir_all(&dir).ok();

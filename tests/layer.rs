@@ -215,7 +215,12 @@ fn tunable_parameters_change_between_steps_and_enumerations_are_checked() {
     assert_eq!(h.y(), 7.0);
     assert_eq!(h.set_int(0, 4), Status::Error);
     assert!(h.lines().last().unwrap().2.contains("not an item of enumeration Mode"));
+    assert_eq!(h.step(2.0, 1.0), Status::Error, "a refused value is the error state");
+    assert!(h.lines().last().unwrap().2.contains("not allowed in state 'error'"));
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    h.start();
     assert_eq!(h.set_real(2, 1.0), Status::Error, "an output");
+    assert!(h.lines().last().unwrap().2.contains("'y' is an output"), "{:?}", h.lines().last());
 }
 
 #[test]

@@ -87,8 +87,14 @@ fn a_map_model_without_its_files_fails_initialization_with_the_reason() {
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter(), OK);
     assert_eq!(inst.set_int("modelType", 2), OK);
+    let st = inst.get_state();
     assert_eq!(inst.exit(), ERROR);
     assert!(inst.last_error().contains("fmuResourceLocation"), "{}", inst.last_error());
+    assert_eq!(
+        unsafe { (inst.api().SetFMUstate)(inst.c, st) },
+        OK,
+        "after the error, back in initialization mode"
+    );
     // A malformed user file: the message names the file and the line.
     let dir = std::env::temp_dir().join(format!("motor_bad_map_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -97,9 +103,15 @@ fn a_map_model_without_its_files_fails_initialization_with_the_reason() {
     let eff = format!("{}/data/motors/TMK0175-100_efficiency.csv", env!("CARGO_MANIFEST_DIR"));
     assert_eq!(inst.set_string("map.efficiencyFile", &eff), OK);
     assert_eq!(inst.set_string("map.torqueFile", bad.to_str().unwrap()), OK);
+    let st = inst.get_state();
     assert_eq!(inst.exit(), ERROR);
     let e = inst.last_error();
     assert!(e.contains("torque.csv, line 3") && e.contains("1e999"), "{e}");
+    assert_eq!(
+        unsafe { (inst.api().SetFMUstate)(inst.c, st) },
+        OK,
+        "after the error, back in initialization mode"
+    );
     // Fixed, it initializes.
     std::fs::write(&bad, "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n600,100,-100\n").unwrap();
     assert_eq!(inst.exit(), OK, "{}", inst.last_error());
@@ -111,8 +123,14 @@ fn enumerations_refuse_values_that_are_not_items() {
     let inst = fmu().instantiate("enums");
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter(), OK);
+    let st = inst.get_state();
     assert_eq!(inst.set_int("motorType", 4), ERROR);
     assert!(inst.last_error().contains("MotorType"), "{}", inst.last_error());
+    assert_eq!(
+        unsafe { (inst.api().SetFMUstate)(inst.c, st) },
+        OK,
+        "after the error, back in initialization mode"
+    );
     assert_eq!(inst.set_int("motorType", 1), OK);
     assert_eq!(inst.exit(), OK);
     assert!((inst.get("Km") - 1.93).abs() < 1e-12, "the TMK0175-050 preset");

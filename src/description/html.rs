@@ -82,6 +82,23 @@ within each base type (Real, Integer, Boolean, String; enumerations count as Int
 <table>
 <tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>range</th><th>start</th></tr>
 {rows}</table>
+<h2>Errors and the host</h2>
+<p>Every value is checked before any is applied: an unknown value reference, a value of the wrong
+kind, an output or a fixed parameter set after initialization, NaN, an infinity or a value outside
+the declared range is refused with fmi2Error, and the log names the variable, the value and the
+range; the previous value stays. A call the FMI 2.0 state machine does not allow in the current
+state is refused the same way, naming the function and the state.</p>
+<p>Whatever returns fmi2Error (a refused value or call, an unknown reference, a step that could not
+be computed, whose state before the step is kept) leaves the instance in the standard's
+<em>error</em> state: values can still be read, FMU states taken, restored or serialized, the
+logging changed, and fmi2SetFMUstate (with a state taken before) or fmi2Reset bring it back;
+anything that would continue the simulation (fmi2DoStep, fmi2Terminate, setting values) is
+refused until then. fmi2Discard is not an error: where the model leaves its domain of validity
+(an empty battery, for instance) the step stops there, fmi2GetRealStatus(fmi2LastSuccessfulTime)
+says when, fmi2GetBooleanStatus(fmi2Terminated) is true, and fmi2Terminate is expected next. An
+internal failure never unwinds into the host: it is reported as fmi2Fatal, after which only
+fmi2FreeInstance is accepted. Errors always reach the host's logger; the other categories follow
+loggingOn and fmi2SetDebugLogging.</p>
 </body></html>
 "#,
         name = escape(info.name),

@@ -27,6 +27,12 @@ fn panic_text(p: Box<dyn std::any::Any + Send>) -> String {
 /// Runs `f` on the instance behind `c` if `func` may be called in its state; a panic inside
 /// becomes fmi2Fatal with its message logged, and never unwinds into the host.
 ///
+/// Whatever returns fmi2Error (a call in the wrong state, a refused value, an unknown value
+/// reference, a failed step) leaves the instance in the standard's error state (FMI 2.0,
+/// sections 2.1.3 and 4.2.4): after the reason is logged, only reading values, the FMU-state
+/// functions, fmi2SetDebugLogging, fmi2Reset and fmi2FreeInstance are accepted, and
+/// fmi2SetFMUstate or fmi2Reset bring it back.
+///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `instantiate::<M>` and not yet freed.
 pub unsafe fn with_instance<M: Model>(
@@ -50,9 +56,14 @@ pub unsafe fn with_instance<M: Model>(
     }
     if !inst.state.is_in(mask) {
         inst.logger.error(&format!("{func} is not allowed in state '{}'", inst.state.name()));
+        inst.enter_error_state();
         return Status::Error;
     }
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+        Ok(Status::Error) => {
+            inst.enter_error_state();
+            Status::Error
+        }
         Ok(s) => s,
         Err(p) => {
             inst.state = FmiState::Fatal;

@@ -97,6 +97,13 @@ impl<M: Model> Instance<M> {
         ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.time }
     }
 
+    /// After an fmi2Error: the standard's error state (a fatal instance stays fatal).
+    pub(crate) fn enter_error_state(&mut self) {
+        if self.state != FmiState::Fatal {
+            self.state = FmiState::Error;
+        }
+    }
+
     fn fail(&self, message: String) -> Status {
         self.logger.error(&message);
         Status::Error

@@ -35,6 +35,7 @@ int main(int argc, char **argv) {
     LOAD(fmi2SetupExperiment); LOAD(fmi2EnterInitializationMode); LOAD(fmi2ExitInitializationMode);
     LOAD(fmi2SetReal); LOAD(fmi2GetReal); LOAD(fmi2DoStep); LOAD(fmi2Terminate); LOAD(fmi2SetDebugLogging);
     LOAD(fmi2GetFMUstate); LOAD(fmi2SetFMUstate); LOAD(fmi2FreeFMUstate); LOAD(fmi2GetRealStatus);
+    LOAD(fmi2Reset);
     if (failed) return 1;
 
     CHECK(strcmp(fmi2GetVersion(), fmi2Version) == 0, "fmi2GetVersion is " fmi2Version);
@@ -47,6 +48,8 @@ int main(int argc, char **argv) {
     fmi2String cats[] = { "%s%s%n%s" };
     CHECK(fmi2SetDebugLogging(c, fmi2True, 1, cats) == fmi2Error, "unknown category refused");
     CHECK(strstr(last, "'%s%s%n%s'") != NULL, "a '%' in a message arrives as text");
+    CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2Error, "an error is the error state");
+    CHECK(fmi2Reset(c) == fmi2OK, "fmi2Reset leaves the error state");
     CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK, "setup");
     CHECK(fmi2EnterInitializationMode(c) == fmi2OK, "enter initialization");
     CHECK(fmi2ExitInitializationMode(c) == fmi2OK, "exit initialization");
@@ -63,7 +66,12 @@ int main(int argc, char **argv) {
     for (int k = 0; k < 100; k++) fmi2DoStep(c, k * 0.5, 0.5, fmi2True);
     CHECK(fmi2GetReal(c, &out, 1, &value) == fmi2OK && value == end_value, "restored run is identical");
     CHECK(fmi2FreeFMUstate(c, &s) == fmi2OK && s == NULL, "free FMU state");
+    CHECK(fmi2GetFMUstate(c, &s) == fmi2OK, "get FMU state at the end");
     CHECK(fmi2DoStep(c, 0.0, 1.0, fmi2True) == fmi2Error, "discontinuous step refused");
+    CHECK(fmi2Terminate(c) == fmi2Error, "the error state refuses terminate");
+    CHECK(fmi2GetReal(c, &out, 1, &value) == fmi2OK && value == end_value, "values readable in the error state");
+    CHECK(fmi2SetFMUstate(c, s) == fmi2OK, "an FMU state leaves the error state");
+    CHECK(fmi2FreeFMUstate(c, &s) == fmi2OK, "free FMU state");
     CHECK(fmi2Terminate(c) == fmi2OK, "terminate");
     fmi2FreeInstance(c);
     printf("c importer: %d passed, %d failed\n", passed, failed);

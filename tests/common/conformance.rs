@@ -64,67 +64,187 @@ pub fn lifecycle(s: &Scenario) {
     assert_eq!(inst.get_reals(s.outputs), after, "values stay readable after terminate");
 }
 
+/// The standard's error state: after any fmi2Error the instance refuses what would continue the
+/// simulation (steps, terminate, setting values) with the state named, still gives its values,
+/// and accepts the FMU-state functions, fmi2Reset and fmi2FreeInstance.
+pub fn assert_in_error_state(s: &Scenario, inst: &Instance, after: &str) {
+    let vr = s.fmu().vr(s.outputs[0]);
+    let mut v = f64::NAN;
+    assert_eq!(inst.step(0.0, s.step), ERROR, "after {after}: no step in the error state");
+    assert!(
+        inst.last_error().contains("not allowed in state 'error'"),
+        "after {after}: {}",
+        inst.last_error()
+    );
+    assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, ERROR, "after {after}: no terminate");
+    assert_eq!(inst.set(s.inputs[0], inst.get(s.inputs[0])), ERROR, "after {after}: no values set");
+    assert_eq!(unsafe { (inst.api().GetReal)(inst.c, &vr, 1, &mut v) }, OK, "after {after}: values readable");
+    assert!(v.is_finite());
+}
+
+/// Each call in a wrong state is refused with the function and the state named, and puts the
+/// instance in the error state, from which fmi2Reset brings it back.
 pub fn wrong_state_calls(s: &Scenario) {
-    let inst = s.instance("states");
+    let owned = s.instance("states");
+    let inst = &owned;
     let api = inst.api();
     let c = inst.c;
     let vr = s.fmu().vr(s.outputs[0]);
     let mut v = 0.0;
-    unsafe {
-        // instantiated
-        assert_eq!(inst.step(0.0, 1.0), ERROR);
-        assert_eq!((api.GetReal)(c, &vr, 1, &mut v), ERROR);
-        assert_eq!(inst.exit(), ERROR);
-        assert_eq!((api.Terminate)(c), ERROR);
-        assert_eq!((api.CancelStep)(c), ERROR);
-        assert!(inst.last_error().contains("not allowed in state 'instantiated'"), "{}", inst.last_error());
+    let mut status = 0;
+    let instantiated = |inst: &Instance| assert_eq!(unsafe { (inst.api().Reset)(inst.c) }, OK);
+    let initializing = |inst: &Instance| {
+        instantiated(inst);
         assert_eq!(inst.setup(0.0), OK);
         assert_eq!(inst.enter(), OK);
-        // initialization mode
-        assert_eq!(inst.setup(0.0), ERROR);
-        assert_eq!(inst.enter(), ERROR);
-        assert_eq!(inst.step(0.0, 1.0), ERROR);
-        assert_eq!((api.Terminate)(c), ERROR);
-        assert_eq!(inst.exit(), OK);
-        // step complete
-        assert_eq!(inst.setup(0.0), ERROR);
-        assert_eq!(inst.enter(), ERROR);
-        assert_eq!(inst.exit(), ERROR);
-        assert_eq!(inst.set(s.fixed.0, s.fixed.1), ERROR, "a fixed parameter after initialization");
-        assert!(inst.last_error().contains("fixed parameter"), "{}", inst.last_error());
-        assert_eq!(inst.set(s.outputs[0], 1.0), ERROR, "an output");
-        assert_eq!(inst.set(s.calculated, 1.0), ERROR, "a calculated parameter");
-        let mut st = 0;
-        assert_eq!((api.GetStatus)(c, 0, &mut st), DISCARD, "no asynchronous step to report on");
+    };
+    let stepping = |inst: &Instance| {
+        instantiated(inst);
+        inst.start();
+    };
+    let terminated = |inst: &Instance| {
+        stepping(inst);
         assert_eq!(inst.step(0.0, s.step), OK);
-        assert_eq!((api.Terminate)(c), OK);
-        // terminated
-        assert_eq!(inst.step(s.step, s.step), ERROR);
-        assert_eq!(inst.set(s.inputs[0], 1.0), ERROR);
-        assert_eq!((api.GetReal)(c, &vr, 1, &mut v), OK);
-        // model-exchange and unsupported functions are refused with a reason
-        assert_eq!((api.EnterEventMode)(c), ERROR);
-        assert!(inst.last_error().contains("co-simulation only"));
-        assert_eq!((api.GetDirectionalDerivative)(c, &vr, 1, &vr, 1, &v, &mut v), ERROR);
-        assert_eq!((api.SetRealInputDerivatives)(c, &vr, 1, &1, &v), ERROR);
-        assert_eq!((api.Reset)(c), OK);
+        assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, OK);
+    };
+    type Call<'a> = (&'a str, Box<dyn Fn() -> c_int + 'a>);
+    let (vp, sp) = (&mut v as *mut f64, &mut status as *mut c_int);
+    let step = |t: f64| -> Box<dyn Fn() -> c_int + '_> { Box::new(move || inst.step(t, s.step)) };
+    type Case<'a> = (&'a str, &'a dyn Fn(&Instance), Vec<Call<'a>>);
+    let cases: Vec<Case> = vec![
+        (
+            "instantiated",
+            &instantiated,
+            vec![
+                ("fmi2DoStep", step(0.0)),
+                ("fmi2GetReal", Box::new(|| unsafe { (api.GetReal)(c, &vr, 1, vp) })),
+                ("fmi2ExitInitializationMode", Box::new(|| inst.exit())),
+                ("fmi2Terminate", Box::new(|| unsafe { (api.Terminate)(c) })),
+                ("fmi2CancelStep", Box::new(|| unsafe { (api.CancelStep)(c) })),
+            ],
+        ),
+        (
+            "initialization mode",
+            &initializing,
+            vec![
+                ("fmi2SetupExperiment", Box::new(|| inst.setup(0.0))),
+                ("fmi2EnterInitializationMode", Box::new(|| inst.enter())),
+                ("fmi2DoStep", step(0.0)),
+                ("fmi2Terminate", Box::new(|| unsafe { (api.Terminate)(c) })),
+            ],
+        ),
+        (
+            "step complete",
+            &stepping,
+            vec![
+                ("fmi2SetupExperiment", Box::new(|| inst.setup(0.0))),
+                ("fmi2EnterInitializationMode", Box::new(|| inst.enter())),
+                ("fmi2ExitInitializationMode", Box::new(|| inst.exit())),
+                ("fmi2CancelStep", Box::new(|| unsafe { (api.CancelStep)(c) })),
+            ],
+        ),
+        (
+            "terminated",
+            &terminated,
+            vec![
+                ("fmi2DoStep", step(s.step)),
+                ("fmi2SetReal", Box::new(|| inst.set(s.inputs[0], 1.0))),
+                ("fmi2Terminate", Box::new(|| unsafe { (api.Terminate)(c) })),
+            ],
+        ),
+    ];
+    for (state, reach, calls) in &cases {
+        for (name, call) in calls {
+            reach(inst);
+            assert_eq!(call(), ERROR, "{name} in state '{state}'");
+            let e = inst.last_error();
+            assert!(e.contains(name) && e.contains(&format!("not allowed in state '{state}'")), "{e}");
+            assert_in_error_state(s, inst, &format!("{name} in state '{state}'"));
+        }
     }
-    inst.start();
+    // Values a state does not allow, with their reason.
+    stepping(inst);
+    assert_eq!(inst.set(s.fixed.0, s.fixed.1), ERROR, "a fixed parameter after initialization");
+    assert!(inst.last_error().contains("fixed parameter"), "{}", inst.last_error());
+    assert_in_error_state(s, inst, "a fixed parameter set after initialization");
+    stepping(inst);
+    assert_eq!(inst.set(s.outputs[0], 1.0), ERROR, "an output");
+    assert!(inst.last_error().contains("an output"), "{}", inst.last_error());
+    stepping(inst);
+    assert_eq!(inst.set(s.calculated, 1.0), ERROR, "a calculated parameter");
+    assert!(inst.last_error().contains("a calculated parameter"), "{}", inst.last_error());
+    // fmi2Discard is not an error: the instance goes on.
+    stepping(inst);
+    assert_eq!(unsafe { (api.GetStatus)(c, 0, sp) }, DISCARD, "no asynchronous step to report on");
+    assert_eq!(inst.step(0.0, s.step), OK, "a discarded status query changes nothing");
+    // Model-exchange and unsupported functions are refused with a reason, as errors.
+    terminated(inst);
+    assert_eq!(unsafe { (api.EnterEventMode)(c) }, ERROR);
+    assert!(inst.last_error().contains("co-simulation only"));
+    terminated(inst);
+    assert_eq!(unsafe { (api.GetDirectionalDerivative)(c, &vr, 1, &vr, 1, vp, vp) }, ERROR);
+    assert!(inst.last_error().contains("not supported"), "{}", inst.last_error());
+    terminated(inst);
+    assert_eq!(unsafe { (api.SetRealInputDerivatives)(c, &vr, 1, &1, vp) }, ERROR);
+    assert_in_error_state(s, inst, "fmi2SetRealInputDerivatives");
+    stepping(inst);
     assert_eq!(inst.step(0.0, s.step), OK, "usable after all of that");
+}
+
+/// fmi2SetFMUstate with a state taken before the error brings the instance back, and the run
+/// then goes on bit for bit as if the error had not happened.
+pub fn error_state_recovers_through_set_fmu_state(s: &Scenario) {
+    let reference = s.instance("no error");
+    reference.start();
+    // In two pieces as below: a run from 10 steps continues from 10 * step, not from the sum.
+    s.run(&reference, 0.0, 10.0 * s.step);
+    s.run(&reference, 10.0 * s.step, 20.0 * s.step);
+    let owned = s.instance("error");
+    let inst = &owned;
+    inst.start();
+    s.run(inst, 0.0, 10.0 * s.step);
+    let st = inst.get_state();
+    let t = 10.0 * s.step;
+    let bad = 10_000u32;
+    let mut r = 0.0;
+    type Failure<'a> = (&'a str, Box<dyn Fn() -> c_int + 'a>);
+    let failures: Vec<Failure> = vec![
+        ("a NaN input", Box::new(|| inst.set(s.inputs[0], f64::NAN))),
+        (
+            "an unknown value reference",
+            Box::new(move || unsafe { (inst.api().SetReal)(inst.c, &bad, 1, &1.0) }),
+        ),
+        ("a step that does not continue", Box::new(move || inst.step(t + s.step, s.step))),
+        ("fmi2EnterInitializationMode now", Box::new(|| inst.enter())),
+    ];
+    for (what, fail) in &failures {
+        assert_eq!(fail(), ERROR, "{what}");
+        assert_in_error_state(s, inst, what);
+        assert_eq!(
+            unsafe { (inst.api().GetReal)(inst.c, &bad, 1, &mut r) },
+            ERROR,
+            "still no unknown references"
+        );
+        assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK, "{what}: SetFMUstate recovers");
+    }
+    s.run(inst, t, 20.0 * s.step);
+    assert_eq!(s.bits(inst), s.bits(&reference), "bit for bit as without the errors");
 }
 
 pub fn communication_point_continuity(s: &Scenario) {
     let inst = s.instance("continuity");
     inst.start();
     assert_eq!(inst.step(0.0, 10.0 * s.step), OK);
-    assert_eq!(inst.step(5.0 * s.step, s.step), ERROR);
-    assert!(inst.last_error().contains("does not continue"), "{}", inst.last_error());
+    let st = inst.get_state();
     let t = 10.0 * s.step;
-    assert_eq!(inst.step(t, 0.0), ERROR);
-    assert_eq!(inst.step(t, -1.0), ERROR);
-    assert_eq!(inst.step(f64::NAN, 1.0), ERROR);
-    assert_eq!(inst.step(t, f64::INFINITY), ERROR);
-    assert_eq!(inst.step(t, s.step), OK, "still usable");
+    for (t0, h) in [(5.0 * s.step, s.step), (t, 0.0), (t, -1.0), (f64::NAN, 1.0), (t, f64::INFINITY)] {
+        assert_eq!(inst.step(t0, h), ERROR, "from {t0} by {h}");
+        let e = inst.last_error();
+        assert!(e.contains("does not continue") || e.contains("must be finite"), "{e}");
+        assert_in_error_state(s, &inst, "a refused step");
+        assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK);
+    }
+    assert_eq!(inst.step(t, s.step), OK, "usable again");
 }
 
 pub fn unknown_value_references(s: &Scenario) {
@@ -134,14 +254,24 @@ pub fn unknown_value_references(s: &Scenario) {
     let bad = 10_000u32;
     let (mut r, mut i) = (0.0, 0);
     let mut p: *const std::os::raw::c_char = std::ptr::null();
+    let (r, i, p) = (&mut r as *mut f64, &mut i as *mut c_int, &mut p as *mut *const std::os::raw::c_char);
+    let st = inst.get_state();
     unsafe {
-        assert_eq!((api.GetReal)(inst.c, &bad, 1, &mut r), ERROR);
-        assert!(inst.last_error().contains("value reference 10000"), "{}", inst.last_error());
-        assert_eq!((api.SetReal)(inst.c, &bad, 1, &1.0), ERROR);
-        assert_eq!((api.GetInteger)(inst.c, &bad, 1, &mut i), ERROR);
-        assert_eq!((api.GetBoolean)(inst.c, &bad, 1, &mut i), ERROR);
-        assert_eq!((api.GetString)(inst.c, &bad, 1, &mut p), ERROR);
-        assert_eq!((api.GetReal)(inst.c, std::ptr::null(), 1, &mut r), ERROR);
+        let calls: [(&str, &dyn Fn() -> c_int); 6] = [
+            ("fmi2GetReal", &|| (api.GetReal)(inst.c, &bad, 1, r)),
+            ("fmi2SetReal", &|| (api.SetReal)(inst.c, &bad, 1, &1.0)),
+            ("fmi2GetInteger", &|| (api.GetInteger)(inst.c, &bad, 1, i)),
+            ("fmi2GetBoolean", &|| (api.GetBoolean)(inst.c, &bad, 1, i)),
+            ("fmi2GetString", &|| (api.GetString)(inst.c, &bad, 1, p)),
+            ("fmi2GetReal with NULL", &|| (api.GetReal)(inst.c, std::ptr::null(), 1, r)),
+        ];
+        for (name, call) in calls {
+            assert_eq!(call(), ERROR, "{name}");
+            let e = inst.last_error();
+            assert!(e.contains("value reference 10000") || e.contains("NULL array"), "{name}: {e}");
+            assert_in_error_state(s, &inst, name);
+            assert_eq!((api.SetFMUstate)(inst.c, st), OK);
+        }
         assert_eq!((api.GetReal)(inst.c, std::ptr::null(), 0, std::ptr::null_mut()), OK);
     }
 }
@@ -152,12 +282,15 @@ pub fn bad_values_are_refused_and_change_nothing(s: &Scenario) {
     assert_eq!(inst.enter(), OK);
     let (name, legal, outside) = s.fixed;
     assert_eq!(inst.set(name, legal), OK);
+    let st = inst.get_state();
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, outside] {
         assert_eq!(inst.set(name, bad), ERROR, "{bad}");
         let e = inst.last_error();
         assert!(e.contains(name) && e.contains(&format!("{bad}")), "{e}");
+        assert_eq!(inst.get(name), legal, "the previous value is kept, and readable in the error state");
+        assert_in_error_state(s, &inst, &format!("{name} = {bad}"));
+        assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK, "back in initialization mode");
     }
-    assert_eq!(inst.get(name), legal, "the previous value is kept");
     // A refused array call changes none of its values.
     let [a, b] = s.inputs;
     let (a0, b0) = (inst.get(a), inst.get(b));
@@ -165,10 +298,14 @@ pub fn bad_values_are_refused_and_change_nothing(s: &Scenario) {
     let vals = [a0 + 1.0, f64::NAN];
     assert_eq!(unsafe { (inst.api().SetReal)(inst.c, vrs.as_ptr(), 2, vals.as_ptr()) }, ERROR);
     assert_eq!((inst.get(a), inst.get(b)), (a0, b0));
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK);
     assert_eq!(inst.exit(), OK);
+    let running = inst.get_state();
     assert_eq!(inst.set(a, f64::NAN), ERROR);
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, running) }, OK);
     assert_eq!(inst.set(b, 1e300), ERROR);
     assert!(inst.last_error().contains("outside its range"), "{}", inst.last_error());
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, running) }, OK);
     assert_eq!(inst.step(0.0, s.step), OK);
 }
 
@@ -277,6 +414,8 @@ pub fn corrupted_states(s: &Scenario) {
     assert_eq!(inst.deserialize(&longer).err(), Some(ERROR));
     assert!(inst.last_error().contains("fmi2DeSerializeFMUstate"));
     assert_eq!(before, s.bits(&inst), "nothing changed");
+    assert_in_error_state(s, &inst, "a corrupted state");
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK, "the good state recovers");
     assert_eq!(inst.step(50.0 * s.step, s.step), OK);
 }
 
@@ -302,6 +441,7 @@ pub fn logger_gets_percent_as_text(s: &Scenario) {
     assert_eq!(line.format, "%s");
     assert!(line.message.contains("'log%s%n%x'"), "{}", line.message);
     assert_eq!(line.category, "logStatusError");
+    assert_eq!(unsafe { (inst.api().Reset)(inst.c) }, OK, "an unknown category is an error: reset");
     let ev = CString::new("logEvents").unwrap();
     let p = ev.as_ptr();
     assert_eq!(unsafe { (inst.api().SetDebugLogging)(inst.c, 1, 1, &p) }, OK);
@@ -361,8 +501,12 @@ macro_rules! conformance_tests {
                 c::lifecycle(&$s)
             }
             #[test]
-            fn wrong_state_calls_are_refused_and_leave_the_instance_usable() {
+            fn wrong_state_calls_are_refused_into_the_error_state_which_reset_leaves() {
                 c::wrong_state_calls(&$s)
+            }
+            #[test]
+            fn set_fmu_state_recovers_from_the_error_state_bit_for_bit() {
+                c::error_state_recovers_through_set_fmu_state(&$s)
             }
             #[test]
             fn communication_point_must_continue() {
