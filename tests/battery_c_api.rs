@@ -90,6 +90,27 @@ fn empty_battery_ends_the_step_with_discard() {
 }
 
 #[test]
+fn a_refused_value_is_shown_in_its_units_and_display_units() {
+    let inst = fmu().instantiate("units");
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    let st = inst.get_state();
+    // SOC0 is in unit 1, shown in %: no stray "1" after the numbers.
+    assert_eq!(inst.set("SOC0", 2.0), ERROR);
+    assert_eq!(
+        inst.last_error(),
+        "fmi2SetReal: 'SOC0' = 2 (200 %) rejected: outside its range [0, 1] ([0, 100] %)"
+    );
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK);
+    // A temperature in K, shown in degC, without the conversion's last-bit noise.
+    assert_eq!(inst.set("thermal.T0", 600.0), ERROR);
+    assert_eq!(
+        inst.last_error(),
+        "fmi2SetReal: 'thermal.T0' = 600 K (326.85 degC) rejected: outside its range [173.15, 473.15] K ([-100, 200] degC)"
+    );
+}
+
+#[test]
 fn strings_and_booleans() {
     let inst = fmu().instantiate("strings");
     assert_eq!(inst.setup(0.0), OK);

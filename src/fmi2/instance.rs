@@ -7,6 +7,7 @@ use super::snapshot::Snapshot;
 use super::state::FmiState;
 use super::types::Status;
 use crate::model::{Env, Model, StepError};
+use crate::units::DisplayUnit;
 use crate::variables::{Access, BaseType, Causality, Var, Variability};
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
@@ -472,15 +473,32 @@ fn check_range<M>(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
     let below = v.min.is_some_and(|lo| x < lo);
     let above = v.max.is_some_and(|hi| x > hi);
     if below || above {
-        let unit = v.unit.map(|u| format!(" {}", u.name)).unwrap_or_default();
-        return Err(format!(
-            "{func}: '{}' = {x}{unit} rejected: outside its range [{}, {}]{unit}",
-            v.name,
-            v.min.map_or("-inf".into(), |x| x.to_string()),
-            v.max.map_or("+inf".into(), |x| x.to_string())
-        ));
+        // The unit "1" reads as a second number after a value: it is left out.
+        let unit = v.unit.filter(|u| u.name != "1").map(|u| format!(" {}", u.name)).unwrap_or_default();
+        let bound = |b: Option<f64>, inf: &str| b.map_or(inf.to_string(), |b| b.to_string());
+        let mut value = format!("{x}{unit}");
+        let mut range = format!("[{}, {}]{unit}", bound(v.min, "-inf"), bound(v.max, "+inf"));
+        if let Some(d) = shown_unit(v) {
+            let show = |b: Option<f64>, inf: &str| b.map_or(inf.to_string(), |b| in_display(d, b));
+            value += &format!(" ({} {})", in_display(d, x), d.name);
+            range += &format!(" ([{}, {}] {})", show(v.min, "-inf"), show(v.max, "+inf"), d.name);
+        }
+        return Err(format!("{func}: '{}' = {value} rejected: outside its range {range}", v.name));
     }
     Ok(())
+}
+
+/// The display unit people read for this variable, where one is declared.
+fn shown_unit<M>(v: &Var<M>) -> Option<&'static DisplayUnit> {
+    v.unit.zip(v.display_unit).and_then(|(u, d)| u.display_unit(d))
+}
+
+/// A value in a display unit, without the noise of the conversion's last bits (26.85, not
+/// 26.850000000000023).
+fn in_display(d: &DisplayUnit, x: f64) -> String {
+    let y = d.factor * x + d.offset;
+    let s = format!("{y:.9}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 /// An FMI base type as the C API passes it (fmi2Integer and fmi2Boolean are both C ints, so the
