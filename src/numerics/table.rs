@@ -90,6 +90,7 @@ fn check_axis(a: &[f64], name: &str) -> Result<(), String> {
 
 /// The numeric rows of a CSV file: '#' starts a comment, the first non-comment line is a header.
 /// Errors name the file and the 1-based line.
+#[derive(Debug)]
 pub struct Csv {
     pub path: String,
     pub header: Vec<String>,
@@ -97,10 +98,28 @@ pub struct Csv {
     pub rows: Vec<(usize, Vec<f64>)>,
 }
 
+/// The largest table file read: far above any cycle or map (the longest shipped is 80 kB).
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
 impl Csv {
+    /// Reads a table file. Only a regular file of at most `MAX_FILE_BYTES` is read: a device,
+    /// a pipe or a huge file named by mistake must not block or exhaust the host.
     pub fn read(path: &Path) -> Result<Csv, String> {
+        use std::io::Read;
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot be read: {e}"))?;
+        let cannot = |e: std::io::Error| format!("{shown}: cannot be read: {e}");
+        let file = std::fs::File::open(path).map_err(cannot)?;
+        if !file.metadata().map_err(cannot)?.is_file() {
+            return Err(format!("{shown}: is not a regular file"));
+        }
+        let mut text = String::new();
+        file.take(MAX_FILE_BYTES + 1).read_to_string(&mut text).map_err(cannot)?;
+        if text.len() as u64 > MAX_FILE_BYTES {
+            return Err(format!(
+                "{shown}: larger than {} MiB, which no table of this kind needs",
+                MAX_FILE_BYTES >> 20
+            ));
+        }
         Self::parse(&text, &shown)
     }
 
@@ -170,6 +189,17 @@ impl Csv {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn only_regular_files_are_read() {
+        // A device named by mistake (or /dev/zero, which never ends) is refused, not read.
+        for dev in ["/dev/null", "/dev/zero"] {
+            let e = Csv::read(Path::new(dev)).unwrap_err();
+            assert!(e.contains("is not a regular file"), "{e}");
+        }
+        let e = Csv::read(Path::new("/nonexistent/table.csv")).unwrap_err();
+        assert!(e.contains("/nonexistent/table.csv: cannot be read"), "{e}");
+    }
 
     #[test]
     fn bilinear_is_exact_at_nodes_and_between() {

@@ -41,6 +41,12 @@ impl EngineMaps {
         strokes: i32,
     ) -> Result<EngineMaps, String> {
         let wot = Csv::read(wot_file)?;
+        let bsfc = Csv::read(bsfc_file)?;
+        Self::from_csv(bsfc, wot, displacement, strokes)
+    }
+
+    /// The maps from the two tables already read (what `read` checks, for any source of the text).
+    pub fn from_csv(bsfc: Csv, wot: Csv, displacement: f64, strokes: i32) -> Result<EngineMaps, String> {
         if wot.header.len() != 2 {
             return Err(format!(
                 "{}: expected 2 columns (speed, max torque), found {}",
@@ -57,7 +63,7 @@ impl EngineMaps {
                 ));
             }
         }
-        let b = Csv::read(bsfc_file)?;
+        let b = bsfc;
         let torques: Result<Vec<f64>, String> = b.header[1..]
             .iter()
             .enumerate()

@@ -21,7 +21,11 @@ pub struct MotorMap {
 
 impl MotorMap {
     pub fn read(torque_file: &Path, efficiency_file: &Path) -> Result<MotorMap, String> {
-        let curves = Csv::read(torque_file)?;
+        Self::from_csv(Csv::read(torque_file)?, Csv::read(efficiency_file)?)
+    }
+
+    /// The map from the two tables already read (what `read` checks, for any source of the text).
+    pub fn from_csv(curves: Csv, efficiency: Csv) -> Result<MotorMap, String> {
         if curves.header.len() != 3 {
             return Err(format!(
                 "{}: expected 3 columns (speed, max torque, min torque), found {}",
@@ -44,7 +48,7 @@ impl MotorMap {
                 ));
             }
         }
-        let eff = Csv::read(efficiency_file)?;
+        let eff = efficiency;
         let speeds: Result<Vec<f64>, String> = eff.header[1..]
             .iter()
             .enumerate()
