@@ -15,3 +15,5 @@ echo "== fmpy validation"
 .venv/bin/python scripts/validate.py
 echo "== pytest (fmpy and libcosim)"
 .venv/bin/python -m pytest -q tests/python
+echo "== fuzz targets, a minute in all (scripts/fuzz.sh runs them longer)"
+scripts/fuzz.sh 60

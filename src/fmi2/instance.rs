@@ -349,6 +349,12 @@ impl<M: Model> Instance<M> {
             // Sub-step boundaries are computed from t and h each time, so the last one is t + h exactly.
             let t0 = if k == 0 { t } else { t + h * (k as f64) / (n as f64) };
             let t1 = if k + 1 == n { end } else { t + h * ((k + 1) as f64) / (n as f64) };
+            // A step shorter than the clock's resolution at t (h below half an ulp of t, as a
+            // host's last step to stopTime can be) moves no time: there is nothing to integrate,
+            // and a model must never be handed a zero step to divide by.
+            if t1 <= t0 {
+                continue;
+            }
             let env = ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: t0 };
             result = self.model.step(t0, t1 - t0, &env);
             if result.is_err() {

@@ -84,9 +84,34 @@ impl<M: Model> Snapshot<M> {
                 body.len() - HEADER
             ));
         }
-        codec()
+        let snap: Self = codec()
             .with_limit(n)
             .deserialize(&body[HEADER..])
-            .map_err(|e| format!("serialized state cannot be decoded: {e}"))
+            .map_err(|e| format!("serialized state cannot be decoded: {e}"))?;
+        snap.check_values()?;
+        Ok(snap)
+    }
+
+    /// What the declarations promise of any state the layer hands out: every Real finite, every
+    /// parameter and input within its declared range (enumerations are checked as they decode).
+    /// A state that passed the checksum but not this was made by hand, not by this FMU.
+    fn check_values(&self) -> Result<(), String> {
+        use crate::variables::{Access, Causality};
+        for v in M::variables() {
+            let (x, ranged) = match &v.access {
+                Access::Real { get, .. } => (get.call(&self.model), true),
+                Access::Integer { get, .. } => (get.call(&self.model) as f64, true),
+                _ => continue,
+            };
+            let declared = matches!(v.causality, Causality::Parameter | Causality::Input);
+            let outside = v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi);
+            if !x.is_finite() || (ranged && declared && outside) {
+                return Err(format!(
+                    "serialized state holds '{}' = {x}, which this FMU never produces",
+                    v.name
+                ));
+            }
+        }
+        Ok(())
     }
 }

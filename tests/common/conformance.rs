@@ -247,6 +247,24 @@ pub fn communication_point_continuity(s: &Scenario) {
     assert_eq!(inst.step(t, s.step), OK, "usable again");
 }
 
+/// A positive step the clock cannot resolve (a host's last step to stopTime can be 1e-17 s) or
+/// a subnormal one is legal: accepted, and every output stays finite. (The fuzzer found the
+/// first: it handed the models a zero internal step.)
+pub fn tiny_steps(s: &Scenario) {
+    for h in [1e-12, 1e-17, 1e-300, 5e-312] {
+        for t in [0.0, 10.0 * s.step] {
+            let inst = s.instance("tiny");
+            inst.start();
+            s.run(&inst, 0.0, t);
+            assert_eq!(inst.step(t, h), OK, "a step of {h} s at {t} s: {}", inst.last_error());
+            for (name, x) in s.outputs.iter().zip(inst.get_reals(s.outputs)) {
+                assert!(x.is_finite(), "{name} = {x} after a step of {h} s at {t} s");
+            }
+            assert_eq!(inst.step(t + h, s.step), OK, "and on from there");
+        }
+    }
+}
+
 pub fn unknown_value_references(s: &Scenario) {
     let inst = s.instance("vrs");
     inst.start();
@@ -503,6 +521,10 @@ macro_rules! conformance_tests {
             #[test]
             fn wrong_state_calls_are_refused_into_the_error_state_which_reset_leaves() {
                 c::wrong_state_calls(&$s)
+            }
+            #[test]
+            fn steps_shorter_than_the_clock_resolves_are_accepted() {
+                c::tiny_steps(&$s)
             }
             #[test]
             fn set_fmu_state_recovers_from_the_error_state_bit_for_bit() {
