@@ -1,5 +1,10 @@
 #!/usr/bin/env bash
-# Builds every FMU's shared library and packs build/<Name>.fmu.
+# Builds every FMU's shared library against glibc 2.17 (cargo zigbuild, zig from .venv) and packs
+# build/<Name>.fmu. Arguments go to the packager: --native packs the host build instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [[ " $* " != *" --native "* && " $* " != *" --descriptions "* ]]; then
+    zig=$(.venv/bin/python -c 'import os, ziglang; print(os.path.join(os.path.dirname(ziglang.__file__), "zig"))')
+    export CARGO_ZIGBUILD_ZIG_PATH="$zig"
+fi
 cargo run --release --quiet --bin package -- "$@"

@@ -5,6 +5,8 @@
 #   - A Python virtual environment in .venv (git-ignored) with the pinned packages of
 #     scripts/requirements.txt: fmpy, libcosimpy (DNV's libcosim, a second importer), numpy,
 #     matplotlib, pytest, lxml.
+#   - cargo-zigbuild (crates.io, pinned) and zig (ziglang, PyPI, in .venv) for the glibc 2.17
+#     release build; binutils for objdump.
 #   - The Rust workspace in release mode (crates from crates.io, locked by Cargo.lock).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,6 +36,18 @@ if [[ ! -x .venv/bin/python || ! -f $stamp || $(cat "$stamp") != "$want" ]]; the
     "$PY" -m venv .venv
     .venv/bin/pip install --quiet --disable-pip-version-check -r scripts/requirements.txt
     echo "$want" > "$stamp"
+fi
+
+# The released FMU libraries are linked against glibc 2.17 by cargo-zigbuild (with zig from the
+# ziglang package in .venv); objdump checks the result in the tests.
+CARGO_ZIGBUILD_VERSION=0.24.1
+if ! cargo zigbuild --version 2>/dev/null | grep -q "$CARGO_ZIGBUILD_VERSION"; then
+    echo "setup: installing cargo-zigbuild $CARGO_ZIGBUILD_VERSION"
+    cargo install cargo-zigbuild --version "$CARGO_ZIGBUILD_VERSION" --locked --quiet
+fi
+if ! command -v objdump >/dev/null; then
+    echo "setup: installing binutils (objdump)"
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq binutils >/dev/null
 fi
 
 echo "setup: building the Rust workspace (release)"

@@ -1,7 +1,12 @@
 //! Builds the release shared library of every FMU and packs it into build/<Name>.fmu; with
 //! `--descriptions`, only rewrites the committed copies in modelDescription/.
 //!
-//!     cargo run --release --bin package [-- --out DIR] [-- --descriptions]
+//!     cargo run --release --bin package [-- --out DIR] [-- --native] [-- --descriptions]
+//!
+//! The released libraries are linked against glibc 2.17 with `cargo zigbuild` (zig as the
+//! linker, from the Python package `ziglang` that scripts/setup.sh installs), so that they load
+//! on RHEL 7 and 8, Ubuntu 18.04 and 20.04 and everything newer. `--native` packs the host
+//! build instead (glibc 2.34 here), for development without zig.
 
 use powertrain::tools::packaging::{all, pack, repository_root};
 use std::path::PathBuf;
@@ -28,20 +33,37 @@ fn main() {
     let target =
         std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    for spec in all() {
-        let status = Command::new(&cargo)
-            .args(["build", "--release", "--quiet", "-p", spec.package])
-            .current_dir(&root)
-            .status()
-            .unwrap_or_else(|e| fail(&format!("cannot run cargo: {e}")));
-        if !status.success() {
-            fail(&format!("building {} failed", spec.package));
-        }
-        let lib = target.join("release").join(format!("lib{}.so", spec.library));
+    let native = args.iter().any(|a| a == "--native");
+    let specs = all();
+    let mut cmd = Command::new(&cargo);
+    let dir = if native {
+        cmd.args(["build", "--release", "--quiet"]);
+        target.join("release")
+    } else {
+        cmd.args(["zigbuild", "--release", "--quiet", "--target", &format!("{TRIPLE}.{GLIBC}")]);
+        target.join(TRIPLE).join("release")
+    };
+    for spec in &specs {
+        cmd.args(["-p", spec.package]);
+    }
+    let status = cmd.current_dir(&root).status().unwrap_or_else(|e| fail(&format!("cannot run cargo: {e}")));
+    if !status.success() {
+        fail(if native {
+            "building the FMU libraries failed"
+        } else {
+            "building the FMU libraries against glibc 2.17 failed (cargo zigbuild and zig come from scripts/setup.sh; --native builds for this machine only)"
+        });
+    }
+    for spec in specs {
+        let lib = dir.join(format!("lib{}.so", spec.library));
         let fmu = pack(&spec, &lib, &out).unwrap_or_else(|e| fail(&e));
         println!("{}", fmu.display());
     }
 }
+
+/// linux64 binaries for glibc 2.17 and newer (the oldest glibc Rust's standard library supports).
+const TRIPLE: &str = "x86_64-unknown-linux-gnu";
+const GLIBC: &str = "2.17";
 
 fn fail(msg: &str) -> ! {
     eprintln!("package: {msg}");

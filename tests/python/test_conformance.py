@@ -13,7 +13,9 @@ from fmpy.validation import validate_fmu
 from importers import run_fmpy, run_libcosim
 
 HEADERS = Path(fmpy.__file__).parent / "c-code"
-ALLOWED_LIBS = {"linux-vdso.so.1", "libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2"}
+# Linked against glibc 2.17, where threads and dlopen still live in libraries of their own.
+ALLOWED_LIBS = {"linux-vdso.so.1", "libc.so.6", "libm.so.6", "libgcc_s.so.1", "libpthread.so.0", "libdl.so.2",
+                "ld-linux-x86-64.so.2"}
 
 def test_fmpy_validation_finds_no_problem(scenario):
     _, fmu, _ = scenario
@@ -62,6 +64,26 @@ def test_depends_only_on_the_system_c_runtime(scenario, tmp_path):
     out = subprocess.run(["ldd", str(so)], check=True, capture_output=True, text=True).stdout
     libs = {Path(line.split()[0]).name for line in out.splitlines() if line.strip()}
     assert libs <= ALLOWED_LIBS, f"unexpected dependencies: {libs - ALLOWED_LIBS}"
+
+# The platform promise: linux64 with glibc 2.17 or newer (RHEL 7 and 8, Ubuntu 18.04 and 20.04).
+OLDEST_GLIBC = (2, 17)
+ALLOWED_NEEDED = {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "libpthread.so.0", "libdl.so.2",
+                  "ld-linux-x86-64.so.2"}
+
+def test_loads_with_glibc_2_17(scenario, tmp_path):
+    """Every versioned symbol the released binary needs exists in glibc 2.17, and it links
+    nothing beyond the C runtime's libraries."""
+    so, _ = extract_library(scenario[1], tmp_path)
+    symbols = subprocess.run(["objdump", "-T", str(so)], check=True, capture_output=True, text=True).stdout
+    needed_versions = {tuple(int(x) for x in v.split(".")) for v in re.findall(r"\(GLIBC_([0-9.]+)\)", symbols)}
+    needed_versions |= {tuple(int(x) for x in v.split(".")) for v in re.findall(r"\bGLIBC_([0-9]+\.[0-9.]+)\s", symbols)}
+    assert needed_versions, "no GLIBC symbol versions found: is this a glibc binary?"
+    too_new = sorted(v for v in needed_versions if v > OLDEST_GLIBC)
+    assert not too_new, f"needs GLIBC {'.'.join(map(str, max(too_new)))}: " + ", ".join(
+        line.split()[-1] for line in symbols.splitlines() if any(f"GLIBC_{'.'.join(map(str, v))}" in line for v in too_new))
+    headers = subprocess.run(["objdump", "-p", str(so)], check=True, capture_output=True, text=True).stdout
+    needed = set(re.findall(r"NEEDED\s+(\S+)", headers))
+    assert needed <= ALLOWED_NEEDED, f"links {needed - ALLOWED_NEEDED}"
 
 def test_c_importer_built_with_the_standard_headers(scenario, tmp_path, root):
     _, fmu, s = scenario
