@@ -41,7 +41,7 @@ fi
 # The released FMU libraries are linked against glibc 2.17 by cargo-zigbuild (with zig from the
 # ziglang package in .venv); objdump checks the result in the tests.
 CARGO_ZIGBUILD_VERSION=0.24.1
-if ! cargo zigbuild --version 2>/dev/null | grep -q "$CARGO_ZIGBUILD_VERSION"; then
+if ! cargo-zigbuild --version 2>/dev/null | grep -q "$CARGO_ZIGBUILD_VERSION"; then
     echo "setup: installing cargo-zigbuild $CARGO_ZIGBUILD_VERSION"
     cargo install cargo-zigbuild --version "$CARGO_ZIGBUILD_VERSION" --locked --quiet
 fi
