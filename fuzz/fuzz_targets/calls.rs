@@ -583,21 +583,28 @@ impl<M: Model> Host<'_, M> {
     }
 }
 
+/// Callbacks without a logger: the messages are still formatted (they must never fail to be),
+/// only not printed.
+pub const QUIET: fmi2CallbackFunctions = fmi2CallbackFunctions {
+    logger: None,
+    allocate_memory: None,
+    free_memory: None,
+    step_finished: None,
+    component_environment: ptr::null_mut(),
+};
+
+/// The resource location of a folder of this repository, as an importer would pass it.
+pub fn resource_uri(folder: Option<&str>) -> Option<CString> {
+    folder.map(|r| CString::new(format!("file://{}/../{r}", env!("CARGO_MANIFEST_DIR"))).unwrap())
+}
+
 /// Runs one session against the FMU of `api`, whose resources are `resources` (a folder of this
 /// repository), and frees everything it made.
 pub fn session<M: Model>(api: &Api, guid: &str, resources: Option<&str>, session: Session) {
     let name = CString::new("fuzz").unwrap();
     let guid = CString::new(guid).unwrap();
-    let uri =
-        resources.map(|r| CString::new(format!("file://{}/../{r}", env!("CARGO_MANIFEST_DIR"))).unwrap());
-    let callbacks = fmi2CallbackFunctions {
-        // No logger: the messages are still formatted (they must never fail to be), not printed.
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: ptr::null_mut(),
-    };
+    let uri = resource_uri(resources);
+    let callbacks = QUIET;
     // SAFETY: valid strings and callbacks that outlive the instance.
     let c = unsafe {
         (api.instantiate)(

@@ -11,6 +11,10 @@
 //! fuzzed here.)
 #![no_main]
 
+#[path = "calls.rs"]
+#[allow(dead_code, unused_macros)]
+mod calls;
+
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
 use powertrain::fmi2::abi::{self, GuidCache};
@@ -48,15 +52,8 @@ impl<M: Model> Instance<M> {
     fn new(cache: &GuidCache, resources: Option<&str>) -> Self {
         let name = CString::new("fuzz").unwrap();
         let guid = CString::new(powertrain::description::guid::<M>().unwrap()).unwrap();
-        let uri =
-            resources.map(|r| CString::new(format!("file://{}/../{r}", env!("CARGO_MANIFEST_DIR"))).unwrap());
-        let cb = fmi2CallbackFunctions {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: ptr::null_mut(),
-        };
+        let uri = calls::resource_uri(resources);
+        let cb = calls::QUIET;
         // SAFETY: valid strings and callbacks; the instance is freed in Drop.
         let c = unsafe {
             abi::instantiate::<M>(
