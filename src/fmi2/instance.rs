@@ -193,22 +193,35 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// May `v` be set in the current state (FMI 2.0, section 2.2.7, table of fmi2SetXXX)?
+    /// May `v` be set in the current state (FMI 2.0, section 2.2.7, table of fmi2SetXXX)? The
+    /// answer is on every value's path; the explanation, when it is no, is not.
+    #[inline(always)]
     fn check_settable(&self, v: &Var<M>, func: &str) -> Result<(), String> {
+        if self.settable(v) {
+            Ok(())
+        } else {
+            Err(self.not_settable(v, func))
+        }
+    }
+
+    #[inline(always)]
+    fn settable(&self, v: &Var<M>) -> bool {
         use FmiState::*;
         const WHILE_RUNNING: u16 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit();
         const BEFORE_RUNNING: u16 = Instantiated.bit() | InitializationMode.bit();
-        let ok = match (v.causality, v.variability) {
+        match (v.causality, v.variability) {
             (_, Variability::Constant) => false,
             (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => {
                 self.state.is_in(WHILE_RUNNING)
             }
             (Causality::Parameter, _) => self.state.is_in(BEFORE_RUNNING),
             _ => false,
-        };
-        if ok {
-            return Ok(());
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn not_settable(&self, v: &Var<M>, func: &str) -> String {
         let what = match (v.causality, v.variability) {
             (Causality::Output, _) => "an output".to_string(),
             (Causality::CalculatedParameter, _) => "a calculated parameter".to_string(),
@@ -218,7 +231,7 @@ impl<M: Model> Instance<M> {
             }
             (c, _) => format!("{c:?} in state '{}'", self.state.name()),
         };
-        Err(format!("{func}: '{}' is {what} and cannot be set", v.name))
+        format!("{func}: '{}' is {what} and cannot be set", v.name)
     }
 
     /// fmi2GetReal, fmi2GetInteger and fmi2GetBoolean: one path, `K` says which.
@@ -472,7 +485,27 @@ impl<M: Model> Drop for Instance<M> {
     }
 }
 
+#[inline(always)]
 fn check_range<M>(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
+    let inside = x.is_finite() && v.min.is_none_or(|lo| x >= lo) && v.max.is_none_or(|hi| x <= hi);
+    if inside {
+        Ok(())
+    } else {
+        Err(out_of_range(v, x, func))
+    }
+}
+
+/// Why a value was refused, in the variable's units.
+#[cold]
+#[inline(never)]
+fn out_of_range<M>(v: &Var<M>, x: f64, func: &str) -> String {
+    match range_message(v, x, func) {
+        Err(e) => e,
+        Ok(()) => unreachable!("called for a value outside its range"),
+    }
+}
+
+fn range_message<M>(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
     if !x.is_finite() {
         return Err(format!("{func}: '{}' = {x} rejected: not a finite number", v.name));
     }
