@@ -56,13 +56,17 @@ def fmu_guid():
     from fmpy import read_model_description
     return read_model_description(str(FMU)).guid
 
-def simulate(params):
-    """One run in a worker: the FMU through fmpy's FMU2Slave, one doStep for the whole run. Each
-    worker keeps one instance and resets it between runs (fmi2Reset), as an importer may."""
+def simulate(fmu_bytes, params):
+    """One run in a worker: the FMU through fmpy's FMU2Slave, one doStep for the whole run. The
+    FMU arrives as bytes (the workers may be on machines without this checkout): each worker
+    process writes and unpacks it once, keeps one instance and resets it between runs (fmi2Reset),
+    as an importer may."""
     if "slave" not in _slave_cache:
-        sys.path.insert(0, str(ROOT / "scripts"))
-        from fmu import Slave
-        _slave_cache["slave"] = Slave(FMU, instance_name="study")
+        import tempfile
+        from fmu import Slave  # shipped to every worker with client.upload_file
+        path = Path(tempfile.mkdtemp(prefix="study-fmu-")) / "ElectricVehicle.fmu"
+        path.write_bytes(fmu_bytes)
+        _slave_cache["slave"] = Slave(path, instance_name="study")
     else:
         _slave_cache["slave"].reset()
     s = _slave_cache["slave"]
@@ -72,9 +76,9 @@ def simulate(params):
     s.terminate()
     return result
 
-def simulate_batch(batch):
+def simulate_batch(fmu_bytes, batch):
     """Several runs in one Dask task: a task costs the scheduler far more than one of these runs."""
-    return [simulate(params) for params in batch]
+    return [simulate(fmu_bytes, params) for params in batch]
 
 def runs(ratios):
     for label, em1, em2, strategy in CONFIGURATIONS:
@@ -115,8 +119,11 @@ def compute(tasks, guid, scheduler, workers):
                 cluster = stack.enter_context(LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                                            dashboard_address=None, silence_logs=logging.ERROR))
                 client = stack.enter_context(Client(cluster))
+            # The FMU and the helper go to the workers, once each: nothing is read from this checkout there.
+            client.upload_file(str(ROOT / "scripts" / "fmu.py"))
+            fmu_bytes = client.scatter(FMU.read_bytes(), broadcast=True)
             batches = [todo[k:k + 8] for k in range(0, len(todo), 8)]
-            futures = {client.submit(simulate_batch, [p for _, p, _ in b], pure=False): b for b in batches}
+            futures = {client.submit(simulate_batch, fmu_bytes, [p for _, p, _ in b], pure=False): b for b in batches}
             with tqdm(total=len(todo), unit="run", mininterval=1.0) as bar:
                 for fut in as_completed(futures):
                     for (name, _, path), result in zip(futures[fut], fut.result()):

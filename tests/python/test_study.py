@@ -1,5 +1,6 @@
 """The design study end to end on a small grid: Dask runs, the cache, the table and the plots."""
 import csv
+from pathlib import Path
 import subprocess
 import sys
 
@@ -19,3 +20,41 @@ def test_study_on_two_ratios(root, tmp_path):
     assert (out / "consumption_vs_ratio.png").stat().st_size > 10_000
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert "96 runs, 96 from the cache, 0 to compute" in again.stdout
+
+def test_study_on_a_cluster_whose_workers_have_no_checkout(root, tmp_path):
+    """A scheduler and workers started as separate processes in a folder that holds no checkout:
+    the FMU and the helper reach the workers through Dask, not through a shared file system."""
+    import json
+    import os
+    import signal
+    import time
+    bare = tmp_path / "elsewhere"
+    bare.mkdir()
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    dask = str(Path(sys.executable).parent / "dask")
+    sched_file = bare / "scheduler.json"
+    procs = [subprocess.Popen([dask, "scheduler", "--scheduler-file", str(sched_file), "--no-dashboard", "--port", "0"],
+                              cwd=bare, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                              start_new_session=True)]
+    try:
+        for _ in range(300):
+            if sched_file.exists() and sched_file.stat().st_size > 0:
+                break
+            time.sleep(0.1)
+        address = json.loads(sched_file.read_text())["address"]
+        procs.append(subprocess.Popen([dask, "worker", "--scheduler-file", str(sched_file), "--nworkers", "2",
+                                       "--nthreads", "1", "--no-dashboard"], cwd=bare, env=env,
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True))
+        out, cache = tmp_path / "out", tmp_path / "cache"
+        cmd = [sys.executable, str(root / "scripts" / "study.py"), "--ratios", "4.9:4.9:0.1", "--scheduler", address,
+               "--out", str(out), "--cache", str(cache), "--no-nedc-plot"]
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stdout + r.stderr
+        assert "48 runs, 0 from the cache, 48 to compute" in r.stdout
+        rows = list(csv.DictReader(open(out / "study.csv")))
+        assert rows[5]["allowed"] != "none", rows[5]
+    finally:
+        for p in procs:
+            os.killpg(p.pid, signal.SIGTERM)
+        for p in procs:
+            p.wait(timeout=30)
