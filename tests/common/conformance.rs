@@ -265,6 +265,33 @@ pub fn tiny_steps(s: &Scenario) {
     }
 }
 
+/// An experiment that starts later and has a stop time: the clock starts at startTime, a step
+/// must continue from there, and no step may end past stopTime.
+pub fn start_and_stop_time(s: &Scenario) {
+    let (start, stop) = (100.0, 100.0 + 10.0 * s.step);
+    let inst = s.instance("start and stop");
+    assert_eq!(unsafe { (inst.api().SetupExperiment)(inst.c, 0, 0.0, start, 1, stop) }, OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.exit(), OK, "{}", inst.last_error());
+    assert_eq!(inst.last_successful_time(), start, "the clock starts at startTime");
+    let st = inst.get_state();
+    assert_eq!(inst.step(0.0, s.step), ERROR, "a step from 0 does not continue from startTime");
+    assert!(inst.last_error().contains("does not continue"), "{}", inst.last_error());
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK);
+    let mut t = start;
+    for _ in 0..10 {
+        (s.drive)(&inst, t);
+        assert_eq!(inst.step(t, s.step), OK, "{}", inst.last_error());
+        t += s.step;
+    }
+    assert!((inst.last_successful_time() - stop).abs() < 1e-9 * stop, "{}", inst.last_successful_time());
+    assert_eq!(inst.step(t, s.step), ERROR, "a step past stopTime");
+    assert!(inst.last_error().contains("stopTime"), "{}", inst.last_error());
+    // A stop before the start is refused when the experiment is set up.
+    let other = s.instance("stop before start");
+    assert_eq!(unsafe { (other.api().SetupExperiment)(other.c, 0, 0.0, start, 1, start - 1.0) }, ERROR);
+}
+
 pub fn unknown_value_references(s: &Scenario) {
     let inst = s.instance("vrs");
     inst.start();
@@ -521,6 +548,10 @@ macro_rules! conformance_tests {
             #[test]
             fn wrong_state_calls_are_refused_into_the_error_state_which_reset_leaves() {
                 c::wrong_state_calls(&$s)
+            }
+            #[test]
+            fn start_time_and_stop_time_are_kept() {
+                c::start_and_stop_time(&$s)
             }
             #[test]
             fn steps_shorter_than_the_clock_resolves_are_accepted() {
