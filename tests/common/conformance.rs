@@ -439,6 +439,34 @@ pub fn fmu_state_round_trip(s: &Scenario) {
     assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, s2) }, ERROR, "another instance's state is refused");
 }
 
+/// A state holds everything that determines the future, inputs and the clock's
+/// lastSuccessfulTime included, and a state of another FMU is refused by its GUID even when its
+/// checksum is right.
+pub fn fmu_state_holds_inputs_and_time_and_belongs_to_its_fmu(s: &Scenario) {
+    let inst = s.instance("holds");
+    inst.start();
+    s.run(&inst, 0.0, 20.0 * s.step);
+    let [a, _] = s.inputs;
+    let mine = inst.get(a) * 0.5 + 0.25;
+    assert_eq!(inst.set(a, mine), OK);
+    let st = inst.get_state();
+    let t = inst.last_successful_time();
+    s.run(&inst, 20.0 * s.step, 30.0 * s.step);
+    assert_eq!(inst.set(a, mine * 0.5), OK);
+    assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, st) }, OK);
+    assert_eq!(inst.get(a), mine, "the input as it was when the state was taken");
+    assert_eq!(inst.last_successful_time(), t, "lastSuccessfulTime as it was");
+    // Another FMU's GUID, resealed with a valid checksum: refused by the GUID, before decoding.
+    let mut bytes = inst.serialize(st);
+    let guid_at = 8 + 2;
+    bytes[guid_at + 1] = if bytes[guid_at + 1] == b'0' { b'1' } else { b'0' };
+    let n = bytes.len();
+    let crc = crc32fast::hash(&bytes[..n - 4]);
+    bytes[n - 4..].copy_from_slice(&crc.to_le_bytes());
+    assert_eq!(inst.deserialize(&bytes).err(), Some(ERROR));
+    assert!(inst.last_error().contains("belongs to FMU"), "{}", inst.last_error());
+}
+
 pub fn corrupted_states(s: &Scenario) {
     let inst = s.instance("corrupt");
     inst.start();
@@ -548,6 +576,10 @@ macro_rules! conformance_tests {
             #[test]
             fn wrong_state_calls_are_refused_into_the_error_state_which_reset_leaves() {
                 c::wrong_state_calls(&$s)
+            }
+            #[test]
+            fn an_fmu_state_holds_inputs_and_time_and_belongs_to_its_fmu() {
+                c::fmu_state_holds_inputs_and_time_and_belongs_to_its_fmu(&$s)
             }
             #[test]
             fn start_time_and_stop_time_are_kept() {
