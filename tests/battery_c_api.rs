@@ -111,6 +111,22 @@ fn a_refused_value_is_shown_in_its_units_and_display_units() {
 }
 
 #[test]
+fn outputs_follow_the_parameters_in_initialization_mode() {
+    // An importer reads initial outputs before the first step: in initialization mode they are
+    // those of the parameters as set, not of the start values.
+    let inst = fmu().instantiate("init outputs");
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.get("SOC"), 0.9, "the start value of SOC0");
+    assert_eq!(inst.set("SOC0", 0.5), OK);
+    assert_eq!(inst.get("SOC"), 0.5, "SOC follows SOC0 at once");
+    let ocv_half = inst.get("openCircuitVoltage");
+    assert_eq!(inst.set("SOC0", 0.9), OK);
+    assert!(inst.get("openCircuitVoltage") > ocv_half, "and so does the open-circuit voltage");
+    assert_eq!(inst.exit(), OK);
+}
+
+#[test]
 fn strings_and_booleans() {
     let inst = fmu().instantiate("strings");
     assert_eq!(inst.setup(0.0), OK);

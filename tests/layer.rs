@@ -24,6 +24,7 @@ fmi_enum! {
         Normal = 1, "normal", "integrate";
         Panic = 2, "panic", "panic inside the step";
         Fail = 3, "fail", "return an error";
+        Overflow = 4, "overflow", "make the output infinite";
     }
 }
 
@@ -70,11 +71,18 @@ impl Model for Probe {
         Ok(())
     }
     fn update_outputs(&mut self) {}
-    fn step(&mut self, _t: f64, h: f64, _: &dyn Env) -> Result<(), StepError> {
+    fn step(&mut self, _t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
         self.y += self.gain * self.u * h;
+        if self.u > 5.0 {
+            env.event("u is above 5");
+        }
         match self.mode {
             Mode::Panic => panic!("probe asked to panic with 100% certainty"),
             Mode::Fail => Err(StepError::Error("probe asked to fail".into())),
+            Mode::Overflow => {
+                self.y = f64::INFINITY;
+                Ok(())
+            }
             Mode::Normal => Ok(()),
         }
     }
@@ -213,7 +221,7 @@ fn tunable_parameters_change_between_steps_and_enumerations_are_checked() {
     assert_eq!(h.set_real(0, 5.0), Status::Ok, "tunable after initialization");
     assert_eq!(h.step(1.0, 1.0), Status::Ok);
     assert_eq!(h.y(), 7.0);
-    assert_eq!(h.set_int(0, 4), Status::Error);
+    assert_eq!(h.set_int(0, 9), Status::Error);
     assert!(h.lines().last().unwrap().2.contains("not an item of enumeration Mode"));
     assert_eq!(h.step(2.0, 1.0), Status::Error, "a refused value is the error state");
     assert!(h.lines().last().unwrap().2.contains("not allowed in state 'error'"));
@@ -240,6 +248,47 @@ fn logging_follows_logging_on_and_categories_but_errors_always_arrive() {
     let before = chatty.lines().len();
     assert_eq!(chatty.step(0.0, 0.1), Status::Ok);
     assert_eq!(chatty.lines().len(), before, "logCalls switched off");
+}
+
+#[test]
+fn one_category_switches_on_that_category_only_and_events_arrive_in_theirs() {
+    let h = Host::new(false);
+    h.start();
+    let events = CString::new("logEvents").unwrap();
+    let p = events.as_ptr();
+    assert_eq!(unsafe { abi::set_debug_logging::<Probe>(h.c, 1, 1, &p) }, Status::Ok);
+    assert_eq!(h.set_real(1, 6.0), Status::Ok);
+    assert_eq!(h.step(0.0, 0.1), Status::Ok);
+    let lines = h.lines();
+    assert!(
+        lines.iter().any(|l| l.1 == "logEvents" && l.2.contains("u is above 5")),
+        "the model's event arrives in logEvents: {lines:?}"
+    );
+    assert!(lines.iter().all(|l| l.1 == "logEvents"), "nothing but the category switched on: {lines:?}");
+}
+
+#[test]
+fn reset_restores_the_logging_of_instantiation() {
+    let h = Host::new(false);
+    assert_eq!(unsafe { abi::set_debug_logging::<Probe>(h.c, 1, 0, std::ptr::null()) }, Status::Ok);
+    h.start();
+    assert!(h.lines().iter().any(|l| l.1 == "logCalls"), "all categories on");
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    let before = h.lines().len();
+    h.start();
+    assert_eq!(h.lines().len(), before, "after fmi2Reset, logging is off again as at instantiation");
+}
+
+#[test]
+fn an_output_that_becomes_infinite_is_an_error_and_the_step_is_undone() {
+    let h = Host::new(false);
+    h.start();
+    assert_eq!(h.set_real(1, 1.0), Status::Ok);
+    assert_eq!(h.step(0.0, 1.0), Status::Ok);
+    assert_eq!(h.set_int(0, 4), Status::Ok);
+    assert_eq!(h.step(1.0, 1.0), Status::Error);
+    assert!(h.lines().last().unwrap().2.contains("output 'y' became inf"), "{:?}", h.lines().last());
+    assert_eq!(h.y(), 2.0, "the state before the step, never the infinity");
 }
 
 #[test]
