@@ -655,6 +655,64 @@ mod tests {
     }
 
     #[test]
+    fn consumption_counts_returned_energy_times_regeneration_and_the_rms_is_a_root_mean_square() {
+        // With the ideal bus the motors do not depend on `regeneration`: consumption is linear in
+        // it, between the no-regeneration and the full-regeneration figures.
+        let run = |regeneration: f64| {
+            let mut v = car(|v| v.regeneration = regeneration);
+            let (dt, mut sq, mut n) = (v.internal_step, 0.0, 0usize);
+            for k in 0..(400.0 / dt) as usize {
+                let t = k as f64 * dt;
+                let e = v.driveline.omega * v.driveline.radius_over_ratio() - v.reference_at(t);
+                sq += e * e;
+                n += 1;
+                v.step(t, dt, &env()).unwrap();
+            }
+            v.update_outputs();
+            (v.out.clone(), (sq / n as f64).sqrt())
+        };
+        let (none, _) = run(0.0);
+        let (half, rms) = run(0.5);
+        let (full, _) = run(1.0);
+        assert_eq!(none.wh_per_km_net, none.wh_per_km_drawn);
+        assert_eq!(full.wh_per_km_net, full.wh_per_km_full);
+        let mean = 0.5 * (none.wh_per_km_net + full.wh_per_km_net);
+        assert!((half.wh_per_km_net - mean).abs() < 1e-12 * mean, "{} against {mean}", half.wh_per_km_net);
+        assert!(full.wh_per_km_net < 0.9 * none.wh_per_km_net, "the ECE part of the NEDC regenerates");
+        // The RMS trace error from the samples the test saw (equal steps, so time-weighted alike).
+        assert!((half.error_rms - rms).abs() < 1e-12 * rms, "{} against {rms}", half.error_rms);
+        // The powertrain efficiency is the useful work and stored energy over the net bus energy.
+        let l = {
+            let mut v = car(|_| {});
+            drive(&mut v, 400.0);
+            v
+        };
+        let useful = l.ledger.drag.energy
+            + l.ledger.rolling.energy
+            + l.ledger.grade.energy
+            + l.ledger.friction.energy
+            + l.out.kinetic;
+        assert!((l.out.efficiency - useful / l.ledger.bus.energy).abs() < 1e-12);
+        assert!(l.out.efficiency > 0.5 && l.out.efficiency < 1.0, "{}", l.out.efficiency);
+    }
+
+    #[test]
+    fn a_pack_too_small_for_the_demand_fails_the_step_with_the_reason() {
+        // One cell cannot give the 80 N m start: E^2 / 4R of an NCR18650B is far below it.
+        let mut v = car(|v| {
+            v.dc.kind = DcBus::Battery;
+            v.dc.battery.n_series = 1;
+            v.dc.battery.n_parallel = 1;
+        });
+        let dt = v.internal_step;
+        let failed = (0..(100.0 / dt) as usize).find_map(|k| v.step(k as f64 * dt, dt, &env()).err());
+        match failed {
+            Some(StepError::Error(e)) => assert!(e.contains("the battery cannot deliver"), "{e}"),
+            other => panic!("expected the pack to fail, got {other:?}"),
+        }
+    }
+
+    #[test]
     fn the_grade_input_is_a_slope_as_declared() {
         // grade is declared in unit 1 with display unit %: 0.1 is a 10 % slope, whose force on
         // the car is m g sin(atan 0.1). (It was once read as percent, a slope a hundred times less.)

@@ -450,6 +450,38 @@ impl Model for EngineFmu {
 }
 
 #[cfg(test)]
+mod accounting_tests {
+    use super::*;
+    use crate::model::{Resources, Silent};
+    use crate::tools::packaging::repository_root;
+
+    #[test]
+    fn overrun_energy_and_fuel_volume_are_what_their_definitions_say() {
+        let env = Resources(repository_root().join("data/engines"));
+        let mut e: EngineFmu = crate::model::initialized(&env, |_| {}).unwrap();
+        // Driven at 300 rad/s with the throttle closed for 10 s: the over-running torque is
+        // overrun.fraction of the WOT torque there, held, so its energy is exact.
+        e.throttle = 0.0;
+        e.omega = 300.0;
+        for k in 0..100 {
+            e.step(k as f64 * 0.1, 0.1, &Silent).unwrap();
+        }
+        e.update_outputs();
+        let wot = e.maps.as_ref().unwrap().wot.eval(300.0);
+        let exact = e.overrun_fraction * wot * 300.0 * 10.0;
+        assert!((e.overrun_energy - exact).abs() < 1e-12 * exact, "{} J against {exact} J", e.overrun_energy);
+        // At part load it burns fuel: its volume is the mass over the density.
+        e.throttle = 0.4;
+        for k in 0..100 {
+            e.step(10.0 + k as f64 * 0.1, 0.1, &Silent).unwrap();
+        }
+        e.update_outputs();
+        assert!(e.fuel_mass > 0.0);
+        assert!((e.fuel_volume - e.fuel_mass / e.density).abs() < 1e-15 * e.fuel_volume.max(1e-300));
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::Resources;
