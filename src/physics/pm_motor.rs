@@ -471,9 +471,14 @@ impl Loop<'_> {
                     let v = [v_eq, p[0], p[1]];
                     let whole = Products::new(m.l, left);
                     // The output's only extremum, where p1 l1 e^{l1 t} + p2 l2 e^{l2 t} = 0.
+                    // Both rates are negative, so |V| never exceeds |V*| + |p1| + |p2|: when that
+                    // bound is inside the bus voltage (most steps), no crossing needs looking for.
+                    let bounded = v_eq.abs() + p[0].abs() + p[1].abs() <= vdc;
                     let ratio = -(p[1] * m.l[1]) / (p[0] * m.l[0]);
-                    let t_ext = if ratio > 0.0 { ratio.ln() / (m.l[0] - m.l[1]) } else { -1.0 };
-                    let first_out = if t_ext > 0.0 && t_ext < left && out(t_ext) {
+                    let t_ext = if !bounded && ratio > 0.0 { ratio.ln() / (m.l[0] - m.l[1]) } else { -1.0 };
+                    let first_out = if bounded {
+                        None
+                    } else if t_ext > 0.0 && t_ext < left && out(t_ext) {
                         Some(t_ext)
                     } else if whole.at_end(v).abs() > vdc {
                         Some(left)
