@@ -13,6 +13,8 @@ echo "== cargo test"
 cargo test --workspace --release
 echo "== fmpy validation"
 .venv/bin/python scripts/validate.py
+echo "== cross-check: every reference case replayed in fmpy and libcosim, then fmpy's validators"
+.venv/bin/python -W ignore::DeprecationWarning scripts/cross_check.py
 echo "== pytest (fmpy and libcosim)"
 .venv/bin/python -m pytest -q tests/python
 echo "== fuzz targets, a minute in all (scripts/fuzz.sh runs them longer)"

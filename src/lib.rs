@@ -10,6 +10,7 @@
 // `!(x > 0.0)` is how the parameter checks refuse NaN as well as the values out of range.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod cases;
 pub mod description;
 pub mod fmi2;
 pub mod model;

@@ -50,6 +50,10 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// Every variable, once. The start values are the values of `Self::default()`.
     fn variables() -> &'static [Var<Self>];
 
+    /// Experiments that exercise the model, with the outputs an importer must reproduce: the
+    /// cross-check cases and the reference results shipped in the FMU (`crate::cases`).
+    const CASES: &'static [crate::cases::Case] = &[];
+
     /// Check the parameters, read resources, and set the states from the parameters. Called when
     /// initialization mode is entered, whenever a value set during it is read back, and on exit.
     fn initialize(&mut self, env: &dyn Env) -> Result<(), String>;

@@ -1,14 +1,16 @@
-//! Builds the release shared library of every FMU and packs it into build/<Name>.fmu; with
-//! `--descriptions`, only rewrites the committed copies in modelDescription/.
+//! Builds the release shared library of every FMU and packs it into build/<Name>.fmu, with the
+//! cross-check's vendor layout of every FMU's first reference case under build/cross-check/;
+//! with `--descriptions`, only rewrites the committed copies in modelDescription/; with
+//! `--references`, only reruns every reference case into data/reference/.
 //!
-//!     cargo run --release --bin package [-- --out DIR] [-- --native] [-- --descriptions]
+//!     cargo run --release --bin package [-- --out DIR] [-- --native] [-- --descriptions] [-- --references]
 //!
 //! The released libraries are linked against glibc 2.17 with `cargo zigbuild` (zig as the
 //! linker, from the Python package `ziglang` that scripts/setup.sh installs), so that they load
 //! on RHEL 7 and 8, Ubuntu 18.04 and 20.04 and everything newer. `--native` packs the host
 //! build instead (glibc 2.34 here), for development without zig.
 
-use powertrain::tools::packaging::{all, pack, repository_root};
+use powertrain::tools::packaging::{all, cross_check_layout, pack, repository_root, write_references};
 use std::path::PathBuf;
 use std::process::{exit, Command};
 
@@ -21,6 +23,14 @@ fn main() {
             let path = root.join("modelDescription").join(format!("{}.xml", spec.name));
             std::fs::write(&path, xml).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
             println!("wrote {}", path.display());
+        }
+        return;
+    }
+    if args.iter().any(|a| a == "--references") {
+        for spec in all() {
+            for dir in write_references(&spec).unwrap_or_else(|e| fail(&e)) {
+                println!("wrote {}", dir.display());
+            }
         }
         return;
     }
@@ -58,6 +68,11 @@ fn main() {
         let lib = dir.join(format!("lib{}.so", spec.library));
         let fmu = pack(&spec, &lib, &out).unwrap_or_else(|e| fail(&e));
         println!("{}", fmu.display());
+        if let Some(dir) =
+            cross_check_layout(&spec, &fmu, &out.join("cross-check")).unwrap_or_else(|e| fail(&e))
+        {
+            println!("{}", dir.display());
+        }
     }
 }
 

@@ -99,7 +99,7 @@ says when, fmi2GetBooleanStatus(fmi2Terminated) is true, and fmi2Terminate is ex
 internal failure never unwinds into the host: it is reported as fmi2Fatal, after which only
 fmi2FreeInstance is accepted. Errors always reach the host's logger; the other categories follow
 loggingOn and fmi2SetDebugLogging.</p>
-</body></html>
+{cases}</body></html>
 "#,
         name = escape(info.name),
         desc = escape(info.description),
@@ -108,5 +108,41 @@ loggingOn and fmi2SetDebugLogging.</p>
         guid = escape(&guid),
         doc = info.documentation,
         rows = rows,
+        cases = cases_html::<M>(),
     ))
+}
+
+/// The reference cases: what each runs, where its files are, and a plot of its results.
+fn cases_html<M: Model>() -> String {
+    if M::CASES.is_empty() {
+        return String::new();
+    }
+    let name = escape(M::INFO.name);
+    let mut s = format!(
+        "<h2>Reference results</h2>\n<p>Each case is an experiment with inputs over time and the outputs an \
+         importer must reproduce, in the files of the FMI Cross-Check, inside this FMU in \
+         <code>resources/reference/&lt;case&gt;/</code>: <code>{name}_in.csv</code> (the inputs: linear between \
+         rows, a repeated time is a jump, the value after the jump is set at a communication point and held \
+         over the step), <code>{name}_ref.csv</code> (the reference results), <code>{name}_ref.opt</code> \
+         (start, stop, step, tolerance), <code>parameters.csv</code> (if the case sets any) and \
+         <code>ReadMe.txt</code>. The results are this model run through its own FMI layer; fmpy and \
+         libcosim reproduce them to 1e-6. The first case is also the FMU's cross-check case.</p>\n"
+    );
+    for c in M::CASES {
+        let params: Vec<String> =
+            c.parameters.iter().map(|(n, v)| format!("<code>{n}</code> = {}", v.as_f64())).collect();
+        let inputs: Vec<String> = c.inputs.iter().map(|i| format!("<code>{}</code>", i.name)).collect();
+        s.push_str(&format!(
+            "<h3>{case}</h3>\n<p>{desc}. From {start} s to {stop} s, communication step {step} s; parameters: {params}; \
+             inputs: {inputs}.</p>\n<p><img src=\"reference_{case}.svg\" alt=\"reference results of case {case}\"></p>\n",
+            case = escape(c.name),
+            desc = escape(c.description),
+            start = c.start,
+            stop = c.stop,
+            step = c.step,
+            params = if params.is_empty() { "the start values".to_string() } else { params.join(", ") },
+            inputs = if inputs.is_empty() { "none".to_string() } else { inputs.join(", ") },
+        ));
+    }
+    s
 }

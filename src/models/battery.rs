@@ -1,6 +1,7 @@
 //! The Battery FMU's model: a pack of Tremblay cells (`tremblay`) with an optional one-node
 //! thermal model (`thermal`), its variables declared once.
 
+use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::physics::thermal::ThermalNode;
 use crate::physics::tremblay::{Cell, Datasheet};
@@ -246,6 +247,35 @@ impl Model for BatteryFmu {
         documentation: include_str!("battery.html"),
         resources: &[],
     };
+
+    /// Through most of the SOC window (0.9 down to 0.2) in discharges, rests, charges and pulses,
+    /// the thermal node on, the ambient air cooling and warming again.
+    const CASES: &'static [Case] = &[Case {
+        name: "charge-discharge",
+        description: "Battery: 1.8C discharge, rest, charge, 80/-20 A pulses, 1.8C charge and a last discharge from SOC 0.9 to 0.2, with the thermal node and a varying ambient",
+        start: 0.0,
+        stop: 6000.0,
+        step: 5.0,
+        parameters: &[],
+        inputs: &[
+            Signal {
+                name: "current",
+                shape: Steps,
+                points: &[
+                    (0.0, 60.0), (1200.0, 0.0), (1800.0, -30.0), (3000.0, 80.0), (3060.0, -20.0),
+                    (3120.0, 80.0), (3180.0, -20.0), (3240.0, 80.0), (3300.0, -20.0), (3360.0, 80.0),
+                    (3420.0, -20.0), (3480.0, 80.0), (3540.0, -20.0), (3600.0, 80.0), (3660.0, -20.0),
+                    (3720.0, 80.0), (3780.0, -20.0), (3840.0, 80.0), (3900.0, -20.0), (3960.0, 80.0),
+                    (4020.0, -20.0), (4080.0, 80.0), (4140.0, -20.0), (4200.0, -60.0), (4800.0, 40.0),
+                ],
+            },
+            Signal { name: "ambientTemperature", shape: Ramps, points: &[(0.0, 298.15), (3000.0, 278.15), (6000.0, 303.15)] },
+        ],
+        outputs: &[
+            "voltage", "openCircuitVoltage", "SOC", "chargeDrawn", "power", "lossPower", "energyChemical",
+            "energyTerminal", "energyLoss", "temperature",
+        ],
+    }];
 
     fn variables() -> &'static [Var<Self>] {
         &VARS

@@ -8,6 +8,7 @@
 //! motor torque of the step; every energy is booked at that same mid-step speed, so the energy
 //! balance closes up to the predictor's error, second order in the internal step.
 
+use crate::cases::{Case, Shape::*, Signal, Value};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::models::battery::BatteryFmu;
 use crate::models::motor::MotorFmu;
@@ -397,6 +398,39 @@ impl Model for ElectricVehicle {
         documentation: include_str!("electric_vehicle.html"),
         resources: CYCLE_RESOURCES,
     };
+
+    /// The default NEDC over a hill and a cold spell, then the 0-60 km/h mission of section 2.5.
+    const CASES: &'static [Case] = &[
+        Case {
+            name: "nedc-hill",
+            description: "ElectricVehicle (configuration 1): the NEDC with a 3 % hill from 300 s to 500 s and the ambient falling from 20 to 0 degC",
+            start: 0.0,
+            stop: 1180.0,
+            step: 1.0,
+            parameters: &[],
+            inputs: &[
+                Signal { name: "grade", shape: Ramps, points: &[(300.0, 0.0), (350.0, 0.03), (450.0, 0.03), (500.0, 0.0)] },
+                Signal { name: "ambientTemperature", shape: Ramps, points: &[(0.0, 293.15), (1180.0, 273.15)] },
+            ],
+            outputs: &[
+                "speed", "distance", "EM1.torque", "EM1.temperature", "busPower", "energyBus", "energyDrag",
+                "kineticEnergy", "traceErrorMax", "consumption",
+            ],
+        },
+        Case {
+            name: "acceleration",
+            description: "ElectricVehicle (configuration 1): mission 'acceleration', full request from standstill on a flat road",
+            start: 0.0,
+            stop: 20.0,
+            step: 0.05,
+            parameters: &[("mission", Value::Integer(Mission::Acceleration as i32))],
+            inputs: &[],
+            outputs: &[
+                "speed", "acceleration", "EM1.torque", "EM1.current", "EM1.temperature", "busPower", "energyBus",
+                "mission.time0to60",
+            ],
+        },
+    ];
 
     fn variables() -> &'static [Var<Self>] {
         &VARS

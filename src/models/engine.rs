@@ -1,6 +1,7 @@
 //! The Engine FMU's model: the map-based combustion engine (`combustion`) with its fuel
 //! accounting, idle, start&stop and over-running torque, its variables declared once.
 
+use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::physics::combustion::{closed_throttle_torque, pme, EngineMaps, FuelModel};
 use crate::units::*;
@@ -391,6 +392,37 @@ impl Model for EngineFmu {
             ("README.md", "data/engines/README.md"),
         ],
     };
+
+    /// Idle, part and full load on the BSFC map, over-running with the throttle closed, a stop
+    /// with the engine off (start&stop) and a restart.
+    const CASES: &'static [Case] = &[Case {
+        name: "throttle-speed-start-stop",
+        description: "Engine (FC_SI41): idle, throttle steps to full load over a speed ramp, over-running with the throttle closed, ten seconds off (start&stop) and a restart",
+        start: 0.0,
+        stop: 120.0,
+        step: 0.1,
+        parameters: &[],
+        inputs: &[
+            Signal {
+                name: "throttle",
+                shape: Steps,
+                points: &[(0.0, 0.0), (12.0, 0.3), (20.0, 0.8), (30.0, 1.0), (38.0, 0.0), (62.0, 0.5), (80.0, 0.2), (100.0, 0.0)],
+            },
+            Signal {
+                name: "speed",
+                shape: Ramps,
+                points: &[
+                    (0.0, 83.8), (10.0, 83.8), (25.0, 400.0), (36.0, 550.0), (48.0, 83.8), (51.0, 0.0), (59.0, 0.0),
+                    (60.0, 83.8), (62.0, 83.8), (80.0, 450.0), (100.0, 300.0), (110.0, 83.8),
+                ],
+            },
+            Signal { name: "engineOn", shape: Steps, points: &[(0.0, 1.0), (50.0, 0.0), (60.0, 1.0)] },
+        ],
+        outputs: &[
+            "torque", "pme", "power", "fuelMassFlow", "BSFC", "efficiency", "fuelMass", "fuelEnergy",
+            "positiveEnergy", "overrunEnergy",
+        ],
+    }];
 
     fn variables() -> &'static [Var<Self>] {
         &VARS

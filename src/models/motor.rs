@@ -1,6 +1,7 @@
 //! The Motor FMU's model: the analytic PM motor (`pm_motor`) or its map-based variant
 //! (`motor_map`), both with the one-node thermal model and the temperature controller.
 
+use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::physics::motor_map::MotorMap;
 use crate::physics::pm_motor::{
@@ -390,6 +391,32 @@ impl Model for MotorFmu {
             ("TMK0175-100_efficiency.csv", "data/motors/TMK0175-100_efficiency.csv"),
         ],
     };
+
+    /// Torque steps both ways over a speed ramp that runs into the voltage limit (with a dip of
+    /// the DC bus), long enough at peak current for the temperature controller to derate.
+    const CASES: &'static [Case] = &[Case {
+        name: "steps-ramp-derating",
+        description: "Motor (TMK0175-100, analytic): torque steps of both signs, a speed ramp to 400 rad/s into the voltage limit, a DC-bus dip, and peak current until the temperature controller derates",
+        start: 0.0,
+        stop: 200.0,
+        step: 0.1,
+        parameters: &[],
+        inputs: &[
+            Signal {
+                name: "torqueReference",
+                shape: Steps,
+                points: &[(0.0, 0.0), (2.0, 150.0), (20.0, -80.0), (30.0, 164.0), (120.0, 40.0), (150.0, -120.0), (170.0, 0.0)],
+            },
+            // Up to 400 rad/s, where the back-EMF (808 V) leaves the 850 V bus little for R i: the
+            // voltage limit, never the uncontrolled rectifier of a back-EMF above the bus.
+            Signal { name: "speed", shape: Ramps, points: &[(0.0, 0.0), (60.0, 300.0), (100.0, 400.0), (140.0, 400.0), (200.0, 100.0)] },
+            Signal { name: "dcVoltage", shape: Steps, points: &[(0.0, 850.0), (110.0, 825.0), (130.0, 850.0)] },
+        ],
+        outputs: &[
+            "torque", "current", "voltage", "electricPower", "lossPower", "temperature", "derating", "maxTorque",
+            "energyElectric", "energyCopper",
+        ],
+    }];
 
     fn variables() -> &'static [Var<Self>] {
         &VARS

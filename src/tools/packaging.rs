@@ -1,8 +1,10 @@
 //! The FMUs of this workspace and how each is packed into a .fmu archive. The packager binary
 //! (`src/bin/package.rs`) and the staleness test of `modelDescription/` both read this list.
 
+use crate::cases::Case;
 use crate::description;
 use crate::model::Model;
+use crate::tools::cross_check;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -17,6 +19,10 @@ pub struct FmuSpec {
     pub model_description: fn() -> Result<String, String>,
     pub documentation: fn() -> Result<String, String>,
     pub resources: &'static [(&'static str, &'static str)],
+    pub cases: &'static [Case],
+    /// Runs a case and gives its files (see `cross_check::case_files`).
+    pub case_files: fn(&Case, Option<&Path>) -> Result<cross_check::Files, String>,
+    pub check_cases: fn() -> Result<(), String>,
 }
 
 impl FmuSpec {
@@ -29,9 +35,73 @@ impl FmuSpec {
             model_description: description::model_description::<M>,
             documentation: description::documentation_html::<M>,
             resources: M::INFO.resources,
+            cases: M::CASES,
+            case_files: cross_check::case_files::<M>,
+            check_cases: crate::cases::check_cases::<M>,
         }
     }
+
+    /// The folder of this repository that holds the model's resources under their FMU names
+    /// (a model runs outside its FMU with it as its resources/).
+    pub fn resource_dir(&self) -> Option<PathBuf> {
+        let (name, path) = self.resources.iter().find(|(name, path)| path.ends_with(*name))?;
+        let full = repository_root().join(path);
+        Some(full.to_string_lossy().strip_suffix(name)?.into())
+    }
+
+    /// The committed files of a case, as `case_files` made them.
+    pub fn committed_case(&self, case: &Case) -> Result<Vec<(String, Vec<u8>)>, String> {
+        let dir = cross_check::committed_dir(self.name, case);
+        let mut files = Vec::new();
+        let entries = fs::read_dir(&dir).map_err(|e| {
+            format!("{}: {e} (scripts/package.sh --references writes the reference results)", dir.display())
+        })?;
+        for entry in entries {
+            let path = entry.map_err(|e| e.to_string())?.path();
+            let data = fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            files.push((path.file_name().unwrap_or_default().to_string_lossy().into_owned(), data));
+        }
+        files.sort();
+        Ok(files)
+    }
 }
+
+/// Rewrites `data/reference/<Model>/<case>/` of every case of `spec`.
+pub fn write_references(spec: &FmuSpec) -> Result<Vec<PathBuf>, String> {
+    let mut written = Vec::new();
+    for case in spec.cases {
+        let dir = cross_check::committed_dir(spec.name, case);
+        if dir.exists() {
+            fs::remove_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        for (name, text) in (spec.case_files)(case, spec.resource_dir().as_deref())? {
+            let path = dir.join(name);
+            fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+        written.push(dir);
+    }
+    Ok(written)
+}
+
+/// The cross-check's vendor layout under `out`: `fmus/2.0/cs/linux64/<tool>/<version>/<Model>/`
+/// with the FMU and its first case (the cross-check has one experiment per model, without
+/// parameters; the others are in the FMU's resources/reference/).
+pub fn cross_check_layout(spec: &FmuSpec, fmu: &Path, out: &Path) -> Result<Option<PathBuf>, String> {
+    let Some(case) = spec.cases.first() else {
+        return Ok(None);
+    };
+    let dir = out.join(format!("fmus/2.0/cs/linux64/{TOOL}/{}/{}", env!("CARGO_PKG_VERSION"), spec.name));
+    fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    fs::copy(fmu, dir.join(format!("{}.fmu", spec.name))).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    for (name, data) in spec.committed_case(case)? {
+        fs::write(dir.join(&name), data).map_err(|e| format!("{name}: {e}"))?;
+    }
+    Ok(Some(dir))
+}
+
+/// The exporting tool's name in the cross-check layouts.
+pub const TOOL: &str = "powertrain";
 
 pub fn all() -> Vec<FmuSpec> {
     vec![
@@ -80,6 +150,20 @@ pub fn pack(spec: &FmuSpec, library: &Path, out_dir: &Path) -> Result<PathBuf, S
         let data = fs::read(&src).map_err(|e| format!("{}: {e}", src.display()))?;
         zip.start_file(format!("resources/{name}"), opts).map_err(err)?;
         zip.write_all(&data).map_err(io)?;
+    }
+    // The reference cases, so that an importer can be checked without this repository, and a
+    // plot of each on the documentation page.
+    for case in spec.cases {
+        let files = spec.committed_case(case)?;
+        for (name, data) in &files {
+            zip.start_file(format!("resources/reference/{}/{name}", case.name), opts).map_err(err)?;
+            zip.write_all(data).map_err(io)?;
+        }
+        let reference = files.iter().find(|f| f.0.ends_with("_ref.csv")).ok_or("no _ref.csv")?;
+        let table = cross_check::Table::from_csv(&String::from_utf8_lossy(&reference.1))
+            .map_err(|e| format!("{} case {}: {e}", spec.name, case.name))?;
+        zip.start_file(format!("documentation/reference_{}.svg", case.name), opts).map_err(err)?;
+        zip.write_all(super::plot::svg(&table, case.description).as_bytes()).map_err(io)?;
     }
     zip.finish().map_err(err)?;
     Ok(path)

@@ -1,0 +1,70 @@
+"""The reference cases as the FMI Cross-Check sees them: the vendor layout the packager writes
+passes fmpy's validator, every replay in fmpy and libcosim passes both the cross-check's band test
+and our 1e-6 test, and the 1e-6 test does catch a reference moved by 1 %."""
+import shutil
+
+import numpy as np
+import pytest
+from fmpy.cross_check.validate_vendor_repo import validate_cross_check_result, validate_test_fmu
+
+import cross_check as xc
+
+@pytest.fixture(scope="module")
+def replays(root, tmp_path_factory):
+    """All replays, into a copy of build/ (the tests leave build/cross-check/results alone)."""
+    build = tmp_path_factory.mktemp("build")
+    for fmu in (root / "build").glob("*.fmu"):
+        shutil.copy(fmu, build)
+    src = root / "build" / "cross-check" / "fmus"
+    if not src.exists():
+        pytest.fail("build/cross-check is missing: run scripts/package.sh first (scripts/test.sh does)")
+    shutil.copytree(src, build / "cross-check" / "fmus")
+    rows, validated = xc.run_all(build)
+    return build, rows, validated
+
+def test_every_fmu_has_a_cross_check_case_the_validator_accepts(replays):
+    build, rows, _ = replays
+    layout = build / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / xc.TOOL
+    dirs = sorted(p for p in layout.glob("*/*") if p.is_dir())
+    assert [d.name for d in dirs] == sorted(p.stem for p in build.glob("*.fmu"))
+    for d in dirs:
+        assert validate_test_fmu(str(d)) == [], d
+        assert {f"{d.name}.fmu", f"{d.name}_ref.csv", f"{d.name}_ref.opt", "ReadMe.txt"} <= {f.name for f in d.iterdir()}
+
+def test_every_replay_passes_both_tests(replays):
+    _, rows, (n_fmus, n_results, problems) = replays
+    assert problems == [] and n_fmus == 4 and n_results == 8
+    assert len({(r["case"].model, r["case"].name) for r in rows}) >= 5
+    for r in rows:
+        what = f"{r['case'].model} {r['case'].name} in {r['importer']}"
+        if r["status"] == "rejected":
+            # the one importer limitation met: libcosim 0.0.6 drops Enumeration variables, so a
+            # case that sets one (the EV's mission) cannot run in it
+            assert r["importer"] == "libcosim" and "Enumeration" in r["band"], what
+            assert any(p for p in r["case"].parameters if p == "mission"), what
+            continue
+        assert r["status"] == "passed", f"{what}: {r['band']}, {r['worst']} ({r['where']})"
+        assert r["band"] is None and r["worst"] <= 1.0, what
+
+def test_the_results_layout_is_what_the_validator_reads(replays):
+    build, rows, _ = replays
+    results = build / "cross-check" / "results" / "2.0" / "cs" / "linux64"
+    dirs = [p for p in results.glob("*/*/*/*/*") if p.is_dir()]
+    assert len(dirs) == 8
+    for d in dirs:
+        assert (d / "passed").exists() and (d / f"{d.name}_out.csv").exists(), d
+        assert validate_cross_check_result(str(d)) == [], d
+
+def test_a_reference_moved_by_one_percent_is_detected(replays):
+    _, rows, _ = replays
+    r = next(r for r in rows if r["case"].model == "Engine" and r["importer"] == "fmpy")
+    moved = r["case"].reference.copy()
+    k = len(moved) // 3
+    moved["fuelMass"][k] *= 1.01
+    worst, where = xc.strict(r["result"], moved)
+    assert worst > 1.0 and where == f"fuelMass at t = {moved['time'][k]:g}"
+    assert xc.strict(r["result"], r["case"].reference)[0] <= 1.0
+
+def test_inputs_follow_the_cross_check_rules():
+    rows = np.rec.fromrecords([(0.0, 1.0), (2.0, 3.0), (2.0, 7.0), (4.0, 7.0)], names=["time", "u"])
+    assert [xc.input_at(rows, "u", t) for t in (0.0, 1.0, 2.0, 2.0 - 1e-13, 3.0, 9.0)] == [1.0, 2.0, 7.0, 7.0, 7.0, 7.0]
