@@ -68,3 +68,14 @@ def test_a_reference_moved_by_one_percent_is_detected(replays):
 def test_inputs_follow_the_cross_check_rules():
     rows = np.rec.fromrecords([(0.0, 1.0), (2.0, 3.0), (2.0, 7.0), (4.0, 7.0)], names=["time", "u"])
     assert [xc.input_at(rows, "u", t) for t in (0.0, 1.0, 2.0, 2.0 - 1e-13, 3.0, 9.0)] == [1.0, 2.0, 7.0, 7.0, 7.0, 7.0]
+
+def test_each_fmu_documents_its_cases_with_a_plot(root):
+    import zipfile
+    for fmu in sorted((root / "build").glob("*.fmu")):
+        cases = xc.cases_of(fmu)
+        assert cases, fmu
+        with zipfile.ZipFile(fmu) as z:
+            html = z.read("documentation/index.html").decode()
+            for c in cases:
+                svg = z.read(f"documentation/reference_{c.name}.svg").decode()
+                assert f'src="reference_{c.name}.svg"' in html and svg.count("<polyline") == len(c.outputs)
