@@ -32,6 +32,11 @@ pub trait Env {
     /// A model event worth telling the user (a limit reached, a mode changed).
     fn event(&self, message: &str);
     fn warning(&self, message: &str);
+    /// The experiment's start time (fmi2SetupExperiment's startTime): where a model whose inputs
+    /// are its own schedules (a drive cycle, a mission) starts them.
+    fn start_time(&self) -> f64 {
+        0.0
+    }
 }
 
 /// Why a model could not complete a step.

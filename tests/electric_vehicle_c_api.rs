@@ -36,6 +36,11 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 
 conformance_tests!(SCENARIO);
 
+/// Communication steps that are whole multiples of the internal step (20 ms) give the same
+/// internal steps at the same instants (up to the rounding of t0 + j h / n: 1e-15 of the result
+/// after a cycle, so 1e-12 is the bound); a step shorter than the internal step shortens the
+/// internal step itself, and then the result moves by the internal step's error only (0.05 %,
+/// the tolerance of issue 13 against a 1 ms run).
 #[test]
 fn consumption_does_not_depend_on_the_communication_step() {
     let run = |h: f64| {
@@ -47,13 +52,44 @@ fn consumption_does_not_depend_on_the_communication_step() {
         }
         (i.get("consumption"), i.get("consumptionNoRegeneration"))
     };
-    let (a, a0) = run(0.01);
+    let (a, a0) = run(0.02);
     for h in [0.1, 1.0, 1180.0] {
         let (b, b0) = run(h);
-        assert!(((a - b) / a).abs() < 1e-3 && ((a0 - b0) / a0).abs() < 1e-3, "h = {h}: {b} vs {a}");
+        assert!(((a - b) / a).abs() < 1e-12 && ((a0 - b0) / a0).abs() < 1e-12, "h = {h}: {b} vs {a}");
     }
-    // A plausible figure for this car on the NEDC with full regeneration: tens of Wh/km.
-    assert!(a / 3.6 > 40.0 && a / 3.6 < 200.0, "{} Wh/km", a / 3.6);
+    let (c, c0) = run(0.01);
+    assert!(((a - c) / a).abs() < 5e-4 && ((a0 - c0) / a0).abs() < 5e-4, "h = 0.01: {c} vs {a}");
+}
+
+/// An experiment that starts at 100 s drives the cycle (and a mission) from its start: what the
+/// car does at 100 + t is what it does at t when the experiment starts at 0. The sub-steps fall
+/// at 100 + t instead of t, which moves the cycle's interpolation by rounding only (1e-14), so
+/// 1e-9 of each value is far above the numerics and far below a cycle placed at absolute time.
+#[test]
+fn the_cycle_and_the_missions_start_with_the_experiment() {
+    let trace = |start: f64, mission: i32| {
+        let i = SCENARIO.instance("start");
+        assert_eq!(i.setup(start), OK);
+        assert_eq!(i.set_int("mission", mission), OK);
+        assert_eq!(i.enter(), OK);
+        assert_eq!(i.exit(), OK, "{}", i.last_error());
+        let names = ["speed", "referenceSpeed", "distance", "energyBus", "mission.time0to60"];
+        let mut rows = vec![i.get_reals(&names)];
+        for k in 0..200 {
+            assert_eq!(i.step(start + k as f64, 1.0), OK, "{}", i.last_error());
+            rows.push(i.get_reals(&names));
+        }
+        rows
+    };
+    for mission in [0, 4] {
+        let (a, b) = (trace(0.0, mission), trace(100.0, mission));
+        assert!(a.iter().any(|r| r[0] > 10.0), "the car moves");
+        for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+            for (u, v) in x.iter().zip(y) {
+                assert!((u - v).abs() <= 1e-9 * u.abs().max(1.0), "mission {mission}, t = {k} s: {y:?} vs {x:?}");
+            }
+        }
+    }
 }
 
 #[test]

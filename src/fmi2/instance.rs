@@ -19,6 +19,7 @@ struct ModelEnv<'a> {
     logger: &'a Logger,
     resource_dir: Option<&'a Path>,
     time: f64,
+    start_time: f64,
 }
 
 impl Env for ModelEnv<'_> {
@@ -30,6 +31,9 @@ impl Env for ModelEnv<'_> {
     }
     fn warning(&self, message: &str) {
         self.logger.warning(&format!("t = {} s: {message}", self.time));
+    }
+    fn start_time(&self) -> f64 {
+        self.start_time
     }
 }
 
@@ -95,7 +99,12 @@ impl<M: Model> Instance<M> {
     }
 
     fn env(&self) -> ModelEnv<'_> {
-        ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: self.time }
+        ModelEnv {
+            logger: &self.logger,
+            resource_dir: self.resource_dir.as_deref(),
+            time: self.time,
+            start_time: self.start_time,
+        }
     }
 
     /// After an fmi2Error: the standard's error state (a fatal instance stays fatal).
@@ -149,6 +158,7 @@ impl<M: Model> Instance<M> {
             logger: &self.logger,
             resource_dir: self.resource_dir.as_deref(),
             time: self.start_time,
+            start_time: self.start_time,
         };
         if let Err(e) = self.model.initialize(&env) {
             return self.fail(format!("fmi2ExitInitializationMode: {e}"));
@@ -368,7 +378,12 @@ impl<M: Model> Instance<M> {
             if t1 <= t0 {
                 continue;
             }
-            let env = ModelEnv { logger: &self.logger, resource_dir: self.resource_dir.as_deref(), time: t0 };
+            let env = ModelEnv {
+                logger: &self.logger,
+                resource_dir: self.resource_dir.as_deref(),
+                time: t0,
+                start_time: self.start_time,
+            };
             result = self.model.step(t0, t1 - t0, &env);
             if result.is_err() {
                 break;

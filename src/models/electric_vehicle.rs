@@ -84,6 +84,8 @@ pub struct ElectricVehicle {
     pub k_request: f64,
     // states
     pub now: f64,
+    /// The experiment's start: the cycle and the missions run from here.
+    pub start: f64,
     pub ledger: Ledger,
     pub results: MissionResults,
     // outputs
@@ -124,6 +126,7 @@ impl Default for ElectricVehicle {
             ambient: ZERO_CELSIUS + 20.0,
             k_request: 2.02,
             now: 0.0,
+            start: 0.0,
             ledger: Ledger::default(),
             results: MissionResults::default(),
             out: Outputs::default(),
@@ -170,9 +173,11 @@ impl ElectricVehicle {
     fn advance(&mut self, t: f64, dt: f64, env: &dyn Env) -> Result<(), StepError> {
         let rt = self.driveline.radius_over_ratio();
         let profile = self.mission.profile();
+        // the cycle's and the mission's own clock, from the experiment's start
+        let since = t - self.start;
         let v_ref = match profile {
-            Some(p) => p.reference(t),
-            None => self.reference.stepping(t),
+            Some(p) => p.reference(since),
+            None => self.reference.stepping(since),
         };
         let v0 = self.driveline.omega * rt;
         let error = v_ref - v0;
@@ -216,7 +221,7 @@ impl ElectricVehicle {
         l.error_sq_time += e * e * dt;
         l.time += dt;
         self.out.acceleration = (w1 - w0) * rt / dt;
-        self.results.record(self.mission, t + dt, dt, w1 * rt, self.out.acceleration);
+        self.results.record(self.mission, since + dt, dt, w1 * rt, self.out.acceleration);
         self.now = t + dt;
         Ok(())
     }
@@ -441,7 +446,8 @@ impl Model for ElectricVehicle {
             return Err("EM1 and EM2 are both 'none': the car needs a motor".into());
         }
         self.reference.load(env)?;
-        self.now = 0.0;
+        self.start = env.start_time();
+        self.now = self.start;
         // Missions start from standstill; a cycle or an input from its first reference speed.
         let rt = self.driveline.radius_over_ratio();
         self.driveline.omega =
@@ -478,7 +484,7 @@ impl Model for ElectricVehicle {
             s.motor.update_outputs();
         }
         let rt = self.driveline.radius_over_ratio();
-        let reference = self.reference_at(self.now);
+        let reference = self.reference_at(self.now - self.start);
         let o = &mut self.out;
         o.speed = self.driveline.omega * rt;
         o.reference = reference;
