@@ -86,7 +86,10 @@ fn the_cycle_and_the_missions_start_with_the_experiment() {
         assert!(a.iter().any(|r| r[0] > 10.0), "the car moves");
         for (k, (x, y)) in a.iter().zip(&b).enumerate() {
             for (u, v) in x.iter().zip(y) {
-                assert!((u - v).abs() <= 1e-9 * u.abs().max(1.0), "mission {mission}, t = {k} s: {y:?} vs {x:?}");
+                assert!(
+                    (u - v).abs() <= 1e-9 * u.abs().max(1.0),
+                    "mission {mission}, t = {k} s: {y:?} vs {x:?}"
+                );
             }
         }
     }

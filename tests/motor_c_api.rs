@@ -77,7 +77,25 @@ fn the_map_model_reads_the_shipped_maps() {
     assert_eq!(inst.set("speed", 2150.0 * std::f64::consts::PI / 30.0), OK);
     assert_eq!(inst.step(0.0, 1.0), OK);
     assert!((inst.get("torque") - 74.0).abs() < 1e-12);
-    assert!((inst.get("efficiency") - 0.929).abs() < 0.005, "{}", inst.get("efficiency"));
+    // Driving, the efficiency output is the map's, bilinear between the shipped grid's nodes:
+    // worked out here from the CSV itself.
+    let csv = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/data/motors/TMK0175-100_efficiency.csv"
+    ))
+    .unwrap();
+    let mut lines = csv.lines();
+    let speeds: Vec<f64> = lines.next().unwrap().split(',').skip(1).map(|x| x.parse().unwrap()).collect();
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    let (t, w) = (74.0, 2150.0 * std::f64::consts::PI / 30.0);
+    let i = rows.windows(2).position(|r| r[0][0] <= t && t <= r[1][0]).unwrap();
+    let j = speeds.windows(2).position(|s| s[0] <= w && w <= s[1]).unwrap();
+    let (ft, fw) =
+        ((t - rows[i][0]) / (rows[i + 1][0] - rows[i][0]), (w - speeds[j]) / (speeds[j + 1] - speeds[j]));
+    let at = |r: usize, c: usize| rows[r][c + 1];
+    let expected = (1.0 - ft) * ((1.0 - fw) * at(i, j) + fw * at(i, j + 1))
+        + ft * ((1.0 - fw) * at(i + 1, j) + fw * at(i + 1, j + 1));
+    assert!((inst.get("efficiency") - expected).abs() < 1e-12, "{} vs {expected}", inst.get("efficiency"));
 }
 
 #[test]

@@ -566,8 +566,12 @@ mod tests {
         // The model's own books say the same.
         let books = v.balance();
         assert!((books.residual() - (l.bus.energy - rhs)).abs() < 1e-9 * scale, "{books}");
-        // The thesis' low-gain driver lags the cycle a little: about 0.6 % short of its 11.013 km.
-        assert!((l.distance / 1000.0 - 11.013).abs() < 0.01 * 11.013, "{}", l.distance);
+        // The thesis' low-gain driver lags the cycle a little: short of its 11.013 km by no more
+        // than the trace error allows, int |v - v_ref| dt <= T rms(v - v_ref) (Cauchy-Schwarz).
+        let rms = (l.error_sq_time / l.time).sqrt();
+        let short = 11_013.0 - l.distance;
+        println!("distance {:.1} m, {short:.1} m short, bound {:.1} m", l.distance, l.time * rms);
+        assert!(short > 0.0 && short <= l.time * rms, "{} m", l.distance);
     }
 
     #[test]
@@ -601,8 +605,35 @@ mod tests {
         };
         let run = |mission: Mission, until: f64| run_at(mission, until, 4.5);
         let accel = run(Mission::Acceleration, 30.0);
-        println!("0-60 km/h {:.2} s", accel.results.t60);
-        assert!(accel.results.t60 > 2.0 && accel.results.t60 < 8.0, "{}", accel.results.t60);
+        // Up to 60 km/h the motor is current-limited (the back-EMF at 227 rad/s leaves the 850 V
+        // bus far above R i), so the car follows dv/dt = ((Km (iPeak - i2) - T_loss) tau / r -
+        // F_road) / m_eq, integrated here with RK4 at 1 ms (exact to 1e-9 s). The FMU comes later
+        // by its current loop's lag (1 / (2 pi 100 Hz) = 1.6 ms) and by reporting the crossing at
+        // the end of its 20 ms step: 0 to 0.03 s.
+        let envelope = {
+            let (d, dl) = (&accel.motors[0].motor.data, &accel.driveline);
+            let rt = dl.radius_over_ratio();
+            let m_eq = dl.j_eq / (rt * rt);
+            let a = |v: f64| {
+                let w = v / rt;
+                let t = d.k_m * (d.i_peak - d.iron_current(w)) - d.loss_torque(w);
+                (t / rt - dl.car.resistances(v, 0.0).total()) / m_eq
+            };
+            let (mut v, mut t, h) = (0.0, 0.0, 1e-3);
+            while v < 60.0 / 3.6 {
+                let (k1, k2) = (a(v), a(v + 0.5 * h * a(v)));
+                let (k3, k4) = (a(v + 0.5 * h * k2), a(v + h * a(v + 0.5 * h * k2)));
+                let v1 = v + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+                if v1 >= 60.0 / 3.6 {
+                    t += h * (60.0 / 3.6 - v) / (v1 - v);
+                }
+                (v, t) = (v1, if v1 >= 60.0 / 3.6 { t } else { t + h });
+            }
+            t
+        };
+        let late = accel.results.t60 - envelope;
+        println!("0-60 km/h {:.3} s, envelope {envelope:.3} s", accel.results.t60);
+        assert!((0.0..0.03).contains(&late), "{} s against the envelope's {envelope} s", accel.results.t60);
         let top = run(Mission::MaxSpeed, 300.0);
         println!(
             "max speed {:.1} km/h, steady {:.1} km/h",

@@ -625,8 +625,11 @@ mod tests {
             assert!((at(&mut e, 0.5, w).torque + f * wot).abs() < 1e-12);
         }
         let mut ct = engine(|e| e.overrun_model = OverrunModel::ClosedThrottle);
-        let t = at(&mut ct, 0.0, 3477.0 * std::f64::consts::PI / 30.0).torque;
-        assert!((t + 41.0).abs() < 1.0, "{t}");
+        let w = 3477.0 * std::f64::consts::PI / 30.0;
+        let t = at(&mut ct, 0.0, w).torque;
+        // FC_SI41: 1.0 l, highest speed 596.9 rad/s (5700 rpm)
+        let expected = closed_throttle_torque(w, 1e-3, 596.9);
+        assert!((t - expected).abs() < 1e-12 * expected.abs(), "{t} vs {expected}");
     }
 
     #[test]

@@ -694,19 +694,20 @@ mod tests {
             run(&mut analytic, 0.0, 1500.0, 1e-2, set);
             run(&mut mapped, 0.0, 1500.0, 1e-2, set);
             let (a, b) = (&analytic.out, &mapped.out);
+            // The map holds the closed-form steady state to 8 decimals (5e-9 in efficiency, so
+            // 1e-8 relative above 50 %); after 1500 s the thermal node is within e^{-1500/tau}
+            // (1e-8) of its steady state. So: efficiency to 1e-7, losses (P (1/eta - 1), which
+            // multiplies the efficiency's error by 1/(1 - eta), up to 20) to 1e-6, and the
+            // temperature, Rth times the losses' error, to 1e-3 K.
+            let rel = |x: f64, y: f64| ((x - y) / x).abs();
             assert!(
-                (a.efficiency - b.efficiency).abs() <= 0.01 * a.efficiency,
+                rel(a.efficiency, b.efficiency) < 1e-7,
                 "{t} N m, {w} rad/s: {} vs {}",
                 a.efficiency,
                 b.efficiency
             );
-            assert!(
-                (a.p_loss - b.p_loss).abs() <= 0.01 * a.p_loss,
-                "{t} N m, {w} rad/s: {} vs {}",
-                a.p_loss,
-                b.p_loss
-            );
-            assert!((analytic.theta - mapped.theta).abs() < 0.5, "same temperature");
+            assert!(rel(a.p_loss, b.p_loss) < 1e-6, "{t} N m, {w} rad/s: {} vs {}", a.p_loss, b.p_loss);
+            assert!((analytic.theta - mapped.theta).abs() < 1e-3, "{} vs {}", analytic.theta, mapped.theta);
             checked += 1;
         }
         assert!(checked >= 5, "{checked} points inside the envelope");

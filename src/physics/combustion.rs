@@ -141,9 +141,12 @@ mod tests {
         assert!((m.wot.eval(364.1) - 80.9).abs() < 1e-12);
         // pme of 54.2 N m in a 1.0 l 4-stroke: 4 pi T / V = 6.81 bar
         assert!((pme(54.2, 1e-3, 4) - 4.0 * std::f64::consts::PI * 54.2 / 1e-3).abs() < 1e-6);
-        assert!(
-            (closed_throttle_torque(3477.0 * std::f64::consts::PI / 30.0, 1e-3, 596.9) + 41.0).abs() < 1.0
-        );
+        // ADVISOR's closed-throttle formula in its own units: lbf ft per in^3 of displacement
+        let x: f64 = 3477.0 * std::f64::consts::PI / 30.0 / 596.9;
+        let expected = -(4.448 / 3.281) * 61.02 / 24.0 * (9.0 * x * x + 14.0 * x);
+        let t = closed_throttle_torque(3477.0 * std::f64::consts::PI / 30.0, 1e-3, 596.9);
+        assert!((t - expected).abs() < 1e-12 * expected.abs(), "{t} vs {expected}");
+        assert!((t + 41.0).abs() < 0.05, "the thesis' -41 N m at 3477 rpm: {t}");
     }
 
     #[test]

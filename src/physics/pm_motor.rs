@@ -625,13 +625,15 @@ mod tests {
         // 20 + Rth P (1 - e^{-t/tau}), settling at 130 degC with the initial slope Rth P / tau.
         for (m, p) in [(TMK0175_100, 3125.0), (TMK0175_050, 1711.0)] {
             let (rth, tau) = (m.thermal.r_th, m.thermal.tau);
-            assert!((m.thermal.steady(C + 20.0, p) - (C + 130.0)).abs() < 0.5);
+            // the datasheet's Rth P is 110 K to its 3 digits (0.0643 K/W x 1711 W = 110.02 K)
+            assert!((m.thermal.steady(C + 20.0, p) - (C + 130.0)).abs() < 0.03);
             let mut theta = C + 20.0;
             for k in 1..=1000 {
                 theta = m.thermal.step(theta, C + 20.0, p, 1.0);
                 let t = k as f64;
                 let closed = C + 20.0 + rth * p * (1.0 - (-t / tau).exp());
-                assert!((theta - closed).abs() < 0.5, "t = {t}: {theta} vs {closed}");
+                // exact for held power: a thousand steps add a thousand roundings of 400 K (6e-14 each)
+                assert!((theta - closed).abs() < 1e-10, "t = {t}: {theta} vs {closed}");
             }
             let first = m.thermal.step(C + 20.0, C + 20.0, p, 1e-3) - (C + 20.0);
             assert!((first / 1e-3 - rth * p / tau).abs() < 1e-3 * rth * p / tau);
