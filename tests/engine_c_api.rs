@@ -87,21 +87,30 @@ fn missing_resources_and_bad_maps_fail_initialization_with_the_reason() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// A profile that changes every second (load, over-running, idle, off and restarts) run with
+/// communication steps that divide the second: the same fuel, energies and restarts, to the
+/// rounding of the sums (1e-12). A model that booked a step with the previous step's flow, or
+/// idle fuel or restarts per step, would fail.
 #[test]
 fn the_same_fuel_for_any_communication_step() {
     let run = |h: f64| {
         let i = SCENARIO.instance("steps");
         i.start();
-        assert_eq!(i.set("throttle", 0.55), OK);
-        assert_eq!(i.set("speed", 380.0), OK);
-        let n = (100.0 / h).round() as usize;
+        let n = (60.0 / h).round() as usize;
         for k in 0..n {
-            assert_eq!(i.step(k as f64 * h, h), OK);
+            let second = (k as f64 * h + 1e-9) as usize;
+            assert_eq!(i.set("throttle", [0.55, 0.0, 0.3, 1.0, 0.0, 0.2][second % 6]), OK);
+            assert_eq!(i.set("speed", [380.0, 300.0, 90.0, 450.0, 0.0, 200.0][second % 6]), OK);
+            assert_eq!(i.set_bool("engineOn", second % 6 != 4), OK);
+            assert_eq!(i.step(k as f64 * h, h), OK, "{}", i.last_error());
         }
-        i.get("fuelMass")
+        [i.get("fuelMass"), i.get("positiveEnergy"), i.get("overrunEnergy"), i.get_int("restarts") as f64]
     };
-    let reference = run(100.0);
-    for h in [0.01, 0.1, 1.0, 20.0] {
-        assert!((run(h) - reference).abs() <= 1e-9 * reference, "h = {h}");
+    let reference = run(1.0);
+    assert_eq!(reference[3], 10.0, "a restart after each of the ten stops");
+    for h in [0.01, 0.1, 0.5] {
+        for (x, r) in run(h).iter().zip(&reference) {
+            assert!((x - r).abs() <= 1e-12 * r.abs(), "h = {h}: {x} vs {r}");
+        }
     }
 }

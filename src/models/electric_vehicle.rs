@@ -578,19 +578,23 @@ mod tests {
     fn configuration_1_follows_the_nedc_within_2_kmh_where_the_motor_is_not_at_a_limit() {
         let mut v = car(|v| v.driveline.ratio = 4.5);
         let dt = v.internal_step;
-        let mut worst = 0.0f64;
-        for k in 0..(1180.0 / dt) as usize {
+        let (mut worst, mut checked) = (0.0f64, 0);
+        let n = (1180.0 / dt) as usize;
+        for k in 0..n {
             let t = k as f64 * dt;
             let m = &v.motors[0].motor;
             let at_limit = m.out.torque >= m.out.max_torque - 1e-6 || m.out.torque <= m.out.min_torque + 1e-6;
             let err = (v.driveline.omega * v.driveline.radius_over_ratio() - v.reference_at(t)).abs();
             if !at_limit {
                 worst = worst.max(err);
+                checked += 1;
             }
             v.step(t, dt, &env()).unwrap();
         }
-        println!("worst trace error off the limits: {:.3} km/h", worst * 3.6);
+        println!("worst trace error off the limits: {:.3} km/h, {checked} of {n} samples", worst * 3.6);
         assert!(worst * 3.6 < 2.0, "{} km/h", worst * 3.6);
+        // the limits are the exception (hard accelerations and brakings): most samples are checked
+        assert!(checked as f64 > 0.9 * n as f64, "only {checked} of {n} samples off the limits");
     }
 
     #[test]

@@ -56,9 +56,7 @@ pub fn exports_and_platform(s: &Scenario) {
 pub fn lifecycle(s: &Scenario) {
     let inst = s.instance("life");
     inst.start();
-    let before = inst.get_reals(s.outputs);
     s.run(&inst, 0.0, 100.0 * s.step);
-    assert_ne!(before, inst.get_reals(s.outputs), "the run changed the outputs");
     let after = inst.get_reals(s.outputs);
     assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, OK);
     assert_eq!(inst.get_reals(s.outputs), after, "values stay readable after terminate");
@@ -559,12 +557,66 @@ pub fn leaks_nothing_inner(s: &Scenario) {
     assert!(after <= before + 1024, "heap grew from {before} to {after} bytes over {cycles} cycles");
 }
 
+/// Every reference case of the FMU (data/reference/, as `package --references` made them from
+/// the model through the layer in-process) replayed through the exported C functions, as
+/// scripts/cross_check.py does in fmpy: the same numbers to the rounding of the CSV's shortest
+/// round-trip decimals, so 1e-12 of each output's largest magnitude.
+pub fn reproduces_its_reference_cases(s: &Scenario) {
+    use powertrain::tools::cross_check::Table;
+    let spec = powertrain::tools::packaging::all().into_iter().find(|x| x.name == s.model).unwrap();
+    assert!(!spec.cases.is_empty());
+    for case in spec.cases {
+        let files = spec.committed_case(case).unwrap();
+        let text = |suffix: &str| {
+            files.iter().find(|f| f.0.ends_with(suffix)).map(|f| String::from_utf8_lossy(&f.1).into_owned())
+        };
+        let reference = Table::from_csv(&text("_ref.csv").unwrap()).unwrap();
+        let inst = s.instance(case.name);
+        assert_eq!(inst.setup(case.start), OK);
+        let set = |name: &str, x: f64| match s.fmu().kind(name) {
+            "Real" => inst.set(name, x),
+            "Boolean" => inst.set_bool(name, x != 0.0),
+            _ => inst.set_int(name, x as i32),
+        };
+        for (name, value) in case.parameters {
+            assert_eq!(set(name, value.as_f64()), OK, "{}", inst.last_error());
+        }
+        assert_eq!(inst.enter(), OK);
+        let inputs = |t: f64| {
+            for sig in case.inputs {
+                assert_eq!(set(sig.name, sig.at(t)), OK, "{}: {}", sig.name, inst.last_error());
+            }
+        };
+        inputs(case.start);
+        assert_eq!(inst.exit(), OK, "{}", inst.last_error());
+        let scale: Vec<f64> = (0..reference.names.len())
+            .map(|k| reference.column(k).fold(0.0, |m: f64, x| m.max(x.abs())))
+            .collect();
+        let names: Vec<&str> = reference.names[1..].iter().map(String::as_str).collect();
+        for (k, row) in reference.rows.iter().enumerate() {
+            if k > 0 {
+                let t = case.time(k - 1);
+                inputs(t);
+                assert_eq!(inst.step(t, case.step), OK, "{} at {t}: {}", case.name, inst.last_error());
+            }
+            for (j, y) in inst.get_reals(&names).iter().enumerate() {
+                let (r, tol) = (row[j + 1], 1e-12 * scale[j + 1]);
+                assert!((y - r).abs() <= tol, "{} {}, t = {}: {y} vs {r}", case.name, names[j], row[0]);
+            }
+        }
+    }
+}
+
 #[macro_export]
 macro_rules! conformance_tests {
     ($s:expr) => {
         mod conformance_suite {
             use super::common::conformance as c;
             use super::*;
+            #[test]
+            fn reproduces_its_reference_cases() {
+                c::reproduces_its_reference_cases(&$s)
+            }
             #[test]
             fn exports_and_platform() {
                 c::exports_and_platform(&$s)

@@ -177,6 +177,18 @@ impl Fmu {
         rest.split('"').next().unwrap().parse().unwrap()
     }
 
+    /// The base type of a variable as the description declares it: Real, Integer, Boolean,
+    /// String or Enumeration.
+    pub fn kind(&self, name: &str) -> &'static str {
+        let key = format!("name=\"{name}\" ");
+        let rest = self.xml.split(&key).nth(1).unwrap_or_else(|| panic!("no variable {name}"));
+        let body = rest.split("</ScalarVariable>").next().unwrap();
+        ["Real", "Integer", "Boolean", "String", "Enumeration"]
+            .into_iter()
+            .find(|k| body.contains(&format!("<{k}")))
+            .unwrap_or_else(|| panic!("{name}: no type"))
+    }
+
     pub fn instantiate(&'static self, name: &str) -> Instance {
         self.instantiate_with(name, &self.guid, Some("file:///tmp"), true).expect("instantiate")
     }

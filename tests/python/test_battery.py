@@ -70,10 +70,22 @@ def test_fmpy_stops_at_the_empty_point(battery_fmu):
     s = start_values(battery_fmu)
     assert r["empty"][-1] and not r["empty"][0]
     assert abs(r["openCircuitVoltage"][-1] - s["pack.nSeries"] * s["cell.Ecutoff"]) < 1e-6
-    assert r["time"][-1] < 3600.0
+    # The instant, worked out here from equation 3.3.4: E(x) = E0 - K Q / (Q - x) + A exp(-B x)
+    # falls to Ecutoff at the charge x found by bisection; a cell carries 335 A / nParallel.
+    q, e_cut = s["cell.Q"], s["cell.Ecutoff"]
+    ocv = lambda x: s["cell.E0"] - s["cell.K"] * q / (q - x) + s["cell.A"] * math.exp(-s["cell.B"] * x)
+    lo, hi = 0.0, q * (1 - 1e-15)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ocv(mid) > e_cut else (lo, mid)
+    t_empty = (lo - (1.0 - s["SOC0"]) * q) / (335.0 / s["pack.nParallel"])
+    assert abs(r["time"][-1] - t_empty) < 1e-9 * t_empty, (r["time"][-1], t_empty)
 
-def test_out_of_range_input_is_reported_by_name(battery_fmu):
+def test_out_of_range_input_is_reported_by_name(battery_fmu, capfd):
     from fmpy.fmi1 import FMICallException
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException, match="fmi2SetReal failed with status 3"):
         simulate_fmu(battery_fmu, start_values={"SOC0": 1.5}, stop_time=10.0)
+    # fmpy's logger prints what the FMU logged: the variable, the value and the range
+    log = capfd.readouterr().out
+    assert "'SOC0' = 1.5" in log and "outside its range [0, 1]" in log, log
 
