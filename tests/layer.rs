@@ -34,11 +34,35 @@ struct Probe {
     mode: Mode,
     u: f64,
     y: f64,
+    /// The longest internal step the probe asks for.
+    max_step: f64,
+    /// y at initialization.
+    offset: f64,
+    /// Sub-steps taken, and the ends of the last one.
+    substeps: f64,
+    last_t0: f64,
+    last_t1: f64,
+    /// The start time the layer told the model at initialization.
+    started: f64,
+    /// gain * u, recomputed by update_outputs.
+    z: f64,
 }
 
 impl Default for Probe {
     fn default() -> Self {
-        Probe { gain: 2.0, mode: Mode::Normal, u: 0.0, y: 0.0 }
+        Probe {
+            gain: 2.0,
+            mode: Mode::Normal,
+            u: 0.0,
+            y: 0.0,
+            max_step: 0.3,
+            offset: 0.0,
+            substeps: 0.0,
+            last_t0: 0.0,
+            last_t1: 0.0,
+            started: f64::NAN,
+            z: 0.0,
+        }
     }
 }
 
@@ -62,19 +86,41 @@ impl Model for Probe {
                 enumeration!(Probe, "mode", mode).tunable().describe("behaviour of the next step"),
                 real!(Probe, "u", u).input().describe("input"),
                 real!(Probe, "y", y).output().describe("integral of gain * u"),
+                real!(Probe, "maxStep", max_step)
+                    .parameter()
+                    .range(1e-12, 10.0)
+                    .describe("longest internal step"),
+                real!(Probe, "offset", offset).parameter().describe("y at initialization"),
+                real!(Probe, "substeps", substeps).output().describe("internal steps taken"),
+                real!(Probe, "lastT0", last_t0).output().describe("start of the last internal step"),
+                real!(Probe, "lastT1", last_t1).output().describe("end of the last internal step"),
+                real!(Probe, "started", started).output().describe("the start time at initialization"),
+                real!(Probe, "z", z).output().describe("gain * u"),
             ]
         });
         &V
     }
-    fn initialize(&mut self, _: &dyn Env) -> Result<(), String> {
-        self.y = 0.0;
+    fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
+        self.y = self.offset;
+        self.started = env.start_time();
+        self.substeps = 0.0;
         Ok(())
     }
-    fn update_outputs(&mut self) {}
-    fn step(&mut self, _t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+    fn update_outputs(&mut self) {
+        self.z = self.gain * self.u;
+    }
+    fn max_internal_step(&self) -> f64 {
+        self.max_step
+    }
+    fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
         self.y += self.gain * self.u * h;
+        self.substeps += 1.0;
+        (self.last_t0, self.last_t1) = (t, t + h);
         if self.u > 5.0 {
             env.event("u is above 5");
+        }
+        if self.u < -5.0 {
+            env.warning("u is below -5");
         }
         match self.mode {
             Mode::Panic => panic!("probe asked to panic with 100% certainty"),
@@ -162,9 +208,25 @@ impl Host {
         unsafe { abi::set_values::<Probe, Integer>(self.c, &vr, 1, &v) }
     }
     fn y(&self) -> f64 {
+        self.get(2)
+    }
+    fn get(&self, vr: u32) -> f64 {
         let mut y = 0.0;
-        assert_eq!(unsafe { abi::get_values::<Probe, Real>(self.c, &2, 1, &mut y) }, Status::Ok);
+        assert_eq!(unsafe { abi::get_values::<Probe, Real>(self.c, &vr, 1, &mut y) }, Status::Ok);
         y
+    }
+    fn setup(&self, start: f64, stop: Option<f64>) -> Status {
+        let (defined, stop) = (stop.is_some() as c_int, stop.unwrap_or(0.0));
+        unsafe { abi::setup_experiment::<Probe>(self.c, 0, 0.0, start, defined, stop) }
+    }
+    fn enter(&self) -> Status {
+        unsafe { abi::enter_initialization_mode::<Probe>(self.c) }
+    }
+    fn exit(&self) -> Status {
+        unsafe { abi::exit_initialization_mode::<Probe>(self.c) }
+    }
+    fn last_message(&self) -> String {
+        self.lines().last().map(|l| l.2.clone()).unwrap_or_default()
     }
     fn step(&self, t: f64, h: f64) -> Status {
         unsafe { abi::do_step::<Probe>(self.c, t, h, 0) }
@@ -180,7 +242,129 @@ impl Drop for Host {
     }
 }
 
-// Value references: Real gain 0, u 1, y 2; Integer mode 0.
+// Value references: Real gain 0, u 1, y 2, maxStep 3, offset 4, substeps 5, lastT0 6, lastT1 7,
+// started 8, z 9; Integer mode 0.
+const MAX_STEP: u32 = 3;
+const OFFSET: u32 = 4;
+const SUBSTEPS: u32 = 5;
+const LAST_T0: u32 = 6;
+const LAST_T1: u32 = 7;
+const STARTED: u32 = 8;
+const Z: u32 = 9;
+
+/// Sub-steps: n = ceil(h / max) equal parts, an h that is a whole multiple of max (up to its last
+/// bits, as libcosim's nanosecond steps are) adds none, the last ends at t + h exactly, and a
+/// step that would need more than 1e9 of them is refused.
+#[test]
+fn steps_are_split_into_equal_sub_steps_ending_exactly_at_t_plus_h() {
+    let h = Host::new(false);
+    h.start();
+    assert_eq!(h.step(0.0, 1.0), Status::Ok);
+    assert_eq!((h.get(SUBSTEPS), h.get(LAST_T0), h.get(LAST_T1)), (4.0, 0.75, 1.0));
+    // 0.9 / 0.3 is 3.0000000000000004 in floating point: still three sub-steps
+    assert_eq!(h.step(1.0, 0.9), Status::Ok);
+    assert_eq!(h.get(SUBSTEPS), 7.0);
+    assert_eq!(h.get(LAST_T1), 1.9);
+    assert!((h.get(LAST_T0) - 1.6).abs() < 1e-15, "{}", h.get(LAST_T0));
+    // a step one ulp longer than three sub-steps' worth (as libcosim's can be): three
+    let t = 1.9;
+    let long = f64::from_bits(0.6f64.to_bits() + 1);
+    assert_eq!(h.step(t, long), Status::Ok);
+    assert_eq!(h.get(SUBSTEPS), 9.0);
+    assert_eq!(h.get(LAST_T1), t + long);
+
+    let tiny = Host::new(false);
+    assert_eq!(tiny.set_real(MAX_STEP, 1e-12), Status::Ok);
+    tiny.start();
+    assert_eq!(tiny.step(0.0, 10.0), Status::Error);
+    assert!(tiny.last_message().contains("internal steps"), "{}", tiny.last_message());
+}
+
+/// fmi2DoStep's arguments: finite, a positive step, the communication point where the last step
+/// ended (within 1e-9 of the time, relative above 1 s), and not past stopTime (the same tolerance).
+#[test]
+fn do_step_checks_its_arguments_against_the_clock_and_the_stop_time() {
+    for (t, step) in [(f64::NAN, 0.1), (0.0, f64::INFINITY), (0.0, 0.0), (0.0, -0.1)] {
+        let h = Host::new(false);
+        h.start();
+        assert_eq!(h.step(t, step), Status::Error, "t = {t}, h = {step}");
+        assert!(h.last_message().contains("must be finite"), "{}", h.last_message());
+    }
+    let h = Host::new(false);
+    h.start();
+    assert_eq!(h.step(0.5, 0.1), Status::Error, "a gap of 0.5 s");
+    assert!(h.last_message().contains("does not continue"), "{}", h.last_message());
+
+    let late = Host::new(false);
+    assert_eq!(late.setup(1e6, Some(1e6 + 10.0)), Status::Ok);
+    assert_eq!(late.enter(), Status::Ok);
+    assert_eq!(late.exit(), Status::Ok);
+    assert_eq!(late.get(STARTED), 1e6, "the model is told the start time");
+    // at 1e6 s the clock's tolerance is 1e-3 s: a host's rounding of 1e-5 is accepted
+    assert_eq!(late.step(1e6 + 1e-5, 1.0), Status::Ok);
+    assert_eq!(late.step(1e6 + 1.0 + 0.01, 1.0), Status::Error, "a gap of 10 ms");
+    let late = Host::new(false);
+    assert_eq!(late.setup(1e6, Some(1e6 + 1.0)), Status::Ok);
+    assert_eq!(late.enter(), Status::Ok);
+    assert_eq!(late.exit(), Status::Ok);
+    // to stopTime and a rounding past it are fine, 10 ms past it is not
+    assert_eq!(late.step(1e6, 1.0 + 1e-6), Status::Ok);
+    let stop = Host::new(false);
+    assert_eq!(stop.setup(0.0, Some(1.0)), Status::Ok);
+    assert_eq!(stop.enter(), Status::Ok);
+    assert_eq!(stop.exit(), Status::Ok);
+    assert_eq!(stop.step(0.0, 1.0 + 1e-7), Status::Error, "past stopTime 1 s by 1e-7 s");
+    assert!(stop.last_message().contains("goes past stopTime"), "{}", stop.last_message());
+    assert_eq!(stop.step(0.0, 1.0), Status::Error, "the error state until reset");
+    assert_eq!(unsafe { abi::reset::<Probe>(stop.c) }, Status::Ok);
+    assert_eq!(stop.setup(0.0, Some(1.0)), Status::Ok);
+    assert_eq!(stop.enter(), Status::Ok);
+    assert_eq!(stop.exit(), Status::Ok);
+    assert_eq!(stop.step(0.0, 1.0), Status::Ok, "exactly to stopTime");
+}
+
+#[test]
+fn setup_experiment_refuses_a_stop_before_the_start_or_not_finite() {
+    for (start, stop) in [(1.0, 0.5), (0.0, f64::INFINITY), (0.0, f64::NAN)] {
+        let h = Host::new(false);
+        assert_eq!(h.setup(start, Some(stop)), Status::Error, "{start} .. {stop}");
+        assert!(h.last_message().contains("stopTime"), "{}", h.last_message());
+    }
+    assert_eq!(Host::new(false).setup(1.0, Some(1.0)), Status::Ok, "an empty experiment is legal");
+}
+
+/// Values read back follow what was set: in initialization mode the model initializes again
+/// (y follows the offset parameter), after it the outputs are recomputed (z follows the input).
+#[test]
+fn outputs_follow_the_values_set_before_they_are_read() {
+    let h = Host::new(false);
+    assert_eq!(h.setup(0.0, None), Status::Ok);
+    assert_eq!(h.enter(), Status::Ok);
+    assert_eq!(h.set_real(OFFSET, 3.0), Status::Ok);
+    assert_eq!(h.y(), 3.0);
+    assert_eq!(h.set_real(OFFSET, 4.0), Status::Ok);
+    assert_eq!(h.y(), 4.0);
+    assert_eq!(h.exit(), Status::Ok);
+    assert_eq!(h.set_real(1, 1.5), Status::Ok);
+    assert_eq!(h.get(Z), 3.0, "z = gain * u after the input is set");
+    assert_eq!(h.set_real(0, 4.0), Status::Ok);
+    assert_eq!(h.get(Z), 6.0, "and after a tunable parameter is");
+    assert_eq!(h.set_real(OFFSET, 1.0), Status::Error, "a fixed parameter, once running");
+    assert!(h.last_message().contains("offset"), "{}", h.last_message());
+    assert_eq!(h.set_real(2, 1.0), Status::Error, "an output, never");
+}
+
+#[test]
+fn model_warnings_reach_the_host_with_the_time() {
+    let h = Host::new(true);
+    h.start();
+    assert_eq!(h.set_real(1, -6.0), Status::Ok);
+    assert_eq!(h.step(0.0, 0.1), Status::Ok);
+    let lines = h.lines();
+    let w = lines.iter().find(|l| l.2.contains("u is below -5")).expect("the warning");
+    assert_eq!(w.0, Status::Warning as c_int);
+    assert!(w.2.starts_with("t = 0"), "{}", w.2);
+}
 
 #[test]
 fn a_panic_becomes_fatal_and_never_unwinds_into_the_host() {
