@@ -384,16 +384,48 @@ mod tests {
         assert!((b.charge_drawn - 33.5 * 1800.0).abs() < 1e-6);
     }
 
+    /// The energies against their integrals worked out here: with the current held over each
+    /// interval, the chemical energy is int cells E(x) I_cell dt and the terminal energy
+    /// int V I dt, with E of equation 3.3.4 and V = nS (E - R I_cell), by Simpson's rule on 2000
+    /// panels an interval (error h^4 / 180 times the fourth derivative: below 1e-12 of the
+    /// result); the loss is R_pack I^2 t exactly.
     #[test]
-    fn energy_balance_holds() {
+    fn energies_are_the_integrals_of_their_powers() {
         let mut b = battery();
+        let c = b.cell;
+        let (ns, np) = (b.n_series as f64, b.n_parallel as f64);
+        let e = |x: f64| c.e0 - c.k * c.q / (c.q - x) + c.a * (-c.b * x).exp();
+        let (mut chemical, mut terminal, mut loss) = (0.0, 0.0, 0.0);
+        let mut x = b.x;
         for (k, i) in [40.0, -25.0, 80.0, 0.0, -60.0, 10.0].iter().enumerate() {
+            let (dt, ic) = (300.0, i / np);
+            let simpson = |f: &dyn Fn(f64) -> f64| {
+                let n = 2000;
+                let h = dt / n as f64;
+                let weight = |j: usize| {
+                    if j == 0 || j == n {
+                        1.0
+                    } else if j % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    }
+                };
+                let sum: f64 = (0..=n).map(|j| f(j as f64 * h) * weight(j)).sum();
+                sum * h / 3.0
+            };
+            chemical += simpson(&|t| ns * np * e(x + ic * t) * ic);
+            terminal += simpson(&|t| ns * (e(x + ic * t) - c.r * ic) * i);
+            loss += c.r * ns / np * i * i * dt;
+            x += ic * dt;
             b.current = *i;
-            b.step(k as f64 * 300.0, 300.0, &Silent).unwrap();
+            b.step(k as f64 * dt, dt, &Silent).unwrap();
         }
-        let lhs = b.energy_chemical;
-        let rhs = b.energy_terminal + b.energy_loss;
-        assert!(((lhs - rhs) / lhs.abs()).abs() < 1e-12);
+        let rel = |a: f64, r: f64| ((a - r) / r).abs();
+        assert!(rel(b.energy_chemical, chemical) < 1e-9, "{} vs {chemical}", b.energy_chemical);
+        assert!(rel(b.energy_terminal, terminal) < 1e-9, "{} vs {terminal}", b.energy_terminal);
+        assert!(rel(b.energy_loss, loss) < 1e-12, "{} vs {loss}", b.energy_loss);
+        assert!(rel(b.x, x) < 1e-12);
     }
 
     #[test]

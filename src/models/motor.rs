@@ -670,6 +670,52 @@ mod tests {
         }
     }
 
+    /// The committed map against the physics worked out here, not by the generator: at grid
+    /// points inside the envelope, the thermal steady state by fixed-point iteration on
+    /// theta = 20 degC + Rth (R(theta) i1^2 + Rf i2^2 + w T_loss) (a contraction: Rth R0 alpha
+    /// i1^2 < 1), then the efficiency of equation 2.3.8. The CSV holds 8 decimals: 5e-9.
+    #[test]
+    fn the_shipped_map_is_the_steady_state_of_the_analytic_motor() {
+        let csv = std::fs::read_to_string(repository_root().join("data/motors/TMK0175-100_efficiency.csv"))
+            .unwrap();
+        let mut lines = csv.lines();
+        let speeds: Vec<f64> = lines.next().unwrap().split(',').skip(1).map(|x| x.parse().unwrap()).collect();
+        let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+        let d = TMK0175_100;
+        let mut checked = 0;
+        for (i, j) in [(5, 3), (12, 10), (20, 5), (25, 8), (30, 12), (35, 6), (38, 15)] {
+            // the grid: speeds 0 .. omegaMax, torques -Km iPeak .. Km iPeak, evenly (the CSV
+            // rounds them to 6 decimals)
+            let w = d.omega_max * j as f64 / (speeds.len() - 1) as f64;
+            let peak = d.k_m * d.i_peak;
+            let t = -peak + 2.0 * peak * i as f64 / (rows.len() - 1) as f64;
+            assert!((w - speeds[j]).abs() < 5e-7 && (t - rows[i][0]).abs() < 5e-7, "grid {t} N m, {w} rad/s");
+            let eta = rows[i][j + 1];
+            let top = d.envelope(w, t.signum(), C + 20.0, 850.0).torque.abs();
+            if t.abs() >= top || t == 0.0 || w == 0.0 {
+                continue; // clipped to the envelope or without mechanical power
+            }
+            let t_loss = d.t0 + d.t2 * w * w;
+            let i2 = d.k_m * w / d.r_f;
+            let i1 = (t + t_loss) / d.k_m + i2;
+            let mut theta = C + 20.0;
+            for _ in 0..500 {
+                let r = d.r_a0 * (1.0 + 0.00392 * (theta - C - 20.0));
+                theta = C + 20.0 + d.thermal.r_th * (r * i1 * i1 + d.r_f * i2 * i2 + w * t_loss);
+            }
+            let r = d.r_a0 * (1.0 + 0.00392 * (theta - C - 20.0));
+            let (p_mech, losses) = (t * w, r * i1 * i1 + d.r_f * i2 * i2 + w * t_loss);
+            let p_elec = p_mech + losses;
+            let expected = if p_mech > 0.0 { p_mech / p_elec } else { p_elec / p_mech };
+            assert!(
+                (eta - expected).abs() <= 5e-9 + 1e-15,
+                "{t} N m, {w} rad/s: map {eta}, physics {expected}"
+            );
+            checked += 1;
+        }
+        assert!(checked >= 5, "{checked} points checked");
+    }
+
     #[test]
     fn the_map_model_reproduces_the_analytic_model_at_the_grid_points() {
         let dir = repository_root().join("data/motors");
