@@ -483,3 +483,36 @@ fn enumerations_appear_in_the_model_description() {
     assert!(xml.contains("<Enumeration declaredType=\"Mode\" start=\"1\"/>"));
     assert!(xml.contains("variability=\"tunable\""));
 }
+
+/// FMU states through the layer's own functions: taken, restored after more steps, taken again
+/// into the same slot (updated in place), refused when not this instance's, freed.
+#[test]
+fn fmu_states_restore_and_only_this_instances_are_accepted() {
+    let h = Host::new(false);
+    h.start();
+    assert_eq!(h.set_real(1, 1.0), Status::Ok);
+    assert_eq!(h.step(0.0, 0.5), Status::Ok);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
+    assert!(!s.is_null());
+    let (y1, first) = (h.y(), s);
+    assert_eq!(h.step(0.5, 0.5), Status::Ok);
+    assert_ne!(h.y(), y1);
+    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(h.c, s) }, Status::Ok);
+    assert_eq!(h.y(), y1, "restored");
+    // the same slot again: the state is updated where it is
+    assert_eq!(h.step(0.5, 0.5), Status::Ok);
+    let y2 = h.y();
+    assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
+    assert_eq!(s, first, "updated in place");
+    assert_eq!(h.step(1.0, 0.5), Status::Ok);
+    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(h.c, s) }, Status::Ok);
+    assert_eq!(h.y(), y2);
+    // another instance's state is refused, naming why
+    let other = Host::new(false);
+    other.start();
+    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(other.c, s) }, Status::Error);
+    assert!(other.last_message().contains("is not an FMU state of this instance"), "{}", other.last_message());
+    assert_eq!(unsafe { abi::free_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
+    assert!(s.is_null());
+}
