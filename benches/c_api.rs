@@ -8,18 +8,8 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use powertrain::model::{Model, Silent};
 use powertrain::models::battery::BatteryFmu;
 
-const TEN: [&str; 10] = [
-    "voltage",
-    "openCircuitVoltage",
-    "SOC",
-    "chargeDrawn",
-    "power",
-    "lossPower",
-    "energyChemical",
-    "energyTerminal",
-    "energyLoss",
-    "temperature",
-];
+/// Ten Real outputs: the Battery's cross-check case's.
+const TEN: &[&str] = <BatteryFmu as Model>::CASES[0].outputs;
 
 /// An instance with logging off, as importers run by default.
 fn quiet(fmu: &'static common::Fmu, name: &str) -> common::Instance {

@@ -8,18 +8,10 @@ fn fmu() -> &'static Fmu {
     load("battery-fmu", "Battery", "Battery")
 }
 
-const OUTPUTS: &[&str] = &[
-    "voltage",
-    "openCircuitVoltage",
-    "SOC",
-    "chargeDrawn",
-    "power",
-    "lossPower",
-    "energyChemical",
-    "energyTerminal",
-    "energyLoss",
-    "temperature",
-];
+/// The outputs compared between runs: those of the model's cross-check case (one list for the
+/// reference results, the cross-check replays and these tests).
+const OUTPUTS: &[&str] =
+    <powertrain::models::battery::BatteryFmu as powertrain::model::Model>::CASES[0].outputs;
 
 /// A deterministic current profile: discharge, regenerative pulses, rest.
 fn current_at(t: f64) -> f64 {

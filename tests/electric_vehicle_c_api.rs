@@ -3,18 +3,10 @@
 mod common;
 use common::*;
 
-const OUTPUTS: &[&str] = &[
-    "speed",
-    "distance",
-    "EM1.torque",
-    "EM1.temperature",
-    "energyBus",
-    "energyDrawn",
-    "energyDrag",
-    "kineticEnergy",
-    "traceErrorMax",
-    "busPower",
-];
+/// The outputs compared between runs: those of the model's cross-check case (one list for the
+/// reference results, the cross-check replays and these tests).
+const OUTPUTS: &[&str] =
+    <powertrain::models::electric_vehicle::ElectricVehicle as powertrain::model::Model>::CASES[0].outputs;
 
 /// The NEDC (the default reference) over rolling hills.
 fn drive(inst: &Instance, t: f64) {

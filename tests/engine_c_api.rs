@@ -3,18 +3,10 @@
 mod common;
 use common::*;
 
-const OUTPUTS: &[&str] = &[
-    "torque",
-    "pme",
-    "power",
-    "fuelMassFlow",
-    "BSFC",
-    "efficiency",
-    "fuelMass",
-    "fuelEnergy",
-    "positiveEnergy",
-    "overrunEnergy",
-];
+/// The outputs compared between runs: those of the model's cross-check case (one list for the
+/// reference results, the cross-check replays and these tests).
+const OUTPUTS: &[&str] =
+    <powertrain::models::engine::EngineFmu as powertrain::model::Model>::CASES[0].outputs;
 
 /// Throttle steps with closed-throttle phases, over a speed sweep; a start&stop phase.
 fn drive(inst: &Instance, t: f64) {
@@ -66,10 +58,8 @@ fn missing_resources_and_bad_maps_fail_initialization_with_the_reason() {
         OK,
         "after the error, back in initialization mode"
     );
-    let dir = std::env::temp_dir().join(format!("engine_bad_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let bsfc = dir.join("bsfc.csv");
-    std::fs::write(&bsfc, "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280\n").unwrap();
+    let dir = powertrain::tools::scratch::ScratchDir::new("engine_bad");
+    let bsfc = dir.file("bsfc.csv", "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280\n");
     let wot = format!("{}/data/engines/fc_si41_max_torque.csv", env!("CARGO_MANIFEST_DIR"));
     assert_eq!(inst.set_string("map.torqueFile", &wot), OK);
     assert_eq!(inst.set_string("map.bsfcFile", bsfc.to_str().unwrap()), OK);
@@ -84,7 +74,6 @@ fn missing_resources_and_bad_maps_fail_initialization_with_the_reason() {
     );
     std::fs::write(&bsfc, "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280,240\n").unwrap();
     assert_eq!(inst.exit(), OK, "{}", inst.last_error());
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// A profile that changes every second (load, over-running, idle, off and restarts) run with

@@ -512,7 +512,11 @@ fn fmu_states_restore_and_only_this_instances_are_accepted() {
     let other = Host::new(false);
     other.start();
     assert_eq!(unsafe { abi::set_fmu_state::<Probe>(other.c, s) }, Status::Error);
-    assert!(other.last_message().contains("is not an FMU state of this instance"), "{}", other.last_message());
+    assert!(
+        other.last_message().contains("is not an FMU state of this instance"),
+        "{}",
+        other.last_message()
+    );
     assert_eq!(unsafe { abi::free_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
     assert!(s.is_null());
 }

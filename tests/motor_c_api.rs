@@ -3,18 +3,9 @@
 mod common;
 use common::*;
 
-const OUTPUTS: &[&str] = &[
-    "torque",
-    "current",
-    "voltage",
-    "electricPower",
-    "mechanicalPower",
-    "temperature",
-    "efficiency",
-    "maxTorque",
-    "energyElectric",
-    "energyCopper",
-];
+/// The outputs compared between runs: those of the model's cross-check case (one list for the
+/// reference results, the cross-check replays and these tests).
+const OUTPUTS: &[&str] = <powertrain::models::motor::MotorFmu as powertrain::model::Model>::CASES[0].outputs;
 
 /// Torque steps, braking included, over a speed that rises and falls.
 fn drive(inst: &Instance, t: f64) {
@@ -114,10 +105,8 @@ fn a_map_model_without_its_files_fails_initialization_with_the_reason() {
         "after the error, back in initialization mode"
     );
     // A malformed user file: the message names the file and the line.
-    let dir = std::env::temp_dir().join(format!("motor_bad_map_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let bad = dir.join("torque.csv");
-    std::fs::write(&bad, "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n50,1e999,-90\n").unwrap();
+    let dir = powertrain::tools::scratch::ScratchDir::new("motor_bad_map");
+    let bad = dir.file("torque.csv", "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n50,1e999,-90\n");
     let eff = format!("{}/data/motors/TMK0175-100_efficiency.csv", env!("CARGO_MANIFEST_DIR"));
     assert_eq!(inst.set_string("map.efficiencyFile", &eff), OK);
     assert_eq!(inst.set_string("map.torqueFile", bad.to_str().unwrap()), OK);
@@ -133,7 +122,6 @@ fn a_map_model_without_its_files_fails_initialization_with_the_reason() {
     // Fixed, it initializes.
     std::fs::write(&bad, "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n600,100,-100\n").unwrap();
     assert_eq!(inst.exit(), OK, "{}", inst.last_error());
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! with `scripts/package.sh --references`.
 
 use powertrain::tools::cross_check::{deviation, Table, STALE_TOLERANCE};
-use powertrain::tools::packaging::all;
+use powertrain::tools::packaging::{all, case_index};
 
 #[test]
 fn every_case_is_consistent_with_its_model() {
@@ -16,6 +16,16 @@ fn every_case_is_consistent_with_its_model() {
 #[test]
 fn committed_reference_results_are_current() {
     for spec in all() {
+        let index = powertrain::tools::packaging::repository_root()
+            .join("data/reference")
+            .join(spec.name)
+            .join("cases.txt");
+        assert_eq!(
+            std::fs::read_to_string(&index).unwrap_or_default(),
+            case_index(&spec),
+            "{} is stale",
+            index.display()
+        );
         for case in spec.cases {
             let committed = spec.committed_case(case).unwrap();
             let generated = (spec.case_files)(case, spec.resource_dir().as_deref()).unwrap();

@@ -4,26 +4,12 @@
 use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::physics::thermal::ThermalNode;
-use crate::physics::tremblay::{Cell, Datasheet};
+use crate::physics::tremblay::{Cell, NCR18650B};
 use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::{boolean, integer, real, string};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
-
-/// The default cell: Panasonic NCR18650B (Li-ion NCA, 18650, 3.2 Ah rated / 3.35 Ah typical,
-/// 3.6 V nominal, 4.2 V charge, 2.5 V cut-off). Points of its 0.2 C discharge curve at 25 degC,
-/// rounded; the internal resistance is a typical measured DC value (the datasheet gives none).
-pub const NCR18650B: Datasheet = Datasheet {
-    v_full: 4.18,
-    q_exp: 0.28 * 3600.0,
-    v_exp: 3.98,
-    q_nom: 3.0 * 3600.0,
-    v_nom: 3.40,
-    q_max: 3.35 * 3600.0,
-    r: 0.035,
-    current: 0.65,
-};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct BatteryFmu {
@@ -370,18 +356,21 @@ mod tests {
     #[test]
     fn constant_current_discharge_matches_closed_form() {
         let mut b = battery();
-        b.current = 33.5; // 1 C for the 10p pack
+        // 1 C: the cell's capacity in an hour, through each of the pack's parallel strings
+        let (np, ns) = (b.n_parallel as f64, b.n_series as f64);
+        let i_cell = NCR18650B.q_max / 3600.0;
+        b.current = i_cell * np;
         for k in 0..1800 {
             b.step(k as f64, 1.0, &Silent).unwrap();
         }
         b.update_outputs();
         let c = b.cell;
-        let x = (1.0 - 0.9) * c.q + 3.35 * 1800.0;
+        let x = (1.0 - b.soc0) * c.q + i_cell * 1800.0;
         let e = c.e0 - c.k * c.q / (c.q - x) + c.a * (-c.b * x).exp();
-        let v = 96.0 * (e - c.r * 3.35);
+        let v = ns * (e - c.r * i_cell);
         assert!((b.voltage - v).abs() < 1e-9 * v, "{} vs {v}", b.voltage);
-        assert!((b.soc - (0.9 - 0.5)).abs() < 1e-12);
-        assert!((b.charge_drawn - 33.5 * 1800.0).abs() < 1e-6);
+        assert!((b.soc - (b.soc0 - 0.5)).abs() < 1e-12, "half an hour at 1 C");
+        assert!((b.charge_drawn - b.current * 1800.0).abs() < 1e-6);
     }
 
     /// The energies against their integrals worked out here: with the current held over each

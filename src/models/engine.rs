@@ -608,7 +608,11 @@ mod tests {
         e.on = true;
         let w_idle = e.idle_speed;
         let idle = at(&mut e, 0.0, w_idle);
-        assert_eq!((idle.torque, idle.fuel_flow), (0.0, 4.89e-5));
+        assert_eq!((idle.torque, idle.fuel_flow), (0.0, e.idle_fuel_rate));
+        // the default idle rate is the Willans line's at idle, w (T0 + T2 w^2) / e / LHV, to its 3 digits
+        let Willans { e: eff, t0, t2 } = EngineFmu::default().willans;
+        let willans = w_idle * (t0 + t2 * w_idle * w_idle) / eff / e.lhv;
+        assert!((e.idle_fuel_rate - willans).abs() < 5e-4 * willans, "{} vs {willans}", e.idle_fuel_rate);
         let mut no_idle = engine(|e| e.idle_fuel_on = false);
         assert_eq!(at(&mut no_idle, 0.0, 83.0).fuel_flow, 0.0);
     }
@@ -668,7 +672,7 @@ mod tests {
             e.step(k as f64, 1.0, &env()).unwrap();
         }
         assert_eq!(e.restarts, 4);
-        let idle_and_restarts = 5.0 * 4.89e-5 + 4.0 * 0.5e-3;
+        let idle_and_restarts = 5.0 * e.idle_fuel_rate + 4.0 * e.restart_fuel;
         assert!((e.fuel_mass - idle_and_restarts).abs() < 1e-15);
     }
 

@@ -151,10 +151,8 @@ mod tests {
 
     #[test]
     fn malformed_files_name_the_file_and_line() {
-        let dir = std::env::temp_dir().join(format!("engine_maps_{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let wot = dir.join("wot.csv");
-        std::fs::write(&wot, "speed_rad_s,max_torque_Nm\n100,60\n200,70\n").unwrap();
+        let dir = crate::tools::scratch::ScratchDir::new("engine_maps");
+        let wot = dir.file("wot.csv", "speed_rad_s,max_torque_Nm\n100,60\n200,70\n");
         let cases = [
             ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,300\n", "line 3"),
             ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n90,300,250\n", "line 3"),
@@ -163,11 +161,9 @@ mod tests {
             ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,NaN\n", "line 2"),
         ];
         for (text, want) in cases {
-            let f = dir.join("bsfc.csv");
-            std::fs::write(&f, text).unwrap();
+            let f = dir.file("bsfc.csv", text);
             let e = EngineMaps::read(&f, &wot, 1e-3, 4).unwrap_err();
             assert!(e.contains("bsfc.csv") && e.contains(want), "{e}");
         }
-        std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -148,18 +148,15 @@ mod tests {
 
     #[test]
     fn malformed_cycles_name_the_line() {
-        let dir = std::env::temp_dir().join(format!("cycles_{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        let dir = crate::tools::scratch::ScratchDir::new("cycles");
         for (text, want) in [
             ("time_s,speed_kmh\n0,0\n1,-3\n", "line 3"),
             ("time_s,speed_kmh\n0,0\n0,3\n", "line 3"),
             ("time_s,speed_kmh\n1,0\n", "line 2"),
         ] {
-            let f = dir.join("c.csv");
-            std::fs::write(&f, text).unwrap();
+            let f = dir.file("c.csv", text);
             let e = DriveCycle::read(&f, 1).unwrap_err();
             assert!(e.contains("c.csv") && e.contains(want), "{e}");
         }
-        std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -136,18 +136,15 @@ impl MotorMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::tools::scratch::ScratchDir;
 
-    fn files(dir: &Path, torque: &str, eff: &str) -> (std::path::PathBuf, std::path::PathBuf) {
-        let (a, b) = (dir.join("t.csv"), dir.join("e.csv"));
-        std::fs::write(&a, torque).unwrap();
-        std::fs::write(&b, eff).unwrap();
-        (a, b)
+    fn files(dir: &ScratchDir, torque: &str, eff: &str) -> (std::path::PathBuf, std::path::PathBuf) {
+        (dir.file("t.csv", torque), dir.file("e.csv", eff))
     }
 
     #[test]
     fn reads_mirrors_and_reports_bad_files() {
-        let dir = std::env::temp_dir().join(format!("motor_map_{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        let dir = ScratchDir::new("motor_map");
         let good_t = "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,100,-100\n200,50,-60\n";
         let good_e = "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8,0.85\n0,0,0,0\n100,0,0.9,0.92\n";
         let (a, b) = files(&dir, good_t, good_e);
@@ -170,8 +167,7 @@ mod tests {
             let err = MotorMap::read(&a, &b).unwrap_err();
             assert!(err.contains(want) && err.contains(".csv"), "{err}");
         }
-        let missing = MotorMap::read(&dir.join("none.csv"), &b).unwrap_err();
+        let missing = MotorMap::read(&dir.path().join("none.csv"), &b).unwrap_err();
         assert!(missing.contains("none.csv") && missing.contains("cannot be read"), "{missing}");
-        std::fs::remove_dir_all(&dir).ok();
     }
 }

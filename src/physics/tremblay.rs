@@ -36,6 +36,20 @@ pub struct Datasheet {
     pub current: f64,
 }
 
+/// The default cell: Panasonic NCR18650B (Li-ion NCA, 18650, 3.2 Ah rated / 3.35 Ah typical,
+/// 3.6 V nominal, 4.2 V charge, 2.5 V cut-off). Points of its 0.2 C discharge curve at 25 degC,
+/// rounded; the internal resistance is a typical measured DC value (the datasheet gives none).
+pub const NCR18650B: Datasheet = Datasheet {
+    v_full: 4.18,
+    q_exp: 0.28 * 3600.0,
+    v_exp: 3.98,
+    q_nom: 3.0 * 3600.0,
+    v_nom: 3.40,
+    q_max: 3.35 * 3600.0,
+    r: 0.035,
+    current: 0.65,
+};
+
 impl Datasheet {
     /// Tremblay's procedure: B = 3 / Q_exp (the exponential term has decayed to e^-3 at the end of
     /// the exponential zone); then, instead of his approximate closed forms for A, K and E0, the
@@ -133,16 +147,7 @@ mod tests {
     use super::*;
 
     fn sheet() -> Datasheet {
-        Datasheet {
-            v_full: 4.18,
-            q_exp: 1008.0,
-            v_exp: 3.98,
-            q_nom: 10800.0,
-            v_nom: 3.40,
-            q_max: 12060.0,
-            r: 0.035,
-            current: 0.65,
-        }
+        NCR18650B
     }
 
     #[test]

@@ -7,3 +7,4 @@ pub mod characterize;
 pub mod cross_check;
 pub mod packaging;
 pub mod plot;
+pub mod scratch;

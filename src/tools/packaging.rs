@@ -81,7 +81,15 @@ pub fn write_references(spec: &FmuSpec) -> Result<Vec<PathBuf>, String> {
         }
         written.push(dir);
     }
+    let index = repository_root().join("data/reference").join(spec.name).join("cases.txt");
+    fs::write(&index, case_index(spec)).map_err(|e| format!("{}: {e}", index.display()))?;
     Ok(written)
+}
+
+/// `data/reference/<Model>/cases.txt`: the cases in their declared order, the cross-check case
+/// first, one name a line, for scripts that need no Rust.
+pub fn case_index(spec: &FmuSpec) -> String {
+    spec.cases.iter().map(|c| format!("{}\n", c.name)).collect()
 }
 
 /// The cross-check's vendor layout under `out`: `fmus/2.0/cs/linux64/<tool>/<version>/<Model>/`

@@ -1,6 +1,19 @@
 """How each FMU is driven in the importer tests: inputs held over each step, outputs to compare,
-and for the C importer an input to set and an output that integrates it."""
+and for the C importer an input to set and an output that integrates it. The outputs are those of
+the model's cross-check case (declared with the model, Model::CASES), read from its committed
+reference results."""
+import csv
 import math
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+def case_outputs(model):
+    """The outputs of the model's first reference case (cases.txt lists them in declared order):
+    the header of its reference results."""
+    first = (ROOT / "data" / "reference" / model / "cases.txt").read_text().split()[0]
+    with open(ROOT / "data" / "reference" / model / first / f"{model}_ref.csv") as f:
+        return next(csv.reader(f))[1:]
 
 def battery_inputs(t):
     return {"current": [45.0, -20.0, 80.0, 0.0][int(t // 37) % 4]}
@@ -19,15 +32,11 @@ def vehicle_inputs(t):
 
 SCENARIOS = {
     "Battery": dict(inputs=battery_inputs, t_end=1500.0, h=1.0, c_in="current", c_out="chargeDrawn",
-                    outputs=["voltage", "openCircuitVoltage", "SOC", "chargeDrawn", "power", "lossPower",
-                             "energyChemical", "energyTerminal", "energyLoss", "temperature"]),
+                    outputs=case_outputs("Battery")),
     "Motor": dict(inputs=motor_inputs, t_end=30.0, h=0.01, c_in="torqueReference", c_out="energyElectric",
-                  outputs=["torque", "current", "voltage", "electricPower", "mechanicalPower", "temperature",
-                           "efficiency", "maxTorque", "energyElectric", "energyCopper"]),
+                  outputs=case_outputs("Motor")),
     "Engine": dict(inputs=engine_inputs, t_end=120.0, h=0.1, c_in="throttle", c_out="fuelMass",
-                   outputs=["torque", "pme", "power", "fuelMassFlow", "BSFC", "efficiency", "fuelMass",
-                            "fuelEnergy", "positiveEnergy", "overrunEnergy"]),
+                   outputs=case_outputs("Engine")),
     "ElectricVehicle": dict(inputs=vehicle_inputs, t_end=400.0, h=1.0, c_in="grade", c_out="energyBus",
-                            outputs=["speed", "distance", "EM1.torque", "EM1.temperature", "energyBus",
-                                     "energyDrawn", "energyDrag", "kineticEnergy", "traceErrorMax", "busPower"]),
+                            outputs=case_outputs("ElectricVehicle")),
 }
