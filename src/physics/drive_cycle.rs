@@ -128,9 +128,22 @@ mod tests {
             let top = c.speed.iter().cloned().fold(0.0, f64::max) * 3.6;
             assert!((top - vmax).abs() < 0.05, "{file}: {top}");
         }
-        for (_, file) in CYCLES {
-            assert!(DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).is_ok(), "{file}");
+        // every shipped cycle reads, with the duration its README gives
+        let durations = [1180.0, 195.0, 400.0, 598.0, 1874.0, 231.0, 1369.0, 765.0, 600.0, 1800.0, 660.0];
+        let read =
+            |file: &str| DriveCycle::read(&repository_root().join("data/cycles").join(file), 1).unwrap();
+        for ((_, file), d) in CYCLES.iter().zip(durations) {
+            assert_eq!(read(file).duration(), d, "{file}");
         }
+        // and the compositions it states: NEDC = 4 x ECE-15 + EUDC, FTP-75 = UDDS + its first 505 s
+        let (nedc, ece, eudc) = (read("nedc.csv"), read("ece15.csv"), read("eudc.csv"));
+        for k in 0..4 {
+            assert_eq!(nedc.speed[195 * k..195 * (k + 1)], ece.speed[..195], "ECE-15 number {}", k + 1);
+        }
+        assert_eq!(nedc.speed[780..], eudc.speed[..]);
+        let (ftp, udds) = (read("ftp75.csv"), read("udds.csv"));
+        assert_eq!(ftp.speed[..1370], udds.speed[..]);
+        assert_eq!(ftp.speed[1369..], udds.speed[..506]);
     }
 
     #[test]
