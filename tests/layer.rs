@@ -6,13 +6,14 @@ mod common;
 
 use common::host_logger::{forward_logger, Forward};
 use powertrain::fmi2::abi;
-use powertrain::fmi2::instance::{Integer, Real};
+use powertrain::fmi2::instance::{Boolean, Integer, Real};
 
 static GUID: abi::GuidCache = abi::GuidCache::new();
 use powertrain::fmi2::types::*;
 use powertrain::model::{Env, Model, ModelInfo, StepError};
+use powertrain::units::ONE;
 use powertrain::variables::Var;
-use powertrain::{enumeration, fmi_enum, real};
+use powertrain::{boolean, enumeration, fmi_enum, real};
 use serde::{Deserialize, Serialize};
 use std::ffi::{c_void, CStr, CString};
 use std::os::raw::{c_char, c_int};
@@ -25,6 +26,7 @@ fmi_enum! {
         Panic = 2, "panic", "panic inside the step";
         Fail = 3, "fail", "return an error";
         Overflow = 4, "overflow", "make the output infinite";
+        Discard = 5, "discard", "leave the domain half-way through the step";
     }
 }
 
@@ -46,6 +48,9 @@ struct Probe {
     started: f64,
     /// gain * u, recomputed by update_outputs.
     z: f64,
+    /// A share with a display unit (%), for the messages of refused values.
+    share: f64,
+    flag: bool,
 }
 
 impl Default for Probe {
@@ -62,6 +67,8 @@ impl Default for Probe {
             last_t1: 0.0,
             started: f64::NAN,
             z: 0.0,
+            share: 0.5,
+            flag: false,
         }
     }
 }
@@ -96,6 +103,8 @@ impl Model for Probe {
                 real!(Probe, "lastT1", last_t1).output().describe("end of the last internal step"),
                 real!(Probe, "started", started).output().describe("the start time at initialization"),
                 real!(Probe, "z", z).output().describe("gain * u"),
+                real!(Probe, "share", share).tunable().display(&ONE, "%").range(0.0, 1.0).describe("a share"),
+                boolean!(Probe, "flag", flag).tunable().describe("a switch"),
             ]
         });
         &V
@@ -128,6 +137,9 @@ impl Model for Probe {
             Mode::Overflow => {
                 self.y = f64::INFINITY;
                 Ok(())
+            }
+            Mode::Discard => {
+                Err(StepError::Discard { at: t + 0.5 * h, reason: "probe asked to stop".into() })
             }
             Mode::Normal => Ok(()),
         }
@@ -251,6 +263,7 @@ const LAST_T0: u32 = 6;
 const LAST_T1: u32 = 7;
 const STARTED: u32 = 8;
 const Z: u32 = 9;
+const SHARE: u32 = 10;
 
 /// Sub-steps: n = ceil(h / max) equal parts, an h that is a whole multiple of max (up to its last
 /// bits, as libcosim's nanosecond steps are) adds none, the last ends at t + h exactly, and a
@@ -519,4 +532,86 @@ fn fmu_states_restore_and_only_this_instances_are_accepted() {
     );
     assert_eq!(unsafe { abi::free_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
     assert!(s.is_null());
+}
+
+/// A refused value's message in the variable's units and its display unit; the values on the
+/// bounds are accepted.
+#[test]
+fn refused_values_are_explained_in_their_display_units() {
+    let h = Host::new(false);
+    h.start();
+    assert_eq!(h.set_real(SHARE, 1.5), Status::Error);
+    assert_eq!(
+        h.last_message(),
+        "fmi2SetReal: 'share' = 1.5 (150 %) rejected: outside its range [0, 1] ([0, 100] %)"
+    );
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    h.start();
+    assert_eq!(h.set_real(SHARE, -0.25), Status::Error);
+    assert!(h.last_message().contains("'share' = -0.25 (-25 %)"), "{}", h.last_message());
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    h.start();
+    assert_eq!(h.set_real(SHARE, 1.0), Status::Ok, "on the upper bound");
+    assert_eq!(h.set_real(SHARE, 0.0), Status::Ok, "on the lower bound");
+    assert_eq!(h.set_real(0, 11.0), Status::Error);
+    assert_eq!(h.last_message(), "fmi2SetReal: 'gain' = 11 rejected: outside its range [0, 10]");
+}
+
+/// Integer and Boolean values read back what was set.
+#[test]
+fn integers_and_booleans_read_back() {
+    let h = Host::new(false);
+    h.start();
+    assert_eq!(h.set_int(0, 4), Status::Ok);
+    let mut i = 0;
+    assert_eq!(unsafe { abi::get_values::<Probe, Integer>(h.c, &0, 1, &mut i) }, Status::Ok);
+    assert_eq!(i, 4);
+    for b in [1, 0, 1] {
+        assert_eq!(unsafe { abi::set_values::<Probe, Boolean>(h.c, &0, 1, &b) }, Status::Ok);
+        let mut r = -1;
+        assert_eq!(unsafe { abi::get_values::<Probe, Boolean>(h.c, &0, 1, &mut r) }, Status::Ok);
+        assert_eq!(r, b);
+    }
+}
+
+/// A model that leaves its domain mid-step: fmi2Discard, the time it reached as
+/// fmi2LastSuccessfulTime, fmi2Terminated true; before that, false.
+#[test]
+fn a_discarded_step_reports_where_it_stopped() {
+    let h = Host::new(false);
+    h.start();
+    let terminated = |h: &Host| {
+        let mut b = -1;
+        let s = unsafe {
+            abi::get_status_kind::<Probe, fmi2Boolean>(
+                h.c,
+                "fmi2GetBooleanStatus",
+                FMI2_TERMINATED,
+                &mut b,
+                |i, _| Some(i.terminate_requested() as fmi2Boolean),
+            )
+        };
+        assert_eq!(s, Status::Ok);
+        b
+    };
+    let last = |h: &Host| {
+        let mut t = f64::NAN;
+        let s = unsafe {
+            abi::get_status_kind::<Probe, fmi2Real>(
+                h.c,
+                "fmi2GetRealStatus",
+                FMI2_LAST_SUCCESSFUL_TIME,
+                &mut t,
+                |i, _| Some(i.last_successful_time()),
+            )
+        };
+        assert_eq!(s, Status::Ok);
+        t
+    };
+    assert_eq!(h.step(0.0, 0.1), Status::Ok);
+    assert_eq!((terminated(&h), last(&h)), (0, 0.1));
+    assert_eq!(h.set_int(0, 5), Status::Ok);
+    assert_eq!(h.step(0.1, 0.1), Status::Discard);
+    assert_eq!(terminated(&h), 1);
+    assert!((last(&h) - 0.15).abs() < 1e-15, "half-way through the step from 0.1: {}", last(&h));
 }
