@@ -615,3 +615,64 @@ fn a_discarded_step_reports_where_it_stopped() {
     assert_eq!(terminated(&h), 1);
     assert!((last(&h) - 0.15).abs() < 1e-15, "half-way through the step from 0.1: {}", last(&h));
 }
+
+/// The serialized form: a state comes back as it went; every check of the format refuses what it
+/// must, each reached with a valid checksum so the checks after the checksum are exercised too.
+#[test]
+fn serialized_states_round_trip_and_every_check_refuses_its_corruption() {
+    use powertrain::fmi2::snapshot::Snapshot;
+    use powertrain::fmi2::state::FmiState;
+    const HEADER: usize = 8 + 2 + 38 + 8;
+    let guid = powertrain::description::guid::<Probe>().unwrap();
+    let snap = Snapshot::<Probe> {
+        model: Probe { gain: 3.0, y: 1.25, started: 0.5, ..Probe::default() },
+        state: FmiState::StepComplete,
+        time: 2.0,
+        start_time: 0.5,
+        stop_time: Some(9.0),
+        last_successful_time: 2.0,
+        terminate_requested: false,
+    };
+    let bytes = snap.serialize(&guid).unwrap();
+    let back = Snapshot::<Probe>::deserialize(&bytes, &guid).unwrap();
+    assert_eq!((back.model.gain, back.model.y, back.time, back.start_time), (3.0, 1.25, 2.0, 0.5));
+    assert_eq!(
+        (back.stop_time, back.last_successful_time, back.state),
+        (Some(9.0), 2.0, FmiState::StepComplete)
+    );
+    // a change anywhere, the checksum made right again, so that the later checks are reached
+    let resealed = |f: &dyn Fn(&mut Vec<u8>)| {
+        let mut b = bytes.clone();
+        b.truncate(b.len() - 4);
+        f(&mut b);
+        let crc = crc32fast::hash(&b);
+        b.extend_from_slice(&crc.to_le_bytes());
+        b
+    };
+    let refused = |b: &[u8], why: &str| {
+        let e = Snapshot::<Probe>::deserialize(b, &guid)
+            .err()
+            .unwrap_or_else(|| panic!("accepted, expected: {why}"));
+        assert!(e.contains(why), "{e} (expected: {why})");
+    };
+    refused(&bytes[..HEADER + 3], "shorter than its header");
+    refused(&resealed(&|b| b[0] = b'X'), "not a serialized state");
+    refused(&resealed(&|b| b[8] = 2), "format version 2");
+    let mut flipped = bytes.clone();
+    flipped[HEADER + 1] ^= 1;
+    refused(&flipped, "checksum mismatch");
+    refused(&resealed(&|b| b[12] ^= 1), "belongs to FMU");
+    refused(&resealed(&|b| b.push(0)), "declares");
+    refused(&resealed(&|b| b[HEADER - 8] += 1), "declares");
+    let gain_is = |g: f64| resealed(&|b| b[HEADER..HEADER + 8].copy_from_slice(&g.to_le_bytes()));
+    refused(&gain_is(11.0), "'gain' = 11");
+    refused(&gain_is(-1.0), "'gain' = -1");
+    refused(&gain_is(f64::NAN), "'gain' = NaN");
+    for g in [0.0, 10.0] {
+        assert_eq!(Snapshot::<Probe>::deserialize(&gain_is(g), &guid).unwrap().model.gain, g, "on its bound");
+    }
+    // an output has no range: any finite value is a value the model can hold
+    let y_at = HEADER + 8 + 4 + 8;
+    let big_y = resealed(&|b| b[y_at..y_at + 8].copy_from_slice(&1e300f64.to_le_bytes()));
+    assert_eq!(Snapshot::<Probe>::deserialize(&big_y, &guid).unwrap().model.y, 1e300);
+}

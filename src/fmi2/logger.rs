@@ -47,10 +47,6 @@ impl Logger {
         l
     }
 
-    pub fn instance_name(&self) -> &str {
-        self.instance_name.to_str().unwrap_or("?")
-    }
-
     pub fn set_all(&mut self, on: bool) {
         self.logging_on = on;
         self.enabled = if on { u64::MAX } else { 0 };
@@ -113,10 +109,6 @@ impl Logger {
                 msg.as_ptr(),
             )
         }
-    }
-
-    pub fn wants(&self, category: &str) -> bool {
-        self.callback.is_some() && self.index(category).is_some_and(|i| self.is_on(i))
     }
 
     pub fn error(&self, message: &str) {
