@@ -676,3 +676,21 @@ fn serialized_states_round_trip_and_every_check_refuses_its_corruption() {
     let big_y = resealed(&|b| b[y_at..y_at + 8].copy_from_slice(&1e300f64.to_le_bytes()));
     assert_eq!(Snapshot::<Probe>::deserialize(&big_y, &guid).unwrap().model.y, 1e300);
 }
+
+/// fmi2FreeInstance is accepted in every state, the fatal one included (releasing memory is
+/// always safe), with nothing logged against it.
+#[test]
+fn free_instance_is_accepted_in_every_state_even_fatal() {
+    for fatal in [false, true] {
+        let mut h = Host::new(true);
+        h.start();
+        if fatal {
+            assert_eq!(h.set_int(0, 2), Status::Ok);
+            assert_eq!(h.step(0.0, 0.1), Status::Fatal);
+        }
+        unsafe { abi::free_instance::<Probe>(h.c) };
+        let refused = h.lines().iter().any(|l| l.2.contains("fmi2FreeInstance is not allowed"));
+        assert!(!refused, "fatal = {fatal}: {:?}", h.lines());
+        h.c = std::ptr::null_mut(); // freed: the Host must not free it again
+    }
+}

@@ -83,3 +83,17 @@ pub struct fmi2EventInfo {
     pub next_event_time_defined: fmi2Boolean,
     pub next_event_time: fmi2Real,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Status;
+
+    /// The names the standard gives the statuses, as the logs and the tools write them.
+    #[test]
+    fn statuses_are_named_as_the_standard_names_them() {
+        let all =
+            [Status::Ok, Status::Warning, Status::Discard, Status::Error, Status::Fatal, Status::Pending];
+        let names: Vec<&str> = all.iter().map(|s| s.name()).collect();
+        assert_eq!(names, ["fmi2OK", "fmi2Warning", "fmi2Discard", "fmi2Error", "fmi2Fatal", "fmi2Pending"]);
+    }
+}
