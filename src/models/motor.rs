@@ -652,21 +652,26 @@ mod tests {
         );
     }
 
+    /// The dynamic model at the thesis' points A, B and C (FIGURE_2_3_4_POINTS) settles on the
+    /// closed-form steady state. The copper loss grows with the temperature, which stretches the
+    /// node's time constant to tau / (1 - Rth R0 alpha i1^2) (146 s at A): after 1500 s it is
+    /// within that exponential of its rise, and the current loop exactly on it. Point A asks for slightly
+    /// more than the peak current gives (164 N m plus the loss torque): the controller delivers
+    /// Km iPeak - T_loss.
     #[test]
     fn points_a_b_c_through_the_dynamic_model() {
-        let targets = [
-            (164.0, 500.0, 230.0, Some(0.60)),
-            (74.0, 2150.0, 63.0, Some(0.90)),
-            (80.0, 3700.0, 130.0, None),
-        ];
-        for (t, rpm, theta, eta) in targets {
+        let d = TMK0175_100;
+        for (t, rpm, _, _) in pm_motor::FIGURE_2_3_4_POINTS {
             let last =
                 *characterize::transient(MotorType::Tmk0175_100, t, rpm * RPM, 1500.0, 5.0).last().unwrap();
-            assert!((last.1 - C - theta).abs() <= 8.0, "{t} N m at {rpm} rpm: {} degC", last.1 - C);
-            if let Some(eta) = eta {
-                // A: "below 60 %", B: "about 90 %", both within 3 points.
-                assert!((last.2 - eta).abs() <= 0.03, "{t} N m at {rpm} rpm: {}", last.2);
-            }
+            let delivered = t.min(d.k_m * d.i_peak - d.loss_torque(rpm * RPM));
+            let steady = d.steady(delivered, rpm * RPM, C + 20.0).unwrap();
+            let gain = d.thermal.r_th * d.r_a0 * pm_motor::ALPHA_COPPER * steady.i1 * steady.i1;
+            let left = (steady.theta - C - 20.0) * (-1500.0 * (1.0 - gain) / d.thermal.tau).exp();
+            let what = format!("{t} N m at {rpm} rpm: {} vs {} K, {left:.1e} K left", last.1, steady.theta);
+            assert!((last.1 - steady.theta).abs() <= 1.01 * left + 1e-9, "{what}");
+            // the efficiency moves with the copper's resistance: 1e-3 per K is more than enough
+            assert!((last.2 - steady.efficiency()).abs() <= 1e-3 * left + 1e-9, "{what}: {}", last.2);
         }
     }
 

@@ -597,6 +597,13 @@ impl MotorData {
     }
 }
 
+/// The steady points A, B and C of thesis section 2.3 (Figure 2.3.4) for the TMK0175-100 in air
+/// at 20 degC: (torque N m, speed rpm, temperature degC, efficiency where the thesis gives one).
+/// A: 164 N m at 500 rpm, about 230 degC and below 60 %; B: 74 N m at 2150 rpm, about 63 degC
+/// and about 90 %; C: 80 N m at 3700 rpm, about 130 degC.
+pub const FIGURE_2_3_4_POINTS: [(f64, f64, f64, Option<f64>); 3] =
+    [(164.0, 500.0, 230.0, Some(0.60)), (74.0, 2150.0, 63.0, Some(0.90)), (80.0, 3700.0, 130.0, None)];
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -608,15 +615,15 @@ mod tests {
 
     #[test]
     fn characterization_points_of_the_thesis() {
-        // Section 2.3: A 164 N m at 500 rpm, about 230 degC and below 60 %; B 74 N m at 2150 rpm,
-        // about 63 degC and about 90 %; C 80 N m at 3700 rpm, about 130 degC.
-        let (a, b, c) = (at(164.0, 500.0), at(74.0, 2150.0), at(80.0, 3700.0));
-        println!("A {:.1} degC {:.1} %", a.theta - C, 100.0 * a.efficiency());
-        println!("B {:.1} degC {:.1} %", b.theta - C, 100.0 * b.efficiency());
-        println!("C {:.1} degC {:.1} %", c.theta - C, 100.0 * c.efficiency());
-        assert!((a.theta - C - 230.0).abs() <= 8.0 && a.efficiency() < 0.60 + 0.03);
-        assert!((b.theta - C - 63.0).abs() <= 8.0 && (b.efficiency() - 0.90).abs() <= 0.03);
-        assert!((c.theta - C - 130.0).abs() <= 8.0);
+        // The thesis reads its temperatures and efficiencies off a figure: within 8 K and 3 points.
+        for (name, (t, rpm, theta, eta)) in ["A", "B", "C"].iter().zip(FIGURE_2_3_4_POINTS) {
+            let s = at(t, rpm);
+            println!("{name} {:.1} degC {:.1} %", s.theta - C, 100.0 * s.efficiency());
+            assert!((s.theta - C - theta).abs() <= 8.0, "{name}: {} degC", s.theta - C);
+            if let Some(eta) = eta {
+                assert!((s.efficiency() - eta).abs() <= 0.03, "{name}: {}", s.efficiency());
+            }
+        }
     }
 
     #[test]
