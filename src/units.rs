@@ -109,6 +109,13 @@ pub static AMPERE_PER_METRE: Unit = Unit { name: "A/m", base: base(0, -1, 0, 1, 
 /// Energy per distance: 1 Wh/km = 3.6 J/m.
 pub static J_PER_M: Unit =
     Unit { name: "J/m", base: base(1, 1, -2, 0, 0, 0), display: &[du("Wh/km", 1.0 / 3.6, 0.0)] };
+/// Forces and the hybrid driver's gains (its PI asks for a force at the wheels).
+pub static NEWTON: Unit = Unit { name: "N", base: base(1, 1, -2, 0, 0, 0), display: &[du("kN", 1e-3, 0.0)] };
+pub static N_S_PER_M: Unit = Unit { name: "N.s/m", base: base(1, 0, -1, 0, 0, 0), display: &[] };
+pub static N_PER_M: Unit = Unit { name: "N/m", base: base(1, 0, -2, 0, 0, 0), display: &[] };
+/// Fuel volume per distance: 1 l/100km = 1e-8 m3/m.
+pub static M3_PER_M: Unit =
+    Unit { name: "m3/m", base: base(0, 2, 0, 0, 0, 0), display: &[du("l/100km", 1e8, 0.0)] };
 
 /// Every unit a model may use, in the order UnitDefinitions lists them.
 pub static ALL: &[&Unit] = &[
@@ -145,6 +152,10 @@ pub static ALL: &[&Unit] = &[
     &AMPERE_SECOND_PER_METRE,
     &AMPERE_PER_METRE,
     &J_PER_M,
+    &NEWTON,
+    &N_S_PER_M,
+    &N_PER_M,
+    &M3_PER_M,
 ];
 
 /// 0 degC in kelvin, for start values written in degrees.

@@ -22,7 +22,7 @@ use crate::vehicle::dc_link::DcLink;
 use crate::vehicle::ledger::{Account, Balance};
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use crate::vehicle::mission::{Mission, MissionResults};
-use crate::vehicle::motors::{MotorChoice, Slot};
+use crate::vehicle::motors::{MotorChoice, Slot, MOTOR_OUTPUTS, MOTOR_PARAMETERS};
 use crate::vehicle::reference::{Reference, CYCLE_RESOURCES};
 use crate::{enumeration, fmi_enum, integer, real, string};
 use serde::{Deserialize, Serialize};
@@ -243,31 +243,6 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         };
         Var::children(prefix, part, part_mut, MotorFmu::variables(), names)
     }
-    const CUSTOM: &[&str] = &[
-        "custom.Km",
-        "custom.Ra0",
-        "custom.La",
-        "custom.Rf",
-        "custom.Lf",
-        "custom.T0",
-        "custom.T2",
-        "custom.Rth",
-        "custom.tauTh",
-        "custom.iPeak",
-        "custom.J",
-        "custom.mass",
-        "custom.omegaMax",
-    ];
-    const OUTPUTS: &[&str] = &[
-        "torque",
-        "current",
-        "temperature",
-        "lossPower",
-        "energyCopper",
-        "energyIron",
-        "energyMechanicalLoss",
-        "energyMagnetic",
-    ];
     fn peak_temperature(k: usize) -> Var<V> {
         let var = if k == 0 {
             Var::<V>::real("EM1.maxTemperature", |v| v.motors[0].peak_temperature, |_, _| {})
@@ -380,12 +355,12 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .describe("J_eq of equation 2.2.2 at the motor shaft"),
     ];
     for (k, prefix) in [(0, "EM1"), (1, "EM2")] {
-        v.extend(motor(k, prefix, CUSTOM));
+        v.extend(motor(k, prefix, MOTOR_PARAMETERS));
     }
     for (k, prefix) in [(0, "EM1"), (1, "EM2")] {
-        v.extend(motor(k, prefix, &OUTPUTS[..7]));
+        v.extend(motor(k, prefix, &MOTOR_OUTPUTS[..7]));
         v.push(peak_temperature(k));
-        v.extend(motor(k, prefix, &OUTPUTS[7..]));
+        v.extend(motor(k, prefix, &MOTOR_OUTPUTS[7..]));
     }
     v
 });

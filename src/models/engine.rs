@@ -128,7 +128,7 @@ impl Default for EngineFmu {
 }
 
 impl EngineFmu {
-    fn fuel_model(&self) -> FuelModel {
+    pub fn fuel_model(&self) -> FuelModel {
         match self.fuel_model {
             FuelChoice::Willans => {
                 FuelModel::Willans { e: self.willans.e, t0: self.willans.t0, t2: self.willans.t2 }
@@ -137,7 +137,7 @@ impl EngineFmu {
         }
     }
 
-    fn overrun_torque(&self, maps: &EngineMaps) -> f64 {
+    pub fn overrun_torque(&self, maps: &EngineMaps) -> f64 {
         if self.omega <= 0.0 {
             return 0.0;
         }

@@ -5,4 +5,5 @@
 pub mod battery;
 pub mod electric_vehicle;
 pub mod engine;
+pub mod hybrid_vehicle;
 pub mod motor;

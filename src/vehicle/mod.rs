@@ -4,6 +4,9 @@
 //! nothing about C.
 
 pub mod dc_link;
+pub mod engine_shaft;
+pub mod gear_shift;
+pub mod hybrid_strategy;
 pub mod ledger;
 pub mod machine;
 pub mod mission;

@@ -28,6 +28,35 @@ impl MotorChoice {
     }
 }
 
+/// The Motor FMU's parameters a car passes on to a motor place (its custom motor's data).
+pub const MOTOR_PARAMETERS: &[&str] = &[
+    "custom.Km",
+    "custom.Ra0",
+    "custom.La",
+    "custom.Rf",
+    "custom.Lf",
+    "custom.T0",
+    "custom.T2",
+    "custom.Rth",
+    "custom.tauTh",
+    "custom.iPeak",
+    "custom.J",
+    "custom.mass",
+    "custom.omegaMax",
+];
+
+/// The Motor FMU's outputs a car reports for a motor place.
+pub const MOTOR_OUTPUTS: &[&str] = &[
+    "torque",
+    "current",
+    "temperature",
+    "lossPower",
+    "energyCopper",
+    "energyIron",
+    "energyMechanicalLoss",
+    "energyMagnetic",
+];
+
 /// One motor place. The motor is always there, so that its parameters can be set before the
 /// choice is known; a place whose choice is none takes no part and reports its motor at rest.
 #[derive(Clone, Debug, Serialize, Deserialize)]

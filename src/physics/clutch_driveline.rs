@@ -1,0 +1,448 @@
+//! The driveline of the parallel hybrid (thesis Figure 3.1.1, equations 3.2.1 to 3.2.3, option
+//! (a) of Figure 3.2.1): the crankshaft, carrying the engine and the belt motor (inertia J_p,eq),
+//! a clutch, the gearbox and final drive, the wheels and the car (J_w,eq and J_v,eq). Locked, the
+//! clutch makes one shaft of it, all inertias reported to the crankshaft for the engaged gear;
+//! slipping, it passes a torque set by its controller; open, none.
+//!
+//! Numerics: the machines' torques, the road load and the friction brakes are held over an
+//! internal step at the mid-step speeds (predicted from the torques asked for); the speeds are
+//! then updated so that the kinetic energy changes by exactly the work booked over the step (a
+//! discrete-gradient update). Momentum then differs from the exact one at second order in the
+//! step, as with the predictor itself, and the books close to rounding: every joule the machines
+//! give is found in the road load, the brakes, the gearbox, the clutch or the kinetic energy.
+//! A clutch that locks (its slip changing sign within a step) does so as an inelastic impact,
+//! its momentum kept and the kinetic energy it loses booked as clutch loss.
+
+use super::gearbox::Gearbox;
+use super::road_load::{Slope, Vehicle, G};
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Clutch {
+    Open,
+    Slipping,
+    Locked,
+}
+
+/// What acts on the driveline over one step, held.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Loads {
+    /// Mean torque of the machines on the crankshaft (engine, and the belt motor through the belt).
+    pub crank: f64,
+    /// Torque the slipping clutch passes, signed as the slip (crank faster: >= 0).
+    pub clutch: f64,
+    /// Friction-brake force at the wheels, >= 0 (it only opposes motion).
+    pub brake: f64,
+}
+
+/// The energies of one step, J; `clutch` is what crossed the clutch at its crank side.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Energies {
+    pub machines: f64,
+    pub clutch: f64,
+    pub slip: f64,
+    pub gearbox: f64,
+    pub drag: f64,
+    pub rolling: f64,
+    pub grade: f64,
+    pub brakes: f64,
+}
+
+/// What a clutch locking at once did: the energy that crossed it from the crankshaft, and the
+/// part the impact dissipated (J).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Lock {
+    pub clutch: f64,
+    pub slip: f64,
+}
+
+/// The mid-step speeds at which the machines and the loads are held.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Mid {
+    pub omega: f64,
+    pub v: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ClutchDriveline {
+    pub car: Vehicle,
+    pub gearbox: Gearbox,
+    /// Engaged gear, 1-based.
+    pub gear: i32,
+    /// J_p,eq of equation 3.2.1: the engine and the belt motor at the crankshaft.
+    pub j_p: f64,
+    /// Crankshaft speed, rad/s (>= 0: the engine never turns backwards).
+    pub omega: f64,
+    /// Car speed, m/s (>= 0: at rest the brakes hold the car; it does not roll back).
+    pub v: f64,
+    pub clutch: Clutch,
+    pub slope: Slope,
+}
+
+/// sqrt(max(x, 0)): a speed from twice a kinetic energy over an inertia.
+#[inline]
+fn speed_from(x: f64) -> f64 {
+    x.max(0.0).sqrt()
+}
+
+impl ClutchDriveline {
+    pub fn new(car: Vehicle, gearbox: Gearbox) -> Self {
+        ClutchDriveline {
+            car,
+            gearbox,
+            gear: 1,
+            j_p: 0.0,
+            omega: 0.0,
+            v: 0.0,
+            clutch: Clutch::Open,
+            slope: Slope::new(0.0),
+        }
+    }
+
+    /// tau_gear tau_final of the engaged gear.
+    #[inline]
+    pub fn ratio(&self) -> f64 {
+        self.gearbox.ratio(self.gear)
+    }
+
+    /// The car and its four wheels as a mass, kg (J_w,eq and J_v,eq of 3.2.2, 3.2.3 over (r/tau)^2).
+    #[inline]
+    pub fn m_eq(&self) -> f64 {
+        let r = self.car.radius;
+        self.car.mass + 4.0 * self.car.wheel_inertia / (r * r)
+    }
+
+    /// Speed of the clutch's gearbox side for car speed v.
+    #[inline]
+    pub fn omega_gear(&self, v: f64) -> f64 {
+        v * self.ratio() / self.car.radius
+    }
+
+    /// J_w,eq + J_v,eq at the crankshaft for the engaged gear.
+    #[inline]
+    pub fn j_vehicle(&self) -> f64 {
+        let rt = self.car.radius / self.ratio();
+        self.m_eq() * rt * rt
+    }
+
+    pub fn kinetic_crank(&self) -> f64 {
+        0.5 * self.j_p * self.omega * self.omega
+    }
+
+    pub fn kinetic_vehicle(&self) -> f64 {
+        0.5 * self.m_eq() * self.v * self.v
+    }
+
+    #[inline]
+    pub fn set_grade(&mut self, percent: f64) {
+        if percent != self.slope.percent {
+            self.slope = Slope::new(percent);
+        }
+    }
+
+    /// Locks the clutch now (speeds equal), keeping the momentum at the crankshaft; returns what
+    /// crossed the clutch (the kinetic energy the crankshaft gave) and what the impact dissipated.
+    pub fn lock(&mut self) -> Lock {
+        let (jp, jv) = (self.j_p, self.j_vehicle());
+        let (crank, car) = (self.kinetic_crank(), self.kinetic_vehicle());
+        let w = (jp * self.omega + jv * self.omega_gear(self.v)) / (jp + jv);
+        self.omega = w;
+        self.v = w * self.car.radius / self.ratio();
+        self.clutch = Clutch::Locked;
+        let clutch = crank - self.kinetic_crank();
+        Lock { clutch, slip: clutch - (self.kinetic_vehicle() - car) }
+    }
+
+    /// Road load and friction brakes at car speed v (the passive parts only while moving).
+    fn resisting(&self, v: f64, brake: f64) -> f64 {
+        let r = self.car.resistances_on(v, &self.slope);
+        r.total() + if v > 0.0 { brake } else { 0.0 }
+    }
+
+    /// Force that holds a car at rest before it breaks away: rolling at rest and the brakes.
+    fn hold(&self, brake: f64) -> f64 {
+        self.car.mass * G * self.slope.cos * self.car.f0 + brake
+    }
+
+    /// Locked: the crankshaft acceleration and the clutch torque for machine torque `t` and
+    /// resisting force `f` at the wheels (the gearbox efficiency taken in the direction the
+    /// clutch torque sends power: its sign is that of t M r / tau + J_p f, whatever the efficiency).
+    fn locked_dynamics(&self, t: f64, f: f64) -> (f64, f64) {
+        let (m, r, tau, jp) = (self.m_eq(), self.car.radius, self.ratio(), self.j_p);
+        let sign = t * m * r / tau + jp * f;
+        let k = self.gearbox.factor(self.gear, sign);
+        let a = (t - f * r / (tau * k)) / (jp + m * r * r / (tau * tau * k));
+        (a, t - jp * a)
+    }
+
+    /// The mid-step speeds if `loads` were held over dt from now.
+    pub fn predict_mid(&self, loads: &Loads, dt: f64) -> Mid {
+        let (r, tau) = (self.car.radius, self.ratio());
+        match self.clutch {
+            Clutch::Locked => {
+                let f = self.resisting(self.v, loads.brake);
+                let (a, t_c) = self.locked_dynamics(loads.crank, f);
+                if self.v <= 0.0
+                    && t_c * tau * self.gearbox.factor(self.gear, t_c) / r <= self.hold(loads.brake)
+                {
+                    return Mid::default();
+                }
+                let w = (self.omega + 0.5 * dt * a).max(0.0);
+                Mid { omega: w, v: w * r / tau }
+            }
+            Clutch::Slipping | Clutch::Open => {
+                let t_c = if self.clutch == Clutch::Open { 0.0 } else { loads.clutch };
+                let w = (self.omega + 0.5 * dt * (loads.crank - t_c) / self.j_p).max(0.0);
+                let drive = t_c * tau * self.gearbox.factor(self.gear, t_c) / r;
+                let v = if self.v <= 0.0 && drive <= self.hold(loads.brake) {
+                    0.0
+                } else {
+                    (self.v + 0.5 * dt * (drive - self.resisting(self.v, loads.brake)) / self.m_eq()).max(0.0)
+                };
+                Mid { omega: w, v }
+            }
+        }
+    }
+
+    /// Advances dt with `loads` held at the mid-step speeds `mid`; returns the step's energies.
+    pub fn advance(&mut self, loads: &Loads, mid: Mid, dt: f64) -> Energies {
+        let (r, tau) = (self.car.radius, self.ratio());
+        // A slip predicted to end before mid-step ends now: the clutch locks at the step's start,
+        // and the step runs locked at the machines' mid-step speed.
+        let (mut mid, mut early) = (mid, Lock::default());
+        if self.clutch == Clutch::Slipping {
+            let slip0 = self.omega - self.omega_gear(self.v);
+            let slip_mid = mid.omega - self.omega_gear(mid.v);
+            if slip0 == 0.0 || slip_mid.signum() != slip0.signum() {
+                early = self.lock();
+                mid.v = mid.omega * r / tau;
+            }
+        }
+        let road = self.car.resistances_on(mid.v, &self.slope);
+        let moving = mid.v > 0.0;
+        let mut e = Energies {
+            machines: loads.crank * mid.omega * dt,
+            drag: road.drag * mid.v * dt,
+            rolling: road.rolling * mid.v * dt,
+            grade: road.grade * mid.v * dt,
+            brakes: if moving { loads.brake * mid.v * dt } else { 0.0 },
+            ..Energies::default()
+        };
+        let road_work = e.drag + e.rolling + e.grade + e.brakes;
+        // Predicted to stop before mid-step: the passive forces take the car's kinetic energy.
+        let stopping = self.v > 0.0 && !moving;
+        match self.clutch {
+            Clutch::Locked if stopping => {
+                let k = self.kinetic_crank() + self.kinetic_vehicle();
+                self.stop_on_passive(&mut e, k, loads.brake);
+                e.clutch = self.kinetic_crank();
+                self.omega = 0.0;
+                self.v = 0.0;
+            }
+            Clutch::Locked => {
+                let f = if moving { road.total() + loads.brake } else { 0.0 };
+                let (_, t_c) = self.locked_dynamics(loads.crank, f);
+                e.gearbox = t_c * mid.omega * (1.0 - self.gearbox.factor(self.gear, t_c)) * dt;
+                let j = self.j_p + self.j_vehicle();
+                let work = e.machines - e.gearbox - road_work;
+                let w0 = self.omega;
+                let twice = w0 * w0 + 2.0 * work / j;
+                if twice < 0.0 {
+                    // It stops within the step: the passive forces did only what was left to do.
+                    Self::spend_less(&mut e, -0.5 * j * twice);
+                }
+                self.omega = speed_from(twice);
+                self.v = self.omega * r / tau;
+                e.clutch = e.machines - 0.5 * self.j_p * (self.omega * self.omega - w0 * w0);
+            }
+            Clutch::Slipping | Clutch::Open => {
+                let t_c = if self.clutch == Clutch::Open { 0.0 } else { loads.clutch };
+                let w_gear = mid.v * tau / r;
+                let k = self.gearbox.factor(self.gear, t_c);
+                e.clutch = t_c * mid.omega * dt;
+                e.slip = t_c * (mid.omega - w_gear) * dt;
+                e.gearbox = t_c * w_gear * (1.0 - k) * dt;
+                let (w0, v0) = (self.omega, self.v);
+                let slip0 = w0 - self.omega_gear(v0);
+                let crank = w0 * w0 + 2.0 * (e.machines - e.clutch) / self.j_p;
+                if crank < 0.0 {
+                    // The clutch drained the crankshaft to a stop: what the crankshaft did not have
+                    // was neither passed nor dissipated.
+                    let deficit = -0.5 * self.j_p * crank;
+                    e.clutch -= deficit;
+                    e.slip -= deficit;
+                }
+                self.omega = speed_from(crank);
+                let m = self.m_eq();
+                let car = if stopping {
+                    let k = self.kinetic_vehicle();
+                    self.stop_on_passive(&mut e, k, loads.brake);
+                    0.0
+                } else {
+                    v0 * v0 + 2.0 * (t_c * w_gear * k * dt - road_work) / m
+                };
+                if car < 0.0 {
+                    Self::spend_less(&mut e, -0.5 * m * car);
+                }
+                self.v = speed_from(car);
+                let slip1 = self.omega - self.omega_gear(self.v);
+                if self.clutch == Clutch::Slipping && (slip1 == 0.0 || slip1.signum() != slip0.signum()) {
+                    let lock = self.lock();
+                    e.clutch += lock.clutch;
+                    e.slip += lock.slip;
+                }
+            }
+        }
+        e.clutch += early.clutch;
+        e.slip += early.slip;
+        e
+    }
+
+    /// Books `energy` on the passive forces in proportion to their forces at the present speed
+    /// (the friction brakes alone when none resists, on a downhill).
+    fn stop_on_passive(&self, e: &mut Energies, energy: f64, brake: f64) {
+        let r = self.car.resistances_on(self.v, &self.slope);
+        let (drag, rolling, grade) = (r.drag.max(0.0), r.rolling.max(0.0), r.grade.max(0.0));
+        let total = drag + rolling + grade + brake;
+        if total > 0.0 {
+            e.drag += energy * drag / total;
+            e.rolling += energy * rolling / total;
+            e.grade += energy * grade / total;
+            e.brakes += energy * brake / total;
+        } else {
+            e.brakes += energy;
+        }
+    }
+
+    /// Books `deficit` less work on the passive forces, friction brakes first: they stop the car
+    /// within the step and do no more than its kinetic energy allowed.
+    fn spend_less(e: &mut Energies, mut deficit: f64) {
+        for term in [&mut e.brakes, &mut e.rolling, &mut e.drag] {
+            let cut = deficit.min(term.max(0.0));
+            *term -= cut;
+            deficit -= cut;
+        }
+        e.grade -= deficit;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::road_load::CITY_CAR;
+
+    fn driveline(clutch: Clutch) -> ClutchDriveline {
+        let mut d = ClutchDriveline::new(CITY_CAR, Gearbox::ADVISOR_5SPD_SI);
+        d.j_p = 0.12;
+        d.clutch = clutch;
+        d
+    }
+
+    /// Every joule the machines gave, against where it went.
+    fn residual(e: &Energies, dk: f64) -> f64 {
+        e.machines - e.slip - e.gearbox - e.drag - e.rolling - e.grade - e.brakes - dk
+    }
+
+    #[test]
+    fn locked_books_close_and_the_clutch_passes_what_the_crank_did_not_keep() {
+        let mut d = driveline(Clutch::Locked);
+        d.gear = 2;
+        d.v = 10.0;
+        d.omega = d.omega_gear(d.v);
+        let (mut machines, mut clutch, mut spent, k0) =
+            (0.0, 0.0, 0.0, d.kinetic_crank() + d.kinetic_vehicle());
+        for k in 0..500 {
+            let loads = Loads { crank: if k < 250 { 60.0 } else { -20.0 }, clutch: 0.0, brake: 0.0 };
+            let mid = d.predict_mid(&loads, 0.02);
+            let e = d.advance(&loads, mid, 0.02);
+            machines += e.machines;
+            clutch += e.clutch;
+            spent += e.gearbox + e.drag + e.rolling + e.grade + e.brakes + e.slip;
+        }
+        let k1 = d.kinetic_crank() + d.kinetic_vehicle();
+        assert!(
+            (machines - spent - (k1 - k0)).abs() < 1e-9 * machines.abs(),
+            "{machines} {spent} {}",
+            k1 - k0
+        );
+        // the clutch passed the machines' work less what the crankshaft's inertia kept
+        let dk_crank = d.kinetic_crank() - 0.5 * d.j_p * (10.0 * d.ratio() / d.car.radius).powi(2);
+        assert!((clutch - (machines - dk_crank)).abs() < 1e-9 * machines.abs());
+    }
+
+    #[test]
+    fn locked_acceleration_matches_the_one_shaft_equation_with_the_gearbox_efficiency() {
+        // Thesis 2.2.1 at the crankshaft: (J_p + J_v / eta) dw/dt = T - F r / (tau eta).
+        let mut d = driveline(Clutch::Locked);
+        d.v = 5.0;
+        d.omega = d.omega_gear(d.v);
+        let (dt, t) = (1e-3, 50.0);
+        let loads = Loads { crank: t, clutch: 0.0, brake: 0.0 };
+        let f = d.car.resistances_on(d.v, &d.slope).total();
+        let (eta, tau, r) = (0.95, d.ratio(), d.car.radius);
+        let a = (t - f * r / (tau * eta)) / (d.j_p + d.j_vehicle() / eta);
+        let w0 = d.omega;
+        let mid = d.predict_mid(&loads, dt);
+        d.advance(&loads, mid, dt);
+        let measured = (d.omega - w0) / dt;
+        assert!((measured - a).abs() < 1e-3 * a, "{measured} against {a}");
+    }
+
+    #[test]
+    fn a_slipping_launch_locks_when_the_slip_ends_and_books_close() {
+        let mut d = driveline(Clutch::Slipping);
+        d.omega = 125.0; // 1200 rpm
+        let k0 = d.kinetic_crank();
+        let (mut machines, mut spent, mut locked_at) = (0.0, 0.0, None);
+        for k in 0..2000 {
+            let t_c = 40.0;
+            // a governor holds the engine near its launch speed while the clutch slips
+            let crank = if d.clutch == Clutch::Locked { 40.0 } else { t_c + d.j_p * (125.0 - d.omega) / 0.1 };
+            let loads = Loads { crank, clutch: t_c, brake: 0.0 };
+            let mid = d.predict_mid(&loads, 0.01);
+            let e = d.advance(&loads, mid, 0.01);
+            machines += e.machines;
+            spent += e.slip + e.gearbox + e.drag + e.rolling + e.grade + e.brakes;
+            if d.clutch == Clutch::Locked && locked_at.is_none() {
+                locked_at = Some(k);
+            }
+            assert!(e.slip >= 0.0, "a clutch never makes energy: {e:?}");
+        }
+        let dk = d.kinetic_crank() + d.kinetic_vehicle() - k0;
+        assert!(locked_at.is_some(), "the slip never ended");
+        assert!((machines - spent - dk).abs() < 1e-9 * machines, "{machines} {spent} {dk}");
+        assert_eq!(d.omega, d.omega_gear(d.v));
+    }
+
+    #[test]
+    fn the_lock_keeps_momentum_and_loses_the_closed_form_energy() {
+        let mut d = driveline(Clutch::Slipping);
+        d.gear = 3;
+        d.v = 10.0;
+        d.omega = 300.0;
+        let (jp, jv, wg) = (d.j_p, d.j_vehicle(), d.omega_gear(d.v));
+        let lost = d.lock().slip;
+        let exact = 0.5 * jp * jv / (jp + jv) * (300.0 - wg).powi(2);
+        assert!((lost - exact).abs() < 1e-9 * exact, "{lost} vs {exact}");
+        assert!((d.omega * (jp + jv) - (jp * 300.0 + jv * wg)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn braking_to_a_stop_books_only_the_kinetic_energy_there_was() {
+        let mut d = driveline(Clutch::Open);
+        d.v = 0.5;
+        let loads = Loads { crank: 0.0, clutch: 0.0, brake: 5000.0 };
+        // The brakes would stop it in 0.09 s: within two steps of 0.1 s, every step's books closed.
+        for _ in 0..2 {
+            let k0 = d.kinetic_vehicle();
+            let mid = d.predict_mid(&loads, 0.1);
+            let e = d.advance(&loads, mid, 0.1);
+            assert!((residual(&e, d.kinetic_vehicle() - k0)).abs() < 1e-12, "{e:?}");
+            assert!(e.brakes >= 0.0 && e.brakes <= k0);
+        }
+        assert_eq!(d.v, 0.0);
+        // and at rest it is held: nothing moves, nothing is booked
+        let e = d.advance(&loads, d.predict_mid(&loads, 0.1), 0.1);
+        assert_eq!((d.v, e.brakes, e.rolling), (0.0, 0.0, 0.0));
+    }
+}
