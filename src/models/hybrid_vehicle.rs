@@ -220,7 +220,9 @@ impl Default for HybridVehicle {
                 min_run: 2.0,
             },
             reference: Reference::default(),
-            internal_step: 0.01,
+            // The full hybrid's fuel is within 5e-4 of a 1 ms run at 5 ms, 2e-3 at 10 ms (its engine
+            // starts are decisions at thresholds, and a coarser step moves some of them).
+            internal_step: 0.005,
             theta0: ZERO_CELSIUS + 20.0,
             grade: 0.0,
             ambient: ZERO_CELSIUS + 20.0,
@@ -401,10 +403,6 @@ impl HybridVehicle {
                 d.clutch = Clutch::Slipping;
                 t_clutch = engage(t_engine + t_motor, self.launch.engage);
             }
-        }
-        if engine_on && d.clutch != Clutch::Locked && !self.shift.active && w0 < idle {
-            // The idle governor.
-            t_engine = t_engine.max(jp * (idle - w0) / self.launch.governor);
         }
 
         // The machines run at the mid-step speeds predicted with the torques asked for.
@@ -1016,23 +1014,12 @@ const HYBRID_RESOURCES: &[(&str, &str)] = &{
 mod tests_support {
     use super::*;
     use crate::model::Resources;
-    use crate::tools::packaging::repository_root;
 
-    /// The cycles and the engine maps, where the FMU finds them in its resources.
+    /// The cycles and the engine maps, gathered as the FMU's resources/ holds them.
     pub struct Both;
-    fn resources() -> std::path::PathBuf {
-        let dir = std::env::temp_dir().join(format!("hybrid-resources-{}", std::process::id()));
-        if !dir.join("nedc.csv").exists() {
-            std::fs::create_dir_all(&dir).unwrap();
-            for (name, from) in HYBRID_RESOURCES {
-                std::fs::copy(repository_root().join(from), dir.join(name)).unwrap();
-            }
-        }
-        dir
-    }
     impl Both {
         pub fn env() -> Resources {
-            Resources(resources())
+            Resources(crate::tools::packaging::spec("HybridVehicle").unwrap().resource_dir().unwrap())
         }
     }
 
@@ -1135,6 +1122,31 @@ mod trace {
             last_restarts = v.engine.restarts;
             println!("t {t:6.2} ref {:5.1} v {:5.1} g {} cl {:?} w {:5.0}rpm on {} thr {:.2} brk {:5.0} Treq {:5.1} Tice {:5.1} Tem {:6.1} Tc {:6.1} soc {:.4} sh {} TPE {:.1} r {}",
                 v.out.reference*3.6, v.driveline.v*3.6, v.driveline.gear, v.driveline.clutch, v.driveline.omega*30.0/std::f64::consts::PI, v.engine.on, v.out.throttle, v.out.brake_request, v.out.requested, v.engine.out.torque, v.motor.motor.out.torque, v.out.clutch_torque, v.dc.battery.soc, v.shift.active, v.out.electric_limit, v.engine.restarts);
+        }
+    }
+}
+#[cfg(test)]
+mod convergence {
+    use super::tests_support::*;
+    use super::*;
+    #[test]
+    #[ignore]
+    fn explore_internal_step() {
+        for st in [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid] {
+            for dt in [0.02, 0.01, 0.005, 0.002, 0.001] {
+                let mut v = car(|v| {
+                    v.split.strategy = st;
+                    v.internal_step = dt;
+                });
+                drive(&mut v, 1180.0);
+                println!(
+                    "{st:?} {dt}: fuel {:.6} g soc {:.6} restarts {} shifts {}",
+                    v.engine.fuel_mass * 1e3,
+                    v.dc.battery.soc,
+                    v.engine.restarts,
+                    v.shift.count
+                );
+            }
         }
     }
 }

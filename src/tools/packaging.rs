@@ -41,12 +41,29 @@ impl FmuSpec {
         }
     }
 
-    /// The folder of this repository that holds the model's resources under their FMU names
-    /// (a model runs outside its FMU with it as its resources/).
+    /// A folder that holds the model's resources under their FMU names, for running the model
+    /// outside its FMU with it as its resources/: the repository folder they all come from, or,
+    /// when they come from several (the hybrid's cycles and engine maps), copies of them gathered
+    /// in target/resources/<name>/. None for a model without resources.
     pub fn resource_dir(&self) -> Option<PathBuf> {
-        let (name, path) = self.resources.iter().find(|(name, path)| path.ends_with(*name))?;
-        let full = repository_root().join(path);
-        Some(full.to_string_lossy().strip_suffix(name)?.into())
+        let folder = |(name, path): &(&str, &str)| -> Option<PathBuf> {
+            let full = repository_root().join(path);
+            Some(full.to_string_lossy().strip_suffix(name)?.into())
+        };
+        let first = folder(self.resources.first()?)?;
+        if self.resources.iter().all(|r| folder(r).as_ref() == Some(&first)) {
+            return Some(first);
+        }
+        let dir = repository_root().join("target/resources").join(self.name);
+        fs::create_dir_all(&dir).ok()?;
+        for (name, path) in self.resources {
+            let data = fs::read(repository_root().join(path)).ok()?;
+            let to = dir.join(name);
+            if fs::read(&to).ok().as_deref() != Some(&data[..]) {
+                fs::write(&to, &data).ok()?;
+            }
+        }
+        Some(dir)
     }
 
     /// The committed files of a case, as `case_files` made them.
@@ -120,7 +137,13 @@ pub fn all() -> Vec<FmuSpec> {
             "electric-vehicle-fmu",
             "ElectricVehicle",
         ),
+        FmuSpec::of::<crate::models::hybrid_vehicle::HybridVehicle>("hybrid-vehicle-fmu", "HybridVehicle"),
     ]
+}
+
+/// The spec of the FMU named `name`.
+pub fn spec(name: &str) -> Option<FmuSpec> {
+    all().into_iter().find(|s| s.name == name)
 }
 
 /// The repository root, where `modelDescription/` and the resource files live.

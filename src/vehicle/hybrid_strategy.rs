@@ -262,7 +262,8 @@ mod tests {
         // 1 N m into the 3 N m transition: the engine at 2/3 of its best point
         let t = split(&p, &Situation { throttle: 59.0 / 80.0, ..situation() }, best);
         assert!((t.requested - 59.0).abs() < 1e-12);
-        let engine = 59.0f64.clamp(0.0, 59.0 + 60.0).min(70.0) * (1.0 - 1.0 / 3.0);
+        // AB is [0, 80] (the motor can give or take 60 N m): the best point, 70 N m, times 2/3
+        let engine = 70.0 * (1.0 - 1.0 / 3.0);
         assert!(t.engine_on && (t.engine - engine).abs() < 1e-9, "{t:?}");
         assert!((t.engine + t.motor - 59.0).abs() < 1e-9);
         // above 50 km/h no electric mode

@@ -29,6 +29,8 @@ impl Scenario {
     }
     /// An instance with logging on and the FMU's resources where an importer would put them.
     pub fn instance(&self, name: &str) -> Instance {
+        // A model whose resources come from several folders reads copies gathered for it.
+        let _ = powertrain::tools::packaging::spec(self.model).and_then(|s| s.resource_dir());
         let uri = format!("file://{}/{}", env!("CARGO_MANIFEST_DIR"), self.resources);
         self.fmu().instantiate_with(name, &self.fmu().guid, Some(&uri), true).expect("instantiate")
     }
