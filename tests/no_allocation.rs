@@ -9,7 +9,8 @@ use powertrain::fmi2::instance::Real;
 use powertrain::fmi2::types::*;
 use powertrain::model::Model;
 use powertrain::models::{
-    battery::BatteryFmu, electric_vehicle::ElectricVehicle, engine::EngineFmu, motor::MotorFmu,
+    battery::BatteryFmu, electric_vehicle::ElectricVehicle, engine::EngineFmu, hybrid_vehicle::HybridVehicle,
+    motor::MotorFmu,
 };
 use powertrain::variables::{BaseType, Causality};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -147,6 +148,17 @@ fn engine_steps_without_allocating() {
 #[test]
 fn electric_vehicle_steps_without_allocating() {
     check::<ElectricVehicle>(Some("data/cycles"), 1e-3, &[("grade", 0.02), ("ambientTemperature", 293.15)]);
+}
+
+#[test]
+fn hybrid_vehicle_steps_without_allocating() {
+    // Its resources (cycles and engine maps) gathered in one folder, as in the FMU.
+    powertrain::tools::packaging::spec("HybridVehicle").and_then(|s| s.resource_dir()).unwrap();
+    check::<HybridVehicle>(
+        Some("target/resources/HybridVehicle"),
+        1e-3,
+        &[("grade", 0.02), ("ambientTemperature", 293.15)],
+    );
 }
 
 /// The count itself works: a test that allocates is seen.

@@ -1050,103 +1050,267 @@ mod tests {
         crate::description::check_declarations::<HybridVehicle>().unwrap();
     }
 
+    const ALL: [HybridStrategy; 5] = [
+        HybridStrategy::PureIce,
+        HybridStrategy::StartStop,
+        HybridStrategy::FullHybrid,
+        HybridStrategy::SimpleHybrid,
+        HybridStrategy::FullHybridNoRegeneration,
+    ];
+
+    /// Steps the car over a cycle, calling `each` after every internal step.
+    fn run(
+        f: impl FnOnce(&mut HybridVehicle),
+        until: f64,
+        mut each: impl FnMut(&HybridVehicle),
+    ) -> HybridVehicle {
+        let mut v = car(f);
+        let (dt, env) = (v.internal_step, Both::env());
+        for k in 0..(until / dt).round() as usize {
+            v.step(k as f64 * dt, dt, &env).unwrap_or_else(|e| panic!("at {} s: {e:?}", k as f64 * dt));
+            each(&v);
+        }
+        v.update_outputs();
+        v
+    }
+
     #[test]
-    fn explore_strategies_on_the_nedc() {
-        for st in [
-            HybridStrategy::PureIce,
-            HybridStrategy::StartStop,
-            HybridStrategy::FullHybrid,
-            HybridStrategy::SimpleHybrid,
-            HybridStrategy::FullHybridNoRegeneration,
-        ] {
-            let mut v = car(|v| {
-                v.split.strategy = st;
-                v.reference.cycle_choice = Cycle::Nedc;
-            });
-            drive(&mut v, 1180.0);
-            let o = &v.out;
+    fn the_books_of_3_6_10_close_on_the_nedc_for_every_strategy() {
+        for st in ALL {
+            let v = run(|v| v.split.strategy = st, 1180.0, |_| {});
+            let (o, e, m, b) = (&v.out, &v.engine, v.motor(), v.battery());
             println!(
-                "{st:?}: fuel {:.1} g, {:.2} l/100km, corrected {:.2}, dSOC {:.3}, dist {:.0} m, err max {:.2} km/h rms {:.2}, shifts {}, restarts {}, balance {:.3e} J ({:.2e}), vehicle {:.3e}, eta_pwt {:.3}, eta_ice {:.3}",
-                v.engine.fuel_mass * 1e3,
+                "{st:?}: fuel {:.1} g, {:.2} l/100 km (charge-corrected {:.2}), SOC {:+.4}, restarts {}, shifts {}, eta_pwt {:.3}, eta_ICE {:.3}, residuals {:.1e} / {:.1e} of the fuel energy",
+                e.fuel_mass * 1e3,
                 o.fuel_per_distance * 1e8,
                 o.corrected_fuel_per_distance * 1e8,
                 o.soc_change,
-                v.ledger.distance,
-                v.ledger.error_max * 3.6,
-                o.error_rms * 3.6,
+                e.restarts,
                 v.shift.count,
-                v.engine.restarts,
-                o.balance,
-                o.balance / v.engine.fuel_energy,
-                o.vehicle_balance,
                 o.powertrain_efficiency,
-                o.engine_efficiency
+                o.engine_efficiency,
+                o.balance / e.fuel_energy,
+                o.vehicle_balance / e.fuel_energy,
             );
-            println!("   {}", v.balance());
-            println!("   {}", v.vehicle_balance());
-        }
-    }
-}
-#[cfg(test)]
-mod trace {
-    use super::tests_support::*;
-    use super::*;
-    #[test]
-    #[ignore]
-    fn trace_launch() {
-        let st = match std::env::var("STRATEGY").as_deref() {
-            Ok("2") => HybridStrategy::StartStop,
-            Ok("3") => HybridStrategy::FullHybrid,
-            Ok("5") => HybridStrategy::FullHybridNoRegeneration,
-            Ok("4") => HybridStrategy::SimpleHybrid,
-            _ => HybridStrategy::PureIce,
-        };
-        let mut v = car(|v| v.split.strategy = st);
-        let (t0, t1): (f64, f64) = (
-            std::env::var("T0").map(|s| s.parse().unwrap()).unwrap_or(0.0),
-            std::env::var("T1").map(|s| s.parse().unwrap()).unwrap_or(40.0),
-        );
-        drive(&mut v, t0);
-        let mut t = t0;
-        let mut last_restarts = 0;
-        while t < t1 {
-            let dt: f64 = std::env::var("DT").map(|s| s.parse().unwrap()).unwrap_or(0.25);
-            drive(&mut v, t + dt);
-            t += dt;
-            if std::env::var("ALL").is_err()
-                && (std::env::var("ERR").is_err() || (v.driveline.v - v.out.reference).abs() < 2.0 / 3.6)
-                && v.engine.restarts == last_restarts
-            {
-                continue;
+            println!("    {}\n    {}", v.balance(), v.vehicle_balance());
+            // Issue 9 asks for 1e-6 of the fuel energy; the update is energy-consistent by
+            // construction and closes to 5e-8 (the battery current, solved at the step's start).
+            assert!((o.balance / e.fuel_energy).abs() < 1e-6, "{st:?}: {}", v.balance());
+            assert!((o.vehicle_balance / e.fuel_energy).abs() < 1e-6, "{st:?}: {}", v.vehicle_balance());
+            // Each component's own books.
+            let motor = m.total.mechanical + m.total.losses() + m.out.e_magnetic;
+            assert!(
+                (m.total.electric - motor).abs() < 1e-6 * m.total.electric.abs().max(1.0),
+                "{st:?} motor"
+            );
+            assert!(
+                (b.energy_chemical - b.energy_terminal - b.energy_loss).abs() < 1e-9 * e.fuel_energy,
+                "{st:?} battery"
+            );
+            let dissipated = o.engine_loss
+                + e.overrun_energy
+                + v.ledger.engine_stop_loss
+                + v.ledger.motor_drive_loss
+                + v.ledger.motor_brake_loss
+                + v.ledger.belt_drive_loss
+                + v.ledger.belt_brake_loss
+                + b.energy_loss;
+            assert!((o.powertrain_dissipated - dissipated).abs() < 1e-9 * e.fuel_energy);
+            assert!((o.powertrain_efficiency - v.ledger.clutch_positive / e.fuel_energy).abs() < 1e-15);
+            // The belt's losses are (1 - eta) of the motor's positive and (1 - eta) / eta of its
+            // negative mechanical work (3.6.4): with the motor's own books, they bound each other.
+            assert!(v.ledger.belt_drive_loss >= 0.0 && v.ledger.belt_brake_loss >= 0.0);
+            if !st.uses_motor() {
+                assert!(v.ledger.belt_drive_loss + v.ledger.belt_brake_loss < 1e-3 * e.fuel_energy);
             }
-            last_restarts = v.engine.restarts;
-            println!("t {t:6.2} ref {:5.1} v {:5.1} g {} cl {:?} w {:5.0}rpm on {} thr {:.2} brk {:5.0} Treq {:5.1} Tice {:5.1} Tem {:6.1} Tc {:6.1} soc {:.4} sh {} TPE {:.1} r {}",
-                v.out.reference*3.6, v.driveline.v*3.6, v.driveline.gear, v.driveline.clutch, v.driveline.omega*30.0/std::f64::consts::PI, v.engine.on, v.out.throttle, v.out.brake_request, v.out.requested, v.engine.out.torque, v.motor.motor.out.torque, v.out.clutch_torque, v.dc.battery.soc, v.shift.active, v.out.electric_limit, v.engine.restarts);
         }
     }
-}
-#[cfg(test)]
-mod convergence {
-    use super::tests_support::*;
-    use super::*;
+
     #[test]
-    #[ignore]
-    fn explore_internal_step() {
-        for st in [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid] {
-            for dt in [0.02, 0.01, 0.005, 0.002, 0.001] {
-                let mut v = car(|v| {
-                    v.split.strategy = st;
-                    v.internal_step = dt;
-                });
-                drive(&mut v, 1180.0);
-                println!(
-                    "{st:?} {dt}: fuel {:.6} g soc {:.6} restarts {} shifts {}",
-                    v.engine.fuel_mass * 1e3,
-                    v.dc.battery.soc,
-                    v.engine.restarts,
-                    v.shift.count
+    fn hybrids_use_less_fuel_than_the_pure_engine_car_and_start_stop_saves_idling() {
+        let fuel = |st| run(|v| v.split.strategy = st, 1180.0, |_| {}).out.corrected_fuel;
+        let pure = fuel(HybridStrategy::PureIce);
+        let stop = fuel(HybridStrategy::StartStop);
+        // Start&stop saves the idle fuel of the NEDC's stops (about 280 s at 0.049 g/s, 14 g).
+        assert!(pure - stop > 0.005 && pure - stop < 0.03, "{} g", (pure - stop) * 1e3);
+        for st in [HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid] {
+            assert!(fuel(st) < stop, "{st:?}");
+        }
+    }
+
+    #[test]
+    fn start_stop_stops_the_engine_at_every_stop_with_strategies_2_to_5_and_never_with_1() {
+        for st in ALL {
+            let (mut standing, mut checked, mut wrong) = (0.0, 0, 0);
+            let v = run(
+                |v| v.split.strategy = st,
+                1180.0,
+                |v| {
+                    standing = if v.driveline.v == 0.0 && v.out.reference == 0.0 {
+                        standing + v.internal_step
+                    } else {
+                        0.0
+                    };
+                    // a second into a stop, whatever the stop began with
+                    if standing > 1.0 {
+                        checked += 1;
+                        if v.engine.on == st.stops_engine() {
+                            wrong += 1;
+                        }
+                    }
+                },
+            );
+            assert!(checked > 100_000 / 5, "{st:?}: {checked} samples at a stop");
+            assert_eq!(
+                wrong,
+                0,
+                "{st:?}: the engine was {} at {wrong} of {checked} samples standing",
+                if st.stops_engine() { "on" } else { "off" }
+            );
+            if st.stops_engine() {
+                assert!(v.engine.restarts >= 9, "{st:?}: {} restarts", v.engine.restarts);
+            } else {
+                assert_eq!(v.engine.restarts, 0);
+            }
+        }
+    }
+
+    #[test]
+    fn gear_changes_at_the_thesis_thresholds_and_last_half_a_second() {
+        for st in [HybridStrategy::PureIce, HybridStrategy::FullHybrid] {
+            let (mut began, mut durations, mut starts) = (None::<f64>, vec![], vec![]);
+            let (mut t, mut was) = (0.0, false);
+            run(
+                |v| v.split.strategy = st,
+                1180.0,
+                |v| {
+                    t += v.internal_step;
+                    if v.shift.active && !was {
+                        // decided at the end of this step, on the speed it ended with
+                        began = Some(t);
+                        starts.push((v.shift.from, v.shift.to, v.driveline.omega));
+                    }
+                    if !v.shift.active && was {
+                        durations.push(t - began.unwrap());
+                    }
+                    was = v.shift.active;
+                },
+            );
+            assert!(starts.len() >= 20, "{st:?}: {} changes", starts.len());
+            for (from, to, w) in &starts {
+                let rpm = w * 30.0 / std::f64::consts::PI;
+                if to > from {
+                    assert!(rpm > 2500.0, "{st:?}: up {from} to {to} at {rpm} rpm");
+                } else {
+                    assert!(rpm < 1000.0, "{st:?}: down {from} to {to} at {rpm} rpm");
+                }
+            }
+            for d in &durations {
+                assert!((d - 0.5).abs() < 1e-9, "{st:?}: a change lasted {d} s");
+            }
+        }
+    }
+
+    #[test]
+    fn the_trace_stays_within_2_kmh_of_the_nedc_where_the_powertrain_can_follow_it() {
+        for st in ALL {
+            let (mut worst, mut checked, mut total, mut settle) = (0.0f64, 0, 0, 0.0);
+            let mut t = 0.0;
+            let v = run(
+                |v| v.split.strategy = st,
+                1180.0,
+                |v| {
+                    t += v.internal_step;
+                    total += 1;
+                    // Not where the throttle is wide open (the powertrain is at its limit), nor during
+                    // a gear change (the torque is interrupted) and the second after it.
+                    settle = if v.shift.active || v.out.throttle >= 1.0 {
+                        1.0
+                    } else {
+                        (settle - v.internal_step).max(0.0)
+                    };
+                    if settle == 0.0 {
+                        let reference = v.reference.at(t);
+                        worst = worst.max((v.driveline.v - reference).abs());
+                        checked += 1;
+                    }
+                },
+            );
+            println!(
+                "{st:?}: {:.2} km/h at worst over {checked} of {total} samples, rms {:.2} km/h",
+                worst * 3.6,
+                v.out.error_rms * 3.6
+            );
+            assert!(worst * 3.6 < 2.0, "{st:?}: {} km/h", worst * 3.6);
+            assert!(checked as f64 > 0.8 * total as f64, "{st:?}: only {checked} of {total} samples");
+        }
+    }
+
+    #[test]
+    fn the_fuzzy_limits_hold_on_four_cycles_and_a_hill() {
+        use crate::vehicle::reference::SpeedSource;
+        let c = ZERO_CELSIUS;
+        for (what, cycle) in
+            [("NEDC", Cycle::Nedc), ("FTP-75", Cycle::Ftp75), ("NYCC", Cycle::Nycc), ("hill", Cycle::Nedc)]
+        {
+            for st in [
+                HybridStrategy::FullHybrid,
+                HybridStrategy::SimpleHybrid,
+                HybridStrategy::FullHybridNoRegeneration,
+            ] {
+                let (mut soc, mut em, mut batt) = ((1.0f64, 0.0f64), 0.0f64, 0.0f64);
+                let until = if what == "hill" { 900.0 } else { 1874.0 };
+                run(
+                    |v| {
+                        v.split.strategy = st;
+                        v.reference.cycle_choice = cycle;
+                        v.reference.repetitions = 2;
+                        if what == "hill" {
+                            v.reference.source = SpeedSource::Input;
+                            v.reference.input = 50.0 / 3.6;
+                            v.grade = 0.10;
+                        }
+                    },
+                    until,
+                    |v| {
+                        let b = v.battery();
+                        soc = (soc.0.min(b.soc), soc.1.max(b.soc));
+                        em = em.max(v.motor().theta);
+                        batt = batt.max(b.temperature);
+                    },
                 );
+                println!(
+                    "{what} {st:?}: SOC {:.3} to {:.3}, motor up to {:.1} degC, battery up to {:.1} degC",
+                    soc.0,
+                    soc.1,
+                    em - c,
+                    batt - c
+                );
+                assert!(soc.0 >= 0.5 && soc.1 <= 0.9, "{what} {st:?}: SOC {soc:?}");
+                assert!(em <= c + 130.0 && batt <= c + 60.0, "{what} {st:?}: {em} K, {batt} K");
             }
+        }
+    }
+
+    #[test]
+    fn fuel_converges_with_the_internal_step() {
+        // Against 1 ms: within issue 9's 0.1 % at the default 5 ms for every strategy.
+        for st in [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid] {
+            let fuel = |dt: f64| {
+                run(
+                    |v| {
+                        v.split.strategy = st;
+                        v.internal_step = dt;
+                    },
+                    1180.0,
+                    |_| {},
+                )
+                .engine
+                .fuel_mass
+            };
+            let (fine, default) = (fuel(0.001), fuel(0.005));
+            println!("{st:?}: {:.3e} relative at 5 ms", (default - fine) / fine);
+            assert!(((default - fine) / fine).abs() < 1e-3, "{st:?}: {default} vs {fine}");
         }
     }
 }

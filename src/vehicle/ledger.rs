@@ -26,29 +26,42 @@ impl Account {
     }
 }
 
+/// The most terms a balance holds.
+pub const MAX_TERMS: usize = 16;
+
 /// The terms of an energy balance: what came in, what went out or was dissipated, and what is
 /// stored at the end (kinetic, potential, magnetic). Each named, so a failed check says which.
+/// Held inline, not on the heap: a car computes its balance residual as an output at every step,
+/// and the C API's hot calls must not allocate.
 #[derive(Debug, Default)]
 pub struct Balance {
-    pub terms: Vec<(&'static str, f64)>,
+    terms: [(&'static str, f64); MAX_TERMS],
+    len: usize,
 }
 
 impl Balance {
-    pub fn supplied(mut self, name: &'static str, energy: f64) -> Self {
-        self.terms.push((name, energy));
+    fn push(mut self, name: &'static str, energy: f64) -> Self {
+        assert!(self.len < MAX_TERMS, "a balance holds at most {MAX_TERMS} terms");
+        self.terms[self.len] = (name, energy);
+        self.len += 1;
         self
     }
-    pub fn spent(mut self, name: &'static str, energy: f64) -> Self {
-        self.terms.push((name, -energy));
-        self
+    pub fn supplied(self, name: &'static str, energy: f64) -> Self {
+        self.push(name, energy)
+    }
+    pub fn spent(self, name: &'static str, energy: f64) -> Self {
+        self.push(name, -energy)
+    }
+    pub fn terms(&self) -> &[(&'static str, f64)] {
+        &self.terms[..self.len]
     }
     /// Supplied minus spent and stored, J: zero for books that close.
     pub fn residual(&self) -> f64 {
-        self.terms.iter().map(|t| t.1).sum()
+        self.terms().iter().map(|t| t.1).sum()
     }
     /// The residual relative to the largest term.
     pub fn relative_residual(&self) -> f64 {
-        let scale = self.terms.iter().map(|t| t.1.abs()).fold(0.0, f64::max);
+        let scale = self.terms().iter().map(|t| t.1.abs()).fold(0.0, f64::max);
         if scale > 0.0 {
             self.residual() / scale
         } else {
@@ -59,7 +72,7 @@ impl Balance {
 
 impl std::fmt::Display for Balance {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        for (name, e) in &self.terms {
+        for (name, e) in self.terms() {
             write!(f, "{name} {:+.1} Wh, ", e / 3600.0)?;
         }
         write!(f, "residual {:.3e} J ({:.2e} of the largest term)", self.residual(), self.relative_residual())
