@@ -24,3 +24,5 @@ cargo run --release --quiet --bin characterize_motor -- --out out/motor
 .venv/bin/python scripts/simulate.py build/ElectricVehicle.fmu --stop 1180 --step 1 \
     --outputs speed referenceSpeed EM1.torque EM1.temperature busPower energyBus \
     --csv out/vehicle/nedc.csv --plot out/vehicle/nedc.png
+# And the parallel hybrid of chapter 3 (simple-hybrid strategy) on the NEDC: traces and energy flows.
+.venv/bin/python scripts/plot_hybrid.py build/HybridVehicle.fmu --start strategy=simpleHybrid --out out/hybrid

@@ -881,7 +881,7 @@ impl Model for HybridVehicle {
             Signal { name: "ambientTemperature", shape: Ramps, points: &[(0.0, 293.15), (1180.0, 273.15)] },
         ],
         outputs: &[
-            "speed", "gear", "engine.speed", "engine.torque", "EM.torque", "battery.SOC", "engine.fuelMass",
+            "speed", "engine.speed", "engine.torque", "EM.torque", "battery.SOC", "battery.temperature", "engine.fuelMass",
             "energyClutchPositive", "traceErrorMax",
         ],
     }];

@@ -39,4 +39,6 @@ SCENARIOS = {
                    outputs=case_outputs("Engine")),
     "ElectricVehicle": dict(inputs=vehicle_inputs, t_end=400.0, h=1.0, c_in="grade", c_out="energyBus",
                             outputs=case_outputs("ElectricVehicle")),
+    "HybridVehicle": dict(inputs=vehicle_inputs, t_end=400.0, h=1.0, c_in="grade", c_out="energyClutchPositive",
+                          outputs=case_outputs("HybridVehicle")),
 }
