@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{393f8603-bce9-cbf6-9e11-92a85a3b15cb}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{c13ac10e-2ed5-e9e1-691c-28a6df9af3a0}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -545,109 +545,112 @@
     <ScalarVariable name="EM.energyMagnetic" valueReference="101" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC" valueReference="102" description="State of charge (equation 3.3.5)" causality="output" variability="continuous">
-      <Real unit="1" displayUnit="%"/>
-    </ScalarVariable>
-    <ScalarVariable name="battery.voltage" valueReference="103" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous">
-      <Real unit="V"/>
-    </ScalarVariable>
-    <ScalarVariable name="battery.temperature" valueReference="104" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.maxTemperature" valueReference="102" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.energyLoss" valueReference="105" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous">
+    <ScalarVariable name="battery.SOC" valueReference="103" description="State of charge (equation 3.3.5)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.voltage" valueReference="104" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.temperature" valueReference="105" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.energyLoss" valueReference="106" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.energyChemical" valueReference="106" description="Integral of E i: energy taken from the open-circuit source since the start" causality="output" variability="continuous">
+    <ScalarVariable name="battery.energyChemical" valueReference="107" description="Integral of E i: energy taken from the open-circuit source since the start" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.current" valueReference="107" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
+    <ScalarVariable name="battery.current" valueReference="108" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelConsumption" valueReference="108" description="Fuel volume per distance" causality="output" variability="continuous">
+    <ScalarVariable name="fuelConsumption" valueReference="109" description="Fuel volume per distance" causality="output" variability="continuous">
       <Real unit="m3/m" displayUnit="l/100km"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelCorrected" valueReference="109" description="Fuel mass corrected to an unchanged battery: plus the net chemical energy drawn from it at the run&apos;s mean engine efficiency" causality="output" variability="continuous">
+    <ScalarVariable name="fuelCorrected" valueReference="110" description="Fuel mass corrected to an unchanged battery: plus the net chemical energy drawn from it at the run&apos;s mean engine efficiency" causality="output" variability="continuous">
       <Real unit="kg" displayUnit="g"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelConsumptionCorrected" valueReference="110" description="fuelCorrected as volume per distance" causality="output" variability="continuous">
+    <ScalarVariable name="fuelConsumptionCorrected" valueReference="111" description="fuelCorrected as volume per distance" causality="output" variability="continuous">
       <Real unit="m3/m" displayUnit="l/100km"/>
     </ScalarVariable>
-    <ScalarVariable name="socChange" valueReference="111" description="SOC now minus SOC at the start" causality="output" variability="continuous">
+    <ScalarVariable name="socChange" valueReference="112" description="SOC now minus SOC at the start" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFuel" valueReference="112" description="E_fuel, equation 3.6.9 (restarts included)" causality="output" variability="continuous">
+    <ScalarVariable name="energyFuel" valueReference="113" description="E_fuel, equation 3.6.9 (restarts included)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyEngineDriving" valueReference="113" description="E_diss ICE, drive: fuel energy less positive brake work (3.6.7)" causality="output" variability="continuous">
+    <ScalarVariable name="energyEngineDriving" valueReference="114" description="E_diss ICE, drive: fuel energy less positive brake work (3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyEngineOverrunning" valueReference="114" description="E_diss ICE, brake: work absorbed over-running (3.6.7)" causality="output" variability="continuous">
+    <ScalarVariable name="energyEngineOverrunning" valueReference="115" description="E_diss ICE, brake: work absorbed over-running (3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorDriving" valueReference="115" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorDriving" valueReference="116" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorBraking" valueReference="116" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorBraking" valueReference="117" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBeltDriving" valueReference="117" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous">
+    <ScalarVariable name="energyBeltDriving" valueReference="118" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBeltBraking" valueReference="118" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous">
+    <ScalarVariable name="energyBeltBraking" valueReference="119" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBattery" valueReference="119" description="E_diss batt, equation 3.6.3" causality="output" variability="continuous">
+    <ScalarVariable name="energyBattery" valueReference="120" description="E_diss batt, equation 3.6.3" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyPowertrain" valueReference="120" description="E_diss pwt, equation 3.6.8" causality="output" variability="continuous">
+    <ScalarVariable name="energyPowertrain" valueReference="121" description="E_diss pwt, equation 3.6.8" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchPositive" valueReference="121" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchPositive" valueReference="122" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchNegative" valueReference="122" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchNegative" valueReference="123" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchSlip" valueReference="123" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchSlip" valueReference="124" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGearbox" valueReference="124" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous">
+    <ScalarVariable name="energyGearbox" valueReference="125" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFrictionBrakes" valueReference="125" description="Dissipated in the friction brakes" causality="output" variability="continuous">
+    <ScalarVariable name="energyFrictionBrakes" valueReference="126" description="Dissipated in the friction brakes" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyDrag" valueReference="126" description="Work against aerodynamic drag" causality="output" variability="continuous">
+    <ScalarVariable name="energyDrag" valueReference="127" description="Work against aerodynamic drag" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyRolling" valueReference="127" description="Work against rolling resistance" causality="output" variability="continuous">
+    <ScalarVariable name="energyRolling" valueReference="128" description="Work against rolling resistance" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGrade" valueReference="128" description="Work against the grade" causality="output" variability="continuous">
+    <ScalarVariable name="energyGrade" valueReference="129" description="Work against the grade" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="kineticEnergy" valueReference="129" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous">
+    <ScalarVariable name="kineticEnergy" valueReference="130" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="engineMeanEfficiency" valueReference="130" description="Positive brake work over fuel energy so far" causality="output" variability="continuous">
+    <ScalarVariable name="engineMeanEfficiency" valueReference="131" description="Positive brake work over fuel energy so far" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="powertrainEfficiency" valueReference="131" description="eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel" causality="output" variability="continuous">
+    <ScalarVariable name="powertrainEfficiency" valueReference="132" description="eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="balanceResidual" valueReference="132" description="Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged" causality="output" variability="continuous">
+    <ScalarVariable name="balanceResidual" valueReference="133" description="Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicleBalanceResidual" valueReference="133" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous">
+    <ScalarVariable name="vehicleBalanceResidual" valueReference="134" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorMax" valueReference="134" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorMax" valueReference="135" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorRms" valueReference="135" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorRms" valueReference="136" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="136" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="mass" valueReference="137" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
   </ModelVariables>
@@ -725,6 +728,7 @@
       <Unknown index="155" dependencies=""/>
       <Unknown index="156" dependencies=""/>
       <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="86"/>
@@ -800,6 +804,7 @@
       <Unknown index="156"/>
       <Unknown index="157"/>
       <Unknown index="158"/>
+      <Unknown index="159"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
-"""The ElectricVehicle FMU through its C API (fmpy's FMU2Slave) against NREL's FASTSim 3 simulating
-its demo BEV, side by side in one process, on FTP-75 and NEDC: median wall-clock of repeated runs.
+"""The car FMUs through their C API (fmpy's FMU2Slave) against NREL's FASTSim 3, side by side in one
+process, on FTP-75 and NEDC: the ElectricVehicle against FASTSim's demo BEV, the HybridVehicle
+(simple hybrid) against its demo HEV; median wall-clock of repeated runs.
 
     .venv/bin/python scripts/bench_vehicle.py [--runs 9]
 """
@@ -16,7 +17,7 @@ ROOT = Path(__file__).resolve().parent.parent
 # item of the 'cycle' enumeration, file in data/cycles
 CYCLES = {"FTP75": "ftp75.csv", "NEDC": "nedc.csv"}
 
-def ours(fmu, cycle, internal_step, h, runs):
+def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6):
     duration = {"FTP75": 1874.0, "NEDC": 1180.0}[cycle]
     times, wh = [], None
     for _ in range(runs):
@@ -29,7 +30,7 @@ def ours(fmu, cycle, internal_step, h, runs):
         for k in range(n):
             do_step(k * step, step)
         times.append(time.perf_counter() - t0)
-        wh = s.get("consumption") / 3.6
+        wh = s.get(output) * scale
         s.terminate()
         s.free()
     return statistics.median(times), wh
@@ -45,9 +46,9 @@ def fastsim_cycle(fsim, name):
                                      pwr_max_chrg_watts=[0.0] * n, temp_amb_air_kelvin=[295.15] * n,
                                      pwr_solar_load_watts=[0.0] * n))
 
-def theirs(cycle, runs):
+def theirs(cycle, runs, vehicle="2022_Renault_Zoe_ZE50_R135.yaml"):
     import fastsim as fsim
-    veh = fsim.Vehicle.from_resource("2022_Renault_Zoe_ZE50_R135.yaml")
+    veh = fsim.Vehicle.from_resource(vehicle)
     cyc = fastsim_cycle(fsim, cycle)
     times = []
     for _ in range(runs):
@@ -74,6 +75,23 @@ def main():
                 el, wh = ours(fmu, cycle, dt, h, a.runs)
                 print(f"| {cycle} | ElectricVehicle, internal step {dt * 1e3:.0f} ms | {label} | {el * 1e3:.1f} ms | "
                       f"{ref / el:.1f}x faster | {wh:.3f} |")
+    hybrid = str(ROOT / "build" / "HybridVehicle.fmu")
+    print()
+    print("| cycle | model | steps | time | vs FASTSim | l/100 km |")
+    print("|---|---|---|---|---|---|")
+    for cycle in CYCLES:
+        try:
+            ref = theirs(cycle, a.runs, "2016_TOYOTA_Prius_Two.yaml")
+        except RuntimeError as e:
+            # FASTSim 3.1's Prius stops short of the NEDC's 120 km/h ("failed to meet speed trace").
+            print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two) | - | fails: {str(e).splitlines()[-1][:60]} | - | - |")
+            continue
+        print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
+        for dt in (0.005, 0.01):
+            for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
+                el, litres = ours(hybrid, cycle, dt, h, a.runs, "fuelConsumption", 1e8)
+                print(f"| {cycle} | HybridVehicle (simple hybrid), internal step {dt * 1e3:.0f} ms | {label} | "
+                      f"{el * 1e3:.1f} ms | {ref / el:.1f}x {'faster' if ref > el else 'slower'} | {litres:.2f} |")
 
 if __name__ == "__main__":
     main()

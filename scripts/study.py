@@ -20,11 +20,11 @@ FMU's documentation.
 """
 import argparse
 import csv
-import hashlib
-import json
 import os
 import sys
 from pathlib import Path
+
+import runs as runs_on_dask
 
 ROOT = Path(__file__).resolve().parent.parent
 FMU = ROOT / "build" / "ElectricVehicle.fmu"
@@ -50,87 +50,18 @@ OUTPUTS = ["consumption", "consumptionNoRegeneration", "mission.maxSpeed", "miss
            "distance"]
 INTERNAL_STEP = 0.05
 
-_slave_cache = {}
-
-def fmu_guid():
-    from fmpy import read_model_description
-    return read_model_description(str(FMU)).guid
-
-def simulate(fmu_bytes, params):
-    """One run in a worker: the FMU through fmpy's FMU2Slave, one doStep for the whole run. The
-    FMU arrives as bytes (the workers may be on machines without this checkout): each worker
-    process writes and unpacks it once, keeps one instance and resets it between runs (fmi2Reset),
-    as an importer may."""
-    if "slave" not in _slave_cache:
-        import tempfile
-        from fmu import Slave  # shipped to every worker with client.upload_file
-        path = Path(tempfile.mkdtemp(prefix="study-fmu-")) / "ElectricVehicle.fmu"
-        path.write_bytes(fmu_bytes)
-        _slave_cache["slave"] = Slave(path, instance_name="study")
-    else:
-        _slave_cache["slave"].reset()
-    s = _slave_cache["slave"]
-    s.initialize(params["set"])
-    s.do_step(0.0, params["duration"])
-    result = dict(zip(OUTPUTS, s.get(*OUTPUTS)))
-    s.terminate()
-    return result
-
-def simulate_batch(fmu_bytes, batch):
-    """Several runs in one Dask task: a task costs the scheduler far more than one of these runs."""
-    return [simulate(fmu_bytes, params) for params in batch]
-
 def runs(ratios):
     for label, em1, em2, strategy in CONFIGURATIONS:
         for ratio in ratios:
             base = {"EM1": em1, "EM2": em2, "strategy": strategy, "transmissionRatio": ratio, "internalStep": INTERNAL_STEP}
             for name, duration in CYCLES.items():
-                yield (label, ratio, name), {"set": dict(base, cycle=name), "duration": duration}
+                yield (label, ratio, name), {"set": dict(base, cycle=name), "duration": duration, "outputs": OUTPUTS}
             for name, duration in MISSIONS.items():
-                yield (label, ratio, name), {"set": dict(base, mission=name), "duration": duration}
+                yield (label, ratio, name), {"set": dict(base, mission=name), "duration": duration, "outputs": OUTPUTS}
 
 def configure(out, cache):
     global OUT, CACHE
     OUT, CACHE = Path(out), Path(cache)
-
-def key(guid, params):
-    return hashlib.sha256((guid + json.dumps(params, sort_keys=True)).encode()).hexdigest()[:32]
-
-def compute(tasks, guid, scheduler, workers):
-    CACHE.mkdir(parents=True, exist_ok=True)
-    results, todo = {}, []
-    for name, params in tasks:
-        path = CACHE / f"{key(guid, params)}.json"
-        if path.exists():
-            results[name] = json.loads(path.read_text())
-        else:
-            todo.append((name, params, path))
-    print(f"study: {len(tasks)} runs, {len(tasks) - len(todo)} from the cache, {len(todo)} to compute")
-    if todo:
-        import contextlib
-        import logging
-        from dask.distributed import Client, LocalCluster, as_completed
-        from tqdm import tqdm
-        logging.getLogger("distributed").setLevel(logging.ERROR)
-        with contextlib.ExitStack() as stack:
-            if scheduler:
-                client = stack.enter_context(Client(scheduler))
-            else:
-                cluster = stack.enter_context(LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                                           dashboard_address=None, silence_logs=logging.ERROR))
-                client = stack.enter_context(Client(cluster))
-            # The FMU and the helper go to the workers, once each: nothing is read from this checkout there.
-            client.upload_file(str(ROOT / "scripts" / "fmu.py"))
-            fmu_bytes = client.scatter(FMU.read_bytes(), broadcast=True)
-            batches = [todo[k:k + 8] for k in range(0, len(todo), 8)]
-            futures = {client.submit(simulate_batch, fmu_bytes, [p for _, p, _ in b], pure=False): b for b in batches}
-            with tqdm(total=len(todo), unit="run", mininterval=1.0) as bar:
-                for fut in as_completed(futures):
-                    for (name, _, path), result in zip(futures[fut], fut.result()):
-                        results[name] = result
-                        path.write_text(json.dumps(result))
-                    bar.update(len(futures[fut]))
-    return results
 
 def analyse(results, ratios):
     rows, curves = [], {}
@@ -258,7 +189,7 @@ def main():
     ratios = [round(lo + k * step, 6) for k in range(int(round((hi - lo) / step)) + 1)]
     OUT.mkdir(parents=True, exist_ok=True)
     tasks = list(runs(ratios))
-    results = compute(tasks, fmu_guid(), a.scheduler, a.workers)
+    results = runs_on_dask.compute(tasks, FMU, CACHE, a.scheduler, a.workers)
     rows, curves = analyse(results, ratios)
     fields = ["configuration", "allowed", "ratio_no_regen", "wh_km_no_regen", "ratio_regen", "wh_km_regen",
               "t0_60_s", "max_speed_kmh", "max_temp_em1_degC", "max_temp_em2_degC"]

@@ -812,6 +812,12 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
         "restarts",
     ]));
     v.extend(motor(crate::vehicle::motors::MOTOR_OUTPUTS));
+    v.push(
+        real!(V, "EM.maxTemperature", motor.peak_temperature)
+            .output()
+            .display(&KELVIN, "degC")
+            .describe("Highest temperature of the motor so far"),
+    );
     v.extend(battery(&["SOC", "voltage", "temperature", "energyLoss", "energyChemical"]));
     v.extend([
         real!(V, "battery.current", dc.battery.current).output().unit(&AMPERE)
@@ -898,9 +904,11 @@ impl Model for HybridVehicle {
         self.schedule.check()?;
         self.limits.check()?;
         self.split.electric_soc.check("electricMode.socFull/socNone")?;
-        if !(self.split.electric_speed.zero > self.split.electric_speed.one) {
+        // A highest speed of 0 turns full-electric mode off; otherwise the fade needs a band.
+        let (full, max) = (self.split.electric_speed.one, self.split.electric_speed.zero);
+        if max > 0.0 && full >= max {
             return Err(format!(
-                "electricMode.fullSpeed ({} m/s) must be below electricMode.maxSpeed ({} m/s)",
+                "electricMode.fullSpeed ({} m/s) must be below electricMode.maxSpeed ({} m/s), or maxSpeed 0 (no full-electric mode)",
                 self.split.electric_speed.one, self.split.electric_speed.zero
             ));
         }

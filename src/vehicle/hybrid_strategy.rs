@@ -117,7 +117,9 @@ pub fn split(p: &SplitParameters, s: &Situation, best_engine: impl Fn(f64, f64) 
     let motor_min = if st.uses_motor() { s.motor_min.min(0.0) } else { 0.0 };
     let t_req = requested_torque(s.throttle, s.engine_max, motor_max, p.alpha_boost);
     let standing = s.speed <= 0.0 && t_req <= 0.0 && s.throttle <= 0.0;
+    let electric_allowed = p.electric_speed.zero > 0.0;
     let electric_limit = match st {
+        _ if !electric_allowed => 0.0,
         HybridStrategy::FullHybrid | HybridStrategy::FullHybridNoRegeneration => {
             motor_max * p.electric_soc.at(s.soc) * p.electric_speed.at(s.speed)
         }
@@ -269,6 +271,10 @@ mod tests {
         // above 50 km/h no electric mode
         let fast = split(&p, &Situation { speed: 60.0 / 3.6, ..situation() }, best);
         assert!(fast.engine_on && fast.electric_limit == 0.0);
+        // a highest speed of 0: no full-electric mode at all
+        let off = SplitParameters { electric_speed: Ramp::new(0.0, 0.0), ..p };
+        let none = split(&off, &Situation { throttle: 0.2, ..situation() }, best);
+        assert!(none.engine_on && none.electric_limit == 0.0);
     }
 
     #[test]

@@ -58,3 +58,22 @@ def test_study_on_a_cluster_whose_workers_have_no_checkout(root, tmp_path):
             os.killpg(p.pid, signal.SIGTERM)
         for p in procs:
             p.wait(timeout=30)
+
+def test_hybrid_study_tables_and_cache(root, tmp_path):
+    """The section 3.7 studies end to end (without the time-series plots): Dask runs, the cache,
+    the tables, and figures a reader can check against the books: pure ICE is the reference."""
+    out, cache = tmp_path / "out", tmp_path / "cache"
+    cmd = [sys.executable, str(root / "scripts" / "hybrid_study.py"), "--workers", "2", "--out", str(out),
+           "--cache", str(cache), "--no-traces"]
+    first = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert first.returncode == 0, first.stdout + first.stderr
+    assert "hybrid study: 74 runs, 0 from the cache, 74 to compute" in first.stdout
+    rows = list(csv.DictReader(open(out / "strategies.csv")))
+    assert len(rows) == 15
+    for r in rows:
+        assert abs(float(r["3.6.10 residual / fuel"])) < 1e-6, r
+        if r["strategy"].startswith("1 "):
+            assert r["corrected vs pure ICE"] == "+0.0 %", r
+    assert (out / "fuel_by_strategy.png").stat().st_size > 10_000
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert "74 runs, 74 from the cache, 0 to compute" in again.stdout
