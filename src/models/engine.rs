@@ -477,6 +477,9 @@ impl Model for EngineFmu {
         self.fuel_energy += p.fuel_power * h;
         self.positive_energy += p.power.max(0.0) * h;
         self.overrun_energy += (-p.power).max(0.0) * h;
+        // The point of the held inputs is what update_outputs would find: a car that drives the
+        // engine every internal step reads it here without working it out twice.
+        self.out = p;
         Ok(())
     }
 }

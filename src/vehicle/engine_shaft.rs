@@ -78,7 +78,6 @@ impl ShaftMachine for EngineFmu {
         let wot = self.wot_at(at.omega);
         self.throttle = if torque > 0.0 && wot > 0.0 { (torque / wot).min(1.0) } else { 0.0 };
         self.step(t, dt, env)?;
-        self.update_outputs();
         Ok(self.out.torque * dt)
     }
 }
