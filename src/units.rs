@@ -113,6 +113,9 @@ pub static J_PER_M: Unit =
 pub static NEWTON: Unit = Unit { name: "N", base: base(1, 1, -2, 0, 0, 0), display: &[du("kN", 1e-3, 0.0)] };
 pub static N_S_PER_M: Unit = Unit { name: "N.s/m", base: base(1, 0, -1, 0, 0, 0), display: &[] };
 pub static N_PER_M: Unit = Unit { name: "N/m", base: base(1, 0, -2, 0, 0, 0), display: &[] };
+/// A torsional spring's stiffness and damping.
+pub static N_M_PER_RAD: Unit = Unit { name: "N.m/rad", base: base(1, 2, -2, 0, 0, -1), display: &[] };
+pub static N_M_S_PER_RAD: Unit = Unit { name: "N.m.s/rad", base: base(1, 2, -1, 0, 0, -1), display: &[] };
 /// Fuel volume per distance: 1 l/100km = 1e-8 m3/m.
 pub static M3_PER_M: Unit =
     Unit { name: "m3/m", base: base(0, 2, 0, 0, 0, 0), display: &[du("l/100km", 1e8, 0.0)] };
@@ -156,6 +159,8 @@ pub static ALL: &[&Unit] = &[
     &N_S_PER_M,
     &N_PER_M,
     &M3_PER_M,
+    &N_M_PER_RAD,
+    &N_M_S_PER_RAD,
 ];
 
 /// 0 degC in kelvin, for start values written in degrees.

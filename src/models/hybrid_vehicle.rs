@@ -15,7 +15,7 @@ use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::models::battery::BatteryFmu;
 use crate::models::engine::EngineFmu;
 use crate::models::motor::MotorFmu;
-use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Loads};
+use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Compliance, Loads};
 use crate::physics::driver::SpeedPi;
 use crate::physics::fuzzy::MachineLimits;
 use crate::physics::gearbox::Gearbox;
@@ -49,6 +49,13 @@ impl From<Clutch> for ClutchState {
             Clutch::Slipping => ClutchState::Slipping,
             Clutch::Locked => ClutchState::Locked,
         }
+    }
+}
+
+fmi_enum! {
+    pub enum DrivelineModel: DRIVELINE_MODEL = "DrivelineModel", "The degrees of freedom of the driveline (thesis Figure 3.2.1)" {
+        Rigid = 1, "rigid", "(a) one shaft while the clutch is locked, all inertias at the crankshaft";
+        ClutchCompliance = 2, "clutchCompliance", "(b) the clutch's torsional stiffness and damping between the crankshaft and the gearbox";
     }
 }
 
@@ -166,6 +173,9 @@ pub struct HybridVehicle {
     pub motor: Slot,
     pub belt: Belt,
     pub driveline: ClutchDriveline,
+    pub driveline_model: DrivelineModel,
+    /// k_c and c_c of option (b), used when driveline_model says so.
+    pub clutch_compliance: Compliance,
     pub base_mass: f64,
     pub dc: DcLink,
     pub driver: SpeedPi,
@@ -206,6 +216,10 @@ impl Default for HybridVehicle {
             // within its speed at every engine speed (thesis: ratio and efficiency, 0.95).
             belt: Belt { ratio: 1.2, efficiency: 0.95 },
             driveline: ClutchDriveline::new(CITY_CAR, Gearbox::ADVISOR_5SPD_SI),
+            driveline_model: DrivelineModel::Rigid,
+            // The thesis gives no values: a clutch damper of 1000 N m/rad (17 N m per degree) and
+            // 5 N m s/rad, a damping ratio near 0.25 in first gear.
+            clutch_compliance: Compliance { stiffness: 1000.0, damping: 5.0 },
             base_mass: 901.0,
             dc,
             // The chapter-2 driver's bandwidth for the same car: its 400 A s/m and 0.25 A/m times
@@ -281,6 +295,7 @@ impl HybridVehicle {
             .spent("grade", l.grade)
             .spent("friction brakes", l.brakes)
             .spent("car kinetic", self.driveline.kinetic_vehicle())
+            .spent("clutch spring", self.driveline.spring_energy())
     }
 
     /// One internal step from t: the driver, the strategy, the clutch and gear control, the
@@ -925,6 +940,9 @@ impl Model for HybridVehicle {
         self.dc.kind = DcBus::Battery;
         self.dc.initialize(self.ambient, env).map_err(|e| format!("battery: {e}"))?;
         let d = &mut self.driveline;
+        d.compliance =
+            (self.driveline_model == DrivelineModel::ClutchCompliance).then_some(self.clutch_compliance);
+        d.twist = 0.0;
         d.gear = 1;
         d.v = self.reference.at(0.0);
         let at = Surroundings { omega: 0.0, v_dc: self.dc.voltage(), ambient: self.ambient };
@@ -1033,17 +1051,6 @@ mod tests_support {
 
     pub fn car(f: impl FnOnce(&mut HybridVehicle)) -> HybridVehicle {
         crate::model::initialized(&Both::env(), f).unwrap()
-    }
-
-    pub fn drive(v: &mut HybridVehicle, until: f64) {
-        let (dt, t0) = (v.internal_step, v.now);
-        let n = ((until - t0) / dt).round() as usize;
-        let env = Both::env();
-        for k in 0..n {
-            v.step(t0 + k as f64 * dt, dt, &env)
-                .unwrap_or_else(|e| panic!("at {}: {e:?}", t0 + k as f64 * dt));
-        }
-        v.update_outputs();
     }
 }
 
@@ -1297,6 +1304,73 @@ mod tests {
                 assert!(soc.0 >= 0.5 && soc.1 <= 0.9, "{what} {st:?}: SOC {soc:?}");
                 assert!(em <= c + 130.0 && batt <= c + 60.0, "{what} {st:?}: {em} K, {batt} K");
             }
+        }
+    }
+
+    #[test]
+    fn with_the_clutch_compliance_the_books_close_and_a_stiff_clutch_gives_the_rigid_answer() {
+        let stiff = Compliance { stiffness: 1e6, damping: 2.0 * 0.3 * (1e6f64 * 0.1).sqrt() };
+        for st in ALL {
+            let rigid = run(|v| v.split.strategy = st, 1180.0, |_| {});
+            let mut worst = 0.0f64;
+            let (mut t, mut settle) = (0.0, 0.0);
+            let soft = run(
+                |v| {
+                    v.split.strategy = st;
+                    v.driveline_model = DrivelineModel::ClutchCompliance;
+                },
+                1180.0,
+                |v| {
+                    t += v.internal_step;
+                    settle = if v.shift.active || v.out.throttle >= 1.0 {
+                        1.0
+                    } else {
+                        (settle - v.internal_step).max(0.0)
+                    };
+                    if settle == 0.0 {
+                        worst = worst.max((v.driveline.v - v.reference.at(t)).abs());
+                    }
+                },
+            );
+            let hard = run(
+                |v| {
+                    v.split.strategy = st;
+                    v.driveline_model = DrivelineModel::ClutchCompliance;
+                    v.clutch_compliance = stiff;
+                },
+                1180.0,
+                |_| {},
+            );
+            let fuel = |v: &HybridVehicle| v.engine.fuel_mass;
+            println!(
+                "{st:?}: fuel rigid {:.2} g, compliant {:.2} g (corrected {:.2} vs {:.2}, restarts {} vs {}), near-rigid {:.2} g; residuals {:.1e} {:.1e}; trace {:.2} km/h",
+                fuel(&rigid) * 1e3,
+                fuel(&soft) * 1e3,
+                soft.out.corrected_fuel * 1e3,
+                rigid.out.corrected_fuel * 1e3,
+                soft.engine.restarts,
+                rigid.engine.restarts,
+                fuel(&hard) * 1e3,
+                soft.out.balance / soft.engine.fuel_energy,
+                soft.out.vehicle_balance / soft.engine.fuel_energy,
+                worst * 3.6
+            );
+            for v in [&soft, &hard] {
+                assert!((v.out.balance / v.engine.fuel_energy).abs() < 1e-6, "{st:?}: {}", v.balance());
+                assert!(
+                    (v.out.vehicle_balance / v.engine.fuel_energy).abs() < 1e-6,
+                    "{st:?}: {}",
+                    v.vehicle_balance()
+                );
+            }
+            // A near-rigid clutch drives as the rigid one, to the thresholds' decisions (1e-3, as
+            // for the communication step). The default compliance stays stable and on the trace;
+            // its ringing after each engagement moves some of the full hybrids' engine starts,
+            // which changes their charge-corrected fuel by up to 1.4 % (2 % allowed).
+            assert!(((fuel(&hard) - fuel(&rigid)) / fuel(&rigid)).abs() < 1e-3, "{st:?}");
+            let corrected = |v: &HybridVehicle| v.out.corrected_fuel;
+            assert!(((corrected(&soft) - corrected(&rigid)) / corrected(&rigid)).abs() < 2e-2, "{st:?}");
+            assert!(worst * 3.6 < 2.0, "{st:?}: {} km/h", worst * 3.6);
         }
     }
 

@@ -12,6 +12,17 @@
 //! give is found in the road load, the brakes, the gearbox, the clutch or the kinetic energy.
 //! A clutch that locks (its slip changing sign within a step) does so as an inelastic impact,
 //! its momentum kept and the kinetic energy it loses booked as clutch loss.
+//!
+//! Option (b) of Figure 3.2.1, the clutch's torsional compliance k_c and damping c_c between the
+//! crankshaft and the gearbox's primary shaft, adds a degree of freedom while the clutch is
+//! locked: the two shafts turn apart by the twist of a spring and damper. Its natural frequency
+//! (sqrt(k_c / J_red), near 100 rad/s with the defaults, 3000 rad/s for a near-rigid clutch) is
+//! above what a 5 ms step resolves, so it is sub-stepped: the machines' torque and the road load
+//! stay held at the step's mid-step speeds, and the two shafts and the twist advance in sub-steps
+//! of at most 0.2 / (omega_n + c_c / J_red), each with the same energy-consistent update, the
+//! twist by the midpoint rule; so the spring's energy, the damper's loss and the shafts' kinetic
+//! energies account for every joule, at any stiffness. Opening the clutch releases the twist,
+//! its energy booked as clutch loss.
 
 use super::gearbox::Gearbox;
 use super::road_load::{Slope, Vehicle, G};
@@ -46,6 +57,8 @@ pub struct Energies {
     pub rolling: f64,
     pub grade: f64,
     pub brakes: f64,
+    /// Energy the clutch's spring took up (compliant clutch; negative: it gave back).
+    pub spring: f64,
 }
 
 /// What a clutch locking at once did: the energy that crossed it from the crankshaft, and the
@@ -77,6 +90,18 @@ pub struct ClutchDriveline {
     pub v: f64,
     pub clutch: Clutch,
     pub slope: Slope,
+    /// Option (b): the clutch's torsional stiffness and damping while locked; None: rigid.
+    pub compliance: Option<Compliance>,
+    /// Twist of the clutch's spring, rad (compliant and locked only).
+    pub twist: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Compliance {
+    /// k_c, N m/rad
+    pub stiffness: f64,
+    /// c_c, N m s/rad
+    pub damping: f64,
 }
 
 /// sqrt(max(x, 0)): a speed from twice a kinetic energy over an inertia.
@@ -96,7 +121,19 @@ impl ClutchDriveline {
             v: 0.0,
             clutch: Clutch::Open,
             slope: Slope::new(0.0),
+            compliance: None,
+            twist: 0.0,
         }
+    }
+
+    /// Energy in the clutch's spring, J.
+    pub fn spring_energy(&self) -> f64 {
+        self.compliance.map_or(0.0, |c| 0.5 * c.stiffness * self.twist * self.twist)
+    }
+
+    /// The torque through a compliant locked clutch now.
+    fn spring_torque(&self, c: Compliance) -> f64 {
+        c.stiffness * self.twist + c.damping * (self.omega - self.omega_gear(self.v))
     }
 
     /// tau_gear tau_final of the engaged gear.
@@ -178,6 +215,10 @@ impl ClutchDriveline {
     /// The mid-step speeds if `loads` were held over dt from now.
     pub fn predict_mid(&self, loads: &Loads, dt: f64) -> Mid {
         let (r, tau) = (self.car.radius, self.ratio());
+        if let (Clutch::Locked, Some(c)) = (self.clutch, self.compliance) {
+            return Self { clutch: Clutch::Slipping, ..self.clone() }
+                .predict_mid(&Loads { clutch: self.spring_torque(c), ..*loads }, dt);
+        }
         match self.clutch {
             Clutch::Locked => {
                 let f = self.resisting(self.v, loads.brake);
@@ -231,8 +272,22 @@ impl ClutchDriveline {
         let road_work = e.drag + e.rolling + e.grade + e.brakes;
         // Predicted to stop before mid-step: the passive forces take the car's kinetic energy.
         let stopping = self.v > 0.0 && !moving;
+        // The clutch opened: its spring unwinds, and the energy it held is lost in the clutch.
+        let mut released = 0.0;
+        if self.clutch != Clutch::Locked && self.twist != 0.0 {
+            released = self.spring_energy();
+            self.twist = 0.0;
+        }
+        if let (Clutch::Locked, Some(c), false) = (self.clutch, self.compliance, stopping) {
+            self.advance_compliant(c, loads, mid, road_work, dt, &mut e);
+            e.clutch += early.clutch;
+            e.slip += early.slip;
+            return e;
+        }
         match self.clutch {
             Clutch::Locked if stopping => {
+                e.slip += self.spring_energy();
+                self.twist = 0.0;
                 let k = self.kinetic_crank() + self.kinetic_vehicle();
                 self.stop_on_passive(&mut e, k, loads.brake);
                 e.clutch = self.kinetic_crank();
@@ -294,8 +349,74 @@ impl ClutchDriveline {
             }
         }
         e.clutch += early.clutch;
-        e.slip += early.slip;
+        e.slip += early.slip + released;
         e
+    }
+
+    /// A compliant locked clutch over dt: sub-steps of the two shafts and the twist (see the module
+    /// comment), the machines' work and the road's taken as booked at the step's mid-step speeds.
+    fn advance_compliant(
+        &mut self,
+        c: Compliance,
+        loads: &Loads,
+        mid: Mid,
+        road_work: f64,
+        dt: f64,
+        e: &mut Energies,
+    ) {
+        let (r, tau, jp, m) = (self.car.radius, self.ratio(), self.j_p, self.m_eq());
+        let jv = self.j_vehicle();
+        let mu = 1.0 / jp + 1.0 / jv;
+        let rate = (c.stiffness * mu).sqrt() + c.damping * mu;
+        let n = ((dt * rate / 0.2).ceil() as usize).max(1);
+        let h = dt / n as f64;
+        let (crank_in, road) = (e.machines / n as f64, road_work / n as f64);
+        for done in 0..n {
+            let t0 = self.spring_torque(c);
+            let w_m = (self.omega + 0.5 * h * (loads.crank - t0) / jp).max(0.0);
+            let drive0 = t0 * tau * self.gearbox.factor(self.gear, t0) / r;
+            let f = self.car.resistances_on(self.v, &self.slope).total()
+                + if self.v > 0.0 { loads.brake } else { 0.0 };
+            let v_m = (self.v + 0.5 * h * (drive0 - f) / m).max(0.0);
+            let (wg_m, s_m) = (v_m * tau / r, w_m - v_m * tau / r);
+            let theta_m = self.twist + 0.5 * h * s_m;
+            let t_s = c.stiffness * theta_m + c.damping * s_m;
+            let k = self.gearbox.factor(self.gear, t_s);
+            let through = t_s * w_m * h;
+            let crank = self.omega * self.omega + 2.0 * (crank_in - through) / jp;
+            let car = self.v * self.v + 2.0 * (t_s * wg_m * k * h - road) / m;
+            if crank < 0.0 || car < 0.0 {
+                // A shaft would turn backwards (a stop, or a launch from rest): the spring lets go,
+                // the clutch closes rigidly, and the rest of the step runs as one shaft with the
+                // same machines' work and road load as booked.
+                e.slip += self.spring_energy();
+                self.twist = 0.0;
+                let l = self.lock();
+                e.clutch += l.clutch;
+                e.slip += l.slip;
+                let saved = self.compliance.take();
+                let rest = self.advance(loads, mid, dt - done as f64 * h);
+                self.compliance = saved;
+                e.clutch += rest.clutch;
+                e.gearbox += rest.gearbox;
+                e.slip += rest.slip;
+                // The road's work: as booked for the sub-steps done, then what the rest booked (a
+                // stop within it books less than its share).
+                let share = done as f64 / n as f64;
+                e.drag = e.drag * share + rest.drag;
+                e.rolling = e.rolling * share + rest.rolling;
+                e.grade = e.grade * share + rest.grade;
+                e.brakes = e.brakes * share + rest.brakes;
+                break;
+            }
+            self.omega = crank.sqrt();
+            self.v = car.sqrt();
+            self.twist += h * s_m;
+            e.clutch += through;
+            e.gearbox += t_s * wg_m * (1.0 - k) * h;
+            e.slip += c.damping * s_m * s_m * h;
+            e.spring += c.stiffness * theta_m * s_m * h;
+        }
     }
 
     /// Books `energy` on the passive forces in proportion to their forces at the present speed
@@ -444,5 +565,93 @@ mod tests {
         // and at rest it is held: nothing moves, nothing is booked
         let e = d.advance(&loads, d.predict_mid(&loads, 0.1), 0.1);
         assert_eq!((d.v, e.brakes, e.rolling), (0.0, 0.0, 0.0));
+    }
+}
+
+#[cfg(test)]
+mod compliance_tests {
+    use super::*;
+    use crate::physics::road_load::CITY_CAR;
+
+    fn compliant(k: f64, c: f64) -> ClutchDriveline {
+        let mut d = ClutchDriveline::new(CITY_CAR, Gearbox::ADVISOR_5SPD_SI);
+        d.j_p = 0.12;
+        d.clutch = Clutch::Locked;
+        d.compliance = Some(Compliance { stiffness: k, damping: c });
+        d.gear = 2;
+        d.v = 10.0;
+        d.omega = d.omega_gear(d.v);
+        d
+    }
+
+    fn total(d: &ClutchDriveline) -> f64 {
+        d.kinetic_crank() + d.kinetic_vehicle() + d.spring_energy()
+    }
+
+    #[test]
+    fn a_twisted_clutch_rings_at_its_natural_frequency_and_the_books_close() {
+        // No road load: the relative motion is the free, lightly damped oscillator of
+        // J_red = J_p J_v / (J_p + J_v) on k_c, with the gearbox's efficiency on the car side.
+        let mut d = compliant(1000.0, 0.0);
+        d.car.f0 = 0.0;
+        d.car.k = 0.0;
+        d.car.cx = 0.0;
+        d.gearbox.efficiency = [1.0; 5];
+        d.twist = 0.01;
+        let (jp, jv) = (d.j_p, d.j_vehicle());
+        let wn = (1000.0 * (jp + jv) / (jp * jv)).sqrt();
+        let e0 = total(&d);
+        let (dt, mut t, mut last, mut crossings) = (0.005, 0.0, d.twist, vec![]);
+        let loads = Loads::default();
+        let mut spent = 0.0;
+        for _ in 0..400 {
+            let mid = d.predict_mid(&loads, dt);
+            let e = d.advance(&loads, mid, dt);
+            spent += e.slip + e.gearbox;
+            t += dt;
+            if d.twist.signum() != last.signum() {
+                crossings.push(t);
+            }
+            last = d.twist;
+        }
+        // every half period a zero crossing: the mean half period is pi / omega_n
+        let half = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+        assert!(
+            (half - std::f64::consts::PI / wn).abs() < 0.01 * std::f64::consts::PI / wn,
+            "{half} vs {}",
+            std::f64::consts::PI / wn
+        );
+        // undamped and lossless: the energy stays (to the sub-steps' midpoint error)
+        assert!((total(&d) + spent - e0).abs() < 1e-3 * e0, "{} vs {e0}", total(&d));
+    }
+
+    #[test]
+    fn a_very_stiff_clutch_gives_the_rigid_answer_and_every_joule_is_booked() {
+        let run = |compliance: Option<Compliance>| {
+            let mut d = compliant(1.0, 0.0);
+            d.compliance = compliance;
+            let (mut machines, mut spent, k0) = (0.0, 0.0, total(&d));
+            for k in 0..1000 {
+                let loads = Loads { crank: if k < 500 { 60.0 } else { -15.0 }, clutch: 0.0, brake: 0.0 };
+                let mid = d.predict_mid(&loads, 0.005);
+                let e = d.advance(&loads, mid, 0.005);
+                machines += e.machines;
+                spent += e.slip + e.gearbox + e.drag + e.rolling + e.grade + e.brakes;
+            }
+            let residual = machines - spent - (total(&d) - k0);
+            (d.v, residual / machines.abs())
+        };
+        let (rigid, r0) = run(None);
+        let (stiff, r1) =
+            run(Some(Compliance { stiffness: 1e6, damping: 2.0 * 0.3 * (1e6f64 * 0.1).sqrt() }));
+        let (soft, r2) = run(Some(Compliance { stiffness: 1000.0, damping: 5.0 }));
+        println!(
+            "v after 5 s: rigid {rigid}, stiff {stiff}, default {soft}; residuals {r0:.1e} {r1:.1e} {r2:.1e}"
+        );
+        assert!((stiff - rigid).abs() < 1e-4 * rigid, "{stiff} vs {rigid}");
+        assert!((soft - rigid).abs() < 1e-2 * rigid, "{soft} vs {rigid}");
+        for r in [r0, r1, r2] {
+            assert!(r.abs() < 1e-9, "{r}");
+        }
     }
 }
