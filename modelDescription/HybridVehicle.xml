@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{c13ac10e-2ed5-e9e1-691c-28a6df9af3a0}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{07c8c41a-bcb8-2fa0-d45b-aa1b11ef73d9}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -123,6 +123,12 @@
         <Item name="custom" value="3" description="the EMk.custom.* parameters"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="GearboxEfficiency" description="How the gearbox&apos;s efficiency is found">
+      <Enumeration>
+        <Item name="constant" value="1" description="gearbox.efficiency1 to 5, one per gear"/>
+        <Item name="table" value="2" description="per gear over temperature, input torque and speed, from gearbox.efficiencyFile (empty: the shipped example)"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="SpeedSource" description="Where the reference speed comes from">
       <Enumeration>
         <Item name="cycle" value="1" description="the standard cycle named by &apos;cycle&apos;, repeated &apos;repetitions&apos; times"/>
@@ -230,438 +236,452 @@
     <ScalarVariable name="belt.efficiency" valueReference="15" description="eta_belt (thesis: 95 %)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0.5" max="1" start="0.95"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.gears" valueReference="2" description="Number of gears used (of gearbox.ratio1 to gearbox.ratio5)" causality="parameter" variability="fixed">
-      <Integer min="1" max="5" start="5"/>
+    <ScalarVariable name="gearbox.efficiencyModel" valueReference="2" description="The gearbox&apos;s efficiency: constant per gear, or a table over temperature, torque and speed" causality="parameter" variability="fixed">
+      <Enumeration declaredType="GearboxEfficiency" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio1" valueReference="16" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.1" max="20" start="3.25"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency1" valueReference="17" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio2" valueReference="18" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.1" max="20" start="1.81"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency2" valueReference="19" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio3" valueReference="20" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.1" max="20" start="1.21"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency3" valueReference="21" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio4" valueReference="22" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.1" max="20" start="0.86"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency4" valueReference="23" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.ratio5" valueReference="24" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.1" max="20" start="0.64"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency5" valueReference="25" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
-    </ScalarVariable>
-    <ScalarVariable name="gearbox.finalDrive" valueReference="26" description="Final-drive ratio tau_final (ADVISOR TX_5SPD_SI: 4.06)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.5" max="20" start="4.06"/>
-    </ScalarVariable>
-    <ScalarVariable name="shift.upshiftSpeed" valueReference="27" description="Engine speed above which the driver shifts up (thesis: 2500 rpm)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="rpm" min="1" start="261.79938779914943"/>
-    </ScalarVariable>
-    <ScalarVariable name="shift.downshiftSpeed" valueReference="28" description="Engine speed below which the driver shifts down (thesis: 1000 rpm)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="rpm" min="1" start="104.71975511965977"/>
-    </ScalarVariable>
-    <ScalarVariable name="shift.duration" valueReference="29" description="Duration of a gear change: clutch open for the first half, slipping shut in the second (thesis: 0.5 s)" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.02" max="5" start="0.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="launch.speed" valueReference="30" description="Engine speed held while the clutch slips from standstill" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="rpm" min="1" start="125.66370614359172"/>
-    </ScalarVariable>
-    <ScalarVariable name="launch.declutchSpeed" valueReference="31" description="In first gear with the engine running, the clutch opens below this engine speed" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="rpm" min="1" start="94.24777960769379"/>
-    </ScalarVariable>
-    <ScalarVariable name="launch.governorTime" valueReference="32" description="Time constant of the engine-speed governor at idle and launch" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.001" max="10" start="0.1"/>
-    </ScalarVariable>
-    <ScalarVariable name="launch.engageTime" valueReference="33" description="Time in which a slipping clutch closes onto a moving gearbox outside a gear change" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.001" max="10" start="0.25"/>
-    </ScalarVariable>
-    <ScalarVariable name="strategy.minEngineRunTime" valueReference="34" description="Once started, the engine runs at least this long unless the car stops" causality="parameter" variability="fixed">
-      <Real unit="s" min="0" max="100" start="2"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.massWithoutMotor" valueReference="35" description="Vehicle mass with three passengers, without the belt motor (Table 2.2.1: 901 kg)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="100" max="10000" start="901"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelInertia" valueReference="36" description="Inertia J_W of one of the four wheels" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0" start="0.31"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.radius" valueReference="37" description="Loaded rolling radius r_L" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.05" max="2" start="0.33"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.frontalArea" valueReference="38" description="Frontal area S" causality="parameter" variability="fixed">
-      <Real unit="m2" min="0" start="2"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.cx" valueReference="39" description="Drag coefficient C_x" causality="parameter" variability="fixed">
-      <Real unit="1" min="0" start="0.35"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.f0" valueReference="40" description="Rolling coefficient f_0" causality="parameter" variability="fixed">
-      <Real unit="1" min="0" start="0.013"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.K" valueReference="41" description="Speed-squared rolling coefficient K" causality="parameter" variability="fixed">
-      <Real unit="s2/m2" min="0" start="6e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.airDensity" valueReference="42" description="Air density" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" min="0.5" max="2" start="1.2"/>
-    </ScalarVariable>
-    <ScalarVariable name="driver.Kp" valueReference="43" description="Driver PI proportional gain, force at the wheels per speed error (the chapter-2 driver&apos;s 400 A s/m times 27.55 N/A)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0" start="11018.181818181818"/>
-    </ScalarVariable>
-    <ScalarVariable name="driver.KI" valueReference="44" description="Driver PI integral gain (the chapter-2 driver&apos;s 0.25 A/m times 27.55 N/A)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0" start="6.886363636363636"/>
-    </ScalarVariable>
-    <ScalarVariable name="speedSource" valueReference="3" description="Where the reference speed comes from" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SpeedSource" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="cycle" valueReference="4" description="Standard driving cycle" causality="parameter" variability="fixed">
-      <Enumeration declaredType="Cycle" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="cycleFile" valueReference="0" description="A user&apos;s cycle, CSV time_s,speed_kmh (speedSource = file)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gearbox.efficiencyFile" valueReference="0" description="CSV gear,temperature_K,torque_Nm,speed_rad_s,efficiency (empty: resources/gearbox_efficiency_example.csv, not measured)" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="repetitions" valueReference="5" description="Passes of the cycle back to back" causality="parameter" variability="fixed">
+    <ScalarVariable name="gearbox.Rth" valueReference="16" description="Thermal resistance of the gearbox to the ambient (assumed 0.1 K/W)" causality="parameter" variability="fixed">
+      <Real unit="K/W" min="1e-6" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.tauTh" valueReference="17" description="Thermal time constant of the gearbox (assumed 1200 s)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.001" start="1200"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.gears" valueReference="3" description="Number of gears used (of gearbox.ratio1 to gearbox.ratio5)" causality="parameter" variability="fixed">
+      <Integer min="1" max="5" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio1" valueReference="18" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.1" max="20" start="3.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.efficiency1" valueReference="19" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio2" valueReference="20" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.1" max="20" start="1.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.efficiency2" valueReference="21" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio3" valueReference="22" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.1" max="20" start="1.21"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.efficiency3" valueReference="23" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio4" valueReference="24" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.1" max="20" start="0.86"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.efficiency4" valueReference="25" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.ratio5" valueReference="26" description="Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.1" max="20" start="0.64"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.efficiency5" valueReference="27" description="Gearbox efficiency in this gear, either way of the power (assumed 95 %)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.01" max="1" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.finalDrive" valueReference="28" description="Final-drive ratio tau_final (ADVISOR TX_5SPD_SI: 4.06)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.5" max="20" start="4.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="shift.upshiftSpeed" valueReference="29" description="Engine speed above which the driver shifts up (thesis: 2500 rpm)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="rpm" min="1" start="261.79938779914943"/>
+    </ScalarVariable>
+    <ScalarVariable name="shift.downshiftSpeed" valueReference="30" description="Engine speed below which the driver shifts down (thesis: 1000 rpm)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="rpm" min="1" start="104.71975511965977"/>
+    </ScalarVariable>
+    <ScalarVariable name="shift.duration" valueReference="31" description="Duration of a gear change: clutch open for the first half, slipping shut in the second (thesis: 0.5 s)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.02" max="5" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="launch.speed" valueReference="32" description="Engine speed held while the clutch slips from standstill" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="rpm" min="1" start="125.66370614359172"/>
+    </ScalarVariable>
+    <ScalarVariable name="launch.declutchSpeed" valueReference="33" description="In first gear with the engine running, the clutch opens below this engine speed" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="rpm" min="1" start="94.24777960769379"/>
+    </ScalarVariable>
+    <ScalarVariable name="launch.governorTime" valueReference="34" description="Time constant of the engine-speed governor at idle and launch" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.001" max="10" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="launch.engageTime" valueReference="35" description="Time in which a slipping clutch closes onto a moving gearbox outside a gear change" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.001" max="10" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="strategy.minEngineRunTime" valueReference="36" description="Once started, the engine runs at least this long unless the car stops" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="100" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.massWithoutMotor" valueReference="37" description="Vehicle mass with three passengers, without the belt motor (Table 2.2.1: 901 kg)" causality="parameter" variability="fixed">
+      <Real unit="kg" min="100" max="10000" start="901"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelInertia" valueReference="38" description="Inertia J_W of one of the four wheels" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0.31"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.radius" valueReference="39" description="Loaded rolling radius r_L" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.05" max="2" start="0.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.frontalArea" valueReference="40" description="Frontal area S" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.cx" valueReference="41" description="Drag coefficient C_x" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" start="0.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.f0" valueReference="42" description="Rolling coefficient f_0" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" start="0.013"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.K" valueReference="43" description="Speed-squared rolling coefficient K" causality="parameter" variability="fixed">
+      <Real unit="s2/m2" min="0" start="6e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.airDensity" valueReference="44" description="Air density" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="0.5" max="2" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="driver.Kp" valueReference="45" description="Driver PI proportional gain, force at the wheels per speed error (the chapter-2 driver&apos;s 400 A s/m times 27.55 N/A)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0" start="11018.181818181818"/>
+    </ScalarVariable>
+    <ScalarVariable name="driver.KI" valueReference="46" description="Driver PI integral gain (the chapter-2 driver&apos;s 0.25 A/m times 27.55 N/A)" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" start="6.886363636363636"/>
+    </ScalarVariable>
+    <ScalarVariable name="speedSource" valueReference="4" description="Where the reference speed comes from" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SpeedSource" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="cycle" valueReference="5" description="Standard driving cycle" causality="parameter" variability="fixed">
+      <Enumeration declaredType="Cycle" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="cycleFile" valueReference="1" description="A user&apos;s cycle, CSV time_s,speed_kmh (speedSource = file)" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="repetitions" valueReference="6" description="Passes of the cycle back to back" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="45" description="Internal step of the car, its driver, strategy and machines" causality="parameter" variability="fixed">
+    <ScalarVariable name="internalStep" valueReference="47" description="Internal step of the car, its driver, strategy and machines" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0001" max="0.05" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="theta0" valueReference="46" description="Initial temperature of the motor" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta0" valueReference="48" description="Initial temperature of the motor" causality="parameter" variability="fixed">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.voltageScale" valueReference="47" description="Mono-phase-equivalent volts at the motor per battery terminal volt" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.voltageScale" valueReference="49" description="Mono-phase-equivalent volts at the motor per battery terminal volt" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="100" start="2.4594907407407405"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overrun.model" valueReference="6" description="Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.overrun.model" valueReference="7" description="Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve" causality="parameter" variability="fixed">
       <Enumeration declaredType="OverrunModel" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overrun.fraction" valueReference="48" description="Over-running resistant torque as a fraction of the wide-open-throttle torque" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.overrun.fraction" valueReference="50" description="Over-running resistant torque as a fraction of the wide-open-throttle torque" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="engine.idle.fuelOn" valueReference="0" description="Count idle fuel (engine on, no positive power): the thesis&apos; switch" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.idle.fuelRate" valueReference="49" description="Fuel flow with the engine on and no positive brake power" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.idle.fuelRate" valueReference="51" description="Fuel flow with the engine on and no positive brake power" causality="parameter" variability="fixed">
       <Real unit="kg/s" displayUnit="g/s" min="0" start="4.89e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.idle.speed" valueReference="50" description="Idle speed: with the throttle closed the engine idles at or below it and brakes above it" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.idle.speed" valueReference="52" description="Idle speed: with the throttle closed the engine idles at or below it and brakes above it" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="0" start="83.77580409572782"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuel.perRestart" valueReference="51" description="Fuel used by each restart (start&amp;stop); the thesis leaves it out for lack of data" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.fuel.perRestart" valueReference="53" description="Fuel used by each restart (start&amp;stop); the thesis leaves it out for lack of data" causality="parameter" variability="fixed">
       <Real unit="kg" displayUnit="g" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelModel" valueReference="7" description="BSFC map (thesis 3.4) or Willans line" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.fuelModel" valueReference="8" description="BSFC map (thesis 3.4) or Willans line" causality="parameter" variability="fixed">
       <Enumeration declaredType="FuelModel" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.inertia" valueReference="52" description="Rotating inertia of the engine, for the driveline that owns the speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.inertia" valueReference="54" description="Rotating inertia of the engine, for the driveline that owns the speed" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.map.bsfcFile" valueReference="1" description="CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.map.bsfcFile" valueReference="2" description="CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="engine.map.torqueFile" valueReference="2" description="CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.map.torqueFile" valueReference="3" description="CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Km" valueReference="53" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Km" valueReference="55" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m/A" min="0" start="2.02"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Ra0" valueReference="54" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Ra0" valueReference="56" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="0.483"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.La" valueReference="55" description="Armature inductance (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.La" valueReference="57" description="Armature inductance (custom motor)" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="mH" min="0" start="0.00415"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Rf" valueReference="56" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Rf" valueReference="58" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="972"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Lf" valueReference="57" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Lf" valueReference="59" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="uH" min="0" start="4.15e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.T0" valueReference="58" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.T0" valueReference="60" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.T2" valueReference="59" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.T2" valueReference="61" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m.s2" min="0" start="2.0766442580712073e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Rth" valueReference="60" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Rth" valueReference="62" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed">
       <Real unit="K/W" min="0" start="0.0352"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.tauTh" valueReference="61" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.tauTh" valueReference="63" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="82"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.iPeak" valueReference="62" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.iPeak" valueReference="64" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="81.18811881188118"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.J" valueReference="63" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.J" valueReference="65" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.014"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.mass" valueReference="64" description="Mass (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.mass" valueReference="66" description="Mass (custom motor)" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="24"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.omegaMax" valueReference="65" description="Maximum speed (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.omegaMax" valueReference="67" description="Maximum speed (custom motor)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="0" start="519.4099853935124"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC0" valueReference="66" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.SOC0" valueReference="68" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.pack.nSeries" valueReference="8" description="Number of cells in series" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.pack.nSeries" valueReference="9" description="Number of cells in series" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="96"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.pack.nParallel" valueReference="9" description="Number of cells in parallel" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.pack.nParallel" valueReference="10" description="Number of cells in parallel" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="battery.thermal.enabled" valueReference="1" description="Use the thermal node; when false the temperature follows the ambient temperature" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="grade" valueReference="67" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous">
+    <ScalarVariable name="grade" valueReference="69" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous">
       <Real unit="1" displayUnit="%" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="speedReference" valueReference="68" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
+    <ScalarVariable name="speedReference" valueReference="70" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ambientTemperature" valueReference="69" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous">
+    <ScalarVariable name="ambientTemperature" valueReference="71" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="speed" valueReference="70" description="Vehicle speed" causality="output" variability="continuous">
+    <ScalarVariable name="speed" valueReference="72" description="Vehicle speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="referenceSpeed" valueReference="71" description="Reference speed now" causality="output" variability="continuous">
+    <ScalarVariable name="referenceSpeed" valueReference="73" description="Reference speed now" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="distance" valueReference="72" description="Distance travelled" causality="output" variability="continuous">
+    <ScalarVariable name="distance" valueReference="74" description="Distance travelled" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gear" valueReference="10" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete">
+    <ScalarVariable name="gear" valueReference="11" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="shifting" valueReference="2" description="A gear change is under way (the strategy&apos;s gear-shift signal)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="shifts" valueReference="11" description="Gear changes begun so far" causality="output" variability="discrete">
+    <ScalarVariable name="shifts" valueReference="12" description="Gear changes begun so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="clutch" valueReference="12" description="What the clutch does" causality="output" variability="discrete">
+    <ScalarVariable name="clutch" valueReference="13" description="What the clutch does" causality="output" variability="discrete">
       <Enumeration declaredType="ClutchState"/>
     </ScalarVariable>
-    <ScalarVariable name="clutchTorque" valueReference="73" description="Torque through the clutch over the last internal step" causality="output" variability="continuous">
+    <ScalarVariable name="clutchTorque" valueReference="75" description="Torque through the clutch over the last internal step" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="throttle" valueReference="74" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous">
+    <ScalarVariable name="throttle" valueReference="76" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="brakeRequest" valueReference="75" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous">
+    <ScalarVariable name="brakeRequest" valueReference="77" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="requestedTorque" valueReference="76" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous">
+    <ScalarVariable name="requestedTorque" valueReference="78" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="electricLimit" valueReference="77" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous">
+    <ScalarVariable name="electricLimit" valueReference="79" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motorMaxTorque" valueReference="78" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
+    <ScalarVariable name="motorMaxTorque" valueReference="80" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motorMinTorque" valueReference="79" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
+    <ScalarVariable name="motorMinTorque" valueReference="81" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="limits.driveFactor" valueReference="80" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous">
+    <ScalarVariable name="limits.driveFactor" valueReference="82" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="limits.brakeFactor" valueReference="81" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous">
+    <ScalarVariable name="limits.brakeFactor" valueReference="83" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.temperature" valueReference="84" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous">
+      <Real unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="gearbox.efficiency" valueReference="85" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="engine.on" valueReference="3" description="The engine runs (false: stopped, or turned by the car or the motor)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="engine.speed" valueReference="82" description="Crankshaft speed" causality="output" variability="continuous">
+    <ScalarVariable name="engine.speed" valueReference="86" description="Crankshaft speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.torque" valueReference="83" description="Brake torque; negative in over-running" causality="output" variability="continuous">
+    <ScalarVariable name="engine.torque" valueReference="87" description="Brake torque; negative in over-running" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.maxTorque" valueReference="84" description="Wide-open-throttle torque at this speed (0 when off or stalled)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.maxTorque" valueReference="88" description="Wide-open-throttle torque at this speed (0 when off or stalled)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.power" valueReference="85" description="Brake power, torque * speed" causality="output" variability="continuous">
+    <ScalarVariable name="engine.power" valueReference="89" description="Brake power, torque * speed" causality="output" variability="continuous">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelMassFlow" valueReference="86" description="Fuel mass flow, equation 3.4.2 (idle rate with no positive power)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.fuelMassFlow" valueReference="90" description="Fuel mass flow, equation 3.4.2 (idle rate with no positive power)" causality="output" variability="continuous">
       <Real unit="kg/s" displayUnit="g/s"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.BSFC" valueReference="87" description="Brake-specific fuel consumption in use (0 with no positive power)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.BSFC" valueReference="91" description="Brake-specific fuel consumption in use (0 with no positive power)" causality="output" variability="continuous">
       <Real unit="kg/J" displayUnit="g/kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.efficiency" valueReference="88" description="Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.efficiency" valueReference="92" description="Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelMass" valueReference="89" description="Cumulative fuel mass, equation 3.4.3" causality="output" variability="continuous">
+    <ScalarVariable name="engine.fuelMass" valueReference="93" description="Cumulative fuel mass, equation 3.4.3" causality="output" variability="continuous">
       <Real unit="kg" displayUnit="g"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelVolume" valueReference="90" description="Cumulative fuel volume" causality="output" variability="continuous">
+    <ScalarVariable name="engine.fuelVolume" valueReference="94" description="Cumulative fuel volume" causality="output" variability="continuous">
       <Real unit="m3" displayUnit="l"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelEnergy" valueReference="91" description="Cumulative chemical energy of the fuel" causality="output" variability="continuous">
+    <ScalarVariable name="engine.fuelEnergy" valueReference="95" description="Cumulative chemical energy of the fuel" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.positiveEnergy" valueReference="92" description="Cumulative positive brake energy" causality="output" variability="continuous">
+    <ScalarVariable name="engine.positiveEnergy" valueReference="96" description="Cumulative positive brake energy" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overrunEnergy" valueReference="93" description="Cumulative energy absorbed in over-running (thesis 3.6.7)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.overrunEnergy" valueReference="97" description="Cumulative energy absorbed in over-running (thesis 3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.restarts" valueReference="13" description="Number of restarts (engineOn from false to true)" causality="output" variability="discrete">
+    <ScalarVariable name="engine.restarts" valueReference="14" description="Number of restarts (engineOn from false to true)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="EM.torque" valueReference="94" description="Shaft torque, positive driving forward" causality="output" variability="continuous">
+    <ScalarVariable name="EM.torque" valueReference="98" description="Shaft torque, positive driving forward" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.current" valueReference="95" description="Armature current i1 (map model: torque / Km)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.current" valueReference="99" description="Armature current i1 (map model: torque / Km)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.temperature" valueReference="96" description="Motor temperature (thermal node, equation 2.3.9)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.temperature" valueReference="100" description="Motor temperature (thermal node, equation 2.3.9)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.lossPower" valueReference="97" description="All losses, the power heating the thermal node" causality="output" variability="continuous">
+    <ScalarVariable name="EM.lossPower" valueReference="101" description="All losses, the power heating the thermal node" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.energyCopper" valueReference="98" description="Integral of the copper loss" causality="output" variability="continuous">
+    <ScalarVariable name="EM.energyCopper" valueReference="102" description="Integral of the copper loss" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.energyIron" valueReference="99" description="Integral of the iron loss" causality="output" variability="continuous">
+    <ScalarVariable name="EM.energyIron" valueReference="103" description="Integral of the iron loss" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.energyMechanicalLoss" valueReference="100" description="Integral of friction and windage (map model: all losses are in energyCopper)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.energyMechanicalLoss" valueReference="104" description="Integral of friction and windage (map model: all losses are in energyCopper)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.energyMagnetic" valueReference="101" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous">
+    <ScalarVariable name="EM.energyMagnetic" valueReference="105" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.maxTemperature" valueReference="102" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM.maxTemperature" valueReference="106" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC" valueReference="103" description="State of charge (equation 3.3.5)" causality="output" variability="continuous">
+    <ScalarVariable name="battery.SOC" valueReference="107" description="State of charge (equation 3.3.5)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.voltage" valueReference="104" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous">
+    <ScalarVariable name="battery.voltage" valueReference="108" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.temperature" valueReference="105" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous">
+    <ScalarVariable name="battery.temperature" valueReference="109" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.energyLoss" valueReference="106" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous">
+    <ScalarVariable name="battery.energyLoss" valueReference="110" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.energyChemical" valueReference="107" description="Integral of E i: energy taken from the open-circuit source since the start" causality="output" variability="continuous">
+    <ScalarVariable name="battery.energyChemical" valueReference="111" description="Integral of E i: energy taken from the open-circuit source since the start" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.current" valueReference="108" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
+    <ScalarVariable name="battery.current" valueReference="112" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelConsumption" valueReference="109" description="Fuel volume per distance" causality="output" variability="continuous">
+    <ScalarVariable name="fuelConsumption" valueReference="113" description="Fuel volume per distance" causality="output" variability="continuous">
       <Real unit="m3/m" displayUnit="l/100km"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelCorrected" valueReference="110" description="Fuel mass corrected to an unchanged battery: plus the net chemical energy drawn from it at the run&apos;s mean engine efficiency" causality="output" variability="continuous">
+    <ScalarVariable name="fuelCorrected" valueReference="114" description="Fuel mass corrected to an unchanged battery: plus the net chemical energy drawn from it at the run&apos;s mean engine efficiency" causality="output" variability="continuous">
       <Real unit="kg" displayUnit="g"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelConsumptionCorrected" valueReference="111" description="fuelCorrected as volume per distance" causality="output" variability="continuous">
+    <ScalarVariable name="fuelConsumptionCorrected" valueReference="115" description="fuelCorrected as volume per distance" causality="output" variability="continuous">
       <Real unit="m3/m" displayUnit="l/100km"/>
     </ScalarVariable>
-    <ScalarVariable name="socChange" valueReference="112" description="SOC now minus SOC at the start" causality="output" variability="continuous">
+    <ScalarVariable name="socChange" valueReference="116" description="SOC now minus SOC at the start" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFuel" valueReference="113" description="E_fuel, equation 3.6.9 (restarts included)" causality="output" variability="continuous">
+    <ScalarVariable name="energyFuel" valueReference="117" description="E_fuel, equation 3.6.9 (restarts included)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyEngineDriving" valueReference="114" description="E_diss ICE, drive: fuel energy less positive brake work (3.6.7)" causality="output" variability="continuous">
+    <ScalarVariable name="energyEngineDriving" valueReference="118" description="E_diss ICE, drive: fuel energy less positive brake work (3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyEngineOverrunning" valueReference="115" description="E_diss ICE, brake: work absorbed over-running (3.6.7)" causality="output" variability="continuous">
+    <ScalarVariable name="energyEngineOverrunning" valueReference="119" description="E_diss ICE, brake: work absorbed over-running (3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorDriving" valueReference="116" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorDriving" valueReference="120" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorBraking" valueReference="117" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorBraking" valueReference="121" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBeltDriving" valueReference="118" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous">
+    <ScalarVariable name="energyBeltDriving" valueReference="122" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBeltBraking" valueReference="119" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous">
+    <ScalarVariable name="energyBeltBraking" valueReference="123" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBattery" valueReference="120" description="E_diss batt, equation 3.6.3" causality="output" variability="continuous">
+    <ScalarVariable name="energyBattery" valueReference="124" description="E_diss batt, equation 3.6.3" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyPowertrain" valueReference="121" description="E_diss pwt, equation 3.6.8" causality="output" variability="continuous">
+    <ScalarVariable name="energyPowertrain" valueReference="125" description="E_diss pwt, equation 3.6.8" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchPositive" valueReference="122" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchPositive" valueReference="126" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchNegative" valueReference="123" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchNegative" valueReference="127" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchSlip" valueReference="124" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchSlip" valueReference="128" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGearbox" valueReference="125" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous">
+    <ScalarVariable name="energyGearbox" valueReference="129" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFrictionBrakes" valueReference="126" description="Dissipated in the friction brakes" causality="output" variability="continuous">
+    <ScalarVariable name="energyFrictionBrakes" valueReference="130" description="Dissipated in the friction brakes" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyDrag" valueReference="127" description="Work against aerodynamic drag" causality="output" variability="continuous">
+    <ScalarVariable name="energyDrag" valueReference="131" description="Work against aerodynamic drag" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyRolling" valueReference="128" description="Work against rolling resistance" causality="output" variability="continuous">
+    <ScalarVariable name="energyRolling" valueReference="132" description="Work against rolling resistance" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGrade" valueReference="129" description="Work against the grade" causality="output" variability="continuous">
+    <ScalarVariable name="energyGrade" valueReference="133" description="Work against the grade" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="kineticEnergy" valueReference="130" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous">
+    <ScalarVariable name="kineticEnergy" valueReference="134" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="engineMeanEfficiency" valueReference="131" description="Positive brake work over fuel energy so far" causality="output" variability="continuous">
+    <ScalarVariable name="engineMeanEfficiency" valueReference="135" description="Positive brake work over fuel energy so far" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="powertrainEfficiency" valueReference="132" description="eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel" causality="output" variability="continuous">
+    <ScalarVariable name="powertrainEfficiency" valueReference="136" description="eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="balanceResidual" valueReference="133" description="Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged" causality="output" variability="continuous">
+    <ScalarVariable name="balanceResidual" valueReference="137" description="Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicleBalanceResidual" valueReference="134" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous">
+    <ScalarVariable name="vehicleBalanceResidual" valueReference="138" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorMax" valueReference="135" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorMax" valueReference="139" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorRms" valueReference="136" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorRms" valueReference="140" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="137" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="mass" valueReference="141" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies="84" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
+      <Unknown index="91" dependencies="88" dependenciesKind="dependent"/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
@@ -729,12 +749,14 @@
       <Unknown index="156" dependencies=""/>
       <Unknown index="157" dependencies=""/>
       <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
@@ -805,6 +827,12 @@
       <Unknown index="157"/>
       <Unknown index="158"/>
       <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -18,9 +18,11 @@ use crate::models::motor::MotorFmu;
 use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Compliance, Loads};
 use crate::physics::driver::SpeedPi;
 use crate::physics::fuzzy::MachineLimits;
-use crate::physics::gearbox::Gearbox;
+use crate::physics::gearbox::{EfficiencyMaps, Gearbox};
 use crate::physics::road_load::CITY_CAR;
+use crate::physics::thermal::ThermalNode;
 use crate::units::*;
+use crate::variables::Text;
 use crate::variables::Var;
 use crate::vehicle::dc_link::{DcBus, DcLink};
 use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
@@ -30,6 +32,7 @@ use crate::vehicle::motors::{MotorChoice, Slot};
 use crate::vehicle::reference::{Reference, CYCLE_RESOURCES};
 use crate::{boolean, enumeration, fmi_enum, integer, real};
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 use std::sync::LazyLock;
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
@@ -56,6 +59,13 @@ fmi_enum! {
     pub enum DrivelineModel: DRIVELINE_MODEL = "DrivelineModel", "The degrees of freedom of the driveline (thesis Figure 3.2.1)" {
         Rigid = 1, "rigid", "(a) one shaft while the clutch is locked, all inertias at the crankshaft";
         ClutchCompliance = 2, "clutchCompliance", "(b) the clutch's torsional stiffness and damping between the crankshaft and the gearbox";
+    }
+}
+
+fmi_enum! {
+    pub enum GearboxEfficiency: GEARBOX_EFFICIENCY = "GearboxEfficiency", "How the gearbox's efficiency is found" {
+        Constant = 1, "constant", "gearbox.efficiency1 to 5, one per gear";
+        Table = 2, "table", "per gear over temperature, input torque and speed, from gearbox.efficiencyFile (empty: the shipped example)";
     }
 }
 
@@ -174,6 +184,12 @@ pub struct HybridVehicle {
     pub belt: Belt,
     pub driveline: ClutchDriveline,
     pub driveline_model: DrivelineModel,
+    pub gearbox_efficiency: GearboxEfficiency,
+    pub gearbox_file: Text,
+    /// The gearbox's one thermal node (as equation 2.3.9), its temperature for the table.
+    pub gearbox_thermal: ThermalNode,
+    pub gearbox_maps: Option<Arc<EfficiencyMaps>>,
+    pub gearbox_temperature: f64,
     /// k_c and c_c of option (b), used when driveline_model says so.
     pub clutch_compliance: Compliance,
     pub base_mass: f64,
@@ -217,6 +233,13 @@ impl Default for HybridVehicle {
             belt: Belt { ratio: 1.2, efficiency: 0.95 },
             driveline: ClutchDriveline::new(CITY_CAR, Gearbox::ADVISOR_5SPD_SI),
             driveline_model: DrivelineModel::Rigid,
+            gearbox_efficiency: GearboxEfficiency::Constant,
+            gearbox_file: "".into(),
+            // Assumed (the thesis gives none): 0.1 K/W and 20 minutes, a few kilograms of oil
+            // and casing, 30 K above the ambient at 300 W.
+            gearbox_thermal: ThermalNode { r_th: 0.1, tau: 1200.0 },
+            gearbox_maps: None,
+            gearbox_temperature: ZERO_CELSIUS + 20.0,
             // The thesis gives no values: a clutch damper of 1000 N m/rad (17 N m per degree) and
             // 5 N m s/rad, a damping ratio near 0.25 in first gear.
             clutch_compliance: Compliance { stiffness: 1000.0, damping: 5.0 },
@@ -420,6 +443,13 @@ impl HybridVehicle {
             }
         }
 
+        if let Some(maps) = &self.gearbox_maps {
+            // The table's efficiency at the last step's clutch torque, held over this one.
+            let g = d.gear;
+            d.gearbox.efficiency[(g - 1) as usize] =
+                maps.efficiency(g, self.gearbox_temperature, self.out.clutch_torque, d.omega_gear(v0));
+        }
+
         // The machines run at the mid-step speeds predicted with the torques asked for.
         let predicted = if engine_on && t_engine > 0.0 { t_engine } else { overrun };
         let loads = Loads { crank: predicted + t_motor, clutch: t_clutch, brake: brakes };
@@ -444,6 +474,9 @@ impl HybridVehicle {
         let e = self.driveline.advance(&loads, mid, dt);
         let e_bus = self.motor().total.electric - e0;
         self.dc.deliver(e_bus, 1.0, self.ambient, t, dt, env)?;
+
+        self.gearbox_temperature =
+            self.gearbox_thermal.step(self.gearbox_temperature, self.ambient, e.gearbox / dt, dt);
 
         // The gear change under way, or the next one.
         let d = &mut self.driveline;
@@ -609,6 +642,14 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
             .display(&ONE, "%")
             .range(0.5, 1.0)
             .describe("eta_belt (thesis: 95 %)"),
+        enumeration!(V, "gearbox.efficiencyModel", gearbox_efficiency).parameter()
+            .describe("The gearbox's efficiency: constant per gear, or a table over temperature, torque and speed"),
+        crate::string!(V, "gearbox.efficiencyFile", gearbox_file).parameter()
+            .describe("CSV gear,temperature_K,torque_Nm,speed_rad_s,efficiency (empty: resources/gearbox_efficiency_example.csv, not measured)"),
+        real!(V, "gearbox.Rth", gearbox_thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(1e-6)
+            .describe("Thermal resistance of the gearbox to the ambient (assumed 0.1 K/W)"),
+        real!(V, "gearbox.tauTh", gearbox_thermal.tau).parameter().unit(&SECOND).min(1e-3)
+            .describe("Thermal time constant of the gearbox (assumed 1200 s)"),
         integer!(V, "gearbox.gears", driveline.gearbox.gears)
             .parameter()
             .range(1.0, 5.0)
@@ -804,6 +845,14 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
             .output()
             .unit(&ONE)
             .describe("Product of the fuzzy factors on the motor's braking torque"),
+        real!(V, "gearbox.temperature", gearbox_temperature)
+            .output()
+            .display(&KELVIN, "degC")
+            .describe("Temperature of the gearbox's thermal node"),
+        Var::<V>::real("gearbox.efficiency", |v| v.driveline.gearbox.efficiency(v.driveline.gear), |_, _| {})
+            .output()
+            .unit(&ONE)
+            .describe("Efficiency of the engaged gear over the last internal step"),
         boolean!(V, "engine.on", engine.on)
             .output()
             .describe("The engine runs (false: stopped, or turned by the car or the motor)"),
@@ -934,6 +983,30 @@ impl Model for HybridVehicle {
             ));
         }
         self.reference.load(env)?;
+        self.gearbox_thermal.check().map_err(|e| format!("gearbox thermal node: {e}"))?;
+        self.gearbox_maps = match self.gearbox_efficiency {
+            GearboxEfficiency::Constant => None,
+            GearboxEfficiency::Table => {
+                let path = if self.gearbox_file.is_empty() {
+                    env.resource_dir()
+                        .ok_or("the example gearbox table is read from the FMU's resources, but no fmuResourceLocation was given")?
+                        .join("gearbox_efficiency_example.csv")
+                } else {
+                    std::path::PathBuf::from(&*self.gearbox_file)
+                };
+                let maps = EfficiencyMaps::read(&path)?;
+                if maps.gears.len() < self.driveline.gearbox.gears as usize {
+                    return Err(format!(
+                        "{}: {} gears in the table, gearbox.gears = {}",
+                        path.display(),
+                        maps.gears.len(),
+                        self.driveline.gearbox.gears
+                    ));
+                }
+                Some(Arc::new(maps))
+            }
+        };
+        self.gearbox_temperature = self.ambient;
         self.start = env.start_time();
         self.now = self.start;
         self.engine.initialize(env).map_err(|e| format!("engine: {e}"))?;
@@ -1024,7 +1097,7 @@ impl Model for HybridVehicle {
 
 /// The cycles and the engine's maps.
 const HYBRID_RESOURCES: &[(&str, &str)] = &{
-    let mut all = [("", ""); CYCLE_RESOURCES.len() + 3];
+    let mut all = [("", ""); CYCLE_RESOURCES.len() + 5];
     let mut k = 0;
     while k < CYCLE_RESOURCES.len() {
         all[k] = CYCLE_RESOURCES[k];
@@ -1033,6 +1106,8 @@ const HYBRID_RESOURCES: &[(&str, &str)] = &{
     all[k] = ("fc_si41_bsfc.csv", "data/engines/fc_si41_bsfc.csv");
     all[k + 1] = ("fc_si41_max_torque.csv", "data/engines/fc_si41_max_torque.csv");
     all[k + 2] = ("README.md", "data/engines/README.md");
+    all[k + 3] = ("gearbox_efficiency_example.csv", "data/gearbox/efficiency_example.csv");
+    all[k + 4] = ("gearbox.md", "data/gearbox/README.md");
     all
 };
 
@@ -1372,6 +1447,69 @@ mod tests {
             assert!(((corrected(&soft) - corrected(&rigid)) / corrected(&rigid)).abs() < 2e-2, "{st:?}");
             assert!(worst * 3.6 < 2.0, "{st:?}: {} km/h", worst * 3.6);
         }
+    }
+
+    #[test]
+    fn the_gearbox_table_and_its_thermal_node() {
+        // A table holding 95 % everywhere is the constant gearbox, bit for bit.
+        let dir = crate::tools::scratch::ScratchDir::new("hybrid_gearbox");
+        let mut flat = String::from("gear,temperature_K,torque_Nm,speed_rad_s,efficiency\n");
+        for g in 1..=5 {
+            for (th, t, w) in
+                [(250.0, 1.0, 0.0), (250.0, 1.0, 700.0), (250.0, 200.0, 0.0), (250.0, 200.0, 700.0)]
+            {
+                for th in [th, th + 150.0] {
+                    flat += &format!("{g},{th},{t},{w},0.95\n");
+                }
+            }
+        }
+        let path = dir.file("flat.csv", &flat);
+        let constant = run(|_| {}, 600.0, |_| {});
+        let table = run(
+            |v| {
+                v.gearbox_efficiency = GearboxEfficiency::Table;
+                v.gearbox_file = path.to_string_lossy().as_ref().into();
+            },
+            600.0,
+            |_| {},
+        );
+        assert_eq!(constant.engine.fuel_mass.to_bits(), table.engine.fuel_mass.to_bits());
+        // The shipped example: the efficiency moves with the load and the oil warms; every joule
+        // is still booked, and the thermal node follows its closed form for the mean loss.
+        let (mut lo, mut hi) = (1.0f64, 0.0f64);
+        let ex = run(
+            |v| v.gearbox_efficiency = GearboxEfficiency::Table,
+            1180.0,
+            |v| {
+                let e = v.driveline.gearbox.efficiency(v.driveline.gear);
+                (lo, hi) = (lo.min(e), hi.max(e));
+            },
+        );
+        println!(
+            "example table: efficiency {lo:.3} to {hi:.3}, gearbox {:.1} degC, fuel {:.1} g against {:.1} g at 95 %",
+            ex.gearbox_temperature - ZERO_CELSIUS,
+            ex.engine.fuel_mass * 1e3,
+            run(|_| {}, 1180.0, |_| {}).engine.fuel_mass * 1e3
+        );
+        assert!(lo >= 0.3 && hi < 1.0 && hi - lo > 0.1);
+        assert!((ex.out.balance / ex.engine.fuel_energy).abs() < 1e-6);
+        assert!((ex.out.vehicle_balance / ex.engine.fuel_energy).abs() < 1e-6);
+        let mean_loss = ex.ledger.gearbox / 1180.0;
+        let th = &ex.gearbox_thermal;
+        let bound = th.r_th * mean_loss * 2.0;
+        let rise = ex.gearbox_temperature - ex.ambient;
+        assert!(rise > 0.0 && rise < bound, "{rise} K for {mean_loss} W");
+        // A table that is not a grid is refused with its file and the gear.
+        let holed: String =
+            flat.lines().filter(|l| !l.starts_with("3,400,200,700")).map(|l| format!("{l}\n")).collect();
+        let bad = dir.file("holed.csv", &holed);
+        let mut v = HybridVehicle {
+            gearbox_efficiency: GearboxEfficiency::Table,
+            gearbox_file: bad.to_string_lossy().as_ref().into(),
+            ..HybridVehicle::default()
+        };
+        let e = v.initialize(&Both::env()).unwrap_err();
+        assert!(e.contains("holed.csv") && e.contains("gear 3"), "{e}");
     }
 
     #[test]

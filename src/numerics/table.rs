@@ -70,6 +70,41 @@ impl Table2 {
     }
 }
 
+/// v(x, y, z) on a rectangular grid, trilinear between its points, clamped beyond the edges:
+/// `v[(i * y.len() + j) * z.len() + k]` at (x[i], y[j], z[k]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Table3 {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub z: Vec<f64>,
+    pub v: Vec<f64>,
+}
+
+impl Table3 {
+    pub fn new(x: Vec<f64>, y: Vec<f64>, z: Vec<f64>, v: Vec<f64>) -> Result<Self, String> {
+        check_axis(&x, "x")?;
+        check_axis(&y, "y")?;
+        check_axis(&z, "z")?;
+        if v.len() != x.len() * y.len() * z.len() || v.iter().any(|a| !a.is_finite()) {
+            return Err(format!("the grid must hold {} x {} x {} finite values", x.len(), y.len(), z.len()));
+        }
+        Ok(Table3 { x, y, z, v })
+    }
+
+    pub fn eval(&self, a: f64, b: f64, c: f64) -> f64 {
+        let at = |axis: &[f64], u: f64| {
+            let (i, w) = if axis.len() == 1 { (0, 0.0) } else { locate(axis, u) };
+            (i, (i + 1).min(axis.len() - 1), w)
+        };
+        let ((i0, i1, wi), (j0, j1, wj), (k0, k1, wk)) = (at(&self.x, a), at(&self.y, b), at(&self.z, c));
+        let (ny, nz) = (self.y.len(), self.z.len());
+        let g = |i: usize, j: usize, k: usize| self.v[(i * ny + j) * nz + k];
+        let line = |i: usize, j: usize| g(i, j, k0) + wk * (g(i, j, k1) - g(i, j, k0));
+        let plane = |i: usize| line(i, j0) + wj * (line(i, j1) - line(i, j0));
+        plane(i0) + wi * (plane(i1) - plane(i0))
+    }
+}
+
 fn check_axis(a: &[f64], name: &str) -> Result<(), String> {
     if a.is_empty() {
         return Err(format!("axis {name} is empty"));
@@ -189,6 +224,28 @@ impl Csv {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn trilinear_tables_are_exact_on_trilinear_functions_and_clamp() {
+        let (x, y, z) = (vec![0.0, 1.0, 3.0], vec![-1.0, 2.0], vec![10.0, 20.0, 40.0, 50.0]);
+        let f = |a: f64, b: f64, c: f64| {
+            1.0 + 2.0 * a - b + 0.1 * c + 0.5 * a * b - 0.01 * b * c + 0.003 * a * b * c
+        };
+        let mut v = Vec::new();
+        for a in &x {
+            for b in &y {
+                for c in &z {
+                    v.push(f(*a, *b, *c));
+                }
+            }
+        }
+        let t = Table3::new(x, y, z, v).unwrap();
+        for (a, b, c) in [(0.5, 0.0, 15.0), (2.0, 1.5, 45.0), (3.0, 2.0, 50.0), (0.1, -0.9, 33.3)] {
+            assert!((t.eval(a, b, c) - f(a, b, c)).abs() < 1e-12, "{a} {b} {c}");
+        }
+        assert_eq!(t.eval(9.0, 5.0, 99.0), f(3.0, 2.0, 50.0));
+        assert!(Table3::new(vec![0.0, 1.0], vec![0.0], vec![0.0], vec![1.0]).is_err());
+    }
 
     #[test]
     fn only_regular_files_are_read() {

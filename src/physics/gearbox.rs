@@ -2,9 +2,89 @@
 //! an efficiency, constant per gear. Power flows either way: driving, the wheels get eta of what
 //! enters; braking (the wheels drive the crankshaft), the crankshaft gets eta of what the wheels give.
 
+use crate::numerics::table::{Csv, Table3};
 use serde::{Deserialize, Serialize};
+use std::path::Path;
 
 pub const MAX_GEARS: usize = 5;
+
+/// The gearbox's efficiency per gear over (temperature, input torque, input speed), trilinear
+/// between the points of a CSV (thesis Figure 3.2.5), clamped at its edges; the torque is taken
+/// by its magnitude, the same efficiency serving either direction of the power.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EfficiencyMaps {
+    pub gears: Vec<Table3>,
+}
+
+impl EfficiencyMaps {
+    pub const HEADER: [&'static str; 5] = ["gear", "temperature_K", "torque_Nm", "speed_rad_s", "efficiency"];
+
+    pub fn read(path: &Path) -> Result<EfficiencyMaps, String> {
+        Self::from_csv(Csv::read(path)?)
+    }
+
+    /// One row per grid point: gear (1, 2, ...), temperature, input torque, input speed,
+    /// efficiency; each gear a full grid. Errors name the file and the line.
+    pub fn from_csv(csv: Csv) -> Result<EfficiencyMaps, String> {
+        if csv.header != Self::HEADER {
+            return Err(format!("{}: the header must be {}", csv.path, Self::HEADER.join(",")));
+        }
+        let mut gears = Vec::new();
+        for g in 1.. {
+            let rows: Vec<&(usize, Vec<f64>)> = csv.rows.iter().filter(|(_, r)| r[0] == g as f64).collect();
+            if rows.is_empty() {
+                break;
+            }
+            let axis = |k: usize| {
+                let mut a: Vec<f64> = rows.iter().map(|(_, r)| r[k]).collect();
+                a.sort_by(f64::total_cmp);
+                a.dedup();
+                a
+            };
+            let (x, y, z) = (axis(1), axis(2), axis(3));
+            let mut v = vec![f64::NAN; x.len() * y.len() * z.len()];
+            for (line, r) in &rows {
+                if !(r[4] > 0.0 && r[4] <= 1.0) {
+                    return Err(format!("{}, line {line}: efficiency {} must be in (0, 1]", csv.path, r[4]));
+                }
+                let at = |a: &[f64], u: f64| a.iter().position(|b| *b == u).expect("on its own axis");
+                let cell = (at(&x, r[1]) * y.len() + at(&y, r[2])) * z.len() + at(&z, r[3]);
+                if !v[cell].is_nan() {
+                    return Err(format!("{}, line {line}: gear {g} has this point twice", csv.path));
+                }
+                v[cell] = r[4];
+            }
+            if v.iter().any(|e| e.is_nan()) {
+                return Err(format!(
+                    "{}: gear {g} is not a full grid of {} temperatures x {} torques x {} speeds",
+                    csv.path,
+                    x.len(),
+                    y.len(),
+                    z.len()
+                ));
+            }
+            gears.push(Table3::new(x, y, z, v).map_err(|e| format!("{}: gear {g}: {e}", csv.path))?);
+        }
+        if let Some((line, r)) =
+            csv.rows.iter().find(|(_, r)| r[0].fract() != 0.0 || r[0] < 1.0 || r[0] as usize > gears.len())
+        {
+            return Err(format!(
+                "{}, line {line}: gear {} is not one of 1 to {} in order",
+                csv.path,
+                r[0],
+                gears.len()
+            ));
+        }
+        Ok(EfficiencyMaps { gears })
+    }
+
+    /// The efficiency of `gear` at temperature `theta`, input torque `t` and input speed `w`.
+    #[inline]
+    pub fn efficiency(&self, gear: i32, theta: f64, t: f64, w: f64) -> f64 {
+        let g = (gear.max(1) as usize).min(self.gears.len()) - 1;
+        self.gears[g].eval(theta, t.abs(), w.abs())
+    }
+}
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Gearbox {
@@ -86,6 +166,38 @@ impl Gearbox {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn efficiency_maps_read_per_gear_and_refuse_holes() {
+        let dir = crate::tools::scratch::ScratchDir::new("gearbox_maps");
+        let mut text = String::from("gear,temperature_K,torque_Nm,speed_rad_s,efficiency\n");
+        for g in 1..=2 {
+            for (th, t, w) in [
+                (293.0, 10.0, 100.0),
+                (293.0, 10.0, 300.0),
+                (293.0, 50.0, 100.0),
+                (293.0, 50.0, 300.0),
+                (353.0, 10.0, 100.0),
+                (353.0, 10.0, 300.0),
+                (353.0, 50.0, 100.0),
+                (353.0, 50.0, 300.0),
+            ] {
+                let eta = 0.9 + 0.01 * g as f64 + 0.0005 * (th - 293.0) + 0.0004 * t - 0.0001 * w;
+                text += &format!("{g},{th},{t},{w},{eta}\n");
+            }
+        }
+        let m = EfficiencyMaps::read(&dir.file("ok.csv", &text)).unwrap();
+        assert_eq!(m.gears.len(), 2);
+        let exact = 0.9 + 0.02 + 0.0005 * 30.0 + 0.0004 * 30.0 - 0.0001 * 200.0;
+        assert!((m.efficiency(2, 323.0, -30.0, 200.0) - exact).abs() < 1e-12);
+        let holed: String =
+            text.lines().filter(|l| !l.starts_with("2,353,50,300")).map(|l| format!("{l}\n")).collect();
+        assert!(EfficiencyMaps::read(&dir.file("holed.csv", &holed))
+            .unwrap_err()
+            .contains("gear 2 is not a full grid"));
+        let bad = text.replace("1,293,10,100,", "1,293,10,100,1.5\n1,293,10,101,");
+        assert!(EfficiencyMaps::read(&dir.file("bad.csv", &bad)).is_err());
+    }
 
     #[test]
     fn ratios_efficiencies_and_checks() {
