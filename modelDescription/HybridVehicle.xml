@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{07c8c41a-bcb8-2fa0-d45b-aa1b11ef73d9}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{e543e7f3-f19e-0d38-5fe2-512dad84b921}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -390,43 +390,43 @@
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.Km" valueReference="55" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="N.m/A" min="0" start="2.02"/>
+      <Real unit="N.m/A" min="0" start="1.93"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.Ra0" valueReference="56" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="Ohm" min="0" start="0.483"/>
+      <Real unit="Ohm" min="0" start="1.08"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.La" valueReference="57" description="Armature inductance (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="H" displayUnit="mH" min="0" start="0.00415"/>
+      <Real unit="H" displayUnit="mH" min="0" start="0.00762"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.Rf" valueReference="58" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="Ohm" min="0" start="972"/>
+      <Real unit="Ohm" min="0" start="1750"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.Lf" valueReference="59" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed">
-      <Real unit="H" displayUnit="uH" min="0" start="4.15e-7"/>
+      <Real unit="H" displayUnit="uH" min="0" start="7.62e-6"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.T0" valueReference="60" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.T2" valueReference="61" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s2" min="0" start="2.0766442580712073e-5"/>
+      <Real unit="N.m.s2" min="0" start="1.0460455706195867e-5"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.Rth" valueReference="62" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="K/W" min="0" start="0.0352"/>
+      <Real unit="K/W" min="0" start="0.0643"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.tauTh" valueReference="63" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="s" min="0" start="82"/>
+      <Real unit="s" min="0" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.iPeak" valueReference="64" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="A" min="0" start="81.18811881188118"/>
+      <Real unit="A" min="0" start="41.45077720207254"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.J" valueReference="65" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0" start="0.014"/>
+      <Real unit="kg.m2" min="0" start="0.0078"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.mass" valueReference="66" description="Mass (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0" start="24"/>
+      <Real unit="kg" min="0" start="15"/>
     </ScalarVariable>
     <ScalarVariable name="EM.custom.omegaMax" valueReference="67" description="Maximum speed (custom motor)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="rpm" min="0" start="519.4099853935124"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0" start="541.401133968641"/>
     </ScalarVariable>
     <ScalarVariable name="battery.SOC0" valueReference="68" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.7"/>

@@ -3,8 +3,9 @@
 On the NEDC unless stated: (1) the five torque-split strategies with the engine's over-running
 resistant torque at 0, 10 and 22 % of its wide-open-throttle torque (3.7.1 to 3.7.3); (2) the
 highest speed of full-electric mode from 0 to 120 km/h (3.7.4); (3) the ambient temperature, with
-the motor starting at it (3.7.5; the motor's R_th and tau_th sweep is not built: the belt motor is
-a preset of the Motor FMU, whose thermal data are not parameters of the car); (4) the five
+the motor starting at it, and the motor's thermal resistance R_th and time constant tau_th from
+half to double, on three NEDCs (3.7.5; the belt motor as EM = custom, whose data start as the
+installed TMK0175-050's); (4) the five
 strategies on ECE-15, NYCC, FTP-75 and JPN 15 (3.7.6). Writes tables (Markdown, CSV) and plots to
 out/hybrid_study/: fuel and its change against pure ICE, the energy dissipated in each component,
 the engine's and the powertrain's efficiency, SOC and temperature traces, and the share of fuel
@@ -30,6 +31,7 @@ OVERRUN = [0.0, 0.10, 0.22]
 CYCLES = {"NEDC": 1180.0, "ECE15": 195.0, "NYCC": 598.0, "FTP75": 1874.0, "JPN15": 231.0}
 ELECTRIC_SPEEDS = list(range(0, 130, 10))
 AMBIENTS = [-10.0, 0.0, 20.0, 40.0]
+THERMAL_SCALES = [0.5, 1.0, 2.0]
 # (output, label) of the energies dissipated, section 3.6.3
 DISSIPATED = [("energyEngineDriving", "engine"), ("energyEngineOverrunning", "engine over-running"),
               ("energyMotorDriving", "motor driving"), ("energyMotorBraking", "motor braking"),
@@ -47,6 +49,13 @@ def run(strategy, cycle="NEDC", overrun=0.10, electric_kmh=50.0, ambient=20.0):
          "ambientTemperature": ambient + 273.15, "theta0": ambient + 273.15}
     return {"set": s, "duration": CYCLES[cycle], "outputs": OUTPUTS}
 
+def custom_thermal():
+    """The installed motor's R_th and tau_th: the start values of EM.custom.Rth and EM.custom.tauTh."""
+    from fmpy import read_model_description
+    md = read_model_description(str(FMU))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.name in ("EM.custom.Rth", "EM.custom.tauTh")}
+    return start["EM.custom.Rth"], start["EM.custom.tauTh"]
+
 def tasks():
     for st in STRATEGIES:
         for f in OVERRUN:
@@ -58,6 +67,14 @@ def tasks():
             yield ("electric", st, v), run(st, electric_kmh=float(v))
         for a in AMBIENTS:
             yield ("ambient", st, a), run(st, ambient=a)
+        rth, tau = custom_thermal()
+        for what in ("Rth", "tauTh"):
+            for k in THERMAL_SCALES:
+                r = run(st)
+                r["set"].update({"EM": "custom", "repetitions": 3,
+                                 f"EM.custom.{what}": k * (rth if what == "Rth" else tau)})
+                r["duration"] = 3 * 1180.0
+                yield ("thermal", st, what, k), r
 
 def table(path, header, rows):
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
@@ -206,6 +223,13 @@ def main():
     rows = [[f"{t:.0f}"] + [f"{g('ambient', st, t)['fuelCorrected'] * 1e3:.1f} g, motor up to {g('ambient', st, t)['EM.maxTemperature'] - 273.15:.0f} degC"
                            for st in ["fullHybrid", "simpleHybrid"]] for t in AMBIENTS]
     print(table(out / "ambient", ["ambient [degC]", "3 full hybrid", "4 simple hybrid"], rows))
+    rows = []
+    for what in ("Rth", "tauTh"):
+        for k in THERMAL_SCALES:
+            rows.append([f"{what} x {k:g}"] + [
+                f"{g('thermal', st, what, k)['fuelCorrected'] * 1e3:.1f} g, motor up to "
+                f"{g('thermal', st, what, k)['EM.maxTemperature'] - 273.15:.0f} degC" for st in ["fullHybrid", "simpleHybrid"]])
+    print(table(out / "motor_thermal", ["motor (three NEDCs)", "3 full hybrid", "4 simple hybrid"], rows))
     plots(out, results, {} if a.no_traces else traces(out))
     print(f"hybrid study: wrote {out}")
 

@@ -273,6 +273,8 @@ impl Default for HybridVehicle {
             out: Outputs::default(),
         };
         v.split.strategy = HybridStrategy::SimpleHybrid;
+        // EM = custom starts from the installed motor's data, so that a study can vary one of them.
+        v.motor.motor.custom = crate::physics::pm_motor::TMK0175_050;
         v.out.mass = v.base_mass + v.motor.motor.data.mass;
         v
     }
@@ -1510,6 +1512,21 @@ mod tests {
         };
         let e = v.initialize(&Both::env()).unwrap_err();
         assert!(e.contains("holed.csv") && e.contains("gear 3"), "{e}");
+    }
+
+    #[test]
+    fn a_custom_belt_motor_starts_from_the_installed_one() {
+        let preset = run(|v| v.split.strategy = HybridStrategy::FullHybrid, 300.0, |_| {});
+        let custom = run(
+            |v| {
+                v.split.strategy = HybridStrategy::FullHybrid;
+                v.motor.choice = MotorChoice::Custom;
+            },
+            300.0,
+            |_| {},
+        );
+        assert_eq!(preset.engine.fuel_mass.to_bits(), custom.engine.fuel_mass.to_bits());
+        assert_eq!(preset.motor().theta.to_bits(), custom.motor().theta.to_bits());
     }
 
     #[test]

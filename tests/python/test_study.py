@@ -67,7 +67,7 @@ def test_hybrid_study_tables_and_cache(root, tmp_path):
            "--cache", str(cache), "--no-traces"]
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert first.returncode == 0, first.stdout + first.stderr
-    assert "hybrid study: 74 runs, 0 from the cache, 74 to compute" in first.stdout
+    assert "hybrid study: 86 runs, 0 from the cache, 86 to compute" in first.stdout
     rows = list(csv.DictReader(open(out / "strategies.csv")))
     assert len(rows) == 15
     for r in rows:
@@ -76,4 +76,4 @@ def test_hybrid_study_tables_and_cache(root, tmp_path):
             assert r["corrected vs pure ICE"] == "+0.0 %", r
     assert (out / "fuel_by_strategy.png").stat().st_size > 10_000
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    assert "74 runs, 74 from the cache, 0 to compute" in again.stdout
+    assert "86 runs, 86 from the cache, 0 to compute" in again.stdout
