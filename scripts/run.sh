@@ -20,7 +20,7 @@ cargo run --release --quiet --bin characterize_motor -- --out out/motor
     --outputs speed torque power fuelMassFlow fuelMass efficiency \
     --csv out/engine/engine_urban.csv --plot out/engine/engine_urban.png
 .venv/bin/python scripts/plot_engine.py build/Engine.fmu --result out/engine/engine_urban.csv --out out/engine
-# The main job: the small urban electric car (configuration 1, tau_T = 4.5) following the NEDC.
+# The small urban electric car (configuration 1, tau_T = 4.5) following the NEDC.
 .venv/bin/python scripts/simulate.py build/ElectricVehicle.fmu --stop 1180 --step 1 \
     --outputs speed referenceSpeed EM1.torque EM1.temperature busPower energyBus \
     --csv out/vehicle/nedc.csv --plot out/vehicle/nedc.png
