@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{e543e7f3-f19e-0d38-5fe2-512dad84b921}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{685ccef7-5781-da50-0775-4ca483e92731}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -161,6 +161,12 @@
       <Enumeration>
         <Item name="map" value="1" description="BSFC map over speed and pme, bilinear, clamped at its edges (thesis 3.4)"/>
         <Item name="willans" value="2" description="Willans line: T = e T_fuel - (T0 + T2 w^2)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="MotorModel" description="Analytic mono-phase model or map-based model">
+      <Enumeration>
+        <Item name="analytic" value="1" description="mono-phase equivalent with copper, iron and mechanical losses (thesis 2.3)"/>
+        <Item name="map" value="2" description="maximum torque curves and efficiency map (thesis 3.5)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="ClutchState" description="What the clutch does">
@@ -389,6 +395,15 @@
     <ScalarVariable name="engine.map.torqueFile" valueReference="3" description="CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
+    <ScalarVariable name="EM.modelType" valueReference="9" description="Analytic model (thesis 2.3) or map-based model (thesis 3.5)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="MotorModel" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM.map.torqueFile" valueReference="4" description="CSV of the maximum torque curves for the map-based model; empty: the preset&apos;s file in resources/" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="EM.map.efficiencyFile" valueReference="5" description="CSV of the efficiency map for the map-based model; empty: the preset&apos;s file in resources/" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
     <ScalarVariable name="EM.custom.Km" valueReference="55" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m/A" min="0" start="1.93"/>
     </ScalarVariable>
@@ -431,10 +446,10 @@
     <ScalarVariable name="battery.SOC0" valueReference="68" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.pack.nSeries" valueReference="9" description="Number of cells in series" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.pack.nSeries" valueReference="10" description="Number of cells in series" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="96"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.pack.nParallel" valueReference="10" description="Number of cells in parallel" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.pack.nParallel" valueReference="11" description="Number of cells in parallel" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="battery.thermal.enabled" valueReference="1" description="Use the thermal node; when false the temperature follows the ambient temperature" causality="parameter" variability="fixed">
@@ -458,16 +473,16 @@
     <ScalarVariable name="distance" valueReference="74" description="Distance travelled" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="gear" valueReference="11" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete">
+    <ScalarVariable name="gear" valueReference="12" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="shifting" valueReference="2" description="A gear change is under way (the strategy&apos;s gear-shift signal)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="shifts" valueReference="12" description="Gear changes begun so far" causality="output" variability="discrete">
+    <ScalarVariable name="shifts" valueReference="13" description="Gear changes begun so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="clutch" valueReference="13" description="What the clutch does" causality="output" variability="discrete">
+    <ScalarVariable name="clutch" valueReference="14" description="What the clutch does" causality="output" variability="discrete">
       <Enumeration declaredType="ClutchState"/>
     </ScalarVariable>
     <ScalarVariable name="clutchTorque" valueReference="75" description="Torque through the clutch over the last internal step" causality="output" variability="continuous">
@@ -542,7 +557,7 @@
     <ScalarVariable name="engine.overrunEnergy" valueReference="97" description="Cumulative energy absorbed in over-running (thesis 3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.restarts" valueReference="14" description="Number of restarts (engineOn from false to true)" causality="output" variability="discrete">
+    <ScalarVariable name="engine.restarts" valueReference="15" description="Number of restarts (engineOn from false to true)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="EM.torque" valueReference="98" description="Shaft torque, positive driving forward" causality="output" variability="continuous">
@@ -680,11 +695,8 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies="88" dependenciesKind="dependent"/>
-      <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
+      <Unknown index="94" dependencies="91" dependenciesKind="dependent"/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
@@ -755,11 +767,11 @@
       <Unknown index="162" dependencies=""/>
       <Unknown index="163" dependencies=""/>
       <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
@@ -833,6 +845,9 @@
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

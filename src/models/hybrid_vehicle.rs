@@ -778,6 +778,7 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
         "map.bsfcFile",
         "map.torqueFile",
     ]));
+    v.extend(motor(&["modelType", "map.torqueFile", "map.efficiencyFile"]));
     v.extend(motor(crate::vehicle::motors::MOTOR_PARAMETERS));
     v.extend(battery(&["SOC0", "pack.nSeries", "pack.nParallel", "thermal.enabled"]));
     v.extend([
@@ -1099,7 +1100,7 @@ impl Model for HybridVehicle {
 
 /// The cycles and the engine's maps.
 const HYBRID_RESOURCES: &[(&str, &str)] = &{
-    let mut all = [("", ""); CYCLE_RESOURCES.len() + 5];
+    let mut all = [("", ""); CYCLE_RESOURCES.len() + 5 + <MotorFmu as Model>::INFO.resources.len()];
     let mut k = 0;
     while k < CYCLE_RESOURCES.len() {
         all[k] = CYCLE_RESOURCES[k];
@@ -1110,6 +1111,13 @@ const HYBRID_RESOURCES: &[(&str, &str)] = &{
     all[k + 2] = ("README.md", "data/engines/README.md");
     all[k + 3] = ("gearbox_efficiency_example.csv", "data/gearbox/efficiency_example.csv");
     all[k + 4] = ("gearbox.md", "data/gearbox/README.md");
+    // The motor's maps, for EM.modelType = map.
+    let motor = <MotorFmu as Model>::INFO.resources;
+    let mut m = 0;
+    while m < motor.len() {
+        all[k + 5 + m] = motor[m];
+        m += 1;
+    }
     all
 };
 
@@ -1527,6 +1535,26 @@ mod tests {
         );
         assert_eq!(preset.engine.fuel_mass.to_bits(), custom.engine.fuel_mass.to_bits());
         assert_eq!(preset.motor().theta.to_bits(), custom.motor().theta.to_bits());
+    }
+
+    #[test]
+    fn the_map_based_belt_motor_drives_the_car_close_to_the_analytic_one() {
+        use crate::models::motor::ModelType;
+        let analytic = run(|v| v.split.strategy = HybridStrategy::FullHybrid, 1180.0, |_| {});
+        let map = run(
+            |v| {
+                v.split.strategy = HybridStrategy::FullHybrid;
+                v.motor.motor.model_type = ModelType::Map;
+            },
+            1180.0,
+            |_| {},
+        );
+        let (a, m) = (analytic.out.corrected_fuel, map.out.corrected_fuel);
+        println!("corrected fuel: analytic motor {:.2} g, map {:.2} g", a * 1e3, m * 1e3);
+        // The maps are the analytic motor's own steady state (characterize_motor): on a cycle
+        // they differ by its transients and its temperature, which the map does not follow.
+        assert!(((m - a) / a).abs() < 2e-2, "{m} vs {a}");
+        assert!((map.out.balance / map.engine.fuel_energy).abs() < 1e-6, "{}", map.balance());
     }
 
     #[test]
