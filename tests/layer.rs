@@ -11,7 +11,7 @@ use powertrain::fmi2::instance::{Boolean, Integer, Real};
 static GUID: abi::GuidCache = abi::GuidCache::new();
 use powertrain::fmi2::types::*;
 use powertrain::model::{Env, Model, ModelInfo, StepError};
-use powertrain::units::ONE;
+use powertrain::units::{KELVIN, ONE};
 use powertrain::variables::Var;
 use powertrain::{boolean, enumeration, fmi_enum, real};
 use serde::{Deserialize, Serialize};
@@ -51,6 +51,8 @@ struct Probe {
     /// A share with a display unit (%), for the messages of refused values.
     share: f64,
     flag: bool,
+    /// A temperature shown in degC: a display unit with an offset.
+    heat: f64,
 }
 
 impl Default for Probe {
@@ -68,6 +70,7 @@ impl Default for Probe {
             started: f64::NAN,
             z: 0.0,
             share: 0.5,
+            heat: 300.0,
             flag: false,
         }
     }
@@ -105,6 +108,11 @@ impl Model for Probe {
                 real!(Probe, "z", z).output().describe("gain * u"),
                 real!(Probe, "share", share).tunable().display(&ONE, "%").range(0.0, 1.0).describe("a share"),
                 boolean!(Probe, "flag", flag).tunable().describe("a switch"),
+                real!(Probe, "heat", heat)
+                    .tunable()
+                    .display(&KELVIN, "degC")
+                    .range(173.15, 473.15)
+                    .describe("a temperature"),
             ]
         });
         &V
@@ -264,6 +272,7 @@ const LAST_T1: u32 = 7;
 const STARTED: u32 = 8;
 const Z: u32 = 9;
 const SHARE: u32 = 10;
+const HEAT: u32 = 11;
 
 /// Sub-steps: n = ceil(h / max) equal parts, an h that is a whole multiple of max (up to its last
 /// bits, as libcosim's nanosecond steps are) adds none, the last ends at t + h exactly, and a
@@ -555,6 +564,14 @@ fn refused_values_are_explained_in_their_display_units() {
     assert_eq!(h.set_real(SHARE, 0.0), Status::Ok, "on the lower bound");
     assert_eq!(h.set_real(0, 11.0), Status::Error);
     assert_eq!(h.last_message(), "fmi2SetReal: 'gain' = 11 rejected: outside its range [0, 10]");
+    // A display unit with an offset: kelvin shown in degC.
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    h.start();
+    assert_eq!(h.set_real(HEAT, 500.0), Status::Error);
+    assert_eq!(
+        h.last_message(),
+        "fmi2SetReal: 'heat' = 500 K (226.85 degC) rejected: outside its range [173.15, 473.15] K ([-100, 200] degC)"
+    );
 }
 
 /// Integer and Boolean values read back what was set.
