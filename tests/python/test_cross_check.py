@@ -32,8 +32,10 @@ def test_every_fmu_has_a_cross_check_case_the_validator_accepts(replays):
         assert {f"{d.name}.fmu", f"{d.name}_ref.csv", f"{d.name}_ref.opt", "ReadMe.txt"} <= {f.name for f in d.iterdir()}
 
 def test_every_replay_passes_both_tests(replays):
-    _, rows, (n_fmus, n_results, problems) = replays
-    assert problems == [] and n_fmus == 4 and n_results == 8
+    build, rows, (n_fmus, n_results, problems) = replays
+    # every packaged FMU, its cross-check case replayed in both importers
+    fmus = len(list(build.glob("*.fmu")))
+    assert problems == [] and n_fmus == fmus and n_results == 2 * fmus
     assert len({(r["case"].model, r["case"].name) for r in rows}) >= 5
     for r in rows:
         what = f"{r['case'].model} {r['case'].name} in {r['importer']}"
@@ -50,7 +52,7 @@ def test_the_results_layout_is_what_the_validator_reads(replays):
     build, rows, _ = replays
     results = build / "cross-check" / "results" / "2.0" / "cs" / "linux64"
     dirs = [p for p in results.glob("*/*/*/*/*") if p.is_dir()]
-    assert len(dirs) == 8
+    assert len(dirs) == 2 * len(list(build.glob("*.fmu")))
     for d in dirs:
         assert (d / "passed").exists() and (d / f"{d.name}_out.csv").exists(), d
         assert validate_cross_check_result(str(d)) == [], d
