@@ -84,7 +84,8 @@ def main():
             ref = theirs(cycle, a.runs, "2016_TOYOTA_Prius_Two.yaml")
         except RuntimeError as e:
             # FASTSim 3.1's Prius stops short of the NEDC's 120 km/h ("failed to meet speed trace").
-            print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two) | - | fails: {str(e).splitlines()[-1][:60]} | - | - |")
+            why = "failed to meet speed trace" if "failed to meet speed trace" in str(e) else str(e).splitlines()[0][:60]
+            print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two) | - | fails: {why} | - | - |")
             continue
         print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
         for dt in (0.005, 0.01):
