@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{fb63c61b-0ddc-c6b7-1ea5-7438b163f2a1}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{5e49a7b0-b8c1-d710-8a0d-70582e2d61bc}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -171,7 +171,7 @@
     <ScalarVariable name="vehicle.massWithoutMotors" valueReference="1" description="Vehicle mass with three passengers, without the motors (thesis: 901 kg)" causality="parameter" variability="fixed">
       <Real unit="kg" min="100" max="10000" start="901"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelInertia" valueReference="2" description="Inertia of one of the four wheels" causality="parameter" variability="fixed">
+    <ScalarVariable name="vehicle.wheelInertia" valueReference="2" description="Inertia J_W of one of the four wheels" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.31"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.radius" valueReference="3" description="Loaded rolling radius r_L" causality="parameter" variability="fixed">

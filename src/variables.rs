@@ -267,7 +267,7 @@ impl<M: 'static> Var<M> {
             },
         };
         Var {
-            name: Cow::Owned(format!("{prefix}.{name}")),
+            name: Cow::Owned(if prefix.is_empty() { name.to_string() } else { format!("{prefix}.{name}") }),
             description: c.description,
             causality: c.causality,
             variability: c.variability,

@@ -19,12 +19,13 @@ use crate::physics::torque_split::{split, Strategy};
 use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::dc_link::DcLink;
+use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
 use crate::vehicle::ledger::{Account, Balance};
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use crate::vehicle::mission::{Mission, MissionResults};
 use crate::vehicle::motors::{MotorChoice, Slot, MOTOR_OUTPUTS, MOTOR_PARAMETERS};
 use crate::vehicle::reference::{Reference, CYCLE_RESOURCES};
-use crate::{enumeration, fmi_enum, integer, real, string};
+use crate::{enumeration, fmi_enum, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -255,36 +256,40 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         enumeration!(V, "EM1", motors[0].choice).parameter().describe("Motor EM1"),
         enumeration!(V, "EM2", motors[1].choice).parameter().describe("Motor EM2, on the same shaft"),
         enumeration!(V, "strategy", strategy).parameter().describe("Torque split between EM1 and EM2"),
-        real!(V, "transmissionRatio", driveline.ratio).parameter().unit(&ONE).range(0.5, 30.0)
+        real!(V, "transmissionRatio", driveline.ratio)
+            .parameter()
+            .unit(&ONE)
+            .range(0.5, 30.0)
             .describe("Transmission ratio tau_T = w_motor / w_wheel (equation 2.6.1)"),
-        real!(V, "vehicle.massWithoutMotors", base_mass).parameter().unit(&KILOGRAM).range(100.0, 10000.0)
+        real!(V, "vehicle.massWithoutMotors", base_mass)
+            .parameter()
+            .unit(&KILOGRAM)
+            .range(100.0, 10000.0)
             .describe("Vehicle mass with three passengers, without the motors (thesis: 901 kg)"),
-        real!(V, "vehicle.wheelInertia", driveline.car.wheel_inertia).parameter().unit(&KG_M2).min(0.0)
-            .describe("Inertia of one of the four wheels"),
-        real!(V, "vehicle.radius", driveline.car.radius).parameter().unit(&METRE).range(0.05, 2.0)
-            .describe("Loaded rolling radius r_L"),
-        real!(V, "vehicle.frontalArea", driveline.car.area).parameter().unit(&SQUARE_METRE).min(0.0)
-            .describe("Frontal area S"),
-        real!(V, "vehicle.cx", driveline.car.cx).parameter().unit(&ONE).min(0.0).describe("Drag coefficient C_x"),
-        real!(V, "vehicle.f0", driveline.car.f0).parameter().unit(&ONE).min(0.0).describe("Rolling coefficient f_0"),
-        real!(V, "vehicle.K", driveline.car.k).parameter().unit(&S2_PER_M2).min(0.0)
-            .describe("Speed-squared rolling coefficient K"),
-        real!(V, "vehicle.airDensity", driveline.car.rho).parameter().unit(&KG_PER_CUBIC_METRE).range(0.5, 2.0)
-            .describe("Air density"),
-        real!(V, "dcVoltage", dc.v_dc).parameter().unit(&VOLT).range(1.0, 10000.0)
+    ];
+    v.extend(Var::children("vehicle", |v: &V| &v.driveline.car, |v| &mut v.driveline.car, &BODY, BODY_NAMES));
+    v.extend(vec![
+        real!(V, "dcVoltage", dc.v_dc)
+            .parameter()
+            .unit(&VOLT)
+            .range(1.0, 10000.0)
             .describe("Voltage of the ideal DC bus (the thesis' infinite battery), mono-phase equivalent"),
-        real!(V, "regeneration", regeneration).parameter().display(&ONE, "%").range(0.0, 1.0)
-            .describe("Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)"),
-        real!(V, "driver.Kp", driver.kp).parameter().unit(&AMPERE_SECOND_PER_METRE).min(0.0)
+        real!(V, "regeneration", regeneration).parameter().display(&ONE, "%").range(0.0, 1.0).describe(
+            "Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)",
+        ),
+        real!(V, "driver.Kp", driver.kp)
+            .parameter()
+            .unit(&AMPERE_SECOND_PER_METRE)
+            .min(0.0)
             .describe("Driver PI proportional gain (thesis: 400 A s/m)"),
-        real!(V, "driver.KI", driver.ki).parameter().unit(&AMPERE_PER_METRE).min(0.0)
+        real!(V, "driver.KI", driver.ki)
+            .parameter()
+            .unit(&AMPERE_PER_METRE)
+            .min(0.0)
             .describe("Driver PI integral gain (thesis: 0.25 A/m)"),
-        enumeration!(V, "speedSource", reference.source).parameter().describe("Where the reference speed comes from"),
-        enumeration!(V, "cycle", reference.cycle_choice).parameter().describe("Standard driving cycle"),
-        string!(V, "cycleFile", reference.cycle_file).parameter()
-            .describe("A user's cycle, CSV time_s,speed_kmh (speedSource = file)"),
-        integer!(V, "repetitions", reference.repetitions).parameter().range(1.0, 1000.0)
-            .describe("Passes of the cycle back to back (the thesis drives three NEDCs)"),
+    ]);
+    v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
+    v.extend(vec![
         real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-4, 0.1)
             .describe("Internal step of the vehicle, its driver and its motors"),
         real!(V, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
@@ -300,60 +305,122 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .describe("A mission of section 2.5 (it sets the slope and the reference), or none"),
         real!(V, "grade", grade).input().display(&ONE, "%").range(-1.0, 1.0)
             .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %); ignored by the missions, which set their own"),
-        real!(V, "speedReference", reference.input).input().display(&METRE_PER_SECOND, "km/h").range(0.0, 100.0)
-            .describe("Reference speed from outside (speedSource = input)"),
-        real!(V, "ambientTemperature", ambient).input().display(&KELVIN, "degC").range(173.15, 473.15)
+    ]);
+    v.push(Var::child("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, "speedReference"));
+    v.extend(vec![
+        real!(V, "ambientTemperature", ambient)
+            .input()
+            .display(&KELVIN, "degC")
+            .range(173.15, 473.15)
             .describe("Ambient temperature of the motors"),
         real!(V, "speed", out.speed).output().display(&METRE_PER_SECOND, "km/h").describe("Vehicle speed"),
-        real!(V, "referenceSpeed", out.reference).output().display(&METRE_PER_SECOND, "km/h")
-            .depends_on(&["speedReference"]).describe("Reference speed now"),
+        real!(V, "referenceSpeed", out.reference)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
+            .depends_on(&["speedReference"])
+            .describe("Reference speed now"),
         real!(V, "distance", ledger.distance).output().unit(&METRE).describe("Distance travelled"),
-        real!(V, "acceleration", out.acceleration).output().unit(&METRE_PER_SECOND2).describe("Mean acceleration of the last internal step"),
-        real!(V, "frictionBrakePower", ledger.friction.power).output().unit(&WATT).describe("Power dissipated in the friction brakes"),
-        real!(V, "busPower", ledger.bus.power).output().display(&WATT, "kW").describe("Mean electric power at the DC bus over the last internal step, positive drawn"),
-        real!(V, "energyBus", ledger.bus_accounted).output().display(&JOULE, "Wh")
+        real!(V, "acceleration", out.acceleration)
+            .output()
+            .unit(&METRE_PER_SECOND2)
+            .describe("Mean acceleration of the last internal step"),
+        real!(V, "frictionBrakePower", ledger.friction.power)
+            .output()
+            .unit(&WATT)
+            .describe("Power dissipated in the friction brakes"),
+        real!(V, "busPower", ledger.bus.power)
+            .output()
+            .display(&WATT, "kW")
+            .describe("Mean electric power at the DC bus over the last internal step, positive drawn"),
+        real!(V, "energyBus", ledger.bus_accounted)
+            .output()
+            .display(&JOULE, "Wh")
             .describe("Energy from the bus, counting returned energy times 'regeneration'"),
-        real!(V, "energyDrawn", ledger.bus_drawn).output().display(&JOULE, "Wh")
+        real!(V, "energyDrawn", ledger.bus_drawn)
+            .output()
+            .display(&JOULE, "Wh")
             .describe("Energy drawn from the bus, no regeneration (thesis case a)"),
-        real!(V, "energyNet", ledger.bus.energy).output().display(&JOULE, "Wh")
+        real!(V, "energyNet", ledger.bus.energy)
+            .output()
+            .display(&JOULE, "Wh")
             .describe("Net bus energy with all returned energy stored (thesis case b)"),
-        real!(V, "consumption", out.wh_per_km_net).output().display(&J_PER_M, "Wh/km")
+        real!(V, "consumption", out.wh_per_km_net)
+            .output()
+            .display(&J_PER_M, "Wh/km")
             .describe("energyBus per distance"),
-        real!(V, "consumptionNoRegeneration", out.wh_per_km_drawn).output().display(&J_PER_M, "Wh/km")
+        real!(V, "consumptionNoRegeneration", out.wh_per_km_drawn)
+            .output()
+            .display(&J_PER_M, "Wh/km")
             .describe("energyDrawn per distance (thesis case a)"),
-        real!(V, "consumptionFullRegeneration", out.wh_per_km_full).output().display(&J_PER_M, "Wh/km")
+        real!(V, "consumptionFullRegeneration", out.wh_per_km_full)
+            .output()
+            .display(&J_PER_M, "Wh/km")
             .describe("energyNet per distance (thesis case b)"),
-        real!(V, "energyFrictionBrakes", ledger.friction.energy).output().display(&JOULE, "Wh").describe("Energy dissipated in the friction brakes"),
-        real!(V, "energyDrag", ledger.drag.energy).output().display(&JOULE, "Wh").describe("Work against aerodynamic drag"),
-        real!(V, "energyRolling", ledger.rolling.energy).output().display(&JOULE, "Wh").describe("Work against rolling resistance"),
-        real!(V, "energyGrade", ledger.grade.energy).output().display(&JOULE, "Wh").describe("Work against the grade (potential energy gained)"),
-        real!(V, "kineticEnergy", out.kinetic).output().display(&JOULE, "Wh")
+        real!(V, "energyFrictionBrakes", ledger.friction.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Energy dissipated in the friction brakes"),
+        real!(V, "energyDrag", ledger.drag.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Work against aerodynamic drag"),
+        real!(V, "energyRolling", ledger.rolling.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Work against rolling resistance"),
+        real!(V, "energyGrade", ledger.grade.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Work against the grade (potential energy gained)"),
+        real!(V, "kineticEnergy", out.kinetic)
+            .output()
+            .display(&JOULE, "Wh")
             .describe("Kinetic energy, translating and rotating, J_eq w^2 / 2"),
-        real!(V, "powertrainEfficiency", out.efficiency).output().display(&ONE, "%")
+        real!(V, "powertrainEfficiency", out.efficiency)
+            .output()
+            .display(&ONE, "%")
             .describe("Road-load and brake work plus kinetic and potential energy gained, over energyNet"),
-        real!(V, "traceErrorMax", ledger.error_max).output().display(&METRE_PER_SECOND, "km/h")
+        real!(V, "traceErrorMax", ledger.error_max)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
             .describe("Largest |v - v_ref| so far"),
-        real!(V, "traceErrorRms", out.error_rms).output().display(&METRE_PER_SECOND, "km/h")
+        real!(V, "traceErrorRms", out.error_rms)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
             .describe("Root mean square of v - v_ref so far"),
-        real!(V, "mission.maxSpeed", results.max_speed).output().display(&METRE_PER_SECOND, "km/h")
+        real!(V, "mission.maxSpeed", results.max_speed)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
             .describe("Highest speed reached"),
-        real!(V, "mission.steadySpeed", results.steady_speed).output().display(&METRE_PER_SECOND, "km/h")
+        real!(V, "mission.steadySpeed", results.steady_speed)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
             .describe("Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)"),
-        real!(V, "mission.timeAtTarget", results.held).output().unit(&SECOND)
+        real!(V, "mission.timeAtTarget", results.held)
+            .output()
+            .unit(&SECOND)
             .describe("Longest time held without a break within 1 km/h of the mission's target speed"),
-        real!(V, "mission.time0to60", results.t60).output().unit(&SECOND)
+        real!(V, "mission.time0to60", results.t60)
+            .output()
+            .unit(&SECOND)
             .describe("Time at which 60 km/h was first reached in the acceleration mission (0 before)"),
         battery("SOC"),
         battery("voltage"),
-        real!(V, "battery.current", dc.battery.current).output().unit(&AMPERE)
+        real!(V, "battery.current", dc.battery.current)
+            .output()
+            .unit(&AMPERE)
             .describe("Battery current over the last internal step, positive discharging"),
         battery("temperature"),
         battery("energyLoss"),
-        real!(V, "mass", out.mass).calculated_parameter().unit(&KILOGRAM)
+        real!(V, "mass", out.mass)
+            .calculated_parameter()
+            .unit(&KILOGRAM)
             .describe("Vehicle mass with its motors"),
-        real!(V, "equivalentInertia", driveline.j_eq).calculated_parameter().unit(&KG_M2)
+        real!(V, "equivalentInertia", driveline.j_eq)
+            .calculated_parameter()
+            .unit(&KG_M2)
             .describe("J_eq of equation 2.2.2 at the motor shaft"),
-    ];
+    ]);
     for (k, prefix) in [(0, "EM1"), (1, "EM2")] {
         v.extend(motor(k, prefix, MOTOR_PARAMETERS));
     }

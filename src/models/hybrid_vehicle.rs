@@ -25,6 +25,7 @@ use crate::units::*;
 use crate::variables::Text;
 use crate::variables::Var;
 use crate::vehicle::dc_link::{DcBus, DcLink};
+use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
 use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
 use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, SplitParameters};
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
@@ -740,30 +741,30 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
             .describe("Once started, the engine runs at least this long unless the car stops"),
         real!(V, "vehicle.massWithoutMotor", base_mass).parameter().unit(&KILOGRAM).range(100.0, 10000.0)
             .describe("Vehicle mass with three passengers, without the belt motor (Table 2.2.1: 901 kg)"),
-        real!(V, "vehicle.wheelInertia", driveline.car.wheel_inertia).parameter().unit(&KG_M2).min(0.0)
-            .describe("Inertia J_W of one of the four wheels"),
-        real!(V, "vehicle.radius", driveline.car.radius).parameter().unit(&METRE).range(0.05, 2.0)
-            .describe("Loaded rolling radius r_L"),
-        real!(V, "vehicle.frontalArea", driveline.car.area).parameter().unit(&SQUARE_METRE).min(0.0).describe("Frontal area S"),
-        real!(V, "vehicle.cx", driveline.car.cx).parameter().unit(&ONE).min(0.0).describe("Drag coefficient C_x"),
-        real!(V, "vehicle.f0", driveline.car.f0).parameter().unit(&ONE).min(0.0).describe("Rolling coefficient f_0"),
-        real!(V, "vehicle.K", driveline.car.k).parameter().unit(&S2_PER_M2).min(0.0).describe("Speed-squared rolling coefficient K"),
-        real!(V, "vehicle.airDensity", driveline.car.rho).parameter().unit(&KG_PER_CUBIC_METRE).range(0.5, 2.0).describe("Air density"),
+    ]);
+    v.extend(Var::children("vehicle", |v: &V| &v.driveline.car, |v| &mut v.driveline.car, &BODY, BODY_NAMES));
+    v.extend(vec![
         real!(V, "driver.Kp", driver.kp).parameter().unit(&N_S_PER_M).min(0.0)
             .describe("Driver PI proportional gain, force at the wheels per speed error (the chapter-2 driver's 400 A s/m times 27.55 N/A)"),
         real!(V, "driver.KI", driver.ki).parameter().unit(&N_PER_M).min(0.0)
             .describe("Driver PI integral gain (the chapter-2 driver's 0.25 A/m times 27.55 N/A)"),
-        enumeration!(V, "speedSource", reference.source).parameter().describe("Where the reference speed comes from"),
-        enumeration!(V, "cycle", reference.cycle_choice).parameter().describe("Standard driving cycle"),
-        crate::string!(V, "cycleFile", reference.cycle_file).parameter()
-            .describe("A user's cycle, CSV time_s,speed_kmh (speedSource = file)"),
-        integer!(V, "repetitions", reference.repetitions).parameter().range(1.0, 1000.0)
-            .describe("Passes of the cycle back to back"),
-        real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-4, 0.05)
+    ]);
+    v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
+    v.extend(vec![
+        real!(V, "internalStep", internal_step)
+            .parameter()
+            .unit(&SECOND)
+            .range(1e-4, 0.05)
             .describe("Internal step of the car, its driver, strategy and machines"),
-        real!(V, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
+        real!(V, "theta0", theta0)
+            .parameter()
+            .display(&KELVIN, "degC")
+            .range(173.15, 473.15)
             .describe("Initial temperature of the motor"),
-        real!(V, "battery.voltageScale", dc.voltage_scale).parameter().unit(&ONE).range(0.01, 100.0)
+        real!(V, "battery.voltageScale", dc.voltage_scale)
+            .parameter()
+            .unit(&ONE)
+            .range(0.01, 100.0)
             .describe("Mono-phase-equivalent volts at the motor per battery terminal volt"),
     ]);
     v.extend(engine(&[
@@ -781,17 +782,13 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
     v.extend(motor(&["modelType", "map.torqueFile", "map.efficiencyFile"]));
     v.extend(motor(crate::vehicle::motors::MOTOR_PARAMETERS));
     v.extend(battery(&["SOC0", "pack.nSeries", "pack.nParallel", "thermal.enabled"]));
-    v.extend([
-        real!(V, "grade", grade)
-            .input()
-            .display(&ONE, "%")
-            .range(-1.0, 1.0)
-            .describe("Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)"),
-        real!(V, "speedReference", reference.input)
-            .input()
-            .display(&METRE_PER_SECOND, "km/h")
-            .range(0.0, 100.0)
-            .describe("Reference speed from outside (speedSource = input)"),
+    v.extend([real!(V, "grade", grade)
+        .input()
+        .display(&ONE, "%")
+        .range(-1.0, 1.0)
+        .describe("Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)")]);
+    v.push(Var::child("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, "speedReference"));
+    v.extend(vec![
         real!(V, "ambientTemperature", ambient)
             .input()
             .display(&KELVIN, "degC")

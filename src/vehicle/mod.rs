@@ -4,6 +4,7 @@
 //! nothing about C.
 
 pub mod dc_link;
+pub mod declarations;
 pub mod engine_shaft;
 pub mod gear_shift;
 pub mod hybrid_strategy;
