@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{5e49a7b0-b8c1-d710-8a0d-70582e2d61bc}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{382471f9-4993-7837-e6e4-814f1b3564a2}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -474,6 +474,9 @@
     <ScalarVariable name="EM2.energyMagnetic" valueReference="94" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="energyShaft" valueReference="95" description="Work of the motors on the shaft (at the mid-step speed of each internal step)" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -524,6 +527,7 @@
       <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
       <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="32"/>
@@ -575,6 +579,7 @@
       <Unknown index="104"/>
       <Unknown index="105"/>
       <Unknown index="106"/>
+      <Unknown index="107"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

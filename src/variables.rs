@@ -277,7 +277,9 @@ impl<M: 'static> Var<M> {
             display_unit: c.display_unit,
             min: c.min,
             max: c.max,
-            depends_on: &[],
+            // The dependencies name the component's inputs: the same variables only when the
+            // name is kept (a component's inputs are not the car's).
+            depends_on: if prefix.is_empty() { c.depends_on } else { &[] },
         }
     }
 

@@ -3,228 +3,69 @@
 //! a transmission ratio, the PI driver of section 2.4 and its torque split, friction brakes,
 //! an ideal DC bus or the Battery FMU's pack, and every energy booked.
 //!
-//! Numerics: the motors are advanced with the shaft speed held at the predicted mid-step value
-//! (their armature and current loop are exact over any step), the shaft speed with the mean
-//! motor torque of the step; every energy is booked at that same mid-step speed, so the energy
-//! balance closes up to the predictor's error, second order in the internal step.
+//! The car itself (reference, driver, split, brakes, road, books) is `vehicle::electric_car`,
+//! shared with the ElectricChassis FMU of the composite car; its numerics are stated there.
 
 use crate::cases::{Case, Shape::*, Signal, Value};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::models::battery::BatteryFmu;
 use crate::models::motor::MotorFmu;
-use crate::physics::driveline::Driveline;
-use crate::physics::driver::SpeedPi;
-use crate::physics::road_load::CITY_CAR;
-use crate::physics::torque_split::{split, Strategy};
 use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::dc_link::DcLink;
-use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
-use crate::vehicle::ledger::{Account, Balance};
+use crate::vehicle::electric_car::*;
+use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
-use crate::vehicle::mission::{Mission, MissionResults};
+use crate::vehicle::mission::Mission;
 use crate::vehicle::motors::{MotorChoice, Slot, MOTOR_OUTPUTS, MOTOR_PARAMETERS};
-use crate::vehicle::reference::{Reference, CYCLE_RESOURCES};
-use crate::{enumeration, fmi_enum, real};
+use crate::vehicle::reference::CYCLE_RESOURCES;
+use crate::{enumeration, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
-fmi_enum! {
-    pub enum TorqueSplit: STRATEGY = "TorqueSplit", "Torque split between EM1 and EM2 (thesis section 2.4)" {
-        Em1First = 1, "em1First", "strategy 1: saturate EM1 first, then EM2";
-        Proportional = 2, "proportional", "strategy 2: in proportion to each motor's maximum torque";
-    }
-}
+pub use crate::vehicle::electric_car::TorqueSplit;
 
-impl From<TorqueSplit> for Strategy {
-    fn from(s: TorqueSplit) -> Strategy {
-        match s {
-            TorqueSplit::Em1First => Strategy::Em1First,
-            TorqueSplit::Proportional => Strategy::Proportional,
-        }
-    }
-}
-
-/// The car's books: each flow an account, plus the bus energy counted three ways (thesis cases
-/// a and b, and in between with `regeneration`) and the trace statistics.
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
-pub struct Ledger {
-    /// Electric energy at the bus, all returned energy counted as stored.
-    pub bus: Account,
-    /// Only what is drawn (thesis case a), and the net counting returned energy times `regeneration`.
-    pub bus_drawn: f64,
-    pub bus_accounted: f64,
-    pub drag: Account,
-    pub rolling: Account,
-    pub grade: Account,
-    pub friction: Account,
-    pub distance: f64,
-    pub error_max: f64,
-    pub error_sq_time: f64,
-    pub time: f64,
-}
-
+/// The car: the shared electric car (`vehicle::electric_car`) with Motor FMU models in its two
+/// motor places and an ideal bus or the Battery FMU's pack behind them.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ElectricVehicle {
-    // parameters
     pub motors: [Slot; 2],
-    pub strategy: TorqueSplit,
-    pub base_mass: f64,
-    pub driveline: Driveline,
     pub dc: DcLink,
-    pub regeneration: f64,
-    pub driver: SpeedPi,
-    pub reference: Reference,
-    pub internal_step: f64,
+    /// Initial temperature of the motors.
     pub theta0: f64,
-    pub mission: Mission,
-    // inputs
-    pub grade: f64,
-    pub ambient: f64,
-    // from the parameters
-    pub k_request: f64,
-    // states
-    pub now: f64,
-    /// The experiment's start: the cycle and the missions run from here.
-    pub start: f64,
-    pub ledger: Ledger,
-    pub results: MissionResults,
-    // outputs
-    pub out: Outputs,
-}
-
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
-pub struct Outputs {
-    pub speed: f64,
-    pub reference: f64,
-    pub acceleration: f64,
-    pub kinetic: f64,
-    pub wh_per_km_net: f64,
-    pub wh_per_km_drawn: f64,
-    pub wh_per_km_full: f64,
-    pub efficiency: f64,
-    pub error_rms: f64,
-    pub mass: f64,
+    pub car: ElectricCar,
 }
 
 impl Default for ElectricVehicle {
     fn default() -> Self {
-        let mut v = ElectricVehicle {
+        ElectricVehicle {
             motors: [Slot::new(MotorChoice::Tmk0175_100), Slot::new(MotorChoice::None)],
-            strategy: TorqueSplit::Em1First,
-            base_mass: 901.0,
-            driveline: Driveline::new(CITY_CAR, 4.5),
             dc: DcLink::default(),
-            regeneration: 1.0,
-            driver: SpeedPi::THESIS,
-            reference: Reference::default(),
-            // The driver's loop has a time constant near 85 ms (M_eq r / (Kp Km tau_T)): 20 ms
-            // samples it finely; energies change by 5e-5 from 10 ms (see the documentation).
-            internal_step: 0.02,
             theta0: ZERO_CELSIUS + 20.0,
-            mission: Mission::None,
-            grade: 0.0,
-            ambient: ZERO_CELSIUS + 20.0,
-            k_request: 2.02,
-            now: 0.0,
-            start: 0.0,
-            ledger: Ledger::default(),
-            results: MissionResults::default(),
-            out: Outputs::default(),
-        };
-        v.out.mass = v.base_mass + 24.0;
-        v
+            car: ElectricCar::default(),
+        }
     }
 }
 
 impl ElectricVehicle {
-    /// The reference at t: the mission's, or the speed source's.
-    fn reference_at(&self, t: f64) -> f64 {
-        match self.mission.profile() {
-            Some(p) => p.reference(t),
-            None => self.reference.at(t),
-        }
-    }
-
     fn active_motors(&self) -> impl Iterator<Item = &MotorFmu> {
         self.motors.iter().filter_map(Slot::active)
     }
 
-    fn electric_energy(&self) -> f64 {
-        self.active_motors().map(|m| m.total.electric).sum()
-    }
-
     /// The books over the run so far: what the bus gave against where it went.
     pub fn balance(&self) -> Balance {
-        let l = &self.ledger;
+        let l = &self.car.ledger;
         let mut b = Balance::default()
             .supplied("bus", l.bus.energy)
             .spent("drag", l.drag.energy)
             .spent("rolling", l.rolling.energy)
             .spent("grade", l.grade.energy)
             .spent("friction brakes", l.friction.energy)
-            .spent("kinetic", self.out.kinetic);
+            .spent("kinetic", self.car.out.kinetic);
         for m in self.active_motors() {
             b = b.spent("motor losses", m.total.losses()).spent("motor magnetic", m.out.e_magnetic);
         }
         b
-    }
-
-    /// One internal step of length dt from t: the thesis' block diagram, reference to road.
-    fn advance(&mut self, t: f64, dt: f64, env: &dyn Env) -> Result<(), StepError> {
-        let rt = self.driveline.radius_over_ratio();
-        let profile = self.mission.profile();
-        // the cycle's and the mission's own clock, from the experiment's start
-        let since = t - self.start;
-        let v_ref = match profile {
-            Some(p) => p.reference(since),
-            None => self.reference.stepping(since),
-        };
-        let v0 = self.driveline.omega * rt;
-        let error = v_ref - v0;
-
-        // Driver and torque split: the motors first, the friction brakes for what they cannot brake.
-        let request = self.driver.request_at(v_ref, v0) * self.k_request;
-        let limits = [self.motors[0].limits(), self.motors[1].limits()];
-        let (torques, friction_request) = split(request, limits, self.strategy.into());
-        let up = request > limits[0].0.max(0.0) + limits[1].0.max(0.0);
-        self.driver.integrate(error, dt, up, false);
-
-        // The motors run at the mid-step speed predicted with last step's torque.
-        let t_prev: f64 = self.active_motors().map(|m| m.out.torque).sum();
-        self.driveline.set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
-        let w_mid = self.driveline.predict_mid(t_prev + friction_request, dt);
-        let at = Surroundings { omega: w_mid, v_dc: self.dc.voltage(), ambient: self.ambient };
-        let before = self.electric_energy();
-        let mut impulse = 0.0;
-        for (slot, torque) in self.motors.iter_mut().zip(torques) {
-            impulse += slot.drive(torque, at, t, dt, env)?;
-        }
-        let motion = self.driveline.advance(impulse / dt, friction_request, w_mid, dt);
-        let friction = if w_mid.abs() > 0.0 { friction_request } else { 0.0 };
-        let e_bus = self.electric_energy() - before;
-        self.dc.deliver(e_bus, self.regeneration, self.ambient, t, dt, env)?;
-
-        // The books, all at the mid-step speed.
-        let v_mid = w_mid * rt;
-        let (road, w0, w1) = (motion.road, motion.w0, motion.w1);
-        let l = &mut self.ledger;
-        l.bus.book_energy(e_bus, dt);
-        l.bus_drawn += e_bus.max(0.0);
-        l.bus_accounted += if e_bus > 0.0 { e_bus } else { self.regeneration * e_bus };
-        l.drag.book_power(road.drag * v_mid, dt);
-        l.rolling.book_power(road.rolling * v_mid, dt);
-        l.grade.book_power(road.grade * v_mid, dt);
-        l.friction.book_power(-friction * w_mid.abs(), dt);
-        l.distance += 0.5 * (w0 + w1) * rt * dt;
-        let e = if profile.is_some_and(|p| p.full_request) { 0.0 } else { v0 - v_ref };
-        l.error_max = l.error_max.max(e.abs());
-        l.error_sq_time += e * e * dt;
-        l.time += dt;
-        self.out.acceleration = (w1 - w0) * rt / dt;
-        self.results.record(self.mission, since + dt, dt, w1 * rt, self.out.acceleration);
-        self.now = t + dt;
-        Ok(())
     }
 }
 
@@ -252,46 +93,21 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         };
         var.output().display(&KELVIN, "degC").describe("Highest temperature of the motor so far")
     }
+    let car = |names: &[&str]| Var::children("", |v: &V| &v.car, |v| &mut v.car, &CAR, names);
     let mut v = vec![
         enumeration!(V, "EM1", motors[0].choice).parameter().describe("Motor EM1"),
         enumeration!(V, "EM2", motors[1].choice).parameter().describe("Motor EM2, on the same shaft"),
-        enumeration!(V, "strategy", strategy).parameter().describe("Torque split between EM1 and EM2"),
-        real!(V, "transmissionRatio", driveline.ratio)
-            .parameter()
-            .unit(&ONE)
-            .range(0.5, 30.0)
-            .describe("Transmission ratio tau_T = w_motor / w_wheel (equation 2.6.1)"),
-        real!(V, "vehicle.massWithoutMotors", base_mass)
-            .parameter()
-            .unit(&KILOGRAM)
-            .range(100.0, 10000.0)
-            .describe("Vehicle mass with three passengers, without the motors (thesis: 901 kg)"),
     ];
-    v.extend(Var::children("vehicle", |v: &V| &v.driveline.car, |v| &mut v.driveline.car, &BODY, BODY_NAMES));
-    v.extend(vec![
+    v.extend(car(CAR_PARAMETERS));
+    v.push(
         real!(V, "dcVoltage", dc.v_dc)
             .parameter()
             .unit(&VOLT)
             .range(1.0, 10000.0)
             .describe("Voltage of the ideal DC bus (the thesis' infinite battery), mono-phase equivalent"),
-        real!(V, "regeneration", regeneration).parameter().display(&ONE, "%").range(0.0, 1.0).describe(
-            "Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)",
-        ),
-        real!(V, "driver.Kp", driver.kp)
-            .parameter()
-            .unit(&AMPERE_SECOND_PER_METRE)
-            .min(0.0)
-            .describe("Driver PI proportional gain (thesis: 400 A s/m)"),
-        real!(V, "driver.KI", driver.ki)
-            .parameter()
-            .unit(&AMPERE_PER_METRE)
-            .min(0.0)
-            .describe("Driver PI integral gain (thesis: 0.25 A/m)"),
-    ]);
-    v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
+    );
+    v.extend(car(DRIVER_PARAMETERS));
     v.extend(vec![
-        real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-4, 0.1)
-            .describe("Internal step of the vehicle, its driver and its motors"),
         real!(V, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
             .describe("Initial temperature of the motors"),
         enumeration!(V, "dcBus", dc.kind).parameter()
@@ -301,109 +117,10 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         battery("pack.nParallel"),
         real!(V, "battery.voltageScale", dc.voltage_scale).parameter().unit(&ONE).range(0.01, 100.0)
             .describe("Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)"),
-        enumeration!(V, "mission", mission).parameter()
-            .describe("A mission of section 2.5 (it sets the slope and the reference), or none"),
-        real!(V, "grade", grade).input().display(&ONE, "%").range(-1.0, 1.0)
-            .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %); ignored by the missions, which set their own"),
     ]);
-    v.push(Var::child("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, "speedReference"));
+    v.extend(car(MISSION_AND_INPUTS));
+    v.extend(car(CAR_OUTPUTS));
     v.extend(vec![
-        real!(V, "ambientTemperature", ambient)
-            .input()
-            .display(&KELVIN, "degC")
-            .range(173.15, 473.15)
-            .describe("Ambient temperature of the motors"),
-        real!(V, "speed", out.speed).output().display(&METRE_PER_SECOND, "km/h").describe("Vehicle speed"),
-        real!(V, "referenceSpeed", out.reference)
-            .output()
-            .display(&METRE_PER_SECOND, "km/h")
-            .depends_on(&["speedReference"])
-            .describe("Reference speed now"),
-        real!(V, "distance", ledger.distance).output().unit(&METRE).describe("Distance travelled"),
-        real!(V, "acceleration", out.acceleration)
-            .output()
-            .unit(&METRE_PER_SECOND2)
-            .describe("Mean acceleration of the last internal step"),
-        real!(V, "frictionBrakePower", ledger.friction.power)
-            .output()
-            .unit(&WATT)
-            .describe("Power dissipated in the friction brakes"),
-        real!(V, "busPower", ledger.bus.power)
-            .output()
-            .display(&WATT, "kW")
-            .describe("Mean electric power at the DC bus over the last internal step, positive drawn"),
-        real!(V, "energyBus", ledger.bus_accounted)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Energy from the bus, counting returned energy times 'regeneration'"),
-        real!(V, "energyDrawn", ledger.bus_drawn)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Energy drawn from the bus, no regeneration (thesis case a)"),
-        real!(V, "energyNet", ledger.bus.energy)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Net bus energy with all returned energy stored (thesis case b)"),
-        real!(V, "consumption", out.wh_per_km_net)
-            .output()
-            .display(&J_PER_M, "Wh/km")
-            .describe("energyBus per distance"),
-        real!(V, "consumptionNoRegeneration", out.wh_per_km_drawn)
-            .output()
-            .display(&J_PER_M, "Wh/km")
-            .describe("energyDrawn per distance (thesis case a)"),
-        real!(V, "consumptionFullRegeneration", out.wh_per_km_full)
-            .output()
-            .display(&J_PER_M, "Wh/km")
-            .describe("energyNet per distance (thesis case b)"),
-        real!(V, "energyFrictionBrakes", ledger.friction.energy)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Energy dissipated in the friction brakes"),
-        real!(V, "energyDrag", ledger.drag.energy)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Work against aerodynamic drag"),
-        real!(V, "energyRolling", ledger.rolling.energy)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Work against rolling resistance"),
-        real!(V, "energyGrade", ledger.grade.energy)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Work against the grade (potential energy gained)"),
-        real!(V, "kineticEnergy", out.kinetic)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Kinetic energy, translating and rotating, J_eq w^2 / 2"),
-        real!(V, "powertrainEfficiency", out.efficiency)
-            .output()
-            .display(&ONE, "%")
-            .describe("Road-load and brake work plus kinetic and potential energy gained, over energyNet"),
-        real!(V, "traceErrorMax", ledger.error_max)
-            .output()
-            .display(&METRE_PER_SECOND, "km/h")
-            .describe("Largest |v - v_ref| so far"),
-        real!(V, "traceErrorRms", out.error_rms)
-            .output()
-            .display(&METRE_PER_SECOND, "km/h")
-            .describe("Root mean square of v - v_ref so far"),
-        real!(V, "mission.maxSpeed", results.max_speed)
-            .output()
-            .display(&METRE_PER_SECOND, "km/h")
-            .describe("Highest speed reached"),
-        real!(V, "mission.steadySpeed", results.steady_speed)
-            .output()
-            .display(&METRE_PER_SECOND, "km/h")
-            .describe("Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)"),
-        real!(V, "mission.timeAtTarget", results.held)
-            .output()
-            .unit(&SECOND)
-            .describe("Longest time held without a break within 1 km/h of the mission's target speed"),
-        real!(V, "mission.time0to60", results.t60)
-            .output()
-            .unit(&SECOND)
-            .describe("Time at which 60 km/h was first reached in the acceleration mission (0 before)"),
         battery("SOC"),
         battery("voltage"),
         real!(V, "battery.current", dc.battery.current)
@@ -412,15 +129,8 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .describe("Battery current over the last internal step, positive discharging"),
         battery("temperature"),
         battery("energyLoss"),
-        real!(V, "mass", out.mass)
-            .calculated_parameter()
-            .unit(&KILOGRAM)
-            .describe("Vehicle mass with its motors"),
-        real!(V, "equivalentInertia", driveline.j_eq)
-            .calculated_parameter()
-            .unit(&KG_M2)
-            .describe("J_eq of equation 2.2.2 at the motor shaft"),
     ]);
+    v.extend(car(CAR_CALCULATED));
     for (k, prefix) in [(0, "EM1"), (1, "EM2")] {
         v.extend(motor(k, prefix, MOTOR_PARAMETERS));
     }
@@ -429,6 +139,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         v.push(peak_temperature(k));
         v.extend(motor(k, prefix, &MOTOR_OUTPUTS[7..]));
     }
+    v.extend(car(&["energyShaft"]));
     v
 });
 
@@ -487,36 +198,25 @@ impl Model for ElectricVehicle {
         if self.motors.iter().all(|s| s.choice == MotorChoice::None) {
             return Err("EM1 and EM2 are both 'none': the car needs a motor".into());
         }
-        self.reference.load(env)?;
-        self.start = env.start_time();
-        self.now = self.start;
-        // Missions start from standstill; a cycle or an input from its first reference speed.
-        let rt = self.driveline.radius_over_ratio();
-        self.driveline.omega =
-            if self.mission.profile().is_some() { 0.0 } else { self.reference.at(0.0) / rt };
+        let omega = self.car.start_run(env)?;
         let (mut j_motors, mut motor_mass) = (0.0, 0.0);
-        self.k_request = 0.0;
+        self.car.k_request = 0.0;
         // Each current loop starts holding the back-EMF of the initial speed.
-        let at = Surroundings { omega: self.driveline.omega, v_dc: self.dc.v_dc, ambient: self.ambient };
+        let at = Surroundings { omega, v_dc: self.dc.v_dc, ambient: self.car.ambient };
         for (k, s) in self.motors.iter_mut().enumerate() {
-            s.initialize(self.theta0, self.internal_step, at, env)
+            s.initialize(self.theta0, self.car.internal_step, at, env)
                 .map_err(|e| format!("EM{}: {e}", k + 1))?;
             j_motors += s.inertia();
             if let Some(m) = s.active() {
                 motor_mass += m.data.mass;
-                if self.k_request == 0.0 {
-                    self.k_request = m.data.k_m;
+                // The driver's current request is in amperes of the first motor.
+                if self.car.k_request == 0.0 {
+                    self.car.k_request = m.data.k_m;
                 }
             }
         }
-        self.dc.initialize(self.ambient, env)?;
-        self.driveline.car.mass = self.base_mass + motor_mass;
-        self.out.mass = self.driveline.car.mass;
-        self.driveline.set_inertia(j_motors);
-        self.driver.integral = 0.0;
-        self.driveline.slope = crate::physics::road_load::Slope::new(100.0 * self.grade);
-        self.ledger = Ledger::default();
-        self.results = MissionResults::default();
+        self.dc.initialize(self.car.ambient, env)?;
+        self.car.finish_start(j_motors, motor_mass);
         self.update_outputs();
         Ok(())
     }
@@ -525,28 +225,15 @@ impl Model for ElectricVehicle {
         for s in self.motors.iter_mut().filter(|s| s.choice != MotorChoice::None) {
             s.motor.update_outputs();
         }
-        let rt = self.driveline.radius_over_ratio();
-        let reference = self.reference_at(self.now - self.start);
-        let o = &mut self.out;
-        o.speed = self.driveline.omega * rt;
-        o.reference = reference;
-        o.kinetic = self.driveline.kinetic_energy();
-        let l = &self.ledger;
-        let km = l.distance;
-        o.wh_per_km_net = if km > 0.0 { l.bus_accounted / km } else { 0.0 };
-        o.wh_per_km_drawn = if km > 0.0 { l.bus_drawn / km } else { 0.0 };
-        o.wh_per_km_full = if km > 0.0 { l.bus.energy / km } else { 0.0 };
-        o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
-        let useful = l.drag.energy + l.rolling.energy + l.grade.energy + l.friction.energy + o.kinetic;
-        o.efficiency = if l.bus.energy > 0.0 { (useful / l.bus.energy).clamp(0.0, 1.0) } else { 0.0 };
+        self.car.update_outputs();
     }
 
     fn max_internal_step(&self) -> f64 {
-        self.internal_step
+        self.car.internal_step
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
-        self.advance(t, h, env)
+        self.car.advance(&mut self.motors, &mut self.dc, t, h, env)
     }
 }
 
@@ -569,7 +256,7 @@ mod tests {
 
     /// Drives on from the model's own clock to `until`.
     fn drive(v: &mut ElectricVehicle, until: f64) {
-        let (dt, t0) = (v.internal_step, v.now);
+        let (dt, t0) = (v.car.internal_step, v.car.now);
         let n = ((until - t0) / dt).round() as usize;
         for k in 0..n {
             v.step(t0 + k as f64 * dt, dt, &env()).unwrap();
@@ -586,7 +273,7 @@ mod tests {
     fn energy_balance_over_the_nedc() {
         let mut v = car(|_| {});
         drive(&mut v, 1180.0);
-        let l = &v.ledger;
+        let l = &v.car.ledger;
         let motors: f64 = v.active_motors().map(|m| m.total.losses()).sum();
         let magnetic: f64 = v.active_motors().map(|m| 0.5 * m.data.l_a * m.arm.i1 * m.arm.i1).sum();
         let rhs = l.drag.energy
@@ -594,7 +281,7 @@ mod tests {
             + l.grade.energy
             + l.friction.energy
             + motors
-            + v.out.kinetic
+            + v.car.out.kinetic
             + magnetic;
         let scale = l.bus_drawn;
         println!(
@@ -618,15 +305,16 @@ mod tests {
 
     #[test]
     fn configuration_1_follows_the_nedc_within_2_kmh_where_the_motor_is_not_at_a_limit() {
-        let mut v = car(|v| v.driveline.ratio = 4.5);
-        let dt = v.internal_step;
+        let mut v = car(|v| v.car.driveline.ratio = 4.5);
+        let dt = v.car.internal_step;
         let (mut worst, mut checked) = (0.0f64, 0);
         let n = (1180.0 / dt) as usize;
         for k in 0..n {
             let t = k as f64 * dt;
             let m = &v.motors[0].motor;
             let at_limit = m.out.torque >= m.out.max_torque - 1e-6 || m.out.torque <= m.out.min_torque + 1e-6;
-            let err = (v.driveline.omega * v.driveline.radius_over_ratio() - v.reference_at(t)).abs();
+            let err =
+                (v.car.driveline.omega * v.car.driveline.radius_over_ratio() - v.car.reference_at(t)).abs();
             if !at_limit {
                 worst = worst.max(err);
                 checked += 1;
@@ -643,8 +331,8 @@ mod tests {
     fn missions_of_section_2_5_with_configuration_1() {
         let run_at = |mission: Mission, until: f64, ratio: f64| {
             let mut v = car(|v| {
-                v.mission = mission;
-                v.driveline.ratio = ratio;
+                v.car.mission = mission;
+                v.car.driveline.ratio = ratio;
             });
             drive(&mut v, until);
             v
@@ -657,7 +345,7 @@ mod tests {
         // by its current loop's lag (1 / (2 pi 100 Hz) = 1.6 ms) and by reporting the crossing at
         // the end of its 20 ms step: 0 to 0.03 s.
         let envelope = {
-            let (d, dl) = (&accel.motors[0].motor.data, &accel.driveline);
+            let (d, dl) = (&accel.motors[0].motor.data, &accel.car.driveline);
             let rt = dl.radius_over_ratio();
             let m_eq = dl.j_eq / (rt * rt);
             let a = |v: f64| {
@@ -677,25 +365,34 @@ mod tests {
             }
             t
         };
-        let late = accel.results.t60 - envelope;
-        println!("0-60 km/h {:.3} s, envelope {envelope:.3} s", accel.results.t60);
-        assert!((0.0..0.03).contains(&late), "{} s against the envelope's {envelope} s", accel.results.t60);
+        let late = accel.car.results.t60 - envelope;
+        println!("0-60 km/h {:.3} s, envelope {envelope:.3} s", accel.car.results.t60);
+        assert!(
+            (0.0..0.03).contains(&late),
+            "{} s against the envelope's {envelope} s",
+            accel.car.results.t60
+        );
         let top = run(Mission::MaxSpeed, 300.0);
         println!(
             "max speed {:.1} km/h, steady {:.1} km/h",
-            top.results.max_speed * 3.6,
-            top.results.steady_speed * 3.6
+            top.car.results.max_speed * 3.6,
+            top.car.results.steady_speed * 3.6
         );
         assert!(
-            top.results.max_speed * 3.6 > 100.0 && top.results.steady_speed > 0.9 * top.results.max_speed
+            top.car.results.max_speed * 3.6 > 100.0
+                && top.car.results.steady_speed > 0.9 * top.car.results.max_speed
         );
         // At tau = 4.5 the motor's 164 N m give 2236 N at the wheels, less than the 2316 N of a
         // 25 % slope: no hill start. At tau = 6 (2982 N) it starts and holds 30 km/h.
         let weak = run_at(Mission::HillStart, 200.0, 4.5);
-        assert!(weak.results.held == 0.0 && weak.results.max_speed < 1.0 / 3.6, "{}", weak.results.max_speed);
+        assert!(
+            weak.car.results.held == 0.0 && weak.car.results.max_speed < 1.0 / 3.6,
+            "{}",
+            weak.car.results.max_speed
+        );
         let start = run_at(Mission::HillStart, 200.0, 6.0);
-        println!("hill start at tau 6: held {:.0} s", start.results.held);
-        assert!(start.results.held >= 60.0, "{}", start.results.held);
+        println!("hill start at tau 6: held {:.0} s", start.car.results.held);
+        assert!(start.car.results.held >= 60.0, "{}", start.car.results.held);
     }
 
     #[test]
@@ -703,18 +400,18 @@ mod tests {
         // Thesis Figure 2.6.1a: the small motor alone on the 15 % hill at 50 km/h. At tau = 8 it
         // climbs with 60 of its 80 N m, but 20 kW is above its 15.9 kW thermal rating.
         let mut v = car(|v| {
-            v.mission = Mission::HillTravel;
+            v.car.mission = Mission::HillTravel;
             v.motors[0].choice = MotorChoice::Tmk0175_050;
-            v.driveline.ratio = 8.0;
+            v.car.driveline.ratio = 8.0;
         });
         drive(&mut v, 55.0);
-        let early = v.out.speed;
+        let early = v.car.out.speed;
         drive(&mut v, 1500.0);
         let m = &v.motors[0].motor;
         println!(
             "50 km/h at 15 %: {:.1} km/h after 55 s, {:.1} km/h after 1500 s, {:.1} degC",
             early * 3.6,
-            v.out.speed * 3.6,
+            v.car.out.speed * 3.6,
             m.theta - ZERO_CELSIUS
         );
         assert!(early > 0.97 * 50.0 / 3.6, "it reaches 50 km/h cold: {}", early * 3.6);
@@ -726,7 +423,12 @@ mod tests {
         );
         assert!(v.motors[0].peak_temperature <= m.theta_max + 1e-6);
         // ... and the speed has fallen to what the derated motor can hold.
-        assert!(v.out.speed < 0.6 * early && v.out.speed > 0.0, "{} then {}", early * 3.6, v.out.speed * 3.6);
+        assert!(
+            v.car.out.speed < 0.6 * early && v.car.out.speed > 0.0,
+            "{} then {}",
+            early * 3.6,
+            v.car.out.speed * 3.6
+        );
     }
 
     #[test]
@@ -738,10 +440,10 @@ mod tests {
         // with 'regeneration' (1 by default); the current is solved with the open-circuit voltage
         // at each step's start, which drifts by about 1e-7 of itself over a step.
         assert!(
-            ((b.energy_terminal - v.ledger.bus_accounted) / v.ledger.bus_drawn).abs() < 1e-6,
+            ((b.energy_terminal - v.car.ledger.bus_accounted) / v.car.ledger.bus_drawn).abs() < 1e-6,
             "{} vs {}",
             b.energy_terminal,
-            v.ledger.bus_accounted
+            v.car.ledger.bus_accounted
         );
         let drawn_soc = 0.9 - b.soc;
         assert!(drawn_soc > 0.0 && (drawn_soc - b.charge_drawn / b.pack_capacity).abs() < 1e-12);
@@ -762,8 +464,8 @@ mod tests {
             drive(&mut v, 300.0);
             v
         };
-        assert_eq!(preset.ledger.bus.energy.to_bits(), custom.ledger.bus.energy.to_bits());
-        assert_eq!(preset.driveline.omega.to_bits(), custom.driveline.omega.to_bits());
+        assert_eq!(preset.car.ledger.bus.energy.to_bits(), custom.car.ledger.bus.energy.to_bits());
+        assert_eq!(preset.car.driveline.omega.to_bits(), custom.car.driveline.omega.to_bits());
         let mut bad = ElectricVehicle::default();
         bad.motors[1].choice = MotorChoice::Custom;
         bad.motors[1].motor.custom.k_m = 0.0;
@@ -776,17 +478,17 @@ mod tests {
         // With the ideal bus the motors do not depend on `regeneration`: consumption is linear in
         // it, between the no-regeneration and the full-regeneration figures.
         let run = |regeneration: f64| {
-            let mut v = car(|v| v.regeneration = regeneration);
-            let (dt, mut sq, mut n) = (v.internal_step, 0.0, 0usize);
+            let mut v = car(|v| v.car.regeneration = regeneration);
+            let (dt, mut sq, mut n) = (v.car.internal_step, 0.0, 0usize);
             for k in 0..(400.0 / dt) as usize {
                 let t = k as f64 * dt;
-                let e = v.driveline.omega * v.driveline.radius_over_ratio() - v.reference_at(t);
+                let e = v.car.driveline.omega * v.car.driveline.radius_over_ratio() - v.car.reference_at(t);
                 sq += e * e;
                 n += 1;
                 v.step(t, dt, &env()).unwrap();
             }
             v.update_outputs();
-            (v.out.clone(), (sq / n as f64).sqrt())
+            (v.car.out.clone(), (sq / n as f64).sqrt())
         };
         let (none, _) = run(0.0);
         let (half, rms) = run(0.5);
@@ -804,13 +506,13 @@ mod tests {
             drive(&mut v, 400.0);
             v
         };
-        let useful = l.ledger.drag.energy
-            + l.ledger.rolling.energy
-            + l.ledger.grade.energy
-            + l.ledger.friction.energy
-            + l.out.kinetic;
-        assert!((l.out.efficiency - useful / l.ledger.bus.energy).abs() < 1e-12);
-        assert!(l.out.efficiency > 0.5 && l.out.efficiency < 1.0, "{}", l.out.efficiency);
+        let useful = l.car.ledger.drag.energy
+            + l.car.ledger.rolling.energy
+            + l.car.ledger.grade.energy
+            + l.car.ledger.friction.energy
+            + l.car.out.kinetic;
+        assert!((l.car.out.efficiency - useful / l.car.ledger.bus.energy).abs() < 1e-12);
+        assert!(l.car.out.efficiency > 0.5 && l.car.out.efficiency < 1.0, "{}", l.car.out.efficiency);
     }
 
     #[test]
@@ -821,7 +523,7 @@ mod tests {
             v.dc.battery.n_series = 1;
             v.dc.battery.n_parallel = 1;
         });
-        let dt = v.internal_step;
+        let dt = v.car.internal_step;
         let failed = (0..(100.0 / dt) as usize).find_map(|k| v.step(k as f64 * dt, dt, &env()).err());
         match failed {
             Some(StepError::Error(e)) => assert!(e.contains("the battery cannot deliver"), "{e}"),
@@ -834,13 +536,13 @@ mod tests {
         // grade is declared in unit 1 with display unit %: 0.1 is a 10 % slope, whose force on
         // the car is m g sin(atan 0.1). (It was once read as percent, a slope a hundred times less.)
         let mut v = car(|v| {
-            v.reference.source = SpeedSource::Input;
-            v.reference.input = 30.0 / 3.6;
-            v.grade = 0.1;
+            v.car.reference.source = SpeedSource::Input;
+            v.car.reference.input = 30.0 / 3.6;
+            v.car.grade = 0.1;
         });
         drive(&mut v, 1.0);
-        let m = v.driveline.car.mass;
-        let force = v.ledger.grade.power / v.out.speed.max(1e-9);
+        let m = v.car.driveline.car.mass;
+        let force = v.car.ledger.grade.power / v.car.out.speed.max(1e-9);
         let exact = m * crate::physics::road_load::G * 0.1f64.atan().sin();
         // The grade force is booked at the mid-step speed, the speed read at the step's end: they
         // differ by the step's acceleration times dt / 2, well under 1 %.
@@ -850,12 +552,13 @@ mod tests {
     #[test]
     fn flat_coast_down_from_50_kmh_matches_the_closed_form() {
         let mut v = car(|v| {
-            v.reference.source = SpeedSource::Input;
-            v.reference.input = 50.0 / 3.6;
-            v.driver.kp = 0.0;
-            v.driver.ki = 0.0;
+            v.car.reference.source = SpeedSource::Input;
+            v.car.reference.input = 50.0 / 3.6;
+            v.car.driver.kp = 0.0;
+            v.car.driver.ki = 0.0;
         });
-        let m_eq = v.driveline.j_eq / (v.driveline.radius_over_ratio() * v.driveline.radius_over_ratio());
+        let m_eq = v.car.driveline.j_eq
+            / (v.car.driveline.radius_over_ratio() * v.car.driveline.radius_over_ratio());
         // With the thesis' 100 Hz current loop and no torque requested, the loop lags the falling
         // back-EMF by about 0.01 A: a residual 0.02 N m that makes the coast 0.5 % longer at 60 s.
         // This test is about the vehicle, so the motor's loop is made near-ideal (2 kHz; its
@@ -864,9 +567,13 @@ mod tests {
         m.gains = PiGains::for_bandwidth(&m.data, 2000.0);
         for until in [10.0, 30.0, 60.0, 90.0] {
             drive(&mut v, until);
-            let exact = v.driveline.car.coast_down(50.0 / 3.6, until, m_eq);
+            let exact = v.car.driveline.car.coast_down(50.0 / 3.6, until, m_eq);
             let tolerance = 1e-3 * 50.0 / 3.6; // 0.1 % of the initial speed
-            assert!((v.out.speed - exact).abs() < tolerance, "t = {until}: {} vs {exact}", v.out.speed);
+            assert!(
+                (v.car.out.speed - exact).abs() < tolerance,
+                "t = {until}: {} vs {exact}",
+                v.car.out.speed
+            );
         }
     }
 }

@@ -26,6 +26,7 @@ use crate::variables::Text;
 use crate::variables::Var;
 use crate::vehicle::dc_link::{DcBus, DcLink};
 use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
+use crate::vehicle::electric_car::Bus;
 use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
 use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, SplitParameters};
 use crate::vehicle::machine::{ShaftMachine, Surroundings};

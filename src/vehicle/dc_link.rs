@@ -5,6 +5,7 @@
 use crate::fmi_enum;
 use crate::model::{Env, Model, StepError};
 use crate::models::battery::BatteryFmu;
+use crate::vehicle::electric_car::Bus;
 use serde::{Deserialize, Serialize};
 
 fmi_enum! {
@@ -44,20 +45,20 @@ impl DcLink {
         }
         Ok(())
     }
+}
 
+impl Bus for DcLink {
     /// The voltage the motors' inverters see now.
     #[inline]
-    pub fn voltage(&self) -> f64 {
+    fn voltage(&self) -> f64 {
         match self.kind {
             DcBus::Ideal => self.v_dc,
             DcBus::Battery => self.voltage_scale * self.battery.voltage.max(0.0),
         }
     }
 
-    /// The motors drew `energy` over dt (negative: they returned it); the store takes what is
-    /// returned only as far as `regeneration` says.
     #[inline]
-    pub fn deliver(
+    fn deliver(
         &mut self,
         energy: f64,
         regeneration: f64,

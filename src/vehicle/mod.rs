@@ -5,6 +5,7 @@
 
 pub mod dc_link;
 pub mod declarations;
+pub mod electric_car;
 pub mod engine_shaft;
 pub mod gear_shift;
 pub mod hybrid_strategy;

@@ -5,6 +5,7 @@ use crate::fmi_enum;
 use crate::model::{Env, Model, StepError};
 use crate::models::motor::{MotorFmu, MotorType};
 use crate::physics::torque_split::Limits;
+use crate::vehicle::electric_car::Traction;
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use serde::{Deserialize, Serialize};
 
@@ -139,5 +140,20 @@ impl ShaftMachine for Slot {
 
     fn inertia(&self) -> f64 {
         self.active().map_or(0.0, |m| m.data.j)
+    }
+}
+
+impl Traction for Slot {
+    #[inline]
+    fn present(&self) -> bool {
+        self.choice != MotorChoice::None
+    }
+    #[inline]
+    fn torque(&self) -> f64 {
+        self.motor.out.torque
+    }
+    #[inline]
+    fn electric_energy(&self) -> f64 {
+        self.motor.total.electric
     }
 }

@@ -1,0 +1,511 @@
+//! The electric car of thesis chapter 2 without its motors and its energy store: the reference,
+//! the PI driver of section 2.4 and its torque split, the friction brakes, the 1-DOF driveline
+//! (equations 2.2.1, 2.2.2), the missions and the books. The monolithic ElectricVehicle drives it
+//! with Motor FMU models and the Battery FMU's pack inside; the ElectricChassis FMU drives it with
+//! ports whose values come from other FMUs. One step, one set of declarations, for both.
+//!
+//! Numerics: the motors are advanced with the shaft speed held at the predicted mid-step value,
+//! the shaft speed with the mean motor torque of the step; every energy is booked at that same
+//! mid-step speed, so the books close up to the predictor's error, second order in the step.
+
+use crate::model::{Env, StepError};
+use crate::physics::driveline::Driveline;
+use crate::physics::driver::SpeedPi;
+use crate::physics::road_load::{Slope, CITY_CAR};
+use crate::physics::torque_split::{split, Limits, Strategy};
+use crate::units::*;
+use crate::variables::Var;
+use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
+use crate::vehicle::ledger::{Account, Balance};
+use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::mission::{Mission, MissionResults};
+use crate::vehicle::reference::Reference;
+use crate::{enumeration, fmi_enum, real};
+use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
+
+fmi_enum! {
+    pub enum TorqueSplit: STRATEGY = "TorqueSplit", "Torque split between EM1 and EM2 (thesis section 2.4)" {
+        Em1First = 1, "em1First", "strategy 1: saturate EM1 first, then EM2";
+        Proportional = 2, "proportional", "strategy 2: in proportion to each motor's maximum torque";
+    }
+}
+
+impl From<TorqueSplit> for Strategy {
+    fn from(s: TorqueSplit) -> Strategy {
+        match s {
+            TorqueSplit::Em1First => Strategy::Em1First,
+            TorqueSplit::Proportional => Strategy::Proportional,
+        }
+    }
+}
+
+/// A traction machine of the car: a Motor FMU model inside the car, or a port to a motor FMU
+/// outside it.
+pub trait Traction: ShaftMachine {
+    /// Whether the place holds a motor.
+    fn present(&self) -> bool;
+    /// The torque it gave at the end of its last step, N m (the predictor's guess for the next).
+    fn torque(&self) -> f64;
+    /// Electric energy it drew so far, J (negative: returned).
+    fn electric_energy(&self) -> f64;
+}
+
+/// What feeds the motors: a voltage for their inverters, and a store that takes the energy they
+/// drew or returned over a step.
+pub trait Bus {
+    fn voltage(&self) -> f64;
+    /// The motors drew `energy` over dt (negative: returned); the store takes what is returned
+    /// only as far as `regeneration` says.
+    fn deliver(
+        &mut self,
+        energy: f64,
+        regeneration: f64,
+        ambient: f64,
+        t: f64,
+        dt: f64,
+        env: &dyn Env,
+    ) -> Result<(), StepError>;
+}
+
+/// The car's books: each flow an account, plus the bus energy counted three ways (thesis cases
+/// a and b, and in between with `regeneration`) and the trace statistics.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Ledger {
+    /// Electric energy at the bus, all returned energy counted as stored.
+    pub bus: Account,
+    /// Only what is drawn (thesis case a), and the net counting returned energy times `regeneration`.
+    pub bus_drawn: f64,
+    pub bus_accounted: f64,
+    /// Work of the motors on the shaft.
+    pub shaft: Account,
+    pub drag: Account,
+    pub rolling: Account,
+    pub grade: Account,
+    pub friction: Account,
+    pub distance: f64,
+    pub error_max: f64,
+    pub error_sq_time: f64,
+    pub time: f64,
+}
+
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    pub speed: f64,
+    pub reference: f64,
+    pub acceleration: f64,
+    pub kinetic: f64,
+    pub wh_per_km_net: f64,
+    pub wh_per_km_drawn: f64,
+    pub wh_per_km_full: f64,
+    pub efficiency: f64,
+    pub error_rms: f64,
+    pub mass: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ElectricCar {
+    // parameters
+    pub strategy: TorqueSplit,
+    pub base_mass: f64,
+    pub driveline: Driveline,
+    pub regeneration: f64,
+    pub driver: SpeedPi,
+    pub reference: Reference,
+    pub internal_step: f64,
+    pub mission: Mission,
+    // inputs
+    pub grade: f64,
+    pub ambient: f64,
+    // from the parameters: N m of total torque per A of the driver's current request
+    pub k_request: f64,
+    // states
+    pub now: f64,
+    /// The experiment's start: the cycle and the missions run from here.
+    pub start: f64,
+    pub ledger: Ledger,
+    pub results: MissionResults,
+    // outputs
+    pub out: Outputs,
+}
+
+impl Default for ElectricCar {
+    fn default() -> Self {
+        let mut c = ElectricCar {
+            strategy: TorqueSplit::Em1First,
+            base_mass: 901.0,
+            driveline: Driveline::new(CITY_CAR, 4.5),
+            regeneration: 1.0,
+            driver: SpeedPi::THESIS,
+            reference: Reference::default(),
+            // The driver's loop has a time constant near 85 ms (M_eq r / (Kp Km tau_T)): 20 ms
+            // samples it finely; energies change by 5e-5 from 10 ms (see the documentation).
+            internal_step: 0.02,
+            mission: Mission::None,
+            grade: 0.0,
+            ambient: ZERO_CELSIUS + 20.0,
+            k_request: 2.02,
+            now: 0.0,
+            start: 0.0,
+            ledger: Ledger::default(),
+            results: MissionResults::default(),
+            out: Outputs::default(),
+        };
+        c.out.mass = c.base_mass + 24.0;
+        c
+    }
+}
+
+impl ElectricCar {
+    /// The reference at t (from the experiment's start): the mission's, or the speed source's.
+    pub fn reference_at(&self, t: f64) -> f64 {
+        match self.mission.profile() {
+            Some(p) => p.reference(t),
+            None => self.reference.at(t),
+        }
+    }
+
+    /// First half of initialization, before the motors: the reference, the clock and the
+    /// initial speed (missions start from standstill; a cycle or an input from its first
+    /// reference speed). Returns the shaft speed the motors start at.
+    pub fn start_run(&mut self, env: &dyn Env) -> Result<f64, String> {
+        self.reference.load(env)?;
+        self.start = env.start_time();
+        self.now = self.start;
+        let rt = self.driveline.radius_over_ratio();
+        self.driveline.omega =
+            if self.mission.profile().is_some() { 0.0 } else { self.reference.at(0.0) / rt };
+        Ok(self.driveline.omega)
+    }
+
+    /// Second half, once the motors are known: their inertia on the shaft and their mass.
+    pub fn finish_start(&mut self, j_motors: f64, motor_mass: f64) {
+        self.driveline.car.mass = self.base_mass + motor_mass;
+        self.out.mass = self.driveline.car.mass;
+        self.driveline.set_inertia(j_motors);
+        self.driver.integral = 0.0;
+        self.driveline.slope = Slope::new(100.0 * self.grade);
+        self.ledger = Ledger::default();
+        self.results = MissionResults::default();
+    }
+
+    /// What the driver asks of the motors now and what goes to the friction brakes (<= 0), for
+    /// the motors' limits now. Reads the state only: the step asks the same question.
+    pub fn demand(&self, limits: [Limits; 2]) -> ([f64; 2], f64) {
+        let rt = self.driveline.radius_over_ratio();
+        let since = self.now - self.start;
+        let v_ref = self.reference_at(since);
+        let mut driver = self.driver;
+        let request = driver.request_at(v_ref, self.driveline.omega * rt) * self.k_request;
+        split(request, limits, self.strategy.into())
+    }
+
+    /// One internal step of length dt from t: the thesis' block diagram, reference to road.
+    pub fn advance<M: Traction, B: Bus>(
+        &mut self,
+        motors: &mut [M; 2],
+        bus: &mut B,
+        t: f64,
+        dt: f64,
+        env: &dyn Env,
+    ) -> Result<(), StepError> {
+        let rt = self.driveline.radius_over_ratio();
+        let profile = self.mission.profile();
+        // the cycle's and the mission's own clock, from the experiment's start
+        let since = t - self.start;
+        let v_ref = match profile {
+            Some(p) => p.reference(since),
+            None => self.reference.stepping(since),
+        };
+        let v0 = self.driveline.omega * rt;
+        let error = v_ref - v0;
+
+        // Driver and torque split: the motors first, the friction brakes for what they cannot brake.
+        let request = self.driver.request_at(v_ref, v0) * self.k_request;
+        let limits = [motors[0].limits(), motors[1].limits()];
+        let (torques, friction_request) = split(request, limits, self.strategy.into());
+        let up = request > limits[0].0.max(0.0) + limits[1].0.max(0.0);
+        self.driver.integrate(error, dt, up, false);
+
+        // The motors run at the mid-step speed predicted with last step's torque.
+        let t_prev: f64 = motors.iter().filter(|m| m.present()).map(|m| m.torque()).sum();
+        self.driveline.set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
+        let w_mid = self.driveline.predict_mid(t_prev + friction_request, dt);
+        let at = Surroundings { omega: w_mid, v_dc: bus.voltage(), ambient: self.ambient };
+        let before = electric_energy(motors);
+        let mut impulse = 0.0;
+        for (m, torque) in motors.iter_mut().zip(torques) {
+            impulse += m.drive(torque, at, t, dt, env)?;
+        }
+        let motion = self.driveline.advance(impulse / dt, friction_request, w_mid, dt);
+        let friction = if w_mid.abs() > 0.0 { friction_request } else { 0.0 };
+        let e_bus = electric_energy(motors) - before;
+        bus.deliver(e_bus, self.regeneration, self.ambient, t, dt, env)?;
+
+        // The books, all at the mid-step speed.
+        let v_mid = w_mid * rt;
+        let (road, w0, w1) = (motion.road, motion.w0, motion.w1);
+        let l = &mut self.ledger;
+        l.bus.book_energy(e_bus, dt);
+        l.bus_drawn += e_bus.max(0.0);
+        l.bus_accounted += if e_bus > 0.0 { e_bus } else { self.regeneration * e_bus };
+        l.shaft.book_energy(impulse * w_mid, dt);
+        l.drag.book_power(road.drag * v_mid, dt);
+        l.rolling.book_power(road.rolling * v_mid, dt);
+        l.grade.book_power(road.grade * v_mid, dt);
+        l.friction.book_power(-friction * w_mid.abs(), dt);
+        l.distance += 0.5 * (w0 + w1) * rt * dt;
+        let e = if profile.is_some_and(|p| p.full_request) { 0.0 } else { v0 - v_ref };
+        l.error_max = l.error_max.max(e.abs());
+        l.error_sq_time += e * e * dt;
+        l.time += dt;
+        self.out.acceleration = (w1 - w0) * rt / dt;
+        self.results.record(self.mission, since + dt, dt, w1 * rt, self.out.acceleration);
+        self.now = t + dt;
+        Ok(())
+    }
+
+    pub fn update_outputs(&mut self) {
+        let rt = self.driveline.radius_over_ratio();
+        let reference = self.reference_at(self.now - self.start);
+        let o = &mut self.out;
+        o.speed = self.driveline.omega * rt;
+        o.reference = reference;
+        o.kinetic = self.driveline.kinetic_energy();
+        let l = &self.ledger;
+        let km = l.distance;
+        o.wh_per_km_net = if km > 0.0 { l.bus_accounted / km } else { 0.0 };
+        o.wh_per_km_drawn = if km > 0.0 { l.bus_drawn / km } else { 0.0 };
+        o.wh_per_km_full = if km > 0.0 { l.bus.energy / km } else { 0.0 };
+        o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
+        let useful = l.drag.energy + l.rolling.energy + l.grade.energy + l.friction.energy + o.kinetic;
+        o.efficiency = if l.bus.energy > 0.0 { (useful / l.bus.energy).clamp(0.0, 1.0) } else { 0.0 };
+    }
+
+    /// Where the motors' work on the shaft went: road load, brakes, and the kinetic energy.
+    pub fn body_balance(&self) -> Balance {
+        let l = &self.ledger;
+        Balance::default()
+            .supplied("motors' shaft work", l.shaft.energy)
+            .spent("drag", l.drag.energy)
+            .spent("rolling", l.rolling.energy)
+            .spent("grade", l.grade.energy)
+            .spent("friction brakes", l.friction.energy)
+            .spent("kinetic", self.out.kinetic)
+    }
+}
+
+fn electric_energy<M: Traction>(motors: &[M; 2]) -> f64 {
+    motors.iter().filter(|m| m.present()).map(|m| m.electric_energy()).sum()
+}
+
+/// The car's variables, taken by both electric cars with `Var::children("", ...)`.
+pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
+    type V = ElectricCar;
+    let mut v = vec![
+        enumeration!(V, "strategy", strategy).parameter().describe("Torque split between EM1 and EM2"),
+        real!(V, "transmissionRatio", driveline.ratio)
+            .parameter()
+            .unit(&ONE)
+            .range(0.5, 30.0)
+            .describe("Transmission ratio tau_T = w_motor / w_wheel (equation 2.6.1)"),
+        real!(V, "vehicle.massWithoutMotors", base_mass)
+            .parameter()
+            .unit(&KILOGRAM)
+            .range(100.0, 10000.0)
+            .describe("Vehicle mass with three passengers, without the motors (thesis: 901 kg)"),
+    ];
+    v.extend(Var::children("vehicle", |v: &V| &v.driveline.car, |v| &mut v.driveline.car, &BODY, BODY_NAMES));
+    v.extend(vec![
+        real!(V, "regeneration", regeneration).parameter().display(&ONE, "%").range(0.0, 1.0).describe(
+            "Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)",
+        ),
+        real!(V, "driver.Kp", driver.kp)
+            .parameter()
+            .unit(&AMPERE_SECOND_PER_METRE)
+            .min(0.0)
+            .describe("Driver PI proportional gain (thesis: 400 A s/m)"),
+        real!(V, "driver.KI", driver.ki)
+            .parameter()
+            .unit(&AMPERE_PER_METRE)
+            .min(0.0)
+            .describe("Driver PI integral gain (thesis: 0.25 A/m)"),
+    ]);
+    v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
+    v.extend(vec![
+        real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-4, 0.1)
+            .describe("Internal step of the vehicle, its driver and its motors"),
+        enumeration!(V, "mission", mission).parameter()
+            .describe("A mission of section 2.5 (it sets the slope and the reference), or none"),
+        real!(V, "grade", grade).input().display(&ONE, "%").range(-1.0, 1.0)
+            .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %); ignored by the missions, which set their own"),
+    ]);
+    v.push(Var::child("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, "speedReference"));
+    v.extend(vec![
+        real!(V, "ambientTemperature", ambient)
+            .input()
+            .display(&KELVIN, "degC")
+            .range(173.15, 473.15)
+            .describe("Ambient temperature of the motors"),
+        real!(V, "speed", out.speed).output().display(&METRE_PER_SECOND, "km/h").describe("Vehicle speed"),
+        real!(V, "referenceSpeed", out.reference)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
+            .depends_on(&["speedReference"])
+            .describe("Reference speed now"),
+        real!(V, "distance", ledger.distance).output().unit(&METRE).describe("Distance travelled"),
+        real!(V, "acceleration", out.acceleration)
+            .output()
+            .unit(&METRE_PER_SECOND2)
+            .describe("Mean acceleration of the last internal step"),
+        real!(V, "frictionBrakePower", ledger.friction.power)
+            .output()
+            .unit(&WATT)
+            .describe("Power dissipated in the friction brakes"),
+        real!(V, "busPower", ledger.bus.power)
+            .output()
+            .display(&WATT, "kW")
+            .describe("Mean electric power at the DC bus over the last internal step, positive drawn"),
+        real!(V, "energyBus", ledger.bus_accounted)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Energy from the bus, counting returned energy times 'regeneration'"),
+        real!(V, "energyDrawn", ledger.bus_drawn)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Energy drawn from the bus, no regeneration (thesis case a)"),
+        real!(V, "energyNet", ledger.bus.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Net bus energy with all returned energy stored (thesis case b)"),
+        real!(V, "consumption", out.wh_per_km_net)
+            .output()
+            .display(&J_PER_M, "Wh/km")
+            .describe("energyBus per distance"),
+        real!(V, "consumptionNoRegeneration", out.wh_per_km_drawn)
+            .output()
+            .display(&J_PER_M, "Wh/km")
+            .describe("energyDrawn per distance (thesis case a)"),
+        real!(V, "consumptionFullRegeneration", out.wh_per_km_full)
+            .output()
+            .display(&J_PER_M, "Wh/km")
+            .describe("energyNet per distance (thesis case b)"),
+        real!(V, "energyFrictionBrakes", ledger.friction.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Energy dissipated in the friction brakes"),
+        real!(V, "energyDrag", ledger.drag.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Work against aerodynamic drag"),
+        real!(V, "energyRolling", ledger.rolling.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Work against rolling resistance"),
+        real!(V, "energyGrade", ledger.grade.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Work against the grade (potential energy gained)"),
+        real!(V, "kineticEnergy", out.kinetic)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Kinetic energy, translating and rotating, J_eq w^2 / 2"),
+        real!(V, "powertrainEfficiency", out.efficiency)
+            .output()
+            .display(&ONE, "%")
+            .describe("Road-load and brake work plus kinetic and potential energy gained, over energyNet"),
+        real!(V, "traceErrorMax", ledger.error_max)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
+            .describe("Largest |v - v_ref| so far"),
+        real!(V, "traceErrorRms", out.error_rms)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
+            .describe("Root mean square of v - v_ref so far"),
+        real!(V, "mission.maxSpeed", results.max_speed)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
+            .describe("Highest speed reached"),
+        real!(V, "mission.steadySpeed", results.steady_speed)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
+            .describe("Speed once the acceleration has stayed below 0.005 m/s^2 for 10 s (0 before)"),
+        real!(V, "mission.timeAtTarget", results.held)
+            .output()
+            .unit(&SECOND)
+            .describe("Longest time held without a break within 1 km/h of the mission's target speed"),
+        real!(V, "mission.time0to60", results.t60)
+            .output()
+            .unit(&SECOND)
+            .describe("Time at which 60 km/h was first reached in the acceleration mission (0 before)"),
+        real!(V, "energyShaft", ledger.shaft.energy)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Work of the motors on the shaft (at the mid-step speed of each internal step)"),
+        real!(V, "mass", out.mass)
+            .calculated_parameter()
+            .unit(&KILOGRAM)
+            .describe("Vehicle mass with its motors"),
+        real!(V, "equivalentInertia", driveline.j_eq)
+            .calculated_parameter()
+            .unit(&KG_M2)
+            .describe("J_eq of equation 2.2.2 at the motor shaft"),
+    ]);
+    v
+});
+
+/// The car's declarations before the energy store's, in the order the cars declare them.
+pub const CAR_PARAMETERS: &[&str] = &[
+    "strategy",
+    "transmissionRatio",
+    "vehicle.massWithoutMotors",
+    "vehicle.wheelInertia",
+    "vehicle.radius",
+    "vehicle.frontalArea",
+    "vehicle.cx",
+    "vehicle.f0",
+    "vehicle.K",
+    "vehicle.airDensity",
+];
+/// The driver's and the reference's parameters.
+pub const DRIVER_PARAMETERS: &[&str] = &[
+    "regeneration",
+    "driver.Kp",
+    "driver.KI",
+    "speedSource",
+    "cycle",
+    "cycleFile",
+    "repetitions",
+    "internalStep",
+];
+/// The mission and the inputs.
+pub const MISSION_AND_INPUTS: &[&str] = &["mission", "grade", "speedReference", "ambientTemperature"];
+/// The car's outputs.
+pub const CAR_OUTPUTS: &[&str] = &[
+    "speed",
+    "referenceSpeed",
+    "distance",
+    "acceleration",
+    "frictionBrakePower",
+    "busPower",
+    "energyBus",
+    "energyDrawn",
+    "energyNet",
+    "consumption",
+    "consumptionNoRegeneration",
+    "consumptionFullRegeneration",
+    "energyFrictionBrakes",
+    "energyDrag",
+    "energyRolling",
+    "energyGrade",
+    "kineticEnergy",
+    "powertrainEfficiency",
+    "traceErrorMax",
+    "traceErrorRms",
+    "mission.maxSpeed",
+    "mission.steadySpeed",
+    "mission.timeAtTarget",
+    "mission.time0to60",
+];
+/// Calculated from the parameters.
+pub const CAR_CALCULATED: &[&str] = &["mass", "equivalentInertia"];
