@@ -9,8 +9,8 @@ use powertrain::fmi2::instance::Real;
 use powertrain::fmi2::types::*;
 use powertrain::model::Model;
 use powertrain::models::{
-    battery::BatteryFmu, electric_vehicle::ElectricVehicle, engine::EngineFmu, hybrid_vehicle::HybridVehicle,
-    motor::MotorFmu,
+    battery::BatteryFmu, electric_chassis::ElectricChassis, electric_vehicle::ElectricVehicle,
+    engine::EngineFmu, hybrid_vehicle::HybridVehicle, motor::MotorFmu,
 };
 use powertrain::variables::{BaseType, Causality};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -148,6 +148,15 @@ fn engine_steps_without_allocating() {
 #[test]
 fn electric_vehicle_steps_without_allocating() {
     check::<ElectricVehicle>(Some("data/cycles"), 1e-3, &[("grade", 0.02), ("ambientTemperature", 293.15)]);
+}
+
+#[test]
+fn electric_chassis_steps_without_allocating() {
+    check::<ElectricChassis>(
+        Some("data/cycles"),
+        1e-3,
+        &[("EM1.torque", 40.0), ("EM1.electricPower", 8000.0)],
+    );
 }
 
 #[test]

@@ -57,6 +57,7 @@ impl ElectricVehicle {
         let l = &self.car.ledger;
         let mut b = Balance::default()
             .supplied("bus", l.bus.energy)
+            .supplied("kinetic at start", l.kinetic_start)
             .spent("drag", l.drag.energy)
             .spent("rolling", l.rolling.energy)
             .spent("grade", l.grade.energy)

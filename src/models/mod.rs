@@ -3,6 +3,7 @@
 //! page, `<model>.html`); nothing here knows about C.
 
 pub mod battery;
+pub mod electric_chassis;
 pub mod electric_vehicle;
 pub mod engine;
 pub mod hybrid_vehicle;

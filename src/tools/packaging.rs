@@ -138,6 +138,10 @@ pub fn all() -> Vec<FmuSpec> {
             "ElectricVehicle",
         ),
         FmuSpec::of::<crate::models::hybrid_vehicle::HybridVehicle>("hybrid-vehicle-fmu", "HybridVehicle"),
+        FmuSpec::of::<crate::models::electric_chassis::ElectricChassis>(
+            "electric-chassis-fmu",
+            "ElectricChassis",
+        ),
     ]
 }
 

@@ -83,6 +83,8 @@ pub struct Ledger {
     pub rolling: Account,
     pub grade: Account,
     pub friction: Account,
+    /// Kinetic energy at the start (a cycle or an input may start above standstill).
+    pub kinetic_start: f64,
     pub distance: f64,
     pub error_max: f64,
     pub error_sq_time: f64,
@@ -185,7 +187,7 @@ impl ElectricCar {
         self.driveline.set_inertia(j_motors);
         self.driver.integral = 0.0;
         self.driveline.slope = Slope::new(100.0 * self.grade);
-        self.ledger = Ledger::default();
+        self.ledger = Ledger { kinetic_start: self.driveline.kinetic_energy(), ..Ledger::default() };
         self.results = MissionResults::default();
     }
 
@@ -287,6 +289,7 @@ impl ElectricCar {
         let l = &self.ledger;
         Balance::default()
             .supplied("motors' shaft work", l.shaft.energy)
+            .supplied("kinetic at start", l.kinetic_start)
             .spent("drag", l.drag.energy)
             .spent("rolling", l.rolling.energy)
             .spent("grade", l.grade.energy)

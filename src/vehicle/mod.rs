@@ -13,4 +13,5 @@ pub mod ledger;
 pub mod machine;
 pub mod mission;
 pub mod motors;
+pub mod ports;
 pub mod reference;
