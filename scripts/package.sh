@@ -3,7 +3,7 @@
 # build/<Name>.fmu. Arguments go to the packager: --native packs the host build instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [[ " $* " != *" --native "* && " $* " != *" --descriptions "* && " $* " != *" --references "* ]]; then
+if [[ " $* " != *" --native "* && " $* " != *" --descriptions "* && " $* " != *" --references "* && " $* " != *" --ssp "* ]]; then
     zig=$(.venv/bin/python -c 'import os, ziglang; print(os.path.join(os.path.dirname(ziglang.__file__), "zig"))')
     export CARGO_ZIGBUILD_ZIG_PATH="$zig"
 fi

@@ -14,6 +14,22 @@ pub struct Base {
     pub rad: i8,
 }
 
+impl Base {
+    /// The exponents by the attribute names of FMI's and SSP's BaseUnit, in their order.
+    pub fn exponents(&self) -> [(&'static str, i8); 8] {
+        [
+            ("kg", self.kg),
+            ("m", self.m),
+            ("s", self.s),
+            ("A", self.a),
+            ("K", self.k),
+            ("mol", self.mol),
+            ("cd", self.cd),
+            ("rad", self.rad),
+        ]
+    }
+}
+
 const fn base(kg: i8, m: i8, s: i8, a: i8, k: i8, rad: i8) -> Base {
     Base { kg, m, s, a, k, mol: 0, cd: 0, rad }
 }

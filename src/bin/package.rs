@@ -1,9 +1,11 @@
 //! Builds the release shared library of every FMU and packs it into build/<Name>.fmu, with the
 //! cross-check's vendor layout of every FMU's first reference case under build/cross-check/;
 //! with `--descriptions`, only rewrites the committed copies in modelDescription/; with
-//! `--references`, only reruns every reference case into data/reference/.
+//! `--references`, only reruns every reference case into data/reference/. Then the SSP system
+//! files of the composite cars (`tools::ssp`) into build/ssp/, from the FMUs just packed; with
+//! `--ssp`, only those, from the FMUs already in build/.
 //!
-//!     cargo run --release --bin package [-- --out DIR] [-- --native] [-- --descriptions] [-- --references]
+//!     cargo run --release --bin package [-- --out DIR] [-- --native] [-- --descriptions] [-- --references] [-- --ssp]
 //!
 //! The released libraries are linked against glibc 2.17 with `cargo zigbuild` (zig as the
 //! linker, from the Python package `ziglang` that scripts/setup.sh installs), so that they load
@@ -11,6 +13,8 @@
 //! build instead (glibc 2.34 here), for development without zig.
 
 use powertrain::tools::packaging::{all, cross_check_layout, pack, repository_root, write_references};
+use powertrain::tools::ssp;
+use std::path::Path;
 use std::path::PathBuf;
 use std::process::{exit, Command};
 
@@ -40,6 +44,9 @@ fn main() {
         .and_then(|i| args.get(i + 1))
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("build"));
+    if args.iter().any(|a| a == "--ssp") {
+        return pack_systems(&out);
+    }
     let target =
         std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
@@ -73,6 +80,15 @@ fn main() {
         {
             println!("{}", dir.display());
         }
+    }
+    pack_systems(&out);
+}
+
+/// The composite cars' system files, from the FMUs in `out`.
+fn pack_systems(out: &Path) {
+    for system in ssp::all() {
+        let path = system.pack(out, &out.join("ssp")).unwrap_or_else(|e| fail(&e));
+        println!("{}", path.display());
     }
 }
 

@@ -145,17 +145,7 @@ fn write_units<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Result
     w.create_element("UnitDefinitions").write_inner_content(|w| {
         for u in used {
             w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
-                let b = u.base;
-                let exps = [
-                    ("kg", b.kg),
-                    ("m", b.m),
-                    ("s", b.s),
-                    ("A", b.a),
-                    ("K", b.k),
-                    ("mol", b.mol),
-                    ("cd", b.cd),
-                    ("rad", b.rad),
-                ];
+                let exps = u.base.exponents();
                 let texts: Vec<(&str, String)> =
                     exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
                 w.create_element("BaseUnit")

@@ -1,5 +1,5 @@
 //! Build-time tooling, not linked into the FMU binaries: the list of FMUs and the packager, the
-//! reference results of the cross-check cases and their plots, and the motor's steady-state
+//! reference results of the cross-check cases and their plots, the SSP system files of the composite cars, and the motor's steady-state
 //! characterization (the default maps). Behind the `tools` feature,
 //! which the `fmus/` crates turn off.
 
@@ -8,3 +8,4 @@ pub mod cross_check;
 pub mod packaging;
 pub mod plot;
 pub mod scratch;
+pub mod ssp;

@@ -23,6 +23,60 @@ pub struct FmuSpec {
     /// Runs a case and gives its files (see `cross_check::case_files`).
     pub case_files: fn(&Case, Option<&Path>) -> Result<cross_check::Files, String>,
     pub check_cases: fn() -> Result<(), String>,
+    /// Its variables as a system file sees them (`tools::ssp`).
+    pub interface: fn() -> Vec<Port>,
+}
+
+/// A variable of an FMU as a system file wires it: name, causality, type and unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Port {
+    pub name: String,
+    pub causality: crate::variables::Causality,
+    pub kind: PortType,
+    pub unit: Option<&'static str>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum PortType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration { items: Vec<&'static str> },
+}
+
+impl PortType {
+    /// The element name in SSP's common types (ssc:Real, ...).
+    pub fn ssp_name(&self) -> &'static str {
+        match self {
+            PortType::Real => "Real",
+            PortType::Integer => "Integer",
+            PortType::Boolean => "Boolean",
+            PortType::String => "String",
+            PortType::Enumeration { .. } => "Enumeration",
+        }
+    }
+}
+
+fn interface<M: Model>() -> Vec<Port> {
+    use crate::variables::Access;
+    M::variables()
+        .iter()
+        .map(|v| Port {
+            name: v.name.to_string(),
+            causality: v.causality,
+            kind: match &v.access {
+                Access::Real { .. } => PortType::Real,
+                Access::Integer { .. } => PortType::Integer,
+                Access::Boolean { .. } => PortType::Boolean,
+                Access::String { .. } => PortType::String,
+                Access::Enumeration { ty, .. } => {
+                    PortType::Enumeration { items: ty.items.iter().map(|i| i.1).collect() }
+                }
+            },
+            unit: v.unit.map(|u| u.name),
+        })
+        .collect()
 }
 
 impl FmuSpec {
@@ -38,6 +92,7 @@ impl FmuSpec {
             cases: M::CASES,
             case_files: cross_check::case_files::<M>,
             check_cases: crate::cases::check_cases::<M>,
+            interface: interface::<M>,
         }
     }
 

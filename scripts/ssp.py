@@ -1,0 +1,205 @@
+"""Runs an SSP system file (a composite car of build/ssp/) in libcosim or in fmpy, samples what it
+is asked for, and plots it.
+
+    python scripts/ssp.py build/ssp/ElectricCar1.ssp --step 0.01 --plot out/composite/car1.png
+    python scripts/ssp.py build/ssp/ElectricCar2.ssp --engine fmpy --csv out/composite/car2.csv
+
+Variables are named <component>.<variable> (chassis.speed, EM1.temperature, battery.SOC). Both
+engines run the system as it is written: the connections, and each component's parameter set
+(its SSV file). libcosim 0.0.6 ignores FMI Enumeration variables and stops its host process on
+an ssv:Enumeration, so this script refuses such a system there; fmpy's simulate_ssp does not apply
+the SSD's parameter bindings itself, so this script reads the SSV files and hands them to it.
+Both use a fixed communication step with every FMU stepped from the values of the step before
+(Jacobi).
+"""
+import argparse
+import csv
+import os
+import shutil
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+from xml.etree import ElementTree
+
+SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+
+DEFAULT_OUTPUTS = ["chassis.speed", "chassis.referenceSpeed", "EM1.torque", "EM1.temperature",
+                   "battery.SOC", "battery.voltage", "battery.current", "chassis.energyBus"]
+
+
+def parameter_sets(ssp):
+    """{component: [(name, type, value text)]} from the SSV files the SSD binds."""
+    with zipfile.ZipFile(ssp) as z:
+        root = ElementTree.fromstring(z.read("SystemStructure.ssd"))
+        sets = {}
+        for comp in root.iter(f"{SSD}Component"):
+            params = []
+            for binding in comp.iter(f"{SSD}ParameterBinding"):
+                ssv = ElementTree.fromstring(z.read(binding.get("source")))
+                for p in ssv.iter(f"{SSV}Parameter"):
+                    value = next(iter(p))
+                    params.append((p.get("name"), value.tag.replace(SSV, ""), value.get("value")))
+            sets[comp.get("name")] = params
+        return sets
+
+
+def uses_enumerations(ssp):
+    return any(t == "Enumeration" for ps in parameter_sets(ssp).values() for _, t, _ in ps)
+
+
+def run_libcosim(ssp, step, stop, names, every=1.0):
+    """Samples `names` every `every` seconds; returns (time list, {name: list})."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    if uses_enumerations(ssp):
+        raise SystemExit(f"ssp: {ssp} sets an Enumeration parameter, which libcosim 0.0.6 cannot take: "
+                         "run it with --engine fmpy")
+    log_output_level(CosimLogLevel.ERROR)
+    ex = CosimExecution.from_ssp_file(str(ssp), step_size=round(step * 1e9))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    index = {s.name.decode(): s.index for s in ex.slave_infos()}
+    refs = {}
+    for name in names:
+        comp, _, var = name.partition(".")
+        reals = {v.name.decode(): v.reference for v in ex.slave_variables(index[comp]) if v.type == 0}
+        refs[name] = (index[comp], reals[var])
+    times, series = [], {n: [] for n in names}
+
+    def sample(t):
+        times.append(t)
+        for n, (i, r) in refs.items():
+            series[n].append(obs.last_real_values(i, [r])[0])
+
+    n = round(stop / every)
+    for k in range(1, n + 1):
+        if not ex.simulate_until(round(k * every * 1e9)):
+            raise SystemExit(f"ssp: libcosim stopped at {(k - 1) * every} s")
+        sample(k * every)
+    return times, series
+
+
+class _Parameter:
+    def __init__(self, name, value):
+        self.name, self.value = name, value
+
+
+class _ParameterSet:
+    def __init__(self, parameters):
+        self.parameters = parameters
+
+
+def run_fmpy(ssp, step, stop, names, every=1.0):
+    """The same with fmpy's simulate_ssp, the SSV files given as its parameter set (enumeration
+    items as their numbers, as fmpy sets them with fmi2SetInteger)."""
+    from fmpy import read_model_description
+    from fmpy.ssp.simulation import simulate_ssp
+    params = []
+    with tempfile.TemporaryDirectory() as tmp:
+        zipfile.ZipFile(ssp).extractall(tmp)
+        root = ElementTree.parse(os.path.join(tmp, "SystemStructure.ssd")).getroot()
+        sources = {c.get("name"): c.get("source") for c in root.iter(f"{SSD}Component")}
+        for comp, ps in parameter_sets(ssp).items():
+            md = read_model_description(os.path.join(tmp, sources[comp]), validate=False)
+            items = {v.name: {i.name: int(i.value) for i in v.declaredType.items}
+                     for v in md.modelVariables if v.type == "Enumeration"}
+            for name, kind, text in ps:
+                value = {"Real": float, "Integer": int, "Boolean": lambda s: 1.0 if s == "true" else 0.0,
+                         "Enumeration": lambda s: items[name][s]}[kind](text)
+                params.append(_Parameter(f"{comp}.{name}", value))
+    result = simulate_ssp(str(ssp), stop_time=stop, step_size=step, parameter_set=_ParameterSet(params))
+    # fmpy records the connectors only, each row after the step that starts at its time
+    missing = [n for n in names if n not in result.dtype.names]
+    if missing:
+        raise SystemExit(f"ssp: fmpy records the connectors only, and these are not: {missing}")
+    stride = max(1, round(every / step))
+    rows = result[stride - 1::stride]
+    return list(rows["time"] + step), {n: list(rows[n]) for n in names}
+
+
+def rewrite(src, dst, fmus=None, parameters=None):
+    """A copy of system file `src` as `dst` with some components' FMUs replaced ({component: path
+    of an .fmu}, packed as resources/<its file name>) and some parameters set ({component:
+    {name: value}}: float, int, bool or an enumeration item's name as str; each component's SSV
+    file is rewritten, and bound if it was not)."""
+    fmus, parameters = fmus or {}, parameters or {}
+    ElementTree.register_namespace("ssd", SSD[1:-1])
+    ElementTree.register_namespace("ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon")
+    ElementTree.register_namespace("ssv", SSV[1:-1])
+    with zipfile.ZipFile(src) as z:
+        files = {n: z.read(n) for n in z.namelist()}
+    root = ElementTree.fromstring(files["SystemStructure.ssd"])
+    sets = parameter_sets(src)
+    for comp in root.iter(f"{SSD}Component"):
+        name = comp.get("name")
+        if name in fmus:
+            target = f"resources/{Path(fmus[name]).name}"
+            files[target] = Path(fmus[name]).read_bytes()
+            comp.set("source", target)
+        if name in parameters:
+            kinds = {bool: "Boolean", int: "Integer", float: "Real", str: "Enumeration"}
+            merged = {n: (t, v) for n, t, v in sets.get(name, [])}
+            for n, v in parameters[name].items():
+                merged[n] = (kinds[type(v)], str(v).lower() if isinstance(v, bool) else str(v))
+            ssv = ElementTree.Element(f"{SSV}ParameterSet", {"version": "1.0", "name": name})
+            params = ElementTree.SubElement(ssv, f"{SSV}Parameters")
+            for n, (t, v) in merged.items():
+                p = ElementTree.SubElement(params, f"{SSV}Parameter", {"name": n})
+                ElementTree.SubElement(p, f"{SSV}{t}", {"value": v})
+            files[f"resources/{name}.ssv"] = b'<?xml version="1.0" encoding="UTF-8"?>\n' + ElementTree.tostring(ssv)
+            if comp.find(f"{SSD}ParameterBindings") is None:
+                bindings = ElementTree.SubElement(comp, f"{SSD}ParameterBindings")
+                ElementTree.SubElement(bindings, f"{SSD}ParameterBinding",
+                                       {"type": "application/x-ssp-parameter-set", "source": f"resources/{name}.ssv"})
+    files["SystemStructure.ssd"] = b'<?xml version="1.0" encoding="UTF-8"?>\n' + ElementTree.tostring(root)
+    Path(dst).parent.mkdir(parents=True, exist_ok=True)
+    with zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as z:
+        for n, data in files.items():
+            z.writestr(n, data)
+    return dst
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("ssp")
+    ap.add_argument("--engine", choices=["libcosim", "fmpy"], default="libcosim")
+    ap.add_argument("--step", type=float, default=0.01, help="communication step, s")
+    ap.add_argument("--stop", type=float, default=1180.0)
+    ap.add_argument("--every", type=float, default=1.0, help="sampling interval of the output, s")
+    ap.add_argument("--outputs", nargs="*", default=DEFAULT_OUTPUTS)
+    ap.add_argument("--csv")
+    ap.add_argument("--plot")
+    a = ap.parse_args()
+    run = run_libcosim if a.engine == "libcosim" else run_fmpy
+    t, series = run(Path(a.ssp), a.step, a.stop, a.outputs, a.every)
+    for n in a.outputs:
+        print(f"{n} = {series[n][-1]:.6g}")
+    if a.csv:
+        Path(a.csv).parent.mkdir(parents=True, exist_ok=True)
+        with open(a.csv, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["time"] + a.outputs)
+            w.writerows(zip(t, *(series[n] for n in a.outputs)))
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(len(a.outputs), 1, sharex=True, figsize=(9, 1.7 * len(a.outputs) + 0.8),
+                                 squeeze=False)
+        for ax, n in zip(axes[:, 0], a.outputs):
+            ax.plot(t, series[n], lw=1.0)
+            ax.set_ylabel(n, fontsize=8)
+            ax.grid(alpha=0.3)
+        axes[-1, 0].set_xlabel("time [s]")
+        fig.suptitle(f"{Path(a.ssp).name} in {a.engine}, communication step {a.step * 1e3:g} ms", fontsize=10)
+        fig.tight_layout()
+        Path(a.plot).parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(a.plot, dpi=110)
+        print(f"wrote {a.plot}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,130 @@
+"""The composite electric cars: the SSP system files the packager writes (build/ssp/), run by
+libcosim (and fmpy as the cross-check), against the monolithic ElectricVehicle FMU on the same
+Battery pack, and with a component swapped."""
+import os
+import zipfile
+
+import numpy as np
+import pytest
+from lxml import etree
+
+import composite
+import ssp
+
+# Before 1100 s of the NEDC the motors stay below their voltage limit; at the top of the EUDC
+# (110-120 km/h) the TMK0175-100 at tau 4.5 is voltage-limited on a sagging pack, a stiff coupling
+# (the pack's resistance seen by the armature is several times its own) that both the monolithic
+# car and the composite exchange explicitly: see the README, "Co-simulating with your own FMUs".
+BELOW_THE_LIMIT = 1100.0
+
+
+def schema(name):
+    import fmpy.ssp
+    return etree.XMLSchema(etree.parse(os.path.join(os.path.dirname(fmpy.ssp.__file__), "schema", name)))
+
+
+def test_every_system_file_is_valid_against_the_ssp_schemas_and_ships_the_packaged_fmus(root):
+    ssd_schema, ssv_schema = schema("SystemStructureDescription.xsd"), schema("SystemStructureParameterValues.xsd")
+    files = sorted((root / "build" / "ssp").glob("*.ssp"))
+    assert [f.name for f in files] == [f"ElectricCar{k}.ssp" for k in range(1, 7)]
+    for f in files:
+        with zipfile.ZipFile(f) as z:
+            ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+            assert ssd_schema.validate(ssd), (f.name, ssd_schema.error_log)
+            ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
+            for binding in ssd.iterfind(".//ssd:ParameterBinding", ns):
+                ssv = etree.fromstring(z.read(binding.get("source")))
+                assert ssv_schema.validate(ssv), (f.name, binding.get("source"), ssv_schema.error_log)
+            for comp in ssd.iterfind(".//ssd:Component", ns):
+                packed = z.read(comp.get("source"))
+                assert packed == (root / "build" / os.path.basename(comp.get("source"))).read_bytes()
+
+
+@pytest.mark.parametrize("configuration", [1, 4])
+def test_composite_gives_the_monolithic_answer_below_the_voltage_limit(configuration):
+    """10 ms in libcosim against the ElectricVehicle on the same pack (measured: consumption
+    0.08 %, motor temperature 0.007 K, trace errors 0.2 %, SOC 1e-4 apart)."""
+    m = composite.monolithic(configuration, stop=BELOW_THE_LIMIT)
+    c, _ = composite.composite(configuration, 0.01, stop=BELOW_THE_LIMIT)
+    rel = lambda n: abs(c[n] - m[n]) / abs(m[n])  # noqa: E731
+    assert rel("chassis.consumption") < 0.01, (c, m)
+    for motor in ["EM1", "EM2"] if configuration == 4 else ["EM1"]:
+        assert abs(c[f"{motor}.temperature"] - m[f"{motor}.temperature"]) < 2.0, (c, m)
+    assert rel("chassis.traceErrorMax") < 0.02 and rel("chassis.traceErrorRms") < 0.02, (c, m)
+    assert abs(c["battery.SOC"] - m["battery.SOC"]) < 1e-3, (c, m)
+    # The books: the chassis' bus energy is the motors' draw as it saw it, each motor's power
+    # held over a communication step, so it trails the motors' own integrals by a step (measured
+    # 8e-5); the pack delivered what the chassis asked of it (current times the voltage it saw)
+    # up to the voltage moving within a step (measured 8e-5).
+    motors = c["EM1.energyElectric"] + c.get("EM2.energyElectric", 0.0)
+    assert abs(c["chassis.energyBus"] - motors) < 1e-3 * motors, (c["chassis.energyBus"], motors)
+    assert abs(c["battery.energyTerminal"] - c["chassis.energyBattery"]) < 1e-3 * c["chassis.energyBattery"]
+
+
+def test_composite_over_the_whole_nedc_within_one_percent_of_consumption():
+    m = composite.monolithic(1)
+    c, _ = composite.composite(1, 0.01)
+    assert abs(c["chassis.consumption"] - m["chassis.consumption"]) < 0.01 * m["chassis.consumption"], (c, m)
+
+
+def test_fmpy_runs_our_system_files_as_libcosim_does():
+    """fmpy 0.3.32's simulate_ssp wires an input connector without a connection to the source of
+    the input before it (its get_connections keeps the last match); our files declare only
+    connected connectors, and then both engines agree to 1e-6 at the same step and order."""
+    names = ["battery.voltage", "EM1.electricPower", "EM1.torque", "chassis.EM1.speed"]
+    system = composite.system(1)
+    tf, f = ssp.run_fmpy(system, 0.01, 300.0, names)
+    tl, lc = ssp.run_libcosim(system, 0.01, 300.0, names)
+    assert np.allclose(tf, tl, atol=1e-9)
+    for n in names:
+        a, b = np.array(f[n]), np.array(lc[n])
+        scale = max(np.abs(b).max(), 1.0)
+        assert np.abs(a - b).max() < 1e-6 * scale, n
+    assert np.abs(np.array(f["EM1.electricPower"])).max() > 1e3, "the car drives"
+
+
+def test_another_battery_in_the_car_changes_soc_and_voltage_as_physics_says(root, tmp_path):
+    """The Battery component replaced by a separately packed battery FMU with another cell (3.3 V,
+    2.3 Ah, 10 mOhm, LFP-like) and pack (104s16p); the chassis' voltage scale keeps the motors'
+    nominal 850 V. The car asks the same energy; the pack with the lower voltage gives more
+    charge for it, and its SOC falls by that charge over its own capacity."""
+    other = tmp_path / "LfpBattery.fmu"
+    other.write_bytes((root / "build" / "Battery.fmu").read_bytes())
+    cell = {"cell.E0": 3.366, "cell.K": 0.0076, "cell.Q": 2.3 * 3600, "cell.A": 0.26422, "cell.B": 26.5487 / 3600,
+            "cell.R": 0.01, "pack.nSeries": 104, "pack.nParallel": 16, "SOC0": 0.8}
+    swapped = ssp.rewrite(composite.system(1), tmp_path / "ElectricCar1-lfp.ssp", fmus={"battery": other},
+                          parameters={"battery": cell, "chassis": {"battery.voltageScale": 850.0 / (104 * 3.3)}})
+    names = ["chassis.energyBus", "battery.energyTerminal", "battery.chargeDrawn", "battery.SOC", "battery.voltage",
+             "battery.openCircuitVoltage"]
+    _, a = ssp.run_libcosim(composite.system(1), 0.01, BELOW_THE_LIMIT, names, every=10.0)
+    _, b = ssp.run_libcosim(swapped, 0.01, BELOW_THE_LIMIT, names, every=10.0)
+    ocv_a, ocv_b = np.mean(a["battery.openCircuitVoltage"]), np.mean(b["battery.openCircuitVoltage"])
+    a, b = {n: v[-1] for n, v in a.items()}, {n: v[-1] for n, v in b.items()}
+    # the same car: the same energy asked (the motors see nearly the same voltage)
+    assert abs(b["chassis.energyBus"] - a["chassis.energyBus"]) < 0.005 * a["chassis.energyBus"], (a, b)
+    # the LFP pack: 104 cells of about 3.3 V, against 96 of about 4 V
+    assert 3.2 < b["battery.voltage"] / 104 < 3.45 and 3.6 < a["battery.voltage"] / 96 < 4.2, (a, b)
+    # the same energy at a lower voltage is more charge (measured 7.5 % more), but less than the
+    # packs' mean open-circuit voltages alone say (9.8 %): under load the default pack, whose
+    # resistance is the higher, gives its charge at a lower terminal voltage
+    ratio = b["battery.chargeDrawn"] / a["battery.chargeDrawn"]
+    assert 1.02 < ratio < ocv_a / ocv_b, (ratio, ocv_a / ocv_b)
+    # and its SOC falls by that charge over its pack's capacity
+    assert abs((0.8 - b["battery.SOC"]) - b["battery.chargeDrawn"] / (16 * 2.3 * 3600)) < 1e-9
+
+
+def test_the_map_based_motor_in_place_of_the_analytic_one(tmp_path):
+    """EM1 as the Motor FMU's map variant (thesis 3.5; an Enumeration parameter, so fmpy runs it):
+    the car follows the cycle as with the analytic motor and draws 2.2 % more over 400 s of the
+    NEDC: the map is the motor's efficiency at its thermal steady state of each point (hot
+    copper), the analytic motor on this cycle runs at 20 to 60 degC; 5 % bounds it."""
+    swapped = ssp.rewrite(composite.system(1), tmp_path / "ElectricCar1-map.ssp",
+                          parameters={"EM1": {"modelType": "map"}})
+    names = ["EM1.electricPower", "EM1.torque", "chassis.EM1.speed"]
+    _, analytic = ssp.run_fmpy(composite.system(1), 0.01, 400.0, names, every=0.01)
+    _, mapped = ssp.run_fmpy(swapped, 0.01, 400.0, names, every=0.01)
+    e_a, e_m = (0.01 * np.sum(np.array(r["EM1.electricPower"])) for r in (analytic, mapped))
+    assert 0.0 < e_m - e_a < 0.05 * abs(e_a), (e_a, e_m)
+    speed_a, speed_m = np.array(analytic["chassis.EM1.speed"]), np.array(mapped["chassis.EM1.speed"])
+    assert np.abs(speed_a - speed_m).max() < 0.02 * speed_a.max()
+    assert not np.array_equal(np.array(analytic["EM1.electricPower"]), np.array(mapped["EM1.electricPower"]))
