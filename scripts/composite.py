@@ -3,7 +3,7 @@ FMU on the NEDC: consumption, motor temperatures, trace errors and the composite
 per engine and communication step. The tests (tests/python/test_composite.py) use these functions;
 run as a script it writes the README's table:
 
-    python scripts/composite.py [--steps 0.1 0.01 0.001] [--configurations 1 4]
+    python scripts/composite.py [--steps 0.1 0.01 0.001] [--configurations 1 4] [--stop 1100]
 """
 import argparse
 import sys
@@ -69,14 +69,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=float, nargs="*", default=[0.1, 0.01, 0.001])
     ap.add_argument("--configurations", type=int, nargs="*", default=[1, 4])
+    ap.add_argument("--stop", type=float, default=NEDC, help="end of the run, s (1100: below the voltage limit)")
     a = ap.parse_args()
     print("| configuration | step | consumption, composite | monolithic | difference | EM1 final, composite "
           "| monolithic | trace error max, composite | monolithic | pack terminal vs asked | libcosim time |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for k in a.configurations:
-        m = monolithic(k)
+        m = monolithic(k, a.stop)
         for h in a.steps:
-            c, el = composite(k, h)
+            c, el = composite(k, h, a.stop)
             cc, mc = c["chassis.consumption"] / 3.6, m["chassis.consumption"] / 3.6
             books = (c["battery.energyTerminal"] - c["chassis.energyBattery"]) / c["chassis.energyBattery"]
             print(f"| {k} | {h * 1e3:g} ms | {cc:.2f} Wh/km | {mc:.2f} Wh/km | {(cc - mc) / mc * 100:+.2f} % "

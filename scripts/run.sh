@@ -24,5 +24,8 @@ cargo run --release --quiet --bin characterize_motor -- --out out/motor
 .venv/bin/python scripts/simulate.py build/ElectricVehicle.fmu --stop 1180 --step 1 \
     --outputs speed referenceSpeed EM1.torque EM1.temperature busPower energyBus \
     --csv out/vehicle/nedc.csv --plot out/vehicle/nedc.png
+# The same car as a composite of the ElectricChassis, Motor and Battery FMUs (build/ssp/), in libcosim.
+.venv/bin/python scripts/ssp.py build/ssp/ElectricCar1.ssp --step 0.01 \
+    --csv out/composite/car1.csv --plot out/composite/car1.png
 # And the parallel hybrid of chapter 3 (simple-hybrid strategy) on the NEDC: traces and energy flows.
 .venv/bin/python scripts/plot_hybrid.py build/HybridVehicle.fmu --start strategy=simpleHybrid --out out/hybrid

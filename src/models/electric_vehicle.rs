@@ -517,19 +517,26 @@ mod tests {
     }
 
     #[test]
-    fn a_pack_too_small_for_the_demand_fails_the_step_with_the_reason() {
-        // One cell cannot give the 80 N m start: E^2 / 4R of an NCR18650B is far below it.
+    fn a_pack_too_small_for_the_demand_holds_the_car_back_at_its_best_power() {
+        // One cell (E^2 / 4R of an NCR18650B is about 100 W) behind the 80 N m start: the bus
+        // voltage falls to where the pack gives what the motor then draws, never below E / 2
+        // (the pack's most power), so the car crawls instead of asking the impossible.
         let mut v = car(|v| {
             v.dc.kind = DcBus::Battery;
             v.dc.battery.n_series = 1;
             v.dc.battery.n_parallel = 1;
         });
         let dt = v.car.internal_step;
-        let failed = (0..(100.0 / dt) as usize).find_map(|k| v.step(k as f64 * dt, dt, &env()).err());
-        match failed {
-            Some(StepError::Error(e)) => assert!(e.contains("the battery cannot deliver"), "{e}"),
-            other => panic!("expected the pack to fail, got {other:?}"),
+        let mut worst = 0.0f64;
+        for k in 0..(100.0 / dt) as usize {
+            v.step(k as f64 * dt, dt, &env()).unwrap();
+            let b = &v.dc.battery;
+            worst = worst.max(b.power / (b.ocv * b.ocv / (4.0 * b.pack_resistance)));
+            assert!(b.voltage >= 0.5 * b.ocv * (1.0 - 1e-6), "{} V of {} V", b.voltage, b.ocv);
         }
+        v.update_outputs();
+        assert!(worst <= 1.0 + 1e-6 && worst > 0.5, "{worst} of the most the pack gives");
+        assert!(v.car.out.speed < 0.5 * v.car.out.reference.max(1.0) && v.car.ledger.distance > 0.0);
     }
 
     #[test]
@@ -576,5 +583,40 @@ mod tests {
                 v.car.out.speed
             );
         }
+    }
+
+    #[test]
+    fn at_its_voltage_limit_on_a_sagging_pack_the_motor_holds_a_steady_torque() {
+        // At the top of the EUDC the TMK0175-100 at tau 4.5 is voltage-limited: its draw follows
+        // the bus voltage (Km / Ra = 4 N m per volt) and the pack's resistance seen by the
+        // armature is several times the armature's own. Holding the pack's voltage of the last
+        // step made the torque swing between -90 and +155 N m from one 20 ms step to the next;
+        // with the bus voltage balanced against the motors' draw it settles, and the voltage the
+        // inverter was held at is the one the pack then had.
+        let mut v = car(|v| v.dc.kind = DcBus::Battery);
+        let dt = v.car.internal_step;
+        let (mut prev, mut swing, mut mismatch, mut capability) = (0.0, 0.0f64, 0.0f64, 0.0f64);
+        for k in 0..(1128.0 / dt).round() as usize {
+            let t = k as f64 * dt;
+            v.step(t, dt, &env()).unwrap();
+            let m = &v.motors[0].motor;
+            if t >= 1110.0 {
+                swing = swing.max((m.out.torque - prev).abs());
+                mismatch = mismatch.max((m.v_dc - v.dc.voltage()).abs() / m.v_dc);
+                capability = capability.max(m.out.max_torque);
+                let speed = v.car.driveline.omega * v.car.driveline.radius_over_ratio();
+                assert!(speed < v.car.reference_at(t + dt), "the car keeps up at {t} s");
+            }
+            prev = m.out.torque;
+        }
+        println!(
+            "1110-1128 s: torque changes at most {swing:.3} N m a step, held voltage within {mismatch:.2e}"
+        );
+        // the car is held back by the voltage limit there (below its reference, with a torque
+        // capability far below the 164 N m peak), and its torque moves with speed and SOC only
+        assert!(capability < 100.0, "not at the voltage limit: {capability} N m available");
+        assert!(swing < 1.0, "{swing} N m in one step");
+        // the pack's voltage moves within a step as its state does, by 1e-5 of itself at most
+        assert!(mismatch < 1e-4, "{mismatch}");
     }
 }

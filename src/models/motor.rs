@@ -204,6 +204,29 @@ impl MotorFmu {
         wanted.clamp(lo * derate, hi * derate)
     }
 
+    /// The electric power the motor settles to at shaft-torque reference `torque`, speed `omega`
+    /// and DC-bus voltage `v_dc`, with its temperature and current limit of now: the steady point
+    /// of its current loop, where the armature takes v = Ra(theta) i1 + Km w and the inverter gives
+    /// v i1. A car whose pack sags with the current balances the pack against this (the bus
+    /// voltage is then a function of what the motors draw, and the motors' draw of the voltage).
+    pub fn settled_power(&self, torque: f64, omega: f64, v_dc: f64) -> f64 {
+        let d = &self.data;
+        if let Some(map) = &self.map {
+            // the map model has no voltage: its power is the map's at the torque it gives
+            let (hi, lo) = map.limits(omega);
+            let derate = self.current_limit().1;
+            let t = torque.clamp(lo * derate, hi * derate);
+            return t * omega + map.losses(t, omega);
+        }
+        let (limit, _) = self.current_limit();
+        let wanted = (torque + d.loss_torque(omega)) / d.k_m;
+        let (hi, lo) = d.current_range(omega, self.theta, v_dc, limit);
+        // above the bus voltage's reach both bounds cross: the inverter then gives what it can
+        let i_t = if hi >= lo { wanted.clamp(lo, hi) } else { 0.5 * (hi + lo) };
+        let i1 = i_t + d.iron_current(omega);
+        (d.r_a(self.theta) * i1 + d.k_m * omega) * i1
+    }
+
     /// The shaft torque now and what the controllers allow: what a driveline needs every
     /// internal step (the other outputs wait for `update_outputs`).
     pub fn drive(&self) -> Drive {
@@ -546,6 +569,32 @@ mod tests {
         let phase = (t / 7.0) as usize % 4;
         m.torque_ref = [140.0, 40.0, -100.0, 0.0][phase];
         m.omega = 30.0 + 350.0 * (0.5 - 0.5 * (t * std::f64::consts::TAU / 28.0).cos());
+    }
+
+    #[test]
+    fn the_settled_power_is_where_the_current_loop_settles_below_and_at_the_voltage_limit() {
+        // 60 N m at 200 rad/s is well inside the limits; 160 N m at 430 rad/s on 850 V is above
+        // what the voltage allows (Km w = 869 V): there the power follows the bus voltage.
+        for (torque, omega) in [(60.0, 200.0), (160.0, 430.0), (-120.0, 300.0)] {
+            let mut m = motor(|m| {
+                m.torque_ref = torque;
+                m.omega = omega;
+            });
+            // 0.2 s is 23 armature time constants (La / Ra = 8.6 ms); the copper warms by less
+            // than 0.1 K, which settled_power takes from the motor's state as the step does, and
+            // the loop's integrator trails the warming copper by 2e-6 of the power (measured); at
+            // the voltage limit the armature current is still 5e-5 from its steady value
+            // (measured), with no loop to speed it up
+            run(&mut m, 0.0, 0.2, 1e-3, |_, _| {});
+            let settled = m.settled_power(torque, omega, m.v_dc);
+            let p = m.out.p_elec;
+            assert!((p - settled).abs() < 1e-4 * p.abs(), "{torque} N m: {p} vs {settled}");
+        }
+        // At the voltage limit the draw rises with the voltage; below it, it does not.
+        let m = motor(|_| {});
+        let (at, below) = (m.settled_power(160.0, 430.0, 900.0), m.settled_power(160.0, 430.0, 880.0));
+        assert!(at > below + 1000.0, "{at} {below}");
+        assert_eq!(m.settled_power(60.0, 200.0, 900.0), m.settled_power(60.0, 200.0, 880.0));
     }
 
     #[test]

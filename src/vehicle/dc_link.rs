@@ -57,6 +57,40 @@ impl Bus for DcLink {
         }
     }
 
+    /// The pack as its state says now, open-circuit voltage E and resistance R (the model that
+    /// `deliver` solves the current with): the terminal voltage vb at which the power the pack
+    /// gives, vb (E - vb) / R, is what the motors then draw at scale * vb (returned power as far as
+    /// `regeneration` stores it). The pack's side falls and the motors' side rises with vb above
+    /// E / 2, so bisection finds the one balance there.
+    fn voltage_for(&self, draw: &dyn Fn(f64) -> f64, regeneration: f64) -> f64 {
+        let (e, r, s) = (self.battery.ocv, self.battery.pack_resistance, self.voltage_scale);
+        if self.kind != DcBus::Battery || !(e > 0.0 && r > 0.0) {
+            return self.voltage();
+        }
+        let stored = |p: f64| if p > 0.0 { p } else { regeneration * p };
+        let excess = |vb: f64| vb * (e - vb) / r - stored(draw(s * vb));
+        let (mut lo, mut hi) = (0.5 * e, e);
+        if excess(lo) < 0.0 {
+            // more than E^2 / 4R asked: `deliver` refuses it with the reason
+            return self.voltage();
+        }
+        // returned energy raises the terminal voltage above E
+        let mut widen = 0;
+        while excess(hi) > 0.0 && widen < 60 {
+            hi = e + 2.0 * (hi - e) + 0.01 * e;
+            widen += 1;
+        }
+        while hi - lo > 1e-12 * e {
+            let mid = 0.5 * (lo + hi);
+            if excess(mid) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        s * 0.5 * (lo + hi)
+    }
+
     #[inline]
     fn deliver(
         &mut self,
@@ -75,5 +109,31 @@ impl Bus for DcLink {
             self.battery.update_outputs();
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Silent;
+
+    #[test]
+    fn a_draw_beyond_the_packs_best_power_is_refused_with_the_reason() {
+        let mut dc = DcLink { kind: DcBus::Battery, ..DcLink::default() };
+        dc.battery.n_series = 1;
+        dc.battery.n_parallel = 1;
+        dc.initialize(293.15, &Silent).unwrap();
+        let (e, r) = (dc.battery.ocv, dc.battery.pack_resistance);
+        // a draw that does not give way with the voltage (a map-based motor's) above E^2 / 4R
+        let p = 1.5 * e * e / (4.0 * r);
+        let v = dc.voltage_for(&|_| p, 1.0);
+        assert_eq!(v, dc.voltage(), "no balance: the voltage of now");
+        match dc.deliver(p * 0.02, 1.0, 293.15, 0.0, 0.02, &Silent) {
+            Err(StepError::Error(m)) => assert!(m.contains("the battery cannot deliver"), "{m}"),
+            other => panic!("{other:?}"),
+        }
+        // one it can give: the balance is where the pack gives it, on the upper root
+        let v = dc.voltage_for(&|_| 0.5 * p, 1.0) / dc.voltage_scale;
+        assert!((v * (e - v) / r - 0.5 * p).abs() < 1e-6 * p && v > 0.5 * e, "{v}");
     }
 }

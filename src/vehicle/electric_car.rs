@@ -49,12 +49,25 @@ pub trait Traction: ShaftMachine {
     fn torque(&self) -> f64;
     /// Electric energy it drew so far, J (negative: returned).
     fn electric_energy(&self) -> f64;
+    /// The electric power it settles to at torque reference `torque`, shaft speed `omega` and
+    /// bus voltage `v_dc` (for a bus whose voltage depends on the draw).
+    fn settled_power(&self, torque: f64, omega: f64, v_dc: f64) -> f64;
 }
 
 /// What feeds the motors: a voltage for their inverters, and a store that takes the energy they
 /// drew or returned over a step.
 pub trait Bus {
     fn voltage(&self) -> f64;
+    /// The voltage the motors see over the next step when they draw `draw(v)` at bus voltage v.
+    /// A bus whose voltage sags with the current returns the balance of the two, so that the
+    /// inverters are not held at a voltage the pack will not have: at a motor's voltage limit its
+    /// draw follows the voltage (4 N m per volt for the TMK0175-100), the pack's resistance seen
+    /// by its armature is several times its own, and passing the voltage from one step to the
+    /// next makes the two chatter. An ideal bus keeps its voltage.
+    fn voltage_for(&self, draw: &dyn Fn(f64) -> f64, regeneration: f64) -> f64 {
+        let _ = (draw, regeneration);
+        self.voltage()
+    }
     /// The motors drew `energy` over dt (negative: returned); the store takes what is returned
     /// only as far as `regeneration` says.
     fn deliver(
@@ -233,7 +246,16 @@ impl ElectricCar {
         let t_prev: f64 = motors.iter().filter(|m| m.present()).map(|m| m.torque()).sum();
         self.driveline.set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
         let w_mid = self.driveline.predict_mid(t_prev + friction_request, dt);
-        let at = Surroundings { omega: w_mid, v_dc: bus.voltage(), ambient: self.ambient };
+        let draw = |v: f64| -> f64 {
+            motors
+                .iter()
+                .zip(torques)
+                .filter(|(m, _)| m.present())
+                .map(|(m, t)| m.settled_power(t, w_mid, v))
+                .sum()
+        };
+        let v_dc = bus.voltage_for(&draw, self.regeneration);
+        let at = Surroundings { omega: w_mid, v_dc, ambient: self.ambient };
         let before = electric_energy(motors);
         let mut impulse = 0.0;
         for (m, torque) in motors.iter_mut().zip(torques) {

@@ -156,4 +156,11 @@ impl Traction for Slot {
     fn electric_energy(&self) -> f64 {
         self.motor.total.electric
     }
+    fn settled_power(&self, torque: f64, omega: f64, v_dc: f64) -> f64 {
+        if self.choice == MotorChoice::None {
+            0.0
+        } else {
+            self.motor.settled_power(torque, omega, v_dc)
+        }
+    }
 }

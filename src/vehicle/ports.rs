@@ -96,6 +96,15 @@ impl Traction for MotorPort {
     fn electric_energy(&self) -> f64 {
         self.electric_energy
     }
+    /// What the motor FMU reported: the chassis cannot ask it at another voltage (and its bus,
+    /// another FMU's pack, keeps the voltage it reported).
+    fn settled_power(&self, _: f64, _: f64, _: f64) -> f64 {
+        if self.connected {
+            self.electric_power
+        } else {
+            0.0
+        }
+    }
 }
 
 /// The DC link to a battery FMU outside the car: it gives the motors the pack's voltage scaled
