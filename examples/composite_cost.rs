@@ -20,6 +20,8 @@ fn main() {
     let battery =
         battery_fmu.instantiate_with("battery", &battery_fmu.guid, Some(&uri("data")), false).unwrap();
     assert_eq!(motor.set("internalStep", 0.02), OK);
+    let pack_resistance: f64 = std::env::args().nth(2).and_then(|s| s.parse().ok()).unwrap_or(0.0);
+    assert_eq!(chassis.set("battery.resistance", pack_resistance), OK);
     for i in [&chassis, &motor, &battery] {
         i.start();
     }
@@ -28,6 +30,8 @@ fn main() {
         (&chassis, "EM1.torqueReference", &motor, "torqueReference"),
         (&chassis, "EM1.speed", &motor, "speed"),
         (&chassis, "EM1.dcVoltage", &motor, "dcVoltage"),
+        (&chassis, "EM1.dcResistance", &motor, "dcResistance"),
+        (&battery, "openCircuitVoltage", &chassis, "battery.openCircuitVoltage"),
         (&motor, "torque", &chassis, "EM1.torque"),
         (&motor, "maxTorque", &chassis, "EM1.maxTorque"),
         (&motor, "minTorque", &chassis, "EM1.minTorque"),

@@ -58,10 +58,9 @@ impl ElectricChassis {
 
 /// A motor port's variables, `EMk.<name>` in the chassis: the names of the Motor FMU's
 /// connectors they are wired to.
-static PORT: LazyLock<Vec<Var<MotorPort>>> =
-    LazyLock::new(|| {
-        type P = MotorPort;
-        vec![
+static PORT: LazyLock<Vec<Var<MotorPort>>> = LazyLock::new(|| {
+    type P = MotorPort;
+    vec![
             boolean!(P, "connected", connected)
                 .parameter()
                 .describe("Whether a motor is connected at this place"),
@@ -104,12 +103,16 @@ static PORT: LazyLock<Vec<Var<MotorPort>>> =
             real!(P, "dcVoltage", dc_voltage).output().unit(&VOLT).describe(
                 "Voltage at the motor's inverter, mono-phase equivalent (to the Motor FMU's dcVoltage)",
             ),
-            real!(P, "electricEnergy", electric_energy)
+            real!(P, "dcResistance", dc_resistance)
+            .output()
+            .unit(&OHM)
+            .describe("Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU's dcResistance): voltageScale^2 battery.resistance, and dcVoltage is then the pack's open-circuit voltage less the other motor's drop; 0 and the pack's voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected"),
+        real!(P, "electricEnergy", electric_energy)
                 .output()
                 .display(&JOULE, "Wh")
                 .describe("Electric energy the motor drew, its electricPower held over each step"),
         ]
-    });
+});
 
 const PORT_PARAMETERS: &[&str] = &["connected", "J", "mass"];
 const PORT_INPUTS: &[&str] = &["torque", "maxTorque", "minTorque", "electricPower"];
@@ -168,8 +171,8 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
         port_output(1, "torqueReference", SPLIT_INPUTS),
         port_output(0, "speed", &[]),
         port_output(1, "speed", &[]),
-        port_output(0, "dcVoltage", &["battery.voltage"]),
-        port_output(1, "dcVoltage", &["battery.voltage"]),
+        port_output(0, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage", "EM2.electricPower"]),
+        port_output(1, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage", "EM1.electricPower"]),
         real!(V, "battery.current", bus.current)
             .output()
             .unit(&AMPERE)
@@ -186,6 +189,20 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
             .describe("Energy asked of the pack: battery.current times battery.voltage over each step"),
     );
     v.extend(car(CAR_CALCULATED));
+    v.extend([
+        real!(V, "battery.resistance", bus.resistance)
+            .parameter()
+            .unit(&OHM)
+            .range(0.0, 100.0)
+            .describe("Internal resistance of the pack, with which the motors balance their draw against it (the SSP files set the Battery FMU's pack.resistance); 0: the motors see the pack's voltage of the last communication point"),
+        real!(V, "battery.openCircuitVoltage", bus.battery_ocv)
+            .input()
+            .unit(&VOLT)
+            .range(0.0, 10000.0)
+            .describe("Open-circuit voltage of the pack (from the Battery FMU's openCircuitVoltage); 0 when not connected"),
+        port_output(0, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
+        port_output(1, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
+    ]);
     v
 });
 
@@ -252,12 +269,15 @@ impl Model for ElectricChassis {
         self.car.update_outputs();
         let limits = [self.motors[0].limits(), self.motors[1].limits()];
         let (torques, _) = self.car.demand(limits);
-        let v_dc = self.bus.voltage();
         let omega = self.car.driveline.omega;
-        for (m, torque) in self.motors.iter_mut().zip(torques) {
+        let power: [f64; 2] =
+            std::array::from_fn(
+                |k| if self.motors[k].connected { self.motors[k].electric_power } else { 0.0 },
+            );
+        for (k, (m, torque)) in self.motors.iter_mut().zip(torques).enumerate() {
             m.torque_reference = torque;
             m.speed = omega;
-            m.dc_voltage = v_dc;
+            (m.dc_voltage, m.dc_resistance) = self.bus.source_for(power[1 - k]);
         }
         // A pack at 0 V fails the next step with the reason; until then the current reads 0.
         self.bus.current = self.bus.current_for(self.pack_power()).unwrap_or(0.0);

@@ -3,6 +3,7 @@
 
 use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::physics::dc_source;
 use crate::physics::motor_map::MotorMap;
 use crate::physics::pm_motor::{
     self, derating, Armature, Energies, Held, MotorData, PiGains, TMK0175_050, TMK0175_100,
@@ -58,11 +59,15 @@ pub struct MotorFmu {
     pub omega: f64,
     pub v_dc: f64,
     pub ambient: f64,
+    /// Resistance of the source behind v_dc (0: a stiff bus).
+    pub r_source: f64,
     // from the parameters, at initialization
     pub data: MotorData,
     pub gains: PiGains,
     pub map: Option<Arc<MotorMap>>,
     // states
+    /// The voltage the inverter works with: v_dc, less the source's drop when it has a resistance.
+    pub v_bus: f64,
     pub arm: Armature,
     pub theta: f64,
     pub total: Energies,
@@ -121,6 +126,8 @@ impl Default for MotorFmu {
             omega: 0.0,
             v_dc: 850.0,
             ambient: ZERO_CELSIUS + 20.0,
+            r_source: 0.0,
+            v_bus: 850.0,
             data: TMK0175_100,
             gains: PiGains { kp: 0.0, ki: 0.0 },
             map: None,
@@ -191,7 +198,7 @@ impl MotorFmu {
     }
 
     fn held(&self, limit: f64) -> Held {
-        Held { omega: self.omega, v_dc: self.v_dc, i_ref: self.current_reference(limit), theta: self.theta }
+        Held { omega: self.omega, v_dc: self.v_bus, i_ref: self.current_reference(limit), theta: self.theta }
     }
 
     /// The map variant's torque now: the reference within the derated curves.
@@ -227,6 +234,26 @@ impl MotorFmu {
         (d.r_a(self.theta) * i1 + d.k_m * omega) * i1
     }
 
+    /// The inverter's voltage for the inputs of now: dcVoltage, or, behind a source resistance,
+    /// the terminal voltage at which the source gives what the motor then draws (its settled
+    /// power; the exact step then runs at it). Without it a motor at its voltage limit, whose
+    /// draw follows the voltage, and a sagging source exchanged from step to step chatter.
+    fn settle_bus(&mut self) {
+        self.v_bus = if self.r_source > 0.0 && self.v_dc > 0.0 {
+            let torque = match self.reference_type {
+                ReferenceType::Torque => self.torque_ref,
+                ReferenceType::Current => {
+                    self.data.k_m * self.current_ref - self.data.loss_torque(self.omega)
+                }
+            };
+            // beyond the source's best power it sits at its maximum-power point
+            dc_source::balance(self.v_dc, self.r_source, |v| self.settled_power(torque, self.omega, v))
+                .unwrap_or(0.5 * self.v_dc)
+        } else {
+            self.v_dc
+        };
+    }
+
     /// The shaft torque now and what the controllers allow: what a driveline needs every
     /// internal step (the other outputs wait for `update_outputs`).
     pub fn drive(&self) -> Drive {
@@ -238,7 +265,7 @@ impl MotorFmu {
             return Drive { torque, max_torque: hi * derate, min_torque: lo * derate, limit, derate };
         }
         let t_loss = d.loss_torque(self.omega);
-        let (hi, lo) = d.current_range(self.omega, self.theta, self.v_dc, limit);
+        let (hi, lo) = d.current_range(self.omega, self.theta, self.v_bus, limit);
         Drive {
             torque: d.k_m * (self.arm.i1 - d.iron_current(self.omega)) - t_loss,
             max_torque: d.k_m * hi - t_loss,
@@ -281,7 +308,7 @@ impl MotorFmu {
 
 static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
     type M = MotorFmu;
-    const INPUTS: &[&str] = &["torqueReference", "currentReference", "speed", "dcVoltage"];
+    const INPUTS: &[&str] = &["torqueReference", "currentReference", "speed", "dcVoltage", "dcResistance"];
     vec![
         enumeration!(M, "motorType", motor_type).parameter()
             .describe("Which motor: a preset of thesis Table 2.6.1, or the custom.* parameters"),
@@ -367,9 +394,9 @@ static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
             .describe("Current limit in force: iPeak times the derating factor"),
         real!(M, "derating", out.derating).output().display(&ONE, "%")
             .describe("Temperature controller factor: 1 below thetaMax - deltaTheta, 0 above thetaMax"),
-        real!(M, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(&["speed", "dcVoltage"])
+        real!(M, "maxTorque", out.max_torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
             .describe("Largest driving torque available now, at this speed, temperature and DC voltage"),
-        real!(M, "minTorque", out.min_torque).output().unit(&NEWTON_METRE).depends_on(&["speed", "dcVoltage"])
+        real!(M, "minTorque", out.min_torque).output().unit(&NEWTON_METRE).depends_on(INPUTS)
             .describe("Largest braking torque available now (negative)"),
         real!(M, "energyElectric", total.electric).output().display(&JOULE, "Wh")
             .describe("Integral of the electric power"),
@@ -393,6 +420,10 @@ static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
             .describe("Rotor inertia in use, for the driveline"),
         real!(M, "mass", data.mass).calculated_parameter().unit(&KILOGRAM)
             .describe("Motor mass in use, for the vehicle"),
+        real!(M, "dcResistance", r_source).input().unit(&OHM).range(0.0, 1000.0)
+            .describe("Resistance of the DC source behind dcVoltage, mono-phase equivalent: 0 for a stiff bus; above 0 dcVoltage is the source's open-circuit voltage and the inverter works at the voltage where the source gives what the motor draws"),
+        real!(M, "busVoltage", v_bus).output().unit(&VOLT).depends_on(INPUTS)
+            .describe("Voltage the inverter works with: dcVoltage less the source's drop (dcVoltage for a stiff bus)"),
     ]
 });
 
@@ -462,6 +493,7 @@ impl Model for MotorFmu {
     }
 
     fn update_outputs(&mut self) {
+        self.settle_bus();
         let drive = self.drive();
         let d = &self.data;
         let mut o = Outputs {
@@ -508,6 +540,7 @@ impl Model for MotorFmu {
     }
 
     fn step(&mut self, _t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+        self.settle_bus();
         let (limit, derate) = self.current_limit();
         let on = derate < 1.0;
         if on != self.derating_on {
@@ -595,6 +628,24 @@ mod tests {
         let (at, below) = (m.settled_power(160.0, 430.0, 900.0), m.settled_power(160.0, 430.0, 880.0));
         assert!(at > below + 1000.0, "{at} {below}");
         assert_eq!(m.settled_power(60.0, 200.0, 900.0), m.settled_power(60.0, 200.0, 880.0));
+    }
+
+    #[test]
+    fn behind_a_source_resistance_the_inverter_works_where_the_source_gives_what_the_motor_draws() {
+        // 160 N m asked at 430 rad/s from a 900 V source of 2 ohm (a pack of 0.33 ohm seen
+        // through a voltage scale of 2.46): at the voltage limit the draw follows the voltage.
+        let mut m = motor(|m| {
+            (m.torque_ref, m.omega, m.v_dc, m.r_source) = (160.0, 430.0, 900.0, 2.0);
+        });
+        run(&mut m, 0.0, 0.2, 1e-3, |_, _| {});
+        let given = m.v_bus * (m.v_dc - m.v_bus) / m.r_source;
+        println!("bus {:.2} V, source gives {given:.1} W, motor draws {:.1} W", m.v_bus, m.out.p_elec);
+        assert!(m.v_bus < m.v_dc && m.v_bus > 0.5 * m.v_dc);
+        // the motor's settled draw (to 1e-4 of it, as above) is what the source gives there
+        assert!((given - m.out.p_elec).abs() < 1e-4 * m.out.p_elec, "{given} vs {}", m.out.p_elec);
+        // and less than at a stiff 900 V
+        let stiff = m.settled_power(160.0, 430.0, 900.0);
+        assert!(m.out.p_elec < stiff - 1000.0, "{} vs {stiff}", m.out.p_elec);
     }
 
     #[test]

@@ -3,6 +3,7 @@
 
 pub mod clutch_driveline;
 pub mod combustion;
+pub mod dc_source;
 pub mod drive_cycle;
 pub mod driveline;
 pub mod driver;

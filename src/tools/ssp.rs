@@ -10,6 +10,7 @@
 //! libcosim 0.0.6 ignores Enumeration variables and stops its host process on an ssv:Enumeration,
 //! so the systems it runs (configurations 1 and 4) carry none.
 
+use crate::model::Model;
 use crate::models::battery::BatteryFmu;
 use crate::models::motor::MotorType;
 use crate::physics::pm_motor::{MotorData, TMK0175_050, TMK0175_100};
@@ -157,8 +158,11 @@ pub fn electric_car(c: &Configuration) -> System {
     }
     components.insert(0, Component { name: "chassis", fmu: "ElectricChassis", parameters: chassis });
     // The pack the monolithic car takes (the Battery FMU's defaults), written out so that a user
-    // sees it and can change it in the SSV file.
-    let pack = BatteryFmu::default();
+    // sees it and can change it in the SSV file; its resistance for the chassis, which gives each
+    // motor the pack as a source with a resistance to balance its draw against.
+    let mut pack = BatteryFmu::default();
+    pack.initialize(&crate::model::Silent).expect("the default pack initializes (unit-tested)");
+    components[0].parameters.push(("battery.resistance", Param::Real(pack.pack_resistance)));
     let battery = vec![
         ("pack.nSeries", Param::Integer(pack.n_series)),
         ("pack.nParallel", Param::Integer(pack.n_parallel)),
@@ -167,6 +171,8 @@ pub fn electric_car(c: &Configuration) -> System {
     components.push(Component { name: "battery", fmu: "Battery", parameters: battery });
     connections.push(Connection::new(("chassis", "battery.current"), ("battery", "current")));
     connections.push(Connection::new(("battery", "voltage"), ("chassis", "battery.voltage")));
+    connections
+        .push(Connection::new(("battery", "openCircuitVoltage"), ("chassis", "battery.openCircuitVoltage")));
     let motors = match c.em2 {
         None => format!("one {}", label(c.em1)),
         Some(m2) => {
@@ -197,7 +203,7 @@ fn label(m: MotorType) -> &'static str {
 fn motor_connections(place: &'static str) -> Vec<Connection> {
     // the chassis' names are `<place>.<Motor FMU name>`
     let chassis = |name: &str| format!("{place}.{name}");
-    let to_motor = ["torqueReference", "speed", "dcVoltage"];
+    let to_motor = ["torqueReference", "speed", "dcVoltage", "dcResistance"];
     let from_motor = ["torque", "maxTorque", "minTorque", "electricPower"];
     let mut c: Vec<Connection> = to_motor
         .iter()

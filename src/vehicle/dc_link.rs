@@ -5,6 +5,7 @@
 use crate::fmi_enum;
 use crate::model::{Env, Model, StepError};
 use crate::models::battery::BatteryFmu;
+use crate::physics::dc_source;
 use crate::vehicle::electric_car::Bus;
 use serde::{Deserialize, Serialize};
 
@@ -58,37 +59,16 @@ impl Bus for DcLink {
     }
 
     /// The pack as its state says now, open-circuit voltage E and resistance R (the model that
-    /// `deliver` solves the current with): the terminal voltage vb at which the power the pack
-    /// gives, vb (E - vb) / R, is what the motors then draw at scale * vb (returned power as far as
-    /// `regeneration` stores it). The pack's side falls and the motors' side rises with vb above
-    /// E / 2, so bisection finds the one balance there.
+    /// `deliver` solves the current with), balanced against what the motors then draw at
+    /// voltageScale times its terminal voltage (returned power as far as `regeneration` stores it).
     fn voltage_for(&self, draw: &dyn Fn(f64) -> f64, regeneration: f64) -> f64 {
         let (e, r, s) = (self.battery.ocv, self.battery.pack_resistance, self.voltage_scale);
         if self.kind != DcBus::Battery || !(e > 0.0 && r > 0.0) {
             return self.voltage();
         }
         let stored = |p: f64| if p > 0.0 { p } else { regeneration * p };
-        let excess = |vb: f64| vb * (e - vb) / r - stored(draw(s * vb));
-        let (mut lo, mut hi) = (0.5 * e, e);
-        if excess(lo) < 0.0 {
-            // more than E^2 / 4R asked: `deliver` refuses it with the reason
-            return self.voltage();
-        }
-        // returned energy raises the terminal voltage above E
-        let mut widen = 0;
-        while excess(hi) > 0.0 && widen < 60 {
-            hi = e + 2.0 * (hi - e) + 0.01 * e;
-            widen += 1;
-        }
-        while hi - lo > 1e-12 * e {
-            let mid = 0.5 * (lo + hi);
-            if excess(mid) > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        s * 0.5 * (lo + hi)
+        // more than E^2 / 4R asked: `deliver` refuses it with the reason
+        dc_source::balance(e, r, |vb| stored(draw(s * vb))).map_or(self.voltage(), |vb| s * vb)
     }
 
     #[inline]

@@ -28,6 +28,7 @@ pub struct MotorPort {
     pub torque_reference: f64,
     pub speed: f64,
     pub dc_voltage: f64,
+    pub dc_resistance: f64,
     // states
     pub electric_energy: f64,
 }
@@ -46,6 +47,7 @@ impl MotorPort {
             torque_reference: 0.0,
             speed: 0.0,
             dc_voltage: 0.0,
+            dc_resistance: 0.0,
             electric_energy: 0.0,
         }
     }
@@ -116,8 +118,11 @@ pub struct BusPort {
     pub kind: DcBus,
     pub ideal_voltage: f64,
     pub voltage_scale: f64,
-    // input, from the battery FMU
+    /// The pack's internal resistance, for the motors' balance against it (0: none).
+    pub resistance: f64,
+    // inputs, from the battery FMU
     pub battery_voltage: f64,
+    pub battery_ocv: f64,
     // output, to the battery FMU
     pub current: f64,
     // states: the energy the pack was asked for (current times voltage at the communication
@@ -132,7 +137,9 @@ impl Default for BusPort {
             ideal_voltage: 850.0,
             // as the monolithic car: the default pack's nominal 345.6 V stands for 850 V
             voltage_scale: 850.0 / 345.6,
+            resistance: 0.0,
             battery_voltage: 345.6,
+            battery_ocv: 0.0,
             current: 0.0,
             energy_requested: 0.0,
         }
@@ -154,6 +161,27 @@ impl BusPort {
             ));
         }
         Ok(power / self.battery_voltage)
+    }
+}
+
+impl BusPort {
+    /// The source each motor sees, open-circuit voltage and resistance in its mono-phase
+    /// equivalent, when the pack's resistance and open-circuit voltage are known: the pack less
+    /// the drop of the other motors' current (`others`, W at the pack's voltage now), so that a
+    /// motor that takes `dcResistance` balances its own draw against the pack. Otherwise the
+    /// pack's voltage now, as a stiff bus.
+    pub fn source_for(&self, others: f64) -> (f64, f64) {
+        let s = self.voltage_scale;
+        if self.kind == DcBus::Battery
+            && self.resistance > 0.0
+            && self.battery_ocv > 0.0
+            && self.battery_voltage > 0.0
+        {
+            let i_others = others / self.battery_voltage;
+            (s * (self.battery_ocv - self.resistance * i_others), s * s * self.resistance)
+        } else {
+            (self.voltage(), 0.0)
+        }
     }
 }
 

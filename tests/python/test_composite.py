@@ -11,10 +11,7 @@ from lxml import etree
 import composite
 import ssp
 
-# Before 1100 s of the NEDC the motors stay below their voltage limit; at the top of the EUDC
-# (110-120 km/h) the TMK0175-100 at tau 4.5 is voltage-limited on a sagging pack, a stiff coupling
-# (the pack's resistance seen by the armature is several times its own) that both the monolithic
-# car and the composite exchange explicitly: see the README, "Co-simulating with your own FMUs".
+# The first 1100 s of the NEDC, for the swaps: the motors stay below their voltage limit there.
 BELOW_THE_LIMIT = 1100.0
 
 
@@ -41,11 +38,12 @@ def test_every_system_file_is_valid_against_the_ssp_schemas_and_ships_the_packag
 
 
 @pytest.mark.parametrize("configuration", [1, 4])
-def test_composite_gives_the_monolithic_answer_below_the_voltage_limit(configuration):
+def test_composite_gives_the_monolithic_answer_over_the_nedc(configuration):
     """10 ms in libcosim against the ElectricVehicle on the same pack (measured: consumption
-    0.08 %, motor temperature 0.007 K, trace errors 0.2 %, SOC 1e-4 apart)."""
-    m = composite.monolithic(configuration, stop=BELOW_THE_LIMIT)
-    c, _ = composite.composite(configuration, 0.01, stop=BELOW_THE_LIMIT)
+    0.08 %, motor temperatures 0.01 K, trace errors 0.2 %, SOC 1e-4 apart), the top of the EUDC
+    included, where the motors are voltage-limited and balance their draw against the pack."""
+    m = composite.monolithic(configuration)
+    c, _ = composite.composite(configuration, 0.01)
     rel = lambda n: abs(c[n] - m[n]) / abs(m[n])  # noqa: E731
     assert rel("chassis.consumption") < 0.01, (c, m)
     for motor in ["EM1", "EM2"] if configuration == 4 else ["EM1"]:
@@ -59,12 +57,6 @@ def test_composite_gives_the_monolithic_answer_below_the_voltage_limit(configura
     motors = c["EM1.energyElectric"] + c.get("EM2.energyElectric", 0.0)
     assert abs(c["chassis.energyBus"] - motors) < 1e-3 * motors, (c["chassis.energyBus"], motors)
     assert abs(c["battery.energyTerminal"] - c["chassis.energyBattery"]) < 1e-3 * c["chassis.energyBattery"]
-
-
-def test_composite_over_the_whole_nedc_within_one_percent_of_consumption():
-    m = composite.monolithic(1)
-    c, _ = composite.composite(1, 0.01)
-    assert abs(c["chassis.consumption"] - m["chassis.consumption"]) < 0.01 * m["chassis.consumption"], (c, m)
 
 
 def test_fmpy_runs_our_system_files_as_libcosim_does():
@@ -92,8 +84,9 @@ def test_another_battery_in_the_car_changes_soc_and_voltage_as_physics_says(root
     other.write_bytes((root / "build" / "Battery.fmu").read_bytes())
     cell = {"cell.E0": 3.366, "cell.K": 0.0076, "cell.Q": 2.3 * 3600, "cell.A": 0.26422, "cell.B": 26.5487 / 3600,
             "cell.R": 0.01, "pack.nSeries": 104, "pack.nParallel": 16, "SOC0": 0.8}
+    chassis = {"battery.voltageScale": 850.0 / (104 * 3.3), "battery.resistance": 104 * 0.01 / 16}
     swapped = ssp.rewrite(composite.system(1), tmp_path / "ElectricCar1-lfp.ssp", fmus={"battery": other},
-                          parameters={"battery": cell, "chassis": {"battery.voltageScale": 850.0 / (104 * 3.3)}})
+                          parameters={"battery": cell, "chassis": chassis})
     names = ["chassis.energyBus", "battery.energyTerminal", "battery.chargeDrawn", "battery.SOC", "battery.voltage",
              "battery.openCircuitVoltage"]
     _, a = ssp.run_libcosim(composite.system(1), 0.01, BELOW_THE_LIMIT, names, every=10.0)

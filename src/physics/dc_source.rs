@@ -1,0 +1,54 @@
+//! A DC source with an internal resistance (a battery pack as E - R i, or one reflected into a
+//! motor's mono-phase equivalent) feeding a load whose draw depends on the voltage it gets (an
+//! inverter at its voltage limit draws more the higher the voltage). The voltage they settle to
+//! is solved, not lagged: held from one step to the next it makes a stiff pair (the load's
+//! sensitivity times the source's resistance well above one) chatter.
+
+/// The terminal voltage v of the source (open-circuit `e`, resistance `r`) at which the power it
+/// gives, v (e - v) / r, is what the load draws at that voltage, `draw(v)` (W, negative:
+/// returned). The source's side falls and, for a draw that does not fall as the voltage rises,
+/// the load's side rises with v above e / 2, so there is one balance there, found by bisection
+/// to 1e-12 of e. None when the load asks more than the source's best, e^2 / 4r.
+pub fn balance(e: f64, r: f64, draw: impl Fn(f64) -> f64) -> Option<f64> {
+    let excess = |v: f64| v * (e - v) / r - draw(v);
+    let (mut lo, mut hi) = (0.5 * e, e);
+    if !(excess(lo) >= 0.0) {
+        return None;
+    }
+    // returned power raises the terminal voltage above e
+    let mut widen = 0;
+    while excess(hi) > 0.0 && widen < 60 {
+        hi = e + 2.0 * (hi - e) + 0.01 * e;
+        widen += 1;
+    }
+    while hi - lo > 1e-12 * e {
+        let mid = 0.5 * (lo + hi);
+        if excess(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_constant_draw_settles_on_the_upper_root_and_a_returned_one_above_e() {
+        let (e, r) = (400.0, 0.5);
+        // v (e - v) / r = p: v = (e + sqrt(e^2 - 4 r p)) / 2
+        for p in [0.0, 10e3, 79e3, -30e3] {
+            let v = balance(e, r, |_| p).unwrap();
+            let exact = 0.5 * (e + (e * e - 4.0 * r * p).sqrt());
+            assert!((v - exact).abs() < 1e-9 * e, "{p} W: {v} against {exact}");
+        }
+        assert_eq!(balance(e, r, |_| 81e3), None, "beyond e^2 / 4r = 80 kW");
+        // a resistive load g v^2 settles at e / (1 + r g)
+        let g = 0.8;
+        let v = balance(e, r, |v| g * v * v).unwrap();
+        assert!((v - e / (1.0 + r * g)).abs() < 1e-9 * e);
+    }
+}
