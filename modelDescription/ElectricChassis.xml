@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricChassis" guid="{53dacdfd-8803-899b-bb8c-13c2d83f8421}" description="The ElectricVehicle without its motors and its battery, for composite cars: driver, torque split, friction brakes, 1-DOF car and DC link, wired to Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricChassis" guid="{e0cde6ac-6f77-0594-41c5-52737364ce2d}" description="The ElectricVehicle without its motors and its battery, for composite cars: driver, torque split, friction brakes, 1-DOF car and DC link, wired to Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricChassis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -377,10 +377,10 @@
     <ScalarVariable name="battery.openCircuitVoltage" valueReference="70" description="Open-circuit voltage of the pack (from the Battery FMU&apos;s openCircuitVoltage); 0 when not connected" causality="input" variability="continuous">
       <Real unit="V" min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="EM1.dcResistance" valueReference="71" description="Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU&apos;s dcResistance): voltageScale^2 battery.resistance, and dcVoltage is then the pack&apos;s open-circuit voltage less the other motor&apos;s drop; 0 and the pack&apos;s voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected" causality="output" variability="continuous">
+    <ScalarVariable name="EM1.dcResistance" valueReference="71" description="Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU&apos;s dcResistance): voltageScale^2 battery.resistance times the number of connected motors, and dcVoltage is then voltageScale times the pack&apos;s open-circuit voltage; 0 and the pack&apos;s voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected" causality="output" variability="continuous">
       <Real unit="Ohm"/>
     </ScalarVariable>
-    <ScalarVariable name="EM2.dcResistance" valueReference="72" description="Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU&apos;s dcResistance): voltageScale^2 battery.resistance, and dcVoltage is then the pack&apos;s open-circuit voltage less the other motor&apos;s drop; 0 and the pack&apos;s voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected" causality="output" variability="continuous">
+    <ScalarVariable name="EM2.dcResistance" valueReference="72" description="Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU&apos;s dcResistance): voltageScale^2 battery.resistance times the number of connected motors, and dcVoltage is then voltageScale times the pack&apos;s open-circuit voltage; 0 and the pack&apos;s voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected" causality="output" variability="continuous">
       <Real unit="Ohm"/>
     </ScalarVariable>
   </ModelVariables>
@@ -390,8 +390,8 @@
       <Unknown index="43" dependencies="34 35 38 39 31" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies="41 80 40" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="47" dependencies="41 80 36" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="46" dependencies="41 80" dependenciesKind="dependent dependent"/>
+      <Unknown index="47" dependencies="41 80" dependenciesKind="dependent dependent"/>
       <Unknown index="48" dependencies="36 40 41" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies="31" dependenciesKind="dependent"/>

@@ -106,7 +106,7 @@ static PORT: LazyLock<Vec<Var<MotorPort>>> = LazyLock::new(|| {
             real!(P, "dcResistance", dc_resistance)
             .output()
             .unit(&OHM)
-            .describe("Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU's dcResistance): voltageScale^2 battery.resistance, and dcVoltage is then the pack's open-circuit voltage less the other motor's drop; 0 and the pack's voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected"),
+            .describe("Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU's dcResistance): voltageScale^2 battery.resistance times the number of connected motors, and dcVoltage is then voltageScale times the pack's open-circuit voltage; 0 and the pack's voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected"),
         real!(P, "electricEnergy", electric_energy)
                 .output()
                 .display(&JOULE, "Wh")
@@ -171,8 +171,8 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
         port_output(1, "torqueReference", SPLIT_INPUTS),
         port_output(0, "speed", &[]),
         port_output(1, "speed", &[]),
-        port_output(0, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage", "EM2.electricPower"]),
-        port_output(1, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage", "EM1.electricPower"]),
+        port_output(0, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage"]),
+        port_output(1, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage"]),
         real!(V, "battery.current", bus.current)
             .output()
             .unit(&AMPERE)
@@ -270,14 +270,11 @@ impl Model for ElectricChassis {
         let limits = [self.motors[0].limits(), self.motors[1].limits()];
         let (torques, _) = self.car.demand(limits);
         let omega = self.car.driveline.omega;
-        let power: [f64; 2] =
-            std::array::from_fn(
-                |k| if self.motors[k].connected { self.motors[k].electric_power } else { 0.0 },
-            );
-        for (k, (m, torque)) in self.motors.iter_mut().zip(torques).enumerate() {
+        let (v_dc, r_dc) = self.bus.source_for(self.motors.iter().filter(|m| m.connected).count());
+        for (m, torque) in self.motors.iter_mut().zip(torques) {
             m.torque_reference = torque;
             m.speed = omega;
-            (m.dc_voltage, m.dc_resistance) = self.bus.source_for(power[1 - k]);
+            (m.dc_voltage, m.dc_resistance) = (v_dc, r_dc);
         }
         // A pack at 0 V fails the next step with the reason; until then the current reads 0.
         self.bus.current = self.bus.current_for(self.pack_power()).unwrap_or(0.0);

@@ -165,20 +165,19 @@ impl BusPort {
 }
 
 impl BusPort {
-    /// The source each motor sees, open-circuit voltage and resistance in its mono-phase
-    /// equivalent, when the pack's resistance and open-circuit voltage are known: the pack less
-    /// the drop of the other motors' current (`others`, W at the pack's voltage now), so that a
-    /// motor that takes `dcResistance` balances its own draw against the pack. Otherwise the
-    /// pack's voltage now, as a stiff bus.
-    pub fn source_for(&self, others: f64) -> (f64, f64) {
+    /// The source each of `motors` connected motors sees, open-circuit voltage and resistance in
+    /// its mono-phase equivalent, when the pack's resistance and open-circuit voltage are known:
+    /// the pack's open-circuit voltage, and its resistance as if each motor had a pack of its
+    /// own, `motors` times R, so that a motor that takes `dcResistance` balances its own draw
+    /// against the pack. Where the motors draw alike (the same motors at one voltage limit) that
+    /// is the pack exactly; where they differ, the one whose draw follows the voltage is the one
+    /// drawing more, and it sees the pack a little weaker than it is. (Given the other motor's
+    /// drop instead, each would see the other's draw a step late, and two motors at their
+    /// voltage limit chatter through it.) Otherwise the pack's voltage now, as a stiff bus.
+    pub fn source_for(&self, motors: usize) -> (f64, f64) {
         let s = self.voltage_scale;
-        if self.kind == DcBus::Battery
-            && self.resistance > 0.0
-            && self.battery_ocv > 0.0
-            && self.battery_voltage > 0.0
-        {
-            let i_others = others / self.battery_voltage;
-            (s * (self.battery_ocv - self.resistance * i_others), s * s * self.resistance)
+        if self.kind == DcBus::Battery && self.resistance > 0.0 && self.battery_ocv > 0.0 {
+            (s * self.battery_ocv, s * s * self.resistance * motors as f64)
         } else {
             (self.voltage(), 0.0)
         }

@@ -40,7 +40,7 @@ def test_every_system_file_is_valid_against_the_ssp_schemas_and_ships_the_packag
 @pytest.mark.parametrize("configuration", [1, 4])
 def test_composite_gives_the_monolithic_answer_over_the_nedc(configuration):
     """10 ms in libcosim against the ElectricVehicle on the same pack (measured: consumption
-    0.08 %, motor temperatures 0.01 K, trace errors 0.2 %, SOC 1e-4 apart), the top of the EUDC
+    0.1 %, motor temperatures 0.3 K, trace errors 0.2 %, SOC 1e-4 apart), the top of the EUDC
     included, where the motors are voltage-limited and balance their draw against the pack."""
     m = composite.monolithic(configuration)
     c, _ = composite.composite(configuration, 0.01)
