@@ -31,7 +31,9 @@ def vehicle_inputs(t):
     return {"grade": 0.02 * math.sin(t / 40.0)}
 
 def chassis_inputs(t):
-    """A motor playing steps of torque and power on a 350 V pack."""
+    """A motor playing steps of torque and power on a 350 V pack. The step is 0.5 s, a binary
+    fraction: the chassis reads its cycle at absolute time, and k h must round alike in fmpy
+    (float seconds) and libcosim (integer nanoseconds) for the two to agree bit for bit."""
     phase = int(t // 23) % 3
     return {"EM1.torque": [60.0, -30.0, 0.0][phase], "EM1.electricPower": [20e3, -5e3, 200.0][phase],
             "EM1.maxTorque": 164.0, "EM1.minTorque": -164.0, "battery.voltage": 350.0}
@@ -47,6 +49,6 @@ SCENARIOS = {
                             outputs=case_outputs("ElectricVehicle")),
     "HybridVehicle": dict(inputs=vehicle_inputs, t_end=400.0, h=1.0, c_in="grade", c_out="energyClutchPositive",
                           outputs=case_outputs("HybridVehicle")),
-    "ElectricChassis": dict(inputs=chassis_inputs, t_end=200.0, h=0.1, c_in="EM1.electricPower", c_out="energyBus",
+    "ElectricChassis": dict(inputs=chassis_inputs, t_end=200.0, h=0.5, c_in="EM1.electricPower", c_out="energyBus",
                             outputs=case_outputs("ElectricChassis")),
 }
