@@ -54,15 +54,7 @@ impl ElectricVehicle {
 
     /// The books over the run so far: what the bus gave against where it went.
     pub fn balance(&self) -> Balance {
-        let l = &self.car.ledger;
-        let mut b = Balance::default()
-            .supplied("bus", l.bus.energy)
-            .supplied("kinetic at start", l.kinetic_start)
-            .spent("drag", l.drag.energy)
-            .spent("rolling", l.rolling.energy)
-            .spent("grade", l.grade.energy)
-            .spent("friction brakes", l.friction.energy)
-            .spent("kinetic", self.car.out.kinetic);
+        let mut b = self.car.road_terms(Balance::default().supplied("bus", self.car.ledger.bus.energy));
         for m in self.active_motors() {
             b = b.spent("motor losses", m.total.losses()).spent("motor magnetic", m.out.e_magnetic);
         }
