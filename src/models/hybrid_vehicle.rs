@@ -1,8 +1,8 @@
 //! The parallel hybrid of thesis chapter 3 (Figure 3.1.1): the Engine FMU's model on the
-//! crankshaft, the Motor FMU's model on a belt beside it, the Battery FMU's pack, a clutch, a
-//! five-speed gearbox and final drive, the 1-DOF car, the shifting PI driver of section 3.6.1,
-//! the fuzzy motor limits and the five torque-split strategies of section 3.6.2, and every
-//! energy of sections 3.6.3 to 3.6.11 booked.
+//! crankshaft, the Motor FMU's model on a belt beside it, the Battery FMU's pack, and the car
+//! around them (`vehicle::hybrid_car`: a clutch, a five-speed gearbox and final drive, the 1-DOF
+//! car, the shifting PI driver of section 3.6.1, the fuzzy motor limits and the five torque-split
+//! strategies of section 3.6.2), with every energy of sections 3.6.3 to 3.6.11 booked.
 //!
 //! Numerics: one internal step holds the machines' torques at the mid-step crankshaft and car
 //! speeds predicted from the torques asked for; the engine's integrals are exact for its held
@@ -15,149 +15,22 @@ use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::models::battery::BatteryFmu;
 use crate::models::engine::EngineFmu;
 use crate::models::motor::MotorFmu;
-use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Compliance, Loads};
-use crate::physics::driver::SpeedPi;
-use crate::physics::fuzzy::MachineLimits;
-use crate::physics::gearbox::{EfficiencyMaps, Gearbox};
-use crate::physics::road_load::CITY_CAR;
-use crate::physics::thermal::ThermalNode;
 use crate::units::*;
-use crate::variables::Text;
 use crate::variables::Var;
 use crate::vehicle::dc_link::{DcBus, DcLink};
-use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
 use crate::vehicle::electric_car::Bus;
-use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
-use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, SplitParameters};
-use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::hybrid_car::*;
+use crate::vehicle::ledger::Balance;
+use crate::vehicle::machine::Surroundings;
 use crate::vehicle::motors::{MotorChoice, Slot};
-use crate::vehicle::reference::{Reference, CYCLE_RESOURCES};
-use crate::{boolean, enumeration, fmi_enum, integer, real};
+use crate::vehicle::reference::CYCLE_RESOURCES;
+use crate::{boolean, enumeration, real};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
 use std::sync::LazyLock;
 
-const RPM: f64 = std::f64::consts::PI / 30.0;
-
-fmi_enum! {
-    pub enum ClutchState: CLUTCH_STATE = "ClutchState", "What the clutch does" {
-        Open = 0, "open", "passes no torque (a gear change, the engine idling at a stop, cranking)";
-        Slipping = 1, "slipping", "passes the torque its controller sets (a launch, the end of a gear change)";
-        Locked = 2, "locked", "crankshaft and gearbox turn as one";
-    }
-}
-
-impl From<Clutch> for ClutchState {
-    fn from(c: Clutch) -> Self {
-        match c {
-            Clutch::Open => ClutchState::Open,
-            Clutch::Slipping => ClutchState::Slipping,
-            Clutch::Locked => ClutchState::Locked,
-        }
-    }
-}
-
-fmi_enum! {
-    pub enum DrivelineModel: DRIVELINE_MODEL = "DrivelineModel", "The degrees of freedom of the driveline (thesis Figure 3.2.1)" {
-        Rigid = 1, "rigid", "(a) one shaft while the clutch is locked, all inertias at the crankshaft";
-        ClutchCompliance = 2, "clutchCompliance", "(b) the clutch's torsional stiffness and damping between the crankshaft and the gearbox";
-    }
-}
-
-fmi_enum! {
-    pub enum GearboxEfficiency: GEARBOX_EFFICIENCY = "GearboxEfficiency", "How the gearbox's efficiency is found" {
-        Constant = 1, "constant", "gearbox.efficiency1 to 5, one per gear";
-        Table = 2, "table", "per gear over temperature, input torque and speed, from gearbox.efficiencyFile (empty: the shipped example)";
-    }
-}
-
-/// The belt between the crankshaft and the motor (equation 3.2.4 and its losses, 3.6.4).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Belt {
-    /// tau_belt = w_ICE / w_EM
-    pub ratio: f64,
-    pub efficiency: f64,
-}
-
-impl Belt {
-    /// The crankshaft torque of motor torque `t`: eta / tau driving, 1 / (eta tau) braking, so the
-    /// loss is (1 - eta) P driving and (1 - eta) / eta |P| braking, as in 3.6.4.
-    #[inline]
-    pub fn to_crank(&self, t: f64) -> f64 {
-        if t >= 0.0 {
-            t * self.efficiency / self.ratio
-        } else {
-            t / (self.efficiency * self.ratio)
-        }
-    }
-    /// The motor torque that gives crankshaft torque `t`.
-    #[inline]
-    pub fn to_motor(&self, t: f64) -> f64 {
-        if t >= 0.0 {
-            t * self.ratio / self.efficiency
-        } else {
-            t * self.ratio * self.efficiency
-        }
-    }
-}
-
-/// The launch and idle control of the clutch and the engine, this project's design where the
-/// thesis leaves the launch open.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Launch {
-    /// Engine speed held while the clutch slips from standstill, rad/s.
-    pub speed: f64,
-    /// In first gear with the engine running the clutch opens below this crankshaft speed, rad/s.
-    pub declutch: f64,
-    /// Time constant of the engine-speed governor (idle and launch), s.
-    pub governor: f64,
-    /// Time in which a slipping clutch closes onto a moving gearbox outside a gear change, s.
-    pub engage: f64,
-    /// Once started, the engine runs at least this long unless the car stops, s: without it the
-    /// strategies' on/off threshold (T_req = T_PEmax - Delta T_linear) is crossed back and forth
-    /// by the driver's small corrections, a restart every few steps.
-    pub min_run: f64,
-}
-
-/// The books of sections 3.6.3 to 3.6.11, J.
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
-pub struct Ledger {
-    pub motor_drive_loss: f64,
-    pub motor_brake_loss: f64,
-    pub belt_drive_loss: f64,
-    pub belt_brake_loss: f64,
-    /// Kinetic energy of the crankshaft lost when the engine is switched off declutched.
-    pub engine_stop_loss: f64,
-    pub clutch_positive: f64,
-    pub clutch_negative: f64,
-    pub clutch_slip: f64,
-    pub gearbox: f64,
-    pub drag: f64,
-    pub rolling: f64,
-    pub grade: f64,
-    pub brakes: f64,
-    pub bus: f64,
-    pub distance: f64,
-    pub error_max: f64,
-    pub error_sq_time: f64,
-    pub time: f64,
-    /// Kinetic energy of the crankshaft and of the car at the start.
-    pub kinetic0: f64,
-}
-
+/// What only the whole powertrain can book: the fuel, the battery, equation 3.6.10.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Outputs {
-    pub reference: f64,
-    pub throttle: f64,
-    pub brake_request: f64,
-    pub requested: f64,
-    pub electric_limit: f64,
-    pub motor_max: f64,
-    pub motor_min: f64,
-    pub factor_drive: f64,
-    pub factor_brake: f64,
-    pub clutch_torque: f64,
-    pub shifting: bool,
     pub fuel_energy: f64,
     pub fuel_per_distance: f64,
     pub corrected_fuel: f64,
@@ -168,53 +41,16 @@ pub struct Outputs {
     pub engine_efficiency: f64,
     pub powertrain_dissipated: f64,
     pub powertrain_efficiency: f64,
-    pub kinetic_crank: f64,
-    pub kinetic_vehicle: f64,
     pub balance: f64,
-    pub vehicle_balance: f64,
-    pub error_rms: f64,
-    pub mass: f64,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct HybridVehicle {
-    // parameters
-    pub split: SplitParameters,
-    pub limits: MachineLimits,
     pub engine: EngineFmu,
     pub motor: Slot,
-    pub belt: Belt,
-    pub driveline: ClutchDriveline,
-    pub driveline_model: DrivelineModel,
-    pub gearbox_efficiency: GearboxEfficiency,
-    pub gearbox_file: Text,
-    /// The gearbox's one thermal node (as equation 2.3.9), its temperature for the table.
-    pub gearbox_thermal: ThermalNode,
-    pub gearbox_maps: Option<Arc<EfficiencyMaps>>,
-    pub gearbox_temperature: f64,
-    /// k_c and c_c of option (b), used when driveline_model says so.
-    pub clutch_compliance: Compliance,
-    pub base_mass: f64,
     pub dc: DcLink,
-    pub driver: SpeedPi,
-    pub schedule: ShiftSchedule,
-    pub launch: Launch,
-    pub reference: Reference,
-    pub internal_step: f64,
     pub theta0: f64,
-    // inputs
-    pub grade: f64,
-    pub ambient: f64,
-    // states
-    pub now: f64,
-    pub start: f64,
-    pub shift: Shift,
-    pub cranking: bool,
-    pub started_since_stop: bool,
-    /// When the engine last started.
-    pub engine_started: f64,
-    pub ledger: Ledger,
-    // outputs
+    pub car: HybridCar,
     pub out: Outputs,
 }
 
@@ -226,58 +62,16 @@ impl Default for HybridVehicle {
         dc.battery.n_parallel = 4;
         dc.battery.soc0 = 0.7;
         let mut v = HybridVehicle {
-            split: SplitParameters::default(),
-            limits: MachineLimits::THESIS,
             engine: EngineFmu::default(),
             motor: Slot::new(MotorChoice::Tmk0175_050),
-            // The engine turns to 5700 rpm, the TMK0175-050 to 5170 rpm: 1.2 keeps the motor
-            // within its speed at every engine speed (thesis: ratio and efficiency, 0.95).
-            belt: Belt { ratio: 1.2, efficiency: 0.95 },
-            driveline: ClutchDriveline::new(CITY_CAR, Gearbox::ADVISOR_5SPD_SI),
-            driveline_model: DrivelineModel::Rigid,
-            gearbox_efficiency: GearboxEfficiency::Constant,
-            gearbox_file: "".into(),
-            // Assumed (the thesis gives none): 0.1 K/W and 20 minutes, a few kilograms of oil
-            // and casing, 30 K above the ambient at 300 W.
-            gearbox_thermal: ThermalNode { r_th: 0.1, tau: 1200.0 },
-            gearbox_maps: None,
-            gearbox_temperature: ZERO_CELSIUS + 20.0,
-            // The thesis gives no values: a clutch damper of 1000 N m/rad (17 N m per degree) and
-            // 5 N m s/rad, a damping ratio near 0.25 in first gear.
-            clutch_compliance: Compliance { stiffness: 1000.0, damping: 5.0 },
-            base_mass: 901.0,
             dc,
-            // The chapter-2 driver's bandwidth for the same car: its 400 A s/m and 0.25 A/m times
-            // configuration 1's force per ampere, K_m tau_T / r_L = 2.02 * 4.5 / 0.33 = 27.55 N/A.
-            driver: SpeedPi { kp: 400.0 * 2.02 * 4.5 / 0.33, ki: 0.25 * 2.02 * 4.5 / 0.33, integral: 0.0 },
-            schedule: ShiftSchedule::default(),
-            launch: Launch {
-                speed: 1200.0 * RPM,
-                declutch: 900.0 * RPM,
-                governor: 0.1,
-                engage: 0.25,
-                min_run: 2.0,
-            },
-            reference: Reference::default(),
-            // The full hybrid's fuel is within 5e-4 of a 1 ms run at 5 ms, 2e-3 at 10 ms (its engine
-            // starts are decisions at thresholds, and a coarser step moves some of them).
-            internal_step: 0.005,
             theta0: ZERO_CELSIUS + 20.0,
-            grade: 0.0,
-            ambient: ZERO_CELSIUS + 20.0,
-            now: 0.0,
-            start: 0.0,
-            shift: Shift::default(),
-            cranking: false,
-            started_since_stop: false,
-            engine_started: 0.0,
-            ledger: Ledger::default(),
+            car: HybridCar::default(),
             out: Outputs::default(),
         };
-        v.split.strategy = HybridStrategy::SimpleHybrid;
         // EM = custom starts from the installed motor's data, so that a study can vary one of them.
         v.motor.motor.custom = crate::physics::pm_motor::TMK0175_050;
-        v.out.mass = v.base_mass + v.motor.motor.data.mass;
+        v.car.out.mass = v.car.base_mass + v.motor.motor.data.mass;
         v
     }
 }
@@ -293,9 +87,9 @@ impl HybridVehicle {
 
     /// The books of section 3.6 over the run: equation 3.6.10 with the stored energies that the
     /// thesis assumes unchanged (the battery's charge, the crankshaft's speed, the motor's field).
-    pub fn balance(&self) -> crate::vehicle::ledger::Balance {
-        let (l, e, m, b) = (&self.ledger, &self.engine, self.motor(), self.battery());
-        crate::vehicle::ledger::Balance::default()
+    pub fn balance(&self) -> Balance {
+        let (l, e, m, b) = (&self.car.ledger, &self.engine, self.motor(), self.battery());
+        Balance::default()
             .supplied("fuel", e.fuel_energy)
             .supplied("battery (chemical)", b.energy_chemical)
             .supplied("clutch, negative", l.clutch_negative)
@@ -306,247 +100,19 @@ impl HybridVehicle {
             .spent("belt", l.belt_drive_loss + l.belt_brake_loss)
             .spent("battery", b.energy_loss)
             .spent("motor magnetic", m.out.e_magnetic)
-            .spent("crankshaft kinetic", self.driveline.kinetic_crank() - self.ledger.kinetic0)
+            .spent("crankshaft kinetic", self.car.driveline.kinetic_crank() - l.kinetic0)
             .supplied("bus against pack", b.energy_terminal - l.bus)
     }
 
     /// The car side: what crossed the clutch against the road, the brakes and the kinetic energy.
-    pub fn vehicle_balance(&self) -> crate::vehicle::ledger::Balance {
-        let l = &self.ledger;
-        crate::vehicle::ledger::Balance::default()
-            .supplied("clutch, net", l.clutch_positive - l.clutch_negative)
-            .spent("clutch slip", l.clutch_slip)
-            .spent("gearbox", l.gearbox)
-            .spent("drag", l.drag)
-            .spent("rolling", l.rolling)
-            .spent("grade", l.grade)
-            .spent("friction brakes", l.brakes)
-            .spent("car kinetic", self.driveline.kinetic_vehicle())
-            .spent("clutch spring", self.driveline.spring_energy())
-    }
-
-    /// One internal step from t: the driver, the strategy, the clutch and gear control, the
-    /// machines, the driveline, the battery, the books.
-    fn advance(&mut self, t: f64, dt: f64, env: &dyn Env) -> Result<(), StepError> {
-        let since = t - self.start;
-        let v_ref = self.reference.stepping(since);
-        let (v0, w0) = (self.driveline.v, self.driveline.omega);
-        let error = v_ref - v0;
-        let force = self.driver.request_at(v_ref, v0);
-        if v0 <= 0.0 && v_ref <= 0.0 {
-            self.started_since_stop = false;
-        }
-
-        // What the machines can give now: the motor's limits through the fuzzy factors and the belt.
-        let (soc, theta_batt) = (self.battery().soc, self.battery().temperature);
-        let f = self.limits.factors(soc, self.motor().theta, theta_batt);
-        let (m_max, m_min) = self.motor.limits();
-        let motor_max = self.belt.to_crank(m_max.max(0.0) * f.drive);
-        let motor_min = self.belt.to_crank(m_min.min(0.0) * f.brake);
-        let idle = self.engine.idle_speed;
-        let w_eval = w0.max(idle);
-        self.engine.omega = w0;
-        let wot = self.engine.wot_at(w_eval);
-        let overrun = self.engine.overrun_now();
-
-        // The driver's force as a throttle (equation 3.6.2 read backwards) or a braking request.
-        let gear = if self.shift.active { self.shift.to } else { self.driveline.gear };
-        let k = self.driveline.gearbox.ratio(gear) / self.driveline.car.radius;
-        let eta = self.driveline.gearbox.efficiency(gear);
-        let (throttle, brake_force) =
-            if force > 0.0 { ((force / (k * eta) / wot.max(1e-9)).min(1.0), 0.0) } else { (0.0, -force) };
-        self.driver.integrate(error, dt, throttle >= 1.0, false);
-        let situation = Situation {
-            throttle,
-            brake_force,
-            speed: v0,
-            soc,
-            engine_max: wot,
-            engine_overrun: overrun,
-            motor_max,
-            motor_min,
-            coupled: self.driveline.clutch == Clutch::Locked,
-            ratio_over_radius: k,
-            gear_efficiency: eta,
-            started_since_stop: self.started_since_stop,
-        };
-        let engine = &self.engine;
-        let s = split(&self.split, &situation, |lo, hi| engine.best_torque(w_eval, lo, hi));
-
-        // The clutch and the engine's state, then the torques asked of the machines.
-        let jp = self.driveline.j_p;
-        let (mut engine_on, mut t_engine, mut t_motor, mut brakes) =
-            (s.engine_on, s.engine, s.motor, s.brakes);
-        if !engine_on && self.engine.on && v0 > 0.0 && t - self.engine_started < self.launch.min_run {
-            engine_on = true;
-        }
-        let mut t_clutch = 0.0;
-        let d = &mut self.driveline;
-        let slip = w0 - d.omega_gear(v0);
-        // A slipping clutch closing in `left` seconds onto the gearbox: the torque that brings the
-        // crankshaft to the gearbox's speed then, signed as the slip (it can only oppose it).
-        let engage = |t_machines: f64, left: f64| {
-            let t = t_machines + jp * slip / left.max(1e-3);
-            if slip >= 0.0 {
-                t.max(0.0)
-            } else {
-                t.min(0.0)
-            }
-        };
-        self.cranking = false;
-        if self.shift.active {
-            engine_on = self.engine.on;
-            t_motor = 0.0;
-            brakes = brake_force;
-            if self.shift.open_phase(&self.schedule) {
-                d.clutch = Clutch::Open;
-                t_engine = 0.0;
-            } else {
-                d.clutch = Clutch::Slipping;
-                t_clutch = engage(t_engine, self.shift.remaining(&self.schedule));
-            }
-        } else if engine_on && !self.engine.on && w0 < idle {
-            engine_on = false;
-            if v0 <= 0.0 || d.clutch != Clutch::Locked {
-                // The belt motor cranks the engine to idle speed, declutched (a starter: no fuzzy limit).
-                self.cranking = true;
-                d.clutch = Clutch::Open;
-                t_motor = self.belt.to_crank(m_max.max(0.0));
-                t_engine = 0.0;
-            } else {
-                // Rolling electric below idle speed: the motor alone until the crankshaft gets there.
-                t_motor = s.requested.min(motor_max);
-                t_engine = 0.0;
-            }
-        } else if engine_on
-            && d.gear == 1
-            && ((d.clutch != Clutch::Locked && d.omega_gear(v0) < self.launch.speed)
-                || (d.clutch == Clutch::Locked && w0 < self.launch.declutch))
-        {
-            t_motor = 0.0;
-            if throttle > 0.0 {
-                // Launch: the clutch passes the request, the governor holds the launch speed.
-                d.clutch = Clutch::Slipping;
-                t_clutch = s.requested.min(0.9 * self.engine.wot_at(w0.max(idle)));
-                let hold = jp * (self.launch.speed - w0) / self.launch.governor;
-                t_engine = (t_clutch + hold).clamp(0.0, self.engine.wot_at(w0.max(idle)));
-            } else {
-                d.clutch = Clutch::Open;
-                t_engine = 0.0;
-                brakes = brake_force;
-            }
-        } else if d.clutch != Clutch::Locked {
-            if !engine_on && v0 <= 0.0 {
-                // At a stop with the engine switched off: the crankshaft stops, the clutch closes.
-                self.ledger.engine_stop_loss += d.kinetic_crank();
-                d.omega = 0.0;
-                d.lock();
-            } else {
-                d.clutch = Clutch::Slipping;
-                t_clutch = engage(t_engine + t_motor, self.launch.engage);
-            }
-        }
-
-        if let Some(maps) = &self.gearbox_maps {
-            // The table's efficiency at the last step's clutch torque, held over this one.
-            let g = d.gear;
-            d.gearbox.efficiency[(g - 1) as usize] =
-                maps.efficiency(g, self.gearbox_temperature, self.out.clutch_torque, d.omega_gear(v0));
-        }
-
-        // The machines run at the mid-step speeds predicted with the torques asked for.
-        let predicted = if engine_on && t_engine > 0.0 { t_engine } else { overrun };
-        let loads = Loads { crank: predicted + t_motor, clutch: t_clutch, brake: brakes };
-        d.set_grade(100.0 * self.grade);
-        let mid = d.predict_mid(&loads, dt);
-        if engine_on && !self.engine.on {
-            self.engine_started = t;
-        }
-        self.engine.on = engine_on;
-        if engine_on {
-            self.started_since_stop = true;
-        }
-        let at = Surroundings { omega: mid.omega, v_dc: 0.0, ambient: self.ambient };
-        let engine_impulse = self.engine.drive(t_engine, at, t, dt, env)?;
-        let tau_b = self.belt.ratio;
-        let motor_at =
-            Surroundings { omega: mid.omega / tau_b, v_dc: self.dc.voltage(), ambient: self.ambient };
-        let (e0, l0) = (self.motor().total.electric, self.motor().total.losses());
-        let motor_impulse = self.motor.drive(self.belt.to_motor(t_motor), motor_at, t, dt, env)?;
-        let t_em = motor_impulse / dt;
-        let loads = Loads { crank: engine_impulse / dt + self.belt.to_crank(t_em), ..loads };
-        let e = self.driveline.advance(&loads, mid, dt);
-        let e_bus = self.motor().total.electric - e0;
-        self.dc.deliver(e_bus, 1.0, self.ambient, t, dt, env)?;
-
-        self.gearbox_temperature =
-            self.gearbox_thermal.step(self.gearbox_temperature, self.ambient, e.gearbox / dt, dt);
-
-        // The gear change under way, or the next one.
-        let d = &mut self.driveline;
-        let mut e = e;
-        if self.shift.active {
-            self.shift.elapsed += dt;
-            if self.shift.elapsed >= self.schedule.duration - 1e-9 {
-                if d.clutch != Clutch::Locked {
-                    let lock = d.lock();
-                    e.clutch += lock.clutch;
-                    e.slip += lock.slip;
-                }
-                self.shift.active = false;
-            }
-        } else if d.clutch == Clutch::Locked && !self.cranking {
-            if let Some(g) = self.schedule.next_gear(&d.gearbox, d.gear, d.omega) {
-                self.shift.begin(d.gear, g);
-                d.gear = g;
-                d.clutch = Clutch::Open;
-            }
-        }
-
-        // The books.
-        let l = &mut self.ledger;
-        let p_em = t_em * mid.omega / tau_b * dt;
-        let eta_b = self.belt.efficiency;
-        let motor_loss = self.motor.motor.total.losses() - l0;
-        if p_em >= 0.0 {
-            l.belt_drive_loss += (1.0 - eta_b) * p_em;
-            l.motor_drive_loss += motor_loss;
-        } else {
-            l.belt_brake_loss += (1.0 - eta_b) / eta_b * -p_em;
-            l.motor_brake_loss += motor_loss;
-        }
-        if e.clutch >= 0.0 {
-            l.clutch_positive += e.clutch;
-        } else {
-            l.clutch_negative -= e.clutch;
-        }
-        l.clutch_slip += e.slip;
-        l.gearbox += e.gearbox;
-        l.drag += e.drag;
-        l.rolling += e.rolling;
-        l.grade += e.grade;
-        l.brakes += e.brakes;
-        l.bus += e_bus;
-        l.distance += mid.v * dt;
-        l.error_max = l.error_max.max(error.abs());
-        l.error_sq_time += error * error * dt;
-        l.time += dt;
-        let o = &mut self.out;
-        (o.throttle, o.brake_request, o.requested, o.electric_limit) =
-            (throttle, brake_force, s.requested, s.electric_limit);
-        (o.motor_max, o.motor_min, o.factor_drive, o.factor_brake) = (motor_max, motor_min, f.drive, f.brake);
-        o.clutch_torque = if self.driveline.clutch == Clutch::Locked {
-            e.clutch / (mid.omega * dt).max(1e-12)
-        } else {
-            t_clutch
-        };
-        self.now = t + dt;
-        Ok(())
+    pub fn vehicle_balance(&self) -> Balance {
+        self.car.vehicle_balance()
     }
 }
 
 static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
     type V = HybridVehicle;
+    let car = |names: &[&str]| Var::children("", |v: &V| &v.car, |v| &mut v.car, &HYBRID_CAR, names);
     let engine = |names: &[&str]| {
         Var::children("engine", |v: &V| &v.engine, |v| &mut v.engine, EngineFmu::variables(), names)
     };
@@ -557,206 +123,10 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
         Var::children("battery", |v: &V| &v.dc.battery, |v| &mut v.dc.battery, BatteryFmu::variables(), names)
     };
     let wh = |var: Var<V>, what: &'static str| var.output().display(&JOULE, "Wh").describe(what);
-    let mut v = vec![
-        enumeration!(V, "strategy", split.strategy)
-            .parameter()
-            .describe("Torque-split strategy of section 3.6.2.2"),
-        real!(V, "strategy.alphaBoost", split.alpha_boost)
-            .parameter()
-            .display(&ONE, "%")
-            .range(0.01, 1.0)
-            .describe("Throttle above which the motor boosts, alpha_boost of equation 3.6.23"),
-        real!(V, "strategy.deltaTLinear", split.delta_linear)
-            .parameter()
-            .unit(&NEWTON_METRE)
-            .min(0.0)
-            .describe("Width of the linear transition out of full-electric mode, Delta T_linear of 3.6.22"),
-        real!(V, "electricMode.maxSpeed", split.electric_speed.zero)
-            .parameter()
-            .display(&METRE_PER_SECOND, "km/h")
-            .range(0.0, 100.0)
-            .describe(
-                "Highest speed of full-electric mode (Figure 3.6.8; the thesis sweeps it up to 120 km/h)",
-            ),
-        real!(V, "electricMode.fullSpeed", split.electric_speed.one)
-            .parameter()
-            .display(&METRE_PER_SECOND, "km/h")
-            .range(0.0, 100.0)
-            .describe(
-                "Speed up to which full-electric mode may use all of T_EMmax (below electricMode.maxSpeed)",
-            ),
-        real!(V, "electricMode.socFull", split.electric_soc.one)
-            .parameter()
-            .display(&ONE, "%")
-            .range(0.0, 1.0)
-            .describe("SOC from which full-electric mode may use all of T_EMmax (Figure 3.6.8)"),
-        real!(V, "electricMode.socNone", split.electric_soc.zero)
-            .parameter()
-            .display(&ONE, "%")
-            .range(0.0, 1.0)
-            .describe("SOC at and below which full-electric mode is not allowed"),
-        real!(V, "limits.socDriveFull", limits.soc_drive.one)
-            .parameter()
-            .display(&ONE, "%")
-            .range(0.0, 1.0)
-            .describe("Figure 3.6.3a: SOC above which the motor may drive with all its torque"),
-        real!(V, "limits.socDriveNone", limits.soc_drive.zero)
-            .parameter()
-            .display(&ONE, "%")
-            .range(0.0, 1.0)
-            .describe("Figure 3.6.3a: SOC at which the motor may no longer drive"),
-        real!(V, "limits.socBrakeFull", limits.soc_brake.one)
-            .parameter()
-            .display(&ONE, "%")
-            .range(0.0, 1.0)
-            .describe("Figure 3.6.3b: SOC below which the motor may brake with all its torque"),
-        real!(V, "limits.socBrakeNone", limits.soc_brake.zero)
-            .parameter()
-            .display(&ONE, "%")
-            .range(0.0, 1.0)
-            .describe("Figure 3.6.3b: SOC at which the motor may no longer brake (charge)"),
-        real!(V, "limits.motorTemperatureFull", limits.machine_temperature.one)
-            .parameter()
-            .display(&KELVIN, "degC")
-            .range(173.15, 573.15)
-            .describe("Figure 3.6.3c: motor temperature up to which it may use all its torque"),
-        real!(V, "limits.motorTemperatureNone", limits.machine_temperature.zero)
-            .parameter()
-            .display(&KELVIN, "degC")
-            .range(173.15, 573.15)
-            .describe("Figure 3.6.3c: motor temperature at which it may no longer be used"),
-        real!(V, "limits.batteryTemperatureFull", limits.battery_temperature.one)
-            .parameter()
-            .display(&KELVIN, "degC")
-            .range(173.15, 573.15)
-            .describe("Figure 3.6.3d: battery temperature up to which the motor may use all its torque"),
-        real!(V, "limits.batteryTemperatureNone", limits.battery_temperature.zero)
-            .parameter()
-            .display(&KELVIN, "degC")
-            .range(173.15, 573.15)
-            .describe("Figure 3.6.3d: battery temperature at which the motor may no longer be used"),
-        enumeration!(V, "EM", motor.choice).parameter().describe("The motor/alternator on the belt"),
-        real!(V, "belt.ratio", belt.ratio)
-            .parameter()
-            .unit(&ONE)
-            .range(0.1, 10.0)
-            .describe("tau_belt = w_ICE / w_EM (equation 3.2.4)"),
-        real!(V, "belt.efficiency", belt.efficiency)
-            .parameter()
-            .display(&ONE, "%")
-            .range(0.5, 1.0)
-            .describe("eta_belt (thesis: 95 %)"),
-        enumeration!(V, "gearbox.efficiencyModel", gearbox_efficiency).parameter()
-            .describe("The gearbox's efficiency: constant per gear, or a table over temperature, torque and speed"),
-        crate::string!(V, "gearbox.efficiencyFile", gearbox_file).parameter()
-            .describe("CSV gear,temperature_K,torque_Nm,speed_rad_s,efficiency (empty: resources/gearbox_efficiency_example.csv, not measured)"),
-        real!(V, "gearbox.Rth", gearbox_thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(1e-6)
-            .describe("Thermal resistance of the gearbox to the ambient (assumed 0.1 K/W)"),
-        real!(V, "gearbox.tauTh", gearbox_thermal.tau).parameter().unit(&SECOND).min(1e-3)
-            .describe("Thermal time constant of the gearbox (assumed 1200 s)"),
-        integer!(V, "gearbox.gears", driveline.gearbox.gears)
-            .parameter()
-            .range(1.0, 5.0)
-            .describe("Number of gears used (of gearbox.ratio1 to gearbox.ratio5)"),
-    ];
-    fn gear(k: usize) -> [Var<V>; 2] {
-        type Part = (fn(&V) -> f64, fn(&mut V, f64), fn(&V) -> f64, fn(&mut V, f64));
-        let (r, rs, e, es): Part = match k {
-            0 => (
-                |v| v.driveline.gearbox.ratios[0],
-                |v, x| v.driveline.gearbox.ratios[0] = x,
-                |v| v.driveline.gearbox.efficiency[0],
-                |v, x| v.driveline.gearbox.efficiency[0] = x,
-            ),
-            1 => (
-                |v| v.driveline.gearbox.ratios[1],
-                |v, x| v.driveline.gearbox.ratios[1] = x,
-                |v| v.driveline.gearbox.efficiency[1],
-                |v, x| v.driveline.gearbox.efficiency[1] = x,
-            ),
-            2 => (
-                |v| v.driveline.gearbox.ratios[2],
-                |v, x| v.driveline.gearbox.ratios[2] = x,
-                |v| v.driveline.gearbox.efficiency[2],
-                |v, x| v.driveline.gearbox.efficiency[2] = x,
-            ),
-            3 => (
-                |v| v.driveline.gearbox.ratios[3],
-                |v, x| v.driveline.gearbox.ratios[3] = x,
-                |v| v.driveline.gearbox.efficiency[3],
-                |v, x| v.driveline.gearbox.efficiency[3] = x,
-            ),
-            _ => (
-                |v| v.driveline.gearbox.ratios[4],
-                |v, x| v.driveline.gearbox.ratios[4] = x,
-                |v| v.driveline.gearbox.efficiency[4],
-                |v, x| v.driveline.gearbox.efficiency[4] = x,
-            ),
-        };
-        let names = ["1", "2", "3", "4", "5"];
-        let (rn, en): (&'static str, &'static str) = (
-            ["gearbox.ratio1", "gearbox.ratio2", "gearbox.ratio3", "gearbox.ratio4", "gearbox.ratio5"][k],
-            [
-                "gearbox.efficiency1",
-                "gearbox.efficiency2",
-                "gearbox.efficiency3",
-                "gearbox.efficiency4",
-                "gearbox.efficiency5",
-            ][k],
-        );
-        let _ = names;
-        [
-            Var::<V>::real(rn, r, rs)
-                .parameter()
-                .unit(&ONE)
-                .range(0.1, 20.0)
-                .describe("Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)"),
-            Var::<V>::real(en, e, es)
-                .parameter()
-                .display(&ONE, "%")
-                .range(0.01, 1.0)
-                .describe("Gearbox efficiency in this gear, either way of the power (assumed 95 %)"),
-        ]
-    }
-    for k in 0..5 {
-        v.extend(gear(k));
-    }
-    v.extend([
-        real!(V, "gearbox.finalDrive", driveline.gearbox.final_drive).parameter().unit(&ONE).range(0.5, 20.0)
-            .describe("Final-drive ratio tau_final (ADVISOR TX_5SPD_SI: 4.06)"),
-        real!(V, "shift.upshiftSpeed", schedule.up).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
-            .describe("Engine speed above which the driver shifts up (thesis: 2500 rpm)"),
-        real!(V, "shift.downshiftSpeed", schedule.down).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
-            .describe("Engine speed below which the driver shifts down (thesis: 1000 rpm)"),
-        real!(V, "shift.duration", schedule.duration).parameter().unit(&SECOND).range(0.02, 5.0)
-            .describe("Duration of a gear change: clutch open for the first half, slipping shut in the second (thesis: 0.5 s)"),
-        real!(V, "launch.speed", launch.speed).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
-            .describe("Engine speed held while the clutch slips from standstill"),
-        real!(V, "launch.declutchSpeed", launch.declutch).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
-            .describe("In first gear with the engine running, the clutch opens below this engine speed"),
-        real!(V, "launch.governorTime", launch.governor).parameter().unit(&SECOND).range(0.001, 10.0)
-            .describe("Time constant of the engine-speed governor at idle and launch"),
-        real!(V, "launch.engageTime", launch.engage).parameter().unit(&SECOND).range(0.001, 10.0)
-            .describe("Time in which a slipping clutch closes onto a moving gearbox outside a gear change"),
-        real!(V, "strategy.minEngineRunTime", launch.min_run).parameter().unit(&SECOND).range(0.0, 100.0)
-            .describe("Once started, the engine runs at least this long unless the car stops"),
-        real!(V, "vehicle.massWithoutMotor", base_mass).parameter().unit(&KILOGRAM).range(100.0, 10000.0)
-            .describe("Vehicle mass with three passengers, without the belt motor (Table 2.2.1: 901 kg)"),
-    ]);
-    v.extend(Var::children("vehicle", |v: &V| &v.driveline.car, |v| &mut v.driveline.car, &BODY, BODY_NAMES));
+    let mut v = car(STRATEGY_PARAMETERS);
+    v.push(enumeration!(V, "EM", motor.choice).parameter().describe("The motor/alternator on the belt"));
+    v.extend(car(CAR_PARAMETERS));
     v.extend(vec![
-        real!(V, "driver.Kp", driver.kp).parameter().unit(&N_S_PER_M).min(0.0)
-            .describe("Driver PI proportional gain, force at the wheels per speed error (the chapter-2 driver's 400 A s/m times 27.55 N/A)"),
-        real!(V, "driver.KI", driver.ki).parameter().unit(&N_PER_M).min(0.0)
-            .describe("Driver PI integral gain (the chapter-2 driver's 0.25 A/m times 27.55 N/A)"),
-    ]);
-    v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
-    v.extend(vec![
-        real!(V, "internalStep", internal_step)
-            .parameter()
-            .unit(&SECOND)
-            .range(1e-4, 0.05)
-            .describe("Internal step of the car, its driver, strategy and machines"),
         real!(V, "theta0", theta0)
             .parameter()
             .display(&KELVIN, "degC")
@@ -783,85 +153,13 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
     v.extend(motor(&["modelType", "map.torqueFile", "map.efficiencyFile"]));
     v.extend(motor(crate::vehicle::motors::MOTOR_PARAMETERS));
     v.extend(battery(&["SOC0", "pack.nSeries", "pack.nParallel", "thermal.enabled"]));
-    v.extend([real!(V, "grade", grade)
-        .input()
-        .display(&ONE, "%")
-        .range(-1.0, 1.0)
-        .describe("Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)")]);
-    v.push(Var::child("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, "speedReference"));
-    v.extend(vec![
-        real!(V, "ambientTemperature", ambient)
-            .input()
-            .display(&KELVIN, "degC")
-            .range(173.15, 473.15)
-            .describe("Ambient temperature of the motor and the battery"),
-        real!(V, "speed", driveline.v).output().display(&METRE_PER_SECOND, "km/h").describe("Vehicle speed"),
-        real!(V, "referenceSpeed", out.reference)
-            .output()
-            .display(&METRE_PER_SECOND, "km/h")
-            .depends_on(&["speedReference"])
-            .describe("Reference speed now"),
-        real!(V, "distance", ledger.distance).output().unit(&METRE).describe("Distance travelled"),
-        integer!(V, "gear", driveline.gear).output().describe("Engaged gear (during a change: the new one)"),
-        boolean!(V, "shifting", shift.active)
-            .output()
-            .describe("A gear change is under way (the strategy's gear-shift signal)"),
-        integer!(V, "shifts", shift.count).output().describe("Gear changes begun so far"),
-        Var::<V>::enumeration("clutch", |v| ClutchState::from(v.driveline.clutch), |_, _| {})
-            .output()
-            .describe("What the clutch does"),
-        real!(V, "clutchTorque", out.clutch_torque)
-            .output()
-            .unit(&NEWTON_METRE)
-            .describe("Torque through the clutch over the last internal step"),
-        real!(V, "throttle", out.throttle)
-            .output()
-            .display(&ONE, "%")
-            .describe("The driver's throttle alpha_driver"),
-        real!(V, "brakeRequest", out.brake_request)
-            .output()
-            .unit(&NEWTON)
-            .describe("The driver's braking request at the wheels"),
-        real!(V, "requestedTorque", out.requested)
-            .output()
-            .unit(&NEWTON_METRE)
-            .describe("T_req at the crankshaft, equation 3.6.23"),
-        real!(V, "electricLimit", out.electric_limit)
-            .output()
-            .unit(&NEWTON_METRE)
-            .describe("T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)"),
-        real!(V, "motorMaxTorque", out.motor_max)
-            .output()
-            .unit(&NEWTON_METRE)
-            .describe("T_EMmax at the crankshaft after the fuzzy limits"),
-        real!(V, "motorMinTorque", out.motor_min)
-            .output()
-            .unit(&NEWTON_METRE)
-            .describe("T_EMmin at the crankshaft after the fuzzy limits"),
-        real!(V, "limits.driveFactor", out.factor_drive)
-            .output()
-            .unit(&ONE)
-            .describe("Product of the fuzzy factors on the motor's driving torque"),
-        real!(V, "limits.brakeFactor", out.factor_brake)
-            .output()
-            .unit(&ONE)
-            .describe("Product of the fuzzy factors on the motor's braking torque"),
-        real!(V, "gearbox.temperature", gearbox_temperature)
-            .output()
-            .display(&KELVIN, "degC")
-            .describe("Temperature of the gearbox's thermal node"),
-        Var::<V>::real("gearbox.efficiency", |v| v.driveline.gearbox.efficiency(v.driveline.gear), |_, _| {})
-            .output()
-            .unit(&ONE)
-            .describe("Efficiency of the engaged gear over the last internal step"),
+    v.extend(car(CAR_SIGNALS));
+    v.push(
         boolean!(V, "engine.on", engine.on)
             .output()
             .describe("The engine runs (false: stopped, or turned by the car or the motor)"),
-        real!(V, "engine.speed", driveline.omega)
-            .output()
-            .display(&RAD_PER_SECOND, "rpm")
-            .describe("Crankshaft speed"),
-    ]);
+    );
+    v.extend(car(&["engine.speed"]));
     v.extend(engine(&[
         "torque",
         "maxTorque",
@@ -896,33 +194,22 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
         wh(real!(V, "energyFuel", out.fuel_energy), "E_fuel, equation 3.6.9 (restarts included)"),
         wh(real!(V, "energyEngineDriving", out.engine_loss), "E_diss ICE, drive: fuel energy less positive brake work (3.6.7)"),
         wh(real!(V, "energyEngineOverrunning", engine.overrun_energy), "E_diss ICE, brake: work absorbed over-running (3.6.7)"),
-        wh(real!(V, "energyMotorDriving", ledger.motor_drive_loss), "E_diss EM, drive (3.6.6)"),
-        wh(real!(V, "energyMotorBraking", ledger.motor_brake_loss), "E_diss EM, brake (3.6.6)"),
-        wh(real!(V, "energyBeltDriving", ledger.belt_drive_loss), "E_diss belt, EM drive (3.6.4)"),
-        wh(real!(V, "energyBeltBraking", ledger.belt_brake_loss), "E_diss belt, EM brake (3.6.4)"),
+    ]);
+    v.extend(car(MACHINE_ENERGIES));
+    v.extend([
         wh(real!(V, "energyBattery", dc.battery.energy_loss), "E_diss batt, equation 3.6.3"),
         wh(real!(V, "energyPowertrain", out.powertrain_dissipated), "E_diss pwt, equation 3.6.8"),
-        wh(real!(V, "energyClutchPositive", ledger.clutch_positive), "E_clutch pos: work given to the clutch while driving"),
-        wh(real!(V, "energyClutchNegative", ledger.clutch_negative), "|E_clutch neg|: work taken from the clutch while braking"),
-        wh(real!(V, "energyClutchSlip", ledger.clutch_slip), "Dissipated in the slipping clutch (launches, gear changes)"),
-        wh(real!(V, "energyGearbox", ledger.gearbox), "Dissipated in the gearbox and final drive"),
-        wh(real!(V, "energyFrictionBrakes", ledger.brakes), "Dissipated in the friction brakes"),
-        wh(real!(V, "energyDrag", ledger.drag), "Work against aerodynamic drag"),
-        wh(real!(V, "energyRolling", ledger.rolling), "Work against rolling resistance"),
-        wh(real!(V, "energyGrade", ledger.grade), "Work against the grade"),
-        wh(real!(V, "kineticEnergy", out.kinetic_vehicle), "Kinetic energy of the car and its wheels"),
+    ]);
+    v.extend(car(ROAD_ENERGIES));
+    v.extend([
         real!(V, "engineMeanEfficiency", out.engine_efficiency).output().display(&ONE, "%")
             .describe("Positive brake work over fuel energy so far"),
         real!(V, "powertrainEfficiency", out.powertrain_efficiency).output().display(&ONE, "%")
             .describe("eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel"),
         real!(V, "balanceResidual", out.balance).output().unit(&JOULE)
             .describe("Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged"),
-        real!(V, "vehicleBalanceResidual", out.vehicle_balance).output().unit(&JOULE)
-            .describe("Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy"),
-        real!(V, "traceErrorMax", ledger.error_max).output().display(&METRE_PER_SECOND, "km/h").describe("Largest |v - v_ref| so far"),
-        real!(V, "traceErrorRms", out.error_rms).output().display(&METRE_PER_SECOND, "km/h").describe("Root mean square of v - v_ref so far"),
-        real!(V, "mass", out.mass).calculated_parameter().unit(&KILOGRAM).describe("Vehicle mass with the belt motor"),
     ]);
+    v.extend(car(CAR_RESULTS));
     v
 });
 
@@ -965,86 +252,16 @@ impl Model for HybridVehicle {
         if self.motor.choice == MotorChoice::None {
             return Err("EM = none: the hybrid needs its belt motor".into());
         }
-        self.driveline.gearbox.check()?;
-        self.schedule.check()?;
-        self.limits.check()?;
-        self.split.electric_soc.check("electricMode.socFull/socNone")?;
-        // A highest speed of 0 turns full-electric mode off; otherwise the fade needs a band.
-        let (full, max) = (self.split.electric_speed.one, self.split.electric_speed.zero);
-        if max > 0.0 && full >= max {
-            return Err(format!(
-                "electricMode.fullSpeed ({} m/s) must be below electricMode.maxSpeed ({} m/s), or maxSpeed 0 (no full-electric mode)",
-                self.split.electric_speed.one, self.split.electric_speed.zero
-            ));
-        }
-        if self.launch.declutch >= self.launch.speed {
-            return Err(format!(
-                "launch.declutchSpeed ({} rad/s) must be below launch.speed ({} rad/s)",
-                self.launch.declutch, self.launch.speed
-            ));
-        }
-        self.reference.load(env)?;
-        self.gearbox_thermal.check().map_err(|e| format!("gearbox thermal node: {e}"))?;
-        self.gearbox_maps = match self.gearbox_efficiency {
-            GearboxEfficiency::Constant => None,
-            GearboxEfficiency::Table => {
-                let path = if self.gearbox_file.is_empty() {
-                    env.resource_dir()
-                        .ok_or("the example gearbox table is read from the FMU's resources, but no fmuResourceLocation was given")?
-                        .join("gearbox_efficiency_example.csv")
-                } else {
-                    std::path::PathBuf::from(&*self.gearbox_file)
-                };
-                let maps = EfficiencyMaps::read(&path)?;
-                if maps.gears.len() < self.driveline.gearbox.gears as usize {
-                    return Err(format!(
-                        "{}: {} gears in the table, gearbox.gears = {}",
-                        path.display(),
-                        maps.gears.len(),
-                        self.driveline.gearbox.gears
-                    ));
-                }
-                Some(Arc::new(maps))
-            }
-        };
-        self.gearbox_temperature = self.ambient;
-        self.start = env.start_time();
-        self.now = self.start;
+        self.car.prepare(env)?;
+        let ambient = self.car.ambient;
         self.engine.initialize(env).map_err(|e| format!("engine: {e}"))?;
         self.dc.kind = DcBus::Battery;
-        self.dc.initialize(self.ambient, env).map_err(|e| format!("battery: {e}"))?;
-        let d = &mut self.driveline;
-        d.compliance =
-            (self.driveline_model == DrivelineModel::ClutchCompliance).then_some(self.clutch_compliance);
-        d.twist = 0.0;
-        d.gear = 1;
-        d.v = self.reference.at(0.0);
-        let at = Surroundings { omega: 0.0, v_dc: self.dc.voltage(), ambient: self.ambient };
-        self.motor.initialize(self.theta0, self.internal_step, at, env).map_err(|e| format!("EM: {e}"))?;
-        d.car.mass = self.base_mass + self.motor.motor.data.mass;
-        self.out.mass = d.car.mass;
-        d.j_p = self.engine.inertia + self.motor.inertia() / (self.belt.ratio * self.belt.ratio);
-        // Every strategy but the first starts with the engine off at a standstill; the first idles.
-        let pure = self.split.strategy == HybridStrategy::PureIce;
-        self.engine.on = pure;
-        self.engine.was_on = pure;
-        d.omega = if pure { self.engine.idle_speed } else { 0.0 };
-        d.clutch = if pure { Clutch::Open } else { Clutch::Locked };
-        if d.v > 0.0 {
-            // A cycle that starts moving: in gear, clutch locked, engine running.
-            d.clutch = Clutch::Locked;
-            d.omega = d.omega_gear(d.v);
-            self.engine.on = true;
-            self.engine.was_on = true;
-        }
-        d.slope = crate::physics::road_load::Slope::new(100.0 * self.grade);
-        self.driver.integral = 0.0;
-        self.shift = Shift::default();
-        self.cranking = false;
-        self.started_since_stop = self.engine.on;
-        self.engine_started = self.start;
-        self.ledger = Ledger::default();
-        self.ledger.kinetic0 = d.kinetic_crank();
+        self.dc.initialize(ambient, env).map_err(|e| format!("battery: {e}"))?;
+        let at = Surroundings { omega: 0.0, v_dc: self.dc.voltage(), ambient };
+        let step = self.car.internal_step;
+        self.motor.initialize(self.theta0, step, at, env).map_err(|e| format!("EM: {e}"))?;
+        let mass = self.motor.motor.data.mass;
+        self.car.finish_start(&mut self.engine, &self.motor, mass);
         self.update_outputs();
         Ok(())
     }
@@ -1052,12 +269,10 @@ impl Model for HybridVehicle {
     fn update_outputs(&mut self) {
         self.engine.update_outputs();
         self.motor.motor.update_outputs();
-        let reference = self.reference.at(self.now - self.start);
+        self.car.update_outputs();
         let (e, b) = (&self.engine, &self.dc.battery);
-        let l = &self.ledger;
+        let l = &self.car.ledger;
         let o = &mut self.out;
-        o.reference = reference;
-        o.shifting = self.shift.active;
         o.fuel_energy = e.fuel_energy;
         o.engine_loss = e.fuel_energy - e.positive_energy;
         o.engine_efficiency = if e.fuel_energy > 0.0 { e.positive_energy / e.fuel_energy } else { 0.0 };
@@ -1080,19 +295,15 @@ impl Model for HybridVehicle {
             + l.belt_brake_loss
             + b.energy_loss;
         o.powertrain_efficiency = if e.fuel_energy > 0.0 { l.clutch_positive / e.fuel_energy } else { 0.0 };
-        o.kinetic_crank = self.driveline.kinetic_crank();
-        o.kinetic_vehicle = self.driveline.kinetic_vehicle();
-        o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
         self.out.balance = self.balance().residual();
-        self.out.vehicle_balance = self.vehicle_balance().residual();
     }
 
     fn max_internal_step(&self) -> f64 {
-        self.internal_step
+        self.car.internal_step
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
-        self.advance(t, h, env)
+        self.car.advance(&mut self.engine, &mut self.motor, &mut self.dc, t, h, env)
     }
 }
 
@@ -1141,6 +352,8 @@ mod tests_support {
 mod tests {
     use super::tests_support::*;
     use super::*;
+    use crate::physics::clutch_driveline::Compliance;
+    use crate::vehicle::hybrid_strategy::HybridStrategy;
     use crate::vehicle::reference::Cycle;
 
     #[test]
@@ -1163,7 +376,7 @@ mod tests {
         mut each: impl FnMut(&HybridVehicle),
     ) -> HybridVehicle {
         let mut v = car(f);
-        let (dt, env) = (v.internal_step, Both::env());
+        let (dt, env) = (v.car.internal_step, Both::env());
         for k in 0..(until / dt).round() as usize {
             v.step(k as f64 * dt, dt, &env).unwrap_or_else(|e| panic!("at {} s: {e:?}", k as f64 * dt));
             each(&v);
@@ -1175,7 +388,7 @@ mod tests {
     #[test]
     fn the_books_of_3_6_10_close_on_the_nedc_for_every_strategy() {
         for st in ALL {
-            let v = run(|v| v.split.strategy = st, 1180.0, |_| {});
+            let v = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
             let (o, e, m, b) = (&v.out, &v.engine, v.motor(), v.battery());
             println!(
                 "{st:?}: fuel {:.1} g, {:.2} l/100 km (charge-corrected {:.2}), SOC {:+.4}, restarts {}, shifts {}, eta_pwt {:.3}, eta_ICE {:.3}, residuals {:.1e} / {:.1e} of the fuel energy",
@@ -1184,17 +397,21 @@ mod tests {
                 o.corrected_fuel_per_distance * 1e8,
                 o.soc_change,
                 e.restarts,
-                v.shift.count,
+                v.car.shift.count,
                 o.powertrain_efficiency,
                 o.engine_efficiency,
                 o.balance / e.fuel_energy,
-                o.vehicle_balance / e.fuel_energy,
+                v.car.out.vehicle_balance / e.fuel_energy,
             );
             println!("    {}\n    {}", v.balance(), v.vehicle_balance());
             // Issue 9 asks for 1e-6 of the fuel energy; the update is energy-consistent by
             // construction and closes to 5e-8 (the battery current, solved at the step's start).
             assert!((o.balance / e.fuel_energy).abs() < 1e-6, "{st:?}: {}", v.balance());
-            assert!((o.vehicle_balance / e.fuel_energy).abs() < 1e-6, "{st:?}: {}", v.vehicle_balance());
+            assert!(
+                (v.car.out.vehicle_balance / e.fuel_energy).abs() < 1e-6,
+                "{st:?}: {}",
+                v.vehicle_balance()
+            );
             // Each component's own books.
             let motor = m.total.mechanical + m.total.losses() + m.out.e_magnetic;
             assert!(
@@ -1207,26 +424,26 @@ mod tests {
             );
             let dissipated = o.engine_loss
                 + e.overrun_energy
-                + v.ledger.engine_stop_loss
-                + v.ledger.motor_drive_loss
-                + v.ledger.motor_brake_loss
-                + v.ledger.belt_drive_loss
-                + v.ledger.belt_brake_loss
+                + v.car.ledger.engine_stop_loss
+                + v.car.ledger.motor_drive_loss
+                + v.car.ledger.motor_brake_loss
+                + v.car.ledger.belt_drive_loss
+                + v.car.ledger.belt_brake_loss
                 + b.energy_loss;
             assert!((o.powertrain_dissipated - dissipated).abs() < 1e-9 * e.fuel_energy);
-            assert!((o.powertrain_efficiency - v.ledger.clutch_positive / e.fuel_energy).abs() < 1e-15);
+            assert!((o.powertrain_efficiency - v.car.ledger.clutch_positive / e.fuel_energy).abs() < 1e-15);
             // The belt's losses are (1 - eta) of the motor's positive and (1 - eta) / eta of its
             // negative mechanical work (3.6.4): with the motor's own books, they bound each other.
-            assert!(v.ledger.belt_drive_loss >= 0.0 && v.ledger.belt_brake_loss >= 0.0);
+            assert!(v.car.ledger.belt_drive_loss >= 0.0 && v.car.ledger.belt_brake_loss >= 0.0);
             if !st.uses_motor() {
-                assert!(v.ledger.belt_drive_loss + v.ledger.belt_brake_loss < 1e-3 * e.fuel_energy);
+                assert!(v.car.ledger.belt_drive_loss + v.car.ledger.belt_brake_loss < 1e-3 * e.fuel_energy);
             }
         }
     }
 
     #[test]
     fn hybrids_use_less_fuel_than_the_pure_engine_car_and_start_stop_saves_idling() {
-        let fuel = |st| run(|v| v.split.strategy = st, 1180.0, |_| {}).out.corrected_fuel;
+        let fuel = |st| run(|v| v.car.split.strategy = st, 1180.0, |_| {}).out.corrected_fuel;
         let pure = fuel(HybridStrategy::PureIce);
         let stop = fuel(HybridStrategy::StartStop);
         // Start&stop saves the idle fuel of the NEDC's stops (about 280 s at 0.049 g/s, 14 g).
@@ -1241,11 +458,11 @@ mod tests {
         for st in ALL {
             let (mut standing, mut checked, mut wrong) = (0.0, 0, 0);
             let v = run(
-                |v| v.split.strategy = st,
+                |v| v.car.split.strategy = st,
                 1180.0,
                 |v| {
-                    standing = if v.driveline.v == 0.0 && v.out.reference == 0.0 {
-                        standing + v.internal_step
+                    standing = if v.car.driveline.v == 0.0 && v.car.out.reference == 0.0 {
+                        standing + v.car.internal_step
                     } else {
                         0.0
                     };
@@ -1279,19 +496,19 @@ mod tests {
             let (mut began, mut durations, mut starts) = (None::<f64>, vec![], vec![]);
             let (mut t, mut was) = (0.0, false);
             run(
-                |v| v.split.strategy = st,
+                |v| v.car.split.strategy = st,
                 1180.0,
                 |v| {
-                    t += v.internal_step;
-                    if v.shift.active && !was {
+                    t += v.car.internal_step;
+                    if v.car.shift.active && !was {
                         // decided at the end of this step, on the speed it ended with
                         began = Some(t);
-                        starts.push((v.shift.from, v.shift.to, v.driveline.omega));
+                        starts.push((v.car.shift.from, v.car.shift.to, v.car.driveline.omega));
                     }
-                    if !v.shift.active && was {
+                    if !v.car.shift.active && was {
                         durations.push(t - began.unwrap());
                     }
-                    was = v.shift.active;
+                    was = v.car.shift.active;
                 },
             );
             assert!(starts.len() >= 20, "{st:?}: {} changes", starts.len());
@@ -1315,21 +532,21 @@ mod tests {
             let (mut worst, mut checked, mut total, mut settle) = (0.0f64, 0, 0, 0.0);
             let mut t = 0.0;
             let v = run(
-                |v| v.split.strategy = st,
+                |v| v.car.split.strategy = st,
                 1180.0,
                 |v| {
-                    t += v.internal_step;
+                    t += v.car.internal_step;
                     total += 1;
                     // Not where the throttle is wide open (the powertrain is at its limit), nor during
                     // a gear change (the torque is interrupted) and the second after it.
-                    settle = if v.shift.active || v.out.throttle >= 1.0 {
+                    settle = if v.car.shift.active || v.car.out.throttle >= 1.0 {
                         1.0
                     } else {
-                        (settle - v.internal_step).max(0.0)
+                        (settle - v.car.internal_step).max(0.0)
                     };
                     if settle == 0.0 {
-                        let reference = v.reference.at(t);
-                        worst = worst.max((v.driveline.v - reference).abs());
+                        let reference = v.car.reference.at(t);
+                        worst = worst.max((v.car.driveline.v - reference).abs());
                         checked += 1;
                     }
                 },
@@ -1337,7 +554,7 @@ mod tests {
             println!(
                 "{st:?}: {:.2} km/h at worst over {checked} of {total} samples, rms {:.2} km/h",
                 worst * 3.6,
-                v.out.error_rms * 3.6
+                v.car.out.error_rms * 3.6
             );
             assert!(worst * 3.6 < 2.0, "{st:?}: {} km/h", worst * 3.6);
             assert!(checked as f64 > 0.8 * total as f64, "{st:?}: only {checked} of {total} samples");
@@ -1360,13 +577,13 @@ mod tests {
                 let until = if what == "hill" { 900.0 } else { 1874.0 };
                 run(
                     |v| {
-                        v.split.strategy = st;
-                        v.reference.cycle_choice = cycle;
-                        v.reference.repetitions = 2;
+                        v.car.split.strategy = st;
+                        v.car.reference.cycle_choice = cycle;
+                        v.car.reference.repetitions = 2;
                         if what == "hill" {
-                            v.reference.source = SpeedSource::Input;
-                            v.reference.input = 50.0 / 3.6;
-                            v.grade = 0.10;
+                            v.car.reference.source = SpeedSource::Input;
+                            v.car.reference.input = 50.0 / 3.6;
+                            v.car.grade = 0.10;
                         }
                     },
                     until,
@@ -1394,32 +611,32 @@ mod tests {
     fn with_the_clutch_compliance_the_books_close_and_a_stiff_clutch_gives_the_rigid_answer() {
         let stiff = Compliance { stiffness: 1e6, damping: 2.0 * 0.3 * (1e6f64 * 0.1).sqrt() };
         for st in ALL {
-            let rigid = run(|v| v.split.strategy = st, 1180.0, |_| {});
+            let rigid = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
             let mut worst = 0.0f64;
             let (mut t, mut settle) = (0.0, 0.0);
             let soft = run(
                 |v| {
-                    v.split.strategy = st;
-                    v.driveline_model = DrivelineModel::ClutchCompliance;
+                    v.car.split.strategy = st;
+                    v.car.driveline_model = DrivelineModel::ClutchCompliance;
                 },
                 1180.0,
                 |v| {
-                    t += v.internal_step;
-                    settle = if v.shift.active || v.out.throttle >= 1.0 {
+                    t += v.car.internal_step;
+                    settle = if v.car.shift.active || v.car.out.throttle >= 1.0 {
                         1.0
                     } else {
-                        (settle - v.internal_step).max(0.0)
+                        (settle - v.car.internal_step).max(0.0)
                     };
                     if settle == 0.0 {
-                        worst = worst.max((v.driveline.v - v.reference.at(t)).abs());
+                        worst = worst.max((v.car.driveline.v - v.car.reference.at(t)).abs());
                     }
                 },
             );
             let hard = run(
                 |v| {
-                    v.split.strategy = st;
-                    v.driveline_model = DrivelineModel::ClutchCompliance;
-                    v.clutch_compliance = stiff;
+                    v.car.split.strategy = st;
+                    v.car.driveline_model = DrivelineModel::ClutchCompliance;
+                    v.car.clutch_compliance = stiff;
                 },
                 1180.0,
                 |_| {},
@@ -1435,13 +652,13 @@ mod tests {
                 rigid.engine.restarts,
                 fuel(&hard) * 1e3,
                 soft.out.balance / soft.engine.fuel_energy,
-                soft.out.vehicle_balance / soft.engine.fuel_energy,
+                soft.car.out.vehicle_balance / soft.engine.fuel_energy,
                 worst * 3.6
             );
             for v in [&soft, &hard] {
                 assert!((v.out.balance / v.engine.fuel_energy).abs() < 1e-6, "{st:?}: {}", v.balance());
                 assert!(
-                    (v.out.vehicle_balance / v.engine.fuel_energy).abs() < 1e-6,
+                    (v.car.out.vehicle_balance / v.engine.fuel_energy).abs() < 1e-6,
                     "{st:?}: {}",
                     v.vehicle_balance()
                 );
@@ -1475,8 +692,8 @@ mod tests {
         let constant = run(|_| {}, 600.0, |_| {});
         let table = run(
             |v| {
-                v.gearbox_efficiency = GearboxEfficiency::Table;
-                v.gearbox_file = path.to_string_lossy().as_ref().into();
+                v.car.gearbox_efficiency = GearboxEfficiency::Table;
+                v.car.gearbox_file = path.to_string_lossy().as_ref().into();
             },
             600.0,
             |_| {},
@@ -1486,46 +703,44 @@ mod tests {
         // is still booked, and the thermal node follows its closed form for the mean loss.
         let (mut lo, mut hi) = (1.0f64, 0.0f64);
         let ex = run(
-            |v| v.gearbox_efficiency = GearboxEfficiency::Table,
+            |v| v.car.gearbox_efficiency = GearboxEfficiency::Table,
             1180.0,
             |v| {
-                let e = v.driveline.gearbox.efficiency(v.driveline.gear);
+                let e = v.car.driveline.gearbox.efficiency(v.car.driveline.gear);
                 (lo, hi) = (lo.min(e), hi.max(e));
             },
         );
         println!(
             "example table: efficiency {lo:.3} to {hi:.3}, gearbox {:.1} degC, fuel {:.1} g against {:.1} g at 95 %",
-            ex.gearbox_temperature - ZERO_CELSIUS,
+            ex.car.gearbox_temperature - ZERO_CELSIUS,
             ex.engine.fuel_mass * 1e3,
             run(|_| {}, 1180.0, |_| {}).engine.fuel_mass * 1e3
         );
         assert!(lo >= 0.3 && hi < 1.0 && hi - lo > 0.1);
         assert!((ex.out.balance / ex.engine.fuel_energy).abs() < 1e-6);
-        assert!((ex.out.vehicle_balance / ex.engine.fuel_energy).abs() < 1e-6);
-        let mean_loss = ex.ledger.gearbox / 1180.0;
-        let th = &ex.gearbox_thermal;
+        assert!((ex.car.out.vehicle_balance / ex.engine.fuel_energy).abs() < 1e-6);
+        let mean_loss = ex.car.ledger.gearbox / 1180.0;
+        let th = &ex.car.gearbox_thermal;
         let bound = th.r_th * mean_loss * 2.0;
-        let rise = ex.gearbox_temperature - ex.ambient;
+        let rise = ex.car.gearbox_temperature - ex.car.ambient;
         assert!(rise > 0.0 && rise < bound, "{rise} K for {mean_loss} W");
         // A table that is not a grid is refused with its file and the gear.
         let holed: String =
             flat.lines().filter(|l| !l.starts_with("3,400,200,700")).map(|l| format!("{l}\n")).collect();
         let bad = dir.file("holed.csv", &holed);
-        let mut v = HybridVehicle {
-            gearbox_efficiency: GearboxEfficiency::Table,
-            gearbox_file: bad.to_string_lossy().as_ref().into(),
-            ..HybridVehicle::default()
-        };
+        let mut v = HybridVehicle::default();
+        v.car.gearbox_efficiency = GearboxEfficiency::Table;
+        v.car.gearbox_file = bad.to_string_lossy().as_ref().into();
         let e = v.initialize(&Both::env()).unwrap_err();
         assert!(e.contains("holed.csv") && e.contains("gear 3"), "{e}");
     }
 
     #[test]
     fn a_custom_belt_motor_starts_from_the_installed_one() {
-        let preset = run(|v| v.split.strategy = HybridStrategy::FullHybrid, 300.0, |_| {});
+        let preset = run(|v| v.car.split.strategy = HybridStrategy::FullHybrid, 300.0, |_| {});
         let custom = run(
             |v| {
-                v.split.strategy = HybridStrategy::FullHybrid;
+                v.car.split.strategy = HybridStrategy::FullHybrid;
                 v.motor.choice = MotorChoice::Custom;
             },
             300.0,
@@ -1538,10 +753,10 @@ mod tests {
     #[test]
     fn the_map_based_belt_motor_drives_the_car_close_to_the_analytic_one() {
         use crate::models::motor::ModelType;
-        let analytic = run(|v| v.split.strategy = HybridStrategy::FullHybrid, 1180.0, |_| {});
+        let analytic = run(|v| v.car.split.strategy = HybridStrategy::FullHybrid, 1180.0, |_| {});
         let map = run(
             |v| {
-                v.split.strategy = HybridStrategy::FullHybrid;
+                v.car.split.strategy = HybridStrategy::FullHybrid;
                 v.motor.motor.model_type = ModelType::Map;
             },
             1180.0,
@@ -1562,8 +777,8 @@ mod tests {
             let fuel = |dt: f64| {
                 run(
                     |v| {
-                        v.split.strategy = st;
-                        v.internal_step = dt;
+                        v.car.split.strategy = st;
+                        v.car.internal_step = dt;
                     },
                     1180.0,
                     |_| {},

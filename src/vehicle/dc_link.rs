@@ -48,6 +48,17 @@ impl DcLink {
     }
 }
 
+impl crate::vehicle::hybrid_car::Pack for DcLink {
+    #[inline]
+    fn soc(&self) -> f64 {
+        self.battery.soc
+    }
+    #[inline]
+    fn temperature(&self) -> f64 {
+        self.battery.temperature
+    }
+}
+
 impl Bus for DcLink {
     /// The voltage the motors' inverters see now.
     #[inline]

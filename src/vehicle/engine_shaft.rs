@@ -6,6 +6,7 @@ use crate::model::{Env, Model, StepError};
 use crate::models::engine::EngineFmu;
 use crate::physics::combustion::{pme, FuelModel};
 use crate::physics::torque_split::Limits;
+use crate::vehicle::hybrid_car::Crank;
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
 
 impl EngineFmu {
@@ -79,6 +80,32 @@ impl ShaftMachine for EngineFmu {
         self.throttle = if torque > 0.0 && wot > 0.0 { (torque / wot).min(1.0) } else { 0.0 };
         self.step(t, dt, env)?;
         Ok(self.out.torque * dt)
+    }
+}
+
+impl Crank for EngineFmu {
+    fn idle_speed(&self) -> f64 {
+        self.idle_speed
+    }
+    fn full_load(&self, w: f64) -> f64 {
+        self.wot_at(w)
+    }
+    fn overrun(&mut self, w: f64) -> f64 {
+        self.omega = w;
+        self.overrun_now()
+    }
+    fn best_torque_within(&self, w: f64, lo: f64, hi: f64) -> f64 {
+        self.best_torque(w, lo, hi)
+    }
+    fn running(&self) -> bool {
+        self.on
+    }
+    fn set_running(&mut self, on: bool) {
+        self.on = on;
+    }
+    fn start_running(&mut self, on: bool) {
+        self.on = on;
+        self.was_on = on;
     }
 }
 

@@ -8,6 +8,7 @@ pub mod declarations;
 pub mod electric_car;
 pub mod engine_shaft;
 pub mod gear_shift;
+pub mod hybrid_car;
 pub mod hybrid_strategy;
 pub mod ledger;
 pub mod machine;

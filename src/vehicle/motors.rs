@@ -164,3 +164,14 @@ impl Traction for Slot {
         }
     }
 }
+
+impl crate::vehicle::hybrid_car::BeltMotor for Slot {
+    #[inline]
+    fn temperature(&self) -> f64 {
+        self.motor.theta
+    }
+    #[inline]
+    fn losses(&self) -> f64 {
+        self.motor.total.losses()
+    }
+}

@@ -1,0 +1,1056 @@
+//! The parallel hybrid of thesis chapter 3 without its engine, its motor and its battery: the
+//! shifting PI driver of section 3.6.1, the fuzzy motor limits and the torque-split strategies
+//! of 3.6.2, the clutch and launch control, the belt, the gearbox and final drive, the 1-DOF car
+//! and the books of the car's side. The monolithic HybridVehicle drives it with the Engine, Motor
+//! and Battery FMUs' models inside; the HybridChassis FMU with ports whose values other FMUs
+//! supply. One step, one set of declarations, for both.
+//!
+//! Numerics: one internal step holds the machines' torques at the mid-step crankshaft and car
+//! speeds predicted from the torques asked for; the driveline (`physics::clutch_driveline`)
+//! updates the speeds so that kinetic energy changes by exactly the work booked.
+
+use crate::model::{Env, StepError};
+use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Compliance, Loads};
+use crate::physics::driver::SpeedPi;
+use crate::physics::fuzzy::MachineLimits;
+use crate::physics::gearbox::{EfficiencyMaps, Gearbox};
+use crate::physics::road_load::CITY_CAR;
+use crate::physics::thermal::ThermalNode;
+use crate::units::*;
+use crate::variables::{Text, Var};
+use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
+use crate::vehicle::electric_car::{Bus, Traction};
+use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
+use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, SplitParameters};
+use crate::vehicle::ledger::Balance;
+use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::reference::Reference;
+use crate::{boolean, enumeration, fmi_enum, integer, real};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use std::sync::LazyLock;
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// The engine on the crankshaft as the car's controllers see it: the Engine FMU's model inside
+/// the car, or a port to an engine FMU outside it.
+pub trait Crank: ShaftMachine {
+    fn idle_speed(&self) -> f64;
+    /// Its wide-open-throttle torque at speed w, running or not (whether to start it depends on it).
+    fn full_load(&self, w: f64) -> f64;
+    /// The torque (<= 0) with which it resists being turned at w, throttle closed or switched off.
+    fn overrun(&mut self, w: f64) -> f64;
+    /// Its torque of best efficiency within [lo, hi] (0 < lo <= hi) at speed w (equation 3.6.14).
+    fn best_torque_within(&self, w: f64, lo: f64, hi: f64) -> f64;
+    fn running(&self) -> bool;
+    /// Switched on or off for the next step (start&stop).
+    fn set_running(&mut self, on: bool);
+    /// Running or not at the start of a run (no restart counted).
+    fn start_running(&mut self, on: bool);
+}
+
+/// The motor/alternator on the belt: what the fuzzy limits and the books need beyond a traction
+/// machine's.
+pub trait BeltMotor: Traction {
+    fn temperature(&self) -> f64;
+    /// Energy it dissipated so far, J.
+    fn losses(&self) -> f64;
+}
+
+/// The battery behind the motor: its voltage and books (a bus), and what the fuzzy limits read.
+pub trait Pack: Bus {
+    fn soc(&self) -> f64;
+    fn temperature(&self) -> f64;
+}
+
+fmi_enum! {
+    pub enum ClutchState: CLUTCH_STATE = "ClutchState", "What the clutch does" {
+        Open = 0, "open", "passes no torque (a gear change, the engine idling at a stop, cranking)";
+        Slipping = 1, "slipping", "passes the torque its controller sets (a launch, the end of a gear change)";
+        Locked = 2, "locked", "crankshaft and gearbox turn as one";
+    }
+}
+
+impl From<Clutch> for ClutchState {
+    fn from(c: Clutch) -> Self {
+        match c {
+            Clutch::Open => ClutchState::Open,
+            Clutch::Slipping => ClutchState::Slipping,
+            Clutch::Locked => ClutchState::Locked,
+        }
+    }
+}
+
+fmi_enum! {
+    pub enum DrivelineModel: DRIVELINE_MODEL = "DrivelineModel", "The degrees of freedom of the driveline (thesis Figure 3.2.1)" {
+        Rigid = 1, "rigid", "(a) one shaft while the clutch is locked, all inertias at the crankshaft";
+        ClutchCompliance = 2, "clutchCompliance", "(b) the clutch's torsional stiffness and damping between the crankshaft and the gearbox";
+    }
+}
+
+fmi_enum! {
+    pub enum GearboxEfficiency: GEARBOX_EFFICIENCY = "GearboxEfficiency", "How the gearbox's efficiency is found" {
+        Constant = 1, "constant", "gearbox.efficiency1 to 5, one per gear";
+        Table = 2, "table", "per gear over temperature, input torque and speed, from gearbox.efficiencyFile (empty: the shipped example)";
+    }
+}
+
+/// The belt between the crankshaft and the motor (equation 3.2.4 and its losses, 3.6.4).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Belt {
+    /// tau_belt = w_ICE / w_EM
+    pub ratio: f64,
+    pub efficiency: f64,
+}
+
+impl Belt {
+    /// The crankshaft torque of motor torque `t`: eta / tau driving, 1 / (eta tau) braking, so the
+    /// loss is (1 - eta) P driving and (1 - eta) / eta |P| braking, as in 3.6.4.
+    #[inline]
+    pub fn to_crank(&self, t: f64) -> f64 {
+        if t >= 0.0 {
+            t * self.efficiency / self.ratio
+        } else {
+            t / (self.efficiency * self.ratio)
+        }
+    }
+    /// The motor torque that gives crankshaft torque `t`.
+    #[inline]
+    pub fn to_motor(&self, t: f64) -> f64 {
+        if t >= 0.0 {
+            t * self.ratio / self.efficiency
+        } else {
+            t * self.ratio * self.efficiency
+        }
+    }
+}
+
+/// The launch and idle control of the clutch and the engine, this project's design where the
+/// thesis leaves the launch open.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Launch {
+    /// Engine speed held while the clutch slips from standstill, rad/s.
+    pub speed: f64,
+    /// In first gear with the engine running the clutch opens below this crankshaft speed, rad/s.
+    pub declutch: f64,
+    /// Time constant of the engine-speed governor (idle and launch), s.
+    pub governor: f64,
+    /// Time in which a slipping clutch closes onto a moving gearbox outside a gear change, s.
+    pub engage: f64,
+    /// Once started, the engine runs at least this long unless the car stops, s: without it the
+    /// strategies' on/off threshold (T_req = T_PEmax - Delta T_linear) is crossed back and forth
+    /// by the driver's small corrections, a restart every few steps.
+    pub min_run: f64,
+}
+
+/// The books of sections 3.6.3 to 3.6.11, J.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Ledger {
+    pub motor_drive_loss: f64,
+    pub motor_brake_loss: f64,
+    pub belt_drive_loss: f64,
+    pub belt_brake_loss: f64,
+    /// Kinetic energy of the crankshaft lost when the engine is switched off declutched.
+    pub engine_stop_loss: f64,
+    pub clutch_positive: f64,
+    pub clutch_negative: f64,
+    pub clutch_slip: f64,
+    pub gearbox: f64,
+    pub drag: f64,
+    pub rolling: f64,
+    pub grade: f64,
+    pub brakes: f64,
+    pub bus: f64,
+    /// Work of the engine and of the motor on their shafts (the motor's before the belt).
+    pub engine_work: f64,
+    pub motor_work: f64,
+    pub distance: f64,
+    pub error_max: f64,
+    pub error_sq_time: f64,
+    pub time: f64,
+    /// Kinetic energy of the crankshaft at the start.
+    pub kinetic0: f64,
+}
+
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    pub reference: f64,
+    pub throttle: f64,
+    pub brake_request: f64,
+    pub requested: f64,
+    pub electric_limit: f64,
+    pub motor_max: f64,
+    pub motor_min: f64,
+    pub factor_drive: f64,
+    pub factor_brake: f64,
+    pub clutch_torque: f64,
+    pub shifting: bool,
+    pub kinetic_crank: f64,
+    pub kinetic_vehicle: f64,
+    pub vehicle_balance: f64,
+    pub shaft_balance: f64,
+    pub error_rms: f64,
+    pub mass: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct HybridCar {
+    // parameters
+    pub split: SplitParameters,
+    pub limits: MachineLimits,
+    pub belt: Belt,
+    pub driveline: ClutchDriveline,
+    pub driveline_model: DrivelineModel,
+    pub gearbox_efficiency: GearboxEfficiency,
+    pub gearbox_file: Text,
+    /// The gearbox's one thermal node (as equation 2.3.9), its temperature for the table.
+    pub gearbox_thermal: ThermalNode,
+    pub gearbox_maps: Option<Arc<EfficiencyMaps>>,
+    pub gearbox_temperature: f64,
+    /// k_c and c_c of option (b), used when driveline_model says so.
+    pub clutch_compliance: Compliance,
+    pub base_mass: f64,
+    pub driver: SpeedPi,
+    pub schedule: ShiftSchedule,
+    pub launch: Launch,
+    pub reference: Reference,
+    pub internal_step: f64,
+    // inputs
+    pub grade: f64,
+    pub ambient: f64,
+    // states
+    pub now: f64,
+    pub start: f64,
+    pub shift: Shift,
+    pub cranking: bool,
+    pub started_since_stop: bool,
+    /// When the engine last started.
+    pub engine_started: f64,
+    pub ledger: Ledger,
+    // outputs
+    pub out: Outputs,
+}
+
+impl Default for HybridCar {
+    fn default() -> Self {
+        let mut c = HybridCar {
+            split: SplitParameters::default(),
+            limits: MachineLimits::THESIS,
+            // The engine turns to 5700 rpm, the TMK0175-050 to 5170 rpm: 1.2 keeps the motor
+            // within its speed at every engine speed (thesis: ratio and efficiency, 0.95).
+            belt: Belt { ratio: 1.2, efficiency: 0.95 },
+            driveline: ClutchDriveline::new(CITY_CAR, Gearbox::ADVISOR_5SPD_SI),
+            driveline_model: DrivelineModel::Rigid,
+            gearbox_efficiency: GearboxEfficiency::Constant,
+            gearbox_file: "".into(),
+            // Assumed (the thesis gives none): 0.1 K/W and 20 minutes, a few kilograms of oil
+            // and casing, 30 K above the ambient at 300 W.
+            gearbox_thermal: ThermalNode { r_th: 0.1, tau: 1200.0 },
+            gearbox_maps: None,
+            gearbox_temperature: ZERO_CELSIUS + 20.0,
+            // The thesis gives no values: a clutch damper of 1000 N m/rad (17 N m per degree) and
+            // 5 N m s/rad, a damping ratio near 0.25 in first gear.
+            clutch_compliance: Compliance { stiffness: 1000.0, damping: 5.0 },
+            base_mass: 901.0,
+            // The chapter-2 driver's bandwidth for the same car: its 400 A s/m and 0.25 A/m times
+            // configuration 1's force per ampere, K_m tau_T / r_L = 2.02 * 4.5 / 0.33 = 27.55 N/A.
+            driver: SpeedPi { kp: 400.0 * 2.02 * 4.5 / 0.33, ki: 0.25 * 2.02 * 4.5 / 0.33, integral: 0.0 },
+            schedule: ShiftSchedule::default(),
+            launch: Launch {
+                speed: 1200.0 * RPM,
+                declutch: 900.0 * RPM,
+                governor: 0.1,
+                engage: 0.25,
+                min_run: 2.0,
+            },
+            reference: Reference::default(),
+            // The full hybrid's fuel is within 5e-4 of a 1 ms run at 5 ms, 2e-3 at 10 ms (its engine
+            // starts are decisions at thresholds, and a coarser step moves some of them).
+            internal_step: 0.005,
+            grade: 0.0,
+            ambient: ZERO_CELSIUS + 20.0,
+            now: 0.0,
+            start: 0.0,
+            shift: Shift::default(),
+            cranking: false,
+            started_since_stop: false,
+            engine_started: 0.0,
+            ledger: Ledger::default(),
+            out: Outputs::default(),
+        };
+        c.split.strategy = HybridStrategy::SimpleHybrid;
+        c.out.mass = c.base_mass + crate::physics::pm_motor::TMK0175_050.mass;
+        c
+    }
+}
+
+impl HybridCar {
+    /// First half of initialization, before the machines: the parameters checked, the
+    /// reference and the gearbox table read, the clock started.
+    pub fn prepare(&mut self, env: &dyn Env) -> Result<(), String> {
+        self.driveline.gearbox.check()?;
+        self.schedule.check()?;
+        self.limits.check()?;
+        self.split.electric_soc.check("electricMode.socFull/socNone")?;
+        // A highest speed of 0 turns full-electric mode off; otherwise the fade needs a band.
+        let (full, max) = (self.split.electric_speed.one, self.split.electric_speed.zero);
+        if max > 0.0 && full >= max {
+            return Err(format!(
+                "electricMode.fullSpeed ({} m/s) must be below electricMode.maxSpeed ({} m/s), or maxSpeed 0 (no full-electric mode)",
+                self.split.electric_speed.one, self.split.electric_speed.zero
+            ));
+        }
+        if self.launch.declutch >= self.launch.speed {
+            return Err(format!(
+                "launch.declutchSpeed ({} rad/s) must be below launch.speed ({} rad/s)",
+                self.launch.declutch, self.launch.speed
+            ));
+        }
+        self.reference.load(env)?;
+        self.gearbox_thermal.check().map_err(|e| format!("gearbox thermal node: {e}"))?;
+        self.gearbox_maps = match self.gearbox_efficiency {
+            GearboxEfficiency::Constant => None,
+            GearboxEfficiency::Table => {
+                let path = if self.gearbox_file.is_empty() {
+                    env.resource_dir()
+                        .ok_or("the example gearbox table is read from the FMU's resources, but no fmuResourceLocation was given")?
+                        .join("gearbox_efficiency_example.csv")
+                } else {
+                    std::path::PathBuf::from(&*self.gearbox_file)
+                };
+                let maps = EfficiencyMaps::read(&path)?;
+                if maps.gears.len() < self.driveline.gearbox.gears as usize {
+                    return Err(format!(
+                        "{}: {} gears in the table, gearbox.gears = {}",
+                        path.display(),
+                        maps.gears.len(),
+                        self.driveline.gearbox.gears
+                    ));
+                }
+                Some(Arc::new(maps))
+            }
+        };
+        self.gearbox_temperature = self.ambient;
+        self.start = env.start_time();
+        self.now = self.start;
+        let d = &mut self.driveline;
+        d.compliance =
+            (self.driveline_model == DrivelineModel::ClutchCompliance).then_some(self.clutch_compliance);
+        d.twist = 0.0;
+        d.gear = 1;
+        d.v = self.reference.at(0.0);
+        Ok(())
+    }
+
+    /// Second half, once the machines are known: their inertias on the crankshaft (the motor's
+    /// through the belt), the motor's mass, and the engine's state at the start.
+    pub fn finish_start<E: Crank, M: BeltMotor>(&mut self, engine: &mut E, motor: &M, motor_mass: f64) {
+        let d = &mut self.driveline;
+        d.car.mass = self.base_mass + motor_mass;
+        self.out.mass = d.car.mass;
+        d.j_p = engine.inertia() + motor.inertia() / (self.belt.ratio * self.belt.ratio);
+        // Every strategy but the first starts with the engine off at a standstill; the first idles.
+        let pure = self.split.strategy == HybridStrategy::PureIce;
+        let mut on = pure;
+        d.omega = if pure { engine.idle_speed() } else { 0.0 };
+        d.clutch = if pure { Clutch::Open } else { Clutch::Locked };
+        if d.v > 0.0 {
+            // A cycle that starts moving: in gear, clutch locked, engine running.
+            d.clutch = Clutch::Locked;
+            d.omega = d.omega_gear(d.v);
+            on = true;
+        }
+        engine.start_running(on);
+        d.slope = crate::physics::road_load::Slope::new(100.0 * self.grade);
+        self.driver.integral = 0.0;
+        self.shift = Shift::default();
+        self.cranking = false;
+        self.started_since_stop = on;
+        self.engine_started = self.start;
+        self.ledger = Ledger::default();
+        self.ledger.kinetic0 = d.kinetic_crank();
+    }
+
+    /// One internal step from t: the driver, the strategy, the clutch and gear control, the
+    /// machines, the driveline, the battery, the books.
+    pub fn advance<E: Crank, M: BeltMotor, B: Pack>(
+        &mut self,
+        engine: &mut E,
+        motor: &mut M,
+        bus: &mut B,
+        t: f64,
+        dt: f64,
+        env: &dyn Env,
+    ) -> Result<(), StepError> {
+        let since = t - self.start;
+        let v_ref = self.reference.stepping(since);
+        let (v0, w0) = (self.driveline.v, self.driveline.omega);
+        let error = v_ref - v0;
+        let force = self.driver.request_at(v_ref, v0);
+        if v0 <= 0.0 && v_ref <= 0.0 {
+            self.started_since_stop = false;
+        }
+
+        // What the machines can give now: the motor's limits through the fuzzy factors and the belt.
+        let (soc, theta_batt) = (bus.soc(), bus.temperature());
+        let f = self.limits.factors(soc, motor.temperature(), theta_batt);
+        let (m_max, m_min) = motor.limits();
+        let motor_max = self.belt.to_crank(m_max.max(0.0) * f.drive);
+        let motor_min = self.belt.to_crank(m_min.min(0.0) * f.brake);
+        let idle = engine.idle_speed();
+        let w_eval = w0.max(idle);
+        let wot = engine.full_load(w_eval);
+        let overrun = engine.overrun(w0);
+
+        // The driver's force as a throttle (equation 3.6.2 read backwards) or a braking request.
+        let gear = if self.shift.active { self.shift.to } else { self.driveline.gear };
+        let k = self.driveline.gearbox.ratio(gear) / self.driveline.car.radius;
+        let eta = self.driveline.gearbox.efficiency(gear);
+        let (throttle, brake_force) =
+            if force > 0.0 { ((force / (k * eta) / wot.max(1e-9)).min(1.0), 0.0) } else { (0.0, -force) };
+        self.driver.integrate(error, dt, throttle >= 1.0, false);
+        let situation = Situation {
+            throttle,
+            brake_force,
+            speed: v0,
+            soc,
+            engine_max: wot,
+            engine_overrun: overrun,
+            motor_max,
+            motor_min,
+            coupled: self.driveline.clutch == Clutch::Locked,
+            ratio_over_radius: k,
+            gear_efficiency: eta,
+            started_since_stop: self.started_since_stop,
+        };
+        let s = split(&self.split, &situation, |lo, hi| engine.best_torque_within(w_eval, lo, hi));
+
+        // The clutch and the engine's state, then the torques asked of the machines.
+        let jp = self.driveline.j_p;
+        let (mut engine_on, mut t_engine, mut t_motor, mut brakes) =
+            (s.engine_on, s.engine, s.motor, s.brakes);
+        if !engine_on && engine.running() && v0 > 0.0 && t - self.engine_started < self.launch.min_run {
+            engine_on = true;
+        }
+        let mut t_clutch = 0.0;
+        let d = &mut self.driveline;
+        let slip = w0 - d.omega_gear(v0);
+        // A slipping clutch closing in `left` seconds onto the gearbox: the torque that brings the
+        // crankshaft to the gearbox's speed then, signed as the slip (it can only oppose it).
+        let engage = |t_machines: f64, left: f64| {
+            let t = t_machines + jp * slip / left.max(1e-3);
+            if slip >= 0.0 {
+                t.max(0.0)
+            } else {
+                t.min(0.0)
+            }
+        };
+        self.cranking = false;
+        if self.shift.active {
+            engine_on = engine.running();
+            t_motor = 0.0;
+            brakes = brake_force;
+            if self.shift.open_phase(&self.schedule) {
+                d.clutch = Clutch::Open;
+                t_engine = 0.0;
+            } else {
+                d.clutch = Clutch::Slipping;
+                t_clutch = engage(t_engine, self.shift.remaining(&self.schedule));
+            }
+        } else if engine_on && !engine.running() && w0 < idle {
+            engine_on = false;
+            if v0 <= 0.0 || d.clutch != Clutch::Locked {
+                // The belt motor cranks the engine to idle speed, declutched (a starter: no fuzzy limit).
+                self.cranking = true;
+                d.clutch = Clutch::Open;
+                t_motor = self.belt.to_crank(m_max.max(0.0));
+                t_engine = 0.0;
+            } else {
+                // Rolling electric below idle speed: the motor alone until the crankshaft gets there.
+                t_motor = s.requested.min(motor_max);
+                t_engine = 0.0;
+            }
+        } else if engine_on
+            && d.gear == 1
+            && ((d.clutch != Clutch::Locked && d.omega_gear(v0) < self.launch.speed)
+                || (d.clutch == Clutch::Locked && w0 < self.launch.declutch))
+        {
+            t_motor = 0.0;
+            if throttle > 0.0 {
+                // Launch: the clutch passes the request, the governor holds the launch speed.
+                d.clutch = Clutch::Slipping;
+                t_clutch = s.requested.min(0.9 * engine.full_load(w0.max(idle)));
+                let hold = jp * (self.launch.speed - w0) / self.launch.governor;
+                t_engine = (t_clutch + hold).clamp(0.0, engine.full_load(w0.max(idle)));
+            } else {
+                d.clutch = Clutch::Open;
+                t_engine = 0.0;
+                brakes = brake_force;
+            }
+        } else if d.clutch != Clutch::Locked {
+            if !engine_on && v0 <= 0.0 {
+                // At a stop with the engine switched off: the crankshaft stops, the clutch closes.
+                self.ledger.engine_stop_loss += d.kinetic_crank();
+                d.omega = 0.0;
+                d.lock();
+            } else {
+                d.clutch = Clutch::Slipping;
+                t_clutch = engage(t_engine + t_motor, self.launch.engage);
+            }
+        }
+
+        if let Some(maps) = &self.gearbox_maps {
+            // The table's efficiency at the last step's clutch torque, held over this one.
+            let g = d.gear;
+            d.gearbox.efficiency[(g - 1) as usize] =
+                maps.efficiency(g, self.gearbox_temperature, self.out.clutch_torque, d.omega_gear(v0));
+        }
+
+        // The machines run at the mid-step speeds predicted with the torques asked for.
+        let predicted = if engine_on && t_engine > 0.0 { t_engine } else { overrun };
+        let loads = Loads { crank: predicted + t_motor, clutch: t_clutch, brake: brakes };
+        d.set_grade(100.0 * self.grade);
+        let mid = d.predict_mid(&loads, dt);
+        if engine_on && !engine.running() {
+            self.engine_started = t;
+        }
+        engine.set_running(engine_on);
+        if engine_on {
+            self.started_since_stop = true;
+        }
+        let at = Surroundings { omega: mid.omega, v_dc: 0.0, ambient: self.ambient };
+        let engine_impulse = engine.drive(t_engine, at, t, dt, env)?;
+        let tau_b = self.belt.ratio;
+        let motor_at = Surroundings { omega: mid.omega / tau_b, v_dc: bus.voltage(), ambient: self.ambient };
+        let (e0, l0) = (motor.electric_energy(), motor.losses());
+        let motor_impulse = motor.drive(self.belt.to_motor(t_motor), motor_at, t, dt, env)?;
+        let t_em = motor_impulse / dt;
+        let loads = Loads { crank: engine_impulse / dt + self.belt.to_crank(t_em), ..loads };
+        let e = self.driveline.advance(&loads, mid, dt);
+        let e_bus = motor.electric_energy() - e0;
+        bus.deliver(e_bus, 1.0, self.ambient, t, dt, env)?;
+
+        self.gearbox_temperature =
+            self.gearbox_thermal.step(self.gearbox_temperature, self.ambient, e.gearbox / dt, dt);
+
+        // The gear change under way, or the next one.
+        let d = &mut self.driveline;
+        let mut e = e;
+        if self.shift.active {
+            self.shift.elapsed += dt;
+            if self.shift.elapsed >= self.schedule.duration - 1e-9 {
+                if d.clutch != Clutch::Locked {
+                    let lock = d.lock();
+                    e.clutch += lock.clutch;
+                    e.slip += lock.slip;
+                }
+                self.shift.active = false;
+            }
+        } else if d.clutch == Clutch::Locked && !self.cranking {
+            if let Some(g) = self.schedule.next_gear(&d.gearbox, d.gear, d.omega) {
+                self.shift.begin(d.gear, g);
+                d.gear = g;
+                d.clutch = Clutch::Open;
+            }
+        }
+
+        // The books.
+        let l = &mut self.ledger;
+        let p_em = t_em * mid.omega / tau_b * dt;
+        let eta_b = self.belt.efficiency;
+        let motor_loss = motor.losses() - l0;
+        if p_em >= 0.0 {
+            l.belt_drive_loss += (1.0 - eta_b) * p_em;
+            l.motor_drive_loss += motor_loss;
+        } else {
+            l.belt_brake_loss += (1.0 - eta_b) / eta_b * -p_em;
+            l.motor_brake_loss += motor_loss;
+        }
+        if e.clutch >= 0.0 {
+            l.clutch_positive += e.clutch;
+        } else {
+            l.clutch_negative -= e.clutch;
+        }
+        l.clutch_slip += e.slip;
+        l.gearbox += e.gearbox;
+        l.drag += e.drag;
+        l.rolling += e.rolling;
+        l.grade += e.grade;
+        l.brakes += e.brakes;
+        l.bus += e_bus;
+        l.engine_work += engine_impulse * mid.omega;
+        l.motor_work += p_em;
+        l.distance += mid.v * dt;
+        l.error_max = l.error_max.max(error.abs());
+        l.error_sq_time += error * error * dt;
+        l.time += dt;
+        let o = &mut self.out;
+        (o.throttle, o.brake_request, o.requested, o.electric_limit) =
+            (throttle, brake_force, s.requested, s.electric_limit);
+        (o.motor_max, o.motor_min, o.factor_drive, o.factor_brake) = (motor_max, motor_min, f.drive, f.brake);
+        o.clutch_torque = if self.driveline.clutch == Clutch::Locked {
+            e.clutch / (mid.omega * dt).max(1e-12)
+        } else {
+            t_clutch
+        };
+        self.now = t + dt;
+        Ok(())
+    }
+    /// The car side: what crossed the clutch against the road, the brakes and the kinetic energy.
+    pub fn vehicle_balance(&self) -> Balance {
+        let l = &self.ledger;
+        self.road_terms(Balance::default().supplied("clutch, net", l.clutch_positive - l.clutch_negative))
+    }
+
+    /// The shafts' side: the engine's and the motor's work on their shafts against the belt,
+    /// the crankshaft's kinetic energy and everything after the clutch. What the chassis can
+    /// book with the machines outside it.
+    pub fn shaft_balance(&self) -> Balance {
+        let l = &self.ledger;
+        let b = Balance::default()
+            .supplied("engine's shaft work", l.engine_work)
+            .supplied("motor's shaft work", l.motor_work)
+            .spent("belt", l.belt_drive_loss + l.belt_brake_loss)
+            .spent("crankshaft stopped declutched", l.engine_stop_loss)
+            .spent("crankshaft kinetic", self.driveline.kinetic_crank() - l.kinetic0);
+        self.road_terms(b)
+    }
+
+    /// `b` with what happens after the clutch: its slip, the gearbox, the road, the brakes, the
+    /// car's kinetic energy and the clutch spring's.
+    fn road_terms(&self, b: Balance) -> Balance {
+        let l = &self.ledger;
+        b.spent("clutch slip", l.clutch_slip)
+            .spent("gearbox", l.gearbox)
+            .spent("drag", l.drag)
+            .spent("rolling", l.rolling)
+            .spent("grade", l.grade)
+            .spent("friction brakes", l.brakes)
+            .spent("car kinetic", self.driveline.kinetic_vehicle())
+            .spent("clutch spring", self.driveline.spring_energy())
+    }
+
+    pub fn update_outputs(&mut self) {
+        let reference = self.reference.at(self.now - self.start);
+        let l = &self.ledger;
+        let o = &mut self.out;
+        o.reference = reference;
+        o.shifting = self.shift.active;
+        o.kinetic_crank = self.driveline.kinetic_crank();
+        o.kinetic_vehicle = self.driveline.kinetic_vehicle();
+        o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
+        self.out.vehicle_balance = self.vehicle_balance().residual();
+        self.out.shaft_balance = self.shaft_balance().residual();
+    }
+}
+
+/// The car's variables, taken by both hybrids with `Var::children("", ...)`.
+pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
+    type V = HybridCar;
+    let wh = |var: Var<V>, what: &'static str| var.output().display(&JOULE, "Wh").describe(what);
+    let mut v = vec![
+        enumeration!(V, "strategy", split.strategy)
+            .parameter()
+            .describe("Torque-split strategy of section 3.6.2.2"),
+        real!(V, "strategy.alphaBoost", split.alpha_boost)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.01, 1.0)
+            .describe("Throttle above which the motor boosts, alpha_boost of equation 3.6.23"),
+        real!(V, "strategy.deltaTLinear", split.delta_linear)
+            .parameter()
+            .unit(&NEWTON_METRE)
+            .min(0.0)
+            .describe("Width of the linear transition out of full-electric mode, Delta T_linear of 3.6.22"),
+        real!(V, "electricMode.maxSpeed", split.electric_speed.zero)
+            .parameter()
+            .display(&METRE_PER_SECOND, "km/h")
+            .range(0.0, 100.0)
+            .describe(
+                "Highest speed of full-electric mode (Figure 3.6.8; the thesis sweeps it up to 120 km/h)",
+            ),
+        real!(V, "electricMode.fullSpeed", split.electric_speed.one)
+            .parameter()
+            .display(&METRE_PER_SECOND, "km/h")
+            .range(0.0, 100.0)
+            .describe(
+                "Speed up to which full-electric mode may use all of T_EMmax (below electricMode.maxSpeed)",
+            ),
+        real!(V, "electricMode.socFull", split.electric_soc.one)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
+            .describe("SOC from which full-electric mode may use all of T_EMmax (Figure 3.6.8)"),
+        real!(V, "electricMode.socNone", split.electric_soc.zero)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
+            .describe("SOC at and below which full-electric mode is not allowed"),
+        real!(V, "limits.socDriveFull", limits.soc_drive.one)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
+            .describe("Figure 3.6.3a: SOC above which the motor may drive with all its torque"),
+        real!(V, "limits.socDriveNone", limits.soc_drive.zero)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
+            .describe("Figure 3.6.3a: SOC at which the motor may no longer drive"),
+        real!(V, "limits.socBrakeFull", limits.soc_brake.one)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
+            .describe("Figure 3.6.3b: SOC below which the motor may brake with all its torque"),
+        real!(V, "limits.socBrakeNone", limits.soc_brake.zero)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
+            .describe("Figure 3.6.3b: SOC at which the motor may no longer brake (charge)"),
+        real!(V, "limits.motorTemperatureFull", limits.machine_temperature.one)
+            .parameter()
+            .display(&KELVIN, "degC")
+            .range(173.15, 573.15)
+            .describe("Figure 3.6.3c: motor temperature up to which it may use all its torque"),
+        real!(V, "limits.motorTemperatureNone", limits.machine_temperature.zero)
+            .parameter()
+            .display(&KELVIN, "degC")
+            .range(173.15, 573.15)
+            .describe("Figure 3.6.3c: motor temperature at which it may no longer be used"),
+        real!(V, "limits.batteryTemperatureFull", limits.battery_temperature.one)
+            .parameter()
+            .display(&KELVIN, "degC")
+            .range(173.15, 573.15)
+            .describe("Figure 3.6.3d: battery temperature up to which the motor may use all its torque"),
+        real!(V, "limits.batteryTemperatureNone", limits.battery_temperature.zero)
+            .parameter()
+            .display(&KELVIN, "degC")
+            .range(173.15, 573.15)
+            .describe("Figure 3.6.3d: battery temperature at which the motor may no longer be used"),
+        real!(V, "belt.ratio", belt.ratio)
+            .parameter()
+            .unit(&ONE)
+            .range(0.1, 10.0)
+            .describe("tau_belt = w_ICE / w_EM (equation 3.2.4)"),
+        real!(V, "belt.efficiency", belt.efficiency)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.5, 1.0)
+            .describe("eta_belt (thesis: 95 %)"),
+        enumeration!(V, "gearbox.efficiencyModel", gearbox_efficiency).parameter()
+            .describe("The gearbox's efficiency: constant per gear, or a table over temperature, torque and speed"),
+        crate::string!(V, "gearbox.efficiencyFile", gearbox_file).parameter()
+            .describe("CSV gear,temperature_K,torque_Nm,speed_rad_s,efficiency (empty: resources/gearbox_efficiency_example.csv, not measured)"),
+        real!(V, "gearbox.Rth", gearbox_thermal.r_th).parameter().unit(&KELVIN_PER_WATT).min(1e-6)
+            .describe("Thermal resistance of the gearbox to the ambient (assumed 0.1 K/W)"),
+        real!(V, "gearbox.tauTh", gearbox_thermal.tau).parameter().unit(&SECOND).min(1e-3)
+            .describe("Thermal time constant of the gearbox (assumed 1200 s)"),
+        integer!(V, "gearbox.gears", driveline.gearbox.gears)
+            .parameter()
+            .range(1.0, 5.0)
+            .describe("Number of gears used (of gearbox.ratio1 to gearbox.ratio5)"),
+    ];
+    fn gear(k: usize) -> [Var<V>; 2] {
+        type Part = (fn(&V) -> f64, fn(&mut V, f64), fn(&V) -> f64, fn(&mut V, f64));
+        let (r, rs, e, es): Part = match k {
+            0 => (
+                |v| v.driveline.gearbox.ratios[0],
+                |v, x| v.driveline.gearbox.ratios[0] = x,
+                |v| v.driveline.gearbox.efficiency[0],
+                |v, x| v.driveline.gearbox.efficiency[0] = x,
+            ),
+            1 => (
+                |v| v.driveline.gearbox.ratios[1],
+                |v, x| v.driveline.gearbox.ratios[1] = x,
+                |v| v.driveline.gearbox.efficiency[1],
+                |v, x| v.driveline.gearbox.efficiency[1] = x,
+            ),
+            2 => (
+                |v| v.driveline.gearbox.ratios[2],
+                |v, x| v.driveline.gearbox.ratios[2] = x,
+                |v| v.driveline.gearbox.efficiency[2],
+                |v, x| v.driveline.gearbox.efficiency[2] = x,
+            ),
+            3 => (
+                |v| v.driveline.gearbox.ratios[3],
+                |v, x| v.driveline.gearbox.ratios[3] = x,
+                |v| v.driveline.gearbox.efficiency[3],
+                |v, x| v.driveline.gearbox.efficiency[3] = x,
+            ),
+            _ => (
+                |v| v.driveline.gearbox.ratios[4],
+                |v, x| v.driveline.gearbox.ratios[4] = x,
+                |v| v.driveline.gearbox.efficiency[4],
+                |v, x| v.driveline.gearbox.efficiency[4] = x,
+            ),
+        };
+        let names = ["1", "2", "3", "4", "5"];
+        let (rn, en): (&'static str, &'static str) = (
+            ["gearbox.ratio1", "gearbox.ratio2", "gearbox.ratio3", "gearbox.ratio4", "gearbox.ratio5"][k],
+            [
+                "gearbox.efficiency1",
+                "gearbox.efficiency2",
+                "gearbox.efficiency3",
+                "gearbox.efficiency4",
+                "gearbox.efficiency5",
+            ][k],
+        );
+        let _ = names;
+        [
+            Var::<V>::real(rn, r, rs)
+                .parameter()
+                .unit(&ONE)
+                .range(0.1, 20.0)
+                .describe("Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)"),
+            Var::<V>::real(en, e, es)
+                .parameter()
+                .display(&ONE, "%")
+                .range(0.01, 1.0)
+                .describe("Gearbox efficiency in this gear, either way of the power (assumed 95 %)"),
+        ]
+    }
+    for k in 0..5 {
+        v.extend(gear(k));
+    }
+    v.extend([
+        real!(V, "gearbox.finalDrive", driveline.gearbox.final_drive).parameter().unit(&ONE).range(0.5, 20.0)
+            .describe("Final-drive ratio tau_final (ADVISOR TX_5SPD_SI: 4.06)"),
+        real!(V, "shift.upshiftSpeed", schedule.up).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
+            .describe("Engine speed above which the driver shifts up (thesis: 2500 rpm)"),
+        real!(V, "shift.downshiftSpeed", schedule.down).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
+            .describe("Engine speed below which the driver shifts down (thesis: 1000 rpm)"),
+        real!(V, "shift.duration", schedule.duration).parameter().unit(&SECOND).range(0.02, 5.0)
+            .describe("Duration of a gear change: clutch open for the first half, slipping shut in the second (thesis: 0.5 s)"),
+        real!(V, "launch.speed", launch.speed).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
+            .describe("Engine speed held while the clutch slips from standstill"),
+        real!(V, "launch.declutchSpeed", launch.declutch).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
+            .describe("In first gear with the engine running, the clutch opens below this engine speed"),
+        real!(V, "launch.governorTime", launch.governor).parameter().unit(&SECOND).range(0.001, 10.0)
+            .describe("Time constant of the engine-speed governor at idle and launch"),
+        real!(V, "launch.engageTime", launch.engage).parameter().unit(&SECOND).range(0.001, 10.0)
+            .describe("Time in which a slipping clutch closes onto a moving gearbox outside a gear change"),
+        real!(V, "strategy.minEngineRunTime", launch.min_run).parameter().unit(&SECOND).range(0.0, 100.0)
+            .describe("Once started, the engine runs at least this long unless the car stops"),
+        real!(V, "vehicle.massWithoutMotor", base_mass).parameter().unit(&KILOGRAM).range(100.0, 10000.0)
+            .describe("Vehicle mass with three passengers, without the belt motor (Table 2.2.1: 901 kg)"),
+    ]);
+    v.extend(Var::children("vehicle", |v: &V| &v.driveline.car, |v| &mut v.driveline.car, &BODY, BODY_NAMES));
+    v.extend(vec![
+        real!(V, "driver.Kp", driver.kp).parameter().unit(&N_S_PER_M).min(0.0)
+            .describe("Driver PI proportional gain, force at the wheels per speed error (the chapter-2 driver's 400 A s/m times 27.55 N/A)"),
+        real!(V, "driver.KI", driver.ki).parameter().unit(&N_PER_M).min(0.0)
+            .describe("Driver PI integral gain (the chapter-2 driver's 0.25 A/m times 27.55 N/A)"),
+    ]);
+    v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
+    v.extend(vec![real!(V, "internalStep", internal_step)
+        .parameter()
+        .unit(&SECOND)
+        .range(1e-4, 0.05)
+        .describe("Internal step of the car, its driver, strategy and machines")]);
+    v.extend([real!(V, "grade", grade)
+        .input()
+        .display(&ONE, "%")
+        .range(-1.0, 1.0)
+        .describe("Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)")]);
+    v.push(Var::child("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, "speedReference"));
+    v.extend(vec![
+        real!(V, "ambientTemperature", ambient)
+            .input()
+            .display(&KELVIN, "degC")
+            .range(173.15, 473.15)
+            .describe("Ambient temperature of the motor and the battery"),
+        real!(V, "speed", driveline.v).output().display(&METRE_PER_SECOND, "km/h").describe("Vehicle speed"),
+        real!(V, "referenceSpeed", out.reference)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
+            .depends_on(&["speedReference"])
+            .describe("Reference speed now"),
+        real!(V, "distance", ledger.distance).output().unit(&METRE).describe("Distance travelled"),
+        integer!(V, "gear", driveline.gear).output().describe("Engaged gear (during a change: the new one)"),
+        boolean!(V, "shifting", shift.active)
+            .output()
+            .describe("A gear change is under way (the strategy's gear-shift signal)"),
+        integer!(V, "shifts", shift.count).output().describe("Gear changes begun so far"),
+        Var::<V>::enumeration("clutch", |v| ClutchState::from(v.driveline.clutch), |_, _| {})
+            .output()
+            .describe("What the clutch does"),
+        real!(V, "clutchTorque", out.clutch_torque)
+            .output()
+            .unit(&NEWTON_METRE)
+            .describe("Torque through the clutch over the last internal step"),
+        real!(V, "throttle", out.throttle)
+            .output()
+            .display(&ONE, "%")
+            .describe("The driver's throttle alpha_driver"),
+        real!(V, "brakeRequest", out.brake_request)
+            .output()
+            .unit(&NEWTON)
+            .describe("The driver's braking request at the wheels"),
+        real!(V, "requestedTorque", out.requested)
+            .output()
+            .unit(&NEWTON_METRE)
+            .describe("T_req at the crankshaft, equation 3.6.23"),
+        real!(V, "electricLimit", out.electric_limit)
+            .output()
+            .unit(&NEWTON_METRE)
+            .describe("T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)"),
+        real!(V, "motorMaxTorque", out.motor_max)
+            .output()
+            .unit(&NEWTON_METRE)
+            .describe("T_EMmax at the crankshaft after the fuzzy limits"),
+        real!(V, "motorMinTorque", out.motor_min)
+            .output()
+            .unit(&NEWTON_METRE)
+            .describe("T_EMmin at the crankshaft after the fuzzy limits"),
+        real!(V, "limits.driveFactor", out.factor_drive)
+            .output()
+            .unit(&ONE)
+            .describe("Product of the fuzzy factors on the motor's driving torque"),
+        real!(V, "limits.brakeFactor", out.factor_brake)
+            .output()
+            .unit(&ONE)
+            .describe("Product of the fuzzy factors on the motor's braking torque"),
+        real!(V, "gearbox.temperature", gearbox_temperature)
+            .output()
+            .display(&KELVIN, "degC")
+            .describe("Temperature of the gearbox's thermal node"),
+        Var::<V>::real("gearbox.efficiency", |v| v.driveline.gearbox.efficiency(v.driveline.gear), |_, _| {})
+            .output()
+            .unit(&ONE)
+            .describe("Efficiency of the engaged gear over the last internal step"),
+        real!(V, "engine.speed", driveline.omega)
+            .output()
+            .display(&RAD_PER_SECOND, "rpm")
+            .describe("Crankshaft speed"),
+    ]);
+    v.extend([
+        wh(real!(V, "energyMotorDriving", ledger.motor_drive_loss), "E_diss EM, drive (3.6.6)"),
+        wh(real!(V, "energyMotorBraking", ledger.motor_brake_loss), "E_diss EM, brake (3.6.6)"),
+        wh(real!(V, "energyBeltDriving", ledger.belt_drive_loss), "E_diss belt, EM drive (3.6.4)"),
+        wh(real!(V, "energyBeltBraking", ledger.belt_brake_loss), "E_diss belt, EM brake (3.6.4)"),
+        wh(real!(V, "energyClutchPositive", ledger.clutch_positive), "E_clutch pos: work given to the clutch while driving"),
+        wh(real!(V, "energyClutchNegative", ledger.clutch_negative), "|E_clutch neg|: work taken from the clutch while braking"),
+        wh(real!(V, "energyClutchSlip", ledger.clutch_slip), "Dissipated in the slipping clutch (launches, gear changes)"),
+        wh(real!(V, "energyGearbox", ledger.gearbox), "Dissipated in the gearbox and final drive"),
+        wh(real!(V, "energyFrictionBrakes", ledger.brakes), "Dissipated in the friction brakes"),
+        wh(real!(V, "energyDrag", ledger.drag), "Work against aerodynamic drag"),
+        wh(real!(V, "energyRolling", ledger.rolling), "Work against rolling resistance"),
+        wh(real!(V, "energyGrade", ledger.grade), "Work against the grade"),
+        wh(real!(V, "kineticEnergy", out.kinetic_vehicle), "Kinetic energy of the car and its wheels"),
+        real!(V, "vehicleBalanceResidual", out.vehicle_balance).output().unit(&JOULE)
+            .describe("Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy"),
+        real!(V, "traceErrorMax", ledger.error_max).output().display(&METRE_PER_SECOND, "km/h").describe("Largest |v - v_ref| so far"),
+        real!(V, "traceErrorRms", out.error_rms).output().display(&METRE_PER_SECOND, "km/h").describe("Root mean square of v - v_ref so far"),
+        real!(V, "mass", out.mass).calculated_parameter().unit(&KILOGRAM).describe("Vehicle mass with the belt motor"),
+    ]);
+    v.extend([
+        wh(real!(V, "energyEngineShaft", ledger.engine_work), "Work of the engine on the crankshaft (at the mid-step speed of each internal step)"),
+        wh(real!(V, "energyMotorShaft", ledger.motor_work), "Work of the motor on its shaft, before the belt (at the mid-step speed of each internal step)"),
+        real!(V, "shaftBalanceResidual", out.shaft_balance).output().unit(&JOULE)
+            .describe("Residual of the shafts' side: the engine's and the motor's shaft work against the belt, the crankshaft's kinetic energy and everything after the clutch"),
+    ]);
+    v
+});
+
+/// The strategy's and the fuzzy limits' parameters, first in both hybrids.
+pub const STRATEGY_PARAMETERS: &[&str] = &[
+    "strategy",
+    "strategy.alphaBoost",
+    "strategy.deltaTLinear",
+    "electricMode.maxSpeed",
+    "electricMode.fullSpeed",
+    "electricMode.socFull",
+    "electricMode.socNone",
+    "limits.socDriveFull",
+    "limits.socDriveNone",
+    "limits.socBrakeFull",
+    "limits.socBrakeNone",
+    "limits.motorTemperatureFull",
+    "limits.motorTemperatureNone",
+    "limits.batteryTemperatureFull",
+    "limits.batteryTemperatureNone",
+];
+/// The belt, gearbox, shifting, launch, body, driver and reference parameters.
+pub const CAR_PARAMETERS: &[&str] = &[
+    "belt.ratio",
+    "belt.efficiency",
+    "gearbox.efficiencyModel",
+    "gearbox.efficiencyFile",
+    "gearbox.Rth",
+    "gearbox.tauTh",
+    "gearbox.gears",
+    "gearbox.ratio1",
+    "gearbox.efficiency1",
+    "gearbox.ratio2",
+    "gearbox.efficiency2",
+    "gearbox.ratio3",
+    "gearbox.efficiency3",
+    "gearbox.ratio4",
+    "gearbox.efficiency4",
+    "gearbox.ratio5",
+    "gearbox.efficiency5",
+    "gearbox.finalDrive",
+    "shift.upshiftSpeed",
+    "shift.downshiftSpeed",
+    "shift.duration",
+    "launch.speed",
+    "launch.declutchSpeed",
+    "launch.governorTime",
+    "launch.engageTime",
+    "strategy.minEngineRunTime",
+    "vehicle.massWithoutMotor",
+    "vehicle.wheelInertia",
+    "vehicle.radius",
+    "vehicle.frontalArea",
+    "vehicle.cx",
+    "vehicle.f0",
+    "vehicle.K",
+    "vehicle.airDensity",
+    "driver.Kp",
+    "driver.KI",
+    "speedSource",
+    "cycle",
+    "cycleFile",
+    "repetitions",
+    "internalStep",
+];
+/// The inputs and the driver's, the strategy's and the driveline's outputs.
+pub const CAR_SIGNALS: &[&str] = &[
+    "grade",
+    "speedReference",
+    "ambientTemperature",
+    "speed",
+    "referenceSpeed",
+    "distance",
+    "gear",
+    "shifting",
+    "shifts",
+    "clutch",
+    "clutchTorque",
+    "throttle",
+    "brakeRequest",
+    "requestedTorque",
+    "electricLimit",
+    "motorMaxTorque",
+    "motorMinTorque",
+    "limits.driveFactor",
+    "limits.brakeFactor",
+    "gearbox.temperature",
+    "gearbox.efficiency",
+];
+/// The losses of the motor and the belt as the car books them.
+pub const MACHINE_ENERGIES: &[&str] =
+    &["energyMotorDriving", "energyMotorBraking", "energyBeltDriving", "energyBeltBraking"];
+/// What happens after the clutch.
+pub const ROAD_ENERGIES: &[&str] = &[
+    "energyClutchPositive",
+    "energyClutchNegative",
+    "energyClutchSlip",
+    "energyGearbox",
+    "energyFrictionBrakes",
+    "energyDrag",
+    "energyRolling",
+    "energyGrade",
+    "kineticEnergy",
+];
+/// The car side's residual, the trace and the mass.
+pub const CAR_RESULTS: &[&str] = &["vehicleBalanceResidual", "traceErrorMax", "traceErrorRms", "mass"];
