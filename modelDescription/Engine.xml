@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Engine" guid="{8b875661-c682-69d7-d30e-c2efed6355d8}" description="Map-based combustion engine: throttle-scaled wide-open-throttle torque, BSFC map in pme or Willans line, fuel accounting, idle, start&amp;stop and over-running torque" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Engine" guid="{36f2b02f-4533-4b5f-99a0-70b57c02cb65}" description="Map-based combustion engine: throttle-scaled wide-open-throttle torque, BSFC map in pme or Willans line, fuel accounting, idle, start&amp;stop and over-running torque" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Engine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -192,6 +192,15 @@
     <ScalarVariable name="bestEfficiency" valueReference="27" description="Best efficiency of the fuel model, 1 / (H_L min BSFC) for the map" causality="calculatedParameter" variability="fixed">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
+    <ScalarVariable name="fullLoadTorque" valueReference="28" description="Wide-open-throttle torque at this speed or at idle.speed, whichever is higher, running or not: what a controller that may start the engine can count on" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="overrunTorque" valueReference="29" description="Torque (&lt;= 0) with which the engine resists being turned at this speed with the throttle closed or switched off" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bestTorque" valueReference="30" description="Torque of lowest BSFC at the speed of fullLoadTorque, up to fullLoadTorque (thesis 3.6.14; the Willans line: fullLoadTorque)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -210,6 +219,9 @@
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies="19 20 21" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="36" dependencies=""/>
+      <Unknown index="38" dependencies="20" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="20" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="20" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="22"/>
@@ -228,6 +240,9 @@
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

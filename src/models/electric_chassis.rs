@@ -7,14 +7,14 @@
 use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::physics::pm_motor::TMK0175_100;
+use crate::real;
 use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::electric_car::*;
 use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::ShaftMachine;
-use crate::vehicle::ports::{BusPort, MotorPort};
+use crate::vehicle::ports::{BusPort, MotorPort, BUS_PORT, MOTOR_PORT};
 use crate::vehicle::reference::CYCLE_RESOURCES;
-use crate::{boolean, enumeration, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -56,81 +56,27 @@ impl ElectricChassis {
     }
 }
 
-/// A motor port's variables, `EMk.<name>` in the chassis: the names of the Motor FMU's
-/// connectors they are wired to.
-static PORT: LazyLock<Vec<Var<MotorPort>>> = LazyLock::new(|| {
-    type P = MotorPort;
-    vec![
-            boolean!(P, "connected", connected)
-                .parameter()
-                .describe("Whether a motor is connected at this place"),
-            real!(P, "J", inertia)
-                .parameter()
-                .unit(&KG_M2)
-                .range(0.0, 10.0)
-                .describe("Inertia of the connected motor's rotor, on the shaft"),
-            real!(P, "mass", mass)
-                .parameter()
-                .unit(&KILOGRAM)
-                .range(0.0, 1000.0)
-                .describe("Mass of the connected motor"),
-            real!(P, "torque", torque)
-                .input()
-                .unit(&NEWTON_METRE)
-                .range(-10000.0, 10000.0)
-                .describe("Torque the motor gives the shaft, positive driving (from the Motor FMU's torque)"),
-            real!(P, "maxTorque", max_torque)
-                .input()
-                .unit(&NEWTON_METRE)
-                .range(-10000.0, 10000.0)
-                .describe("Largest driving torque the motor can give now (from the Motor FMU's maxTorque)"),
-            real!(P, "minTorque", min_torque)
-                .input()
-                .unit(&NEWTON_METRE)
-                .range(-10000.0, 10000.0)
-                .describe("Largest braking torque, negative (from the Motor FMU's minTorque)"),
-            real!(P, "electricPower", electric_power).input().display(&WATT, "kW").range(-1e6, 1e6).describe(
-                "Electric power the motor draws, positive drawn (from the Motor FMU's electricPower)",
-            ),
-            real!(P, "torqueReference", torque_reference)
-                .output()
-                .unit(&NEWTON_METRE)
-                .describe("Torque the driver's split asks of the motor (to the Motor FMU's torqueReference)"),
-            real!(P, "speed", speed)
-                .output()
-                .display(&RAD_PER_SECOND, "rpm")
-                .describe("Shaft speed (to the Motor FMU's speed)"),
-            real!(P, "dcVoltage", dc_voltage).output().unit(&VOLT).describe(
-                "Voltage at the motor's inverter, mono-phase equivalent (to the Motor FMU's dcVoltage)",
-            ),
-            real!(P, "dcResistance", dc_resistance)
-            .output()
-            .unit(&OHM)
-            .describe("Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU's dcResistance): voltageScale^2 battery.resistance times the number of connected motors, and dcVoltage is then voltageScale times the pack's open-circuit voltage; 0 and the pack's voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected"),
-        real!(P, "electricEnergy", electric_energy)
-                .output()
-                .display(&JOULE, "Wh")
-                .describe("Electric energy the motor drew, its electricPower held over each step"),
-        ]
-});
-
 const PORT_PARAMETERS: &[&str] = &["connected", "J", "mass"];
 const PORT_INPUTS: &[&str] = &["torque", "maxTorque", "minTorque", "electricPower"];
 
 static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
     type V = ElectricChassis;
     let car = |names: &[&str]| Var::children("", |v: &V| &v.car, |v| &mut v.car, &CAR, names);
+    let bus = |names: &[&str]| Var::children("", |v: &V| &v.bus, |v| &mut v.bus, &BUS_PORT, names);
     type Part = (fn(&V) -> &MotorPort, fn(&mut V) -> &mut MotorPort);
     let parts: [(&str, Part); 2] = [
         ("EM1", (|v| &v.motors[0], |v| &mut v.motors[0])),
         ("EM2", (|v| &v.motors[1], |v| &mut v.motors[1])),
     ];
     let port = |names: &[&str]| -> Vec<Var<V>> {
-        parts.iter().flat_map(|(prefix, (p, pm))| Var::children(prefix, *p, *pm, &PORT, names)).collect()
+        parts
+            .iter()
+            .flat_map(|(prefix, (p, pm))| Var::children(prefix, *p, *pm, &MOTOR_PORT, names))
+            .collect()
     };
     let port_output = |k: usize, name: &str, depends: &'static [&'static str]| {
         let (prefix, (p, pm)) = parts[k];
-        Var::child(prefix, p, pm, &PORT, name).depends_on(depends)
+        Var::child(prefix, p, pm, &MOTOR_PORT, name).depends_on(depends)
     };
     const SPLIT_INPUTS: &[&str] =
         &["EM1.maxTorque", "EM1.minTorque", "EM2.maxTorque", "EM2.minTorque", "speedReference"];
@@ -143,29 +89,12 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
             .describe("N m of total torque per A of the driver's current request: the monolithic car takes EM1's Km (TMK0175-100: 2.02 N m/A)"),
     );
     v.extend(car(CAR_PARAMETERS));
-    v.push(
-        real!(V, "dcVoltage", bus.ideal_voltage)
-            .parameter()
-            .unit(&VOLT)
-            .range(1.0, 10000.0)
-            .describe("Voltage of the ideal DC bus (dcBus = ideal), mono-phase equivalent"),
-    );
+    v.extend(bus(&["dcVoltage"]));
     v.extend(car(DRIVER_PARAMETERS));
-    v.extend(vec![
-        enumeration!(V, "dcBus", bus.kind).parameter()
-            .describe("The battery FMU at battery.voltage, or an ideal bus at dcVoltage (battery.current then stays 0)"),
-        real!(V, "battery.voltageScale", bus.voltage_scale).parameter().unit(&ONE).range(0.01, 100.0)
-            .describe("Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)"),
-    ]);
+    v.extend(bus(&["dcBus", "battery.voltageScale"]));
     v.extend(car(MISSION_AND_INPUTS));
     v.extend(port(PORT_INPUTS));
-    v.push(
-        real!(V, "battery.voltage", bus.battery_voltage)
-            .input()
-            .unit(&VOLT)
-            .range(0.0, 10000.0)
-            .describe("Terminal voltage of the pack (from the Battery FMU's voltage)"),
-    );
+    v.extend(bus(&["battery.voltage"]));
     v.extend([
         port_output(0, "torqueReference", SPLIT_INPUTS),
         port_output(1, "torqueReference", SPLIT_INPUTS),
@@ -173,33 +102,15 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
         port_output(1, "speed", &[]),
         port_output(0, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage"]),
         port_output(1, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage"]),
-        real!(V, "battery.current", bus.current)
-            .output()
-            .unit(&AMPERE)
-            .depends_on(&["EM1.electricPower", "EM2.electricPower", "battery.voltage"])
-            .describe("Current the pack is to give, positive discharging: the motors' power (returned power times 'regeneration') over battery.voltage (to the Battery FMU's current)"),
     ]);
+    v.extend(bus(&["battery.current"]));
     v.extend(car(CAR_OUTPUTS));
     v.extend(car(&["energyShaft"]));
     v.extend(port(&["electricEnergy"]));
-    v.push(
-        real!(V, "energyBattery", bus.energy_requested)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("Energy asked of the pack: battery.current times battery.voltage over each step"),
-    );
+    v.extend(bus(&["energyBattery"]));
     v.extend(car(CAR_CALCULATED));
+    v.extend(bus(&["battery.resistance", "battery.openCircuitVoltage"]));
     v.extend([
-        real!(V, "battery.resistance", bus.resistance)
-            .parameter()
-            .unit(&OHM)
-            .range(0.0, 100.0)
-            .describe("Internal resistance of the pack, with which the motors balance their draw against it (the SSP files set the Battery FMU's pack.resistance); 0: the motors see the pack's voltage of the last communication point"),
-        real!(V, "battery.openCircuitVoltage", bus.battery_ocv)
-            .input()
-            .unit(&VOLT)
-            .range(0.0, 10000.0)
-            .describe("Open-circuit voltage of the pack (from the Battery FMU's openCircuitVoltage); 0 when not connected"),
         port_output(0, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
         port_output(1, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
     ]);

@@ -64,6 +64,19 @@ pub struct EngineFmu {
     // outputs
     pub out: Point,
     pub fuel_volume: f64,
+    pub reach: Reach,
+}
+
+/// What a controller outside the engine needs to decide its torque and whether to run it, at
+/// the present speed (or the idle speed, below it): the car's strategy reads these.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Reach {
+    /// Wide-open-throttle torque, running or not.
+    pub full_load: f64,
+    /// Resisting torque (<= 0) at the present speed, throttle closed or switched off.
+    pub overrun: f64,
+    /// Torque of best efficiency between 0 and full load (equation 3.6.14 without bounds).
+    pub best: f64,
 }
 
 /// Willans-line parameters: T = e T_fuel - (t0 + t2 w^2).
@@ -123,6 +136,7 @@ impl Default for EngineFmu {
             overrun_energy: 0.0,
             out: Point::default(),
             fuel_volume: 0.0,
+            reach: Reach::default(),
         }
     }
 }
@@ -372,6 +386,21 @@ static VARS: LazyLock<Vec<Var<EngineFmu>>> = LazyLock::new(|| {
             .calculated_parameter()
             .display(&ONE, "%")
             .describe("Best efficiency of the fuel model, 1 / (H_L min BSFC) for the map"),
+        real!(E, "fullLoadTorque", reach.full_load)
+            .output()
+            .unit(&NEWTON_METRE)
+            .depends_on(&["speed"])
+            .describe("Wide-open-throttle torque at this speed or at idle.speed, whichever is higher, running or not: what a controller that may start the engine can count on"),
+        real!(E, "overrunTorque", reach.overrun)
+            .output()
+            .unit(&NEWTON_METRE)
+            .depends_on(&["speed"])
+            .describe("Torque (<= 0) with which the engine resists being turned at this speed with the throttle closed or switched off"),
+        real!(E, "bestTorque", reach.best)
+            .output()
+            .unit(&NEWTON_METRE)
+            .depends_on(&["speed"])
+            .describe("Torque of lowest BSFC at the speed of fullLoadTorque, up to fullLoadTorque (thesis 3.6.14; the Willans line: fullLoadTorque)"),
     ]
 });
 
@@ -453,6 +482,7 @@ impl Model for EngineFmu {
     fn update_outputs(&mut self) {
         self.out = self.point();
         self.fuel_volume = self.fuel_mass / self.density;
+        self.reach = self.reach();
     }
 
     fn step(&mut self, _t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {

@@ -51,6 +51,17 @@ impl EngineFmu {
     }
 }
 
+impl EngineFmu {
+    /// The controller's view of the engine now (the Engine FMU's outputs fullLoadTorque,
+    /// overrunTorque, bestTorque).
+    pub fn reach(&self) -> crate::models::engine::Reach {
+        let w = self.omega.max(self.idle_speed);
+        let full_load = self.wot_at(w);
+        let best = if full_load > 0.0 { self.best_torque(w, 1e-3 * full_load, full_load) } else { 0.0 };
+        crate::models::engine::Reach { full_load, overrun: self.overrun_now(), best }
+    }
+}
+
 impl ShaftMachine for EngineFmu {
     fn limits(&self) -> Limits {
         if self.on {
@@ -140,6 +151,42 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn on_the_shipped_map_the_unbounded_best_held_within_bounds_costs_little() {
+        // An engine FMU outside the car reports its best point at a speed (bestTorque), not the
+        // best within the strategy's bounds: held within them, it is the bounded best where the
+        // efficiency at that speed has one peak over torque. On the shipped map that holds up to
+        // about 4800 rpm; above, where a second peak appears, the held point costs at most 0.7 %
+        // of BSFC (measured on this grid), and the NEDC's shifting at 2500 rpm never goes there.
+        let mut e = engine();
+        let maps = e.maps.clone().unwrap();
+        let (mut checked, mut low, mut high) = (0, 0.0f64, 0.0f64);
+        for k in 0..=40 {
+            e.omega = 80.0 + 12.0 * k as f64;
+            let r = e.reach();
+            let w = e.omega.max(e.idle_speed);
+            assert_eq!(r.full_load, e.wot_at(w));
+            let bsfc = |t: f64| maps.bsfc.eval(w, pme(t, e.displacement, e.strokes));
+            for a in 0..20 {
+                for b in (a + 1)..=20 {
+                    let lo = (r.full_load * a as f64 / 20.0).max(1e-3 * r.full_load);
+                    let hi = r.full_load * b as f64 / 20.0;
+                    let excess = bsfc(r.best.clamp(lo, hi)) / bsfc(e.best_torque(w, lo, hi)) - 1.0;
+                    assert!(excess >= -1e-12, "the bounded search is the best within bounds");
+                    if w < 500.0 {
+                        low = low.max(excess);
+                    } else {
+                        high = high.max(excess);
+                    }
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 8000);
+        assert!(low < 1e-12, "below 500 rad/s: {low}");
+        assert!(high < 1e-2, "above: {high}");
     }
 
     #[test]

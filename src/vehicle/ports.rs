@@ -7,10 +7,15 @@
 use crate::model::{Env, StepError};
 use crate::physics::pm_motor::TMK0175_100;
 use crate::physics::torque_split::Limits;
+use crate::units::*;
+use crate::variables::Var;
 use crate::vehicle::dc_link::DcBus;
 use crate::vehicle::electric_car::{Bus, Traction};
+use crate::vehicle::hybrid_car::{BeltMotor, Crank, Pack};
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::{boolean, enumeration, real};
 use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
 
 /// A motor place whose motor is an FMU outside the car.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -24,6 +29,7 @@ pub struct MotorPort {
     pub max_torque: f64,
     pub min_torque: f64,
     pub electric_power: f64,
+    pub temperature: f64,
     // outputs, to the motor FMU
     pub torque_reference: f64,
     pub speed: f64,
@@ -31,6 +37,8 @@ pub struct MotorPort {
     pub dc_resistance: f64,
     // states
     pub electric_energy: f64,
+    /// What the motor dissipated: its electric power less its shaft power, held over each step.
+    pub losses: f64,
 }
 
 impl MotorPort {
@@ -44,11 +52,13 @@ impl MotorPort {
             max_torque: 0.0,
             min_torque: 0.0,
             electric_power: 0.0,
+            temperature: crate::units::ZERO_CELSIUS + 20.0,
             torque_reference: 0.0,
             speed: 0.0,
             dc_voltage: 0.0,
             dc_resistance: 0.0,
             electric_energy: 0.0,
+            losses: 0.0,
         }
     }
 }
@@ -78,12 +88,22 @@ impl ShaftMachine for MotorPort {
     }
 
     /// The motor FMU runs on its own; over the car's step it gives the torque and draws the
-    /// power it reported at the communication point.
-    fn drive(&mut self, _: f64, _: Surroundings, _: f64, dt: f64, _: &dyn Env) -> Result<f64, StepError> {
+    /// power it reported at the communication point. The torque asked is what the motor is told
+    /// next.
+    fn drive(
+        &mut self,
+        torque: f64,
+        at: Surroundings,
+        _: f64,
+        dt: f64,
+        _: &dyn Env,
+    ) -> Result<f64, StepError> {
         if !self.connected {
             return Ok(0.0);
         }
+        self.torque_reference = torque;
         self.electric_energy += self.electric_power * dt;
+        self.losses += (self.electric_power - self.torque * at.omega) * dt;
         Ok(self.torque * dt)
     }
 }
@@ -109,6 +129,15 @@ impl Traction for MotorPort {
     }
 }
 
+impl BeltMotor for MotorPort {
+    fn temperature(&self) -> f64 {
+        self.temperature
+    }
+    fn losses(&self) -> f64 {
+        self.losses
+    }
+}
+
 /// The DC link to a battery FMU outside the car: it gives the motors the pack's voltage scaled
 /// to their mono-phase equivalent (as the monolithic car's `battery.voltageScale`), and the pack
 /// the current that delivers the motors' power at the pack's voltage.
@@ -123,6 +152,8 @@ pub struct BusPort {
     // inputs, from the battery FMU
     pub battery_voltage: f64,
     pub battery_ocv: f64,
+    pub battery_soc: f64,
+    pub battery_temperature: f64,
     // output, to the battery FMU
     pub current: f64,
     // states: the energy the pack was asked for (current times voltage at the communication
@@ -140,6 +171,8 @@ impl Default for BusPort {
             resistance: 0.0,
             battery_voltage: 345.6,
             battery_ocv: 0.0,
+            battery_soc: 0.7,
+            battery_temperature: crate::units::ZERO_CELSIUS + 20.0,
             current: 0.0,
             energy_requested: 0.0,
         }
@@ -201,3 +234,270 @@ impl Bus for BusPort {
         Ok(())
     }
 }
+
+impl Pack for BusPort {
+    fn soc(&self) -> f64 {
+        self.battery_soc
+    }
+    fn temperature(&self) -> f64 {
+        self.battery_temperature
+    }
+}
+
+/// The hybrid's engine when it is an FMU outside the car: what it reported at the last
+/// communication point (its torque, and what the strategy needs to decide the next: its full
+/// load, its over-running torque and its torque of best efficiency), and what the car tells it
+/// (throttle, speed, on or off).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct EnginePort {
+    // parameters: what it adds to the crankshaft, and below which speed it cannot run
+    pub inertia: f64,
+    pub idle_speed: f64,
+    // inputs, from the engine FMU
+    pub torque: f64,
+    pub full_load_torque: f64,
+    pub overrun_torque: f64,
+    pub best_torque: f64,
+    // outputs, to the engine FMU
+    pub throttle: f64,
+    pub speed: f64,
+    pub on: bool,
+}
+
+impl Default for EnginePort {
+    /// The Engine FMU's default engine.
+    fn default() -> Self {
+        let e = crate::models::engine::EngineFmu::default();
+        EnginePort {
+            inertia: e.inertia,
+            idle_speed: e.idle_speed,
+            torque: 0.0,
+            full_load_torque: 0.0,
+            overrun_torque: 0.0,
+            best_torque: 0.0,
+            throttle: 0.0,
+            speed: 0.0,
+            on: false,
+        }
+    }
+}
+
+impl ShaftMachine for EnginePort {
+    fn limits(&self) -> Limits {
+        (if self.on { self.full_load_torque } else { 0.0 }, self.overrun_torque)
+    }
+
+    fn inertia(&self) -> f64 {
+        self.inertia
+    }
+
+    /// The engine FMU runs on its own: over the car's step it gives the torque it reported; the
+    /// torque asked becomes the throttle it is told next, on the full load it reported.
+    fn drive(
+        &mut self,
+        torque: f64,
+        _: Surroundings,
+        _: f64,
+        dt: f64,
+        _: &dyn Env,
+    ) -> Result<f64, StepError> {
+        let full = self.full_load_torque;
+        self.throttle = if torque > 0.0 && full > 0.0 { (torque / full).min(1.0) } else { 0.0 };
+        Ok(self.torque * dt)
+    }
+}
+
+impl Crank for EnginePort {
+    fn idle_speed(&self) -> f64 {
+        self.idle_speed
+    }
+    /// At the speed of the last communication point: the engine FMU was asked there.
+    fn full_load(&self, _: f64) -> f64 {
+        self.full_load_torque
+    }
+    fn overrun(&mut self, _: f64) -> f64 {
+        self.overrun_torque
+    }
+    /// The engine's unbounded best point held within [lo, hi]: the bounded best where the
+    /// efficiency at a fixed speed has one peak over torque, as on the shipped map up to about
+    /// 4800 rpm (above, 0.7 % of BSFC at most; the monolithic car searches within [lo, hi]).
+    fn best_torque_within(&self, _: f64, lo: f64, hi: f64) -> f64 {
+        self.best_torque.max(lo).min(hi)
+    }
+    fn running(&self) -> bool {
+        self.on
+    }
+    fn set_running(&mut self, on: bool) {
+        self.on = on;
+    }
+    fn start_running(&mut self, on: bool) {
+        self.on = on;
+    }
+}
+
+/// A motor port's variables, `<place>.<name>` in a chassis: the names of the Motor FMU's
+/// connectors they are wired to.
+pub static MOTOR_PORT: LazyLock<Vec<Var<MotorPort>>> = LazyLock::new(|| {
+    type P = MotorPort;
+    vec![
+            boolean!(P, "connected", connected)
+                .parameter()
+                .describe("Whether a motor is connected at this place"),
+            real!(P, "J", inertia)
+                .parameter()
+                .unit(&KG_M2)
+                .range(0.0, 10.0)
+                .describe("Inertia of the connected motor's rotor, on the shaft"),
+            real!(P, "mass", mass)
+                .parameter()
+                .unit(&KILOGRAM)
+                .range(0.0, 1000.0)
+                .describe("Mass of the connected motor"),
+            real!(P, "torque", torque)
+                .input()
+                .unit(&NEWTON_METRE)
+                .range(-10000.0, 10000.0)
+                .describe("Torque the motor gives the shaft, positive driving (from the Motor FMU's torque)"),
+            real!(P, "maxTorque", max_torque)
+                .input()
+                .unit(&NEWTON_METRE)
+                .range(-10000.0, 10000.0)
+                .describe("Largest driving torque the motor can give now (from the Motor FMU's maxTorque)"),
+            real!(P, "minTorque", min_torque)
+                .input()
+                .unit(&NEWTON_METRE)
+                .range(-10000.0, 10000.0)
+                .describe("Largest braking torque, negative (from the Motor FMU's minTorque)"),
+            real!(P, "electricPower", electric_power).input().display(&WATT, "kW").range(-1e6, 1e6).describe(
+                "Electric power the motor draws, positive drawn (from the Motor FMU's electricPower)",
+            ),
+            real!(P, "torqueReference", torque_reference)
+                .output()
+                .unit(&NEWTON_METRE)
+                .describe("Torque the driver's split asks of the motor (to the Motor FMU's torqueReference)"),
+            real!(P, "speed", speed)
+                .output()
+                .display(&RAD_PER_SECOND, "rpm")
+                .describe("Shaft speed (to the Motor FMU's speed)"),
+            real!(P, "dcVoltage", dc_voltage).output().unit(&VOLT).describe(
+                "Voltage at the motor's inverter, mono-phase equivalent (to the Motor FMU's dcVoltage)",
+            ),
+            real!(P, "dcResistance", dc_resistance)
+            .output()
+            .unit(&OHM)
+            .describe("Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU's dcResistance): voltageScale^2 battery.resistance times the number of connected motors, and dcVoltage is then voltageScale times the pack's open-circuit voltage; 0 and the pack's voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected"),
+        real!(P, "electricEnergy", electric_energy)
+                .output()
+                .display(&JOULE, "Wh")
+                .describe("Electric energy the motor drew, its electricPower held over each step"),
+        real!(P, "temperature", temperature)
+            .input()
+            .display(&KELVIN, "degC")
+            .range(173.15, 673.15)
+            .describe("Temperature of the motor (from the Motor FMU's temperature), for the limits that depend on it"),
+        real!(P, "energyLoss", losses)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("What the motor dissipated: its electricPower less its torque times its speed, held over each step"),
+        ]
+});
+
+/// The DC link's variables, named as in a chassis (the battery's connectors as
+/// `battery.<Battery FMU name>`).
+pub static BUS_PORT: LazyLock<Vec<Var<BusPort>>> = LazyLock::new(|| {
+    type B = BusPort;
+    vec![
+        real!(B, "dcVoltage", ideal_voltage)
+            .parameter()
+            .unit(&VOLT)
+            .range(1.0, 10000.0)
+            .describe("Voltage of the ideal DC bus (dcBus = ideal), mono-phase equivalent"),
+        enumeration!(B, "dcBus", kind).parameter()
+            .describe("The battery FMU at battery.voltage, or an ideal bus at dcVoltage (battery.current then stays 0)"),
+        real!(B, "battery.voltageScale", voltage_scale).parameter().unit(&ONE).range(0.01, 100.0)
+            .describe("Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)"),
+        real!(B, "battery.voltage", battery_voltage)
+            .input()
+            .unit(&VOLT)
+            .range(0.0, 10000.0)
+            .describe("Terminal voltage of the pack (from the Battery FMU's voltage)"),
+        real!(B, "battery.current", current)
+            .output()
+            .unit(&AMPERE)
+            .depends_on(&["EM1.electricPower", "EM2.electricPower", "battery.voltage"])
+            .describe("Current the pack is to give, positive discharging: the motors' power (returned power times 'regeneration') over battery.voltage (to the Battery FMU's current)"),
+        real!(B, "energyBattery", energy_requested)
+            .output()
+            .display(&JOULE, "Wh")
+            .describe("Energy asked of the pack: battery.current times battery.voltage over each step"),
+        real!(B, "battery.resistance", resistance)
+            .parameter()
+            .unit(&OHM)
+            .range(0.0, 100.0)
+            .describe("Internal resistance of the pack, with which the motors balance their draw against it (the SSP files set the Battery FMU's pack.resistance); 0: the motors see the pack's voltage of the last communication point"),
+        real!(B, "battery.openCircuitVoltage", battery_ocv)
+            .input()
+            .unit(&VOLT)
+            .range(0.0, 10000.0)
+            .describe("Open-circuit voltage of the pack (from the Battery FMU's openCircuitVoltage); 0 when not connected"),
+        real!(B, "battery.SOC", battery_soc)
+            .input()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
+            .describe("State of charge of the pack (from the Battery FMU's SOC), for the limits that depend on it"),
+        real!(B, "battery.temperature", battery_temperature)
+            .input()
+            .display(&KELVIN, "degC")
+            .range(173.15, 673.15)
+            .describe("Temperature of the pack (from the Battery FMU's temperature), for the limits that depend on it"),
+    ]
+});
+
+/// An engine port's variables, `engine.<name>` in a chassis: the names of the Engine FMU's
+/// connectors they are wired to.
+pub static ENGINE_PORT: LazyLock<Vec<Var<EnginePort>>> = LazyLock::new(|| {
+    type E = EnginePort;
+    vec![
+        real!(E, "J", inertia)
+            .parameter()
+            .unit(&KG_M2)
+            .range(0.0, 10.0)
+            .describe("Inertia of the connected engine, on the crankshaft (the Engine FMU's inertia)"),
+        real!(E, "idleSpeed", idle_speed)
+            .parameter()
+            .display(&RAD_PER_SECOND, "rpm")
+            .range(1.0, 1000.0)
+            .describe("Idle speed of the connected engine (the Engine FMU's idle.speed): below it the engine is cranked, declutched"),
+        real!(E, "torque", torque)
+            .input()
+            .unit(&NEWTON_METRE)
+            .range(-10000.0, 10000.0)
+            .describe("Brake torque the engine gives the crankshaft, negative over-running (from the Engine FMU's torque)"),
+        real!(E, "fullLoadTorque", full_load_torque)
+            .input()
+            .unit(&NEWTON_METRE)
+            .range(0.0, 10000.0)
+            .describe("Wide-open-throttle torque, running or not (from the Engine FMU's fullLoadTorque)"),
+        real!(E, "overrunTorque", overrun_torque)
+            .input()
+            .unit(&NEWTON_METRE)
+            .range(-10000.0, 0.0)
+            .describe("Torque with which the engine resists being turned, throttle closed or off (from the Engine FMU's overrunTorque)"),
+        real!(E, "bestTorque", best_torque)
+            .input()
+            .unit(&NEWTON_METRE)
+            .range(0.0, 10000.0)
+            .describe("Torque of best efficiency at this speed (from the Engine FMU's bestTorque); the full hybrids hold it within what the motor can balance"),
+        real!(E, "throttle", throttle)
+            .output()
+            .display(&ONE, "%")
+            .describe("Throttle the strategy asks of the engine: its torque over fullLoadTorque (to the Engine FMU's throttle)"),
+        real!(E, "speed", speed)
+            .output()
+            .display(&RAD_PER_SECOND, "rpm")
+            .describe("Crankshaft speed (to the Engine FMU's speed)"),
+        boolean!(E, "engineOn", on)
+            .output()
+            .describe("Whether the strategy runs the engine (to the Engine FMU's engineOn): false when start&stop switches it off"),
+    ]
+});
