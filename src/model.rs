@@ -108,3 +108,49 @@ pub fn initialized<M: Model>(env: &dyn Env, f: impl FnOnce(&mut M)) -> Result<M,
     m.initialize(env)?;
     Ok(m)
 }
+
+/// A resource list: (name inside resources/, path in this repository).
+pub type ResourceList = &'static [(&'static str, &'static str)];
+
+/// The resource lists `parts` as one, for an FMU that ships what several models read; `N` is
+/// the sum of their lengths (a wrong `N` fails the build).
+pub const fn join_resources<const N: usize>(parts: &[ResourceList]) -> [(&'static str, &'static str); N] {
+    let mut all = [("", ""); N];
+    let (mut k, mut p) = (0, 0);
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            all[k] = parts[p][i];
+            k += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(k == N, "join_resources: N is not the sum of the lengths");
+    all
+}
+
+/// How many equal internal steps a step of h takes for a model whose longest is `max`: an
+/// importer's h may differ from a round value in its last bits (libcosim's, converted from
+/// integer nanoseconds), which must not add one, so h/max is rounded first.
+pub fn internal_steps(h: f64, max: f64) -> f64 {
+    if max.is_finite() && max > 0.0 {
+        ((h / max) * (1.0 - 1e-12)).ceil().max(1.0)
+    } else {
+        1.0
+    }
+}
+
+/// Steps `m` over [t, t + h] in its internal steps and updates its outputs, as the FMI layer's
+/// doStep does without the layer's checks: for tools and tests that couple models in one
+/// process.
+pub fn step_over<M: Model>(m: &mut M, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+    let n = internal_steps(h, m.max_internal_step()) as u64;
+    for k in 0..n {
+        let t0 = t + h * k as f64 / n as f64;
+        let t1 = if k + 1 == n { t + h } else { t + h * (k + 1) as f64 / n as f64 };
+        m.step(t0, t1 - t0, env)?;
+    }
+    m.update_outputs();
+    Ok(())
+}

@@ -10,7 +10,7 @@ use powertrain::fmi2::types::*;
 use powertrain::model::Model;
 use powertrain::models::{
     battery::BatteryFmu, electric_chassis::ElectricChassis, electric_vehicle::ElectricVehicle,
-    engine::EngineFmu, hybrid_vehicle::HybridVehicle, motor::MotorFmu,
+    engine::EngineFmu, hybrid_chassis::HybridChassis, hybrid_vehicle::HybridVehicle, motor::MotorFmu,
 };
 use powertrain::variables::{BaseType, Causality};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -156,6 +156,16 @@ fn electric_chassis_steps_without_allocating() {
         Some("data/cycles"),
         1e-3,
         &[("EM1.torque", 40.0), ("EM1.electricPower", 8000.0)],
+    );
+}
+
+#[test]
+fn hybrid_chassis_steps_without_allocating() {
+    powertrain::tools::packaging::spec("HybridChassis").and_then(|s| s.resource_dir()).unwrap();
+    check::<HybridChassis>(
+        Some("target/resources/HybridChassis"),
+        1e-3,
+        &[("engine.torque", 40.0), ("EM.electricPower", 2000.0)],
     );
 }
 

@@ -358,9 +358,7 @@ impl<M: Model> Instance<M> {
             }
         }
         let max = self.model.max_internal_step();
-        // An importer's h may differ from a round value in its last bits (libcosim's, converted
-        // from integer nanoseconds): that must not add a sub-step, so h/max is rounded first.
-        let n = if max.is_finite() && max > 0.0 { ((h / max) * (1.0 - 1e-12)).ceil().max(1.0) } else { 1.0 };
+        let n = crate::model::internal_steps(h, max);
         if n > 1e9 {
             return self
                 .fail(format!("fmi2DoStep: a step of {h} s would need {n} internal steps of {max} s"));

@@ -11,7 +11,7 @@
 //! that kinetic energy changes by exactly the work booked, so the books close to rounding.
 
 use crate::cases::{Case, Shape::*, Signal};
-use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::model::{join_resources, Env, Model, ModelInfo, ResourceList, StepError};
 use crate::models::battery::BatteryFmu;
 use crate::models::engine::EngineFmu;
 use crate::models::motor::MotorFmu;
@@ -307,28 +307,21 @@ impl Model for HybridVehicle {
     }
 }
 
-/// The cycles and the engine's maps.
-const HYBRID_RESOURCES: &[(&str, &str)] = &{
-    let mut all = [("", ""); CYCLE_RESOURCES.len() + 5 + <MotorFmu as Model>::INFO.resources.len()];
-    let mut k = 0;
-    while k < CYCLE_RESOURCES.len() {
-        all[k] = CYCLE_RESOURCES[k];
-        k += 1;
-    }
-    all[k] = ("fc_si41_bsfc.csv", "data/engines/fc_si41_bsfc.csv");
-    all[k + 1] = ("fc_si41_max_torque.csv", "data/engines/fc_si41_max_torque.csv");
-    all[k + 2] = ("README.md", "data/engines/README.md");
-    all[k + 3] = ("gearbox_efficiency_example.csv", "data/gearbox/efficiency_example.csv");
-    all[k + 4] = ("gearbox.md", "data/gearbox/README.md");
-    // The motor's maps, for EM.modelType = map.
-    let motor = <MotorFmu as Model>::INFO.resources;
-    let mut m = 0;
-    while m < motor.len() {
-        all[k + 5 + m] = motor[m];
-        m += 1;
-    }
-    all
-};
+/// The engine's maps and their source.
+const ENGINE_RESOURCES: ResourceList = &[
+    ("fc_si41_bsfc.csv", "data/engines/fc_si41_bsfc.csv"),
+    ("fc_si41_max_torque.csv", "data/engines/fc_si41_max_torque.csv"),
+    ("README.md", "data/engines/README.md"),
+];
+
+/// The cycles, the engine's maps, the example gearbox table and the motor's maps (for
+/// EM.modelType = map).
+const HYBRID_RESOURCES: ResourceList =
+    &join_resources::<
+        { CYCLE_RESOURCES.len() + ENGINE_RESOURCES.len() + GEARBOX_RESOURCES.len() + MOTOR_RESOURCES.len() },
+    >(&[CYCLE_RESOURCES, ENGINE_RESOURCES, GEARBOX_RESOURCES, MOTOR_RESOURCES]);
+
+const MOTOR_RESOURCES: ResourceList = <MotorFmu as Model>::INFO.resources;
 
 #[cfg(test)]
 mod tests_support {

@@ -6,5 +6,6 @@ pub mod battery;
 pub mod electric_chassis;
 pub mod electric_vehicle;
 pub mod engine;
+pub mod hybrid_chassis;
 pub mod hybrid_vehicle;
 pub mod motor;

@@ -91,7 +91,13 @@ fn run_with<M: Model>(
     let guid = crate::description::guid::<M>()?;
     let mut inst = Instance::<M>::new(logger, false, resources.map(Path::to_path_buf), guid);
     let inputs: Vec<(BaseType, u32)> = case.inputs.iter().map(|s| look(s.name)).collect::<Result<_, _>>()?;
-    let outputs: Vec<u32> = case.outputs.iter().map(|o| look(o).map(|r| r.1)).collect::<Result<_, _>>()?;
+    // The cross-check layout is Real columns: an output of another type would be read as the
+    // Real of the same value reference, another variable.
+    let real = |o: &str| match look(o)? {
+        (BaseType::Real, vr) => Ok(vr),
+        _ => Err(format!("{} case '{}': output '{o}' is not a Real", M::INFO.name, case.name)),
+    };
+    let outputs: Vec<u32> = case.outputs.iter().map(|o| real(o)).collect::<Result<_, _>>()?;
     let set_inputs = |inst: &mut Instance<M>, t: f64| -> Status {
         let mut worst = Status::Ok;
         for (s, &(ty, vr)) in case.inputs.iter().zip(&inputs) {

@@ -197,6 +197,7 @@ pub fn all() -> Vec<FmuSpec> {
             "electric-chassis-fmu",
             "ElectricChassis",
         ),
+        FmuSpec::of::<crate::models::hybrid_chassis::HybridChassis>("hybrid-chassis-fmu", "HybridChassis"),
     ]
 }
 

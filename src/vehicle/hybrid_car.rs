@@ -32,6 +32,12 @@ use std::sync::LazyLock;
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
 
+/// The example gearbox table (gearbox.efficiencyModel = table with no file of one's own).
+pub const GEARBOX_RESOURCES: crate::model::ResourceList = &[
+    ("gearbox_efficiency_example.csv", "data/gearbox/efficiency_example.csv"),
+    ("gearbox.md", "data/gearbox/README.md"),
+];
+
 /// The engine on the crankshaft as the car's controllers see it: the Engine FMU's model inside
 /// the car, or a port to an engine FMU outside it.
 pub trait Crank: ShaftMachine {

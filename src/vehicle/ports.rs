@@ -395,10 +395,6 @@ pub static MOTOR_PORT: LazyLock<Vec<Var<MotorPort>>> = LazyLock::new(|| {
             .display(&KELVIN, "degC")
             .range(173.15, 673.15)
             .describe("Temperature of the motor (from the Motor FMU's temperature), for the limits that depend on it"),
-        real!(P, "energyLoss", losses)
-            .output()
-            .display(&JOULE, "Wh")
-            .describe("What the motor dissipated: its electricPower less its torque times its speed, held over each step"),
         ]
 });
 

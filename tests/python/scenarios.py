@@ -38,6 +38,15 @@ def chassis_inputs(t):
     return {"EM1.torque": [60.0, -30.0, 0.0][phase], "EM1.electricPower": [20e3, -5e3, 200.0][phase],
             "EM1.maxTorque": 164.0, "EM1.minTorque": -164.0, "battery.voltage": 350.0}
 
+def hybrid_chassis_inputs(t):
+    """An engine and a motor playing steps of torque on a 350 V pack (h 0.5 s, as for the
+    electric chassis)."""
+    phase = int(t // 23) % 3
+    return {"engine.torque": [60.0, 0.0, 20.0][phase], "engine.fullLoadTorque": 100.0,
+            "engine.overrunTorque": -10.0, "engine.bestTorque": 70.0,
+            "EM.torque": [10.0, -5.0, 0.0][phase], "EM.electricPower": [2e3, -1e3, 100.0][phase],
+            "EM.maxTorque": 41.0, "EM.minTorque": -41.0, "battery.voltage": 350.0, "battery.SOC": 0.7}
+
 SCENARIOS = {
     "Battery": dict(inputs=battery_inputs, t_end=1500.0, h=1.0, c_in="current", c_out="chargeDrawn",
                     outputs=case_outputs("Battery")),
@@ -51,4 +60,6 @@ SCENARIOS = {
                           outputs=case_outputs("HybridVehicle")),
     "ElectricChassis": dict(inputs=chassis_inputs, t_end=200.0, h=0.5, c_in="EM1.electricPower", c_out="energyBus",
                             outputs=case_outputs("ElectricChassis")),
+    "HybridChassis": dict(inputs=hybrid_chassis_inputs, t_end=200.0, h=0.5, c_in="EM.electricPower",
+                          c_out="EM.electricEnergy", outputs=case_outputs("HybridChassis")),
 }

@@ -1,0 +1,3 @@
+//! The HybridChassis FMU: this crate only names its model; everything else is the shared FMI layer.
+#![allow(non_snake_case)]
+powertrain::export_fmi2!(powertrain::models::hybrid_chassis::HybridChassis);

@@ -1,0 +1,304 @@
+//! The HybridChassis FMU: the parallel hybrid of chapter 3 without its engine, its motor and its
+//! battery, for composite cars in which those are other FMUs (ours, or another team's). It is
+//! the monolithic HybridVehicle's own car (`vehicle::hybrid_car`: shifting driver, strategies,
+//! fuzzy limits, clutch and launch control, belt, gearbox, road, books) with ports in place of
+//! the Engine, Motor and Battery models (`vehicle::ports`).
+
+use crate::cases::{Case, Shape::*, Signal};
+use crate::model::{join_resources, Env, Model, ModelInfo, ResourceList, StepError};
+use crate::physics::pm_motor::TMK0175_050;
+use crate::variables::Var;
+use crate::vehicle::dc_link::{DcBus, DcLink};
+use crate::vehicle::electric_car::Bus;
+use crate::vehicle::hybrid_car::*;
+use crate::vehicle::ledger::Balance;
+use crate::vehicle::ports::{BusPort, EnginePort, MotorPort, BUS_PORT, ENGINE_PORT, MOTOR_PORT};
+use crate::vehicle::reference::CYCLE_RESOURCES;
+use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct HybridChassis {
+    pub engine: EnginePort,
+    pub motor: MotorPort,
+    pub bus: BusPort,
+    pub car: HybridCar,
+}
+
+impl Default for HybridChassis {
+    /// The HybridVehicle's defaults: the Engine FMU's engine, a TMK0175-050 on the belt, a pack
+    /// whose nominal voltage stands for the motor's 850 V.
+    fn default() -> Self {
+        let bus = BusPort { voltage_scale: DcLink::default().voltage_scale, ..BusPort::default() };
+        HybridChassis {
+            engine: EnginePort::default(),
+            motor: MotorPort::new(true, TMK0175_050.j, TMK0175_050.mass),
+            bus,
+            car: HybridCar::default(),
+        }
+    }
+}
+
+impl HybridChassis {
+    /// The chassis' books: the machines' shaft work against the belt, the crankshaft, the
+    /// clutch, the gearbox, the road and the brakes (the machines' and the pack's own books are
+    /// in their FMUs).
+    pub fn balance(&self) -> Balance {
+        self.car.shaft_balance()
+    }
+
+    /// The current that delivers the motor's power at the pack's voltage.
+    fn pack_current(&self) -> Result<f64, String> {
+        self.bus.current_for(self.motor.electric_power)
+    }
+}
+
+static VARS: LazyLock<Vec<Var<HybridChassis>>> = LazyLock::new(|| {
+    type V = HybridChassis;
+    let car = |names: &[&str]| Var::children("", |v: &V| &v.car, |v| &mut v.car, &HYBRID_CAR, names);
+    let engine =
+        |names: &[&str]| Var::children("engine", |v: &V| &v.engine, |v| &mut v.engine, &ENGINE_PORT, names);
+    let motor = |names: &[&str]| Var::children("EM", |v: &V| &v.motor, |v| &mut v.motor, &MOTOR_PORT, names);
+    let bus = |names: &[&str]| Var::children("", |v: &V| &v.bus, |v| &mut v.bus, &BUS_PORT, names);
+    let mut v = car(STRATEGY_PARAMETERS);
+    v.extend(engine(&["J", "idleSpeed"]));
+    v.extend(motor(&["J", "mass"]));
+    v.extend(car(CAR_PARAMETERS));
+    v.extend(bus(&["battery.voltageScale"]));
+    v.extend(car(CAR_SIGNALS));
+    v.extend(engine(&["torque", "fullLoadTorque", "overrunTorque", "bestTorque"]));
+    v.extend(motor(&["torque", "maxTorque", "minTorque", "electricPower", "temperature"]));
+    v.extend(bus(&["battery.voltage", "battery.SOC", "battery.temperature"]));
+    v.extend(engine(&["throttle", "engineOn"]));
+    v.extend(
+        car(&["engine.speed"])
+            .into_iter()
+            .map(|s| s.describe("Crankshaft speed (to the Engine FMU's speed)")),
+    );
+    v.extend(motor(&["torqueReference"]));
+    v.extend(motor(&["speed"]).into_iter().map(|s| {
+        s.describe("Motor shaft speed, the crankshaft's over belt.ratio (to the Motor FMU's speed)")
+    }));
+    v.extend(motor(&["dcVoltage"]).into_iter().map(|s| {
+        s.depends_on(&["battery.voltage"])
+            .describe("battery.voltage times battery.voltageScale, the pack as the motor's inverter sees it (to the Motor FMU's dcVoltage)")
+    }));
+    v.extend(bus(&["battery.current"]).into_iter().map(|s| {
+        s.depends_on(&["EM.electricPower", "battery.voltage"])
+            .describe("Current the pack is to give, positive discharging: the motor's power over battery.voltage (to the Battery FMU's current)")
+    }));
+    v.extend(car(MACHINE_ENERGIES));
+    v.extend(car(ROAD_ENERGIES));
+    v.extend(car(&["energyEngineShaft", "energyMotorShaft", "shaftBalanceResidual"]));
+    v.extend(motor(&["electricEnergy"]));
+    v.extend(bus(&["energyBattery"]));
+    v.extend(car(CAR_RESULTS));
+    v
+});
+
+/// The cycles and the example gearbox table.
+const CHASSIS_RESOURCES: ResourceList =
+    &join_resources::<{ CYCLE_RESOURCES.len() + GEARBOX_RESOURCES.len() }>(&[
+        CYCLE_RESOURCES,
+        GEARBOX_RESOURCES,
+    ]);
+
+impl Model for HybridChassis {
+    const INFO: ModelInfo = ModelInfo {
+        name: "HybridChassis",
+        identifier: "HybridChassis",
+        description: "The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team's) by physical connectors",
+        version: env!("CARGO_PKG_VERSION"),
+        default_start: 0.0,
+        default_stop: 1180.0,
+        default_step: 0.01,
+        log_categories: &[],
+        documentation: include_str!("hybrid_chassis.html"),
+        resources: CHASSIS_RESOURCES,
+    };
+
+    /// The chassis alone, its machines played by inputs: an engine that gives 60 N m of its
+    /// 100 N m for 20 s, then nothing, the motor helping with 10 N m, then braking with 5 N m, on
+    /// a pack at 350 V and SOC 0.7.
+    const CASES: &'static [Case] = &[Case {
+        name: "torque-steps",
+        description: "HybridChassis on its own: the engine's and the motor's connectors as inputs (60 N m and 10 N m drawing 2 kW for 20 s, then 0 N m and -5 N m returning 1 kW), the pack at 350 V, the NEDC as reference",
+        start: 0.0,
+        stop: 40.0,
+        step: 0.1,
+        parameters: &[],
+        inputs: &[
+            Signal { name: "engine.torque", shape: Steps, points: &[(0.0, 60.0), (20.0, 0.0)] },
+            Signal { name: "engine.fullLoadTorque", shape: Steps, points: &[(0.0, 100.0)] },
+            Signal { name: "engine.overrunTorque", shape: Steps, points: &[(0.0, -10.0)] },
+            Signal { name: "engine.bestTorque", shape: Steps, points: &[(0.0, 70.0)] },
+            Signal { name: "EM.torque", shape: Steps, points: &[(0.0, 10.0), (20.0, -5.0)] },
+            Signal { name: "EM.maxTorque", shape: Steps, points: &[(0.0, 41.0)] },
+            Signal { name: "EM.minTorque", shape: Steps, points: &[(0.0, -41.0)] },
+            Signal { name: "EM.electricPower", shape: Steps, points: &[(0.0, 2000.0), (20.0, -1000.0)] },
+            Signal { name: "battery.voltage", shape: Steps, points: &[(0.0, 350.0)] },
+            Signal { name: "battery.SOC", shape: Steps, points: &[(0.0, 0.7)] },
+        ],
+        outputs: &[
+            "speed", "clutchTorque", "engine.speed", "EM.speed", "engine.throttle", "EM.torqueReference", "battery.current",
+            "energyEngineShaft", "energyClutchSlip", "shaftBalanceResidual",
+        ],
+    }];
+
+    fn variables() -> &'static [Var<Self>] {
+        &VARS
+    }
+
+    fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
+        self.bus.kind = DcBus::Battery;
+        self.car.prepare(env)?;
+        let mass = self.motor.mass;
+        (self.motor.electric_energy, self.motor.losses, self.bus.energy_requested) = (0.0, 0.0, 0.0);
+        self.car.finish_start(&mut self.engine, &self.motor, mass);
+        self.update_outputs();
+        Ok(())
+    }
+
+    /// What the machines and the pack are told for the next step: the engine's throttle and
+    /// state and the motor's torque as the last internal step set them, the speeds now, and
+    /// the current that delivers the motor's power.
+    fn update_outputs(&mut self) {
+        self.car.update_outputs();
+        let omega = self.car.driveline.omega;
+        self.engine.speed = omega;
+        self.motor.speed = omega / self.car.belt.ratio;
+        self.motor.dc_voltage = self.bus.voltage();
+        // A pack at 0 V fails the next step with the reason; until then the current reads 0.
+        self.bus.current = self.pack_current().unwrap_or(0.0);
+    }
+
+    fn max_internal_step(&self) -> f64 {
+        self.car.internal_step
+    }
+
+    fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+        self.bus.current = self.pack_current().map_err(StepError::Error)?;
+        self.car.advance(&mut self.engine, &mut self.motor, &mut self.bus, t, h, env)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{step_over, Resources};
+    use crate::models::battery::BatteryFmu;
+    use crate::models::engine::EngineFmu;
+    use crate::models::hybrid_vehicle::HybridVehicle;
+    use crate::models::motor::{MotorFmu, MotorType};
+    use crate::vehicle::hybrid_strategy::HybridStrategy;
+
+    fn env() -> Resources {
+        Resources(crate::tools::packaging::spec("HybridVehicle").unwrap().resource_dir().unwrap())
+    }
+
+    #[test]
+    fn declarations_are_consistent() {
+        crate::description::check_declarations::<HybridChassis>().unwrap();
+    }
+
+    /// The composite in one process: the chassis and the Engine, Motor and Battery models, each
+    /// stepped over `h` from the others' values at the step's start (Jacobi, as libcosim and
+    /// fmpy run the system files), wired as the SSP file wires them.
+    struct Composite {
+        chassis: HybridChassis,
+        engine: EngineFmu,
+        motor: MotorFmu,
+        battery: BatteryFmu,
+    }
+
+    impl Composite {
+        fn new(strategy: HybridStrategy) -> Composite {
+            let mono = HybridVehicle::default();
+            let env = env();
+            let chassis = crate::model::initialized(&env, |c: &mut HybridChassis| {
+                c.car.split.strategy = strategy;
+            })
+            .unwrap();
+            let engine = crate::model::initialized(&env, |e: &mut EngineFmu| {
+                e.on = chassis.engine.on;
+                e.omega = chassis.engine.speed;
+            })
+            .unwrap();
+            let motor = crate::model::initialized(&env, |m: &mut MotorFmu| {
+                m.motor_type = MotorType::Tmk0175_050;
+                m.internal_step = mono.car.internal_step;
+            })
+            .unwrap();
+            let battery = crate::model::initialized(&env, |b: &mut BatteryFmu| {
+                (b.n_parallel, b.soc0) = (mono.dc.battery.n_parallel, mono.dc.battery.soc0);
+            })
+            .unwrap();
+            Composite { chassis, engine, motor, battery }
+        }
+
+        fn exchange(&mut self) {
+            let (c, e, m, b) = (&mut self.chassis, &mut self.engine, &mut self.motor, &mut self.battery);
+            (e.throttle, e.omega, e.on) = (c.engine.throttle, c.engine.speed, c.engine.on);
+            (m.torque_ref, m.omega, m.v_dc) = (c.motor.torque_reference, c.motor.speed, c.motor.dc_voltage);
+            b.current = c.bus.current;
+            // what each FMU's outputs are once its inputs are set
+            e.update_outputs();
+            m.update_outputs();
+            b.update_outputs();
+            let p = &mut c.engine;
+            (p.torque, p.full_load_torque, p.overrun_torque, p.best_torque) =
+                (e.out.torque, e.reach.full_load, e.reach.overrun, e.reach.best);
+            let q = &mut c.motor;
+            (q.torque, q.max_torque, q.min_torque, q.electric_power, q.temperature) =
+                (m.out.torque, m.out.max_torque, m.out.min_torque, m.out.p_elec, m.theta);
+            (c.bus.battery_voltage, c.bus.battery_soc, c.bus.battery_temperature) =
+                (b.voltage, b.soc, b.temperature);
+            c.update_outputs();
+        }
+
+        fn run(&mut self, until: f64, h: f64) {
+            let env = env();
+            self.exchange();
+            for k in 0..(until / h).round() as usize {
+                let t = k as f64 * h;
+                step_over(&mut self.chassis, t, h, &env).unwrap();
+                step_over(&mut self.engine, t, h, &env).unwrap();
+                step_over(&mut self.motor, t, h, &env).unwrap();
+                step_over(&mut self.battery, t, h, &env).unwrap();
+                self.exchange();
+            }
+        }
+    }
+
+    #[test]
+    fn the_composite_gives_the_monolithic_hybrids_fuel_and_its_books_close() {
+        for st in [HybridStrategy::SimpleHybrid, HybridStrategy::FullHybrid] {
+            let mut c = Composite::new(st);
+            c.run(1180.0, 0.01);
+            let mut mono =
+                crate::model::initialized(&env(), |v: &mut HybridVehicle| v.car.split.strategy = st).unwrap();
+            let dt = mono.car.internal_step;
+            for k in 0..(1180.0 / dt).round() as usize {
+                mono.step(k as f64 * dt, dt, &env()).unwrap();
+            }
+            mono.update_outputs();
+            let (fuel, fuel_mono) = (c.engine.fuel_mass, mono.engine.fuel_mass);
+            let (soc, soc_mono) = (c.battery.soc, mono.dc.battery.soc);
+            println!(
+                "{st:?}: fuel {:.2} g composite, {:.2} g monolithic ({:+.2} %); SOC {soc:.4} against {soc_mono:.4}; restarts {} / {}",
+                fuel * 1e3,
+                fuel_mono * 1e3,
+                (fuel / fuel_mono - 1.0) * 100.0,
+                c.engine.restarts,
+                mono.engine.restarts
+            );
+            println!("    {}", c.chassis.balance());
+            assert!((fuel / fuel_mono - 1.0).abs() < 2e-2, "{st:?}: {fuel} kg against {fuel_mono} kg");
+            assert!((soc - soc_mono).abs() < 1e-2, "{st:?}");
+            // The chassis' books close to the predictor's error, like the monolithic car's.
+            let b = c.chassis.balance();
+            assert!(b.residual().abs() < 1e-6 * c.engine.fuel_energy, "{st:?}: {b}");
+            assert!(c.chassis.car.ledger.error_max < 3.0, "{st:?}: trace");
+        }
+    }
+}
