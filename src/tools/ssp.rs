@@ -12,10 +12,12 @@
 
 use crate::model::Model;
 use crate::models::battery::BatteryFmu;
+use crate::models::hybrid_vehicle::HybridVehicle;
 use crate::models::motor::MotorType;
 use crate::physics::pm_motor::{MotorData, TMK0175_050, TMK0175_100};
 use crate::tools::packaging::{self, FmuSpec, Port, PortType};
 use crate::variables::{format_real, Causality};
+use crate::vehicle::hybrid_strategy::HybridStrategy;
 use quick_xml::escape::escape;
 use std::fmt::Write as _;
 use std::fs;
@@ -61,6 +63,9 @@ pub struct System {
     pub description: String,
     pub components: Vec<Component>,
     pub connections: Vec<Connection>,
+    /// Outputs declared as connectors though nothing reads them, for the engines that record
+    /// connectors only (fmpy): what a user compares (the fuel, the pack's energy, the books).
+    pub observed: Vec<(&'static str, &'static str)>,
     pub stop_time: f64,
 }
 
@@ -187,6 +192,94 @@ pub fn electric_car(c: &Configuration) -> System {
         ),
         components,
         connections,
+        observed: Vec::new(),
+        stop_time: 1180.0,
+    }
+}
+
+/// The composite parallel hybrid of chapter 3 with strategy `strategy`: the HybridChassis, the
+/// Engine FMU, a Motor FMU on the belt, the Battery FMU, with the monolithic HybridVehicle's
+/// machines and pack (`motor`: the TMK0175-050 it takes, or another preset).
+pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
+    let car = HybridVehicle::default();
+    let mut chassis = Vec::new();
+    if strategy != car.car.split.strategy {
+        chassis.push(("strategy", Param::Enumeration(strategy.item())));
+    }
+    let (engine, d) = (&car.engine, data(motor));
+    chassis.extend([
+        ("engine.J", Param::Real(engine.inertia)),
+        ("engine.idleSpeed", Param::Real(engine.idle_speed)),
+        ("EM.J", Param::Real(d.j)),
+        ("EM.mass", Param::Real(d.mass)),
+    ]);
+    let mut em = vec![("internalStep", Param::Real(car.car.internal_step))];
+    if motor != MotorType::Tmk0175_100 {
+        em.push(("motorType", Param::Enumeration(motor_type(motor))));
+    }
+    let b = &car.dc.battery;
+    let battery = vec![
+        ("pack.nSeries", Param::Integer(b.n_series)),
+        ("pack.nParallel", Param::Integer(b.n_parallel)),
+        ("SOC0", Param::Real(b.soc0)),
+    ];
+    let components = vec![
+        Component { name: "chassis", fmu: "HybridChassis", parameters: chassis },
+        Component { name: "engine", fmu: "Engine", parameters: Vec::new() },
+        Component { name: "EM", fmu: "Motor", parameters: em },
+        Component { name: "battery", fmu: "Battery", parameters: battery },
+    ];
+    // The chassis' names are `<component>.<the other FMU's name>`.
+    let wires: [(&'static str, &[&str], &[&str]); 3] = [
+        (
+            "engine",
+            &["throttle", "speed", "engineOn"],
+            &["torque", "fullLoadTorque", "overrunTorque", "bestTorque"],
+        ),
+        (
+            "EM",
+            &["torqueReference", "speed", "dcVoltage"],
+            &["torque", "maxTorque", "minTorque", "electricPower", "temperature"],
+        ),
+        ("battery", &["current"], &["voltage", "SOC", "temperature"]),
+    ];
+    let mut connections = Vec::new();
+    for (other, to, from) in wires {
+        for n in to {
+            connections
+                .push(Connection { from: ("chassis", format!("{other}.{n}")), to: (other, n.to_string()) });
+        }
+        for n in from {
+            connections
+                .push(Connection { from: (other, n.to_string()), to: ("chassis", format!("{other}.{n}")) });
+        }
+    }
+    let number = strategy as i32;
+    let name = if motor == MotorType::Tmk0175_050 {
+        format!("HybridCar{number}")
+    } else {
+        format!("HybridCar{number}-{}", label(motor))
+    };
+    System {
+        name,
+        description: format!(
+            "The parallel hybrid of thesis chapter 3 with strategy {number} ({}), a {} on the belt, as a composite of the HybridChassis, Engine, Motor and Battery FMUs",
+            strategy.item(),
+            label(motor)
+        ),
+        components,
+        connections,
+        observed: vec![
+            ("chassis", "distance"),
+            ("chassis", "traceErrorMax"),
+            ("chassis", "energyEngineShaft"),
+            ("chassis", "shaftBalanceResidual"),
+            ("engine", "fuelMass"),
+            ("engine", "fuelEnergy"),
+            ("engine", "restarts"),
+            ("EM", "energyElectric"),
+            ("battery", "energyChemical"),
+        ],
         stop_time: 1180.0,
     }
 }
@@ -215,9 +308,23 @@ fn motor_connections(place: &'static str) -> Vec<Connection> {
     c
 }
 
-/// Every system the packager builds.
+/// The hybrid's strategies, 1 to 5.
+pub const STRATEGIES: [HybridStrategy; 5] = [
+    HybridStrategy::PureIce,
+    HybridStrategy::StartStop,
+    HybridStrategy::FullHybrid,
+    HybridStrategy::SimpleHybrid,
+    HybridStrategy::FullHybridNoRegeneration,
+];
+
+/// Every system the packager builds: the electric car's six configurations, the hybrid's five
+/// strategies, and the simple hybrid with the Motor FMU's default motor, TMK0175-100, which
+/// needs no enumeration parameter and so runs in libcosim 0.0.6 as well.
 pub fn all() -> Vec<System> {
-    CONFIGURATIONS.iter().map(electric_car).collect()
+    let mut systems: Vec<System> = CONFIGURATIONS.iter().map(electric_car).collect();
+    systems.extend(STRATEGIES.iter().map(|s| hybrid_car(*s, MotorType::Tmk0175_050)));
+    systems.push(hybrid_car(HybridStrategy::SimpleHybrid, MotorType::Tmk0175_100));
+    systems
 }
 
 impl System {
@@ -250,6 +357,11 @@ impl System {
                 return Err(format!("{}: {}.{} is connected twice", self.name, c.to.0, c.to.1));
             }
             wired.push(c.to.clone());
+        }
+        for (comp, name) in &self.observed {
+            if self.port((comp, name))?.causality != Causality::Output {
+                return Err(format!("{}: observed {comp}.{name} is not an output", self.name));
+            }
         }
         for comp in &self.components {
             for (name, value) in &comp.parameters {
@@ -320,10 +432,14 @@ impl System {
             );
             // Only the connected variables are connectors: an engine reads the rest from the FMU.
             x.push_str("        <ssd:Connectors>\n");
-            let mut seen = Vec::new();
-            for c in &self.connections {
-                for (element, connector) in [&c.from, &c.to] {
-                    if *element != comp.name || seen.contains(&connector) {
+            let mut seen: Vec<&str> = Vec::new();
+            let ends = self
+                .connections
+                .iter()
+                .flat_map(|c| [(c.from.0, c.from.1.as_str()), (c.to.0, c.to.1.as_str())]);
+            for (element, connector) in ends.chain(self.observed.iter().copied()) {
+                {
+                    if element != comp.name || seen.contains(&connector) {
                         continue;
                     }
                     seen.push(connector);
@@ -463,11 +579,14 @@ mod tests {
         for s in all() {
             s.check().unwrap();
             let ssd = s.ssd().unwrap();
-            assert!(ssd.contains("startConnector=\"EM1.torqueReference\""), "{ssd}");
+            let wire =
+                if s.name.starts_with("Electric") { "EM1.torqueReference" } else { "EM.torqueReference" };
+            assert!(ssd.contains(&format!("startConnector=\"{wire}\"")), "{ssd}");
         }
-        // libcosim can run the configurations whose parameters need no enumeration.
-        let runs: Vec<bool> = all().iter().map(System::runs_in_libcosim).collect();
-        assert_eq!(runs, [true, false, false, true, false, false]);
+        // libcosim can run the systems whose parameters need no enumeration: configurations 1
+        // and 4, and the simple hybrid with the Motor FMU's default motor.
+        let runs: Vec<String> = all().into_iter().filter(|s| s.runs_in_libcosim()).map(|s| s.name).collect();
+        assert_eq!(runs, ["ElectricCar1", "ElectricCar4", "HybridCar4-TMK0175-100"]);
     }
 
     #[test]
@@ -495,5 +614,29 @@ mod tests {
         assert!(chassis.contains(&("driver.torquePerAmpere", Param::Real(TMK0175_050.k_m))));
         let em1 = s.components.iter().find(|c| c.name == "EM1").unwrap();
         assert!(em1.parameters.contains(&("motorType", Param::Enumeration("TMK0175_050"))));
+    }
+
+    #[test]
+    fn the_hybrid_is_wired_to_its_machines_and_pack_and_declares_what_fmpy_records() {
+        let s = hybrid_car(HybridStrategy::FullHybrid, MotorType::Tmk0175_050);
+        assert_eq!(s.name, "HybridCar3");
+        // 3 + 4 engine, 3 + 5 motor, 1 + 3 battery connectors, each input once (checked)
+        assert_eq!(s.connections.len(), 19);
+        s.check().unwrap();
+        let chassis = &s.components[0].parameters;
+        assert!(chassis.contains(&("strategy", Param::Enumeration("fullHybrid"))));
+        assert!(chassis.contains(&("EM.J", Param::Real(TMK0175_050.j))));
+        let em = s.components.iter().find(|c| c.name == "EM").unwrap();
+        assert!(em.parameters.contains(&("motorType", Param::Enumeration("TMK0175_050"))));
+        let ssd = s.ssd().unwrap();
+        assert!(ssd.contains("<ssd:Connector name=\"fuelMass\" kind=\"output\">"), "{ssd}");
+        assert!(ssd.contains("<ssd:Connector name=\"engineOn\" kind=\"input\"><ssc:Boolean/>"), "{ssd}");
+        let mut wrong = s.clone();
+        wrong.observed.push(("engine", "throttle"));
+        assert!(wrong.check().unwrap_err().contains("not an output"));
+        // the default strategy is not written
+        let simple = hybrid_car(HybridStrategy::SimpleHybrid, MotorType::Tmk0175_100);
+        assert!(!simple.components[0].parameters.iter().any(|(n, _)| *n == "strategy"));
+        assert!(simple.runs_in_libcosim());
     }
 }
