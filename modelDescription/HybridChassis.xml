@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{3edf4cea-2f69-b5e5-33a7-6989636b6c53}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{097da3a0-49f0-133f-3b1a-30ddaf90a062}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridChassis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -401,8 +401,8 @@
     <ScalarVariable name="EM.electricPower" valueReference="77" description="Electric power the motor draws, positive drawn (from the Motor FMU&apos;s electricPower)" causality="input" variability="continuous">
       <Real unit="W" displayUnit="kW" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.temperature" valueReference="78" description="Temperature of the motor (from the Motor FMU&apos;s temperature), for the limits that depend on it" causality="input" variability="continuous">
-      <Real unit="K" displayUnit="degC" min="173.15" max="673.15" start="293.15"/>
+    <ScalarVariable name="EM.temperature" valueReference="78" description="Temperature of the motor (from the Motor FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" min="0" max="673.15" start="293.15"/>
     </ScalarVariable>
     <ScalarVariable name="battery.voltage" valueReference="79" description="Terminal voltage of the pack (from the Battery FMU&apos;s voltage)" causality="input" variability="continuous">
       <Real unit="V" min="0" max="10000" start="345.6"/>
@@ -410,8 +410,8 @@
     <ScalarVariable name="battery.SOC" valueReference="80" description="State of charge of the pack (from the Battery FMU&apos;s SOC), for the limits that depend on it" causality="input" variability="continuous">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.temperature" valueReference="81" description="Temperature of the pack (from the Battery FMU&apos;s temperature), for the limits that depend on it" causality="input" variability="continuous">
-      <Real unit="K" displayUnit="degC" min="173.15" max="673.15" start="293.15"/>
+    <ScalarVariable name="battery.temperature" valueReference="81" description="Temperature of the pack (from the Battery FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" min="0" max="673.15" start="293.15"/>
     </ScalarVariable>
     <ScalarVariable name="engine.throttle" valueReference="82" description="Throttle the strategy asks of the engine: its torque over fullLoadTorque (to the Engine FMU&apos;s throttle)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>

@@ -1,9 +1,11 @@
-"""The composite electric cars (build/ssp/ElectricCar<k>.ssp) against the monolithic ElectricVehicle
-FMU on the NEDC: consumption, motor temperatures, trace errors and the composite's energy books,
-per engine and communication step. The tests (tests/python/test_composite.py) use these functions;
-run as a script it writes the README's table:
+"""The composite cars of build/ssp/ against the monolithic FMUs on the NEDC, per engine and
+communication step: the electric car (ElectricCar<k>.ssp against the ElectricVehicle: consumption,
+motor temperatures, trace errors, the composite's energy books) and the hybrid (HybridCar<k>.ssp
+against the HybridVehicle: fuel, SOC, engine starts, the chassis' books). The tests
+(tests/python/test_composite.py) use these functions; run as a script it writes the README's tables:
 
     python scripts/composite.py [--steps 0.1 0.01 0.001] [--configurations 1 4] [--stop 1100]
+    python scripts/composite.py --hybrid [--strategies 3 4] [--steps 0.1 0.01 0.001]
 """
 import argparse
 import sys
@@ -65,12 +67,81 @@ def composite(k, step, stop=NEDC, path=None):
     return {n: v[-1] for n, v in s.items()}, elapsed
 
 
+# The hybrid: the HybridVehicle's EM choices by the Motor FMU's motorType items.
+HYBRID_EM = {"TMK0175_050": 1, "TMK0175_100": 2}
+
+
+def hybrid_system(strategy, motor="TMK0175_050"):
+    suffix = "" if motor == "TMK0175_050" else "-" + motor.replace("_", "-")
+    path = ROOT / "build" / "ssp" / f"HybridCar{strategy}{suffix}.ssp"
+    if not path.exists():
+        raise SystemExit(f"{path} is missing: scripts/package.sh builds it")
+    return path
+
+
+def hybrid_monolithic(strategy, motor="TMK0175_050", stop=NEDC):
+    """The HybridVehicle FMU with the strategy and belt motor: final values by the composite's names."""
+    from fmpy import simulate_fmu
+    names = {"engine.fuelMass": "engine.fuelMass", "engine.fuelEnergy": "engine.fuelEnergy",
+             "fuelCorrected": "fuelCorrected",
+             "battery.SOC": "battery.SOC", "EM.temperature": "EM.temperature", "chassis.distance": "distance",
+             "chassis.traceErrorMax": "traceErrorMax", "battery.energyChemical": "battery.energyChemical",
+             "engine.restarts": "engine.restarts"}
+    r = simulate_fmu(str(ROOT / "build" / "HybridVehicle.fmu"), stop_time=stop, output_interval=stop / 100,
+                     start_values={"strategy": strategy, "EM": HYBRID_EM[motor]}, output=list(names.values()))
+    return {ours: float(r[-1][theirs]) for ours, theirs in names.items()}
+
+
+HYBRID = ["engine.fuelMass", "engine.fuelEnergy", "engine.positiveEnergy", "battery.SOC", "EM.temperature", "chassis.distance",
+          "chassis.traceErrorMax", "battery.energyChemical", "chassis.energyEngineShaft",
+          "chassis.shaftBalanceResidual"]
+
+
+def hybrid_composite(strategy, step, engine="fmpy", motor="TMK0175_050", stop=NEDC):
+    """A hybrid system file run by `engine` at communication step `step`: final values (fmpy adds
+    the engine's restarts) with the charge-corrected fuel as the HybridVehicle computes it, and
+    the seconds it took."""
+    run = ssp.run_fmpy if engine == "fmpy" else ssp.run_libcosim
+    names = HYBRID + (["engine.restarts"] if engine == "fmpy" else [])
+    t0 = time.perf_counter()
+    _, s = run(hybrid_system(strategy, motor), step, stop, names, every=stop)
+    c = {n: float(v[-1]) for n, v in s.items()}
+    # plus the pack's net chemical energy at the run's mean engine efficiency (fuelCorrected)
+    lhv = c["engine.fuelEnergy"] / c["engine.fuelMass"]
+    efficiency = c["engine.positiveEnergy"] / c["engine.fuelEnergy"]
+    c["fuelCorrected"] = c["engine.fuelMass"] + c["battery.energyChemical"] / (efficiency * lhv)
+    return c, time.perf_counter() - t0
+
+
+def hybrid_table(strategies, steps, stop):
+    print("| strategy | belt motor | engine | step | fuel, composite | monolithic | difference | charge-corrected "
+          "| SOC, composite | monolithic | engine starts | chassis books | time |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    runs = [(st, "TMK0175_050", "fmpy") for st in strategies] + [(4, "TMK0175_100", "libcosim")]
+    for st, motor, engine in runs:
+        m = hybrid_monolithic(st, motor, stop)
+        for h in steps:
+            c, el = hybrid_composite(st, h, engine, motor, stop)
+            fuel, mono = c["engine.fuelMass"] * 1e3, m["engine.fuelMass"] * 1e3
+            starts = f"{c['engine.restarts']:.0f} / {m['engine.restarts']:.0f}" if "engine.restarts" in c \
+                else f"- / {m['engine.restarts']:.0f}"
+            books = c["chassis.shaftBalanceResidual"] / c["chassis.energyEngineShaft"]
+            print(f"| {st} | {motor.replace('_', '-')} | {engine} | {h * 1e3:g} ms | {fuel:.2f} g | {mono:.2f} g "
+                  f"| {(fuel - mono) / mono * 100:+.2f} % | {(c['fuelCorrected'] / m['fuelCorrected'] - 1) * 100:+.2f} % "
+                  f"| {c['battery.SOC']:.4f} | {m['battery.SOC']:.4f} "
+                  f"| {starts} | {books:.1e} | {el:.1f} s |", flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=float, nargs="*", default=[0.1, 0.01, 0.001])
     ap.add_argument("--configurations", type=int, nargs="*", default=[1, 4])
     ap.add_argument("--stop", type=float, default=NEDC, help="end of the run, s (1100: below the voltage limit)")
+    ap.add_argument("--hybrid", action="store_true", help="the hybrid's systems instead of the electric car's")
+    ap.add_argument("--strategies", type=int, nargs="*", default=[3, 4])
     a = ap.parse_args()
+    if a.hybrid:
+        return hybrid_table(a.strategies, a.steps, a.stop)
     print("| configuration | step | consumption, composite | monolithic | difference | EM1 final, composite "
           "| monolithic | trace error max, composite | monolithic | pack terminal vs asked | libcosim time |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")

@@ -236,15 +236,12 @@ mod tests {
             Composite { chassis, engine, motor, battery }
         }
 
+        /// Each FMU's outputs, as its last step left them, to the others' inputs.
         fn exchange(&mut self) {
             let (c, e, m, b) = (&mut self.chassis, &mut self.engine, &mut self.motor, &mut self.battery);
             (e.throttle, e.omega, e.on) = (c.engine.throttle, c.engine.speed, c.engine.on);
             (m.torque_ref, m.omega, m.v_dc) = (c.motor.torque_reference, c.motor.speed, c.motor.dc_voltage);
             b.current = c.bus.current;
-            // what each FMU's outputs are once its inputs are set
-            e.update_outputs();
-            m.update_outputs();
-            b.update_outputs();
             let p = &mut c.engine;
             (p.torque, p.full_load_torque, p.overrun_torque, p.best_torque) =
                 (e.out.torque, e.reach.full_load, e.reach.overrun, e.reach.best);
@@ -253,11 +250,18 @@ mod tests {
                 (m.out.torque, m.out.max_torque, m.out.min_torque, m.out.p_elec, m.theta);
             (c.bus.battery_voltage, c.bus.battery_soc, c.bus.battery_temperature) =
                 (b.voltage, b.soc, b.temperature);
-            c.update_outputs();
         }
 
         fn run(&mut self, until: f64, h: f64) {
             let env = env();
+            // At the start, as an importer's initialization: each FMU's outputs for the others'
+            // start values.
+            self.exchange();
+            self.engine.update_outputs();
+            self.motor.update_outputs();
+            self.battery.update_outputs();
+            self.exchange();
+            self.chassis.update_outputs();
             self.exchange();
             for k in 0..(until / h).round() as usize {
                 let t = k as f64 * h;
@@ -270,11 +274,30 @@ mod tests {
         }
     }
 
+    /// The composite against the monolithic car (measured on the NEDC):
+    ///
+    /// | strategy | step | fuel | charge-corrected fuel | SOC at the end | engine starts |
+    /// |---|---|---|---|---|---|
+    /// | simple hybrid | 20 ms | -2.86 % | -0.36 % | 0.6641 against 0.6692 | 9 / 9 |
+    /// | | 10 ms | -1.29 % | -0.14 % | 0.6668 | 9 / 9 |
+    /// | | 5 ms | -0.02 % | +0.01 % | 0.6691 | 9 / 9 |
+    /// | | 1 ms | 0.00 % | 0.00 % | 0.6692 | 9 / 9 |
+    /// | full hybrid | 20 ms | +3.88 % | +0.99 % | 0.6575 against 0.6511 | 19 / 23 |
+    /// | | 10 ms | +2.20 % | +0.53 % | 0.6548 | 19 / 23 |
+    /// | | 5 ms | -0.14 % | -0.13 % | 0.6510 | 19 / 23 |
+    /// | | 1 ms | -0.14 % | -0.14 % | 0.6511 | 19 / 23 |
+    ///
+    /// The commands reach the machines a communication step late and their torques come back a
+    /// step later: above the car's own 5 ms the fuel moves against the charge (the corrected fuel
+    /// stays within 1 %). The full hybrid's remaining 0.14 % and its four fewer engine starts do
+    /// not shrink with the step: the strategy decides on the engine's full load and over-running
+    /// torque as the engine reported them at the last communication point, not at the speed of
+    /// the internal step, and its thresholds fall differently (not the best-torque search: held
+    /// within bounds it changes nothing on this cycle, checked).
     #[test]
     fn the_composite_gives_the_monolithic_hybrids_fuel_and_its_books_close() {
+        use crate::models::hybrid_vehicle::charge_corrected_fuel;
         for st in [HybridStrategy::SimpleHybrid, HybridStrategy::FullHybrid] {
-            let mut c = Composite::new(st);
-            c.run(1180.0, 0.01);
             let mut mono =
                 crate::model::initialized(&env(), |v: &mut HybridVehicle| v.car.split.strategy = st).unwrap();
             let dt = mono.car.internal_step;
@@ -282,23 +305,30 @@ mod tests {
                 mono.step(k as f64 * dt, dt, &env()).unwrap();
             }
             mono.update_outputs();
-            let (fuel, fuel_mono) = (c.engine.fuel_mass, mono.engine.fuel_mass);
-            let (soc, soc_mono) = (c.battery.soc, mono.dc.battery.soc);
-            println!(
-                "{st:?}: fuel {:.2} g composite, {:.2} g monolithic ({:+.2} %); SOC {soc:.4} against {soc_mono:.4}; restarts {} / {}",
-                fuel * 1e3,
-                fuel_mono * 1e3,
-                (fuel / fuel_mono - 1.0) * 100.0,
-                c.engine.restarts,
-                mono.engine.restarts
-            );
-            println!("    {}", c.chassis.balance());
-            assert!((fuel / fuel_mono - 1.0).abs() < 2e-2, "{st:?}: {fuel} kg against {fuel_mono} kg");
-            assert!((soc - soc_mono).abs() < 1e-2, "{st:?}");
-            // The chassis' books close to the predictor's error, like the monolithic car's.
-            let b = c.chassis.balance();
-            assert!(b.residual().abs() < 1e-6 * c.engine.fuel_energy, "{st:?}: {b}");
-            assert!(c.chassis.car.ledger.error_max < 3.0, "{st:?}: trace");
+            let (fuel_mono, corrected_mono, soc_mono) =
+                (mono.engine.fuel_mass, mono.out.corrected_fuel, mono.dc.battery.soc);
+            for (h, fuel_tolerance) in [(0.005, 2e-3), (0.01, 3e-2)] {
+                let mut c = Composite::new(st);
+                c.run(1180.0, h);
+                let fuel = c.engine.fuel_mass;
+                let corrected = charge_corrected_fuel(&c.engine, c.battery.energy_chemical);
+                let soc = c.battery.soc;
+                println!(
+                    "{st:?} at {h} s: fuel {:+.2} %, charge-corrected {:+.2} %, SOC {soc:.4} against {soc_mono:.4}, starts {} / {}",
+                    (fuel / fuel_mono - 1.0) * 100.0,
+                    (corrected / corrected_mono - 1.0) * 100.0,
+                    c.engine.restarts,
+                    mono.engine.restarts
+                );
+                println!("    {}", c.chassis.balance());
+                assert!((corrected / corrected_mono - 1.0).abs() < 1e-2, "{st:?} {h}: {corrected} kg");
+                assert!((fuel / fuel_mono - 1.0).abs() < fuel_tolerance, "{st:?} {h}: {fuel} kg");
+                assert!((soc - soc_mono).abs() < 1e-2, "{st:?} {h}");
+                // The chassis' books close to rounding, as the monolithic car's.
+                let b = c.chassis.balance();
+                assert!(b.residual().abs() < 1e-9 * c.engine.fuel_energy, "{st:?} {h}: {b}");
+                assert!(c.chassis.car.ledger.error_max < 3.0, "{st:?} {h}: trace");
+            }
         }
     }
 }

@@ -28,6 +28,17 @@ use crate::{boolean, enumeration, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
+/// The engine's fuel mass corrected to an unchanged battery: plus the net chemical energy drawn
+/// from the pack (`chemical`, J) at the run's mean engine efficiency, so that strategies that end
+/// with different charges compare.
+pub fn charge_corrected_fuel(e: &EngineFmu, chemical: f64) -> f64 {
+    if e.fuel_energy > 0.0 && e.positive_energy > 0.0 {
+        e.fuel_mass + chemical / (e.positive_energy / e.fuel_energy * e.lhv)
+    } else {
+        e.fuel_mass
+    }
+}
+
 /// What only the whole powertrain can book: the fuel, the battery, equation 3.6.10.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Outputs {
@@ -280,11 +291,7 @@ impl Model for HybridVehicle {
         o.fuel_per_distance = if km > 0.0 { e.fuel_mass / e.density / km } else { 0.0 };
         o.soc_change = b.soc - b.soc0;
         o.battery_drawn = b.energy_chemical;
-        o.corrected_fuel = if o.engine_efficiency > 0.0 {
-            e.fuel_mass + b.energy_chemical / (o.engine_efficiency * e.lhv)
-        } else {
-            e.fuel_mass
-        };
+        o.corrected_fuel = charge_corrected_fuel(e, b.energy_chemical);
         o.corrected_fuel_per_distance = if km > 0.0 { o.corrected_fuel / e.density / km } else { 0.0 };
         o.powertrain_dissipated = o.engine_loss
             + e.overrun_energy

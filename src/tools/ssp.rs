@@ -276,6 +276,7 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
             ("chassis", "shaftBalanceResidual"),
             ("engine", "fuelMass"),
             ("engine", "fuelEnergy"),
+            ("engine", "positiveEnergy"),
             ("engine", "restarts"),
             ("EM", "energyElectric"),
             ("battery", "energyChemical"),

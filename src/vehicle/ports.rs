@@ -393,8 +393,8 @@ pub static MOTOR_PORT: LazyLock<Vec<Var<MotorPort>>> = LazyLock::new(|| {
         real!(P, "temperature", temperature)
             .input()
             .display(&KELVIN, "degC")
-            .range(173.15, 673.15)
-            .describe("Temperature of the motor (from the Motor FMU's temperature), for the limits that depend on it"),
+            .range(0.0, 673.15)
+            .describe("Temperature of the motor (from the Motor FMU's temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)"),
         ]
 });
 
@@ -444,8 +444,8 @@ pub static BUS_PORT: LazyLock<Vec<Var<BusPort>>> = LazyLock::new(|| {
         real!(B, "battery.temperature", battery_temperature)
             .input()
             .display(&KELVIN, "degC")
-            .range(173.15, 673.15)
-            .describe("Temperature of the pack (from the Battery FMU's temperature), for the limits that depend on it"),
+            .range(0.0, 673.15)
+            .describe("Temperature of the pack (from the Battery FMU's temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)"),
     ]
 });
 

@@ -1,6 +1,6 @@
-"""The composite electric cars: the SSP system files the packager writes (build/ssp/), run by
-libcosim (and fmpy as the cross-check), against the monolithic ElectricVehicle FMU on the same
-Battery pack, and with a component swapped."""
+"""The composite cars: the SSP system files the packager writes (build/ssp/), run by libcosim and
+fmpy, against the monolithic ElectricVehicle and HybridVehicle FMUs on the same packs, and with a
+component swapped."""
 import os
 import zipfile
 
@@ -23,7 +23,9 @@ def schema(name):
 def test_every_system_file_is_valid_against_the_ssp_schemas_and_ships_the_packaged_fmus(root):
     ssd_schema, ssv_schema = schema("SystemStructureDescription.xsd"), schema("SystemStructureParameterValues.xsd")
     files = sorted((root / "build" / "ssp").glob("*.ssp"))
-    assert [f.name for f in files] == [f"ElectricCar{k}.ssp" for k in range(1, 7)]
+    hybrids = [f"HybridCar{k}.ssp" for k in range(1, 6)]
+    hybrids.insert(3, "HybridCar4-TMK0175-100.ssp")  # "-" sorts before "."
+    assert [f.name for f in files] == [f"ElectricCar{k}.ssp" for k in range(1, 7)] + hybrids
     for f in files:
         with zipfile.ZipFile(f) as z:
             ssd = etree.fromstring(z.read("SystemStructure.ssd"))
@@ -121,3 +123,48 @@ def test_the_map_based_motor_in_place_of_the_analytic_one(tmp_path):
     speed_a, speed_m = np.array(analytic["chassis.EM1.speed"]), np.array(mapped["chassis.EM1.speed"])
     assert np.abs(speed_a - speed_m).max() < 0.02 * speed_a.max()
     assert not np.array_equal(np.array(analytic["EM1.electricPower"]), np.array(mapped["EM1.electricPower"]))
+
+
+@pytest.mark.parametrize("strategy", [3, 4])
+def test_the_composite_hybrid_gives_the_monolithic_fuel_over_the_nedc(strategy):
+    """The full and the simple hybrid at 10 ms in fmpy (their belt motor, the TMK0175-050, is an
+    Enumeration parameter, which libcosim 0.0.6 cannot set) against the HybridVehicle, as the Rust
+    test measures them in one process (and fmpy gives the same digits): the commands reach the
+    machines a step late, the fuel moves against the charge (+2.2 % and -1.3 %), the
+    charge-corrected fuel stays within 0.6 % (issue 10: 2 %); at the car's own 5 ms both are
+    within 0.14 % (the Rust test). The SOC within 0.01, and the chassis' books closed to rounding."""
+    m = composite.hybrid_monolithic(strategy)
+    c, _ = composite.hybrid_composite(strategy, 0.01)
+    assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.01, (c, m)
+    assert abs(c["engine.fuelMass"] / m["engine.fuelMass"] - 1.0) < 0.03, (c, m)
+    assert abs(c["battery.SOC"] - m["battery.SOC"]) < 0.01, (c, m)
+    assert abs(c["chassis.distance"] / m["chassis.distance"] - 1.0) < 1e-3, (c, m)
+    assert c["chassis.traceErrorMax"] < 1.5 * m["chassis.traceErrorMax"], (c, m)
+    assert abs(c["chassis.shaftBalanceResidual"]) < 1e-9 * c["chassis.energyEngineShaft"], c
+
+
+def test_the_hybrid_runs_in_libcosim_as_in_fmpy_and_as_the_monolithic_car():
+    """The simple hybrid with the Motor FMU's default motor (TMK0175-100: no Enumeration
+    parameter) in libcosim: the same values as fmpy at the same step (300 s, the connectors), and
+    over the NEDC the charge-corrected fuel of the HybridVehicle with the same motor within 1 %
+    (at 10 ms the fuel itself moves against the charge, as with the TMK0175-050)."""
+    system = composite.hybrid_system(4, "TMK0175_100")
+    names = ["engine.fuelMass", "battery.SOC", "EM.torque", "chassis.engine.throttle", "engine.torque"]
+    # A binary-fraction step: fmpy adds the step to a float time (at 10 ms it reads 58.91999999999685
+    # for 58.92), libcosim counts nanoseconds; the driver reads the cycle at the step's time, and
+    # the hybrid's discrete decisions (here the throttle saturating at 58.92 s) turn 3e-12 s into
+    # a different step. At 2^-7 s both times are exact.
+    step = 1.0 / 128.0
+    tf, f = ssp.run_fmpy(system, step, 300.0, names)
+    tl, lc = ssp.run_libcosim(system, step, 300.0, names)
+    assert np.allclose(tf, tl, atol=1e-9)
+    for n in names:
+        a, b = np.array(f[n]), np.array(lc[n])
+        scale = max(np.abs(b).max(), 1.0)
+        assert np.abs(a - b).max() < 1e-6 * scale, n
+    assert np.array(lc["engine.fuelMass"])[-1] > 0.02, "the engine ran (32 g in 300 s)"
+    m = composite.hybrid_monolithic(4, "TMK0175_100")
+    c, _ = composite.hybrid_composite(4, 0.01, "libcosim", "TMK0175_100")
+    assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.01, (c, m)
+    assert abs(c["engine.fuelMass"] / m["engine.fuelMass"] - 1.0) < 0.05, (c, m)
+    assert abs(c["battery.SOC"] - m["battery.SOC"]) < 0.01, (c, m)
