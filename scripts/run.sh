@@ -27,5 +27,10 @@ cargo run --release --quiet --bin characterize_motor -- --out out/motor
 # The same car as a composite of the ElectricChassis, Motor and Battery FMUs (build/ssp/), in libcosim.
 .venv/bin/python scripts/ssp.py build/ssp/ElectricCar1.ssp --step 0.01 \
     --csv out/composite/car1.csv --plot out/composite/car1.png
+# The simple hybrid as a composite of the HybridChassis, Engine, Motor and Battery FMUs, in fmpy
+# (its TMK0175-050 is an Enumeration parameter, which libcosim cannot set), at the car's 5 ms.
+.venv/bin/python scripts/ssp.py build/ssp/HybridCar4.ssp --engine fmpy --step 0.005 \
+    --outputs chassis.speed chassis.referenceSpeed engine.torque EM.torque chassis.engine.speed battery.SOC \
+    engine.fuelMass --csv out/composite/hybrid4.csv --plot out/composite/hybrid4.png
 # And the parallel hybrid of chapter 3 (simple-hybrid strategy) on the NEDC: traces and energy flows.
 .venv/bin/python scripts/plot_hybrid.py build/HybridVehicle.fmu --start strategy=simpleHybrid --out out/hybrid

@@ -270,6 +270,8 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
         components,
         connections,
         observed: vec![
+            ("chassis", "speed"),
+            ("chassis", "referenceSpeed"),
             ("chassis", "distance"),
             ("chassis", "traceErrorMax"),
             ("chassis", "energyEngineShaft"),
