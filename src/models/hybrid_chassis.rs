@@ -141,7 +141,7 @@ impl Model for HybridChassis {
         ],
         outputs: &[
             "speed", "clutchTorque", "engine.speed", "EM.speed", "engine.throttle", "EM.torqueReference", "battery.current",
-            "energyEngineShaft", "energyClutchSlip", "shaftBalanceResidual",
+            "energyEngineShaft", "energyMotorShaft", "energyClutchSlip",
         ],
     }];
 
