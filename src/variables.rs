@@ -201,6 +201,20 @@ impl<M: 'static> Var<M> {
     pub fn real(name: &'static str, get: fn(&M) -> f64, set: fn(&mut M, f64)) -> Self {
         Self::new(name, Access::Real { get: Get::Fn(get), set: Set::Fn(set) }, Variability::Continuous)
     }
+    /// A Real that is element `k` of an array in the model (a gear's ratio, say): one accessor
+    /// pair for all elements.
+    pub fn real_at(
+        name: &'static str,
+        k: usize,
+        get: fn(&M, usize) -> f64,
+        set: fn(&mut M, usize, f64),
+    ) -> Self {
+        let access = Access::Real {
+            get: Get::Boxed(Box::new(move |m| get(m, k))),
+            set: Set::Boxed(Box::new(move |m, x| set(m, k, x))),
+        };
+        Self::new(name, access, Variability::Continuous)
+    }
     pub fn integer(name: &'static str, get: fn(&M) -> i32, set: fn(&mut M, i32)) -> Self {
         Self::new(name, Access::Integer { get: Get::Fn(get), set: Set::Fn(set) }, Variability::Discrete)
     }

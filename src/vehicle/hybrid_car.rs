@@ -755,67 +755,40 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
             .range(1.0, 5.0)
             .describe("Number of gears used (of gearbox.ratio1 to gearbox.ratio5)"),
     ];
-    fn gear(k: usize) -> [Var<V>; 2] {
-        type Part = (fn(&V) -> f64, fn(&mut V, f64), fn(&V) -> f64, fn(&mut V, f64));
-        let (r, rs, e, es): Part = match k {
-            0 => (
-                |v| v.driveline.gearbox.ratios[0],
-                |v, x| v.driveline.gearbox.ratios[0] = x,
-                |v| v.driveline.gearbox.efficiency[0],
-                |v, x| v.driveline.gearbox.efficiency[0] = x,
-            ),
-            1 => (
-                |v| v.driveline.gearbox.ratios[1],
-                |v, x| v.driveline.gearbox.ratios[1] = x,
-                |v| v.driveline.gearbox.efficiency[1],
-                |v, x| v.driveline.gearbox.efficiency[1] = x,
-            ),
-            2 => (
-                |v| v.driveline.gearbox.ratios[2],
-                |v, x| v.driveline.gearbox.ratios[2] = x,
-                |v| v.driveline.gearbox.efficiency[2],
-                |v, x| v.driveline.gearbox.efficiency[2] = x,
-            ),
-            3 => (
-                |v| v.driveline.gearbox.ratios[3],
-                |v, x| v.driveline.gearbox.ratios[3] = x,
-                |v| v.driveline.gearbox.efficiency[3],
-                |v, x| v.driveline.gearbox.efficiency[3] = x,
-            ),
-            _ => (
-                |v| v.driveline.gearbox.ratios[4],
-                |v, x| v.driveline.gearbox.ratios[4] = x,
-                |v| v.driveline.gearbox.efficiency[4],
-                |v, x| v.driveline.gearbox.efficiency[4] = x,
-            ),
-        };
-        let names = ["1", "2", "3", "4", "5"];
-        let (rn, en): (&'static str, &'static str) = (
-            ["gearbox.ratio1", "gearbox.ratio2", "gearbox.ratio3", "gearbox.ratio4", "gearbox.ratio5"][k],
-            [
-                "gearbox.efficiency1",
-                "gearbox.efficiency2",
-                "gearbox.efficiency3",
-                "gearbox.efficiency4",
-                "gearbox.efficiency5",
-            ][k],
-        );
-        let _ = names;
-        [
-            Var::<V>::real(rn, r, rs)
-                .parameter()
-                .unit(&ONE)
-                .range(0.1, 20.0)
-                .describe("Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)"),
-            Var::<V>::real(en, e, es)
-                .parameter()
-                .display(&ONE, "%")
-                .range(0.01, 1.0)
-                .describe("Gearbox efficiency in this gear, either way of the power (assumed 95 %)"),
-        ]
-    }
+    const RATIOS: [&str; 5] =
+        ["gearbox.ratio1", "gearbox.ratio2", "gearbox.ratio3", "gearbox.ratio4", "gearbox.ratio5"];
+    const EFFICIENCIES: [&str; 5] = [
+        "gearbox.efficiency1",
+        "gearbox.efficiency2",
+        "gearbox.efficiency3",
+        "gearbox.efficiency4",
+        "gearbox.efficiency5",
+    ];
     for k in 0..5 {
-        v.extend(gear(k));
+        v.push(
+            Var::real_at(
+                RATIOS[k],
+                k,
+                |v: &V, k| v.driveline.gearbox.ratios[k],
+                |v, k, x| v.driveline.gearbox.ratios[k] = x,
+            )
+            .parameter()
+            .unit(&ONE)
+            .range(0.1, 20.0)
+            .describe("Gearbox ratio of this gear, input over output speed (ADVISOR TX_5SPD_SI)"),
+        );
+        v.push(
+            Var::real_at(
+                EFFICIENCIES[k],
+                k,
+                |v: &V, k| v.driveline.gearbox.efficiency[k],
+                |v, k, x| v.driveline.gearbox.efficiency[k] = x,
+            )
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.01, 1.0)
+            .describe("Gearbox efficiency in this gear, either way of the power (assumed 95 %)"),
+        );
     }
     v.extend([
         real!(V, "gearbox.finalDrive", driveline.gearbox.final_drive).parameter().unit(&ONE).range(0.5, 20.0)
