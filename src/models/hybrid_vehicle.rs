@@ -47,7 +47,6 @@ pub struct Outputs {
     pub corrected_fuel: f64,
     pub corrected_fuel_per_distance: f64,
     pub soc_change: f64,
-    pub battery_drawn: f64,
     pub engine_loss: f64,
     pub engine_efficiency: f64,
     pub powertrain_dissipated: f64,
@@ -290,7 +289,6 @@ impl Model for HybridVehicle {
         let km = l.distance;
         o.fuel_per_distance = if km > 0.0 { e.fuel_mass / e.density / km } else { 0.0 };
         o.soc_change = b.soc - b.soc0;
-        o.battery_drawn = b.energy_chemical;
         o.corrected_fuel = charge_corrected_fuel(e, b.energy_chemical);
         o.corrected_fuel_per_distance = if km > 0.0 { o.corrected_fuel / e.density / km } else { 0.0 };
         o.powertrain_dissipated = o.engine_loss

@@ -190,8 +190,6 @@ pub struct Outputs {
     pub factor_drive: f64,
     pub factor_brake: f64,
     pub clutch_torque: f64,
-    pub shifting: bool,
-    pub kinetic_crank: f64,
     pub kinetic_vehicle: f64,
     pub vehicle_balance: f64,
     pub shaft_balance: f64,
@@ -641,8 +639,6 @@ impl HybridCar {
         let l = &self.ledger;
         let o = &mut self.out;
         o.reference = reference;
-        o.shifting = self.shift.active;
-        o.kinetic_crank = self.driveline.kinetic_crank();
         o.kinetic_vehicle = self.driveline.kinetic_vehicle();
         o.error_rms = if l.time > 0.0 { (l.error_sq_time / l.time).sqrt() } else { 0.0 };
         self.out.vehicle_balance = self.vehicle_balance().residual();
