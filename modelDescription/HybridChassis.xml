@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{097da3a0-49f0-133f-3b1a-30ddaf90a062}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{3d1925da-8183-d4e5-fa9c-27c1acc119aa}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridChassis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -73,6 +73,12 @@
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
     </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="HybridStrategy" description="Torque-split strategy of thesis section 3.6.2.2">
@@ -117,6 +123,14 @@
         <Item name="open" value="0" description="passes no torque (a gear change, the engine idling at a stop, cranking)"/>
         <Item name="slipping" value="1" description="passes the torque its controller sets (a launch, the end of a gear change)"/>
         <Item name="locked" value="2" description="crankshaft and gearbox turn as one"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="DrivelineModel" description="The degrees of freedom of the driveline (thesis Figure 3.2.1)">
+      <Enumeration>
+        <Item name="rigid" value="1" description="(a) one shaft while the clutch is locked, all inertias at the crankshaft"/>
+        <Item name="clutchCompliance" value="2" description="(b) the clutch&apos;s torsional stiffness and damping between the crankshaft and the gearbox"/>
+        <Item name="tyreLinear" value="3" description="(c) the wheels on their own, on tyres of linear slip stiffness B C D (3.2.8 to 3.2.10)"/>
+        <Item name="tyreMagicFormula" value="4" description="(c) the wheels on their own, on tyres of the longitudinal Magic Formula (3.2.5)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -500,6 +514,42 @@
     <ScalarVariable name="mass" valueReference="109" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
+    <ScalarVariable name="driveline" valueReference="9" description="The driveline&apos;s degrees of freedom (thesis Figure 3.2.1)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="DrivelineModel" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.stiffness" valueReference="110" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="1000000000" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.damping" valueReference="111" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.B" valueReference="112" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.01" max="100000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.C" valueReference="113" description="C_x of 3.2.5" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.01" max="10" start="1.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.D" valueReference="114" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.01" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.E" valueReference="115" description="E_x of 3.2.5" causality="parameter" variability="fixed">
+      <Real unit="1" min="-10" max="1" start="0.97"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.relaxationLength" valueReference="116" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed">
+      <Real unit="m" min="1e-5" max="1" start="0.033"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelSpeed" valueReference="117" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.slip" valueReference="118" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.force" valueReference="119" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyTyreSlip" valueReference="120" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -549,6 +599,10 @@
       <Unknown index="120" dependencies=""/>
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="65"/>
@@ -598,6 +652,10 @@
       <Unknown index="121"/>
       <Unknown index="122"/>
       <Unknown index="123"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

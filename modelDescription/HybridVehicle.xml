@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{712ce3b5-d406-cf1b-1b15-7377f3ab10a0}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{459d86f6-2772-f856-1da8-60d2c47fea41}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -104,6 +104,12 @@
       <BaseUnit m="2"/>
       <DisplayUnit name="l/100km" factor="100000000"/>
     </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="HybridStrategy" description="Torque-split strategy of thesis section 3.6.2.2">
@@ -174,6 +180,14 @@
         <Item name="open" value="0" description="passes no torque (a gear change, the engine idling at a stop, cranking)"/>
         <Item name="slipping" value="1" description="passes the torque its controller sets (a launch, the end of a gear change)"/>
         <Item name="locked" value="2" description="crankshaft and gearbox turn as one"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="DrivelineModel" description="The degrees of freedom of the driveline (thesis Figure 3.2.1)">
+      <Enumeration>
+        <Item name="rigid" value="1" description="(a) one shaft while the clutch is locked, all inertias at the crankshaft"/>
+        <Item name="clutchCompliance" value="2" description="(b) the clutch&apos;s torsional stiffness and damping between the crankshaft and the gearbox"/>
+        <Item name="tyreLinear" value="3" description="(c) the wheels on their own, on tyres of linear slip stiffness B C D (3.2.8 to 3.2.10)"/>
+        <Item name="tyreMagicFormula" value="4" description="(c) the wheels on their own, on tyres of the longitudinal Magic Formula (3.2.5)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -692,6 +706,42 @@
     <ScalarVariable name="mass" valueReference="141" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
+    <ScalarVariable name="driveline" valueReference="16" description="The driveline&apos;s degrees of freedom (thesis Figure 3.2.1)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="DrivelineModel" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.stiffness" valueReference="142" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="1000000000" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="clutch.damping" valueReference="143" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.B" valueReference="144" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.01" max="100000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.C" valueReference="145" description="C_x of 3.2.5" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.01" max="10" start="1.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.D" valueReference="146" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.01" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.E" valueReference="147" description="E_x of 3.2.5" causality="parameter" variability="fixed">
+      <Real unit="1" min="-10" max="1" start="0.97"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.relaxationLength" valueReference="148" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed">
+      <Real unit="m" min="1e-5" max="1" start="0.033"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelSpeed" valueReference="149" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.slip" valueReference="150" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre.force" valueReference="151" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="energyTyreSlip" valueReference="152" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous">
+      <Real unit="J" displayUnit="Wh"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -770,6 +820,10 @@
       <Unknown index="165" dependencies=""/>
       <Unknown index="166" dependencies=""/>
       <Unknown index="167" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="93"/>
@@ -848,6 +902,10 @@
       <Unknown index="166"/>
       <Unknown index="167"/>
       <Unknown index="168"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

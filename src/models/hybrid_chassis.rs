@@ -93,6 +93,7 @@ static VARS: LazyLock<Vec<Var<HybridChassis>>> = LazyLock::new(|| {
     v.extend(motor(&["electricEnergy"]));
     v.extend(bus(&["energyBattery"]));
     v.extend(car(CAR_RESULTS));
+    v.extend(car(DRIVELINE_VARIABLES));
     v
 });
 

@@ -220,6 +220,7 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
             .describe("Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged"),
     ]);
     v.extend(car(CAR_RESULTS));
+    v.extend(car(DRIVELINE_VARIABLES));
     v
 });
 
@@ -669,6 +670,77 @@ mod tests {
             let corrected = |v: &HybridVehicle| v.out.corrected_fuel;
             assert!(((corrected(&soft) - corrected(&rigid)) / corrected(&rigid)).abs() < 2e-2, "{st:?}");
             assert!(worst * 3.6 < 2.0, "{st:?}: {} km/h", worst * 3.6);
+        }
+    }
+
+    #[test]
+    fn on_tyres_the_books_close_the_trace_holds_and_stiff_tyres_give_the_rigid_answer() {
+        use crate::physics::tyre::Tyre;
+        let on = |model: DrivelineModel, st: HybridStrategy, tyre: Tyre| {
+            move |v: &mut HybridVehicle| {
+                v.car.split.strategy = st;
+                v.car.driveline_model = model;
+                v.car.tyre = tyre;
+            }
+        };
+        // B C D ten times the default on a tenth of its relaxation length: a hundredth of the slip
+        let stiff = Tyre { b: 100.0, relaxation: 0.0033, ..Tyre::DRY_TARMAC };
+        for st in ALL {
+            let rigid = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
+            let fuel = |v: &HybridVehicle| v.engine.fuel_mass;
+            for model in [DrivelineModel::TyreLinear, DrivelineModel::TyreMagicFormula] {
+                let (mut t, mut settle, mut worst, mut slip) = (0.0, 0.0, 0.0f64, 0.0f64);
+                let soft = run(on(model, st, Tyre::DRY_TARMAC), 1180.0, |v| {
+                    t += v.car.internal_step;
+                    settle = if v.car.shift.active || v.car.out.throttle >= 1.0 {
+                        1.0
+                    } else {
+                        (settle - v.car.internal_step).max(0.0)
+                    };
+                    if settle == 0.0 {
+                        worst = worst.max((v.car.driveline.v - v.car.reference.at(t)).abs());
+                    }
+                    slip = slip.max(v.car.driveline.tyre_slip.abs());
+                });
+                let lost = soft.car.ledger.tyre_work - soft.car.driveline.tyre_energy();
+                println!(
+                    "{st:?} {model:?}: fuel rigid {:.2} g, on tyres {:.2} g (corrected {:.2} vs {:.2}); slip loss {:.1} kJ, largest slip {:.4}; residuals {:.1e} {:.1e}; trace {:.2} km/h",
+                    fuel(&rigid) * 1e3,
+                    fuel(&soft) * 1e3,
+                    soft.out.corrected_fuel * 1e3,
+                    rigid.out.corrected_fuel * 1e3,
+                    lost * 1e-3,
+                    slip,
+                    soft.out.balance / soft.engine.fuel_energy,
+                    soft.car.out.vehicle_balance / soft.engine.fuel_energy,
+                    worst * 3.6
+                );
+                assert!(
+                    (soft.out.balance / soft.engine.fuel_energy).abs() < 1e-6,
+                    "{st:?}: {}",
+                    soft.balance()
+                );
+                assert!(
+                    (soft.car.out.vehicle_balance / soft.engine.fuel_energy).abs() < 1e-6,
+                    "{st:?}: {}",
+                    soft.vehicle_balance()
+                );
+                assert!(lost > 0.0 && worst * 3.6 < 2.0, "{st:?} {model:?}: {lost} J, {} km/h", worst * 3.6);
+                // A city car on a cycle stays on the linear part of the curve: the Magic Formula
+                // gives the linear tyre's answer to the thresholds' decisions.
+                assert!(slip < 0.05, "{st:?} {model:?}: slip {slip}");
+                let corrected = |v: &HybridVehicle| v.out.corrected_fuel;
+                assert!(((corrected(&soft) - corrected(&rigid)) / corrected(&rigid)).abs() < 2e-2, "{st:?}");
+            }
+            if matches!(st, HybridStrategy::PureIce | HybridStrategy::SimpleHybrid) {
+                let hard = run(on(DrivelineModel::TyreLinear, st, stiff), 1180.0, |_| {});
+                println!(
+                    "{st:?}: near-rigid tyres {:.3} g against {:.3} g",
+                    fuel(&hard) * 1e3,
+                    fuel(&rigid) * 1e3
+                );
+                assert!(((fuel(&hard) - fuel(&rigid)) / fuel(&rigid)).abs() < 1e-3, "{st:?}");
+            }
         }
     }
 

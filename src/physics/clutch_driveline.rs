@@ -26,7 +26,10 @@
 
 use super::gearbox::Gearbox;
 use super::road_load::{Slope, Vehicle, G};
+use super::tyre::Tyre;
 use serde::{Deserialize, Serialize};
+
+mod wheel;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Clutch {
@@ -59,6 +62,8 @@ pub struct Energies {
     pub brakes: f64,
     /// Energy the clutch's spring took up (compliant clutch; negative: it gave back).
     pub spring: f64,
+    /// Work into the tyres (option (c)): their slip's loss and their deflection's energy.
+    pub tyre: f64,
 }
 
 /// What a clutch locking at once did: the energy that crossed it from the crankshaft, and the
@@ -94,6 +99,12 @@ pub struct ClutchDriveline {
     pub compliance: Option<Compliance>,
     /// Twist of the clutch's spring, rad (compliant and locked only).
     pub twist: f64,
+    /// Option (c): the wheels' own degree of freedom on their tyres; None: they roll without slip.
+    pub tyre: Option<Tyre>,
+    /// Speed of the wheels' rim, w_W r_L, m/s (option (c); else the car's speed).
+    pub wheel_v: f64,
+    /// The tyres' transient slip u (module `tyre`; option (c)).
+    pub tyre_slip: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -123,7 +134,67 @@ impl ClutchDriveline {
             slope: Slope::new(0.0),
             compliance: None,
             twist: 0.0,
+            tyre: None,
+            wheel_v: 0.0,
+            tyre_slip: 0.0,
         }
+    }
+
+    /// The four wheels as a mass at their rim, kg.
+    #[inline]
+    pub fn wheel_mass(&self) -> f64 {
+        4.0 * self.car.wheel_inertia / (self.car.radius * self.car.radius)
+    }
+
+    /// The mass the gearbox drives: the car and its wheels, or with option (c) the wheels alone.
+    #[inline]
+    fn gear_mass(&self) -> f64 {
+        if self.tyre.is_some() {
+            self.wheel_mass()
+        } else {
+            self.m_eq()
+        }
+    }
+
+    /// Speed of what the gearbox drives at the wheels' rim, m/s.
+    #[inline]
+    pub fn gear_v(&self) -> f64 {
+        if self.tyre.is_some() {
+            self.wheel_v
+        } else {
+            self.v
+        }
+    }
+
+    fn set_gear_v(&mut self, v: f64) {
+        if self.tyre.is_some() {
+            self.wheel_v = v;
+        } else {
+            self.v = v;
+        }
+    }
+
+    /// Speed of the clutch's gearbox side now.
+    #[inline]
+    pub fn gear_speed(&self) -> f64 {
+        self.omega_gear(self.gear_v())
+    }
+
+    /// The tyres' normal load, N (the whole car on its four wheels lumped as one, as the thesis'
+    /// J_w,eq lumps their inertia).
+    #[inline]
+    fn normal_load(&self) -> f64 {
+        self.car.mass * G * self.slope.cos
+    }
+
+    /// Energy in the tyres' deflection, J (option (c)).
+    pub fn tyre_energy(&self) -> f64 {
+        self.tyre.map_or(0.0, |t| self.normal_load() * t.deflection_energy(self.tyre_slip))
+    }
+
+    /// The tyres' force on the car now, N (option (c)).
+    pub fn tyre_force(&self) -> f64 {
+        self.tyre.map_or(0.0, |t| self.normal_load() * t.mu(self.tyre_slip))
     }
 
     /// Energy in the clutch's spring, J.
@@ -155,19 +226,24 @@ impl ClutchDriveline {
         v * self.ratio() / self.car.radius
     }
 
-    /// J_w,eq + J_v,eq at the crankshaft for the engaged gear.
+    /// J_w,eq + J_v,eq at the crankshaft for the engaged gear (with option (c): J_w,eq alone).
     #[inline]
     pub fn j_vehicle(&self) -> f64 {
         let rt = self.car.radius / self.ratio();
-        self.m_eq() * rt * rt
+        self.gear_mass() * rt * rt
     }
 
     pub fn kinetic_crank(&self) -> f64 {
         0.5 * self.j_p * self.omega * self.omega
     }
 
+    /// The car's and its wheels' kinetic energy, J.
     pub fn kinetic_vehicle(&self) -> f64 {
-        0.5 * self.m_eq() * self.v * self.v
+        if self.tyre.is_some() {
+            0.5 * (self.car.mass * self.v * self.v + self.wheel_mass() * self.wheel_v * self.wheel_v)
+        } else {
+            0.5 * self.m_eq() * self.v * self.v
+        }
     }
 
     #[inline]
@@ -182,9 +258,9 @@ impl ClutchDriveline {
     pub fn lock(&mut self) -> Lock {
         let (jp, jv) = (self.j_p, self.j_vehicle());
         let (crank, car) = (self.kinetic_crank(), self.kinetic_vehicle());
-        let w = (jp * self.omega + jv * self.omega_gear(self.v)) / (jp + jv);
+        let w = (jp * self.omega + jv * self.gear_speed()) / (jp + jv);
         self.omega = w;
-        self.v = w * self.car.radius / self.ratio();
+        self.set_gear_v(w * self.car.radius / self.ratio());
         self.clutch = Clutch::Locked;
         let clutch = crank - self.kinetic_crank();
         Lock { clutch, slip: clutch - (self.kinetic_vehicle() - car) }
@@ -205,7 +281,7 @@ impl ClutchDriveline {
     /// resisting force `f` at the wheels (the gearbox efficiency taken in the direction the
     /// clutch torque sends power: its sign is that of t M r / tau + J_p f, whatever the efficiency).
     fn locked_dynamics(&self, t: f64, f: f64) -> (f64, f64) {
-        let (m, r, tau, jp) = (self.m_eq(), self.car.radius, self.ratio(), self.j_p);
+        let (m, r, tau, jp) = (self.gear_mass(), self.car.radius, self.ratio(), self.j_p);
         let sign = t * m * r / tau + jp * f;
         let k = self.gearbox.factor(self.gear, sign);
         let a = (t - f * r / (tau * k)) / (jp + m * r * r / (tau * tau * k));
@@ -214,6 +290,12 @@ impl ClutchDriveline {
 
     /// The mid-step speeds if `loads` were held over dt from now.
     pub fn predict_mid(&self, loads: &Loads, dt: f64) -> Mid {
+        if self.tyre.is_some() {
+            // The machines' speed as if the wheels rolled without slip (their slip is a few per
+            // cent of it); the car's from its own speed.
+            let rolling = Self { tyre: None, v: self.wheel_v, ..self.clone() }.predict_mid(loads, dt);
+            return Mid { omega: rolling.omega, v: (self.v + rolling.v - self.wheel_v).max(0.0) };
+        }
         let (r, tau) = (self.car.radius, self.ratio());
         if let (Clutch::Locked, Some(c)) = (self.clutch, self.compliance) {
             return Self { clutch: Clutch::Slipping, ..self.clone() }
@@ -247,6 +329,9 @@ impl ClutchDriveline {
 
     /// Advances dt with `loads` held at the mid-step speeds `mid`; returns the step's energies.
     pub fn advance(&mut self, loads: &Loads, mid: Mid, dt: f64) -> Energies {
+        if let Some(tyre) = self.tyre {
+            return self.advance_on_tyres(tyre, loads, mid, dt);
+        }
         let (r, tau) = (self.car.radius, self.ratio());
         // A slip predicted to end before mid-step ends now: the clutch locks at the step's start,
         // and the step runs locked at the machines' mid-step speed.

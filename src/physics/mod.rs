@@ -15,3 +15,4 @@ pub mod road_load;
 pub mod thermal;
 pub mod torque_split;
 pub mod tremblay;
+pub mod tyre;

@@ -16,6 +16,7 @@ use crate::physics::fuzzy::MachineLimits;
 use crate::physics::gearbox::{EfficiencyMaps, Gearbox};
 use crate::physics::road_load::CITY_CAR;
 use crate::physics::thermal::ThermalNode;
+use crate::physics::tyre::{Tyre, TyreLaw};
 use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
@@ -91,6 +92,8 @@ fmi_enum! {
     pub enum DrivelineModel: DRIVELINE_MODEL = "DrivelineModel", "The degrees of freedom of the driveline (thesis Figure 3.2.1)" {
         Rigid = 1, "rigid", "(a) one shaft while the clutch is locked, all inertias at the crankshaft";
         ClutchCompliance = 2, "clutchCompliance", "(b) the clutch's torsional stiffness and damping between the crankshaft and the gearbox";
+        TyreLinear = 3, "tyreLinear", "(c) the wheels on their own, on tyres of linear slip stiffness B C D (3.2.8 to 3.2.10)";
+        TyreMagicFormula = 4, "tyreMagicFormula", "(c) the wheels on their own, on tyres of the longitudinal Magic Formula (3.2.5)";
     }
 }
 
@@ -166,6 +169,8 @@ pub struct Ledger {
     pub rolling: f64,
     pub grade: f64,
     pub brakes: f64,
+    /// Work into the tyres (option (c)).
+    pub tyre_work: f64,
     pub bus: f64,
     /// Work of the engine and of the motor on their shafts (the motor's before the belt).
     pub engine_work: f64,
@@ -213,6 +218,8 @@ pub struct HybridCar {
     pub gearbox_temperature: f64,
     /// k_c and c_c of option (b), used when driveline_model says so.
     pub clutch_compliance: Compliance,
+    /// The tyres of option (c); their law from driveline_model.
+    pub tyre: Tyre,
     pub base_mass: f64,
     pub driver: SpeedPi,
     pub schedule: ShiftSchedule,
@@ -255,6 +262,7 @@ impl Default for HybridCar {
             // The thesis gives no values: a clutch damper of 1000 N m/rad (17 N m per degree) and
             // 5 N m s/rad, a damping ratio near 0.25 in first gear.
             clutch_compliance: Compliance { stiffness: 1000.0, damping: 5.0 },
+            tyre: Tyre::DRY_TARMAC,
             base_mass: 901.0,
             // The chapter-2 driver's bandwidth for the same car: its 400 A s/m and 0.25 A/m times
             // configuration 1's force per ampere, K_m tau_T / r_L = 2.02 * 4.5 / 0.33 = 27.55 N/A.
@@ -340,9 +348,19 @@ impl HybridCar {
         let d = &mut self.driveline;
         d.compliance =
             (self.driveline_model == DrivelineModel::ClutchCompliance).then_some(self.clutch_compliance);
+        d.tyre = match self.driveline_model {
+            DrivelineModel::TyreLinear => Some(Tyre { law: TyreLaw::Linear, ..self.tyre }),
+            DrivelineModel::TyreMagicFormula => Some(Tyre { law: TyreLaw::MagicFormula, ..self.tyre }),
+            _ => None,
+        };
+        if let Some(t) = d.tyre {
+            t.check()?;
+        }
         d.twist = 0.0;
+        d.tyre_slip = 0.0;
         d.gear = 1;
         d.v = self.reference.at(0.0);
+        d.wheel_v = d.v;
         Ok(())
     }
 
@@ -438,7 +456,7 @@ impl HybridCar {
         }
         let mut t_clutch = 0.0;
         let d = &mut self.driveline;
-        let slip = w0 - d.omega_gear(v0);
+        let slip = w0 - d.gear_speed();
         // A slipping clutch closing in `left` seconds onto the gearbox: the torque that brings the
         // crankshaft to the gearbox's speed then, signed as the slip (it can only oppose it).
         let engage = |t_machines: f64, left: f64| {
@@ -476,7 +494,7 @@ impl HybridCar {
             }
         } else if engine_on
             && d.gear == 1
-            && ((d.clutch != Clutch::Locked && d.omega_gear(v0) < self.launch.speed)
+            && ((d.clutch != Clutch::Locked && d.gear_speed() < self.launch.speed)
                 || (d.clutch == Clutch::Locked && w0 < self.launch.declutch))
         {
             t_motor = 0.0;
@@ -507,7 +525,7 @@ impl HybridCar {
             // The table's efficiency at the last step's clutch torque, held over this one.
             let g = d.gear;
             d.gearbox.efficiency[(g - 1) as usize] =
-                maps.efficiency(g, self.gearbox_temperature, self.out.clutch_torque, d.omega_gear(v0));
+                maps.efficiency(g, self.gearbox_temperature, self.out.clutch_torque, d.gear_speed());
         }
 
         // The machines run at the mid-step speeds predicted with the torques asked for.
@@ -581,6 +599,7 @@ impl HybridCar {
         l.rolling += e.rolling;
         l.grade += e.grade;
         l.brakes += e.brakes;
+        l.tyre_work += e.tyre;
         l.bus += e_bus;
         l.engine_work += engine_impulse * mid.omega;
         l.motor_work += p_em;
@@ -630,6 +649,8 @@ impl HybridCar {
             .spent("rolling", l.rolling)
             .spent("grade", l.grade)
             .spent("friction brakes", l.brakes)
+            .spent("tyres' slip", l.tyre_work - self.driveline.tyre_energy())
+            .spent("tyres' deflection", self.driveline.tyre_energy())
             .spent("car kinetic", self.driveline.kinetic_vehicle())
             .spent("clutch spring", self.driveline.spring_energy())
     }
@@ -923,8 +944,49 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         real!(V, "shaftBalanceResidual", out.shaft_balance).output().unit(&JOULE)
             .describe("Residual of the shafts' side: the engine's and the motor's shaft work against the belt, the crankshaft's kinetic energy and everything after the clutch"),
     ]);
+    v.extend([
+        enumeration!(V, "driveline", driveline_model).parameter()
+            .describe("The driveline's degrees of freedom (thesis Figure 3.2.1)"),
+        real!(V, "clutch.stiffness", clutch_compliance.stiffness).parameter().unit(&N_M_PER_RAD).range(1.0, 1e9)
+            .describe("k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)"),
+        real!(V, "clutch.damping", clutch_compliance.damping).parameter().unit(&N_M_S_PER_RAD).range(0.0, 1e6)
+            .describe("c_c: torsional damping of the locked clutch (driveline = clutchCompliance)"),
+        real!(V, "tyre.B", tyre.b).parameter().unit(&ONE).range(0.01, 1e5)
+            .describe("B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks' table)"),
+        real!(V, "tyre.C", tyre.c).parameter().unit(&ONE).range(0.01, 10.0).describe("C_x of 3.2.5"),
+        real!(V, "tyre.D", tyre.d).parameter().unit(&ONE).range(0.01, 10.0)
+            .describe("D_x of 3.2.5: the peak force coefficient F_x / F_z"),
+        real!(V, "tyre.E", tyre.e).parameter().unit(&ONE).range(-10.0, 1.0).describe("E_x of 3.2.5"),
+        real!(V, "tyre.relaxationLength", tyre.relaxation).parameter().unit(&METRE).range(1e-5, 1.0)
+            .describe("a of 3.2.10: half the contact length, the slip's relaxation length (derived for the car's tyres)"),
+        Var::<V>::real("wheelSpeed", |v| v.driveline.gear_v(), |_, _| {}).output()
+            .display(&METRE_PER_SECOND, "km/h").describe("Speed of the wheels' rim, w_W r_L (the car's speed unless driveline is tyre*)"),
+        real!(V, "tyre.slip", driveline.tyre_slip).output().display(&ONE, "%")
+            .describe("The tyres' transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)"),
+        Var::<V>::real("tyre.force", |v| v.driveline.tyre_force(), |_, _| {}).output().unit(&NEWTON)
+            .describe("The tyres' longitudinal force on the car"),
+        Var::<V>::real("energyTyreSlip", |v| v.ledger.tyre_work - v.driveline.tyre_energy(), |_, _| {})
+            .output().display(&JOULE, "Wh").describe("Dissipated in the tyres' slip"),
+    ]);
     v
 });
+
+/// The driveline option and its parameters, and what the wheels' own degree of freedom shows;
+/// last in both hybrids (added after their other variables: no value reference moved).
+pub const DRIVELINE_VARIABLES: &[&str] = &[
+    "driveline",
+    "clutch.stiffness",
+    "clutch.damping",
+    "tyre.B",
+    "tyre.C",
+    "tyre.D",
+    "tyre.E",
+    "tyre.relaxationLength",
+    "wheelSpeed",
+    "tyre.slip",
+    "tyre.force",
+    "energyTyreSlip",
+];
 
 /// The strategy's and the fuzzy limits' parameters, first in both hybrids.
 pub const STRATEGY_PARAMETERS: &[&str] = &[

@@ -1,0 +1,318 @@
+//! Option (c) of Figure 3.2.1: the wheels turn on their own, joined to the car by their tyres
+//! (`physics::tyre`). The gearbox now drives the wheels' inertia alone; the tyres' force drives
+//! the car against the road; the friction brakes act on the wheels, so braking too passes through
+//! the tyres.
+//!
+//! Numerics: the tyres make the stiffest motion of the car. On the defaults the wheels ring on the
+//! tyres' spring near 700 rad/s when declutched, and the slip relaxes at V / a, 1000 1/s at
+//! 120 km/h. An internal step is therefore cut into sub-steps of at most 0.2 / (omega_n + V / a),
+//! about 40 of them in 5 ms, each an explicit midpoint step whose speeds are then set so that
+//! every body's kinetic energy changes by exactly the work booked on it at the mid-sub-step speeds
+//! (the discrete gradient of the rigid driveline). The tyres' force changes with their slip, which
+//! no held value over the whole step could follow; the machines' torque stays held over the whole
+//! step, their work booked at the step's mid-step speed as in the other options, shared evenly
+//! among the sub-steps. The books close to rounding: the work into the tyres is booked as such,
+//! their deflection's energy and their slip's loss told apart from it afterwards.
+
+use super::{Clutch, ClutchDriveline, Energies, Loads, Mid};
+use crate::physics::road_load::G;
+use crate::physics::tyre::Tyre;
+
+/// The largest number of sub-steps in one internal step (a safeguard: the defaults need about 40).
+const MAX_SUBSTEPS: usize = 100_000;
+
+impl ClutchDriveline {
+    pub(super) fn advance_on_tyres(&mut self, tyre: Tyre, loads: &Loads, mid: Mid, dt: f64) -> Energies {
+        let (r, tau, m) = (self.car.radius, self.ratio(), self.car.mass);
+        let rim = if self.clutch == Clutch::Locked {
+            self.wheel_mass() + self.j_p * (tau / r) * (tau / r)
+        } else {
+            self.wheel_mass()
+        };
+        let spring = self.normal_load() * tyre.slip_stiffness() / tyre.relaxation;
+        let rate = (spring * (1.0 / rim + 1.0 / m)).sqrt() + self.v.max(self.wheel_v) / tyre.relaxation;
+        let n = ((dt * rate / 0.2).ceil() as usize).clamp(1, MAX_SUBSTEPS);
+        let h = dt / n as f64;
+        let mut e = Energies { machines: loads.crank * mid.omega * dt, ..Energies::default() };
+        let crank_in = e.machines / n as f64;
+        for _ in 0..n {
+            self.sub_step(tyre, loads, crank_in, h, &mut e);
+        }
+        e
+    }
+
+    /// One sub-step of h: the machines give `crank_in` to the crankshaft.
+    fn sub_step(&mut self, tyre: Tyre, loads: &Loads, crank_in: f64, h: f64, e: &mut Energies) {
+        let (r, tau, jp, m, m_w) =
+            (self.car.radius, self.ratio(), self.j_p, self.car.mass, self.wheel_mass());
+        let (a, fz) = (tyre.relaxation, self.normal_load());
+        let (w0, rim0, v0, u0) = (self.omega, self.wheel_v, self.v, self.tyre_slip);
+        let f0 = fz * tyre.mu(u0);
+        let brake_at = |speed: f64| if speed > 0.0 { loads.brake } else { 0.0 };
+
+        // Mid-sub-step speeds, explicit. At rest, the car stays while the tyres and the grade do
+        // not overcome rolling at rest; the wheels, while the gearbox and the tyres do not
+        // overcome the brakes.
+        let v_m = if v0 <= 0.0 && f0 - m * G * self.slope.sin <= self.hold(0.0) {
+            0.0
+        } else {
+            (v0 + 0.5 * h * (f0 - self.car.resistances_on(v0, &self.slope).total()) / m).max(0.0)
+        };
+        let locked = self.clutch == Clutch::Locked;
+        let t_c = match self.clutch {
+            Clutch::Locked => self.locked_dynamics(loads.crank, f0 + brake_at(rim0)).1,
+            Clutch::Slipping => loads.clutch,
+            Clutch::Open => 0.0,
+        };
+        let drive = t_c * tau * self.gearbox.factor(self.gear, t_c) / r;
+        let held = rim0 <= 0.0 && drive - f0 <= loads.brake;
+        let (w_m, rim_m) = if locked {
+            let acc = self.locked_dynamics(loads.crank, f0 + brake_at(rim0)).0;
+            let w = if held { 0.0 } else { (w0 + 0.5 * h * acc).max(0.0) };
+            (w, w * r / tau)
+        } else {
+            let rim =
+                if held { 0.0 } else { (rim0 + 0.5 * h * (drive - f0 - brake_at(rim0)) / m_w).max(0.0) };
+            ((w0 + 0.5 * h * (loads.crank - t_c) / jp).max(0.0), rim)
+        };
+        let u_m = u0 + 0.5 * h * (rim0 - v0 - v0 * u0) / a;
+        let f_m = fz * tyre.mu(u_m);
+
+        // The car: the tyres' work against the road's.
+        let road = self.car.resistances_on(v_m, &self.slope);
+        let mut car = Energies {
+            drag: road.drag * v_m * h,
+            rolling: road.rolling * v_m * h,
+            grade: road.grade * v_m * h,
+            ..Energies::default()
+        };
+        let mut into_car = f_m * v_m * h;
+        if v0 > 0.0 && v_m == 0.0 {
+            // Predicted to stop before mid-sub-step: the forces against it take its kinetic
+            // energy, each in proportion to its force now.
+            let r0 = self.car.resistances_on(v0, &self.slope);
+            let (drag, rolling, grade, pull) = (r0.drag, r0.rolling, r0.grade.max(0.0), (-f0).max(0.0));
+            let k = 0.5 * m * v0 * v0 / (drag + rolling + grade + pull);
+            (car.drag, car.rolling, car.grade, into_car) = (k * drag, k * rolling, k * grade, -k * pull);
+            self.v = 0.0;
+        } else {
+            let twice_car = v0 * v0 + 2.0 * (into_car - car.drag - car.rolling - car.grade) / m;
+            if twice_car < 0.0 {
+                Self::spend_less(&mut car, -0.5 * m * twice_car);
+            }
+            self.v = twice_car.max(0.0).sqrt();
+        }
+
+        // The wheels (and the crankshaft with them while locked): the gearbox's work against the
+        // tyres and the brakes; a wheel that stops within the sub-step had less to give them.
+        let mut brakes = brake_at(rim_m) * rim_m * h;
+        let mut to_tyres = f_m * rim_m * h;
+        if locked {
+            let t_c = self.locked_dynamics(loads.crank, f_m + brake_at(rim_m)).1;
+            let j = jp + m_w * (r / tau) * (r / tau);
+            let gearbox = t_c * w_m * (1.0 - self.gearbox.factor(self.gear, t_c)) * h;
+            e.gearbox += gearbox;
+            if w0 > 0.0 && w_m == 0.0 {
+                (brakes, to_tyres) = Self::stopping(0.5 * j * w0 * w0 + crank_in, loads.brake, f0);
+                self.omega = 0.0;
+            } else {
+                let twice = w0 * w0 + 2.0 * (crank_in - gearbox - f_m * rim_m * h - brakes) / j;
+                if twice < 0.0 {
+                    Self::wheels_give_less(-0.5 * j * twice, &mut brakes, &mut to_tyres);
+                }
+                self.omega = twice.max(0.0).sqrt();
+            }
+            self.wheel_v = self.omega * r / tau;
+            e.clutch += crank_in - 0.5 * jp * (self.omega * self.omega - w0 * w0);
+        } else {
+            let k = self.gearbox.factor(self.gear, t_c);
+            let w_gear = rim_m * tau / r;
+            let (mut through, mut slip) = (t_c * w_m * h, t_c * (w_m - w_gear) * h);
+            e.gearbox += t_c * w_gear * (1.0 - k) * h;
+            let crank = w0 * w0 + 2.0 * (crank_in - through) / jp;
+            if crank < 0.0 {
+                // The clutch drained the crankshaft: what it did not have was neither passed nor lost.
+                let deficit = -0.5 * jp * crank;
+                through -= deficit;
+                slip -= deficit;
+            }
+            self.omega = crank.max(0.0).sqrt();
+            if rim0 > 0.0 && rim_m == 0.0 {
+                (brakes, to_tyres) = Self::stopping(0.5 * m_w * rim0 * rim0, loads.brake, f0);
+                self.wheel_v = 0.0;
+            } else {
+                let twice = rim0 * rim0 + 2.0 * (t_c * w_gear * k * h - f_m * rim_m * h - brakes) / m_w;
+                if twice < 0.0 {
+                    Self::wheels_give_less(-0.5 * m_w * twice, &mut brakes, &mut to_tyres);
+                }
+                self.wheel_v = twice.max(0.0).sqrt();
+            }
+            e.clutch += through;
+            e.slip += slip;
+            let (s0, s1) = (w0 - rim0 * tau / r, self.omega - self.gear_speed());
+            if self.clutch == Clutch::Slipping && (s1 == 0.0 || s1.signum() != s0.signum()) {
+                let lock = self.lock();
+                e.clutch += lock.clutch;
+                e.slip += lock.slip;
+            }
+        }
+        self.tyre_slip = u0 + h * (rim_m - v_m - v_m * u_m) / a;
+        e.brakes += brakes;
+        e.tyre += to_tyres - into_car;
+        e.drag += car.drag;
+        e.rolling += car.rolling;
+        e.grade += car.grade;
+    }
+
+    /// Wheels predicted to stop before mid-sub-step: their energy `k` to the brakes and to the
+    /// tyres, in proportion to their forces against the wheels (the tyres alone if none resists).
+    fn stopping(k: f64, brake: f64, tyre_force: f64) -> (f64, f64) {
+        let resist = tyre_force.max(0.0);
+        if brake + resist > 0.0 {
+            (k * brake / (brake + resist), k * resist / (brake + resist))
+        } else {
+            (0.0, k)
+        }
+    }
+
+    /// Wheels that stop within a sub-step give `deficit` less: the brakes first, then the tyres.
+    fn wheels_give_less(deficit: f64, brakes: &mut f64, to_tyres: &mut f64) {
+        let cut = deficit.min(*brakes);
+        *brakes -= cut;
+        *to_tyres -= deficit - cut;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::gearbox::Gearbox;
+    use crate::physics::road_load::CITY_CAR;
+    use crate::physics::tyre::TyreLaw;
+
+    fn on_tyres(law: TyreLaw, clutch: Clutch, v: f64) -> ClutchDriveline {
+        let mut d = ClutchDriveline::new(CITY_CAR, Gearbox::ADVISOR_5SPD_SI);
+        d.j_p = 0.12;
+        d.clutch = clutch;
+        d.gear = 2;
+        d.tyre = Some(Tyre { law, ..Tyre::DRY_TARMAC });
+        (d.v, d.wheel_v) = (v, v);
+        if clutch == Clutch::Locked {
+            d.omega = d.gear_speed();
+        }
+        d
+    }
+
+    fn stored(d: &ClutchDriveline) -> f64 {
+        d.kinetic_crank() + d.kinetic_vehicle()
+    }
+
+    /// Runs `steps` of dt with loads(d, k); returns (machines' work, every joule booked elsewhere
+    /// but the stored energies).
+    fn run(
+        d: &mut ClutchDriveline,
+        steps: usize,
+        dt: f64,
+        loads: impl Fn(&ClutchDriveline, usize) -> Loads,
+    ) -> (f64, f64) {
+        let (mut machines, mut spent) = (0.0, 0.0);
+        for k in 0..steps {
+            let l = loads(d, k);
+            let mid = d.predict_mid(&l, dt);
+            let e = d.advance(&l, mid, dt);
+            machines += e.machines;
+            spent += e.slip + e.gearbox + e.drag + e.rolling + e.grade + e.brakes + e.tyre;
+            assert!(e.slip >= -1e-12 && e.brakes >= 0.0, "{e:?}");
+        }
+        (machines, spent)
+    }
+
+    #[test]
+    fn steady_cruise_slips_by_the_road_load_over_the_slip_stiffness() {
+        // A constant crank torque that balances the road load at 15 m/s: the car settles there
+        // (600 s, five of its 117-s time constants M / (dF_road/dV)),
+        // the tyres pass the road load, F_z B C D u = F_road (3.2.8), and u is the kinematic slip
+        // of 3.2.6, w_W r / V - 1 (the relaxation equation's steady state).
+        let mut d = on_tyres(TyreLaw::Linear, Clutch::Locked, 15.0);
+        let target = d.car.resistances_on(15.0, &d.slope).total();
+        let t = target * d.car.radius / (d.ratio() * d.gearbox.efficiency(d.gear));
+        run(&mut d, 120_000, 0.005, |_, _| Loads { crank: t, clutch: 0.0, brake: 0.0 });
+        let road = d.car.resistances_on(d.v, &d.slope).total();
+        let bcd = Tyre::DRY_TARMAC.slip_stiffness();
+        assert!((d.v - 15.0).abs() < 1e-4, "{}", d.v);
+        assert!((d.tyre_force() - road).abs() < 1e-6 * road, "{} vs {road}", d.tyre_force());
+        assert!((d.tyre_slip - road / (d.normal_load() * bcd)).abs() < 1e-9);
+        assert!(
+            (d.wheel_v / d.v - 1.0 - d.tyre_slip).abs() < 1e-9,
+            "{} {}",
+            d.wheel_v / d.v - 1.0,
+            d.tyre_slip
+        );
+    }
+
+    #[test]
+    fn the_books_close_through_a_launch_a_drive_and_a_braking_to_rest() {
+        for law in [TyreLaw::Linear, TyreLaw::MagicFormula] {
+            let mut d = on_tyres(law, Clutch::Slipping, 0.0);
+            d.gear = 1;
+            d.omega = 125.0;
+            let k0 = stored(&d);
+            let (machines, spent) = run(&mut d, 3000, 0.005, |d, k| {
+                if k < 1500 {
+                    // launch: the clutch passes 40 N m, a governor holds the engine near 1200 rpm
+                    let crank = if d.clutch == Clutch::Locked {
+                        40.0
+                    } else {
+                        40.0 + d.j_p * (125.0 - d.omega) / 0.1
+                    };
+                    Loads { crank, clutch: 40.0, brake: 0.0 }
+                } else {
+                    Loads { crank: -5.0, clutch: 0.0, brake: 3000.0 }
+                }
+            });
+            assert_eq!(d.v, 0.0, "{law:?}: braked to rest");
+            let residual = machines - spent - (stored(&d) - k0);
+            assert!(residual.abs() < 1e-9 * machines.abs(), "{law:?}: {residual} of {machines}");
+        }
+    }
+
+    #[test]
+    fn very_stiff_tyres_give_the_rigid_answer() {
+        let speed = |tyre: Option<Tyre>| {
+            let mut d = on_tyres(TyreLaw::Linear, Clutch::Locked, 10.0);
+            d.tyre = tyre;
+            run(&mut d, 1000, 0.005, |_, k| Loads {
+                crank: if k < 500 { 60.0 } else { -15.0 },
+                clutch: 0.0,
+                brake: 0.0,
+            });
+            d.v
+        };
+        let rigid = speed(None);
+        // B C D 1000 times the default, a 1 mm relaxation: slip and deflection 1e-3 of the default
+        let stiff = speed(Some(Tyre { b: 10_000.0, relaxation: 1e-3, ..Tyre::DRY_TARMAC }));
+        let soft = speed(Some(Tyre::DRY_TARMAC));
+        assert!((stiff - rigid).abs() < 1e-4 * rigid, "{stiff} vs {rigid}");
+        // The default tyres: the crankshaft turns faster by their slip, which takes what the
+        // machines give more (0.9 % of their work here); the car itself ends within 2e-4.
+        assert!((soft - rigid).abs() < 2e-4 * rigid, "{soft} vs {rigid}");
+    }
+
+    #[test]
+    fn a_locked_wheel_slides_at_the_magic_formulas_friction_at_full_slip() {
+        // Brakes far beyond what the tyres can hold lock the wheels; the car then slows at
+        // F_z mu(-1) plus the road load over its mass.
+        let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Open, 20.0);
+        run(&mut d, 100, 0.005, |_, _| Loads { crank: 0.0, clutch: 0.0, brake: 30_000.0 });
+        assert_eq!(d.wheel_v, 0.0);
+        let v0 = d.v;
+        run(&mut d, 20, 0.005, |_, _| Loads { crank: 0.0, clutch: 0.0, brake: 30_000.0 });
+        let tyre = Tyre { law: TyreLaw::MagicFormula, ..Tyre::DRY_TARMAC };
+        let f = d.normal_load() * tyre.mu(-1.0).abs();
+        let mid = 0.5 * (v0 + d.v);
+        let expected = (f + d.car.resistances_on(mid, &d.slope).total()) / d.car.mass;
+        let measured = (v0 - d.v) / 0.1;
+        assert!((d.tyre_slip + 1.0).abs() < 1e-3, "{}", d.tyre_slip);
+        assert!((measured - expected).abs() < 1e-3 * expected, "{measured} vs {expected}");
+    }
+}
