@@ -3,7 +3,7 @@
 
 use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
-use crate::physics::thermal::ThermalNode;
+use crate::physics::thermal::{Decay, ThermalNode};
 use crate::physics::tremblay::{Cell, NCR18650B};
 use crate::units::*;
 use crate::variables::{Text, Var};
@@ -22,6 +22,8 @@ pub struct BatteryFmu {
     pub e_cutoff: f64,
     pub thermal_on: bool,
     pub thermal: ThermalNode,
+    #[serde(skip)]
+    pub decay: Decay,
     pub t0: f64,
     pub cell_name: Text,
     // inputs
@@ -61,6 +63,7 @@ impl Default for BatteryFmu {
             e_cutoff: 2.5,
             thermal_on: true,
             thermal: ThermalNode { r_th: 0.05, tau: 2000.0 },
+            decay: Decay::default(),
             t0: ZERO_CELSIUS + 25.0,
             cell_name: "Panasonic NCR18650B".into(),
             current: 0.0,
@@ -135,7 +138,8 @@ impl BatteryFmu {
         self.x += dx;
         if self.thermal_on {
             let p = self.pack_resistance() * self.current * self.current;
-            self.temperature = self.thermal.step(self.temperature, self.ambient, p, dt);
+            self.temperature =
+                self.thermal.step_cached(&mut self.decay, self.temperature, self.ambient, p, dt);
         }
     }
 
@@ -303,7 +307,7 @@ impl Model for BatteryFmu {
         self.full = self.x <= 0.0;
         self.pack_capacity = self.n_parallel as f64 * self.cell.q;
         self.pack_resistance = self.pack_resistance();
-        self.pack_voltage_full = n * self.cell.ocv(0.0);
+        self.pack_voltage_full = n * self.cell.ocv_full();
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {

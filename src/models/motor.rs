@@ -8,6 +8,7 @@ use crate::physics::motor_map::MotorMap;
 use crate::physics::pm_motor::{
     self, derating, Armature, Energies, Held, MotorData, PiGains, TMK0175_050, TMK0175_100,
 };
+use crate::physics::thermal::Decay;
 use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::{enumeration, fmi_enum, real, string};
@@ -70,6 +71,8 @@ pub struct MotorFmu {
     pub v_bus: f64,
     pub arm: Armature,
     pub theta: f64,
+    #[serde(skip)]
+    pub decay: Decay,
     pub total: Energies,
     pub derating_on: bool,
     // outputs
@@ -133,6 +136,7 @@ impl Default for MotorFmu {
             map: None,
             arm: Armature::default(),
             theta: ZERO_CELSIUS + 20.0,
+            decay: Decay::default(),
             total: Energies::default(),
             derating_on: false,
             out: Outputs::default(),
@@ -567,7 +571,8 @@ impl Model for MotorFmu {
             let held = self.held(limit);
             self.data.advance(self.gains, held, &mut self.arm, h)
         };
-        self.theta = self.data.thermal.step(self.theta, self.ambient, e.losses() / h, h);
+        self.theta =
+            self.data.thermal.step_cached(&mut self.decay, self.theta, self.ambient, e.losses() / h, h);
         self.total.add(&e);
         Ok(())
     }

@@ -20,6 +20,12 @@ pub struct Table2 {
 }
 
 /// The interval of a sorted axis that holds v, and the weight of its upper end, clamped.
+///
+/// The interval is guessed as if the axis were evenly spaced (the maps' axes nearly are), then
+/// walked to the last point at or below v: the same interval a binary search gives, found in one
+/// or two comparisons instead of log2(n) unpredictable branches (a fifth of the hybrid's
+/// table time went into searching).
+#[inline]
 fn locate(axis: &[f64], v: f64) -> (usize, f64) {
     let n = axis.len();
     if n == 1 || v <= axis[0] {
@@ -28,7 +34,15 @@ fn locate(axis: &[f64], v: f64) -> (usize, f64) {
     if v >= axis[n - 1] {
         return (n - 2, 1.0);
     }
-    let i = axis.partition_point(|a| *a <= v) - 1;
+    // axis[0] < v < axis[n - 1]: the guess is within 0..=n-2, and the walks stop inside.
+    let guess = ((v - axis[0]) / (axis[n - 1] - axis[0]) * (n - 1) as f64) as usize;
+    let mut i = guess.min(n - 2);
+    while axis[i] > v {
+        i -= 1;
+    }
+    while axis[i + 1] <= v {
+        i += 1;
+    }
     (i, (v - axis[i]) / (axis[i + 1] - axis[i]))
 }
 
@@ -224,6 +238,35 @@ impl Csv {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn locate_finds_the_interval_a_binary_search_finds() {
+        // uneven axes, every point and the midpoints and near-points between them
+        let axes = [
+            vec![0.0, 1.0],
+            vec![104.5, 149.2, 193.9, 238.6, 283.4, 328.1, 372.8, 417.5, 462.2, 506.9, 551.6, 596.9],
+            vec![-3.0, -2.9, 0.0, 0.1, 0.2, 50.0, 1e3],
+            (0..40).map(|k| (k as f64).powi(3)).collect(),
+        ];
+        for axis in &axes {
+            let n = axis.len();
+            let mut probes = vec![axis[0] - 1.0, axis[n - 1] + 1.0];
+            for w in axis.windows(2) {
+                let step = w[1] - w[0];
+                probes.extend([w[0], w[1], 0.5 * (w[0] + w[1]), w[0] + 1e-9 * step, w[1] - 1e-9 * step]);
+            }
+            for v in probes {
+                let binary = if v <= axis[0] {
+                    0
+                } else if v >= axis[n - 1] {
+                    n - 2
+                } else {
+                    axis.partition_point(|a| *a <= v) - 1
+                };
+                assert_eq!(locate(axis, v).0, binary, "{v} on {axis:?}");
+            }
+        }
+    }
 
     #[test]
     fn trilinear_tables_are_exact_on_trilinear_functions_and_clamp() {

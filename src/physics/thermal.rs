@@ -23,6 +23,15 @@ impl ThermalNode {
         target + (temperature - target) * (-h / self.tau).exp()
     }
 
+    /// `step` with the decay e^{-h/tau} kept by `decay` from the last step of the same length:
+    /// a car's internal step is the same every time, and the exponential was a tenth of a step's
+    /// cost across its three nodes. The same value as `step`, bit for bit.
+    #[inline]
+    pub fn step_cached(&self, decay: &mut Decay, temperature: f64, ambient: f64, power: f64, h: f64) -> f64 {
+        let target = self.steady(ambient, power);
+        target + (temperature - target) * decay.of(h, self.tau)
+    }
+
     pub fn check(&self) -> Result<(), String> {
         if !(self.r_th > 0.0 && self.r_th.is_finite()) {
             return Err(format!("thermal resistance {} K/W must be positive", self.r_th));
@@ -31,6 +40,24 @@ impl ThermalNode {
             return Err(format!("thermal time constant {} s must be positive", self.tau));
         }
         Ok(())
+    }
+}
+
+/// e^{-h/tau} for the last (h, tau) asked: a cache, not a state (an FMU state does not carry it).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Decay {
+    h: f64,
+    tau: f64,
+    factor: f64,
+}
+
+impl Decay {
+    #[inline]
+    pub fn of(&mut self, h: f64, tau: f64) -> f64 {
+        if h != self.h || tau != self.tau {
+            *self = Decay { h, tau, factor: (-h / tau).exp() };
+        }
+        self.factor
     }
 }
 
@@ -49,5 +76,13 @@ mod tests {
         }
         let exact = amb + n.r_th * p * (1.0 - (-3000.0f64 / n.tau).exp());
         assert!((one - exact).abs() < 1e-9 && (many - exact).abs() < 1e-9, "{one} {many} {exact}");
+        // the cached decay gives step's value, bit for bit, and follows a change of h or tau
+        let (mut decay, mut cached, mut plain) = (Decay::default(), t0, t0);
+        for k in 0..100 {
+            let (h, node) = if k < 50 { (1.0, n) } else { (0.5, ThermalNode { tau: 900.0, ..n }) };
+            cached = node.step_cached(&mut decay, cached, amb, p, h);
+            plain = node.step(plain, amb, p, h);
+            assert_eq!(cached.to_bits(), plain.to_bits());
+        }
     }
 }

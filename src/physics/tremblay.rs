@@ -92,6 +92,11 @@ impl Cell {
         self.e0 - self.k * self.q / (self.q - x) + self.a * (-self.b * x).exp()
     }
 
+    /// ocv(0), the voltage of a full cell, without its exponential (e^0 = 1: the same bits).
+    pub fn ocv_full(&self) -> f64 {
+        self.e0 - self.k * self.q / self.q + self.a
+    }
+
     pub fn soc(&self, x: f64) -> f64 {
         1.0 - x / self.q
     }
@@ -159,6 +164,7 @@ mod tests {
         assert!((v(s.q_exp) - s.v_exp).abs() < 1e-12);
         assert!((v(s.q_nom) - s.v_nom).abs() < 1e-12);
         assert!((c.b * s.q_exp - 3.0).abs() < 1e-15);
+        assert_eq!(c.ocv_full().to_bits(), c.ocv(0.0).to_bits());
     }
 
     #[test]

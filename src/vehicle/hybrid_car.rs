@@ -15,7 +15,7 @@ use crate::physics::driver::SpeedPi;
 use crate::physics::fuzzy::MachineLimits;
 use crate::physics::gearbox::{EfficiencyMaps, Gearbox};
 use crate::physics::road_load::CITY_CAR;
-use crate::physics::thermal::ThermalNode;
+use crate::physics::thermal::{Decay, ThermalNode};
 use crate::physics::tyre::{Tyre, TyreLaw};
 use crate::units::*;
 use crate::variables::{Text, Var};
@@ -214,6 +214,8 @@ pub struct HybridCar {
     pub gearbox_file: Text,
     /// The gearbox's one thermal node (as equation 2.3.9), its temperature for the table.
     pub gearbox_thermal: ThermalNode,
+    #[serde(skip)]
+    pub gearbox_decay: Decay,
     pub gearbox_maps: Option<Arc<EfficiencyMaps>>,
     pub gearbox_temperature: f64,
     /// k_c and c_c of option (b), used when driveline_model says so.
@@ -257,6 +259,7 @@ impl Default for HybridCar {
             // Assumed (the thesis gives none): 0.1 K/W and 20 minutes, a few kilograms of oil
             // and casing, 30 K above the ambient at 300 W.
             gearbox_thermal: ThermalNode { r_th: 0.1, tau: 1200.0 },
+            gearbox_decay: Decay::default(),
             gearbox_maps: None,
             gearbox_temperature: ZERO_CELSIUS + 20.0,
             // The thesis gives no values: a clutch damper of 1000 N m/rad (17 N m per degree) and
@@ -552,8 +555,13 @@ impl HybridCar {
         let e_bus = motor.electric_energy() - e0;
         bus.deliver(e_bus, 1.0, self.ambient, t, dt, env)?;
 
-        self.gearbox_temperature =
-            self.gearbox_thermal.step(self.gearbox_temperature, self.ambient, e.gearbox / dt, dt);
+        self.gearbox_temperature = self.gearbox_thermal.step_cached(
+            &mut self.gearbox_decay,
+            self.gearbox_temperature,
+            self.ambient,
+            e.gearbox / dt,
+            dt,
+        );
 
         // The gear change under way, or the next one.
         let d = &mut self.driveline;
