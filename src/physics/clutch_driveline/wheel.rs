@@ -184,7 +184,7 @@ impl ClutchDriveline {
 }
 
 #[cfg(test)]
-mod tests {
+mod tyre_tests {
     use super::*;
     use crate::physics::gearbox::Gearbox;
     use crate::physics::road_load::CITY_CAR;
