@@ -123,6 +123,8 @@ CANDIDATES = [
       "dcVoltage": 1700.0}),
     ("iron-loss resistance halved", {"EM1": "custom", "EM1.custom.Rf": 972.0 / 2}),
     ("DC bus at 600 V instead of 850 V", {"dcVoltage": 600.0}),
+    ("K per (km/h)^2, not s^2/m^2 as Table 2.2.1 says", {"vehicle.K": 6e-6 * 3.6 ** 2}),
+    ("dry friction T_0 = 1 N m (this model assumes 0.1)", {"EM1": "custom", "EM1.custom.T0": 1.0}),
 ]
 
 

@@ -1,0 +1,16 @@
+"""scripts/fidelity.py from a fresh tree: its tables and plot, and its baseline row is the model's
+own figures (issue 11's table: 107.3 and 78.7 Wh/km, 6.7 s, 97 km/h, 87 degC)."""
+import subprocess
+import sys
+
+
+def test_fidelity_tables_and_plot(root, tmp_path):
+    r = subprocess.run([sys.executable, str(root / "scripts" / "fidelity.py"), "--out", str(tmp_path)],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    rows = (tmp_path / "sensitivity.md").read_text().splitlines()
+    baseline = next(line for line in rows if line.startswith("| this model"))
+    assert "| 107.3 Wh/km | 78.7 Wh/km | 6.7 s | 97 km/h | 87 degC |" in baseline, baseline
+    breakdown = (tmp_path / "breakdown.md").read_text()
+    assert "| drawn (no regeneration) | 106.0 | 117.4 | 107.0 | 98.6 | 107.3 |" in breakdown, breakdown
+    assert (tmp_path / "operating_points.png").stat().st_size > 20_000
