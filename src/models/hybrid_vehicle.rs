@@ -384,6 +384,41 @@ mod tests {
         v
     }
 
+    /// Issue 9's bound on the books, 1e-6 of the fuel energy: 3.6.10 and the car side.
+    fn assert_books_close(v: &HybridVehicle, what: &str) {
+        assert!((v.out.balance / v.engine.fuel_energy).abs() < 1e-6, "{what}: {}", v.balance());
+        let car = v.car.out.vehicle_balance / v.engine.fuel_energy;
+        assert!(car.abs() < 1e-6, "{what}: {}", v.vehicle_balance());
+    }
+
+    /// The worst |v - v_ref| where the car should follow: not where the throttle is wide open
+    /// (the powertrain is at its limit), nor during a gear change (the torque is interrupted) and
+    /// the second after either. `see` is called after each internal step.
+    #[derive(Default)]
+    struct SettledTrace {
+        t: f64,
+        settle: f64,
+        worst: f64,
+        checked: usize,
+        total: usize,
+    }
+
+    impl SettledTrace {
+        fn see(&mut self, v: &HybridVehicle) {
+            self.t += v.car.internal_step;
+            self.total += 1;
+            self.settle = if v.car.shift.active || v.car.out.throttle >= 1.0 {
+                1.0
+            } else {
+                (self.settle - v.car.internal_step).max(0.0)
+            };
+            if self.settle == 0.0 {
+                self.worst = self.worst.max((v.car.driveline.v - v.car.reference.at(self.t)).abs());
+                self.checked += 1;
+            }
+        }
+    }
+
     #[test]
     fn the_books_of_3_6_10_close_on_the_nedc_for_every_strategy() {
         for st in ALL {
@@ -528,28 +563,9 @@ mod tests {
     #[test]
     fn the_trace_stays_within_2_kmh_of_the_nedc_where_the_powertrain_can_follow_it() {
         for st in ALL {
-            let (mut worst, mut checked, mut total, mut settle) = (0.0f64, 0, 0, 0.0);
-            let mut t = 0.0;
-            let v = run(
-                |v| v.car.split.strategy = st,
-                1180.0,
-                |v| {
-                    t += v.car.internal_step;
-                    total += 1;
-                    // Not where the throttle is wide open (the powertrain is at its limit), nor during
-                    // a gear change (the torque is interrupted) and the second after it.
-                    settle = if v.car.shift.active || v.car.out.throttle >= 1.0 {
-                        1.0
-                    } else {
-                        (settle - v.car.internal_step).max(0.0)
-                    };
-                    if settle == 0.0 {
-                        let reference = v.car.reference.at(t);
-                        worst = worst.max((v.car.driveline.v - reference).abs());
-                        checked += 1;
-                    }
-                },
-            );
+            let mut trace = SettledTrace::default();
+            let v = run(|v| v.car.split.strategy = st, 1180.0, |v| trace.see(v));
+            let SettledTrace { worst, checked, total, .. } = trace;
             println!(
                 "{st:?}: {:.2} km/h at worst over {checked} of {total} samples, rms {:.2} km/h",
                 worst * 3.6,
@@ -611,26 +627,16 @@ mod tests {
         let stiff = Compliance { stiffness: 1e6, damping: 2.0 * 0.3 * (1e6f64 * 0.1).sqrt() };
         for st in ALL {
             let rigid = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
-            let mut worst = 0.0f64;
-            let (mut t, mut settle) = (0.0, 0.0);
+            let mut trace = SettledTrace::default();
             let soft = run(
                 |v| {
                     v.car.split.strategy = st;
                     v.car.driveline_model = DrivelineModel::ClutchCompliance;
                 },
                 1180.0,
-                |v| {
-                    t += v.car.internal_step;
-                    settle = if v.car.shift.active || v.car.out.throttle >= 1.0 {
-                        1.0
-                    } else {
-                        (settle - v.car.internal_step).max(0.0)
-                    };
-                    if settle == 0.0 {
-                        worst = worst.max((v.car.driveline.v - v.car.reference.at(t)).abs());
-                    }
-                },
+                |v| trace.see(v),
             );
+            let worst = trace.worst;
             let hard = run(
                 |v| {
                     v.car.split.strategy = st;
@@ -655,12 +661,7 @@ mod tests {
                 worst * 3.6
             );
             for v in [&soft, &hard] {
-                assert!((v.out.balance / v.engine.fuel_energy).abs() < 1e-6, "{st:?}: {}", v.balance());
-                assert!(
-                    (v.car.out.vehicle_balance / v.engine.fuel_energy).abs() < 1e-6,
-                    "{st:?}: {}",
-                    v.vehicle_balance()
-                );
+                assert_books_close(v, &format!("{st:?}"));
             }
             // A near-rigid clutch drives as the rigid one, to the thresholds' decisions (1e-3, as
             // for the communication step). The default compliance stays stable and on the trace;
@@ -689,19 +690,12 @@ mod tests {
             let rigid = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
             let fuel = |v: &HybridVehicle| v.engine.fuel_mass;
             for model in [DrivelineModel::TyreLinear, DrivelineModel::TyreMagicFormula] {
-                let (mut t, mut settle, mut worst, mut slip) = (0.0, 0.0, 0.0f64, 0.0f64);
+                let (mut trace, mut slip) = (SettledTrace::default(), 0.0f64);
                 let soft = run(on(model, st, Tyre::DRY_TARMAC), 1180.0, |v| {
-                    t += v.car.internal_step;
-                    settle = if v.car.shift.active || v.car.out.throttle >= 1.0 {
-                        1.0
-                    } else {
-                        (settle - v.car.internal_step).max(0.0)
-                    };
-                    if settle == 0.0 {
-                        worst = worst.max((v.car.driveline.v - v.car.reference.at(t)).abs());
-                    }
+                    trace.see(v);
                     slip = slip.max(v.car.driveline.tyre_slip.abs());
                 });
+                let worst = trace.worst;
                 let lost = soft.car.ledger.tyre_work - soft.car.driveline.tyre_energy();
                 println!(
                     "{st:?} {model:?}: fuel rigid {:.2} g, on tyres {:.2} g (corrected {:.2} vs {:.2}); slip loss {:.1} kJ, largest slip {:.4}; residuals {:.1e} {:.1e}; trace {:.2} km/h",
@@ -715,16 +709,7 @@ mod tests {
                     soft.car.out.vehicle_balance / soft.engine.fuel_energy,
                     worst * 3.6
                 );
-                assert!(
-                    (soft.out.balance / soft.engine.fuel_energy).abs() < 1e-6,
-                    "{st:?}: {}",
-                    soft.balance()
-                );
-                assert!(
-                    (soft.car.out.vehicle_balance / soft.engine.fuel_energy).abs() < 1e-6,
-                    "{st:?}: {}",
-                    soft.vehicle_balance()
-                );
+                assert_books_close(&soft, &format!("{st:?} {model:?}"));
                 assert!(lost > 0.0 && worst * 3.6 < 2.0, "{st:?} {model:?}: {lost} J, {} km/h", worst * 3.6);
                 // A city car on a cycle stays on the linear part of the curve: the Magic Formula
                 // gives the linear tyre's answer to the thresholds' decisions.
