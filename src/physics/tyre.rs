@@ -120,6 +120,46 @@ mod tests {
     }
 
     #[test]
+    fn the_slope_is_b_c_d_and_the_peak_sits_where_the_formula_puts_it() {
+        // D away from 1, so a slope B C / D would show
+        let t = Tyre { law: TyreLaw::MagicFormula, b: 12.0, c: 1.65, d: 0.8, e: -0.5, relaxation: 0.05 };
+        assert!((t.slip_stiffness() - 12.0 * 1.65 * 0.8).abs() < 1e-12);
+        let du = 1e-7;
+        assert!(((t.mu(du) - t.mu(-du)) / (2.0 * du) - t.slip_stiffness()).abs() < 1e-5);
+        // The peak: C atan(x - E (x - atan x)) = pi / 2 at x = B u, x found by bisection on the
+        // monotone left side; the curve's own maximum must sit there.
+        let target = (std::f64::consts::PI / (2.0 * t.c)).tan();
+        let (mut lo, mut hi) = (0.0f64, 10.0f64);
+        for _ in 0..100 {
+            let x = 0.5 * (lo + hi);
+            if x - t.e * (x - x.atan()) < target {
+                lo = x
+            } else {
+                hi = x
+            }
+        }
+        let u_peak = lo / t.b;
+        let found = (1..20_000).map(|k| k as f64 * 1e-5).max_by(|a, b| t.mu(*a).total_cmp(&t.mu(*b))).unwrap();
+        assert!((found - u_peak).abs() < 2e-5, "{found} vs {u_peak}");
+        assert!((t.mu(u_peak) - 0.8).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_tyre_without_relaxation_or_slope_is_refused() {
+        assert!(Tyre::DRY_TARMAC.check().is_ok());
+        for bad in [
+            Tyre { relaxation: 0.0, ..Tyre::DRY_TARMAC },
+            Tyre { relaxation: -0.01, ..Tyre::DRY_TARMAC },
+            Tyre { b: 0.0, ..Tyre::DRY_TARMAC },
+            Tyre { d: -1.0, ..Tyre::DRY_TARMAC },
+            Tyre { relaxation: f64::NAN, ..Tyre::DRY_TARMAC },
+        ] {
+            let e = bad.check().unwrap_err();
+            assert!(e.contains("relaxation length") && e.contains("B C D"), "{e}");
+        }
+    }
+
+    #[test]
     fn deflection_energy_is_the_integral_of_the_force() {
         for law in [TyreLaw::Linear, TyreLaw::MagicFormula] {
             let t = Tyre { law, ..Tyre::DRY_TARMAC };
