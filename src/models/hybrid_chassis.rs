@@ -174,7 +174,7 @@ impl Model for HybridChassis {
     }
 
     fn max_internal_step(&self) -> f64 {
-        self.car.internal_step
+        self.car.step_length()
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
@@ -227,7 +227,7 @@ mod tests {
             .unwrap();
             let motor = crate::model::initialized(&env, |m: &mut MotorFmu| {
                 m.motor_type = MotorType::Tmk0175_050;
-                m.internal_step = mono.car.internal_step;
+                m.internal_step = mono.car.step_length();
             })
             .unwrap();
             let battery = crate::model::initialized(&env, |b: &mut BatteryFmu| {
@@ -301,7 +301,7 @@ mod tests {
         for st in [HybridStrategy::SimpleHybrid, HybridStrategy::FullHybrid] {
             let mut mono =
                 crate::model::initialized(&env(), |v: &mut HybridVehicle| v.car.split.strategy = st).unwrap();
-            let dt = mono.car.internal_step;
+            let dt = mono.car.step_length();
             for k in 0..(1180.0 / dt).round() as usize {
                 mono.step(k as f64 * dt, dt, &env()).unwrap();
             }

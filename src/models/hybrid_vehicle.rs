@@ -269,7 +269,7 @@ impl Model for HybridVehicle {
         self.dc.kind = DcBus::Battery;
         self.dc.initialize(ambient, env).map_err(|e| format!("battery: {e}"))?;
         let at = Surroundings { omega: 0.0, v_dc: self.dc.voltage(), ambient };
-        let step = self.car.internal_step;
+        let step = self.car.step_length();
         self.motor.initialize(self.theta0, step, at, env).map_err(|e| format!("EM: {e}"))?;
         let mass = self.motor.motor.data.mass;
         self.car.finish_start(&mut self.engine, &self.motor, mass);
@@ -305,7 +305,7 @@ impl Model for HybridVehicle {
     }
 
     fn max_internal_step(&self) -> f64 {
-        self.car.internal_step
+        self.car.step_length()
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
@@ -375,7 +375,7 @@ mod tests {
         mut each: impl FnMut(&HybridVehicle),
     ) -> HybridVehicle {
         let mut v = car(f);
-        let (dt, env) = (v.car.internal_step, Both::env());
+        let (dt, env) = (v.car.step_length(), Both::env());
         for k in 0..(until / dt).round() as usize {
             v.step(k as f64 * dt, dt, &env).unwrap_or_else(|e| panic!("at {} s: {e:?}", k as f64 * dt));
             each(&v);
@@ -405,12 +405,12 @@ mod tests {
 
     impl SettledTrace {
         fn see(&mut self, v: &HybridVehicle) {
-            self.t += v.car.internal_step;
+            self.t += v.car.step_length();
             self.total += 1;
             self.settle = if v.car.shift.active || v.car.out.throttle >= 1.0 {
                 1.0
             } else {
-                (self.settle - v.car.internal_step).max(0.0)
+                (self.settle - v.car.step_length()).max(0.0)
             };
             if self.settle == 0.0 {
                 self.worst = self.worst.max((v.car.driveline.v - v.car.reference.at(self.t)).abs());
@@ -496,7 +496,7 @@ mod tests {
                 1180.0,
                 |v| {
                     standing = if v.car.driveline.v == 0.0 && v.car.out.reference == 0.0 {
-                        standing + v.car.internal_step
+                        standing + v.car.step_length()
                     } else {
                         0.0
                     };
@@ -533,7 +533,7 @@ mod tests {
                 |v| v.car.split.strategy = st,
                 1180.0,
                 |v| {
-                    t += v.car.internal_step;
+                    t += v.car.step_length();
                     if v.car.shift.active && !was {
                         // decided at the end of this step, on the speed it ended with
                         began = Some(t);
@@ -827,8 +827,9 @@ mod tests {
 
     #[test]
     fn fuel_converges_with_the_internal_step() {
-        // Against 1 ms: within issue 9's 0.1 % at the default 5 ms for every strategy.
-        for st in [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid] {
+        // Against 1 ms: within issue 9's 0.1 % at the default step of every strategy (internalStep
+        // 0: 10 ms, 5 ms for the full hybrids; measured 2.6e-5, 2.0e-5, 4.8e-4, 6.1e-5, 1.7e-4).
+        for st in ALL {
             let fuel = |dt: f64| {
                 run(
                     |v| {
@@ -841,8 +842,8 @@ mod tests {
                 .engine
                 .fuel_mass
             };
-            let (fine, default) = (fuel(0.001), fuel(0.005));
-            println!("{st:?}: {:.3e} relative at 5 ms", (default - fine) / fine);
+            let (fine, default) = (fuel(0.001), fuel(0.0));
+            println!("{st:?}: {:.3e} relative at its default step", (default - fine) / fine);
             assert!(((default - fine) / fine).abs() < 1e-3, "{st:?}: {default} vs {fine}");
         }
     }

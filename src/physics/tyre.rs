@@ -139,7 +139,8 @@ mod tests {
             }
         }
         let u_peak = lo / t.b;
-        let found = (1..20_000).map(|k| k as f64 * 1e-5).max_by(|a, b| t.mu(*a).total_cmp(&t.mu(*b))).unwrap();
+        let found =
+            (1..20_000).map(|k| k as f64 * 1e-5).max_by(|a, b| t.mu(*a).total_cmp(&t.mu(*b))).unwrap();
         assert!((found - u_peak).abs() < 2e-5, "{found} vs {u_peak}");
         assert!((t.mu(u_peak) - 0.8).abs() < 1e-12);
     }

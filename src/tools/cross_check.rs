@@ -302,11 +302,12 @@ fn fine_step_deviation<M: Model>(
     resources: Option<&Path>,
     reference: &Table,
 ) -> Result<Option<(f64, f64)>, String> {
-    let Some(v) = M::variables().iter().find(|v| v.name == "internalStep") else {
+    if !M::variables().iter().any(|v| v.name == "internalStep") {
         return Ok(None);
-    };
+    }
     let given = case.parameters.iter().find(|p| p.0 == "internalStep").map(|p| p.1.as_f64());
-    let step = given.unwrap_or_else(|| v.format_value(&M::default()).parse().unwrap_or(f64::NAN)) / 10.0;
+    // Not given: the step the model uses by default (an internalStep of 0 may mean "its own").
+    let step = given.unwrap_or_else(|| M::default().max_internal_step()) / 10.0;
     let mut params: Vec<(&str, Value)> =
         case.parameters.iter().filter(|p| p.0 != "internalStep").copied().collect();
     params.push(("internalStep", Value::Real(step)));

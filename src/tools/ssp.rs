@@ -200,6 +200,9 @@ pub fn electric_car(c: &Configuration) -> System {
 /// The composite parallel hybrid of chapter 3 with strategy `strategy`: the HybridChassis, the
 /// Engine FMU, a Motor FMU on the belt, the Battery FMU, with the monolithic HybridVehicle's
 /// machines and pack (`motor`: the TMK0175-050 it takes, or another preset).
+/// The internal step of the composite hybrid's chassis and motor, s.
+const COMPOSITE_STEP: f64 = 0.005;
+
 pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
     let car = HybridVehicle::default();
     let mut chassis = Vec::new();
@@ -213,7 +216,12 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
         ("EM.J", Param::Real(d.j)),
         ("EM.mass", Param::Real(d.mass)),
     ]);
-    let mut em = vec![("internalStep", Param::Real(car.car.internal_step))];
+    // The chassis and the motor step at 5 ms inside whatever communication step the master takes:
+    // the composite's figures (README, tests) were measured so. (The monolithic car's own step for
+    // strategies 1, 2 and 4 is 10 ms, HybridCar::automatic_step; at a 10 ms communication step one
+    // chassis step a communication step trails the pack's SOC by 1e-2 instead of 7e-3.)
+    chassis.push(("internalStep", Param::Real(COMPOSITE_STEP)));
+    let mut em = vec![("internalStep", Param::Real(COMPOSITE_STEP))];
     if motor != MotorType::Tmk0175_100 {
         em.push(("motorType", Param::Enumeration(motor_type(motor))));
     }

@@ -279,9 +279,8 @@ impl Default for HybridCar {
                 min_run: 2.0,
             },
             reference: Reference::default(),
-            // The full hybrid's fuel is within 5e-4 of a 1 ms run at 5 ms, 2e-3 at 10 ms (its engine
-            // starts are decisions at thresholds, and a coarser step moves some of them).
-            internal_step: 0.005,
+            // 0: chosen by the strategy (`step_length`).
+            internal_step: 0.0,
             grade: 0.0,
             ambient: ZERO_CELSIUS + 20.0,
             now: 0.0,
@@ -300,9 +299,35 @@ impl Default for HybridCar {
 }
 
 impl HybridCar {
+    /// The internal step the strategy needs when `internalStep` is 0: on the NEDC against a 1 ms
+    /// run, strategies 1, 2 and 4 are within 8e-5 of the fuel at 10 ms; the full hybrids' engine
+    /// starts are decisions at thresholds that a coarser step moves (strategy 3: 4.8e-4 at 5 ms,
+    /// 1.9e-3 from 6.25 ms on), so they keep 5 ms.
+    pub fn automatic_step(strategy: HybridStrategy) -> f64 {
+        match strategy {
+            HybridStrategy::FullHybrid | HybridStrategy::FullHybridNoRegeneration => 0.005,
+            HybridStrategy::PureIce | HybridStrategy::StartStop | HybridStrategy::SimpleHybrid => 0.01,
+        }
+    }
+
+    /// The internal step in use: `internalStep`, or the strategy's when it is 0.
+    pub fn step_length(&self) -> f64 {
+        if self.internal_step > 0.0 {
+            self.internal_step
+        } else {
+            Self::automatic_step(self.split.strategy)
+        }
+    }
+
     /// First half of initialization, before the machines: the parameters checked, the
     /// reference and the gearbox table read, the clock started.
     pub fn prepare(&mut self, env: &dyn Env) -> Result<(), String> {
+        if self.internal_step > 0.0 && self.internal_step < 1e-4 {
+            return Err(format!(
+                "internalStep = {} s: 0 (the strategy's own) or at least 1e-4 s",
+                self.internal_step
+            ));
+        }
         self.driveline.gearbox.check()?;
         self.schedule.check()?;
         self.limits.check()?;
@@ -848,8 +873,8 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
     v.extend(vec![real!(V, "internalStep", internal_step)
         .parameter()
         .unit(&SECOND)
-        .range(1e-4, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines")]);
+        .range(0.0, 0.05)
+        .describe("Internal step of the car, its driver, strategy and machines; 0: 5 ms for the full hybrids (strategies 3 and 5), 10 ms for the others")]);
     v.extend([real!(V, "grade", grade)
         .input()
         .display(&ONE, "%")
