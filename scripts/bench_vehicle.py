@@ -88,10 +88,12 @@ def main():
             print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two) | - | fails: {why} | - | - |")
             continue
         print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
-        for dt in (0.005, 0.01):
+        # internalStep 0: the strategy's own step, 10 ms for the simple hybrid
+        for dt in (0.0, 0.005):
+            step = "the default, 10 ms" if dt == 0.0 else f"{dt * 1e3:.0f} ms"
             for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
                 el, litres = ours(hybrid, cycle, dt, h, a.runs, "fuelConsumption", 1e8)
-                print(f"| {cycle} | HybridVehicle (simple hybrid), internal step {dt * 1e3:.0f} ms | {label} | "
+                print(f"| {cycle} | HybridVehicle (simple hybrid), internal step {step} | {label} | "
                       f"{el * 1e3:.1f} ms | {ref / el:.1f}x {'faster' if ref > el else 'slower'} | {litres:.2f} |")
 
 if __name__ == "__main__":
