@@ -59,15 +59,15 @@ impl ClutchDriveline {
             (v0 + 0.5 * h * (f0 - self.car.resistances_on(v0, &self.slope).total()) / m).max(0.0)
         };
         let locked = self.clutch == Clutch::Locked;
-        let t_c = match self.clutch {
-            Clutch::Locked => self.locked_dynamics(loads.crank, f0 + brake_at(rim0)).1,
-            Clutch::Slipping => loads.clutch,
-            Clutch::Open => 0.0,
+        // Locked: the shaft's acceleration and the clutch's torque at the sub-step's start.
+        let (acc, t_c) = match self.clutch {
+            Clutch::Locked => self.locked_dynamics(loads.crank, f0 + brake_at(rim0)),
+            Clutch::Slipping => (0.0, loads.clutch),
+            Clutch::Open => (0.0, 0.0),
         };
         let drive = t_c * tau * self.gearbox.factor(self.gear, t_c) / r;
         let held = rim0 <= 0.0 && drive - f0 <= loads.brake;
         let (w_m, rim_m) = if locked {
-            let acc = self.locked_dynamics(loads.crank, f0 + brake_at(rim0)).0;
             let w = if held { 0.0 } else { (w0 + 0.5 * h * acc).max(0.0) };
             (w, w * r / tau)
         } else {
