@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricChassis" guid="{e0cde6ac-6f77-0594-41c5-52737364ce2d}" description="The ElectricVehicle without its motors and its battery, for composite cars: driver, torque split, friction brakes, 1-DOF car and DC link, wired to Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricChassis" guid="{beee2a95-03e9-73f4-fac3-8ba0c1e1bb90}" description="The ElectricVehicle without its motors and its battery, for composite cars: driver, torque split, friction brakes, 1-DOF car and DC link, wired to Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricChassis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -212,8 +212,8 @@
     <ScalarVariable name="repetitions" valueReference="3" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="18" description="Internal step of the vehicle, its driver and its motors" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0001" max="0.1" start="0.02"/>
+    <ScalarVariable name="internalStep" valueReference="18" description="Internal step of the vehicle, its driver and its motors; 0: chosen from the dynamics (see the documentation), else at least 1e-4 s" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="dcBus" valueReference="4" description="The battery FMU at battery.voltage, or an ideal bus at dcVoltage (battery.current then stays 0)" causality="parameter" variability="fixed">
       <Enumeration declaredType="DcBus" start="2"/>
@@ -383,6 +383,9 @@
     <ScalarVariable name="EM2.dcResistance" valueReference="72" description="Resistance of the source behind dcVoltage, mono-phase equivalent (to the Motor FMU&apos;s dcResistance): voltageScale^2 battery.resistance times the number of connected motors, and dcVoltage is then voltageScale times the pack&apos;s open-circuit voltage; 0 and the pack&apos;s voltage when battery.resistance is 0 or battery.openCircuitVoltage is not connected" causality="output" variability="continuous">
       <Real unit="Ohm"/>
     </ScalarVariable>
+    <ScalarVariable name="internalStepInUse" valueReference="73" description="The internal step in use: internalStep, or the one chosen from the dynamics when it is 0" causality="calculatedParameter" variability="fixed">
+      <Real unit="s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -464,6 +467,7 @@
       <Unknown index="78"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
+      <Unknown index="83"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{382471f9-4993-7837-e6e4-814f1b3564a2}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricVehicle" guid="{8e2a8d32-3a9f-1982-beee-5b79a8b73adb}" description="The small urban full-electric car of the thesis&apos; chapter 2: one or two PM motors on one shaft, a transmission ratio, a PI driver following a cycle, torque split and friction brakes, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -216,8 +216,8 @@
     <ScalarVariable name="repetitions" valueReference="5" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="13" description="Internal step of the vehicle, its driver and its motors" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0001" max="0.1" start="0.02"/>
+    <ScalarVariable name="internalStep" valueReference="13" description="Internal step of the vehicle, its driver and its motors; 0: chosen from the dynamics (see the documentation), else at least 1e-4 s" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="theta0" valueReference="14" description="Initial temperature of the motors" causality="parameter" variability="fixed">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
@@ -477,6 +477,9 @@
     <ScalarVariable name="energyShaft" valueReference="95" description="Work of the motors on the shaft (at the mid-step speed of each internal step)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
+    <ScalarVariable name="internalStepInUse" valueReference="96" description="The internal step in use: internalStep, or the one chosen from the dynamics when it is 0" causality="calculatedParameter" variability="fixed">
+      <Real unit="s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -580,6 +583,7 @@
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
+      <Unknown index="108"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -70,10 +70,13 @@ def main():
     for cycle in CYCLES:
         ref = theirs(cycle, a.runs)
         print(f"| {cycle} | FASTSim 3.1 demo BEV (Renault Zoe), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
-        for dt in (0.02, 0.05):
+        # internalStep 0: the step chosen from the dynamics, 0.1 s for configuration 1; 20 ms was
+        # the default before issue 13
+        for dt in (0.0, 0.02):
+            step = "the default (automatic, 100 ms)" if dt == 0.0 else f"{dt * 1e3:.0f} ms"
             for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
                 el, wh = ours(fmu, cycle, dt, h, a.runs)
-                print(f"| {cycle} | ElectricVehicle, internal step {dt * 1e3:.0f} ms | {label} | {el * 1e3:.1f} ms | "
+                print(f"| {cycle} | ElectricVehicle, internal step {step} | {label} | {el * 1e3:.1f} ms | "
                       f"{ref / el:.1f}x faster | {wh:.3f} |")
     hybrid = str(ROOT / "build" / "HybridVehicle.fmu")
     print()

@@ -156,7 +156,7 @@ def sensitivity(out):
              "| thesis Table 2.6.2, configuration 1, tau 5.1 | 141.7 Wh/km | 108.6 Wh/km | 6.7 s | 96 km/h | 125 degC |"]
     for what, values in CANDIDATES:
         f = figures(values)
-        lines.append(f"| {what} | {f['a']:.1f} Wh/km | {f['b']:.1f} Wh/km | {f['t60']:.1f} s | {f['vmax']:.0f} km/h "
+        lines.append(f"| {what} | {f['a']:.1f} Wh/km | {f['b']:.1f} Wh/km | {f['t60']:.2f} s | {f['vmax']:.0f} km/h "
                      f"| {f['temp']:.0f} degC |")
         if not values:
             lines.append(f"| the same, counting the returned energy as spent in case a | {f['a_abs']:.1f} Wh/km "

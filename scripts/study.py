@@ -10,8 +10,8 @@ FMU's GUID and every parameter of a run, so a re-run only computes what changed.
     .venv/bin/python scripts/study.py [--scheduler tcp://host:8786] [--workers 2] [--ratios 2.5:7:0.1]
 
 Choices the thesis leaves open, made here: every run starts with the motors at 20 degC in 20 degC
-air; missions start from standstill; the car's internal step is 50 ms (consumption within 0.03 %
-of 10 ms); hill start passes when 30 km/h is held within 1 km/h for 60 s without a break within a
+air; missions start from standstill; the car's internal step is its automatic one (0.1 s for one
+TMK0175-100, 1/16 s for two at tau_T = 7; consumption within 4.2e-4 of 1 ms, see the FMU's page); hill start passes when 30 km/h is held within 1 km/h for 60 s without a break within a
 400 s mission (a marginal ratio accelerates slowly: 0.05 m/s^2 at tau_T = 4.75 for configuration 1); hill travel passes when 50 km/h is still held within 2 % after 1200 s on 15 % (thermal
 steady state: about ten motor time constants); the maximum speed is the speed once the
 acceleration stayed below 0.005 m/s^2 for 10 s on a 300 s full-request run; the 0-60 km/h time
@@ -48,12 +48,11 @@ MISSIONS = {"hillStart": 400.0, "hillTravel": 1200.0, "maxSpeed": 300.0, "accele
 OUTPUTS = ["consumption", "consumptionNoRegeneration", "mission.maxSpeed", "mission.steadySpeed",
            "mission.timeAtTarget", "mission.time0to60", "EM1.maxTemperature", "EM2.maxTemperature", "speed",
            "distance"]
-INTERNAL_STEP = 0.05
 
 def runs(ratios):
     for label, em1, em2, strategy in CONFIGURATIONS:
         for ratio in ratios:
-            base = {"EM1": em1, "EM2": em2, "strategy": strategy, "transmissionRatio": ratio, "internalStep": INTERNAL_STEP}
+            base = {"EM1": em1, "EM2": em2, "strategy": strategy, "transmissionRatio": ratio}
             for name, duration in CYCLES.items():
                 yield (label, ratio, name), {"set": dict(base, cycle=name), "duration": duration, "outputs": OUTPUTS}
             for name, duration in MISSIONS.items():

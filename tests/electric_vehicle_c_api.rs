@@ -28,29 +28,32 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 
 conformance_tests!(SCENARIO);
 
-/// Communication steps that are whole multiples of the internal step (20 ms) give the same
-/// internal steps at the same instants (up to the rounding of t0 + j h / n: 1e-15 of the result
-/// after a cycle, so 1e-12 is the bound); a step shorter than the internal step shortens the
-/// internal step itself, and then the result moves by the internal step's error only (0.05 %,
-/// the tolerance of issue 13 against a 1 ms run).
+/// Communication steps that are whole multiples of the internal step (chosen from the dynamics:
+/// 0.1 s for configuration 1 at tau_T 5) give the same internal steps at the same instants (up
+/// to the rounding of t0 + j h / n: 1e-15 of the result after a cycle, so 1e-12 is the bound); a
+/// step shorter than the internal step shortens the internal step itself, and then the result
+/// moves by the internal step's error only (0.05 %, the tolerance of issue 13 against a 1 ms run).
 #[test]
 fn consumption_does_not_depend_on_the_communication_step() {
     let run = |h: f64| {
         let i = SCENARIO.instance("steps");
         i.start();
+        assert_eq!(i.get("internalStepInUse"), 0.1);
         let n = (1180.0 / h).round() as usize;
         for k in 0..n {
             assert_eq!(i.step(k as f64 * h, h), OK, "{}", i.last_error());
         }
         (i.get("consumption"), i.get("consumptionNoRegeneration"))
     };
-    let (a, a0) = run(0.02);
-    for h in [0.1, 1.0, 1180.0] {
+    let (a, a0) = run(0.1);
+    for h in [0.5, 1.0, 1180.0] {
         let (b, b0) = run(h);
         assert!(((a - b) / a).abs() < 1e-12 && ((a0 - b0) / a0).abs() < 1e-12, "h = {h}: {b} vs {a}");
     }
-    let (c, c0) = run(0.01);
-    assert!(((a - c) / a).abs() < 5e-4 && ((a0 - c0) / a0).abs() < 5e-4, "h = 0.01: {c} vs {a}");
+    for h in [0.05, 0.02] {
+        let (c, c0) = run(h);
+        assert!(((a - c) / a).abs() < 5e-4 && ((a0 - c0) / a0).abs() < 5e-4, "h = {h}: {c} vs {a}");
+    }
 }
 
 /// An experiment that starts at 100 s drives the cycle (and a mission) from its start: what the

@@ -114,6 +114,7 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
         port_output(0, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
         port_output(1, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
     ]);
+    v.extend(car(&["internalStepInUse"]));
     v
 });
 
@@ -169,7 +170,7 @@ impl Model for ElectricChassis {
             m.electric_energy = 0.0;
         }
         self.bus.energy_requested = 0.0;
-        self.car.finish_start(j, mass);
+        self.car.finish_start(j, mass, 0.0);
         self.update_outputs();
         Ok(())
     }
@@ -192,7 +193,7 @@ impl Model for ElectricChassis {
     }
 
     fn max_internal_step(&self) -> f64 {
-        self.car.internal_step
+        self.car.step
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
@@ -229,7 +230,7 @@ mod tests {
         .unwrap();
         c.motors[0].torque = 60.0;
         c.motors[0].electric_power = 10_000.0;
-        let dt = c.car.internal_step;
+        let dt = c.car.step;
         for k in 0..(10.0 / dt) as usize {
             c.step(k as f64 * dt, dt, &env()).unwrap();
         }

@@ -132,7 +132,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         v.push(peak_temperature(k));
         v.extend(motor(k, prefix, &MOTOR_OUTPUTS[7..]));
     }
-    v.extend(car(&["energyShaft"]));
+    v.extend(car(&["energyShaft", "internalStepInUse"]));
     v
 });
 
@@ -209,7 +209,11 @@ impl Model for ElectricVehicle {
             }
         }
         self.dc.initialize(self.car.ambient, env)?;
-        self.car.finish_start(j_motors, motor_mass);
+        let stiffness = self.active_motors().map(|m| m.data.k_m * m.data.k_m / m.data.r_a0).sum();
+        self.car.finish_start(j_motors, motor_mass, stiffness);
+        for s in self.motors.iter_mut() {
+            s.motor.internal_step = self.car.step;
+        }
         self.update_outputs();
         Ok(())
     }
@@ -222,7 +226,7 @@ impl Model for ElectricVehicle {
     }
 
     fn max_internal_step(&self) -> f64 {
-        self.car.internal_step
+        self.car.step
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
@@ -237,7 +241,7 @@ mod tests {
     use crate::physics::pm_motor::PiGains;
     use crate::tools::packaging::repository_root;
     use crate::vehicle::dc_link::DcBus;
-    use crate::vehicle::reference::SpeedSource;
+    use crate::vehicle::reference::{Cycle, SpeedSource};
 
     fn env() -> Resources {
         Resources(repository_root().join("data/cycles"))
@@ -249,7 +253,7 @@ mod tests {
 
     /// Drives on from the model's own clock to `until`.
     fn drive(v: &mut ElectricVehicle, until: f64) {
-        let (dt, t0) = (v.car.internal_step, v.car.now);
+        let (dt, t0) = (v.car.step, v.car.now);
         let n = ((until - t0) / dt).round() as usize;
         for k in 0..n {
             v.step(t0 + k as f64 * dt, dt, &env()).unwrap();
@@ -297,9 +301,44 @@ mod tests {
     }
 
     #[test]
+    fn at_the_automatic_step_a_cycles_consumption_is_within_5e_4_of_a_1_ms_run() {
+        // Issue 13's tolerance. The automatic step is 0.1 s for configuration 1 at tau_T 4.5 and
+        // 1/16 s for two TMK0175-100 at tau_T 7 (tau_v / 2 = 54 ms); measured over the six
+        // configurations and the four cycles of section 2.6, at tau_T from 2.5 to 20, the worst
+        // is 4.2e-4 (examples/ev_step_error.rs). With the driver acting on the error at the
+        // step's start (first order, as before issue 13) these errors are 1e-3 to 3e-2.
+        for (em2, ratio, automatic) in
+            [(MotorChoice::None, 4.5, 0.1), (MotorChoice::Tmk0175_100, 7.0, 0.0625)]
+        {
+            for (cycle, duration) in [(Cycle::Ftp75, 1874.0), (Cycle::Nycc, 598.0)] {
+                let run = |h: f64| {
+                    let mut v = car(|v| {
+                        v.motors[1].choice = em2;
+                        v.car.driveline.ratio = ratio;
+                        v.car.reference.cycle_choice = cycle;
+                        v.car.internal_step = h;
+                    });
+                    let step = v.car.step;
+                    crate::model::step_over(&mut v, 0.0, duration, &env()).unwrap();
+                    v.update_outputs();
+                    (step, v.car.out.wh_per_km_net, v.car.out.wh_per_km_drawn)
+                };
+                let (step, net, drawn) = run(0.0);
+                let (_, net_ref, drawn_ref) = run(1e-3);
+                let error = ((net - net_ref) / net_ref).abs().max(((drawn - drawn_ref) / drawn_ref).abs());
+                println!(
+                    "{cycle:?}, EM2 {em2:?}, tau_T {ratio}: step {step} s, consumption {error:.1e} from 1 ms"
+                );
+                assert_eq!(step, automatic);
+                assert!(error < 5e-4, "{cycle:?}, EM2 {em2:?}, tau_T {ratio}: {error:.2e}");
+            }
+        }
+    }
+
+    #[test]
     fn configuration_1_follows_the_nedc_within_2_kmh_where_the_motor_is_not_at_a_limit() {
         let mut v = car(|v| v.car.driveline.ratio = 4.5);
-        let dt = v.car.internal_step;
+        let dt = v.car.step;
         let (mut worst, mut checked) = (0.0f64, 0);
         let n = (1180.0 / dt) as usize;
         for k in 0..n {
@@ -334,9 +373,10 @@ mod tests {
         let accel = run(Mission::Acceleration, 30.0);
         // Up to 60 km/h the motor is current-limited (the back-EMF at 227 rad/s leaves the 850 V
         // bus far above R i), so the car follows dv/dt = ((Km (iPeak - i2) - T_loss) tau / r -
-        // F_road) / m_eq, integrated here with RK4 at 1 ms (exact to 1e-9 s). The FMU comes later
-        // by its current loop's lag (1 / (2 pi 100 Hz) = 1.6 ms) and by reporting the crossing at
-        // the end of its 20 ms step: 0 to 0.03 s.
+        // F_road) / m_eq, integrated here with RK4 at 1 ms (exact to 1e-9 s). The FMU's time, the
+        // crossing found inside its step on a linear speed, converges with its step to 3 ms
+        // below this envelope (measured: 7.5920 s at 1 ms, 7.5864 s at its automatic 0.1 s, the
+        // envelope 7.5950 s): within 0.01 s of it.
         let envelope = {
             let (d, dl) = (&accel.motors[0].motor.data, &accel.car.driveline);
             let rt = dl.radius_over_ratio();
@@ -360,11 +400,7 @@ mod tests {
         };
         let late = accel.car.results.t60 - envelope;
         println!("0-60 km/h {:.3} s, envelope {envelope:.3} s", accel.car.results.t60);
-        assert!(
-            (0.0..0.03).contains(&late),
-            "{} s against the envelope's {envelope} s",
-            accel.car.results.t60
-        );
+        assert!(late.abs() < 0.01, "{} s against the envelope's {envelope} s", accel.car.results.t60);
         let top = run(Mission::MaxSpeed, 300.0);
         println!(
             "max speed {:.1} km/h, steady {:.1} km/h",
@@ -472,7 +508,7 @@ mod tests {
         // it, between the no-regeneration and the full-regeneration figures.
         let run = |regeneration: f64| {
             let mut v = car(|v| v.car.regeneration = regeneration);
-            let (dt, mut sq, mut n) = (v.car.internal_step, 0.0, 0usize);
+            let (dt, mut sq, mut n) = (v.car.step, 0.0, 0usize);
             for k in 0..(400.0 / dt) as usize {
                 let t = k as f64 * dt;
                 let e = v.car.driveline.omega * v.car.driveline.radius_over_ratio() - v.car.reference_at(t);
@@ -518,7 +554,7 @@ mod tests {
             v.dc.battery.n_series = 1;
             v.dc.battery.n_parallel = 1;
         });
-        let dt = v.car.internal_step;
+        let dt = v.car.step;
         let mut worst = 0.0f64;
         for k in 0..(100.0 / dt) as usize {
             v.step(k as f64 * dt, dt, &env()).unwrap();
@@ -586,7 +622,7 @@ mod tests {
         // with the bus voltage balanced against the motors' draw it settles, and the voltage the
         // inverter was held at is the one the pack then had.
         let mut v = car(|v| v.dc.kind = DcBus::Battery);
-        let dt = v.car.internal_step;
+        let dt = v.car.step;
         let (mut prev, mut swing, mut mismatch, mut capability) = (0.0, 0.0f64, 0.0f64, 0.0f64);
         for k in 0..(1128.0 / dt).round() as usize {
             let t = k as f64 * dt;

@@ -58,6 +58,15 @@ impl Driveline {
         0.5 * self.j_eq * self.omega * self.omega
     }
 
+    /// How the car's speed answers a torque on the shaft now: (m/s^2 per N m, the road load's
+    /// deceleration in m/s^2), for a driver that predicts the speed it acts on.
+    #[inline]
+    pub fn response(&self) -> (f64, f64) {
+        let rt = self.radius_over_ratio();
+        let road0 = self.car.resistances_on(self.omega * rt, &self.slope);
+        (rt / self.j_eq, road0.total() * rt * rt / self.j_eq)
+    }
+
     /// The shaft speed at mid-step if `torque` were held over dt against the road load now.
     #[inline]
     pub fn predict_mid(&self, torque: f64, dt: f64) -> f64 {

@@ -33,6 +33,28 @@ impl SpeedPi {
         }
     }
 
+    /// The request over a step of dt, and the speed error at mid-step it answers: the error is
+    /// predicted at mid-step with the request itself (implicit midpoint), for a car whose speed
+    /// answers the request at `gain` (m/s^2 per A) against the road load's deceleration `drift`
+    /// (m/s^2), towards the reference at mid-step `v_ref_mid`, from speed `v`. Taking the error
+    /// at the step's start instead, as `request_at` does, delays the loop by dt: first order in
+    /// dt, and unstable once dt nears twice the loop's time constant 1 / (Kp gain), 85 ms for
+    /// the thesis' car. This is A-stable and second order; as dt -> 0 it is `request_at`.
+    /// The stop rule of `request_at` holds with the mid-step reference.
+    #[inline]
+    pub fn request_over(&mut self, v_ref_mid: f64, v: f64, drift: f64, gain: f64, dt: f64) -> (f64, f64) {
+        let half = 0.5 * dt;
+        let stopped = v_ref_mid == 0.0 && v.abs() < 0.1;
+        if stopped {
+            self.integral = 0.0;
+        }
+        // e = v_ref_mid - (v + half (gain (kp e + ki integral) - drift)), solved for e
+        let error =
+            (v_ref_mid - v + half * (drift - gain * self.ki * self.integral)) / (1.0 + half * gain * self.kp);
+        let request = self.request(error);
+        (if stopped { request.min(0.0) } else { request }, error)
+    }
+
     /// Integrates the error held over dt, except while the powertrain is saturated in the
     /// direction the error asks for (conditional integration: no wind-up on a hill the car
     /// cannot climb).
@@ -41,5 +63,43 @@ impl SpeedPi {
             return;
         }
         self.integral += error * dt;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn over_a_vanishing_step_the_request_is_the_continuous_pi() {
+        let mut a = SpeedPi { integral: 3.0, ..SpeedPi::THESIS };
+        let mut b = a;
+        let (request, error) = a.request_over(10.0, 9.0, 0.3, 0.05, 0.0);
+        assert_eq!((request, error), (b.request_at(10.0, 9.0), 1.0));
+        // the stop rule: reference 0, car nearly at rest
+        let (request, _) = a.request_over(0.0, 0.05, 0.0, 0.05, 0.02);
+        assert!(request <= 0.0 && a.integral == 0.0);
+    }
+
+    #[test]
+    fn on_a_linear_car_the_loop_decays_as_the_implicit_midpoint_rule_says() {
+        // dv/dt = gain I - drift with I = Kp e (no integral gain): each step multiplies the
+        // error by (1 - x) / (1 + x), x = Kp gain dt / 2, for any dt (A-stable); the explicit
+        // request of `request_at` multiplies it by 1 - 2 x, which diverges beyond x = 1.
+        let (gain, drift, v_ref) = (0.03, 0.2, 15.0);
+        for dt in [0.01, 0.1, 0.5, 2.0] {
+            let mut pi = SpeedPi { ki: 0.0, ..SpeedPi::THESIS };
+            let (mut v, x) = (5.0, 0.5 * pi.kp * gain * dt);
+            // the error of a loop whose steady state needs the drift's request
+            let settled = drift / (pi.kp * gain);
+            for _ in 0..3 {
+                let e0 = v_ref - v - settled;
+                let (request, _) = pi.request_over(v_ref, v, drift, gain, dt);
+                v += dt * (gain * request - drift);
+                let e1 = v_ref - v - settled;
+                let expected = e0 * (1.0 - x) / (1.0 + x);
+                assert!((e1 - expected).abs() < 1e-12 * e0.abs().max(1.0), "dt {dt}: {e1} vs {expected}");
+            }
+        }
     }
 }

@@ -127,6 +127,7 @@ pub struct ElectricCar {
     pub regeneration: f64,
     pub driver: SpeedPi,
     pub reference: Reference,
+    /// `internalStep`: 0 for the automatic step (`automatic_step`).
     pub internal_step: f64,
     pub mission: Mission,
     // inputs
@@ -136,6 +137,10 @@ pub struct ElectricCar {
     pub k_request: f64,
     // states
     pub now: f64,
+    /// The internal step in use, set at initialization, and the length of the last one taken
+    /// (shorter when a communication step is).
+    pub step: f64,
+    pub last_step: f64,
     /// The experiment's start: the cycle and the missions run from here.
     pub start: f64,
     pub ledger: Ledger,
@@ -153,14 +158,14 @@ impl Default for ElectricCar {
             regeneration: 1.0,
             driver: SpeedPi::THESIS,
             reference: Reference::default(),
-            // The driver's loop has a time constant near 85 ms (M_eq r / (Kp Km tau_T)): 20 ms
-            // samples it finely; energies change by 5e-5 from 10 ms (see the documentation).
-            internal_step: 0.02,
+            internal_step: 0.0,
             mission: Mission::None,
             grade: 0.0,
             ambient: ZERO_CELSIUS + 20.0,
             k_request: 2.02,
             now: 0.0,
+            step: 0.02,
+            last_step: 0.02,
             start: 0.0,
             ledger: Ledger::default(),
             results: MissionResults::default(),
@@ -184,6 +189,12 @@ impl ElectricCar {
     /// initial speed (missions start from standstill; a cycle or an input from its first
     /// reference speed). Returns the shaft speed the motors start at.
     pub fn start_run(&mut self, env: &dyn Env) -> Result<f64, String> {
+        if self.internal_step > 0.0 && self.internal_step < 1e-4 {
+            return Err(format!(
+                "internalStep = {} s: 0 (the automatic step) or at least 1e-4 s",
+                self.internal_step
+            ));
+        }
         self.reference.load(env)?;
         self.start = env.start_time();
         self.now = self.start;
@@ -193,26 +204,62 @@ impl ElectricCar {
         Ok(self.driveline.omega)
     }
 
-    /// Second half, once the motors are known: their inertia on the shaft and their mass.
-    pub fn finish_start(&mut self, j_motors: f64, motor_mass: f64) {
+    /// Second half, once the motors are known: their inertia on the shaft, their mass, and the
+    /// stiffness of their torque against the shaft speed at the voltage limit (sum of Km^2 / Ra,
+    /// N m s/rad; 0 when unknown), which bounds the automatic step.
+    pub fn finish_start(&mut self, j_motors: f64, motor_mass: f64, stiffness: f64) {
         self.driveline.car.mass = self.base_mass + motor_mass;
         self.out.mass = self.driveline.car.mass;
         self.driveline.set_inertia(j_motors);
+        self.step =
+            if self.internal_step > 0.0 { self.internal_step } else { self.automatic_step(stiffness) };
         self.driver.integral = 0.0;
         self.driveline.slope = Slope::new(100.0 * self.grade);
         self.ledger = Ledger { kinetic_start: self.driveline.kinetic_energy(), ..Ledger::default() };
         self.results = MissionResults::default();
     }
 
-    /// What the driver asks of the motors now and what goes to the friction brakes (<= 0), for
-    /// the motors' limits now. Reads the state only: the step asks the same question.
+    /// The internal step when `internalStep` is 0. The driver's loop is implicit (A-stable), but
+    /// the motors run at a shaft speed predicted with the last step's torque: explicit in the
+    /// speed. At their voltage limit a motor's torque falls with the speed as a DC machine's on
+    /// a fixed voltage, dT/dw = -Km^2 / Ra, so the shaft relaxes with tau_v = J_eq / sum(Km^2 /
+    /// Ra) and the prediction oscillates beyond dt = 2 tau_v (measured: tau_T = 7 with two
+    /// TMK0175-100, tau_v = 107 ms, diverges from 0.2 s on). A quarter of that bound, tau_v / 2,
+    /// and no more than 0.1 s, rounded down to a whole number of steps a second so that the
+    /// cycles' points fall on step boundaries (a kink inside a step makes the mid-step reference
+    /// first order): every cycle's consumption then stays within 4.2e-4 of a 1 ms run for the
+    /// six configurations of section 2.6 at tau_T from 2.5 to 20 (`examples/ev_step_error.rs`;
+    /// half the bound gave up to 7.9e-4 at tau_T 14 to 20). Motors of unknown data: 20 ms.
+    pub fn automatic_step(&self, stiffness: f64) -> f64 {
+        if stiffness > 0.0 {
+            let bound = (0.5 * self.driveline.j_eq / stiffness).min(0.1);
+            // a whole number of steps a second: the cycles' points fall on step boundaries
+            1.0 / (1.0 / bound).ceil()
+        } else {
+            0.02
+        }
+    }
+
+    /// What the driver asks of the motors over the next internal step and what goes to the
+    /// friction brakes (<= 0), for the motors' limits now. Reads the state only: the step asks
+    /// the same question, for a step as long as the last one (a host's communication steps
+    /// are usually equal; the internal step's half could put the mid-step on a cycle's point,
+    /// where the stop rule's reference of exactly 0 turns on the host's rounding of time).
     pub fn demand(&self, limits: [Limits; 2]) -> ([f64; 2], f64) {
-        let rt = self.driveline.radius_over_ratio();
-        let since = self.now - self.start;
-        let v_ref = self.reference_at(since);
         let mut driver = self.driver;
-        let request = driver.request_at(v_ref, self.driveline.omega * rt) * self.k_request;
+        let dt = self.last_step;
+        let (request, _) = self.request(&mut driver, self.reference_at(self.now - self.start + 0.5 * dt), dt);
         split(request, limits, self.strategy.into())
+    }
+
+    /// The driver's total torque request over a step of dt towards the reference at mid-step,
+    /// and the speed error at mid-step it answers (see `SpeedPi::request_over`).
+    #[inline]
+    fn request(&self, driver: &mut SpeedPi, v_ref_mid: f64, dt: f64) -> (f64, f64) {
+        let v0 = self.driveline.omega * self.driveline.radius_over_ratio();
+        let (per_torque, drift) = self.driveline.response();
+        let (amperes, error) = driver.request_over(v_ref_mid, v0, drift, per_torque * self.k_request, dt);
+        (amperes * self.k_request, error)
     }
 
     /// One internal step of length dt from t: the thesis' block diagram, reference to road.
@@ -228,23 +275,24 @@ impl ElectricCar {
         let profile = self.mission.profile();
         // the cycle's and the mission's own clock, from the experiment's start
         let since = t - self.start;
-        let v_ref = match profile {
-            Some(p) => p.reference(since),
-            None => self.reference.stepping(since),
+        let (v_ref, v_ref_mid) = match profile {
+            Some(p) => (p.reference(since), p.reference(since + 0.5 * dt)),
+            None => (self.reference.stepping(since), self.reference.stepping(since + 0.5 * dt)),
         };
         let v0 = self.driveline.omega * rt;
-        let error = v_ref - v0;
+        self.driveline.set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
 
         // Driver and torque split: the motors first, the friction brakes for what they cannot brake.
-        let request = self.driver.request_at(v_ref, v0) * self.k_request;
+        let mut driver = self.driver;
+        let (request, error_mid) = self.request(&mut driver, v_ref_mid, dt);
+        self.driver = driver;
         let limits = [motors[0].limits(), motors[1].limits()];
         let (torques, friction_request) = split(request, limits, self.strategy.into());
         let up = request > limits[0].0.max(0.0) + limits[1].0.max(0.0);
-        self.driver.integrate(error, dt, up, false);
+        self.driver.integrate(error_mid, dt, up, false);
 
         // The motors run at the mid-step speed predicted with last step's torque.
         let t_prev: f64 = motors.iter().filter(|m| m.present()).map(|m| m.torque()).sum();
-        self.driveline.set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
         let w_mid = self.driveline.predict_mid(t_prev + friction_request, dt);
         let draw = |v: f64| -> f64 {
             motors
@@ -286,6 +334,7 @@ impl ElectricCar {
         self.out.acceleration = (w1 - w0) * rt / dt;
         self.results.record(self.mission, since + dt, dt, w1 * rt, self.out.acceleration);
         self.now = t + dt;
+        self.last_step = dt;
         Ok(())
     }
 
@@ -362,8 +411,8 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
     ]);
     v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
     v.extend(vec![
-        real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(1e-4, 0.1)
-            .describe("Internal step of the vehicle, its driver and its motors"),
+        real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(0.0, 0.1)
+            .describe("Internal step of the vehicle, its driver and its motors; 0: chosen from the dynamics (see the documentation), else at least 1e-4 s"),
         enumeration!(V, "mission", mission).parameter()
             .describe("A mission of section 2.5 (it sets the slope and the reference), or none"),
         real!(V, "grade", grade).input().display(&ONE, "%").range(-1.0, 1.0)
@@ -471,6 +520,9 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
             .output()
             .display(&JOULE, "Wh")
             .describe("Work of the motors on the shaft (at the mid-step speed of each internal step)"),
+        real!(V, "internalStepInUse", step).calculated_parameter().unit(&SECOND).describe(
+            "The internal step in use: internalStep, or the one chosen from the dynamics when it is 0",
+        ),
         real!(V, "mass", out.mass)
             .calculated_parameter()
             .unit(&KILOGRAM)

@@ -80,7 +80,10 @@ impl MissionResults {
                 if p.target.is_finite() && v1 >= p.target - 1.0 / 3.6 { self.holding + dt } else { 0.0 };
             self.held = self.held.max(self.holding);
             if mission == Mission::Acceleration && self.t60 == 0.0 && v1 >= p.target {
-                self.t60 = t1;
+                // the crossing inside the step, the speed taken as linear over it (the step's
+                // mean acceleration): with steps of up to 0.1 s, the step's end would be late
+                // by up to a step
+                self.t60 = if acceleration > 0.0 { t1 - (v1 - p.target) / acceleration } else { t1 };
             }
         }
     }
