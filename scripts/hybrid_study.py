@@ -1,4 +1,4 @@
-"""The studies of thesis section 3.7 with the HybridVehicle FMU, driven by fmpy on Dask, cached.
+"""The studies of thesis section 3.7 with the HybridVehicle FMU, driven by fmpy on this machine's cores or on Dask, cached.
 
 On the NEDC unless stated: (1) the five torque-split strategies with the engine's over-running
 resistant torque at 0, 10 and 22 % of its wide-open-throttle torque (3.7.1 to 3.7.3); (2) the
@@ -191,7 +191,7 @@ def plots(out, results, series):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scheduler", help="address of a Dask scheduler (default: a local cluster)")
+    ap.add_argument("--scheduler", help="address of a Dask scheduler (default: worker processes on this machine)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=str(ROOT / "out" / "hybrid_study"))
     ap.add_argument("--cache", default=str(ROOT / ".cache" / "hybrid_study"))

@@ -1,11 +1,14 @@
-"""Many runs of one FMU on Dask, cached: what the design studies share.
+"""Many runs of one FMU, cached, on a Dask cluster or on this machine's cores: what the design
+studies share.
 
 A run is a dict: "set" (name = value, enumerations by item name), "duration" (one doStep for the
 whole run) and "outputs" (Real variables read at the end). Results are cached in a folder, one
 JSON file per run keyed by the FMU's GUID and every field of the run, so a re-run only computes
 what changed. The workers need no checkout: the FMU's bytes and the helpers reach them through
 Dask, and each worker process unpacks the FMU once and keeps one instance, reset between runs
-(fmi2Reset), as an importer may.
+(fmi2Reset), as an importer may. Without a scheduler the runs go to a pool of forked worker
+processes on this machine instead of a local Dask cluster: the same functions, without the
+cluster's start and stop (1.4 s of a 5 s study) and its per-task messages.
 """
 import hashlib
 import json
@@ -35,6 +38,25 @@ def simulate_batch(fmu_name, fmu_bytes, batch):
     """Several runs in one Dask task: a task costs the scheduler far more than one of these runs."""
     return [simulate(fmu_name, fmu_bytes, run) for run in batch]
 
+_local = {}
+
+def _local_init(fmu_name, fmu_bytes):
+    _local.update(name=fmu_name, data=fmu_bytes)
+
+def _local_batch(batch):
+    return simulate_batch(_local["name"], _local["data"], batch)
+
+def _on_this_machine(fmu, batches, workers):
+    """Batches of runs on `workers` forked processes, as they finish."""
+    import multiprocessing
+    pool = multiprocessing.get_context("fork").Pool(workers, _local_init, (fmu.stem, fmu.read_bytes()))
+    with pool:
+        yield from pool.imap_unordered(_local_batch_indexed, [(k, b) for k, b in enumerate(batches)])
+
+def _local_batch_indexed(item):
+    k, batch = item
+    return k, _local_batch(batch)
+
 def guid(fmu):
     from fmpy import read_model_description
     return read_model_description(str(fmu)).guid
@@ -43,8 +65,9 @@ def key(fmu_guid, run):
     return hashlib.sha256((fmu_guid + json.dumps(run, sort_keys=True)).encode()).hexdigest()[:32]
 
 def compute(tasks, fmu, cache, scheduler=None, workers=2, label="study"):
-    """Results of `tasks`, a list of (name, run), from the cache or computed on Dask (a local
-    cluster of `workers` processes, or the scheduler at `scheduler`), with a progress bar."""
+    """Results of `tasks`, a list of (name, run), from the cache or computed by `workers`
+    processes on this machine, or on the Dask cluster whose scheduler is at `scheduler`, with a
+    progress bar."""
     fmu, cache = Path(fmu), Path(cache)
     cache.mkdir(parents=True, exist_ok=True)
     fmu_guid = guid(fmu)
@@ -56,29 +79,32 @@ def compute(tasks, fmu, cache, scheduler=None, workers=2, label="study"):
         else:
             todo.append((name, run, path))
     print(f"{label}: {len(tasks)} runs, {len(tasks) - len(todo)} from the cache, {len(todo)} to compute")
-    if todo:
-        import contextlib
+    if not todo:
+        return results
+    from tqdm import tqdm
+    batches = [todo[k:k + 8] for k in range(0, len(todo), 8)]
+
+    def book(batch, batch_results, bar):
+        for (name, _, path), result in zip(batch, batch_results):
+            results[name] = result
+            path.write_text(json.dumps(result))
+        bar.update(len(batch))
+
+    with tqdm(total=len(todo), unit="run", mininterval=1.0) as bar:
+        if not scheduler:
+            runs = [[r for _, r, _ in b] for b in batches]
+            for k, batch_results in _on_this_machine(fmu, runs, workers):
+                book(batches[k], batch_results, bar)
+            return results
         import logging
-        from dask.distributed import Client, LocalCluster, as_completed
-        from tqdm import tqdm
+        from dask.distributed import Client, as_completed
         logging.getLogger("distributed").setLevel(logging.ERROR)
-        with contextlib.ExitStack() as stack:
-            if scheduler:
-                client = stack.enter_context(Client(scheduler))
-            else:
-                cluster = stack.enter_context(LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                                           dashboard_address=None, silence_logs=logging.ERROR))
-                client = stack.enter_context(Client(cluster))
+        with Client(scheduler) as client:
             for helper in ("fmu.py", "runs.py"):
                 client.upload_file(str(HERE / helper))
             fmu_bytes = client.scatter(fmu.read_bytes(), broadcast=True)
-            batches = [todo[k:k + 8] for k in range(0, len(todo), 8)]
             futures = {client.submit(simulate_batch, fmu.stem, fmu_bytes, [r for _, r, _ in b], pure=False): b
                        for b in batches}
-            with tqdm(total=len(todo), unit="run", mininterval=1.0) as bar:
-                for fut in as_completed(futures):
-                    for (name, _, path), result in zip(futures[fut], fut.result()):
-                        results[name] = result
-                        path.write_text(json.dumps(result))
-                    bar.update(len(futures[fut]))
+            for fut in as_completed(futures):
+                book(futures[fut], fut.result(), bar)
     return results

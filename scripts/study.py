@@ -1,4 +1,4 @@
-"""The design study of thesis section 2.6 with the ElectricVehicle FMU, driven by fmpy on Dask.
+"""The design study of thesis section 2.6 with the ElectricVehicle FMU, driven by fmpy on this machine's cores or on Dask.
 
 For six motor configurations it sweeps the transmission ratio tau_T, runs the four missions of
 section 2.5 (hill start, hill travel, maximum speed, 0-60 km/h) and four cycles (NEDC, NYCC,
@@ -174,7 +174,7 @@ def third_nedc(rows):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scheduler", help="address of a Dask scheduler (default: a local cluster)")
+    ap.add_argument("--scheduler", help="address of a Dask scheduler (default: worker processes on this machine)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=str(OUT), help="folder for the table and the plots")
     ap.add_argument("--cache", default=str(CACHE), help="folder of cached runs")
@@ -200,9 +200,19 @@ def main():
     lines += ["| " + " | ".join(str(r.get(k, "")) for k in fields) + " |" for r in rows]
     (OUT / "study.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
-    plots(curves)
+    # the two figures of the sweep in a forked process while this one runs and draws the three
+    # NEDCs: two cores, two jobs (a second of drawing otherwise on the study's critical path)
+    import multiprocessing
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot  # noqa: F401 (once, for both processes)
+    drawing = multiprocessing.get_context("fork").Process(target=plots, args=(curves,))
+    drawing.start()
     if not a.no_nedc_plot:
         third_nedc(rows)
+    drawing.join()
+    if drawing.exitcode != 0:
+        sys.exit(f"study: drawing the sweep's figures failed (exit code {drawing.exitcode})")
     print(f"study: wrote {OUT}/study.md, study.csv and the plots")
 
 if __name__ == "__main__":
