@@ -106,3 +106,32 @@ impl Driveline {
         Motion { w0, w1, road }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::road_load::CITY_CAR;
+    use super::*;
+
+    #[test]
+    fn the_response_is_what_a_short_step_does_to_the_speed() {
+        // On a 4 % climb at 50 km/h, d v / d t = gain T - drift: over 1 us the road load moves by
+        // 1e-9 of itself, so the finite difference matches to 1e-6.
+        let mut d = Driveline::new(CITY_CAR, 4.5);
+        d.set_inertia(0.05);
+        d.set_grade(4.0);
+        let rt = d.radius_over_ratio();
+        d.omega = 50.0 / 3.6 / rt;
+        let (gain, drift) = d.response();
+        for torque in [0.0, 80.0, -40.0] {
+            let mut c = d.clone();
+            let dt = 1e-6;
+            let m = c.advance(torque, 0.0, c.omega, dt);
+            let dvdt = (m.w1 - m.w0) * rt / dt;
+            let expected = gain * torque - drift;
+            assert!(
+                (dvdt - expected).abs() < 1e-6 * expected.abs().max(drift),
+                "{torque} N m: {dvdt} vs {expected}"
+            );
+        }
+    }
+}
