@@ -82,6 +82,20 @@ mod tests {
     }
 
     #[test]
+    fn the_error_answered_is_the_one_the_request_predicts_at_mid_step() {
+        // The defining relation, integral term included: e = v_ref_mid - (v + dt/2 (gain I -
+        // drift)) with I = Kp e + KI integral, exact to rounding (1e-12 of the terms).
+        for (integral, dt) in [(40.0, 0.1), (-25.0, 0.05), (0.0, 0.02)] {
+            let mut pi = SpeedPi { integral, ki: 20.0, ..SpeedPi::THESIS };
+            let (v_ref, v, drift, gain) = (12.0, 11.0, 0.4, 0.02);
+            let (request, error) = pi.request_over(v_ref, v, drift, gain, dt);
+            assert_eq!(request, pi.kp * error + pi.ki * integral);
+            let predicted = v + 0.5 * dt * (gain * request - drift);
+            assert!((error - (v_ref - predicted)).abs() < 1e-12 * v_ref, "{error} vs {}", v_ref - predicted);
+        }
+    }
+
+    #[test]
     fn on_a_linear_car_the_loop_decays_as_the_implicit_midpoint_rule_says() {
         // dv/dt = gain I - drift with I = Kp e (no integral gain): each step multiplies the
         // error by (1 - x) / (1 + x), x = Kp gain dt / 2, for any dt (A-stable); the explicit
