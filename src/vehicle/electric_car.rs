@@ -213,6 +213,7 @@ impl ElectricCar {
         self.driveline.set_inertia(j_motors);
         self.step =
             if self.internal_step > 0.0 { self.internal_step } else { self.automatic_step(stiffness) };
+        self.last_step = self.step;
         self.driver.integral = 0.0;
         self.driveline.slope = Slope::new(100.0 * self.grade);
         self.ledger = Ledger { kinetic_start: self.driveline.kinetic_energy(), ..Ledger::default() };
