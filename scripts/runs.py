@@ -43,19 +43,16 @@ _local = {}
 def _local_init(fmu_name, fmu_bytes):
     _local.update(name=fmu_name, data=fmu_bytes)
 
-def _local_batch(batch):
-    return simulate_batch(_local["name"], _local["data"], batch)
+def _local_batch(item):
+    k, batch = item
+    return k, simulate_batch(_local["name"], _local["data"], batch)
 
 def _on_this_machine(fmu, batches, workers):
-    """Batches of runs on `workers` forked processes, as they finish."""
+    """(index, results) of each batch of runs on `workers` forked processes, as they finish."""
     import multiprocessing
     pool = multiprocessing.get_context("fork").Pool(workers, _local_init, (fmu.stem, fmu.read_bytes()))
     with pool:
-        yield from pool.imap_unordered(_local_batch_indexed, [(k, b) for k, b in enumerate(batches)])
-
-def _local_batch_indexed(item):
-    k, batch = item
-    return k, _local_batch(batch)
+        yield from pool.imap_unordered(_local_batch, list(enumerate(batches)))
 
 def guid(fmu):
     from fmpy import read_model_description

@@ -249,18 +249,26 @@ impl ElectricCar {
     pub fn demand(&self, limits: [Limits; 2]) -> ([f64; 2], f64) {
         let mut driver = self.driver;
         let dt = self.last_step;
-        let (request, _) = self.request(&mut driver, self.reference_at(self.now - self.start + 0.5 * dt), dt);
+        let v_ref_mid = self.reference_at(self.now - self.start + 0.5 * dt);
+        let (request, _) = Self::request(&self.driveline, self.k_request, &mut driver, v_ref_mid, dt);
         split(request, limits, self.strategy.into())
     }
 
     /// The driver's total torque request over a step of dt towards the reference at mid-step,
-    /// and the speed error at mid-step it answers (see `SpeedPi::request_over`).
+    /// and the speed error at mid-step it answers (see `SpeedPi::request_over`); a function of
+    /// the fields it reads, so that the step can pass its own driver while the state is borrowed.
     #[inline]
-    fn request(&self, driver: &mut SpeedPi, v_ref_mid: f64, dt: f64) -> (f64, f64) {
-        let v0 = self.driveline.omega * self.driveline.radius_over_ratio();
-        let (per_torque, drift) = self.driveline.response();
-        let (amperes, error) = driver.request_over(v_ref_mid, v0, drift, per_torque * self.k_request, dt);
-        (amperes * self.k_request, error)
+    fn request(
+        driveline: &Driveline,
+        k_request: f64,
+        driver: &mut SpeedPi,
+        v_ref_mid: f64,
+        dt: f64,
+    ) -> (f64, f64) {
+        let v0 = driveline.omega * driveline.radius_over_ratio();
+        let (per_torque, drift) = driveline.response();
+        let (amperes, error) = driver.request_over(v_ref_mid, v0, drift, per_torque * k_request, dt);
+        (amperes * k_request, error)
     }
 
     /// One internal step of length dt from t: the thesis' block diagram, reference to road.
@@ -284,9 +292,8 @@ impl ElectricCar {
         self.driveline.set_grade(profile.map_or(100.0 * self.grade, |p| p.grade_percent));
 
         // Driver and torque split: the motors first, the friction brakes for what they cannot brake.
-        let mut driver = self.driver;
-        let (request, error_mid) = self.request(&mut driver, v_ref_mid, dt);
-        self.driver = driver;
+        let (request, error_mid) =
+            Self::request(&self.driveline, self.k_request, &mut self.driver, v_ref_mid, dt);
         let limits = [motors[0].limits(), motors[1].limits()];
         let (torques, friction_request) = split(request, limits, self.strategy.into());
         let up = request > limits[0].0.max(0.0) + limits[1].0.max(0.0);
