@@ -1,9 +1,11 @@
 //! What a model must provide to be exported as an FMI 2.0 co-simulation FMU. The FMI layer
 //! (`crate::fmi2`) is generic over this trait and never knows what the model computes.
 
+use crate::numerics::table::Csv;
 use crate::variables::Var;
 use serde::{de::DeserializeOwned, Serialize};
 use std::path::Path;
+use std::sync::Arc;
 
 /// Static facts about a model, written into modelDescription.xml.
 pub struct ModelInfo {
@@ -36,6 +38,11 @@ pub trait Env {
     /// are its own schedules (a drive cycle, a mission) starts them.
     fn start_time(&self) -> f64 {
         0.0
+    }
+    /// The table in a CSV file (`crate::numerics::table::Csv`): an FMU instance keeps what it
+    /// has read while the file stays the same, so a re-initialization does not parse it again.
+    fn table(&self, path: &Path) -> Result<Arc<Csv>, String> {
+        Csv::read(path).map(Arc::new)
     }
 }
 

@@ -128,3 +128,33 @@ fn a_car_without_motors_or_with_a_bad_cycle_file_is_refused() {
     assert_eq!(inst.exit(), ERROR);
     assert!(inst.last_error().contains("/nonexistent/cycle.csv"), "{}", inst.last_error());
 }
+
+/// An instance keeps the tables it has read across fmi2Reset (`fmi2::tables`): a cycle file
+/// edited between two runs must still be read again, and one left alone gives the same run.
+#[test]
+fn a_cycle_file_edited_between_runs_of_one_instance_is_read_again() {
+    let dir = powertrain::tools::scratch::ScratchDir::new("ev_cycle_edited");
+    let file = dir.file("cycle.csv", "time_s,speed_kmh\n0,0\n10,36\n20,36\n");
+    let inst = SCENARIO.instance("edited");
+    let run = |inst: &Instance| {
+        assert_eq!(inst.setup(0.0), OK);
+        assert_eq!(inst.enter(), OK);
+        assert_eq!(inst.set_int("speedSource", 2), OK);
+        assert_eq!(inst.set_string("cycleFile", file.to_str().unwrap()), OK);
+        assert_eq!(inst.exit(), OK);
+        assert_eq!(inst.step(0.0, 20.0), OK);
+        let d = inst.get("distance");
+        assert_eq!(unsafe { (inst.api().Reset)(inst.c) }, OK);
+        d
+    };
+    let first = run(&inst);
+    assert_eq!(run(&inst), first, "the same file, the same run");
+    // twice the speed, the same length of file (the modification time tells it apart)
+    std::fs::write(&file, "time_s,speed_kmh\n0,0\n10,72\n20,72\n").unwrap();
+    let later = std::time::SystemTime::now() + std::time::Duration::from_secs(2);
+    std::fs::File::options().write(true).open(&file).unwrap().set_modified(later).unwrap();
+    let second = run(&inst);
+    // 0 -> 10 m/s in 10 s then 10 s at 10 m/s is 150 m; twice the speeds, 300 m (the driver's lag
+    // takes a few metres off both)
+    assert!((140.0..150.0).contains(&first) && (280.0..300.0).contains(&second), "{first} m, {second} m");
+}

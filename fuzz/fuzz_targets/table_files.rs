@@ -22,7 +22,7 @@ fuzz_target!(|data: &[u8]| {
     match which % 3 {
         0 => {
             let Ok(csv) = parse(a, "cycle.csv") else { return };
-            match DriveCycle::from_csv(csv, 1 + (which as u32 >> 2) % 3) {
+            match DriveCycle::from_csv(&csv, 1 + (which as u32 >> 2) % 3) {
                 Ok(c) => {
                     for t in PROBES {
                         assert!(c.speed_at(t).is_finite(), "speed at {t}");
@@ -34,7 +34,7 @@ fuzz_target!(|data: &[u8]| {
         }
         1 => {
             let (Ok(t), Ok(e)) = (parse(a, "torque.csv"), parse(b, "efficiency.csv")) else { return };
-            match MotorMap::from_csv(t, e) {
+            match MotorMap::from_csv(&t, &e) {
                 Ok(m) => {
                     for w in PROBES {
                         let (hi, lo) = m.limits(w);
@@ -49,7 +49,7 @@ fuzz_target!(|data: &[u8]| {
         }
         _ => {
             let (Ok(bsfc), Ok(wot)) = (parse(a, "bsfc.csv"), parse(b, "wot.csv")) else { return };
-            match EngineMaps::from_csv(bsfc, wot, 1e-3, 4) {
+            match EngineMaps::from_csv(&bsfc, &wot, 1e-3, 4) {
                 Ok(m) => {
                     for w in PROBES {
                         assert!(m.wot.eval(w).is_finite(), "wot at {w}");

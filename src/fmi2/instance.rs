@@ -5,12 +5,15 @@
 use super::logger::Logger;
 use super::snapshot::Snapshot;
 use super::state::FmiState;
+use super::tables::Tables;
 use super::types::Status;
 use crate::model::{Env, Model, StepError};
+use crate::numerics::table::Csv;
 use crate::units::DisplayUnit;
 use crate::variables::{Access, BaseType, Causality, Var, Variability};
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 pub(crate) const MAGIC: u64 = 0x5054_464d_5532_494e; // "PTFMU2IN"
 
@@ -18,6 +21,7 @@ pub(crate) const MAGIC: u64 = 0x5054_464d_5532_494e; // "PTFMU2IN"
 struct ModelEnv<'a> {
     logger: &'a Logger,
     resource_dir: Option<&'a Path>,
+    tables: &'a Tables,
     time: f64,
     start_time: f64,
 }
@@ -35,6 +39,9 @@ impl Env for ModelEnv<'_> {
     fn start_time(&self) -> f64 {
         self.start_time
     }
+    fn table(&self, path: &Path) -> Result<Arc<Csv>, String> {
+        self.tables.read(path)
+    }
 }
 
 pub struct Instance<M: Model> {
@@ -51,6 +58,8 @@ pub struct Instance<M: Model> {
     pub(crate) logger: Logger,
     logging_on_at_instantiation: bool,
     resource_dir: Option<PathBuf>,
+    /// The table files read so far, kept across initializations and fmi2Reset.
+    tables: Tables,
     pub(crate) guid: String,
     /// For each base type, value reference -> its declaration (resolved once: the declarations
     /// sit behind a LazyLock, whose check would otherwise run for every value).
@@ -90,6 +99,7 @@ impl<M: Model> Instance<M> {
             logger,
             logging_on_at_instantiation: logging_on,
             resource_dir,
+            tables: Tables::default(),
             guid,
             index,
             real_outputs,
@@ -102,6 +112,7 @@ impl<M: Model> Instance<M> {
         ModelEnv {
             logger: &self.logger,
             resource_dir: self.resource_dir.as_deref(),
+            tables: &self.tables,
             time: self.time,
             start_time: self.start_time,
         }
@@ -157,6 +168,7 @@ impl<M: Model> Instance<M> {
         let env = ModelEnv {
             logger: &self.logger,
             resource_dir: self.resource_dir.as_deref(),
+            tables: &self.tables,
             time: self.start_time,
             start_time: self.start_time,
         };
@@ -379,6 +391,7 @@ impl<M: Model> Instance<M> {
             let env = ModelEnv {
                 logger: &self.logger,
                 resource_dir: self.resource_dir.as_deref(),
+                tables: &self.tables,
                 time: t0,
                 start_time: self.start_time,
             };

@@ -8,5 +8,6 @@ pub mod instance;
 pub mod logger;
 pub mod snapshot;
 pub mod state;
+pub mod tables;
 pub mod types;
 pub mod uri;

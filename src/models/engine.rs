@@ -217,7 +217,7 @@ impl EngineFmu {
         } else {
             PathBuf::from(&*self.wot_file)
         };
-        EngineMaps::read(&bsfc, &wot, self.displacement, self.strokes)
+        EngineMaps::from_csv(&*env.table(&bsfc)?, &*env.table(&wot)?, self.displacement, self.strokes)
     }
 }
 

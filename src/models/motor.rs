@@ -306,7 +306,7 @@ impl MotorFmu {
         } else {
             PathBuf::from(&*self.efficiency_file)
         };
-        MotorMap::read(&torque, &eff)
+        MotorMap::from_csv(&*env.table(&torque)?, &*env.table(&eff)?)
     }
 }
 

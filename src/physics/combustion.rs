@@ -42,11 +42,11 @@ impl EngineMaps {
     ) -> Result<EngineMaps, String> {
         let wot = Csv::read(wot_file)?;
         let bsfc = Csv::read(bsfc_file)?;
-        Self::from_csv(bsfc, wot, displacement, strokes)
+        Self::from_csv(&bsfc, &wot, displacement, strokes)
     }
 
     /// The maps from the two tables already read (what `read` checks, for any source of the text).
-    pub fn from_csv(bsfc: Csv, wot: Csv, displacement: f64, strokes: i32) -> Result<EngineMaps, String> {
+    pub fn from_csv(bsfc: &Csv, wot: &Csv, displacement: f64, strokes: i32) -> Result<EngineMaps, String> {
         if wot.header.len() != 2 {
             return Err(format!(
                 "{}: expected 2 columns (speed, max torque), found {}",

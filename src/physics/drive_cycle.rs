@@ -33,11 +33,11 @@ pub struct DriveCycle {
 impl DriveCycle {
     /// Reads a `time_s,speed_kmh` CSV: errors name the file, the line and the problem.
     pub fn read(path: &Path, repetitions: u32) -> Result<DriveCycle, String> {
-        Self::from_csv(Csv::read(path)?, repetitions)
+        Self::from_csv(&Csv::read(path)?, repetitions)
     }
 
     /// The cycle in a table already read (what `read` checks, for any source of the text).
-    pub fn from_csv(csv: Csv, repetitions: u32) -> Result<DriveCycle, String> {
+    pub fn from_csv(csv: &Csv, repetitions: u32) -> Result<DriveCycle, String> {
         if csv.header.len() != 2 {
             return Err(format!(
                 "{}: expected 2 columns (time_s, speed_kmh), found {}",

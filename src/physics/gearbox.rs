@@ -20,12 +20,12 @@ impl EfficiencyMaps {
     pub const HEADER: [&'static str; 5] = ["gear", "temperature_K", "torque_Nm", "speed_rad_s", "efficiency"];
 
     pub fn read(path: &Path) -> Result<EfficiencyMaps, String> {
-        Self::from_csv(Csv::read(path)?)
+        Self::from_csv(&Csv::read(path)?)
     }
 
     /// One row per grid point: gear (1, 2, ...), temperature, input torque, input speed,
     /// efficiency; each gear a full grid. Errors name the file and the line.
-    pub fn from_csv(csv: Csv) -> Result<EfficiencyMaps, String> {
+    pub fn from_csv(csv: &Csv) -> Result<EfficiencyMaps, String> {
         if csv.header != Self::HEADER {
             return Err(format!("{}: the header must be {}", csv.path, Self::HEADER.join(",")));
         }

@@ -21,11 +21,11 @@ pub struct MotorMap {
 
 impl MotorMap {
     pub fn read(torque_file: &Path, efficiency_file: &Path) -> Result<MotorMap, String> {
-        Self::from_csv(Csv::read(torque_file)?, Csv::read(efficiency_file)?)
+        Self::from_csv(&Csv::read(torque_file)?, &Csv::read(efficiency_file)?)
     }
 
     /// The map from the two tables already read (what `read` checks, for any source of the text).
-    pub fn from_csv(curves: Csv, efficiency: Csv) -> Result<MotorMap, String> {
+    pub fn from_csv(curves: &Csv, efficiency: &Csv) -> Result<MotorMap, String> {
         if curves.header.len() != 3 {
             return Err(format!(
                 "{}: expected 3 columns (speed, max torque, min torque), found {}",

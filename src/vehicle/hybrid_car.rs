@@ -358,7 +358,7 @@ impl HybridCar {
                 } else {
                     std::path::PathBuf::from(&*self.gearbox_file)
                 };
-                let maps = EfficiencyMaps::read(&path)?;
+                let maps = EfficiencyMaps::from_csv(&*env.table(&path)?)?;
                 if maps.gears.len() < self.driveline.gearbox.gears as usize {
                     return Err(format!(
                         "{}: {} gears in the table, gearbox.gears = {}",

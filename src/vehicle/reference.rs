@@ -95,13 +95,13 @@ impl Reference {
                 let dir = env.resource_dir().ok_or(
                     "the standard cycles are read from the FMU's resources, but no fmuResourceLocation was given",
                 )?;
-                Some(DriveCycle::read(&dir.join(self.cycle_choice.file()), reps)?)
+                Some(DriveCycle::from_csv(&*env.table(&dir.join(self.cycle_choice.file()))?, reps)?)
             }
             SpeedSource::File => {
                 if self.cycle_file.is_empty() {
                     return Err("speedSource = file needs cycleFile".into());
                 }
-                Some(DriveCycle::read(&PathBuf::from(&*self.cycle_file), reps)?)
+                Some(DriveCycle::from_csv(&*env.table(&PathBuf::from(&*self.cycle_file))?, reps)?)
             }
             SpeedSource::Input => None,
         };
