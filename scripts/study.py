@@ -97,7 +97,25 @@ def analyse(results, ratios):
                          max_temp_em2_degC=round(best_regen["t2"], 1) if CONFIGURATIONS[[c[0] for c in CONFIGURATIONS].index(label)][2] else "-"))
     return rows, curves
 
+def spans(curve):
+    """The runs of ratios that miss a requirement, each as one (first, last) band half a step
+    wider on each side (one patch per band: drawing one per ratio cost a tenth of a second)."""
+    out, half = [], 0.5 * (curve[1]["ratio"] - curve[0]["ratio"]) if len(curve) > 1 else 0.05
+    for p in curve:
+        if p["fine"]:
+            continue
+        lo, hi = p["ratio"] - half, p["ratio"] + half
+        if out and abs(out[-1][1] - lo) < 1e-9:
+            out[-1] = (out[-1][0], hi)
+        else:
+            out.append((lo, hi))
+    return out
+
 def plots(curves):
+    consumption_figure(curves)
+    missions_figure(curves)
+
+def consumption_figure(curves):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -109,18 +127,20 @@ def plots(curves):
             ax.plot(r, [p["cycles"][cyc][1] for p in c], "--", lw=1, color=line.get_color(), label=f"{cyc} regen.")
         ax.plot(r, [p["none"] for p in c], "k", lw=2.2, label="average, no regen.")
         ax.plot(r, [p["regen"] for p in c], "k--", lw=2.2, label="average, regen.")
-        for p in c:
-            if not p["fine"]:
-                ax.axvspan(p["ratio"] - 0.05, p["ratio"] + 0.05, color="0.9", lw=0)
+        for lo, hi in spans(c):
+            ax.axvspan(lo, hi, color="0.9", lw=0)
         ax.set_title(f"configuration {label}")
         ax.set_ylabel("Wh/km")
         ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("transmission ratio tau_T (grey: requirements not met)")
     axes.flat[0].legend(fontsize=7, ncol=2)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.08, top=0.96, wspace=0.18, hspace=0.15)  # tight_layout: a third of the drawing
     fig.savefig(OUT / "consumption_vs_ratio.png", dpi=100)
     plt.close(fig)
+
+def missions_figure(curves):
+    import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.5), sharex=True)
     for label, c in curves.items():
         r = [p["ratio"] for p in c]
@@ -134,34 +154,46 @@ def plots(curves):
         ax.set_xlabel("tau_T")
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.12, top=0.93, wspace=0.2)  # tight_layout: a third of the drawing
     fig.savefig(OUT / "missions_vs_ratio.png", dpi=100)
     plt.close(fig)
 
 def third_nedc(rows):
-    """Efficiency and temperature along the third of three NEDCs, configurations 3 and 5, at their
-    chosen ratio (thesis section 2.6)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from fmpy import simulate_fmu
-    sys.path.insert(0, str(ROOT / "scripts"))
-    from fmu import start_values
-    fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    """Temperatures and efficiency along the third of three NEDCs, configurations 3 and 5, at their
+    chosen ratio (thesis section 2.6): (label, time in the third NEDC, EM1 and EM2 in degC,
+    cumulative efficiency in %) for each."""
+    from fmu import Slave
+    slave, curves = None, []
     for row in rows:
         label = row["configuration"]
         if not (label.startswith("3") or label.startswith("5")) or "ratio_regen" not in row:
             continue
         _, em1, em2, strategy = CONFIGURATIONS[[c[0] for c in CONFIGURATIONS].index(label)]
-        r = simulate_fmu(str(FMU), stop_time=3 * 1180.0, output_interval=1.0,
-                         start_values=start_values(FMU, {"EM1": em1, "EM2": em2, "strategy": strategy,
-                                                         "repetitions": 3, "transmissionRatio": row["ratio_regen"]}),
-                         output=["EM1.temperature", "EM2.temperature", "powertrainEfficiency", "busPower", "speed"])
-        third = r["time"] >= 2 * 1180.0
-        t = r["time"][third] - 2 * 1180.0
-        axes[0].plot(t, r["EM1.temperature"][third] - 273.15, label=f"{label}: EM1")
-        axes[0].plot(t, r["EM2.temperature"][third] - 273.15, "--", label=f"{label}: EM2")
-        axes[1].plot(t, 100 * r["powertrainEfficiency"][third], label=f"{label} (cumulative)")
+        if slave is None:
+            slave = Slave(FMU, instance_name="third-nedc")
+        else:
+            slave.reset()
+        slave.initialize({"EM1": em1, "EM2": em2, "strategy": strategy, "repetitions": 3,
+                          "transmissionRatio": row["ratio_regen"]})
+        t, series = [], []
+        for k in range(3 * 1180):
+            slave.do_step(float(k), 1.0)
+            if k + 1 >= 2 * 1180:
+                t.append(k + 1 - 2 * 1180)
+                series.append(slave.get("EM1.temperature", "EM2.temperature", "powertrainEfficiency"))
+        curves.append((label, t, [s[0] - 273.15 for s in series], [s[1] - 273.15 for s in series],
+                       [100 * s[2] for s in series]))
+    if slave is not None:
+        slave.free()
+    return curves
+
+def draw_third_nedc(curves):
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    for label, t, t1, t2, eff in curves:
+        axes[0].plot(t, t1, label=f"{label}: EM1")
+        axes[0].plot(t, t2, "--", label=f"{label}: EM2")
+        axes[1].plot(t, eff, label=f"{label} (cumulative)")
     axes[0].set_ylabel("temperature [degC]")
     axes[1].set_ylabel("powertrain efficiency [%]")
     axes[1].set_xlabel("time in the third NEDC [s]")
@@ -171,6 +203,36 @@ def third_nedc(rows):
     fig.tight_layout()
     fig.savefig(OUT / "third_nedc_configurations_3_and_5.png", dpi=100)
     plt.close(fig)
+
+def drawer(inbox):
+    """The figures, in a process of its own forked at the start: it imports matplotlib (half a
+    second) at low priority while the runs keep both cores busy, so the import is off the
+    study's critical path; then it draws the sweep while the main process runs the three NEDCs."""
+    os.nice(10)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot  # noqa: F401
+    curves = inbox.recv()
+    if curves is None:
+        return
+    # the heaviest figure here, the two others in a fork of this process (matplotlib imported)
+    second = os.fork()
+    if second == 0:
+        code = 0
+        try:
+            missions_figure(curves)
+            nedc = inbox.recv()
+            if nedc:
+                draw_third_nedc(nedc)
+        except BaseException:
+            import traceback
+            traceback.print_exc()
+            code = 1
+        os._exit(code)
+    consumption_figure(curves)
+    _, status = os.waitpid(second, 0)
+    if status != 0:
+        sys.exit(f"study: drawing the missions' or the three NEDCs' figure failed (status {status})")
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -184,6 +246,10 @@ def main():
     ap.add_argument("--ratios", default="2.5:7:0.1", help="first:last:step of tau_T")
     a = ap.parse_args()
     configure(a.out, a.cache)
+    import multiprocessing
+    inbox, drawing_inbox = multiprocessing.Pipe(duplex=False)
+    drawing = multiprocessing.get_context("fork").Process(target=drawer, args=(inbox,), daemon=True)
+    drawing.start()
     lo, hi, step = (float(x) for x in a.ratios.split(":"))
     ratios = [round(lo + k * step, 6) for k in range(int(round((hi - lo) / step)) + 1)]
     OUT.mkdir(parents=True, exist_ok=True)
@@ -200,19 +266,11 @@ def main():
     lines += ["| " + " | ".join(str(r.get(k, "")) for k in fields) + " |" for r in rows]
     (OUT / "study.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
-    # the two figures of the sweep in a forked process while this one runs and draws the three
-    # NEDCs: two cores, two jobs (a second of drawing otherwise on the study's critical path)
-    import multiprocessing
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot  # noqa: F401 (once, for both processes)
-    drawing = multiprocessing.get_context("fork").Process(target=plots, args=(curves,))
-    drawing.start()
-    if not a.no_nedc_plot:
-        third_nedc(rows)
+    drawing_inbox.send(curves)
+    drawing_inbox.send(third_nedc(rows) if not a.no_nedc_plot else None)
     drawing.join()
     if drawing.exitcode != 0:
-        sys.exit(f"study: drawing the sweep's figures failed (exit code {drawing.exitcode})")
+        sys.exit(f"study: drawing the figures failed (exit code {drawing.exitcode})")
     print(f"study: wrote {OUT}/study.md, study.csv and the plots")
 
 if __name__ == "__main__":
