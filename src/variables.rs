@@ -8,6 +8,7 @@
 
 use crate::units::Unit;
 use std::borrow::Cow;
+use std::marker::PhantomData;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -69,10 +70,89 @@ impl EnumType {
     }
 }
 
-/// Reads a field of the model: a plain function for the model's own fields (one indirect call,
-/// as cheap as it gets on fmi2GetReal's path), or a boxed closure for a component's field reached
-/// through its container (see `Var::child`).
+/// A field of type `T` at a fixed place inside every `M`: what `real!`, `integer!` and `boolean!`
+/// declare, read and written without a call. A component's field inside a car is the same kind of
+/// place, at the sum of the two offsets (`Var::child`), however deep it is nested: fmi2GetReal
+/// of a car's ten outputs cost 45 ns through nested closures, and costs what the battery's do.
+pub struct Field<M, T> {
+    offset: usize,
+    of: PhantomData<fn(&M) -> T>,
+}
+
+impl<M, T> Clone for Field<M, T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M, T> Copy for Field<M, T> {}
+
+impl<M, T: Copy> Field<M, T> {
+    /// # Safety
+    /// `offset` must be the offset (`core::mem::offset_of!`) of a field of type `T` in `M`; the
+    /// `real!`, `integer!` and `boolean!` macros compute it and check the field's type.
+    pub const unsafe fn new(offset: usize) -> Self {
+        Field { offset, of: PhantomData }
+    }
+
+    #[inline(always)]
+    pub fn read(self, m: &M) -> T {
+        // SAFETY: by `new`'s contract a T lives at this offset of every M, initialized and
+        // aligned since `m` is a reference to a whole M.
+        unsafe { *(m as *const M).cast::<u8>().add(self.offset).cast::<T>() }
+    }
+
+    #[inline(always)]
+    pub fn write(self, m: &mut M, x: T) {
+        // SAFETY: as in `read`, through the exclusive reference.
+        unsafe { *(m as *mut M).cast::<u8>().add(self.offset).cast::<T>() = x }
+    }
+
+    /// The same field seen from a model that holds its component at `part`.
+    fn within<P>(self, part: Part<P, M>) -> Option<Field<P, T>> {
+        part.offset.map(|o| Field { offset: o + self.offset, of: PhantomData })
+    }
+}
+
+/// Where a model holds a component `C`: its projections and, when the component is a field of the
+/// model itself (not behind a pointer), its offset, through which the component's fields become
+/// the model's (`part!`).
+pub struct Part<M, C> {
+    pub get: fn(&M) -> &C,
+    pub get_mut: fn(&mut M) -> &mut C,
+    offset: Option<usize>,
+}
+
+impl<M, C> Clone for Part<M, C> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M, C> Copy for Part<M, C> {}
+
+impl<M, C> Part<M, C> {
+    /// A component reached through `get` and `get_mut` only: its variables are read through them.
+    pub fn new(get: fn(&M) -> &C, get_mut: fn(&mut M) -> &mut C) -> Self {
+        Part { get, get_mut, offset: None }
+    }
+
+    /// # Safety
+    /// `get` and `get_mut` must return the component stored at byte `offset` of the model they
+    /// are given (`part!` writes all three from one field path).
+    pub const unsafe fn at(offset: usize, get: fn(&M) -> &C, get_mut: fn(&mut M) -> &mut C) -> Self {
+        Part { get, get_mut, offset: Some(offset) }
+    }
+}
+
+/// The length of an array field, from its projection (`part!`: the projection must be an array).
+pub fn array_len<M, T, const N: usize>(_: fn(&M) -> &[T; N]) -> usize {
+    N
+}
+
+/// Reads a field of the model: at a fixed offset (`Field`, the macros' declarations), through a
+/// plain function, or through a boxed closure (an enumeration's conversion, or a component's
+/// field reached through its container's projection, see `Var::child`).
 pub enum Get<M: 'static, T: 'static> {
+    Field(Field<M, T>),
     Fn(fn(&M) -> T),
     Boxed(Box<dyn Fn(&M) -> T + Send + Sync>),
 }
@@ -82,6 +162,7 @@ type StrWriter<M> = dyn Fn(&mut M, &str) + Send + Sync;
 
 /// Writes a field of the model; as `Get`.
 pub enum Set<M: 'static, T: 'static> {
+    Field(Field<M, T>),
     Fn(fn(&mut M, T)),
     Boxed(Box<Writer<M, T>>),
 }
@@ -96,22 +177,58 @@ pub enum SetStr<M: 'static> {
     Boxed(Box<StrWriter<M>>),
 }
 
-impl<M, T> Get<M, T> {
+impl<M, T: Copy> Get<M, T> {
     #[inline(always)]
     pub fn call(&self, m: &M) -> T {
         match self {
+            Get::Field(f) => f.read(m),
             Get::Fn(f) => f(m),
             Get::Boxed(f) => f(m),
         }
     }
+
+    /// This reader of a component, for the model that holds the component at `part`.
+    fn within<P: 'static>(&'static self, part: Part<P, M>) -> Get<P, T> {
+        match self {
+            Get::Field(f) => match f.within(part) {
+                Some(f) => Get::Field(f),
+                None => {
+                    let (f, get) = (*f, part.get);
+                    Get::Boxed(Box::new(move |m| f.read(get(m))))
+                }
+            },
+            _ => {
+                let get = part.get;
+                Get::Boxed(Box::new(move |m| self.call(get(m))))
+            }
+        }
+    }
 }
 
-impl<M, T> Set<M, T> {
+impl<M, T: Copy> Set<M, T> {
     #[inline(always)]
     pub fn call(&self, m: &mut M, x: T) {
         match self {
+            Set::Field(f) => f.write(m, x),
             Set::Fn(f) => f(m, x),
             Set::Boxed(f) => f(m, x),
+        }
+    }
+
+    /// As `Get::within`.
+    fn within<P: 'static>(&'static self, part: Part<P, M>) -> Set<P, T> {
+        match self {
+            Set::Field(f) => match f.within(part) {
+                Some(f) => Set::Field(f),
+                None => {
+                    let (f, get_mut) = (*f, part.get_mut);
+                    Set::Boxed(Box::new(move |m, x| f.write(get_mut(m), x)))
+                }
+            },
+            _ => {
+                let get_mut = part.get_mut;
+                Set::Boxed(Box::new(move |m, x| self.call(get_mut(m), x)))
+            }
         }
     }
 }
@@ -215,6 +332,16 @@ impl<M: 'static> Var<M> {
         };
         Self::new(name, access, Variability::Continuous)
     }
+    /// A Real, Integer or Boolean field of the model (`real!`, `integer!`, `boolean!`).
+    pub fn real_field(name: &'static str, f: Field<M, f64>) -> Self {
+        Self::new(name, Access::Real { get: Get::Field(f), set: Set::Field(f) }, Variability::Continuous)
+    }
+    pub fn integer_field(name: &'static str, f: Field<M, i32>) -> Self {
+        Self::new(name, Access::Integer { get: Get::Field(f), set: Set::Field(f) }, Variability::Discrete)
+    }
+    pub fn boolean_field(name: &'static str, f: Field<M, bool>) -> Self {
+        Self::new(name, Access::Boolean { get: Get::Field(f), set: Set::Field(f) }, Variability::Discrete)
+    }
     pub fn integer(name: &'static str, get: fn(&M) -> i32, set: fn(&mut M, i32)) -> Self {
         Self::new(name, Access::Integer { get: Get::Fn(get), set: Set::Fn(set) }, Variability::Discrete)
     }
@@ -239,46 +366,29 @@ impl<M: 'static> Var<M> {
         Self::new(name, access, Variability::Discrete)
     }
 
-    /// The variable `name` of a component `C` that the model holds (`part` and `part_mut` find
-    /// it), declared in the model as `prefix.name` with the component's own unit, range and
+    /// The variable `name` of a component `C` that the model holds at `part`, declared in the model as `prefix.name` with the component's own unit, range and
     /// description, so that a car and its component FMUs name a quantity alike. The component's
     /// direct dependencies are dropped: its inputs are driven inside the model.
     ///
     /// Panics if `C` declares no variable `name`: declaration tables are built once, and
     /// `check_declarations` runs over every model in the tests.
-    pub fn child<C: 'static>(
-        prefix: &str,
-        part: fn(&M) -> &C,
-        part_mut: fn(&mut M) -> &mut C,
-        of: &'static [Var<C>],
-        name: &str,
-    ) -> Self {
+    pub fn child<C: 'static>(prefix: &str, part: Part<M, C>, of: &'static [Var<C>], name: &str) -> Self {
         let c = of
             .iter()
             .find(|v| v.name == name)
             .unwrap_or_else(|| panic!("the component has no variable '{name}' for '{prefix}.{name}'"));
+        let (get_part, set_part) = (part.get, part.get_mut);
         let access = match &c.access {
-            Access::Real { get, set } => Access::Real {
-                get: Get::Boxed(Box::new(move |m| get.call(part(m)))),
-                set: Set::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
-            },
-            Access::Integer { get, set } => Access::Integer {
-                get: Get::Boxed(Box::new(move |m| get.call(part(m)))),
-                set: Set::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
-            },
-            Access::Boolean { get, set } => Access::Boolean {
-                get: Get::Boxed(Box::new(move |m| get.call(part(m)))),
-                set: Set::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
-            },
+            Access::Real { get, set } => Access::Real { get: get.within(part), set: set.within(part) },
+            Access::Integer { get, set } => Access::Integer { get: get.within(part), set: set.within(part) },
+            Access::Boolean { get, set } => Access::Boolean { get: get.within(part), set: set.within(part) },
             Access::String { get, set } => Access::String {
-                get: GetStr::Boxed(Box::new(move |m| get.call(part(m)))),
-                set: SetStr::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
+                get: GetStr::Boxed(Box::new(move |m| get.call(get_part(m)))),
+                set: SetStr::Boxed(Box::new(move |m, x| set.call(set_part(m), x))),
             },
-            Access::Enumeration { ty, get, set } => Access::Enumeration {
-                ty,
-                get: Get::Boxed(Box::new(move |m| get.call(part(m)))),
-                set: Set::Boxed(Box::new(move |m, x| set.call(part_mut(m), x))),
-            },
+            Access::Enumeration { ty, get, set } => {
+                Access::Enumeration { ty, get: get.within(part), set: set.within(part) }
+            }
         };
         Var {
             name: Cow::Owned(if prefix.is_empty() { name.to_string() } else { format!("{prefix}.{name}") }),
@@ -300,12 +410,11 @@ impl<M: 'static> Var<M> {
     /// `child` for several names of one component, in the order given.
     pub fn children<C: 'static>(
         prefix: &str,
-        part: fn(&M) -> &C,
-        part_mut: fn(&mut M) -> &mut C,
+        part: Part<M, C>,
         of: &'static [Var<C>],
         names: &[&str],
     ) -> Vec<Self> {
-        names.iter().map(|n| Self::child(prefix, part, part_mut, of, n)).collect()
+        names.iter().map(|n| Self::child(prefix, part, of, n)).collect()
     }
 
     /// A fixed parameter: set before initialization only; its start value is exact.
@@ -413,19 +522,61 @@ pub type Text = std::sync::Arc<str>;
 #[macro_export]
 macro_rules! real {
     ($t:ty, $name:expr, $($f:tt)+) => {
-        $crate::variables::Var::<$t>::real($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
+        $crate::variables::Var::<$t>::real_field($name, $crate::field!($t, f64, $($f)+))
     };
 }
 #[macro_export]
 macro_rules! integer {
     ($t:ty, $name:expr, $($f:tt)+) => {
-        $crate::variables::Var::<$t>::integer($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
+        $crate::variables::Var::<$t>::integer_field($name, $crate::field!($t, i32, $($f)+))
     };
 }
 #[macro_export]
 macro_rules! boolean {
     ($t:ty, $name:expr, $($f:tt)+) => {
-        $crate::variables::Var::<$t>::boolean($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
+        $crate::variables::Var::<$t>::boolean_field($name, $crate::field!($t, bool, $($f)+))
+    };
+}
+/// The `Field` of type `$ty` at the field path `$f` of `$t`.
+#[macro_export]
+macro_rules! field {
+    ($t:ty, $ty:ty, $($f:tt)+) => {{
+        // the path names a field of type $ty (not a conversion of one): checked here
+        let _: fn(&$t) -> &$ty = |m: &$t| &m.$($f)+;
+        // SAFETY: the offset of that very field, of the type just checked
+        unsafe { $crate::variables::Field::<$t, $ty>::new(::core::mem::offset_of!($t, $($f)+)) }
+    }};
+}
+/// The `Part` of `$t` at the field path `$f` (a component held inline, not behind a pointer).
+#[macro_export]
+macro_rules! part {
+    // element k of an array field `$arr` of `$e`, or a field path inside that element
+    ($t:ty, $arr:ident [$k:literal] : $e:ty $(=> $($f:tt)+)?) => {{
+        // an array held inline (not a Vec), with an element k (an index past the end does not
+        // compile: rustc's unconditional_panic), of elements of type $e
+        assert!($k < $crate::variables::array_len(|m: &$t| &m.$arr), "part!: no element {}", $k);
+        let _: fn(&$t) -> &$e = |m: &$t| &m.$arr[$k];
+        // SAFETY: the elements of [$e; N] lie size_of::<$e>() apart from the array's offset,
+        // and the projections name the same element and path
+        unsafe {
+            $crate::variables::Part::<$t, _>::at(
+                ::core::mem::offset_of!($t, $arr)
+                    + $k * ::core::mem::size_of::<$e>()
+                    $(+ ::core::mem::offset_of!($e, $($f)+))?,
+                |m: &$t| &m.$arr[$k] $(.$($f)+)?,
+                |m: &mut $t| &mut m.$arr[$k] $(.$($f)+)?,
+            )
+        }
+    }};
+    ($t:ty, $($f:tt)+) => {
+        // SAFETY: the projections and the offset are of the same field path
+        unsafe {
+            $crate::variables::Part::<$t, _>::at(
+                ::core::mem::offset_of!($t, $($f)+),
+                |m: &$t| &m.$($f)+,
+                |m: &mut $t| &mut m.$($f)+,
+            )
+        }
     };
 }
 #[macro_export]
@@ -518,4 +669,107 @@ macro_rules! fmi_enum {
             }
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Default)]
+    struct Inner {
+        _pad: u8,
+        x: f64,
+        n: i32,
+        on: bool,
+        label: String,
+    }
+
+    #[derive(Default)]
+    struct Middle {
+        _pad: [u16; 3],
+        inner: Inner,
+        slots: [Inner; 3],
+        boxed: Box<Inner>,
+    }
+
+    #[derive(Default)]
+    struct Outer {
+        _pad: u32,
+        middle: Middle,
+    }
+
+    fn inner_vars() -> &'static [Var<Inner>] {
+        Box::leak(Box::new(vec![
+            crate::real!(Inner, "x", x),
+            crate::integer!(Inner, "n", n),
+            crate::boolean!(Inner, "on", on),
+            crate::string!(Inner, "label", label),
+        ]))
+    }
+
+    fn real(v: &Var<Outer>) -> (&Get<Outer, f64>, &Set<Outer, f64>) {
+        match &v.access {
+            Access::Real { get, set } => (get, set),
+            _ => panic!("not a Real"),
+        }
+    }
+
+    /// Fields reached through two levels of components, an array element and a pointer: each
+    /// read and write lands on its own field, and the inline ones compose to one offset.
+    #[test]
+    fn nested_fields_are_read_and_written_in_place() {
+        let of_inner = inner_vars();
+        let middle: &'static [Var<Middle>] = Box::leak(Box::new(
+            [
+                Var::children("inner", crate::part!(Middle, inner), of_inner, &["x", "n", "on", "label"]),
+                Var::children("slot2", crate::part!(Middle, slots[2]: Inner), of_inner, &["x"]),
+                Var::children(
+                    "boxed",
+                    Part::new(|m: &Middle| &*m.boxed, |m| &mut *m.boxed),
+                    of_inner,
+                    &["x"],
+                ),
+            ]
+            .into_iter()
+            .flatten()
+            .collect::<Vec<_>>(),
+        ));
+        let outer =
+            Var::children("m", crate::part!(Outer, middle), middle, &["inner.x", "slot2.x", "boxed.x"]);
+        assert_eq!(
+            outer.iter().map(|v| &*v.name).collect::<Vec<_>>(),
+            ["m.inner.x", "m.slot2.x", "m.boxed.x"]
+        );
+        let mut o = Outer::default();
+        for (k, v) in outer.iter().enumerate() {
+            let (get, set) = real(v);
+            set.call(&mut o, 1.5 + k as f64);
+            assert_eq!(get.call(&o), 1.5 + k as f64, "{}", v.name);
+        }
+        assert_eq!((o.middle.inner.x, o.middle.slots[2].x, o.middle.boxed.x), (1.5, 2.5, 3.5));
+        assert_eq!((o.middle.slots[0].x, o.middle.slots[1].x), (0.0, 0.0), "only element 2");
+        // inline all the way: one offset; behind the Box: a projection
+        assert!(matches!(real(&outer[0]).0, Get::Field(_)) && matches!(real(&outer[1]).1, Set::Field(_)));
+        assert!(matches!(real(&outer[2]).0, Get::Boxed(_)));
+        // the other base types of a component
+        let mut m = Middle::default();
+        for v in &middle[1..4] {
+            match &v.access {
+                Access::Integer { get, set } => {
+                    set.call(&mut m, -7);
+                    assert_eq!(get.call(&m), -7)
+                }
+                Access::Boolean { get, set } => {
+                    set.call(&mut m, true);
+                    assert!(get.call(&m))
+                }
+                Access::String { get, set } => {
+                    set.call(&mut m, "ok");
+                    assert_eq!(get.call(&m), "ok")
+                }
+                _ => panic!("{}", v.name),
+            }
+        }
+        assert_eq!((m.inner.n, m.inner.on, &*m.inner.label), (-7, true, "ok"));
+    }
 }

@@ -7,7 +7,6 @@
 use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::physics::pm_motor::TMK0175_100;
-use crate::real;
 use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::electric_car::*;
@@ -15,6 +14,7 @@ use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::ShaftMachine;
 use crate::vehicle::ports::{BusPort, MotorPort, BUS_PORT, MOTOR_PORT};
 use crate::vehicle::reference::CYCLE_RESOURCES;
+use crate::{part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -61,22 +61,15 @@ const PORT_INPUTS: &[&str] = &["torque", "maxTorque", "minTorque", "electricPowe
 
 static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
     type V = ElectricChassis;
-    let car = |names: &[&str]| Var::children("", |v: &V| &v.car, |v| &mut v.car, &CAR, names);
-    let bus = |names: &[&str]| Var::children("", |v: &V| &v.bus, |v| &mut v.bus, &BUS_PORT, names);
-    type Part = (fn(&V) -> &MotorPort, fn(&mut V) -> &mut MotorPort);
-    let parts: [(&str, Part); 2] = [
-        ("EM1", (|v| &v.motors[0], |v| &mut v.motors[0])),
-        ("EM2", (|v| &v.motors[1], |v| &mut v.motors[1])),
-    ];
+    let car = |names: &[&str]| Var::children("", part!(V, car), &CAR, names);
+    let bus = |names: &[&str]| Var::children("", part!(V, bus), &BUS_PORT, names);
+    let parts = [("EM1", part!(V, motors[0]: MotorPort)), ("EM2", part!(V, motors[1]: MotorPort))];
     let port = |names: &[&str]| -> Vec<Var<V>> {
-        parts
-            .iter()
-            .flat_map(|(prefix, (p, pm))| Var::children(prefix, *p, *pm, &MOTOR_PORT, names))
-            .collect()
+        parts.iter().flat_map(|(prefix, p)| Var::children(prefix, *p, &MOTOR_PORT, names)).collect()
     };
     let port_output = |k: usize, name: &str, depends: &'static [&'static str]| {
-        let (prefix, (p, pm)) = parts[k];
-        Var::child(prefix, p, pm, &MOTOR_PORT, name).depends_on(depends)
+        let (prefix, p) = parts[k];
+        Var::child(prefix, p, &MOTOR_PORT, name).depends_on(depends)
     };
     const SPLIT_INPUTS: &[&str] =
         &["EM1.maxTorque", "EM1.minTorque", "EM2.maxTorque", "EM2.minTorque", "speedReference"];

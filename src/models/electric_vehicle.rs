@@ -19,7 +19,7 @@ use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use crate::vehicle::mission::Mission;
 use crate::vehicle::motors::{MotorChoice, Slot, MOTOR_OUTPUTS, MOTOR_PARAMETERS};
 use crate::vehicle::reference::CYCLE_RESOURCES;
-use crate::{enumeration, real};
+use crate::{enumeration, part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -65,18 +65,12 @@ impl ElectricVehicle {
 static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
     type V = ElectricVehicle;
     // The car's battery.* variables are the Battery FMU's own (the pack of dcBus = battery).
-    let battery = |name| {
-        Var::child("battery", |v: &V| &v.dc.battery, |v| &mut v.dc.battery, BatteryFmu::variables(), name)
-    };
+    let battery = |name| Var::child("battery", part!(V, dc.battery), BatteryFmu::variables(), name);
     // EMk.* are the Motor FMU's variables of motor place k.
     fn motor(k: usize, prefix: &str, names: &[&str]) -> Vec<Var<V>> {
-        type Part = (fn(&V) -> &MotorFmu, fn(&mut V) -> &mut MotorFmu);
-        let (part, part_mut): Part = if k == 0 {
-            (|v| &v.motors[0].motor, |v| &mut v.motors[0].motor)
-        } else {
-            (|v| &v.motors[1].motor, |v| &mut v.motors[1].motor)
-        };
-        Var::children(prefix, part, part_mut, MotorFmu::variables(), names)
+        let part =
+            if k == 0 { part!(V, motors[0]: Slot => motor) } else { part!(V, motors[1]: Slot => motor) };
+        Var::children(prefix, part, MotorFmu::variables(), names)
     }
     fn peak_temperature(k: usize) -> Var<V> {
         let var = if k == 0 {
@@ -86,7 +80,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         };
         var.output().display(&KELVIN, "degC").describe("Highest temperature of the motor so far")
     }
-    let car = |names: &[&str]| Var::children("", |v: &V| &v.car, |v| &mut v.car, &CAR, names);
+    let car = |names: &[&str]| Var::children("", part!(V, car), &CAR, names);
     let mut v = vec![
         enumeration!(V, "EM1", motors[0].choice).parameter().describe("Motor EM1"),
         enumeration!(V, "EM2", motors[1].choice).parameter().describe("Motor EM2, on the same shaft"),

@@ -6,6 +6,7 @@
 
 use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{join_resources, Env, Model, ModelInfo, ResourceList, StepError};
+use crate::part;
 use crate::physics::pm_motor::TMK0175_050;
 use crate::variables::Var;
 use crate::vehicle::dc_link::{DcBus, DcLink};
@@ -55,11 +56,10 @@ impl HybridChassis {
 
 static VARS: LazyLock<Vec<Var<HybridChassis>>> = LazyLock::new(|| {
     type V = HybridChassis;
-    let car = |names: &[&str]| Var::children("", |v: &V| &v.car, |v| &mut v.car, &HYBRID_CAR, names);
-    let engine =
-        |names: &[&str]| Var::children("engine", |v: &V| &v.engine, |v| &mut v.engine, &ENGINE_PORT, names);
-    let motor = |names: &[&str]| Var::children("EM", |v: &V| &v.motor, |v| &mut v.motor, &MOTOR_PORT, names);
-    let bus = |names: &[&str]| Var::children("", |v: &V| &v.bus, |v| &mut v.bus, &BUS_PORT, names);
+    let car = |names: &[&str]| Var::children("", part!(V, car), &HYBRID_CAR, names);
+    let engine = |names: &[&str]| Var::children("engine", part!(V, engine), &ENGINE_PORT, names);
+    let motor = |names: &[&str]| Var::children("EM", part!(V, motor), &MOTOR_PORT, names);
+    let bus = |names: &[&str]| Var::children("", part!(V, bus), &BUS_PORT, names);
     let mut v = car(STRATEGY_PARAMETERS);
     v.extend(engine(&["J", "idleSpeed"]));
     v.extend(motor(&["J", "mass"]));

@@ -24,7 +24,7 @@ use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::Surroundings;
 use crate::vehicle::motors::{MotorChoice, Slot};
 use crate::vehicle::reference::CYCLE_RESOURCES;
-use crate::{boolean, enumeration, real};
+use crate::{boolean, enumeration, part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -122,16 +122,11 @@ impl HybridVehicle {
 
 static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
     type V = HybridVehicle;
-    let car = |names: &[&str]| Var::children("", |v: &V| &v.car, |v| &mut v.car, &HYBRID_CAR, names);
-    let engine = |names: &[&str]| {
-        Var::children("engine", |v: &V| &v.engine, |v| &mut v.engine, EngineFmu::variables(), names)
-    };
-    let motor = |names: &[&str]| {
-        Var::children("EM", |v: &V| &v.motor.motor, |v| &mut v.motor.motor, MotorFmu::variables(), names)
-    };
-    let battery = |names: &[&str]| {
-        Var::children("battery", |v: &V| &v.dc.battery, |v| &mut v.dc.battery, BatteryFmu::variables(), names)
-    };
+    let car = |names: &[&str]| Var::children("", part!(V, car), &HYBRID_CAR, names);
+    let engine = |names: &[&str]| Var::children("engine", part!(V, engine), EngineFmu::variables(), names);
+    let motor = |names: &[&str]| Var::children("EM", part!(V, motor.motor), MotorFmu::variables(), names);
+    let battery =
+        |names: &[&str]| Var::children("battery", part!(V, dc.battery), BatteryFmu::variables(), names);
     let wh = |var: Var<V>, what: &'static str| var.output().display(&JOULE, "Wh").describe(what);
     let mut v = car(STRATEGY_PARAMETERS);
     v.push(enumeration!(V, "EM", motor.choice).parameter().describe("The motor/alternator on the belt"));

@@ -20,7 +20,7 @@ use crate::vehicle::ledger::{Account, Balance};
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use crate::vehicle::mission::{Mission, MissionResults};
 use crate::vehicle::reference::Reference;
-use crate::{enumeration, fmi_enum, real};
+use crate::{enumeration, fmi_enum, part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -401,7 +401,7 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
             .range(100.0, 10000.0)
             .describe("Vehicle mass with three passengers, without the motors (thesis: 901 kg)"),
     ];
-    v.extend(Var::children("vehicle", |v: &V| &v.driveline.car, |v| &mut v.driveline.car, &BODY, BODY_NAMES));
+    v.extend(Var::children("vehicle", part!(V, driveline.car), &BODY, BODY_NAMES));
     v.extend(vec![
         real!(V, "regeneration", regeneration).parameter().display(&ONE, "%").range(0.0, 1.0).describe(
             "Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)",
@@ -417,7 +417,7 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
             .min(0.0)
             .describe("Driver PI integral gain (thesis: 0.25 A/m)"),
     ]);
-    v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
+    v.extend(Var::children("", part!(V, reference), &REFERENCE, REFERENCE_PARAMETERS));
     v.extend(vec![
         real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(0.0, 0.1)
             .describe("Internal step of the vehicle, its driver and its motors; 0: chosen from the dynamics (see the documentation), else at least 1e-4 s"),
@@ -426,7 +426,7 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
         real!(V, "grade", grade).input().display(&ONE, "%").range(-1.0, 1.0)
             .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %); ignored by the missions, which set their own"),
     ]);
-    v.push(Var::child("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, "speedReference"));
+    v.push(Var::child("", part!(V, reference), &REFERENCE, "speedReference"));
     v.extend(vec![
         real!(V, "ambientTemperature", ambient)
             .input()

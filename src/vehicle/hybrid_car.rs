@@ -26,7 +26,7 @@ use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, SplitPar
 use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use crate::vehicle::reference::Reference;
-use crate::{boolean, enumeration, fmi_enum, integer, real};
+use crate::{boolean, enumeration, fmi_enum, integer, part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::sync::LazyLock;
@@ -862,14 +862,14 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         real!(V, "vehicle.massWithoutMotor", base_mass).parameter().unit(&KILOGRAM).range(100.0, 10000.0)
             .describe("Vehicle mass with three passengers, without the belt motor (Table 2.2.1: 901 kg)"),
     ]);
-    v.extend(Var::children("vehicle", |v: &V| &v.driveline.car, |v| &mut v.driveline.car, &BODY, BODY_NAMES));
+    v.extend(Var::children("vehicle", part!(V, driveline.car), &BODY, BODY_NAMES));
     v.extend(vec![
         real!(V, "driver.Kp", driver.kp).parameter().unit(&N_S_PER_M).min(0.0)
             .describe("Driver PI proportional gain, force at the wheels per speed error (the chapter-2 driver's 400 A s/m times 27.55 N/A)"),
         real!(V, "driver.KI", driver.ki).parameter().unit(&N_PER_M).min(0.0)
             .describe("Driver PI integral gain (the chapter-2 driver's 0.25 A/m times 27.55 N/A)"),
     ]);
-    v.extend(Var::children("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, REFERENCE_PARAMETERS));
+    v.extend(Var::children("", part!(V, reference), &REFERENCE, REFERENCE_PARAMETERS));
     v.extend(vec![real!(V, "internalStep", internal_step)
         .parameter()
         .unit(&SECOND)
@@ -880,7 +880,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .display(&ONE, "%")
         .range(-1.0, 1.0)
         .describe("Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)")]);
-    v.push(Var::child("", |v: &V| &v.reference, |v| &mut v.reference, &REFERENCE, "speedReference"));
+    v.push(Var::child("", part!(V, reference), &REFERENCE, "speedReference"));
     v.extend(vec![
         real!(V, "ambientTemperature", ambient)
             .input()
