@@ -2,7 +2,10 @@
 fmi2GetReal and fmi2SetReal, and doStep's median, 99.9th percentile and worst case at the
 given step, as a real-time C host sees them.
 
-    .venv/bin/python scripts/bench_c.py [--steps 100000]
+    .venv/bin/python scripts/bench_c.py [--steps 100000] [--libraries DIR]
+
+--libraries takes the shared libraries from DIR (lib<Name>.so, as cargo builds them, for instance
+another commit's target/release) instead of the packaged FMUs, to compare two builds in one run.
 """
 import argparse
 import subprocess
@@ -27,6 +30,7 @@ RESOURCES = {"Motor": "data/motors", "Engine": "data/engines", "ElectricVehicle"
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=100000)
+    ap.add_argument("--libraries", help="folder of lib<Name>.so to measure instead of the FMUs' binaries")
     a = ap.parse_args()
     tmp = Path(tempfile.mkdtemp())
     exe = tmp / "bench"
@@ -40,7 +44,7 @@ def main():
         outputs = outputs or [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"][:10]
         with zipfile.ZipFile(fmu) as z:
             z.extract(f"binaries/linux64/{name}.so", tmp)
-        so = tmp / "binaries" / "linux64" / f"{name}.so"
+        so = Path(a.libraries) / f"lib{name}.so" if a.libraries else tmp / "binaries" / "linux64" / f"{name}.so"
         res = (ROOT / RESOURCES[name]).as_uri() if name in RESOURCES else "file:///tmp"
         vrs = lambda names: ",".join(str(var[n].valueReference) for n in names)
         r = subprocess.run([str(exe), str(so), md.guid, res, str(h), str(a.steps), vrs(inputs), vrs(outputs)],
