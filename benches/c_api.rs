@@ -37,9 +37,10 @@ fn bench(c: &mut Criterion) {
         m.initialize(&Silent).unwrap();
         let mut t = 0.0;
         c.bench_function("battery physics step+outputs h=1 s (no C API)", |b| {
+            // The same constant current as the C API's bench above, so that the difference is the
+            // layer's cost (the Tremblay model's charge and discharge branches cost differently).
+            m.current = 1e-3;
             b.iter(|| {
-                // Alternating sign: no net charge over millions of iterations.
-                m.current = if m.current > 0.0 { -1e-3 } else { 1e-3 };
                 m.step(t, 1.0, &Silent).unwrap();
                 m.update_outputs();
                 t += 1.0;

@@ -515,8 +515,9 @@ pub fn format_real(v: f64) -> String {
 }
 
 /// The type of a String variable's field: cloning it (every step, for the roll-back copy) must
-/// not allocate.
-pub type Text = std::sync::Arc<str>;
+/// not allocate, and for a name of up to 23 bytes it copies bytes (no atomic reference count, a
+/// third of a Battery step's layer cost when it was an Arc<str>).
+pub type Text = smol_str::SmolStr;
 
 /// Field accessors for a declaration: `real!(Battery, "cell.E0", params.e0)` and friends.
 #[macro_export]
