@@ -13,7 +13,7 @@ use powertrain::fmi2::types::*;
 use powertrain::model::{Env, Model, ModelInfo, StepError};
 use powertrain::units::{KELVIN, ONE};
 use powertrain::variables::Var;
-use powertrain::{boolean, enumeration, fmi_enum, real};
+use powertrain::{boolean, enumeration, fmi_enum, integer, real};
 use serde::{Deserialize, Serialize};
 use std::ffi::{c_void, CStr, CString};
 use std::os::raw::{c_char, c_int};
@@ -53,6 +53,36 @@ struct Probe {
     flag: bool,
     /// A temperature shown in degC: a display unit with an offset.
     heat: f64,
+    /// An Integer parameter with a range (last, so the other fields' serialized places hold).
+    count: i32,
+    #[serde(skip)]
+    live: Live,
+}
+
+thread_local! {
+    /// Probes alive on this thread (each test runs on its own): what freeing an instance must
+    /// bring back down.
+    static LIVE: std::cell::Cell<isize> = const { std::cell::Cell::new(0) };
+}
+
+/// Counts the Probe it belongs to in LIVE.
+struct Live;
+
+impl Default for Live {
+    fn default() -> Self {
+        LIVE.with(|n| n.set(n.get() + 1));
+        Live
+    }
+}
+impl Clone for Live {
+    fn clone(&self) -> Self {
+        Live::default()
+    }
+}
+impl Drop for Live {
+    fn drop(&mut self) {
+        LIVE.with(|n| n.set(n.get() - 1));
+    }
 }
 
 impl Default for Probe {
@@ -72,6 +102,8 @@ impl Default for Probe {
             share: 0.5,
             heat: 300.0,
             flag: false,
+            count: 1,
+            live: Live::default(),
         }
     }
 }
@@ -113,6 +145,7 @@ impl Model for Probe {
                     .display(&KELVIN, "degC")
                     .range(173.15, 473.15)
                     .describe("a temperature"),
+                integer!(Probe, "count", count).parameter().range(0.0, 5.0).describe("a count"),
             ]
         });
         &V
@@ -263,7 +296,7 @@ impl Drop for Host {
 }
 
 // Value references: Real gain 0, u 1, y 2, maxStep 3, offset 4, substeps 5, lastT0 6, lastT1 7,
-// started 8, z 9; Integer mode 0.
+// started 8, z 9, share 10, heat 11; Integer mode 0, count 1.
 const MAX_STEP: u32 = 3;
 const OFFSET: u32 = 4;
 const SUBSTEPS: u32 = 5;
@@ -473,6 +506,31 @@ fn one_category_switches_on_that_category_only_and_events_arrive_in_theirs() {
     assert!(lines.iter().all(|l| l.1 == "logEvents"), "nothing but the category switched on: {lines:?}");
 }
 
+/// logAll switches every category on, and one named after it can still be switched off alone.
+#[test]
+fn log_all_stands_for_every_category() {
+    let h = Host::new(false);
+    h.start();
+    let set = |on: c_int, names: &[&str]| {
+        let names: Vec<CString> = names.iter().map(|n| CString::new(*n).unwrap()).collect();
+        let ptrs: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
+        unsafe { abi::set_debug_logging::<Probe>(h.c, on, ptrs.len(), ptrs.as_ptr()) }
+    };
+    assert_eq!(set(1, &["logAll"]), Status::Ok);
+    assert_eq!(h.set_real(1, 6.0), Status::Ok);
+    assert_eq!(h.step(0.0, 0.1), Status::Ok);
+    let lines = h.lines();
+    for category in ["logCalls", "logEvents"] {
+        assert!(lines.iter().any(|l| l.1 == category), "{category} on after logAll: {lines:?}");
+    }
+    assert_eq!(set(0, &["logCalls"]), Status::Ok);
+    let before = h.lines().len();
+    assert_eq!(h.step(0.1, 0.1), Status::Ok);
+    let new = &h.lines()[before..];
+    assert!(new.iter().any(|l| l.1 == "logEvents"), "events still on: {new:?}");
+    assert!(new.iter().all(|l| l.1 != "logCalls"), "calls off: {new:?}");
+}
+
 #[test]
 fn reset_restores_the_logging_of_instantiation() {
     let h = Host::new(false);
@@ -508,6 +566,23 @@ fn enumerations_appear_in_the_model_description() {
 
 /// FMU states through the layer's own functions: taken, restored after more steps, taken again
 /// into the same slot (updated in place), refused when not this instance's, freed.
+/// fmi2FreeInstance frees the FMU states the host never freed (fmi2FreeFMUstate is optional
+/// before it): nothing of the instance outlives it.
+#[test]
+fn freeing_an_instance_frees_the_fmu_states_it_still_holds() {
+    let before = LIVE.with(|n| n.get());
+    {
+        let h = Host::new(false);
+        h.start();
+        for _ in 0..3 {
+            let mut s: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
+        }
+        assert_eq!(LIVE.with(|n| n.get()), before + 4, "the model and its three states");
+    }
+    assert_eq!(LIVE.with(|n| n.get()), before, "all freed with the instance");
+}
+
 #[test]
 fn fmu_states_restore_and_only_this_instances_are_accepted() {
     let h = Host::new(false);
@@ -688,6 +763,21 @@ fn serialized_states_round_trip_and_every_check_refuses_its_corruption() {
     for g in [0.0, 10.0] {
         assert_eq!(Snapshot::<Probe>::deserialize(&gain_is(g), &guid).unwrap().model.gain, g, "on its bound");
     }
+    // the Integer parameter against its range 0..5, after gain, mode, ten Reals, flag and heat
+    let count_at = HEADER + 8 + 4 + 10 * 8 + 1 + 8;
+    let count_is = |n: i32| resealed(&|b| b[count_at..count_at + 4].copy_from_slice(&n.to_le_bytes()));
+    refused(&count_is(6), "'count' = 6");
+    refused(&count_is(-1), "'count' = -1");
+    assert_eq!(Snapshot::<Probe>::deserialize(&count_is(5), &guid).unwrap().model.count, 5, "on its bound");
+    // a header and a checksum with no body: long enough to be read, refused for its length
+    let mut empty = bytes[..HEADER].to_vec();
+    empty[HEADER - 8..].copy_from_slice(&0u64.to_le_bytes());
+    empty.extend_from_slice(&crc32fast::hash(&empty).to_le_bytes());
+    let e = Snapshot::<Probe>::deserialize(&empty, &guid).err().expect("an empty body is refused");
+    assert!(!e.contains("shorter than its header"), "{e}");
+    // a state made by another FMU (another GUID), untouched, is refused as not this FMU's
+    let other = snap.serialize("{00000000-0000-0000-0000-000000000000}").unwrap();
+    refused(&other, "belongs to FMU");
     // an output has no range: any finite value is a value the model can hold
     let y_at = HEADER + 8 + 4 + 8;
     let big_y = resealed(&|b| b[y_at..y_at + 8].copy_from_slice(&1e300f64.to_le_bytes()));
