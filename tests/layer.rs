@@ -56,7 +56,7 @@ struct Probe {
     /// An Integer parameter with a range (last, so the other fields' serialized places hold).
     count: i32,
     #[serde(skip)]
-    live: Live,
+    _live: Live,
 }
 
 thread_local! {
@@ -66,17 +66,22 @@ thread_local! {
 }
 
 /// Counts the Probe it belongs to in LIVE.
-struct Live;
+struct Live(());
 
+impl Live {
+    fn new() -> Self {
+        LIVE.with(|n| n.set(n.get() + 1));
+        Live(())
+    }
+}
 impl Default for Live {
     fn default() -> Self {
-        LIVE.with(|n| n.set(n.get() + 1));
-        Live
+        Live::new()
     }
 }
 impl Clone for Live {
     fn clone(&self) -> Self {
-        Live::default()
+        Live::new()
     }
 }
 impl Drop for Live {
@@ -103,7 +108,7 @@ impl Default for Probe {
             heat: 300.0,
             flag: false,
             count: 1,
-            live: Live::default(),
+            _live: Live::new(),
         }
     }
 }
