@@ -125,7 +125,11 @@ CANDIDATES = [
     ("DC bus at 600 V instead of 850 V", {"dcVoltage": 600.0}),
     ("K per (km/h)^2, not s^2/m^2 as Table 2.2.1 says", {"vehicle.K": 6e-6 * 3.6 ** 2}),
     ("dry friction T_0 = 1 N m (this model assumes 0.1)", {"EM1": "custom", "EM1.custom.T0": 1.0}),
+    # not a reading (Table 2.2.1 gives 925 kg): the mass the thesis' returned energy alone would ask
+    ("diagnostic, not a reading: mass 1073 kg (+16 %)", {"vehicle.massWithoutMotors": 1049.0}),
 ]
+THESIS = dict(a=141.7, b=108.6, t60=6.7, vmax=96.0, temp=125.0)
+R_TH = 0.0352  # K/W, TMK0175-100, thesis Table 2.6.1
 
 
 def figures(values):
@@ -147,20 +151,36 @@ def figures(values):
     returned = np.mean([(r[0] - r[1]) / r[2] for r in runs]) * WHKM
     t60 = once({"mission": "acceleration"}, 30.0, "mission.time0to60", "speed")[0]
     vmax = once({"mission": "maxSpeed"}, 300.0, "mission.steadySpeed", "speed")[0] * 3.6
-    return dict(a=a, b=b, a_abs=a + returned, t60=t60, vmax=vmax, temp=runs[0][3] - 273.15)
+    return dict(a=a, b=b, a_abs=a + returned, t60=t60, vmax=vmax, temp=runs[0][3] - 273.15, nedc_m=runs[0][2])
 
 
 def sensitivity(out):
-    lines = ["| reading | energy, no regeneration | energy, full regeneration | 0-60 km/h | max speed | NEDC peak EM temperature |",
-             "|---|---|---|---|---|---|",
-             "| thesis Table 2.6.2, configuration 1, tau 5.1 | 141.7 Wh/km | 108.6 Wh/km | 6.7 s | 96 km/h | 125 degC |"]
+    t = THESIS
+    lines = ["| reading | energy, no regeneration | energy, full regeneration | returned while braking (a - b) "
+             "| 0-60 km/h | max speed | NEDC peak EM temperature |",
+             "|---|---|---|---|---|---|---|",
+             f"| thesis Table 2.6.2, configuration 1, tau 5.1 | {t['a']} Wh/km | {t['b']} Wh/km | {t['a'] - t['b']:.1f} Wh/km "
+             f"| {t['t60']} s | {t['vmax']:.0f} km/h | {t['temp']:.0f} degC |"]
+    base = None
     for what, values in CANDIDATES:
         f = figures(values)
-        lines.append(f"| {what} | {f['a']:.1f} Wh/km | {f['b']:.1f} Wh/km | {f['t60']:.2f} s | {f['vmax']:.0f} km/h "
-                     f"| {f['temp']:.0f} degC |")
+        base = base or f
+        lines.append(f"| {what} | {f['a']:.1f} Wh/km | {f['b']:.1f} Wh/km | {f['a'] - f['b']:.1f} Wh/km "
+                     f"| {f['t60']:.2f} s | {f['vmax']:.0f} km/h | {f['temp']:.0f} degC |")
         if not values:
             lines.append(f"| the same, counting the returned energy as spent in case a | {f['a_abs']:.1f} Wh/km "
-                         f"| {f['a']:.1f} Wh/km (drawn) | | | |")
+                         f"| {f['a']:.1f} Wh/km (drawn) | | | | |")
+    # What one loss inside the motor, on all the time, would have to be to close each gap on the
+    # NEDC: the energy's over the cycle's duration, the temperature's in the thermal node's steady
+    # state (the NEDC lasts 14 of its 82 s time constants). The three agree, but such a loss would
+    # return less energy while braking, not the thesis' more.
+    per_km = lambda wh_km: wh_km * 3.6 * base["nedc_m"] / DURATION["NEDC"]  # noqa: E731  Wh/km -> W on the NEDC
+    lines += ["",
+              "One loss inside the motor that would close each gap on the NEDC: "
+              f"no regeneration {per_km(t['a'] - base['a']):.0f} W, full regeneration {per_km(t['b'] - base['b']):.0f} W, "
+              f"peak temperature {(t['temp'] - base['temp']) / R_TH:.0f} W (R_th = {R_TH} K/W); "
+              f"the returned energy would fall below this model's {base['a'] - base['b']:.1f} Wh/km, "
+              f"where the thesis' is {t['a'] - t['b']:.1f}."]
     (out / "sensitivity.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
