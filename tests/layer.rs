@@ -381,6 +381,16 @@ fn do_step_checks_its_arguments_against_the_clock_and_the_stop_time() {
     assert_eq!(stop.enter(), Status::Ok);
     assert_eq!(stop.exit(), Status::Ok);
     assert_eq!(stop.step(0.0, 1.0), Status::Ok, "exactly to stopTime");
+    // both tolerances are inclusive: a communication point off by exactly 1e-9 s, and a step
+    // ending exactly 1e-9 s past stopTime (the same float the layer computes), are accepted
+    let edge = Host::new(false);
+    edge.start();
+    assert_eq!(edge.step(1e-9, 0.1), Status::Ok, "{}", edge.last_message());
+    let edge = Host::new(false);
+    assert_eq!(edge.setup(0.0, Some(1.0)), Status::Ok);
+    assert_eq!(edge.enter(), Status::Ok);
+    assert_eq!(edge.exit(), Status::Ok);
+    assert_eq!(edge.step(0.0, 1.0 + 1e-9 * 1.0), Status::Ok, "{}", edge.last_message());
 }
 
 #[test]
