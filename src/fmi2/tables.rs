@@ -132,4 +132,22 @@ mod tests {
         let again = tables.read(&last).unwrap();
         assert!(Arc::ptr_eq(&again, &tables.read(&last).unwrap()));
     }
+
+    #[test]
+    fn a_file_above_the_size_limit_is_read_every_time_and_not_kept() {
+        let dir = ScratchDir::new("tables_large");
+        let rows = (MAX_CACHED_BYTES / 8) as usize; // "1234567\n" per row: just past the limit
+        let mut text = String::with_capacity(rows * 8 + 2);
+        text.push_str("x\n");
+        for _ in 0..rows {
+            text.push_str("1234567\n");
+        }
+        let f = dir.file("large.csv", &text);
+        assert!(std::fs::metadata(&f).unwrap().len() > MAX_CACHED_BYTES);
+        let tables = Tables::default();
+        let a = tables.read(&f).unwrap();
+        assert_eq!(a.rows.len(), rows);
+        assert!(tables.is_empty(), "a file above {MAX_CACHED_BYTES} bytes is not kept");
+        assert!(!Arc::ptr_eq(&a, &tables.read(&f).unwrap()), "and parsed again");
+    }
 }
