@@ -90,6 +90,7 @@ mod tests {
         let b = tables.read(&f).unwrap();
         assert!(Arc::ptr_eq(&a, &b), "the second read must be the kept table");
         assert_eq!(tables.len(), 1);
+        assert!(!tables.is_empty());
     }
 
     #[test]
