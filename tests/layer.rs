@@ -151,6 +151,11 @@ impl Model for Probe {
                     .range(173.15, 473.15)
                     .describe("a temperature"),
                 integer!(Probe, "count", count).parameter().range(0.0, 5.0).describe("a count"),
+                // read through a function, not a field: the check for non-finite outputs reads
+                // those apart from the fields
+                Var::real("recip", |m: &Probe| 1.0 / (m.gain - 7.0), |_, _| {})
+                    .output()
+                    .describe("1 / (gain - 7)"),
             ]
         });
         &V
@@ -568,6 +573,13 @@ fn an_output_that_becomes_infinite_is_an_error_and_the_step_is_undone() {
     assert_eq!(h.step(1.0, 1.0), Status::Error);
     assert!(h.lines().last().unwrap().2.contains("output 'y' became inf"), "{:?}", h.lines().last());
     assert_eq!(h.y(), 2.0, "the state before the step, never the infinity");
+
+    // an output read through a function, not a field
+    let h = Host::new(false);
+    h.start();
+    assert_eq!(h.set_real(0, 7.0), Status::Ok);
+    assert_eq!(h.step(0.0, 1.0), Status::Error);
+    assert!(h.last_message().contains("output 'recip' became inf"), "{}", h.last_message());
 }
 
 #[test]
