@@ -103,4 +103,20 @@ mod tests {
         assert!((f.drive - 0.25).abs() < 1e-12 && (f.brake - 0.25).abs() < 1e-12, "{f:?}");
         assert_eq!(l.factors(0.55, c + 131.0, c + 20.0), Factors { drive: 0.0, brake: 0.0 });
     }
+
+    #[test]
+    fn limits_with_an_empty_band_are_refused_by_name() {
+        assert!(MachineLimits::THESIS.check().is_ok());
+        let empty = Ramp::new(0.5, 0.5);
+        let mut each = [MachineLimits::THESIS; 4];
+        each[0].soc_drive = empty;
+        each[1].soc_brake = empty;
+        each[2].machine_temperature = empty;
+        each[3].battery_temperature = Ramp::new(f64::NAN, 300.0);
+        let names = ["socDrive", "socBrake", "machineTemperature", "batteryTemperature"];
+        for (limits, name) in each.iter().zip(names) {
+            let e = limits.check().unwrap_err();
+            assert!(e.contains(&format!("limits.{name}")), "{e}");
+        }
+    }
 }
