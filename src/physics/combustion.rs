@@ -147,6 +147,25 @@ mod tests {
         let t = closed_throttle_torque(3477.0 * std::f64::consts::PI / 30.0, 1e-3, 596.9);
         assert!((t - expected).abs() < 1e-12 * expected.abs(), "{t} vs {expected}");
         assert!((t + 41.0).abs() < 0.05, "the thesis' -41 N m at 3477 rpm: {t}");
+        // proportional to the displacement (exact to rounding: one product)
+        let t15 = closed_throttle_torque(3477.0 * std::f64::consts::PI / 30.0, 1.5e-3, 596.9);
+        assert!((t15 - 1.5 * t).abs() < 1e-12 * t.abs(), "{t15} vs 1.5 x {t}");
+    }
+
+    #[test]
+    fn a_full_load_curve_needs_positive_torque_and_no_negative_speed() {
+        let bsfc = Csv::parse("speed_rad_s,torque_10_Nm,torque_20_Nm\n0,300,250\n200,300,250\n", "bsfc.csv")
+            .unwrap();
+        let wot = |text: &str| Csv::parse(text, "wot.csv").unwrap();
+        let head = "speed_rad_s,max_torque_Nm\n";
+        // a curve that starts at standstill is a curve
+        assert!(EngineMaps::from_csv(&bsfc, &wot(&format!("{head}0,60\n200,70\n")), 1e-3, 4).is_ok());
+        for (rows, line) in
+            [("100,0\n200,70\n", "line 2"), ("-10,60\n200,70\n", "line 2"), ("100,60\n200,-1\n", "line 3")]
+        {
+            let e = EngineMaps::from_csv(&bsfc, &wot(&format!("{head}{rows}")), 1e-3, 4).unwrap_err();
+            assert!(e.contains("wot.csv") && e.contains(line) && e.contains("positive"), "{rows}: {e}");
+        }
     }
 
     #[test]
