@@ -49,8 +49,9 @@ jobs=(--jobs "${MUTANTS_JOBS:-1}")
 skip=()
 for t in "${FAST_SKIP[@]}"; do skip+=(--skip "$t"); done
 # --no-shuffle: a run is repeatable and shards split the same list
+# --cargo-arg: the build makes the library's tests only, not every test target
 cargo mutants --no-config --profile mutants --no-shuffle "${jobs[@]}" --timeout 20 "${files[@]}" \
-    --output "$out/fast" "$@" -- --lib -- "${skip[@]}" || true
+    --cargo-arg=--lib --output "$out/fast" "$@" -- -- "${skip[@]}" || true
 
 # Stage 2 names its mutants (anchored, escaped) rather than repeating a shard: a shard of a
 # filtered list is not the same shard.
