@@ -715,5 +715,8 @@ mod tests {
         let p = at(&mut e, 0.5, 300.0);
         let flow = 300.0 * (p.torque + 8.05 + 2.25e-5 * 300.0 * 300.0) / (0.330 * 42.6e6);
         assert!((p.fuel_flow - flow).abs() < 1e-15 && e.best_efficiency == 0.330);
+        // the BSFC it reports is the flow per brake power (two roundings apart)
+        let bsfc = flow / (p.torque * 300.0);
+        assert!((p.bsfc - bsfc).abs() < 1e-14 * bsfc, "{} against {bsfc}", p.bsfc);
     }
 }
