@@ -77,18 +77,20 @@ impl DriveCycle {
     /// `speed_at` for a caller that moves forward in time: `hint` keeps the sample interval of
     /// the last call, so the next lookup usually costs a comparison instead of a search.
     pub fn speed_near(&self, t: f64, hint: &mut usize) -> f64 {
-        if t < 0.0 || t >= self.duration() {
-            return if t >= self.duration() { *self.speed.last().unwrap() } else { self.speed[0] };
+        if t >= self.duration() {
+            return *self.speed.last().unwrap();
         }
-        let tp = if t < self.period() { t } else { t % self.period() };
-        let n = self.time.len();
-        let h = (*hint).clamp(1, n - 1);
-        let i = if self.time[h - 1] <= tp && tp < self.time[h] {
-            h
-        } else if h + 1 < n && self.time[h] <= tp && tp < self.time[h + 1] {
-            h + 1
-        } else {
-            self.time.partition_point(|x| *x <= tp).clamp(1, n - 1)
+        if t < 0.0 {
+            return self.speed[0];
+        }
+        // exact: within the first pass tp is t itself
+        let tp = t % self.period();
+        let h = *hint;
+        let i = match (self.time.get(h.wrapping_sub(1)), self.time.get(h)) {
+            (Some(&t0), Some(&t1)) if t0 <= tp && tp < t1 => h,
+            // the next interval (once a sample: a second of a cycle, a thousand 1 ms steps) or a
+            // step back: a search; at least 1 because a NaN time finds no sample before it
+            _ => self.time.partition_point(|x| *x <= tp).max(1),
         };
         *hint = i;
         let (t0, t1) = (self.time[i - 1], self.time[i]);
@@ -157,6 +159,34 @@ mod tests {
         assert!((c.speed_at(20.5) - 0.5 * (a + b)).abs() < 1e-12);
         let once = DriveCycle::read(&repository_root().join("data/cycles/ece15.csv"), 1).unwrap();
         assert!((c.distance() - 3.0 * once.distance()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_hinted_lookup_is_the_plain_interpolation_whatever_the_hint() {
+        // a slope change at every sample and a pass that ends away from its start: a wrong
+        // interval, pass or end shows
+        let (time, speed) = ([0.0, 1.0, 3.0, 4.0, 7.0], [2.0, 5.0, 1.0, 4.0, 3.0]);
+        let c = DriveCycle { time: time.into(), speed: speed.into(), repetitions: 2 };
+        let plain = |t: f64| {
+            let tp = t % 7.0;
+            let k = (1..time.len()).find(|&k| tp < time[k]).unwrap();
+            speed[k - 1] + (speed[k] - speed[k - 1]) * (tp - time[k - 1]) / (time[k] - time[k - 1])
+        };
+        // forward with the hint carried, as the reference speed does; then every stale hint
+        let (mut carried, mut checked) = (0, 0);
+        for j in 0..1400 {
+            let t = 0.01 * j as f64;
+            assert!((c.speed_near(t, &mut carried) - plain(t)).abs() < 1e-12, "forward at {t}");
+            for stale in [0, 1, 2, 3, 4, 5, 10_000] {
+                let got = c.speed_near(t, &mut { stale });
+                assert!((got - plain(t)).abs() < 1e-12, "{t} s with hint {stale}: {got}");
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 7 * 1400);
+        // before the start the first speed, from the end on the last, the second pass restarts
+        assert_eq!((c.speed_at(-1.0), c.speed_at(14.0), c.speed_at(14.5)), (2.0, 3.0, 3.0));
+        assert_eq!((c.speed_at(7.0), c.speed_at(0.0)), (2.0, 2.0));
     }
 
     #[test]
