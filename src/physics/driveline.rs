@@ -113,6 +113,18 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_shaft_inertia_is_the_equivalent_mass_reported_through_the_ratio() {
+        // equation 2.2.2 at the shaft, J = m_eq (r / tau)^2, against the road load's m_eq at the
+        // wheel: two formulas a few roundings apart
+        let mut d = Driveline::new(CITY_CAR, 4.5);
+        assert_eq!(d.radius_over_ratio(), 0.33 / 4.5);
+        d.set_inertia(0.05);
+        let rt = 0.33 / 4.5;
+        let j = CITY_CAR.equivalent_mass(0.05, 4.5) * rt * rt;
+        assert!((d.j_eq - j).abs() < 1e-14 * j, "{} against {j}", d.j_eq);
+    }
+
+    #[test]
     fn the_response_is_what_a_short_step_does_to_the_speed() {
         // On a 4 % climb at 50 km/h, d v / d t = gain T - drift: over 1 us the road load moves by
         // 1e-9 of itself, so the finite difference matches to 1e-6.
