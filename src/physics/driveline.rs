@@ -125,6 +125,40 @@ mod tests {
     }
 
     #[test]
+    fn forward_backward_and_at_rest_the_step_is_newtons_law_with_the_losses_against_the_motion() {
+        let c = CITY_CAR;
+        let rt = c.radius / 4.5;
+        // magnitudes at speed v on a grade of tan a = p / 100, from the vehicle's data
+        let against = |v: f64, p: f64| {
+            let a = (p / 100.0).atan();
+            0.5 * c.rho * c.cx * c.area * v * v + c.mass * G * a.cos() * (c.f0 + c.k * v * v)
+        };
+        let grade = |p: f64| c.mass * G * (p / 100.0).atan().sin();
+        let step = |w0: f64, p: f64, t_m: f64, brake: f64| {
+            let mut d = Driveline::new(c, 4.5);
+            d.set_inertia(0.05);
+            d.set_grade(p);
+            d.omega = w0;
+            (d.advance(t_m, brake, w0, 1e-3).w1, d.j_eq)
+        };
+        // J (w1 - w0) / dt = sum of torques; one step of 1 ms: exact to rounding (1e-12)
+        let close = |got: f64, want: f64| {
+            assert!((got - want).abs() < 1e-12 * want.abs().max(1.0), "{got} vs {want}")
+        };
+        // forward on a 2 % climb, driving 20 N m, braking 30 N m
+        let (w1, j) = step(100.0, 2.0, 20.0, -30.0);
+        close(w1, 100.0 + 1e-3 * (20.0 - 30.0 - (against(100.0 * rt, 2.0) + grade(2.0)) * rt) / j);
+        // backward down a 10 % climb, braking 10 N m: drag, rolling and brake push forward
+        let (w1, j) = step(-20.0, 10.0, 0.0, -10.0);
+        close(w1, -20.0 + 1e-3 * (10.0 + (against(20.0 * rt, 10.0) - grade(10.0)) * rt) / j);
+        // at rest on the flat the tyres hold 1 N m (rolling gives 8.7) and let 12 N m go
+        assert_eq!(step(0.0, 0.0, 1.0, 0.0).0, 0.0);
+        let (w1, j) = step(0.0, 0.0, 12.0, 0.0);
+        close(w1, 1e-3 * 12.0 / j);
+        assert!(c.mass * G * c.f0 * rt > 1.0 && c.mass * G * c.f0 * rt < 12.0);
+    }
+
+    #[test]
     fn the_response_is_what_a_short_step_does_to_the_speed() {
         // On a 4 % climb at 50 km/h, d v / d t = gain T - drift: over 1 us the road load moves by
         // 1e-9 of itself, so the finite difference matches to 1e-6.
