@@ -18,13 +18,19 @@ impl SpeedPi {
         self.kp * error + self.ki * self.integral
     }
 
+    /// The stop rule: the reference is 0 and the car below 0.1 m/s.
+    #[inline]
+    fn stopped(v_ref: f64, v: f64) -> bool {
+        v_ref == 0.0 && v.abs() < 0.1
+    }
+
     /// The request for reference `v_ref` at speed `v`. At a stop (reference 0, car below
     /// 0.1 m/s) a driver holds the car on the brakes and lets go of what the integral had
     /// accumulated: without that the integral creeps the car and chatters after a stop.
     #[inline]
     pub fn request_at(&mut self, v_ref: f64, v: f64) -> f64 {
         let error = v_ref - v;
-        let stopped = v_ref == 0.0 && v.abs() < 0.1;
+        let stopped = Self::stopped(v_ref, v);
         if stopped {
             self.integral = 0.0;
             self.request(error).min(0.0)
@@ -44,7 +50,7 @@ impl SpeedPi {
     #[inline]
     pub fn request_over(&mut self, v_ref_mid: f64, v: f64, drift: f64, gain: f64, dt: f64) -> (f64, f64) {
         let half = 0.5 * dt;
-        let stopped = v_ref_mid == 0.0 && v.abs() < 0.1;
+        let stopped = Self::stopped(v_ref_mid, v);
         if stopped {
             self.integral = 0.0;
         }
