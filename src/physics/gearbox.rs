@@ -167,9 +167,8 @@ impl Gearbox {
 mod tests {
     use super::*;
 
-    #[test]
-    fn efficiency_maps_read_per_gear_and_refuse_holes() {
-        let dir = crate::tools::scratch::ScratchDir::new("gearbox_maps");
+    /// Two gears on a full 2 x 2 x 2 grid, linear in every axis.
+    fn grid_text() -> String {
         let mut text = String::from("gear,temperature_K,torque_Nm,speed_rad_s,efficiency\n");
         for g in 1..=2 {
             for (th, t, w) in [
@@ -186,6 +185,13 @@ mod tests {
                 text += &format!("{g},{th},{t},{w},{eta}\n");
             }
         }
+        text
+    }
+
+    #[test]
+    fn efficiency_maps_read_per_gear_and_refuse_holes() {
+        let dir = crate::tools::scratch::ScratchDir::new("gearbox_maps");
+        let text = grid_text();
         let m = EfficiencyMaps::read(&dir.file("ok.csv", &text)).unwrap();
         assert_eq!(m.gears.len(), 2);
         let exact = 0.9 + 0.02 + 0.0005 * 30.0 + 0.0004 * 30.0 - 0.0001 * 200.0;
@@ -195,8 +201,25 @@ mod tests {
         assert!(EfficiencyMaps::read(&dir.file("holed.csv", &holed))
             .unwrap_err()
             .contains("gear 2 is not a full grid"));
-        let bad = text.replace("1,293,10,100,", "1,293,10,100,1.5\n1,293,10,101,");
-        assert!(EfficiencyMaps::read(&dir.file("bad.csv", &bad)).is_err());
+    }
+
+    #[test]
+    fn efficiency_maps_refuse_efficiencies_outside_0_1_and_stray_gears() {
+        let text = grid_text();
+        let parse = |t: &str| EfficiencyMaps::from_csv(&Csv::parse(t, "g.csv").unwrap());
+        // the first data row is line 2: gear 1 at 293 K, 10 N m, 100 rad/s
+        let first = text.lines().nth(1).unwrap().to_string();
+        let with = |row: &str| text.replacen(&first, row, 1);
+        assert!(parse(&with("1,293,10,100,1")).is_ok(), "a lossless point is a point");
+        for eta in ["1.5", "0", "-0.2"] {
+            let e = parse(&with(&format!("1,293,10,100,{eta}"))).unwrap_err();
+            assert!(e.contains(&format!("line 2: efficiency {eta} must be in (0, 1]")), "{e}");
+        }
+        // a gear that is not a whole number from 1, or beyond the gears found in order
+        for gear in ["1.5", "0", "4"] {
+            let e = parse(&format!("{text}{gear},293,10,100,0.9\n")).unwrap_err();
+            assert!(e.contains(&format!("line 18: gear {gear} is not one of 1 to 2")), "{e}");
+        }
     }
 
     #[test]
