@@ -238,5 +238,15 @@ mod tests {
         let mut bad = g;
         bad.gears = 0;
         assert!(bad.check().is_err());
+        // zero is not positive: a top gear of ratio 0 is below the fourth but still refused
+        let mut bad = g;
+        bad.ratios[4] = 0.0;
+        assert!(bad.check().unwrap_err().contains("gearbox.ratio5 = 0 must be positive"));
+        let mut bad = g;
+        bad.efficiency[1] = 0.0;
+        assert!(bad.check().unwrap_err().contains("gearbox.efficiency2 = 0 must be in (0, 1]"));
+        let mut bad = g;
+        bad.final_drive = 0.0;
+        assert!(bad.check().unwrap_err().contains("gearbox.finalDrive = 0 must be positive"));
     }
 }
