@@ -131,6 +131,13 @@ mod tests {
         let hill = CITY_CAR.resistances(0.0, 25.0);
         assert!((hill.grade - 925.0 * G * 0.25 / (1.0f64 + 0.0625).sqrt()).abs() < 1e-9);
         assert_eq!(hill.rolling, 0.0, "no rolling resistance at standstill");
+        // moving up the slope the tyres roll on its cosine; backwards drag and rolling turn round
+        // (exact: the same products with the sign flipped; 1e-9 N on some 300 N)
+        let up = CITY_CAR.resistances(v, 25.0);
+        assert!((up.rolling - 925.0 * G / (1.0f64 + 0.0625).sqrt() * (0.013 + 6e-6 * v * v)).abs() < 1e-9);
+        let back = CITY_CAR.resistances(-v, 25.0);
+        assert_eq!((back.drag, back.rolling, back.grade), (-up.drag, -up.rolling, up.grade));
+        assert!(up.drag > 0.0 && up.rolling > 0.0);
     }
 
     #[test]
