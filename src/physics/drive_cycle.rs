@@ -187,6 +187,8 @@ mod tests {
         // before the start the first speed, from the end on the last, the second pass restarts
         assert_eq!((c.speed_at(-1.0), c.speed_at(14.0), c.speed_at(14.5)), (2.0, 3.0, 3.0));
         assert_eq!((c.speed_at(7.0), c.speed_at(0.0)), (2.0, 2.0));
+        // trapezoids: 3.5 + 6 + 2.5 + 10.5 m a pass, exact in binary
+        assert_eq!(c.distance(), 2.0 * 22.5);
     }
 
     #[test]

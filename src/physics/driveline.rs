@@ -156,6 +156,18 @@ mod tests {
         let (w1, j) = step(0.0, 0.0, 12.0, 0.0);
         close(w1, 1e-3 * 12.0 / j);
         assert!(c.mass * G * c.f0 * rt > 1.0 && c.mass * G * c.f0 * rt < 12.0);
+        // at rest on a 10 % climb the tyres and a 5 N m brake hold the car until the torque
+        // beyond the grade's passes them (a millionth either side), then it goes, less the brake;
+        // with no torque it rolls back as the grade beyond them pulls
+        let hold = c.mass * G * (0.1f64).atan().cos() * c.f0 * rt + 5.0;
+        let uphill = grade(10.0) * rt;
+        assert_eq!(step(0.0, 10.0, uphill + hold * (1.0 - 1e-6), -5.0).0, 0.0);
+        let t_m = uphill + hold * (1.0 + 1e-6);
+        let (w1, j) = step(0.0, 10.0, t_m, -5.0);
+        close(w1, 1e-3 * (t_m - uphill - 5.0) / j);
+        let (w1, j) = step(0.0, 10.0, 0.0, -5.0);
+        close(w1, 1e-3 * (-uphill + 5.0) / j);
+        assert!(uphill > hold);
     }
 
     #[test]

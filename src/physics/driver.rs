@@ -122,4 +122,17 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn the_integral_holds_only_while_saturated_the_way_the_error_asks() {
+        let run = |error: f64, up: bool, down: bool| {
+            let mut d = SpeedPi { integral: 1.0, ..SpeedPi::THESIS };
+            d.integrate(error, 0.5, up, down);
+            d.integral
+        };
+        assert_eq!((run(2.0, false, false), run(-2.0, false, false)), (2.0, 0.0));
+        // saturated the way the error asks: held; the other way: integrated
+        assert_eq!((run(2.0, true, false), run(-2.0, false, true)), (1.0, 1.0));
+        assert_eq!((run(-2.0, true, false), run(2.0, false, true)), (0.0, 2.0));
+    }
 }

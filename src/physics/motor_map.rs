@@ -148,6 +148,9 @@ mod tests {
         let good_t = "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,100,-100\n200,50,-60\n";
         let good_e = "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8,0.85\n0,0,0,0\n100,0,0.9,0.92\n";
         let (a, b) = files(&dir, good_t, good_e);
+        // a curve that reaches zero torque at its top speed is a curve
+        let zero_t = "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,100,-100\n200,0,0\n";
+        MotorMap::read(&dir.file("zero.csv", zero_t), &b).unwrap();
         let m = MotorMap::read(&a, &b).unwrap();
         assert_eq!(m.limits(150.0), (75.0, -80.0));
         assert_eq!(m.limits(-150.0), (80.0, -75.0));
@@ -161,6 +164,12 @@ mod tests {
             (good_t, "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8\n", "line 2"),
             (good_t, "torque_Nm\\speed_rad_s,0,100,200\n-100,0,0.8,1.5\n", "outside 0..1"),
             (good_t, "torque_Nm\\speed_rad_s,0,x,200\n-100,0,0.8,0.9\n", "header field 3"),
+            (
+                "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,-1,-90\n",
+                good_e,
+                "line 3: max torque",
+            ),
+            ("speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n100,90,2\n", good_e, "line 3: max torque"),
         ];
         for (t, e, want) in bad {
             let (a, b) = files(&dir, t, e);
