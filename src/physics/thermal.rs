@@ -78,11 +78,25 @@ mod tests {
         assert!((one - exact).abs() < 1e-9 && (many - exact).abs() < 1e-9, "{one} {many} {exact}");
         // the cached decay gives step's value, bit for bit, and follows a change of h or tau
         let (mut decay, mut cached, mut plain) = (Decay::default(), t0, t0);
+        // h alone changes at 40, tau alone at 70
         for k in 0..100 {
-            let (h, node) = if k < 50 { (1.0, n) } else { (0.5, ThermalNode { tau: 900.0, ..n }) };
+            let h = if k < 40 { 1.0 } else { 0.5 };
+            let node = if k < 70 { n } else { ThermalNode { tau: 900.0, ..n } };
             cached = node.step_cached(&mut decay, cached, amb, p, h);
             plain = node.step(plain, amb, p, h);
             assert_eq!(cached.to_bits(), plain.to_bits());
+        }
+    }
+
+    #[test]
+    fn a_node_needs_a_positive_finite_resistance_and_time_constant() {
+        let n = ThermalNode { r_th: 0.0352, tau: 1500.0 };
+        assert!(n.check().is_ok());
+        for bad in [0.0, -1.0, f64::INFINITY, f64::NAN] {
+            let e = ThermalNode { r_th: bad, ..n }.check().unwrap_err();
+            assert!(e.contains(&format!("thermal resistance {bad} K/W")), "{e}");
+            let e = ThermalNode { tau: bad, ..n }.check().unwrap_err();
+            assert!(e.contains(&format!("thermal time constant {bad} s")), "{e}");
         }
     }
 }
