@@ -64,6 +64,10 @@ mod tests {
         assert!(
             (a - 122.0 * 80.0 / 244.0).abs() < 1e-12 && (b - 122.0 * 164.0 / 244.0).abs() < 1e-12 && f == 0.0
         );
+        // driving shares by the driving limits, braking by the braking ones (80 : 120, 40 : 160)
+        let asym = [(80.0, -40.0), (120.0, -160.0)];
+        assert_eq!(split(100.0, asym, Strategy::Proportional), ([40.0, 60.0], 0.0));
+        assert_eq!(split(-100.0, asym, Strategy::Proportional), ([-20.0, -80.0], 0.0));
         let ([a, b], f) = split(-400.0, L, Strategy::Proportional);
         assert!((a + 80.0).abs() < 1e-12 && (b + 164.0).abs() < 1e-12 && (f + 156.0).abs() < 1e-12);
     }
