@@ -194,4 +194,40 @@ mod tests {
         }
         assert!(c.charge_at_ocv(5.0).is_none());
     }
+
+    #[test]
+    fn a_datasheet_out_of_order_or_giving_unphysical_parameters_is_refused() {
+        let s = sheet();
+        let order = "0 < Q_exp < Q_nom < Q_max";
+        for bad in [
+            Datasheet { q_exp: 0.0, ..s },
+            Datasheet { q_exp: s.q_nom, ..s },
+            Datasheet { q_nom: s.q_max, ..s },
+        ] {
+            assert!(bad.identify().unwrap_err().contains(order), "{bad:?}");
+        }
+        // a curve that rises through its exponential zone has no positive A
+        let rising = Datasheet { v_exp: 4.30, ..s };
+        assert!(rising.identify().unwrap_err().contains("not physical"));
+    }
+
+    #[test]
+    fn a_cell_needs_positive_e0_q_b_and_no_negative_k_a_r() {
+        let c = sheet().identify().unwrap();
+        assert!(c.check().is_ok());
+        assert!(Cell { k: 0.0, a: 0.0, r: 0.0, ..c }.check().is_ok(), "an ideal cell is a cell");
+        for (name, cell) in
+            [("E0", Cell { e0: 0.0, ..c }), ("Q", Cell { q: 0.0, ..c }), ("B", Cell { b: f64::NAN, ..c })]
+        {
+            assert!(cell.check().unwrap_err().contains(&format!("cell parameter {name} = ")), "{name}");
+        }
+        for (name, cell) in
+            [("K", Cell { k: -1e-9, ..c }), ("A", Cell { a: -1e-9, ..c }), ("R", Cell { r: -1e-9, ..c })]
+        {
+            assert!(
+                cell.check().unwrap_err().contains(&format!("cell parameter {name} = -0.000000001 must not")),
+                "{name}"
+            );
+        }
+    }
 }
