@@ -23,6 +23,11 @@ pub fn balance(e: f64, r: f64, draw: impl Fn(f64) -> f64) -> Option<f64> {
     }
     while hi - lo > 1e-12 * e {
         let mid = 0.5 * (lo + hi);
+        // a balance far above e (a huge returned power) can lie where neighbouring floats are
+        // further apart than the tolerance: the interval stops shrinking there
+        if mid <= lo || mid >= hi {
+            break;
+        }
         if excess(mid) > 0.0 {
             lo = mid;
         } else {
@@ -50,5 +55,15 @@ mod tests {
         let g = 0.8;
         let v = balance(e, r, |v| g * v * v).unwrap();
         assert!((v - e / (1.0 + r * g)).abs() < 1e-9 * e);
+    }
+
+    #[test]
+    fn a_huge_returned_power_settles_where_the_floats_are_coarser_than_the_tolerance() {
+        // the balance near sqrt(r |p|) = 7e7 V, where one float step (1.5e-8) is wider than
+        // 1e-12 e = 4e-10: the bisection ends on neighbouring floats instead of running on
+        let (e, r, p) = (400.0, 0.5, -1e16);
+        let v = balance(e, r, |_| p).unwrap();
+        let exact = 0.5 * (e + (e * e - 4.0 * r * p).sqrt());
+        assert!((v - exact).abs() <= 4.0 * f64::EPSILON * exact, "{v} against {exact}");
     }
 }
