@@ -58,6 +58,21 @@ mod tests {
     }
 
     #[test]
+    fn a_balance_costs_the_loads_evaluations_of_its_bisection_and_no_more() {
+        // each evaluation is a motor model's solve: with no draw the balance is e itself, where
+        // the source gives nothing, so the bracket [e/2, e] holds it as it is (2 evaluations)
+        // and halving 0.5 e down to 1e-12 e takes ceil(log2(5e11)) = 39 more
+        let calls = std::cell::Cell::new(0);
+        let v = balance(400.0, 0.5, |_| {
+            calls.set(calls.get() + 1);
+            0.0
+        })
+        .unwrap();
+        assert!((v - 400.0).abs() < 1e-9);
+        assert_eq!(calls.get(), 2 + 39);
+    }
+
+    #[test]
     fn a_huge_returned_power_settles_where_the_floats_are_coarser_than_the_tolerance() {
         // the balance near sqrt(r |p|) = 7e7 V, where one float step (1.5e-8) is wider than
         // 1e-12 e = 4e-10: the bisection ends on neighbouring floats instead of running on
