@@ -666,6 +666,108 @@ mod tests {
     }
 
     #[test]
+    fn the_datasheet_identification_of_table_2_6_1() {
+        // K_m half the datasheet's 4.04 V s/rad, T_2 the windage P_w at w_max cubed, I_p the
+        // maximum torque over K_m
+        let m = TMK0175_100;
+        let w_max = 4960.0 * RPM;
+        assert_eq!((m.k_m, m.r_a0, m.l_a, m.r_f, m.l_f, m.t0), (2.02, 0.483, 4.15e-3, 972.0, 0.415e-6, 0.1));
+        assert!((m.t2 * w_max.powi(3) - 2910.0).abs() < 1e-9 && (m.omega_max - w_max).abs() < 1e-12);
+        assert!((m.i_peak * 2.02 - 164.0).abs() < 1e-12);
+        assert_eq!(
+            (m.j, m.mass, m.p_max, m.thermal.r_th, m.thermal.tau),
+            (1.4e-2, 24.0, 30.9e3, 0.0352, 82.0)
+        );
+    }
+
+    #[test]
+    fn a_steady_point_books_every_watt_and_sits_on_its_thermal_fixed_point() {
+        // V i1 = R i1^2 + K w i1 and K w i1 = w (T + T_loss) + R_f i2^2: the electric power is
+        // the shaft's plus the three losses, to the roundings of a few 1e4 W (1e-9 relative);
+        // the temperature is the node's: theta - ambient = R_th (losses at theta)
+        let m = TMK0175_100;
+        for (t, w) in [(74.0, 225.0), (-60.0, 300.0), (40.0, -150.0), (-30.0, -100.0), (10.0, 0.0)] {
+            let s = m.steady(t, w, C + 20.0).unwrap();
+            assert!((s.p_elec - s.p_mech - s.losses()).abs() < 1e-9 * s.p_elec.abs().max(1.0), "{s:?}");
+            assert!((s.theta - C - 20.0 - m.thermal.r_th * s.losses()).abs() < 1e-9, "{s:?}");
+            assert!((s.p_copper - m.r_a(s.theta) * s.i1 * s.i1).abs() < 1e-9 * s.p_copper.max(1.0));
+            assert!((s.p_mech_loss - w * m.loss_torque(w)).abs() < 1e-12 && s.p_mech_loss >= 0.0);
+            assert!((s.voltage - m.r_a(s.theta) * s.i1 - m.k_m * w).abs() < 1e-9);
+            assert_eq!((s.torque, s.omega), (t, w));
+        }
+        // the copper loss outgrowing the cooling: R_th R_a0 alpha i1^2 >= 1 at i1 = 241 A
+        let runaway = (1.0 / (m.thermal.r_th * m.r_a0 * ALPHA_COPPER)).sqrt();
+        assert!(m.steady(m.k_m * runaway * 1.01, 0.0, C + 20.0).is_none());
+        assert!(m.steady(m.k_m * runaway * 0.99, 0.0, C + 20.0).is_some());
+    }
+
+    #[test]
+    fn losses_oppose_the_motion_and_efficiency_reads_the_power_flow() {
+        let m = TMK0175_100;
+        assert_eq!(m.loss_torque(0.0), 0.0);
+        assert_eq!(m.loss_torque(100.0), 0.1 + m.t2 * 1e4);
+        assert_eq!(m.loss_torque(-100.0), -(0.1 + m.t2 * 1e4));
+        assert!((m.iron_current(-97.2) + 2.02 * 0.1).abs() < 1e-15);
+        // driving: mechanical over electric; braking: electric over mechanical; else none
+        assert_eq!(efficiency(100.0, 90.0), 0.9);
+        assert_eq!(efficiency(-90.0, -100.0), 0.9);
+        assert_eq!(
+            (efficiency(100.0, -10.0), efficiency(-10.0, 100.0), efficiency(0.0, 0.0)),
+            (0.0, 0.0, 0.0)
+        );
+        let s = m.steady(-50.0, 300.0, C + 20.0).unwrap();
+        assert_eq!(s.efficiency(), s.p_elec / s.p_mech);
+    }
+
+    #[test]
+    fn the_current_range_is_what_the_bus_drives_through_the_back_emf() {
+        // below the current limit the range's ends are the currents at +-V_dc in steady state
+        let m = TMK0175_100;
+        let (w, theta, v_dc) = (350.0, C + 80.0, 850.0);
+        let (hi, lo) = m.current_range(w, theta, v_dc, 1e4);
+        let i2 = m.iron_current(w);
+        for (i3, v) in [(hi, v_dc), (lo, -v_dc)] {
+            assert!((m.r_a(theta) * (i3 + i2) + m.k_m * w - v).abs() < 1e-9, "{i3} A");
+        }
+        assert_eq!(m.current_range(w, theta, v_dc, 20.0), (20.0, -20.0));
+        // the inverter's voltage is the PI output clamped to the bus
+        let g = PiGains::for_bandwidth(&m, 100.0);
+        assert!(
+            (g.ki / g.kp - m.r_a0 / m.l_a).abs() < 1e-9
+                && (g.kp - m.l_a * 200.0 * std::f64::consts::PI).abs() < 1e-12
+        );
+        let held = Held { omega: w, v_dc, i_ref: 10.0, theta };
+        for (z, v) in [(0.0, g.kp * (10.0 + i2 - 3.0)), (10.0, v_dc), (-10.0, -v_dc)] {
+            assert_eq!(m.inverter_voltage(g, held, &Armature { i1: 3.0, z }), v, "z = {z}");
+        }
+    }
+
+    #[test]
+    fn the_steady_limit_holds_the_temperature_controllers_ramp_and_brakes_as_it_drives() {
+        // at 1000 rpm the peak current heats the copper far past 130 degC: the limit is the
+        // current whose steady temperature sits on the derating ramp, i = I_p derating(theta)
+        let m = TMK0175_100;
+        let (w, amb) = (1000.0 * RPM, C + 20.0);
+        for sign in [1.0, -1.0] {
+            let s = m.steady_limit(w, sign, amb, 850.0, C + 130.0, 10.0);
+            let i3 = s.i1 - s.i2;
+            assert!(s.theta > C + 120.0 && s.theta < C + 130.0, "{s:?}");
+            assert!((i3.abs() - m.i_peak * derating(s.theta, C + 130.0, 10.0)).abs() < 1e-6, "{s:?}");
+            assert_eq!(i3.signum(), sign);
+            let free = m.steady_limit(w, sign, amb, 850.0, f64::INFINITY, 1.0);
+            assert!((free.i1 - free.i2 - sign * m.i_peak).abs() < 1e-9, "{free:?}");
+        }
+        // no steady point at all (the bus below the back-EMF of 4100 rpm): the free-running one
+        let s = m.steady_limit(4100.0 * RPM, 1.0, amb, 850.0, f64::INFINITY, 1.0);
+        assert_eq!(s, m.steady_at(-m.loss_torque(4100.0 * RPM), 4100.0 * RPM, amb));
+        // braking on the envelope is the driving one's mirror up to the losses' side
+        let brake = m.envelope(500.0 * RPM, -1.0, amb, 850.0);
+        assert!((brake.torque + 164.0 + m.loss_torque(500.0 * RPM)).abs() < 1e-6, "{}", brake.torque);
+        let stall = m.envelope(0.0, 1.0, amb, 850.0);
+        assert!((stall.torque - 164.0).abs() < 1e-6, "{}", stall.torque);
+    }
+
+    #[test]
     fn derating_ramp() {
         assert_eq!(derating(C + 100.0, C + 130.0, 10.0), 1.0);
         assert!((derating(C + 125.0, C + 130.0, 10.0) - 0.5).abs() < 1e-12);
