@@ -71,9 +71,8 @@ impl Datasheet {
         ];
         let [e0, k, a] = solve3(rows).ok_or("datasheet points are degenerate")?;
         let cell = Cell { e0, k, q, a, b, r: self.r };
-        if !(e0 > 0.0 && k > 0.0 && a > 0.0) {
-            return Err(format!("identified parameters are not physical: {cell:?}"));
-        }
+        // the cell's own rule, which names the parameter (a K or an A of exactly 0 is a cell)
+        cell.check().map_err(|e| format!("the datasheet identifies no physical cell: {e}"))?;
         Ok(cell)
     }
 }
@@ -208,7 +207,11 @@ mod tests {
         }
         // a curve that rises through its exponential zone has no positive A
         let rising = Datasheet { v_exp: 4.30, ..s };
-        assert!(rising.identify().unwrap_err().contains("not physical"));
+        let e = rising.identify().unwrap_err();
+        assert!(
+            e.contains("no physical cell") && e.contains("A = -") && e.contains("must not be negative"),
+            "{e}"
+        );
     }
 
     #[test]
