@@ -10,8 +10,9 @@
 # Two stages, because a mutant's build takes seconds and the whole-cycle tests half a minute:
 #   1. every mutant, judged by the library's unit tests less the whole-cycle simulations
 #      (FAST_SKIP, each over 0.5 s on this machine; together 30 of the tier's 35 s);
-#   2. the survivors of stage 1 (missed or timed out), named one by one, judged by the full
-#      in-process tier of .cargo/mutants.toml (unit tests, layer, reference results, ...).
+#   2. the survivors of stage 1 (missed), named one by one, judged by the full in-process
+#      tier of .cargo/mutants.toml (unit tests, layer, reference results, ...). A timeout is
+#      already detected (the mutant hangs a test) and stage 2 could only time it out again.
 # A mutant stage 1 catches would be caught by stage 2 too (its judges are a subset), so the
 # figures are those of the full tier. Results in out/mutants/<name>/{fast,full}/mutants.out/
 # (caught.txt, missed.txt, timeout.txt, unviable.txt); the merged per-file table is printed at
@@ -56,9 +57,7 @@ cargo mutants --no-config --profile mutants --no-shuffle "${jobs[@]}" --timeout 
 # Stage 2 names its mutants (anchored, escaped) rather than repeating a shard: a shard of a
 # filtered list is not the same shard.
 survivors=()
-for f in missed timeout; do
-    [[ -f "$out/fast/mutants.out/$f.txt" ]] && while IFS= read -r m; do survivors+=("$m"); done < "$out/fast/mutants.out/$f.txt"
-done
+[[ -f "$out/fast/mutants.out/missed.txt" ]] && while IFS= read -r m; do survivors+=("$m"); done < "$out/fast/mutants.out/missed.txt"
 rm -rf "$out/full"
 if [[ ${#survivors[@]} -gt 0 ]]; then
     re=()
