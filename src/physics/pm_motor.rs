@@ -715,6 +715,9 @@ mod tests {
             (efficiency(100.0, -10.0), efficiency(-10.0, 100.0), efficiency(0.0, 0.0)),
             (0.0, 0.0, 0.0)
         );
+        // no shaft power while generating: none (not -inf); none drawn while braking: +0, not -0
+        assert_eq!(efficiency(-10.0, 0.0), 0.0);
+        assert!(efficiency(0.0, -10.0).is_sign_positive());
         let s = m.steady(-50.0, 300.0, C + 20.0).unwrap();
         assert_eq!(s.efficiency(), s.p_elec / s.p_mech);
     }
