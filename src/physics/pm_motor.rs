@@ -840,6 +840,14 @@ mod tests {
         let (xb, eb) = run(1e-4, 1000);
         assert!((xa.i1 - xb.i1).abs() < 1e-6 * xb.i1.abs(), "{xa:?} {xb:?}");
         assert!((ea.electric - eb.electric).abs() < 1e-6 * eb.electric.abs());
+        // every watt booked over steps of several pieces (linear, then saturated), and over one
+        // whole step of 0.1 s, whose energies are the sum of its pieces' alone
+        let mut x1 = Armature::default();
+        let e1 = m.advance(g, held, &mut x1, 0.1);
+        for (x, e) in [(xa, ea), (xb, eb), (x1, e1)] {
+            let magnetic = 0.5 * m.l_a * x.i1 * x.i1;
+            assert!(((e.electric - e.mechanical - e.losses() - magnetic) / e.electric).abs() < 1e-9, "{e:?}");
+        }
         // The current is capped by what the bus voltage drives through the back-EMF.
         let cap = (850.0 - m.k_m * 405.0) / m.r_a(C + 60.0);
         assert!((xa.i1 - cap).abs() < 1e-3 * cap && xa.i1 < 80.0, "{} vs {cap}", xa.i1);
