@@ -822,6 +822,65 @@ mod tests {
         );
     }
 
+    /// The clamped PI loop with its tracking integrator by explicit Euler at step dt, from x:
+    /// i1 at each multiple of `every` up to `until`.
+    fn euler_reference(
+        m: &MotorData,
+        g: PiGains,
+        held: Held,
+        x: Armature,
+        dt: f64,
+        every: f64,
+        n: usize,
+    ) -> Vec<f64> {
+        let (r, i2, vdc) = (m.r_a(held.theta), m.iron_current(held.omega), held.v_dc);
+        let (mut i1, mut z) = (x.i1, x.z);
+        let per = (every / dt).round() as usize;
+        let mut out = Vec::new();
+        for _ in 0..n {
+            for _ in 0..per {
+                let v = (g.kp * (held.i_ref + i2 - i1) + g.ki * z).clamp(-vdc, vdc);
+                i1 += dt * (v - r * i1 - m.k_m * held.omega) / m.l_a;
+                let e = held.i_ref + i2 - i1;
+                z += dt * e;
+                let un = g.kp * e + g.ki * z;
+                if un.abs() > vdc {
+                    z = (un.signum() * vdc - g.kp * e) / g.ki;
+                }
+            }
+            out.push(i1);
+        }
+        out
+    }
+
+    #[test]
+    fn a_reference_step_through_saturation_follows_the_clamped_loop() {
+        // at 300 rad/s (606 V of back-EMF) a step from 0 to 150 A asks 606 + 90 + Kp 150 = 1090 V
+        // at first: the inverter holds 850 V, then the loop takes over again as the current
+        // rises; the exact pieces against explicit Euler at 1e-7 s and 5e-8 s, extrapolated
+        // (Euler's error is O(dt): it halves with dt, 3e-3 A at 1e-7 s; Richardson's 2 fine -
+        // coarse leaves O(dt^2), 6e-8 A here: 1e-6 A bounds it; a mutated saturation rule is
+        // 10 to 80 A off)
+        let m = TMK0175_100;
+        let g = PiGains::for_bandwidth(&m, 100.0);
+        let rest = Held { omega: 300.0, v_dc: 850.0, i_ref: 0.0, theta: C + 60.0 };
+        let mut x = Armature::default();
+        for _ in 0..2000 {
+            m.advance(g, rest, &mut x, 1e-3);
+        }
+        let held = Held { i_ref: 150.0, ..rest };
+        let reference = euler_reference(&m, g, held, x, 1e-7, 1e-3, 20);
+        let finer = euler_reference(&m, g, held, x, 0.5e-7, 1e-3, 20);
+        let mut worst = 0.0_f64;
+        for (want, fine) in reference.iter().zip(&finer) {
+            m.advance(g, held, &mut x, 1e-3);
+            let extrapolated = 2.0 * fine - want;
+            let d = (x.i1 - extrapolated).abs();
+            worst = worst.max(d);
+        }
+        assert!(worst < 1e-6, "{worst}");
+    }
+
     #[test]
     fn saturation_is_located_and_independent_of_the_step() {
         // Near the back-EMF limit the voltage saturates; 1 ms and 0.1 ms steps agree.
