@@ -859,8 +859,8 @@ mod tests {
         // at first: the inverter holds 850 V, then the loop takes over again as the current
         // rises; the exact pieces against explicit Euler at 1e-7 s and 5e-8 s, extrapolated
         // (Euler's error is O(dt): it halves with dt, 3e-3 A at 1e-7 s; Richardson's 2 fine -
-        // coarse leaves O(dt^2), 6e-8 A here: 1e-6 A bounds it; a mutated saturation rule is
-        // 10 to 80 A off)
+        // coarse leaves O(dt^2), 6e-8 A here: 1e-6 A bounds it; a mutated exit from saturation
+        // is 10 to 80 A off, the rule's margin widened to 1 V 0.13 A)
         let m = TMK0175_100;
         let g = PiGains::for_bandwidth(&m, 100.0);
         let rest = Held { omega: 300.0, v_dc: 850.0, i_ref: 0.0, theta: C + 60.0 };
@@ -868,15 +868,19 @@ mod tests {
         for _ in 0..2000 {
             m.advance(g, rest, &mut x, 1e-3);
         }
-        let held = Held { i_ref: 150.0, ..rest };
-        let reference = euler_reference(&m, g, held, x, 1e-7, 1e-3, 20);
-        let finer = euler_reference(&m, g, held, x, 0.5e-7, 1e-3, 20);
+        // and a step that asks 850.5 V at first, just over the bus, where the rule that tells
+        // saturation apart has only its 1e-9 margin to go by
+        let just_over = (850.5 - m.inverter_voltage(g, rest, &x)) / g.kp;
         let mut worst = 0.0_f64;
-        for (want, fine) in reference.iter().zip(&finer) {
-            m.advance(g, held, &mut x, 1e-3);
-            let extrapolated = 2.0 * fine - want;
-            let d = (x.i1 - extrapolated).abs();
-            worst = worst.max(d);
+        for i_ref in [150.0, just_over] {
+            let held = Held { i_ref, ..rest };
+            let mut x = x;
+            let reference = euler_reference(&m, g, held, x, 1e-7, 1e-3, 20);
+            let finer = euler_reference(&m, g, held, x, 0.5e-7, 1e-3, 20);
+            for (want, fine) in reference.iter().zip(&finer) {
+                m.advance(g, held, &mut x, 1e-3);
+                worst = worst.max((x.i1 - (2.0 * fine - want)).abs());
+            }
         }
         assert!(worst < 1e-6, "{worst}");
     }
