@@ -783,10 +783,7 @@ mod tests {
         let g = PiGains::for_bandwidth(&m, 100.0);
         let held = Held { omega: 200.0, v_dc: 850.0, i_ref: 50.0, theta: C + 60.0 };
         let mut x = Armature::default();
-        let mut e = Energies::default();
-        for _ in 0..200 {
-            e.add(&m.advance(g, held, &mut x, 1e-3));
-        }
+        let e = steps(&m, g, held, &mut x, 1e-3, 200);
         let i3 = x.i1 - m.iron_current(200.0);
         assert!((i3 - 50.0).abs() < 1e-6, "{i3}");
         let magnetic = 0.5 * m.l_a * x.i1 * x.i1;
@@ -820,6 +817,15 @@ mod tests {
             (xg.i1 - xf.i1).abs() < 1e-9 * xf.i1 && (xg.i1 - xm.i1).abs() < 1e-6 * xm.i1,
             "{xg:?} {xf:?} {xm:?}"
         );
+    }
+
+    /// n steps of h with `held`, from x: the energies summed over them.
+    fn steps(m: &MotorData, g: PiGains, held: Held, x: &mut Armature, h: f64, n: usize) -> Energies {
+        let mut e = Energies::default();
+        for _ in 0..n {
+            e.add(&m.advance(g, held, x, h));
+        }
+        e
     }
 
     /// The clamped PI loop with its tracking integrator by explicit Euler at step dt, from x:
@@ -865,9 +871,7 @@ mod tests {
         let g = PiGains::for_bandwidth(&m, 100.0);
         let rest = Held { omega: 300.0, v_dc: 850.0, i_ref: 0.0, theta: C + 60.0 };
         let mut x = Armature::default();
-        for _ in 0..2000 {
-            m.advance(g, rest, &mut x, 1e-3);
-        }
+        steps(&m, g, rest, &mut x, 1e-3, 2000);
         // and a step that asks 850.5 V at first, just over the bus, where the rule that tells
         // saturation apart has only its 1e-9 margin to go by
         let just_over = (850.5 - m.inverter_voltage(g, rest, &x)) / g.kp;
@@ -893,10 +897,7 @@ mod tests {
         let held = Held { omega: 405.0, v_dc: 850.0, i_ref: 80.0, theta: C + 60.0 };
         let run = |h: f64, n: usize| {
             let mut x = Armature::default();
-            let mut e = Energies::default();
-            for _ in 0..n {
-                e.add(&m.advance(g, held, &mut x, h));
-            }
+            let e = steps(&m, g, held, &mut x, h, n);
             (x, e)
         };
         let (xa, ea) = run(1e-3, 100);
