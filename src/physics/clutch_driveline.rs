@@ -740,3 +740,222 @@ mod compliance_tests {
         }
     }
 }
+
+/// One step from each of the driveline's regimes against what it must give: closed forms where
+/// the held forces make the step exact (a rolling resistance without its speed-squared part and no
+/// drag: constant forces, so the discrete-gradient update is the exact uniform acceleration), and
+/// where it is not, the books of that one step, term by term.
+#[cfg(test)]
+mod step_tests {
+    use super::*;
+    use crate::physics::road_load::CITY_CAR;
+
+    /// The city car with only its constant rolling resistance m g f0 while it moves.
+    fn constant_road(clutch: Clutch, gear: i32, v: f64, omega: f64) -> ClutchDriveline {
+        let mut d = ClutchDriveline::new(Vehicle { cx: 0.0, k: 0.0, ..CITY_CAR }, Gearbox::ADVISOR_5SPD_SI);
+        (d.j_p, d.clutch, d.gear, d.v, d.omega) = (0.12, clutch, gear, v, omega);
+        d
+    }
+
+    fn stored(d: &ClutchDriveline) -> f64 {
+        d.kinetic_crank() + d.kinetic_vehicle() + d.spring_energy()
+    }
+
+    /// One step of dt with `loads`; asserts its books close (to rounding of the stored energies).
+    fn step(d: &mut ClutchDriveline, loads: Loads, dt: f64) -> Energies {
+        let mid = d.predict_mid(&loads, dt);
+        step_at(d, loads, mid, dt)
+    }
+
+    fn step_at(d: &mut ClutchDriveline, loads: Loads, mid: Mid, dt: f64) -> Energies {
+        let k0 = stored(d);
+        let e = d.advance(&loads, mid, dt);
+        let spent = e.slip + e.gearbox + e.drag + e.rolling + e.grade + e.brakes;
+        let residual = e.machines - spent - (stored(d) - k0);
+        assert!(residual.abs() < 1e-12 * k0.max(1.0), "books off by {residual} J: {e:?}");
+        e
+    }
+
+    fn close(a: f64, b: f64, what: &str) {
+        assert!((a - b).abs() <= 1e-12 * b.abs().max(1e-3), "{what}: {a} against {b}");
+    }
+
+    #[test]
+    fn slipping_or_open_each_shaft_follows_its_own_torques_exactly() {
+        // Crankshaft: J_p dw/dt = T - T_c; car: m_eq dv/dt = T_c tau k / r - m g f0, with k = eta
+        // when the clutch drives the car and 1 / eta when it brakes it; open, T_c = 0.
+        let (dt, eta) = (0.01, 0.95);
+        for (clutch, v0, w0, t, t_c) in [
+            (Clutch::Slipping, 5.0, 300.0, 80.0, 50.0),
+            (Clutch::Slipping, 12.0, 100.0, 10.0, -30.0),
+            (Clutch::Open, 8.0, 150.0, 25.0, 50.0),
+        ] {
+            let mut d = constant_road(clutch, 2, v0, w0);
+            let (tau, r, m) = (d.ratio(), d.car.radius, d.m_eq());
+            let passed = if clutch == Clutch::Open { 0.0 } else { t_c };
+            let k = if passed >= 0.0 { eta } else { 1.0 / eta };
+            let rolling = d.car.mass * G * d.car.f0;
+            let e = step(&mut d, Loads { crank: t, clutch: t_c, brake: 0.0 }, dt);
+            let (a_crank, a_car) = ((t - passed) / d.j_p, (passed * tau * k / r - rolling) / m);
+            close(d.omega, w0 + a_crank * dt, "crankshaft speed");
+            close(d.v, v0 + a_car * dt, "car speed");
+            // the clutch's work at the mid-step speeds: through it, in its slip, in the gearbox
+            let (w_m, wg_m) = (w0 + 0.5 * dt * a_crank, (v0 + 0.5 * dt * a_car) * tau / r);
+            close(e.clutch, passed * w_m * dt, "through the clutch");
+            close(e.slip, passed * (w_m - wg_m) * dt, "slip");
+            close(e.gearbox, passed * wg_m * (1.0 - k) * dt, "gearbox");
+            close(e.rolling, rolling * (v0 + 0.5 * dt * a_car) * dt, "rolling");
+            assert_eq!(d.clutch, clutch);
+        }
+    }
+
+    #[test]
+    fn at_rest_the_car_waits_for_a_torque_that_beats_rolling_at_rest_and_the_brakes() {
+        // Break-away at m g f0 + brake = 118 N (+ 100 N braked): in first gear a torque at the
+        // wheels of T tau eta / r = 76 N for 2 N m, 152 N for 4 N m.
+        let dt = 0.01;
+        for (clutch, torque, brake, moves) in [
+            (Clutch::Locked, 2.0, 0.0, false),
+            (Clutch::Locked, 4.0, 0.0, true),
+            (Clutch::Locked, 4.0, 100.0, false),
+            (Clutch::Slipping, 2.0, 0.0, false),
+            (Clutch::Slipping, 4.0, 0.0, true),
+            (Clutch::Slipping, 4.0, 100.0, false),
+        ] {
+            let w0 = if clutch == Clutch::Locked { 0.0 } else { 100.0 };
+            let mut d = constant_road(clutch, 1, 0.0, w0);
+            let loads = Loads { crank: torque, clutch: torque, brake };
+            let e = step(&mut d, loads, dt);
+            let case = format!("{clutch:?} {torque} N m, {brake} N braking");
+            assert_eq!(d.v > 0.0, moves, "{case}: v = {}", d.v);
+            assert_eq!((e.rolling > 0.0, e.brakes), (moves, 0.0), "{case}: {e:?}");
+            if clutch == Clutch::Slipping {
+                // the crank sees the clutch's torque either way; held, all it passes is slip
+                close(d.omega, w0, &format!("{case}: crank"));
+                if !moves {
+                    close(e.slip, torque * w0 * dt, &format!("{case}: slip"));
+                    assert_eq!(e.gearbox, 0.0);
+                } else {
+                    // from rest the predictor sees no rolling resistance yet: v_m from the drive alone
+                    let drive = torque * d.ratio() * 0.95 / d.car.radius;
+                    let v_m = 0.5 * dt * drive / d.m_eq();
+                    let rolling = d.car.mass * G * d.car.f0;
+                    close(d.v, (2.0 * v_m * dt * (drive - rolling) / d.m_eq()).sqrt(), &case);
+                }
+            } else if !moves {
+                assert_eq!((d.omega, e.machines), (0.0, 0.0), "{case}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_slip_that_ends_before_mid_step_locks_at_the_start_with_the_impact_loss() {
+        // 0.5 rad/s of slip and 100 N m through the clutch: the slip ends in about 0.6 ms, so the
+        // clutch locks at the step's start, losing J_p J_v / (J_p + J_v) s^2 / 2, and the rest of
+        // the step runs locked (no more slip).
+        let mut d = constant_road(Clutch::Slipping, 2, 10.0, 0.0);
+        d.omega = d.omega_gear(10.0) + 0.5;
+        let (jp, jv) = (d.j_p, d.j_vehicle());
+        let e = step(&mut d, Loads { crank: 20.0, clutch: 100.0, brake: 0.0 }, 0.01);
+        assert_eq!(d.clutch, Clutch::Locked);
+        // (the loss is a difference of kinetic energies near 46 kJ: rounding 1e-11 J)
+        let exact = 0.5 * jp * jv / (jp + jv) * 0.25;
+        assert!((e.slip - exact).abs() < 1e-15 * stored(&d), "impact loss {} against {exact}", e.slip);
+        close(d.omega, d.omega_gear(d.v), "one shaft");
+        // a slip of exactly zero locks at once too, losing nothing (to rounding), even when the
+        // machines would make the crankshaft run ahead of the clutch's 100 N m
+        let mut d = constant_road(Clutch::Slipping, 2, 10.0, 0.0);
+        d.omega = d.omega_gear(10.0);
+        let e = step(&mut d, Loads { crank: 200.0, clutch: 100.0, brake: 0.0 }, 0.01);
+        assert_eq!(d.clutch, Clutch::Locked);
+        assert!(e.slip.abs() < 1e-15 * stored(&d), "{e:?}");
+    }
+
+    #[test]
+    fn an_opened_clutch_lets_its_spring_go_as_clutch_loss() {
+        let mut d = constant_road(Clutch::Open, 2, 10.0, 200.0);
+        d.compliance = Some(Compliance { stiffness: 1000.0, damping: 5.0 });
+        d.twist = 0.02;
+        let e = step(&mut d, Loads::default(), 0.01);
+        close(e.slip, 0.5 * 1000.0 * 0.02 * 0.02, "the spring's 0.2 J");
+        assert_eq!(d.twist, 0.0);
+    }
+
+    #[test]
+    fn a_locked_car_stopping_before_mid_step_gives_its_energy_to_the_forces_in_proportion() {
+        // 0.05 m/s against 5000 N of brakes stops within 10 ms: the kinetic energy of the car and
+        // the crankshaft goes to the brakes and the rolling resistance as their forces, 5000 to
+        // m g f0; the crankshaft's part crosses the clutch. A compliant clutch lets go its spring.
+        for compliance in [None, Some(Compliance { stiffness: 1000.0, damping: 5.0 })] {
+            let mut d = constant_road(Clutch::Locked, 1, 0.05, 0.0);
+            d.omega = d.omega_gear(0.05);
+            d.compliance = compliance;
+            d.twist = if compliance.is_some() { 0.01 } else { 0.0 };
+            let (crank, car, spring) = (d.kinetic_crank(), d.kinetic_vehicle(), d.spring_energy());
+            let rolling = d.car.mass * G * d.car.f0;
+            let e = step(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 5000.0 }, 0.1);
+            assert_eq!((d.v, d.omega, d.twist), (0.0, 0.0, 0.0));
+            close(e.brakes, (crank + car) * 5000.0 / (5000.0 + rolling), "brakes");
+            close(e.rolling, (crank + car) * rolling / (5000.0 + rolling), "rolling");
+            close(e.clutch, crank, "through the clutch");
+            close(e.slip, spring, "the spring let go");
+        }
+    }
+
+    #[test]
+    fn a_car_stopping_within_the_step_cuts_the_brakes_work_first() {
+        // The mid-step speeds come from the torques and forces asked for: here no brakes, so the
+        // car still moves at mid-step; 5000 N of brakes at that speed would then take 153 J from
+        // the 51 J there are. Rolling stays booked at the mid-step speed and the brakes do only
+        // what is left.
+        for clutch in [Clutch::Locked, Clutch::Open] {
+            let mut d = constant_road(clutch, 1, 0.3, 0.0);
+            if clutch == Clutch::Locked {
+                d.omega = d.omega_gear(0.3);
+            }
+            let mid = d.predict_mid(&Loads::default(), 0.1);
+            let rolling = d.car.mass * G * d.car.f0;
+            let k0 = stored(&d);
+            let e = step_at(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 5000.0 }, mid, 0.1);
+            assert_eq!((d.v, d.omega), (0.0, 0.0), "{clutch:?}");
+            close(e.rolling, rolling * mid.v * 0.1, "rolling at the mid-step speed");
+            close(e.brakes, k0 - e.rolling - e.gearbox, "the brakes, what was left");
+            assert!(e.brakes < 5000.0 * mid.v * 0.1);
+        }
+    }
+
+    #[test]
+    fn a_clutch_that_takes_more_than_the_crankshaft_has_passes_only_what_it_had() {
+        // The mid-step speeds come from the torques asked for; the clutch then takes 100 N m from
+        // a crankshaft at 5 rad/s: over 10 ms it could pass 0.5 J J_p w^2 + the machines' work only.
+        let mut d = constant_road(Clutch::Slipping, 2, 0.1, 5.0);
+        let mid = d.predict_mid(&Loads { crank: 10.0, clutch: 0.0, brake: 0.0 }, 0.01);
+        let crank = d.kinetic_crank();
+        let e = step_at(&mut d, Loads { crank: 10.0, clutch: 100.0, brake: 0.0 }, mid, 0.01);
+        assert_eq!(d.omega, d.omega_gear(d.v), "it locked when the slip ended");
+        assert!(e.clutch <= crank + e.machines + 1e-12, "{e:?}");
+    }
+
+    #[test]
+    fn a_compliant_clutch_whose_car_stops_within_a_sub_step_closes_rigidly_and_books_close() {
+        // As above, brakes the mid-step speeds did not expect: a sub-step's car would turn
+        // backwards, so the spring lets go and the step ends as one rigid shaft, stopped.
+        let mut d = constant_road(Clutch::Locked, 1, 0.3, 0.0);
+        d.omega = d.omega_gear(0.3);
+        let c = Compliance { stiffness: 1000.0, damping: 5.0 };
+        d.compliance = Some(c);
+        let mid = d.predict_mid(&Loads::default(), 0.1);
+        step_at(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 5000.0 }, mid, 0.1);
+        assert_eq!((d.v, d.omega, d.twist, d.compliance), (0.0, 0.0, 0.0, Some(c)));
+    }
+
+    #[test]
+    fn a_new_grade_takes_effect_and_the_same_one_keeps_its_slope() {
+        let mut d = constant_road(Clutch::Open, 1, 0.0, 0.0);
+        d.set_grade(10.0);
+        close(d.slope.sin, 0.1 / 1.01f64.sqrt(), "sin");
+        d.slope.sin = 0.5; // the same percent again must not recompute (it is a cache)
+        d.set_grade(10.0);
+        assert_eq!(d.slope.sin, 0.5);
+    }
+}
