@@ -315,4 +315,35 @@ mod tyre_tests {
         assert!((d.tyre_slip + 1.0).abs() < 1e-3, "{}", d.tyre_slip);
         assert!((measured - expected).abs() < 1e-3 * expected, "{measured} vs {expected}");
     }
+
+    #[test]
+    fn the_tyres_slip_loss_is_their_force_times_the_slip_times_the_car_speed() {
+        // Into the tyres F (w r - V); their deflection energy F_z a int mu du changes at
+        // F_z mu(u) (w r - V - V u), so what is lost is F_z mu(u) u V >= 0 (module `tyre`). At
+        // 1 m/s on a 10 % climb the slip relaxes in a / V = 33 ms: sampled every 1 ms, the
+        // trapezoid of that rate is within (1/33)^2 / 12 ~ 1e-4 of its integral.
+        for law in [TyreLaw::Linear, TyreLaw::MagicFormula] {
+            let mut d = on_tyres(law, Clutch::Locked, 1.0);
+            d.gear = 1;
+            d.omega = d.gear_speed();
+            d.set_grade(10.0);
+            let tyre = d.tyre.unwrap();
+            let fz = d.car.mass * G / 1.01f64.sqrt();
+            let rate = |d: &ClutchDriveline| fz * tyre.mu(d.tyre_slip) * d.tyre_slip * d.v;
+            let (mut lost, mut trapezoid) = (0.0, 0.0);
+            for _ in 0..100 {
+                let (r0, e0) = (rate(&d), d.tyre_energy());
+                let l = Loads { crank: 100.0, clutch: 0.0, brake: 0.0 };
+                let mid = d.predict_mid(&l, 1e-3);
+                lost += d.advance(&l, mid, 1e-3).tyre - (d.tyre_energy() - e0);
+                trapezoid += 0.5 * (r0 + rate(&d)) * 1e-3;
+            }
+            assert!(trapezoid > 0.1, "{law:?}: {trapezoid} J: the tyres hardly slipped");
+            assert!(
+                (lost - trapezoid).abs() < 1e-3 * trapezoid,
+                "{law:?}: lost {lost} J, against {trapezoid}"
+            );
+            assert!((d.tyre_force() - fz * tyre.mu(d.tyre_slip)).abs() < 1e-9 * d.tyre_force());
+        }
+    }
 }
