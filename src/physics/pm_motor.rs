@@ -859,14 +859,29 @@ mod tests {
         out
     }
 
+    /// The worst difference of the current at the end of each of n steps of h from x against the
+    /// clamped loop by explicit Euler at 1e-7 s and 5e-8 s, extrapolated (Euler's error is O(dt):
+    /// it halves with dt; Richardson's 2 fine - coarse leaves O(dt^2)).
+    fn worst_against_euler(m: &MotorData, g: PiGains, held: Held, x: Armature, h: f64, n: usize) -> f64 {
+        let reference = euler_reference(m, g, held, x, 1e-7, h, n);
+        let finer = euler_reference(m, g, held, x, 0.5e-7, h, n);
+        let mut x = x;
+        let mut worst = 0.0_f64;
+        for (want, fine) in reference.iter().zip(&finer) {
+            m.advance(g, held, &mut x, h);
+            worst = worst.max((x.i1 - (2.0 * fine - want)).abs());
+        }
+        worst
+    }
+
     #[test]
     fn a_reference_step_through_saturation_follows_the_clamped_loop() {
         // at 300 rad/s (606 V of back-EMF) a step from 0 to 150 A asks 606 + 90 + Kp 150 = 1090 V
         // at first: the inverter holds 850 V, then the loop takes over again as the current
-        // rises; the exact pieces against explicit Euler at 1e-7 s and 5e-8 s, extrapolated
-        // (Euler's error is O(dt): it halves with dt, 3e-3 A at 1e-7 s; Richardson's 2 fine -
-        // coarse leaves O(dt^2), 6e-8 A here: 1e-6 A bounds it; a mutated exit from saturation
-        // is 10 to 80 A off, the rule's margin widened to 1 V 0.13 A)
+        // rises; the exact pieces against the Euler reference (3e-3 A off at 1e-7 s, 6e-8 A
+        // once extrapolated: 1e-6 A bounds it; a mutated exit from saturation is 10 to 80 A off,
+        // the rule's margin widened to 1 V 0.13 A). In steps of 1 ms, and of 0.1 ms, where the
+        // saturation outlasts a step: a piece must then end with the step.
         let m = TMK0175_100;
         let g = PiGains::for_bandwidth(&m, 100.0);
         let rest = Held { omega: 300.0, v_dc: 850.0, i_ref: 0.0, theta: C + 60.0 };
@@ -877,14 +892,40 @@ mod tests {
         let just_over = (850.5 - m.inverter_voltage(g, rest, &x)) / g.kp;
         let mut worst = 0.0_f64;
         for i_ref in [150.0, just_over] {
-            let held = Held { i_ref, ..rest };
-            let mut x = x;
-            let reference = euler_reference(&m, g, held, x, 1e-7, 1e-3, 20);
-            let finer = euler_reference(&m, g, held, x, 0.5e-7, 1e-3, 20);
-            for (want, fine) in reference.iter().zip(&finer) {
-                m.advance(g, held, &mut x, 1e-3);
-                worst = worst.max((x.i1 - (2.0 * fine - want)).abs());
+            for (h, n) in [(1e-3, 20), (1e-4, 20)] {
+                worst = worst.max(worst_against_euler(&m, g, Held { i_ref, ..rest }, x, h, n));
             }
+        }
+        assert!(worst < 1e-6, "{worst}");
+    }
+
+    #[test]
+    fn a_bandwidth_of_r_over_2_pi_l_gives_a_repeated_root_and_the_general_path_holds() {
+        // At the winding's reference temperature, K_p = R (K_i = K_p R / L) makes the loop's
+        // eigenvalues equal (-R / L twice): no modal form, so the pieces are found by probes and
+        // bisection and integrated by Gauss-Legendre. Against the Euler reference as above,
+        // linear (a 20 A step), and into saturation from the linear regime: the car speeds up
+        // from 300 to 400 rad/s at 100 A, which then takes 808 V of back-EMF and 50 V in the
+        // resistance (K_p = R cancels the loop's zero: a reference step alone moves the output
+        // to its new steady value at once, with no overshoot towards the bus); books closed.
+        let m = TMK0175_100;
+        let theta = THETA_REF;
+        let g = PiGains::for_bandwidth(&m, m.r_a0 / (2.0 * std::f64::consts::PI * m.l_a));
+        let mut worst = 0.0_f64;
+        for (before, after, i_ref) in [((100.0, 0.0), 100.0, 20.0), ((300.0, 100.0), 400.0, 100.0)] {
+            let rest = Held { omega: before.0, v_dc: 850.0, i_ref: before.1, theta };
+            let mut x0 = Armature::default();
+            steps(&m, g, rest, &mut x0, 1e-3, 2000);
+            let held = Held { omega: after, i_ref, ..rest };
+            for (h, n) in [(1e-3, 100), (1e-4, 200)] {
+                worst = worst.max(worst_against_euler(&m, g, held, x0, h, n));
+            }
+            let mut x = x0;
+            let e = steps(&m, g, held, &mut x, 1e-3, 100);
+            let magnetic = 0.5 * m.l_a * (x.i1 * x.i1 - x0.i1 * x0.i1);
+            assert!(((e.electric - e.mechanical - e.losses() - magnetic) / e.electric).abs() < 1e-9, "{e:?}");
+            let v = m.inverter_voltage(g, held, &x);
+            assert_eq!(v.abs() == 850.0, after > 300.0, "{v} V at the end");
         }
         assert!(worst < 1e-6, "{worst}");
     }
