@@ -578,20 +578,27 @@ mod tests {
 
     #[test]
     fn locked_acceleration_matches_the_one_shaft_equation_with_the_gearbox_efficiency() {
-        // Thesis 2.2.1 at the crankshaft: (J_p + J_v / eta) dw/dt = T - F r / (tau eta).
-        let mut d = driveline(Clutch::Locked);
-        d.v = 5.0;
-        d.omega = d.omega_gear(d.v);
-        let (dt, t) = (1e-3, 50.0);
-        let loads = Loads { crank: t, clutch: 0.0, brake: 0.0 };
-        let f = d.car.resistances_on(d.v, &d.slope).total();
-        let (eta, tau, r) = (0.95, d.ratio(), d.car.radius);
-        let a = (t - f * r / (tau * eta)) / (d.j_p + d.j_vehicle() / eta);
-        let w0 = d.omega;
-        let mid = d.predict_mid(&loads, dt);
-        d.advance(&loads, mid, dt);
-        let measured = (d.omega - w0) / dt;
-        assert!((measured - a).abs() < 1e-3 * a, "{measured} against {a}");
+        // Thesis 2.2.1 at the crankshaft: (J_p + J_v / k) dw/dt = T - F r / (tau k), k = eta when
+        // the clutch's torque drives the car, 1 / eta when it brakes it. Its sign is not the
+        // machines': 1 N m of engine drag against 5000 N of brakes still leaves the crankshaft's
+        // inertia pushing the car (J_p F r / tau > |T| J_v / J_p ...), through eta.
+        for (t, brake, k) in [(50.0, 0.0, 0.95), (-1.0, 5000.0, 0.95), (-50.0, 0.0, 1.0 / 0.95)] {
+            let mut d = driveline(Clutch::Locked);
+            d.v = 5.0;
+            d.omega = d.omega_gear(d.v);
+            let dt = 1e-3;
+            let loads = Loads { crank: t, clutch: 0.0, brake };
+            let f = d.car.resistances_on(d.v, &d.slope).total() + brake;
+            let (tau, r) = (d.ratio(), d.car.radius);
+            let a = (t - f * r / (tau * k)) / (d.j_p + d.j_vehicle() / k);
+            let w0 = d.omega;
+            let mid = d.predict_mid(&loads, dt);
+            d.advance(&loads, mid, dt);
+            let measured = (d.omega - w0) / dt;
+            // the step's mean acceleration against the one at its start: they differ by the road
+            // load's change over half a step (dF/dv dv/dt dt / 2 = 4 mN here), 2e-6 of a
+            assert!((measured - a).abs() < 1e-5 * a.abs(), "{t} N m, {brake} N: {measured} against {a}");
+        }
     }
 
     #[test]
