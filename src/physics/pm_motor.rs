@@ -931,6 +931,33 @@ mod tests {
     }
 
     #[test]
+    fn an_output_that_overshoots_the_bus_within_one_step_is_clamped_there() {
+        // A cold winding (-40 degC: R 24 % under the R_a0 whose time constant the gains' zero
+        // cancels) makes the loop's answer to a speed step overshoot: from 300 to 400.7 rad/s at
+        // 100 A the output rises past its final 847 V to 850.5 V near 9 ms, then falls back.
+        // One step of 30 ms (or three of 10) must find that excursion inside it, at the
+        // output's one extremum, clamp it there and let the loop resume, as the Euler reference
+        // does (1e-6 A, as above; missing the excursion is 0.1 A off).
+        let m = TMK0175_100;
+        let g = PiGains::for_bandwidth(&m, 100.0);
+        let rest = Held { omega: 300.0, v_dc: 850.0, i_ref: 100.0, theta: C - 40.0 };
+        let mut x0 = Armature::default();
+        steps(&m, g, rest, &mut x0, 1e-3, 2000);
+        let held = Held { omega: 400.7, ..rest };
+        // the case is what it says: in steps of 0.1 ms the output reaches the bus, then leaves it
+        let (mut x, mut reached) = (x0, 0);
+        for _ in 0..300 {
+            m.advance(g, held, &mut x, 1e-4);
+            reached += (m.inverter_voltage(g, held, &x) == 850.0) as usize;
+        }
+        let end = m.inverter_voltage(g, held, &x);
+        assert!(reached > 0 && end < 849.0, "{reached} steps on the bus, {end} V at the end");
+        let worst =
+            worst_against_euler(&m, g, held, x0, 0.03, 1).max(worst_against_euler(&m, g, held, x0, 0.01, 3));
+        assert!(worst < 1e-6, "{worst}");
+    }
+
+    #[test]
     fn saturation_is_located_and_independent_of_the_step() {
         // Near the back-EMF limit the voltage saturates; 1 ms and 0.1 ms steps agree.
         let m = TMK0175_100;
