@@ -958,6 +958,28 @@ mod tests {
     }
 
     #[test]
+    fn on_the_bus_limit_a_long_step_ends_in_a_bounded_number_of_pieces() {
+        // Asked exactly the current the bus allows (the steady output is the bus voltage itself),
+        // the loop sits on the boundary between its regimes and each piece lasts only the 1e-9
+        // of the step that guarantees progress: after 64 of them the rest of the step is taken in
+        // one piece (either regime gives the same motion there). A 1-s step ends, on the current
+        // asked, with its books closed.
+        let m = TMK0175_100;
+        let g = PiGains::for_bandwidth(&m, 100.0);
+        let theta = C + 60.0;
+        let (hi, _) = m.current_range(300.0, theta, 850.0, f64::INFINITY);
+        let held = Held { omega: 300.0, v_dc: 850.0, i_ref: hi, theta };
+        let mut x = Armature::default();
+        steps(&m, g, held, &mut x, 1e-3, 300);
+        let x0 = x;
+        let e = m.advance(g, held, &mut x, 1.0);
+        let i2 = m.iron_current(300.0);
+        assert!((x.i1 - i2 - hi).abs() < 1e-9 * hi, "{} A against {hi}", x.i1 - i2);
+        let magnetic = 0.5 * m.l_a * (x.i1 * x.i1 - x0.i1 * x0.i1);
+        assert!(((e.electric - e.mechanical - e.losses() - magnetic) / e.electric).abs() < 1e-9, "{e:?}");
+    }
+
+    #[test]
     fn saturation_is_located_and_independent_of_the_step() {
         // Near the back-EMF limit the voltage saturates; 1 ms and 0.1 ms steps agree.
         let m = TMK0175_100;
