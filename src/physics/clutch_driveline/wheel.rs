@@ -256,23 +256,24 @@ mod tyre_tests {
             let mut d = on_tyres(law, Clutch::Slipping, 0.0);
             d.gear = 1;
             d.omega = 125.0;
+            // launch: the clutch passes 40 N m, a governor holds the engine near 1200 rpm; the
+            // books are read while the car moves (the car's and the wheels' kinetic energies
+            // apart), then after braking to rest
             let k0 = stored(&d);
-            let (machines, spent) = run(&mut d, 3000, 0.005, |d, k| {
-                if k < 1500 {
-                    // launch: the clutch passes 40 N m, a governor holds the engine near 1200 rpm
-                    let crank = if d.clutch == Clutch::Locked {
-                        40.0
-                    } else {
-                        40.0 + d.j_p * (125.0 - d.omega) / 0.1
-                    };
-                    Loads { crank, clutch: 40.0, brake: 0.0 }
-                } else {
-                    Loads { crank: -5.0, clutch: 0.0, brake: 3000.0 }
-                }
+            let (machines, spent) = run(&mut d, 1500, 0.005, |d, _| {
+                let crank =
+                    if d.clutch == Clutch::Locked { 40.0 } else { 40.0 + d.j_p * (125.0 - d.omega) / 0.1 };
+                Loads { crank, clutch: 40.0, brake: 0.0 }
             });
-            assert_eq!(d.v, 0.0, "{law:?}: braked to rest");
+            assert!(d.v > 5.0 && d.wheel_v != d.v, "{law:?}: {} {}", d.v, d.wheel_v);
             let residual = machines - spent - (stored(&d) - k0);
             assert!(residual.abs() < 1e-9 * machines.abs(), "{law:?}: {residual} of {machines}");
+            let k1 = stored(&d);
+            let (machines, spent) =
+                run(&mut d, 1500, 0.005, |_, _| Loads { crank: -5.0, clutch: 0.0, brake: 3000.0 });
+            assert_eq!(d.v, 0.0, "{law:?}: braked to rest");
+            let residual = machines - spent - (stored(&d) - k1);
+            assert!(residual.abs() < 1e-9 * k1, "{law:?}: {residual} of {k1}");
         }
     }
 
