@@ -718,6 +718,33 @@ mod compliance_tests {
     }
 
     #[test]
+    fn a_damped_twist_decays_as_the_closed_form_oscillator() {
+        // No road load, a lossless gearbox: the twist is the free damped oscillator
+        // J_red th'' + c_c th' + k_c th = 0, th = th0 e^{-s t} (cos w_d t + s / w_d sin w_d t),
+        // s = c_c / (2 J_red), w_d = sqrt(w_n^2 - s^2). The sub-steps' midpoint rule lags the
+        // phase by (w_n h)^2 / 24 a radian, h = 0.2 / (w_n + c_c / J_red): w_n h = 0.14, 9.4 rad
+        // in 0.1 s, 7e-3 rad of phase, so 5e-5 rad of twist at most (it is 1.3e-5; the step's
+        // predictor with the damping's sign flipped, 4e-4).
+        let mut d = compliant(1000.0, 5.0);
+        (d.car.f0, d.car.k, d.car.cx) = (0.0, 0.0, 0.0);
+        d.gearbox.efficiency = [1.0; 5];
+        d.twist = 0.01;
+        let (jp, jv) = (d.j_p, d.j_vehicle());
+        let j_red = jp * jv / (jp + jv);
+        let (s, wn2) = (5.0 / (2.0 * j_red), 1000.0 / j_red);
+        let wd = (wn2 - s * s).sqrt();
+        let (dt, mut worst) = (0.005, 0.0_f64);
+        for k in 1..=20 {
+            let mid = d.predict_mid(&Loads::default(), dt);
+            d.advance(&Loads::default(), mid, dt);
+            let t = k as f64 * dt;
+            let exact = 0.01 * (-s * t).exp() * ((wd * t).cos() + s / wd * (wd * t).sin());
+            worst = worst.max((d.twist - exact).abs());
+        }
+        assert!(worst < 5e-5, "{worst} rad of 0.01");
+    }
+
+    #[test]
     fn a_very_stiff_clutch_gives_the_rigid_answer_and_every_joule_is_booked() {
         let run = |compliance: Option<Compliance>| {
             let mut d = compliant(1.0, 0.0);
