@@ -579,12 +579,20 @@ mod tests {
     #[test]
     fn locked_acceleration_matches_the_one_shaft_equation_with_the_gearbox_efficiency() {
         // Thesis 2.2.1 at the crankshaft: (J_p + J_v / k) dw/dt = T - F r / (tau k), k = eta when
-        // the clutch's torque drives the car, 1 / eta when it brakes it. Its sign is not the
-        // machines': 1 N m of engine drag against 5000 N of brakes still leaves the crankshaft's
-        // inertia pushing the car (J_p F r / tau > |T| J_v / J_p ...), through eta.
-        for (t, brake, k) in [(50.0, 0.0, 0.95), (-1.0, 5000.0, 0.95), (-50.0, 0.0, 1.0 / 0.95)] {
+        // the clutch's torque drives the car, 1 / eta when it brakes it. Its sign, that of
+        // T M r / tau + J_p F, is not the machines': 1 N m of engine drag (T M r / tau = -23 N m
+        // kg... in first gear) against 5000 N of brakes (J_p F = 600) still leaves the
+        // crankshaft's inertia pushing the car, through eta; near the boundary, 1 N m of drag at
+        // 1 m/s (J_p F = 14) is braked through 1 / eta, at 5 m/s with 100 N of brakes (28) driven.
+        for (t, v, brake, k) in [
+            (50.0, 5.0, 0.0, 0.95),
+            (-1.0, 5.0, 5000.0, 0.95),
+            (-50.0, 5.0, 0.0, 1.0 / 0.95),
+            (-1.0, 1.0, 0.0, 1.0 / 0.95),
+            (-1.0, 5.0, 100.0, 0.95),
+        ] {
             let mut d = driveline(Clutch::Locked);
-            d.v = 5.0;
+            d.v = v;
             d.omega = d.omega_gear(d.v);
             let dt = 1e-3;
             let loads = Loads { crank: t, clutch: 0.0, brake };
