@@ -347,4 +347,35 @@ mod tyre_tests {
             assert!((d.tyre_force() - fz * tyre.mu(d.tyre_slip)).abs() < 1e-9 * d.tyre_force());
         }
     }
+
+    #[test]
+    fn the_predicted_mid_step_speed_of_the_car_covers_its_distance() {
+        // The car's mid-step speed the caller books the distance with (the machines' speed as if
+        // the wheels rolled without slip, the car's own from it less the slip speed) against the
+        // trapezoid of the speeds the step reached: they differ at second order in the step
+        // (dt^2 v'' / 12 a step), 1.1e-7 of the distance here; the wheels' rim speed in place of
+        // the car's is the slip, 1 % of it.
+        for law in [TyreLaw::Linear, TyreLaw::MagicFormula] {
+            let mut d = on_tyres(law, Clutch::Locked, 5.0);
+            let dt = 0.005;
+            let (mut booked, mut covered) = (0.0, 0.0);
+            for k in 0..400 {
+                // 1 s of 80 N m locked, then 1 s declutched braking at 2000 N
+                if k == 200 {
+                    d.clutch = Clutch::Open;
+                }
+                let l = if k < 200 {
+                    Loads { crank: 80.0, clutch: 0.0, brake: 0.0 }
+                } else {
+                    Loads { crank: 0.0, clutch: 0.0, brake: 2000.0 }
+                };
+                let mid = d.predict_mid(&l, dt);
+                let v0 = d.v;
+                d.advance(&l, mid, dt);
+                booked += mid.v * dt;
+                covered += 0.5 * (v0 + d.v) * dt;
+            }
+            assert!((booked - covered).abs() < 1e-6 * covered, "{law:?}: {booked} m against {covered}");
+        }
+    }
 }
