@@ -277,6 +277,12 @@ impl ClutchDriveline {
         self.car.mass * G * self.slope.cos * self.car.f0 + brake
     }
 
+    /// Whether the car stays at rest: the force `push` forward on it (the drive, or the tyres')
+    /// and the grade's pull downhill do not overcome rolling at rest and the brakes.
+    fn stays_at_rest(&self, push: f64, brake: f64) -> bool {
+        self.v <= 0.0 && push - self.car.mass * G * self.slope.sin <= self.hold(brake)
+    }
+
     /// Locked: the crankshaft acceleration and the clutch torque for machine torque `t` and
     /// resisting force `f` at the wheels (the gearbox efficiency taken in the direction the
     /// clutch torque sends power: its sign is that of t M r / tau + J_p f, whatever the efficiency).
@@ -305,9 +311,7 @@ impl ClutchDriveline {
             Clutch::Locked => {
                 let f = self.resisting(self.v, loads.brake);
                 let (a, t_c) = self.locked_dynamics(loads.crank, f);
-                if self.v <= 0.0
-                    && t_c * tau * self.gearbox.factor(self.gear, t_c) / r <= self.hold(loads.brake)
-                {
+                if self.stays_at_rest(t_c * tau * self.gearbox.factor(self.gear, t_c) / r, loads.brake) {
                     return Mid::default();
                 }
                 let w = (self.omega + 0.5 * dt * a).max(0.0);
@@ -317,7 +321,7 @@ impl ClutchDriveline {
                 let t_c = if self.clutch == Clutch::Open { 0.0 } else { loads.clutch };
                 let w = (self.omega + 0.5 * dt * (loads.crank - t_c) / self.j_p).max(0.0);
                 let drive = t_c * tau * self.gearbox.factor(self.gear, t_c) / r;
-                let v = if self.v <= 0.0 && drive <= self.hold(loads.brake) {
+                let v = if self.stays_at_rest(drive, loads.brake) {
                     0.0
                 } else {
                     (self.v + 0.5 * dt * (drive - self.resisting(self.v, loads.brake)) / self.m_eq()).max(0.0)
@@ -854,10 +858,14 @@ mod step_tests {
     #[test]
     fn at_rest_the_car_waits_for_a_torque_that_beats_rolling_at_rest_and_the_brakes() {
         // Break-away at m g f0 + brake = 118 N (+ 100 N braked): in first gear a torque at the
-        // wheels of T tau eta / r = 76 N for 2 N m, 152 N for 4 N m.
+        // wheels of T tau eta / r = 76 N for 2 N m, 152 N for 4 N m, 114 N for 3 N m (126 N
+        // through 1 / eta, the wrong direction's factor); locked, the clutch passes T less what
+        // speeds up the crankshaft, 84 % of it (3.5 N m: 111 N, 123 N through 1 / eta).
         let dt = 0.01;
         for (clutch, torque, brake, moves) in [
             (Clutch::Locked, 2.0, 0.0, false),
+            (Clutch::Locked, 3.5, 0.0, false),
+            (Clutch::Slipping, 3.0, 0.0, false),
             (Clutch::Locked, 4.0, 0.0, true),
             (Clutch::Locked, 4.0, 100.0, false),
             (Clutch::Slipping, 2.0, 0.0, false),
@@ -887,6 +895,28 @@ mod step_tests {
             } else if !moves {
                 assert_eq!((d.omega, e.machines), (0.0, 0.0), "{case}");
             }
+        }
+    }
+
+    #[test]
+    fn at_rest_on_a_grade_the_pull_downhill_counts_against_rolling_at_rest_and_the_brakes() {
+        // 10 % downhill the grade pulls 903 N forward against 117 N of rolling at rest: unbraked
+        // the car rolls away, declutched or dragging its engine; 1000 N of brakes hold it. On a
+        // 40 % climb (3370 N back, rolling at rest m g cos f0 = 110 N), 92.4 N m in first gear
+        // (91.8 N m through the clutch as the crankshaft speeds up, 3487 N at the wheels) just
+        // moves it (without the cosine, rolling at rest would be 127 N); 85 N m does not.
+        for (clutch, grade, torque, brake, moves) in [
+            (Clutch::Open, -10.0, 0.0, 0.0, true),
+            (Clutch::Locked, -10.0, 0.0, 0.0, true),
+            (Clutch::Open, -10.0, 0.0, 1000.0, false),
+            (Clutch::Locked, -10.0, 0.0, 1000.0, false),
+            (Clutch::Locked, 40.0, 92.4, 0.0, true),
+            (Clutch::Locked, 40.0, 85.0, 0.0, false),
+        ] {
+            let mut d = constant_road(clutch, 1, 0.0, 0.0);
+            d.set_grade(grade);
+            step(&mut d, Loads { crank: torque, clutch: 0.0, brake }, 0.01);
+            assert_eq!(d.v > 0.0, moves, "{clutch:?} on {grade} %, {torque} N m, {brake} N: v = {}", d.v);
         }
     }
 

@@ -15,7 +15,6 @@
 //! their deflection's energy and their slip's loss told apart from it afterwards.
 
 use super::{Clutch, ClutchDriveline, Energies, Loads, Mid};
-use crate::physics::road_load::G;
 use crate::physics::tyre::Tyre;
 
 /// The largest number of sub-steps in one internal step (a safeguard: the defaults need about 40).
@@ -53,7 +52,7 @@ impl ClutchDriveline {
         // Mid-sub-step speeds, explicit. At rest, the car stays while the tyres and the grade do
         // not overcome rolling at rest; the wheels, while the gearbox and the tyres do not
         // overcome the brakes.
-        let v_m = if v0 <= 0.0 && f0 - m * G * self.slope.sin <= self.hold(0.0) {
+        let v_m = if self.stays_at_rest(f0, 0.0) {
             0.0
         } else {
             (v0 + 0.5 * h * (f0 - self.car.resistances_on(v0, &self.slope).total()) / m).max(0.0)
@@ -187,7 +186,7 @@ impl ClutchDriveline {
 mod tyre_tests {
     use super::*;
     use crate::physics::gearbox::Gearbox;
-    use crate::physics::road_load::CITY_CAR;
+    use crate::physics::road_load::{CITY_CAR, G};
     use crate::physics::tyre::TyreLaw;
 
     fn on_tyres(law: TyreLaw, clutch: Clutch, v: f64) -> ClutchDriveline {
