@@ -972,6 +972,14 @@ mod step_tests {
             close(e.clutch, crank, "through the clutch");
             close(e.slip, spring, "the spring let go");
         }
+        // declutched, the car alone stops so; the crankshaft keeps turning, passing nothing
+        let mut d = constant_road(Clutch::Open, 1, 0.05, 100.0);
+        let car = d.kinetic_vehicle();
+        let rolling = d.car.mass * G * d.car.f0;
+        let e = step(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 5000.0 }, 0.1);
+        assert_eq!((d.v, d.omega, e.clutch), (0.0, 100.0, 0.0));
+        close(e.brakes, car * 5000.0 / (5000.0 + rolling), "brakes, declutched");
+        close(e.rolling, car * rolling / (5000.0 + rolling), "rolling, declutched");
     }
 
     #[test]
