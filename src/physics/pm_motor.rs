@@ -819,6 +819,13 @@ mod tests {
         );
     }
 
+    /// What the energies of going from x0 to x leave unbooked, as a part of the electric energy:
+    /// electric = mechanical + losses + the change of the inductance's magnetic energy.
+    fn books(m: &MotorData, e: &Energies, x0: &Armature, x: &Armature) -> f64 {
+        let magnetic = 0.5 * m.l_a * (x.i1 * x.i1 - x0.i1 * x0.i1);
+        (e.electric - e.mechanical - e.losses() - magnetic) / e.electric
+    }
+
     /// n steps of h with `held`, from x: the energies summed over them.
     fn steps(m: &MotorData, g: PiGains, held: Held, x: &mut Armature, h: f64, n: usize) -> Energies {
         let mut e = Energies::default();
@@ -922,8 +929,7 @@ mod tests {
             }
             let mut x = x0;
             let e = steps(&m, g, held, &mut x, 1e-3, 100);
-            let magnetic = 0.5 * m.l_a * (x.i1 * x.i1 - x0.i1 * x0.i1);
-            assert!(((e.electric - e.mechanical - e.losses() - magnetic) / e.electric).abs() < 1e-9, "{e:?}");
+            assert!(books(&m, &e, &x0, &x).abs() < 1e-9, "{e:?}");
             let v = m.inverter_voltage(g, held, &x);
             assert_eq!(v.abs() == 850.0, after > 300.0, "{v} V at the end");
         }
@@ -975,8 +981,7 @@ mod tests {
         let e = m.advance(g, held, &mut x, 1.0);
         let i2 = m.iron_current(300.0);
         assert!((x.i1 - i2 - hi).abs() < 1e-9 * hi, "{} A against {hi}", x.i1 - i2);
-        let magnetic = 0.5 * m.l_a * (x.i1 * x.i1 - x0.i1 * x0.i1);
-        assert!(((e.electric - e.mechanical - e.losses() - magnetic) / e.electric).abs() < 1e-9, "{e:?}");
+        assert!(books(&m, &e, &x0, &x).abs() < 1e-9, "{e:?}");
     }
 
     #[test]
@@ -999,8 +1004,7 @@ mod tests {
         let mut x1 = Armature::default();
         let e1 = m.advance(g, held, &mut x1, 0.1);
         for (x, e) in [(xa, ea), (xb, eb), (x1, e1)] {
-            let magnetic = 0.5 * m.l_a * x.i1 * x.i1;
-            assert!(((e.electric - e.mechanical - e.losses() - magnetic) / e.electric).abs() < 1e-9, "{e:?}");
+            assert!(books(&m, &e, &Armature::default(), &x).abs() < 1e-9, "{e:?}");
         }
         // The current is capped by what the bus voltage drives through the back-EMF.
         let cap = (850.0 - m.k_m * 405.0) / m.r_a(C + 60.0);
