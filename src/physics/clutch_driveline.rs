@@ -464,9 +464,15 @@ impl ClutchDriveline {
             let t0 = self.spring_torque(c);
             let w_m = (self.omega + 0.5 * h * (loads.crank - t0) / jp).max(0.0);
             let drive0 = t0 * tau * self.gearbox.factor(self.gear, t0) / r;
-            let f = self.car.resistances_on(self.v, &self.slope).total()
-                + if self.v > 0.0 { loads.brake } else { 0.0 };
-            let v_m = (self.v + 0.5 * h * (drive0 - f) / m).max(0.0);
+            // A car at rest that the spring does not break away stays at rest (no road work was
+            // booked for it: predicted so, it is held so): the crankshaft winds the spring.
+            let held = self.stays_at_rest(drive0, loads.brake);
+            let v_m = if held {
+                0.0
+            } else {
+                let f = self.resisting(self.v, loads.brake);
+                (self.v + 0.5 * h * (drive0 - f) / m).max(0.0)
+            };
             let (wg_m, s_m) = (v_m * tau / r, w_m - v_m * tau / r);
             let theta_m = self.twist + 0.5 * h * s_m;
             let t_s = c.stiffness * theta_m + c.damping * s_m;
@@ -934,6 +940,17 @@ mod step_tests {
         let exact = 0.5 * jp * jv / (jp + jv) * 0.25;
         assert!((e.slip - exact).abs() < 1e-15 * stored(&d), "impact loss {} against {exact}", e.slip);
         close(d.omega, d.omega_gear(d.v), "one shaft");
+        // the road's work at the locked car's speed: the step runs at the machines' mid-step
+        // speed as predicted while slipping, (T - T_c) dt / (2 J_p) = 3.3 rad/s below the locked
+        // one, which is 1.1 % of the car's speed (the speed's own change, 0.2 mm/s, adds 2e-5)
+        let rolling = d.car.mass * G * d.car.f0;
+        let mean = 0.5 * (10.0 + d.v);
+        let off = 80.0 / jp * 0.005 * d.car.radius / d.ratio();
+        assert!(
+            (e.rolling / (rolling * 0.01) - mean).abs() < off + 1e-3,
+            "{} m/s",
+            e.rolling / (rolling * 0.01)
+        );
         // a slip of exactly zero locks at once too, losing nothing (to rounding), even when the
         // machines would make the crankshaft run ahead of the clutch's 100 N m
         let mut d = constant_road(Clutch::Slipping, 2, 10.0, 0.0);
@@ -1027,6 +1044,51 @@ mod step_tests {
         let mid = d.predict_mid(&Loads::default(), 0.1);
         step_at(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 5000.0 }, mid, 0.1);
         assert_eq!((d.v, d.omega, d.twist, d.compliance), (0.0, 0.0, 0.0, Some(c)));
+    }
+
+    #[test]
+    fn a_compliant_clutch_locking_before_mid_step_books_the_impact_and_the_crankshafts_work() {
+        // As the rigid case above, with the spring: the clutch passes what the crankshaft did not
+        // keep, impact included, and the books close.
+        let mut d = constant_road(Clutch::Slipping, 2, 10.0, 0.0);
+        d.compliance = Some(Compliance { stiffness: 1000.0, damping: 5.0 });
+        d.omega = d.omega_gear(10.0) + 0.5;
+        let crank = d.kinetic_crank();
+        let e = step(&mut d, Loads { crank: 20.0, clutch: 100.0, brake: 0.0 }, 0.01);
+        assert_eq!(d.clutch, Clutch::Locked);
+        close(e.clutch, e.machines - (d.kinetic_crank() - crank), "through the clutch");
+        assert!(e.slip > 0.5 * d.j_p * 0.25 * 0.9, "the impact's loss: {e:?}");
+    }
+
+    #[test]
+    fn a_compliant_clutch_at_rest_winds_its_spring_against_held_wheels_then_breaks_away() {
+        // 10 N m on the crankshaft, the wheels held by 2000 N of brakes: the twist is the
+        // overdamped oscillator J_p th'' + c th' + k th = T from rest (c twice the critical
+        // damping, so the crankshaft never turns back), th = T/k (1 - (r2 e^(r1 t) - r1 e^(r2 t))
+        // / (r2 - r1)), r = -s +- sqrt(s^2 - w_n^2); its spring torque stays below T (440 N at the
+        // wheels, far below the hold). The sub-steps take the machines' work at the step's
+        // mid-step speed, an error that shrinks with the step near its square: 3.2e-4 rad of the
+        // 0.01 over 0.1 s at 5 ms, 9.3e-5 at 2.5 ms. Then the brakes let go and the spring moves
+        // the car.
+        let mut d = constant_road(Clutch::Locked, 1, 0.0, 0.0);
+        let c = 2.0 * 2.0 * (1000.0 * d.j_p).sqrt();
+        d.compliance = Some(Compliance { stiffness: 1000.0, damping: c });
+        let (jp, t, dt) = (d.j_p, 10.0, 0.005);
+        let (s, wn2) = (c / (2.0 * jp), 1000.0 / jp);
+        let (r1, r2) = (-s + (s * s - wn2).sqrt(), -s - (s * s - wn2).sqrt());
+        let mut worst = 0.0_f64;
+        for k in 1..=20 {
+            let e = step(&mut d, Loads { crank: t, clutch: 0.0, brake: 2000.0 }, dt);
+            assert_eq!((d.v, e.rolling, e.brakes), (0.0, 0.0, 0.0), "held at step {k}");
+            let x = k as f64 * dt;
+            let exact = t / 1000.0 * (1.0 - (r2 * (r1 * x).exp() - r1 * (r2 * x).exp()) / (r2 - r1));
+            worst = worst.max((d.twist - exact).abs());
+        }
+        assert!(d.omega > 0.0 && worst < 4e-4, "{worst} rad of {}", t / 1000.0);
+        for _ in 0..10 {
+            step(&mut d, Loads { crank: t, clutch: 0.0, brake: 0.0 }, dt);
+        }
+        assert!(d.v > 0.0, "released, it moves");
     }
 
     #[test]
