@@ -1030,20 +1030,72 @@ mod step_tests {
         let crank = d.kinetic_crank();
         let e = step_at(&mut d, Loads { crank: 10.0, clutch: 100.0, brake: 0.0 }, mid, 0.01);
         assert_eq!(d.omega, d.omega_gear(d.v), "it locked when the slip ended");
-        assert!(e.clutch <= crank + e.machines + 1e-12, "{e:?}");
+        // all it had and was given, less what the lock gave back to the crankshaft from the car
+        close(e.clutch, crank + e.machines - d.kinetic_crank(), "through the clutch");
     }
 
     #[test]
     fn a_compliant_clutch_whose_car_stops_within_a_sub_step_closes_rigidly_and_books_close() {
         // As above, brakes the mid-step speeds did not expect: a sub-step's car would turn
-        // backwards, so the spring lets go and the step ends as one rigid shaft, stopped.
-        let mut d = constant_road(Clutch::Locked, 1, 0.3, 0.0);
-        d.omega = d.omega_gear(0.3);
-        let c = Compliance { stiffness: 1000.0, damping: 5.0 };
-        d.compliance = Some(c);
-        let mid = d.predict_mid(&Loads::default(), 0.1);
-        step_at(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 5000.0 }, mid, 0.1);
-        assert_eq!((d.v, d.omega, d.twist, d.compliance), (0.0, 0.0, 0.0, Some(c)));
+        // backwards, so the spring lets go and the step ends as one rigid shaft, stopped. The
+        // whole car on a 2 % climb too, so that every passive term is booked in two parts.
+        let whole = |v| {
+            let mut d = constant_road(Clutch::Locked, 1, v, 0.0);
+            d.car = CITY_CAR;
+            d.set_grade(2.0);
+            d
+        };
+        for mut d in [constant_road(Clutch::Locked, 1, 0.3, 0.0), whole(0.3)] {
+            d.omega = d.omega_gear(0.3);
+            let c = Compliance { stiffness: 1000.0, damping: 5.0 };
+            d.compliance = Some(c);
+            let mid = d.predict_mid(&Loads::default(), 0.1);
+            let e = step_at(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 5000.0 }, mid, 0.1);
+            assert_eq!((d.v, d.omega, d.twist, d.compliance), (0.0, 0.0, 0.0, Some(c)));
+            assert!(e.rolling > 0.0 && e.brakes > 0.0, "{e:?}");
+            assert_eq!(e.drag > 0.0 && e.grade > 0.0, d.car.cx > 0.0, "{e:?}");
+        }
+    }
+
+    #[test]
+    fn a_stop_gives_the_energy_to_the_forces_resisting_in_proportion_the_brakes_if_none() {
+        // 10 m/s, 3 % downhill: drag and rolling resist, the grade pulls (no share); none at all
+        // on a frictionless car rolling downhill unbraked: the brakes take it (nothing else can).
+        let mut d = constant_road(Clutch::Open, 2, 10.0, 0.0);
+        d.car = CITY_CAR;
+        d.set_grade(-3.0);
+        let r = d.car.resistances_on(10.0, &d.slope);
+        assert!(r.drag > 0.0 && r.rolling > 0.0 && r.grade < 0.0);
+        let mut e = Energies::default();
+        d.stop_on_passive(&mut e, 100.0, 400.0);
+        let total = r.drag + r.rolling + 400.0;
+        close(e.drag, 100.0 * r.drag / total, "drag");
+        close(e.rolling, 100.0 * r.rolling / total, "rolling");
+        close(e.brakes, 100.0 * 400.0 / total, "brakes");
+        assert_eq!(e.grade, 0.0);
+        (d.car.f0, d.car.k, d.car.cx) = (0.0, 0.0, 0.0);
+        let mut e = Energies::default();
+        d.stop_on_passive(&mut e, 100.0, 0.0);
+        assert_eq!(e, Energies { brakes: 100.0, ..Energies::default() });
+    }
+
+    #[test]
+    fn a_shortfall_comes_off_the_brakes_then_rolling_then_drag_then_the_grade() {
+        // A negative term (drag pushing, with a tailwind) is not cut; the grade takes the rest.
+        let books = Energies { brakes: 3.0, rolling: 2.0, drag: 1.0, grade: 10.0, ..Energies::default() };
+        for (deficit, brakes, rolling, drag, grade) in [
+            (2.0, 1.0, 2.0, 1.0, 10.0),
+            (4.0, 0.0, 1.0, 1.0, 10.0),
+            (5.5, 0.0, 0.0, 0.5, 10.0),
+            (8.0, 0.0, 0.0, 0.0, 8.0),
+        ] {
+            let mut e = books;
+            ClutchDriveline::spend_less(&mut e, deficit);
+            assert_eq!((e.brakes, e.rolling, e.drag, e.grade), (brakes, rolling, drag, grade), "{deficit} J");
+        }
+        let mut e = Energies { drag: -1.0, ..books };
+        ClutchDriveline::spend_less(&mut e, 6.0);
+        assert_eq!((e.brakes, e.rolling, e.drag, e.grade), (0.0, 0.0, -1.0, 9.0));
     }
 
     #[test]
