@@ -359,7 +359,7 @@ impl ClutchDriveline {
             ..Energies::default()
         };
         let road_work = e.drag + e.rolling + e.grade + e.brakes;
-        // Predicted to stop before mid-step: the passive forces take the car's kinetic energy.
+        // Predicted to stop before mid-step: the passive forces take what the shafts had and got.
         let stopping = self.v > 0.0 && !moving;
         // The clutch opened: its spring unwinds, and the energy it held is lost in the clutch.
         let mut released = 0.0;
@@ -377,9 +377,9 @@ impl ClutchDriveline {
             Clutch::Locked if stopping => {
                 e.slip += self.spring_energy();
                 self.twist = 0.0;
-                let k = self.kinetic_crank() + self.kinetic_vehicle();
+                let k = self.kinetic_crank() + self.kinetic_vehicle() + e.machines;
                 self.stop_on_passive(&mut e, k, loads.brake);
-                e.clutch = self.kinetic_crank();
+                e.clutch = self.kinetic_crank() + e.machines;
                 self.omega = 0.0;
                 self.v = 0.0;
             }
@@ -1137,6 +1137,15 @@ mod step_tests {
             worst = worst.max((d.twist - exact).abs());
         }
         assert!(d.omega > 0.0 && worst < 4e-4, "{worst} rad of {}", t / 1000.0);
+        // As the crankshaft's speed dies away, the machines' work booked at the step's mid-step
+        // speed takes a sub-step's speed below 0: the clutch closes rigidly, the spring lets go
+        // and the crankshaft stops with the held car, which takes the machines' work still booked.
+        for k in 21..=100 {
+            let crank = d.kinetic_crank();
+            let e = step(&mut d, Loads { crank: t, clutch: 0.0, brake: 2000.0 }, dt);
+            assert_eq!(d.v, 0.0, "held at step {k}");
+            close(e.clutch, e.machines - (d.kinetic_crank() - crank), "through the clutch");
+        }
         for _ in 0..10 {
             step(&mut d, Loads { crank: t, clutch: 0.0, brake: 0.0 }, dt);
         }
