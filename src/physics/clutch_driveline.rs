@@ -1058,6 +1058,26 @@ mod step_tests {
     }
 
     #[test]
+    fn a_compliant_clutch_launching_from_rest_closes_rigidly_and_the_car_goes_on() {
+        // A twisted spring (50 N m, 2.3 kN at the wheels) launches the car from rest on a 2 %
+        // climb against 100 N of brakes. The road's work is booked at the step's mid-step speed,
+        // shared evenly among 71 sub-steps; the first one's car, from rest, cannot pay its share,
+        // so the spring lets go at once and the whole step runs rigid, the car moving off: each
+        // passive term is booked by that rigid rest of the step.
+        let mut d = constant_road(Clutch::Locked, 1, 0.0, 0.0);
+        d.car = CITY_CAR;
+        d.set_grade(2.0);
+        let c = Compliance { stiffness: 1000.0, damping: 5.0 };
+        (d.compliance, d.twist) = (Some(c), 0.05);
+        let e = step(&mut d, Loads { crank: 60.0, clutch: 0.0, brake: 100.0 }, 0.1);
+        assert_eq!((d.twist, d.compliance, d.clutch), (0.0, Some(c), Clutch::Locked));
+        assert!(d.v > 0.0, "{}", d.v);
+        assert!(e.drag > 0.0 && e.rolling > 0.0 && e.grade > 0.0 && e.brakes > 0.0, "{e:?}");
+        assert!(e.gearbox > 0.0, "{e:?}");
+        close(e.slip, 0.5 * 1000.0 * 0.05 * 0.05, "the spring let go (both shafts at rest: no impact)");
+    }
+
+    #[test]
     fn a_stop_gives_the_energy_to_the_forces_resisting_in_proportion_the_brakes_if_none() {
         // 10 m/s, 3 % downhill: drag and rolling resist, the grade pulls (no share); none at all
         // on a frictionless car rolling downhill unbraked: the brakes take it (nothing else can).
@@ -1073,6 +1093,15 @@ mod step_tests {
         close(e.rolling, 100.0 * r.rolling / total, "rolling");
         close(e.brakes, 100.0 * 400.0 / total, "brakes");
         assert_eq!(e.grade, 0.0);
+        // uphill the grade resists too
+        d.set_grade(3.0);
+        let r = d.car.resistances_on(10.0, &d.slope);
+        let mut e = Energies::default();
+        d.stop_on_passive(&mut e, 100.0, 400.0);
+        let total = r.drag + r.rolling + r.grade + 400.0;
+        close(e.grade, 100.0 * r.grade / total, "grade");
+        close(e.brakes, 100.0 * 400.0 / total, "brakes uphill");
+        d.set_grade(-3.0);
         (d.car.f0, d.car.k, d.car.cx) = (0.0, 0.0, 0.0);
         let mut e = Energies::default();
         d.stop_on_passive(&mut e, 100.0, 0.0);
@@ -1130,7 +1159,10 @@ mod step_tests {
         let (r1, r2) = (-s + (s * s - wn2).sqrt(), -s - (s * s - wn2).sqrt());
         let mut worst = 0.0_f64;
         for k in 1..=20 {
+            let spring = d.spring_energy();
             let e = step(&mut d, Loads { crank: t, clutch: 0.0, brake: 2000.0 }, dt);
+            // the spring's work at the mid-sub-step twist is its energy's change, exactly
+            close(e.spring, d.spring_energy() - spring, "the spring's energy");
             assert_eq!((d.v, e.rolling, e.brakes), (0.0, 0.0, 0.0), "held at step {k}");
             let x = k as f64 * dt;
             let exact = t / 1000.0 * (1.0 - (r2 * (r1 * x).exp() - r1 * (r2 * x).exp()) / (r2 - r1));
