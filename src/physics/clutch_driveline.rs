@@ -763,6 +763,38 @@ mod compliance_tests {
     }
 
     #[test]
+    fn a_damped_twist_between_a_light_car_and_the_crankshaft_decays_as_the_closed_form() {
+        // As above with a car of 60 kg (J_v = 0.144 kg m2 in second gear against J_p = 0.12): the
+        // car's side now carries more than half the motion, and its own mid-sub-step speed
+        // counts. With a constant rolling resistance F (f0 = 0.2, 118 N: a constant force while
+        // it moves) the twist decays the same way to th_eq = J_red F r / (tau J_v k_c). w_n = 124
+        // rad/s, 4 sub-steps of 1.25 ms a step, w_n h = 0.155: a phase lag of (w_n h)^2 / 24 =
+        // 1e-3 a radian, 12.4 rad in 0.1 s, so 1.3e-4 rad of twist at most (it is 5.7e-5; the
+        // car's mid-sub-step speed without its acceleration, 1e-3).
+        for f0 in [0.0, 0.2] {
+            let mut d = compliant(1000.0, 1.0);
+            (d.car.f0, d.car.k, d.car.cx, d.car.mass) = (f0, 0.0, 0.0, 60.0);
+            d.gearbox.efficiency = [1.0; 5];
+            d.omega = d.omega_gear(d.v);
+            d.twist = 0.01;
+            let (jp, jv, r, tau) = (d.j_p, d.j_vehicle(), d.car.radius, d.ratio());
+            let j_red = jp * jv / (jp + jv);
+            let (s, wn2) = (1.0 / (2.0 * j_red), 1000.0 / j_red);
+            let wd = (wn2 - s * s).sqrt();
+            let eq = j_red * 60.0 * G * f0 * r / (tau * jv * 1000.0);
+            let (dt, mut worst) = (0.005, 0.0_f64);
+            for k in 1..=20 {
+                let mid = d.predict_mid(&Loads::default(), dt);
+                d.advance(&Loads::default(), mid, dt);
+                let t = k as f64 * dt;
+                let exact = eq + (0.01 - eq) * (-s * t).exp() * ((wd * t).cos() + s / wd * (wd * t).sin());
+                worst = worst.max((d.twist - exact).abs());
+            }
+            assert!((jv - 0.144).abs() < 1e-3 && worst < 1.3e-4, "f0 {f0}: {worst} rad of 0.01 (J_v {jv})");
+        }
+    }
+
+    #[test]
     fn a_very_stiff_clutch_gives_the_rigid_answer_and_every_joule_is_booked() {
         let run = |compliance: Option<Compliance>| {
             let mut d = compliant(1.0, 0.0);
