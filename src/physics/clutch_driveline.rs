@@ -1110,6 +1110,19 @@ mod step_tests {
     }
 
     #[test]
+    fn a_twisted_clutch_at_rest_holds_the_car_below_break_away_through_the_gearbox_efficiency() {
+        // The spring's torque T_s = m g f0 r / tau balanced by the machines: at the wheels it
+        // gives eta = 95 % of rolling at rest (through 1 / eta it would be 105 %): the car stays,
+        // and with the crankshaft at rest the twist stays too.
+        let mut d = constant_road(Clutch::Locked, 1, 0.0, 0.0);
+        let t_s = d.car.mass * G * d.car.f0 * d.car.radius / d.ratio();
+        (d.compliance, d.twist) = (Some(Compliance { stiffness: 1000.0, damping: 5.0 }), t_s / 1000.0);
+        step(&mut d, Loads { crank: t_s, clutch: 0.0, brake: 0.0 }, 0.01);
+        assert_eq!((d.v, d.omega), (0.0, 0.0));
+        close(d.twist, t_s / 1000.0, "the twist");
+    }
+
+    #[test]
     fn a_stop_gives_the_energy_to_the_forces_resisting_in_proportion_the_brakes_if_none() {
         // 10 m/s, 3 % downhill: drag and rolling resist, the grade pulls (no share); none at all
         // on a frictionless car rolling downhill unbraked: the brakes take it (nothing else can).
