@@ -492,16 +492,22 @@ impl ClutchDriveline {
                 let saved = self.compliance.take();
                 let rest = self.advance(loads, mid, dt - done as f64 * h);
                 self.compliance = saved;
+                // (the rest runs rigid and locked: it slips nothing)
                 e.clutch += rest.clutch;
                 e.gearbox += rest.gearbox;
-                e.slip += rest.slip;
-                // The road's work: as booked for the sub-steps done, then what the rest booked (a
-                // stop within it books less than its share).
-                let share = done as f64 / n as f64;
-                e.drag = e.drag * share + rest.drag;
-                e.rolling = e.rolling * share + rest.rolling;
-                e.grade = e.grade * share + rest.grade;
-                e.brakes = e.brakes * share + rest.brakes;
+                if mid.v > 0.0 {
+                    // The road's work as booked for the whole step, less what the rest (booking
+                    // its share at the same speeds) could not pay: off the brakes first, as in a
+                    // rigid stop.
+                    let left = 1.0 - done as f64 / n as f64;
+                    let booked = e.drag + e.rolling + e.grade + e.brakes;
+                    let paid = rest.drag + rest.rolling + rest.grade + rest.brakes;
+                    Self::spend_less(e, (booked * left - paid).max(0.0));
+                } else {
+                    // None was booked (predicted at rest): what the rest's stop books.
+                    (e.drag, e.rolling, e.grade, e.brakes) =
+                        (rest.drag, rest.rolling, rest.grade, rest.brakes);
+                }
                 break;
             }
             self.omega = crank.sqrt();
@@ -1086,6 +1092,12 @@ mod step_tests {
             assert_eq!((d.v, d.omega, d.twist, d.compliance), (0.0, 0.0, 0.0, Some(c)));
             assert!(e.rolling > 0.0 && e.brakes > 0.0, "{e:?}");
             assert_eq!(e.drag > 0.0 && e.grade > 0.0, d.car.cx > 0.0, "{e:?}");
+            if d.car.cx == 0.0 {
+                // the sub-steps done and the rigid rest book rolling at mid.v over the whole
+                // step; the shortfall comes off the brakes
+                let rolling = d.car.mass * G * d.car.f0;
+                close(e.rolling, rolling * mid.v * 0.1, "rolling");
+            }
         }
     }
 
