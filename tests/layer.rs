@@ -161,6 +161,9 @@ impl Model for Probe {
         &V
     }
     fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
+        if let Some(dir) = env.resource_dir() {
+            env.event(&format!("resources in {}", dir.display()));
+        }
         self.y = self.offset;
         self.started = env.start_time();
         self.substeps = 0.0;
@@ -224,6 +227,9 @@ struct Host {
 
 impl Host {
     fn new(logging_on: bool) -> Host {
+        Host::with_resources(logging_on, None)
+    }
+    fn with_resources(logging_on: bool, resource_location: Option<&str>) -> Host {
         let lines = Box::new(Lines::default());
         let forward = Box::new(Forward { sink: record, env: &*lines as *const Lines as *mut c_void });
         // SAFETY: forward_logger is a C function with the signature of fmi2CallbackLogger.
@@ -242,13 +248,14 @@ impl Host {
         };
         let name = CString::new("probe").unwrap();
         let guid = CString::new(powertrain::description::guid::<Probe>().unwrap()).unwrap();
+        let resources = resource_location.map(|uri| CString::new(uri).unwrap());
         let c = unsafe {
             abi::instantiate::<Probe>(
                 &GUID,
                 name.as_ptr(),
                 FMI2_CO_SIMULATION,
                 guid.as_ptr(),
-                std::ptr::null(),
+                resources.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
                 &f,
                 0,
                 logging_on as c_int,
@@ -338,6 +345,14 @@ fn steps_are_split_into_equal_sub_steps_ending_exactly_at_t_plus_h() {
     assert_eq!(h.get(SUBSTEPS), 9.0);
     assert_eq!(h.get(LAST_T1), t + long);
 
+    // the last sub-step ends at t + h itself, not at t + h n / n: 0.1 * 3 / 3 is 0.10000000000000002
+    let thirds = Host::new(false);
+    assert_eq!(thirds.set_real(MAX_STEP, 0.04), Status::Ok);
+    thirds.start();
+    assert_ne!(0.1 * 3.0 / 3.0, 0.1);
+    assert_eq!(thirds.step(0.0, 0.1), Status::Ok);
+    assert_eq!((thirds.get(SUBSTEPS), thirds.get(LAST_T1)), (3.0, 0.1));
+
     let tiny = Host::new(false);
     assert_eq!(tiny.set_real(MAX_STEP, 1e-12), Status::Ok);
     tiny.start();
@@ -413,8 +428,13 @@ fn setup_experiment_refuses_a_stop_before_the_start_or_not_finite() {
 #[test]
 fn outputs_follow_the_values_set_before_they_are_read() {
     let h = Host::new(false);
+    // inputs and tunable parameters are settable from instantiation on
+    assert_eq!(h.set_real(1, 0.5), Status::Ok, "an input, instantiated");
+    assert_eq!(h.set_real(0, 3.0), Status::Ok, "a tunable parameter, instantiated");
     assert_eq!(h.setup(0.0, None), Status::Ok);
     assert_eq!(h.enter(), Status::Ok);
+    assert_eq!(h.set_real(1, 0.0), Status::Ok, "an input, in initialization mode");
+    assert_eq!(h.set_real(0, 2.0), Status::Ok, "a tunable parameter, in initialization mode");
     assert_eq!(h.set_real(OFFSET, 3.0), Status::Ok);
     assert_eq!(h.y(), 3.0);
     assert_eq!(h.set_real(OFFSET, 4.0), Status::Ok);
@@ -427,6 +447,18 @@ fn outputs_follow_the_values_set_before_they_are_read() {
     assert_eq!(h.set_real(OFFSET, 1.0), Status::Error, "a fixed parameter, once running");
     assert!(h.last_message().contains("offset"), "{}", h.last_message());
     assert_eq!(h.set_real(2, 1.0), Status::Error, "an output, never");
+}
+
+/// The resource location (a file: URI) reaches the model as a directory.
+#[test]
+fn the_model_finds_its_resources_where_the_host_put_them() {
+    let h = Host::with_resources(true, Some("file:///opt/probe%20fmu/resources/"));
+    h.start();
+    assert!(
+        h.lines().iter().any(|l| l.2.contains("resources in /opt/probe fmu/resources")),
+        "{:?}",
+        h.lines()
+    );
 }
 
 #[test]
