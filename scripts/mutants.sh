@@ -9,7 +9,8 @@
 #
 # Two stages, because a mutant's build takes seconds and the whole-cycle tests half a minute:
 #   1. every mutant, judged by the library's unit tests less the whole-cycle simulations
-#      (FAST_SKIP, each over 0.5 s on this machine; together 30 of the tier's 35 s);
+#      (FAST_SKIP, each over 0.5 s on this machine; together 30 of the tier's 35 s), and for the
+#      FMI layer by its probe-model tests too (tests/layer.rs, 0.2 s);
 #   2. the survivors of stage 1 (missed), named one by one, judged by the full in-process
 #      tier of .cargo/mutants.toml (unit tests, layer, reference results, ...). A timeout is
 #      already detected (the mutant hangs a test) and stage 2 could only time it out again.
@@ -41,7 +42,11 @@ while [[ $# -gt 0 && "$1" != "--" ]]; do globs+=("$1"); shift; done
 [[ "${1:-}" == "--" ]] && shift
 [[ ${#globs[@]} -eq 0 ]] && globs=('src/fmi2/**' 'src/physics/**' 'src/numerics/**')
 files=()
-for g in "${globs[@]}"; do files+=(-f "$g"); done
+targets=(--cargo-arg=--lib)
+for g in "${globs[@]}"; do
+    files+=(-f "$g")
+    [[ "$g" == src/fmi2* ]] && targets=(--cargo-arg=--lib --cargo-arg=--test=layer)
+done
 name=$(printf '%s' "${globs[*]} $*" | tr -c 'A-Za-z0-9' '_' | sed 's/_\+/_/g; s/^_//; s/_$//')
 out="out/mutants/$name"
 mkdir -p "$out"
@@ -50,9 +55,9 @@ jobs=(--jobs "${MUTANTS_JOBS:-1}")
 skip=()
 for t in "${FAST_SKIP[@]}"; do skip+=(--skip "$t"); done
 # --no-shuffle: a run is repeatable and shards split the same list
-# --cargo-arg: the build makes the library's tests only, not every test target
+# --cargo-arg: the build makes the tested targets only, not every test target
 cargo mutants --no-config --profile mutants --no-shuffle "${jobs[@]}" --timeout 20 "${files[@]}" \
-    --cargo-arg=--lib --output "$out/fast" "$@" -- -- "${skip[@]}" || true
+    "${targets[@]}" --output "$out/fast" "$@" -- -- "${skip[@]}" || true
 
 # Stage 2 names its mutants (anchored, escaped) rather than repeating a shard: a shard of a
 # filtered list is not the same shard.
