@@ -277,6 +277,50 @@ mod tyre_tests {
     }
 
     #[test]
+    fn the_wheels_ring_on_the_tyres_as_the_closed_form_oscillator() {
+        // No road load, no torque, a lossless gearbox: with the linear law the slip obeys
+        // u'' + (V/a) u' + w_n^2 u = 0 (V held: the tyres' force moves it by 0.4 %), w_n^2 =
+        // F_z B C D / a (1/m_w + 1/M), m_w the wheels (and the crankshaft through tau / r when
+        // locked), from u0 with u'(0) = 0 (wheels at V (1 + u0)): u = u0 e^-st (cos w_d t + s/w_d
+        // sin w_d t), s = V / (2 a). The sub-steps' error is second order in h (declutched at
+        // 2 m/s, 4.4e-4 at the rule's h = 2.6e-4 s, 2.8e-5 at a quarter of it), near the bound
+        // the phase lag (w_n h)^2 / 24 a radian gives over T = 50 ms, u0 (w_n h)^2 / 24 w_n T,
+        // with h = dt / ceil(dt (w_n + V / a) / 0.2), the module's rule: the bound is 1.3 times it.
+        for (clutch, v0) in [(Clutch::Open, 2.0), (Clutch::Locked, 2.0), (Clutch::Open, 20.0)] {
+            let mut d = on_tyres(TyreLaw::Linear, clutch, v0);
+            (d.car.f0, d.car.k, d.car.cx) = (0.0, 0.0, 0.0);
+            d.gearbox.efficiency = [1.0; 5];
+            let u0 = 0.01;
+            (d.tyre_slip, d.wheel_v) = (u0, v0 * (1.0 + u0));
+            let (r, tau) = (d.car.radius, d.ratio());
+            let m_w = if clutch == Clutch::Locked {
+                d.omega = d.wheel_v * tau / r;
+                d.wheel_mass() + d.j_p * (tau / r) * (tau / r)
+            } else {
+                d.wheel_mass()
+            };
+            let tyre = d.tyre.unwrap();
+            let spring = d.normal_load() * tyre.slip_stiffness() / tyre.relaxation;
+            let wn2 = spring * (1.0 / m_w + 1.0 / d.car.mass);
+            let s = v0 / (2.0 * tyre.relaxation);
+            let wd = (wn2 - s * s).sqrt();
+            let (dt, mut worst) = (0.005, 0.0_f64);
+            for k in 1..=10 {
+                let l = Loads::default();
+                let mid = d.predict_mid(&l, dt);
+                d.advance(&l, mid, dt);
+                let t = k as f64 * dt;
+                let exact = u0 * (-s * t).exp() * ((wd * t).cos() + s / wd * (wd * t).sin());
+                worst = worst.max((d.tyre_slip - exact).abs());
+            }
+            let wn = wn2.sqrt();
+            let h = dt / (dt * (wn + v0 / tyre.relaxation) / 0.2).ceil();
+            let bound = 1.3 * u0 * (wn * h).powi(2) / 24.0 * wn * 0.05;
+            assert!(worst < bound, "{clutch:?} at {v0} m/s: {worst} of {u0}, bound {bound}");
+        }
+    }
+
+    #[test]
     fn very_stiff_tyres_give_the_rigid_answer() {
         let speed = |tyre: Option<Tyre>| {
             let mut d = on_tyres(TyreLaw::Linear, Clutch::Locked, 10.0);
