@@ -321,6 +321,23 @@ mod tyre_tests {
     }
 
     #[test]
+    fn on_a_grade_the_books_close_rolling_down_declutched_and_climbing_locked() {
+        // The grade's work is booked with the road's: 4 % down, declutched and braking lightly;
+        // 4 % up, locked, the machines driving.
+        for (clutch, grade, crank, brake) in
+            [(Clutch::Open, -4.0, 0.0, 100.0), (Clutch::Locked, 4.0, 60.0, 0.0)]
+        {
+            let mut d = on_tyres(TyreLaw::MagicFormula, clutch, 8.0);
+            d.set_grade(grade);
+            let k0 = stored(&d);
+            let (machines, spent) = run(&mut d, 400, 0.005, |_, _| Loads { crank, clutch: 0.0, brake });
+            assert!(d.v > 0.0, "{clutch:?}: still moving");
+            let residual = machines - spent - (stored(&d) - k0);
+            assert!(residual.abs() < 1e-9 * k0, "{clutch:?} on {grade} %: {residual} of {k0}");
+        }
+    }
+
+    #[test]
     fn very_stiff_tyres_give_the_rigid_answer() {
         let speed = |tyre: Option<Tyre>| {
             let mut d = on_tyres(TyreLaw::Linear, Clutch::Locked, 10.0);
