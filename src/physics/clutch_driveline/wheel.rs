@@ -328,10 +328,21 @@ mod tyre_tests {
             [(Clutch::Open, -4.0, 0.0, 100.0), (Clutch::Locked, 4.0, 60.0, 0.0)]
         {
             let mut d = on_tyres(TyreLaw::MagicFormula, clutch, 8.0);
+            if clutch == Clutch::Open {
+                // constant forces: a closed form for the speed
+                (d.car.k, d.car.cx) = (0.0, 0.0);
+            }
             d.set_grade(grade);
             let k0 = stored(&d);
             let (machines, spent) = run(&mut d, 400, 0.005, |_, _| Loads { crank, clutch: 0.0, brake });
             assert!(d.v > 0.0, "{clutch:?}: still moving");
+            if clutch == Clutch::Open {
+                // the car and its wheels pulled by the grade against rolling and the brakes, for
+                // 2 s (the tyres' slip and their transient move the car's share: 6e-5 m/s)
+                let (m, s, c) = (d.car.mass, d.slope.sin, d.slope.cos);
+                let a = (-m * G * s - m * G * c * d.car.f0 - brake) / (m + d.wheel_mass());
+                assert!((d.v - (8.0 + 2.0 * a)).abs() < 2e-4, "{} m/s against {}", d.v, 8.0 + 2.0 * a);
+            }
             let residual = machines - spent - (stored(&d) - k0);
             assert!(residual.abs() < 1e-9 * k0, "{clutch:?} on {grade} %: {residual} of {k0}");
         }
