@@ -349,6 +349,25 @@ mod tyre_tests {
     }
 
     #[test]
+    fn stopping_wheels_give_their_energy_to_the_brakes_and_the_tyres_in_proportion() {
+        // 90 J: brakes 300 N, the tyres resisting 600 N; tyres pushing the wheels on (a negative
+        // force) take no share; with nothing resisting, the tyres take it all.
+        assert_eq!(ClutchDriveline::stopping(90.0, 300.0, 600.0), (30.0, 60.0));
+        assert_eq!(ClutchDriveline::stopping(90.0, 300.0, -600.0), (90.0, 0.0));
+        assert_eq!(ClutchDriveline::stopping(90.0, 0.0, -600.0), (0.0, 90.0));
+    }
+
+    #[test]
+    fn a_shortfall_of_the_wheels_comes_off_the_brakes_first_then_the_tyres() {
+        // from 3 J booked on the brakes and 5 J into the tyres
+        for (deficit, brakes, to_tyres) in [(2.0, 1.0, 5.0), (3.0, 0.0, 5.0), (4.5, 0.0, 3.5)] {
+            let (mut b, mut t) = (3.0, 5.0);
+            ClutchDriveline::wheels_give_less(deficit, &mut b, &mut t);
+            assert_eq!((b, t), (brakes, to_tyres), "{deficit} J");
+        }
+    }
+
+    #[test]
     fn very_stiff_tyres_give_the_rigid_answer() {
         let speed = |tyre: Option<Tyre>| {
             let mut d = on_tyres(TyreLaw::Linear, Clutch::Locked, 10.0);
