@@ -226,6 +226,17 @@ mod tyre_tests {
         (machines, spent)
     }
 
+    /// One step of dt; asserts that its books close to rounding.
+    fn run_one(d: &mut ClutchDriveline, l: Loads, dt: f64) -> Energies {
+        let k0 = stored(d);
+        let mid = d.predict_mid(&l, dt);
+        let e = d.advance(&l, mid, dt);
+        let spent = e.slip + e.gearbox + e.drag + e.rolling + e.grade + e.brakes + e.tyre;
+        let residual = e.machines - spent - (stored(d) - k0);
+        assert!(residual.abs() < 1e-12 * k0.max(1e-12), "books off by {residual} J: {e:?}");
+        e
+    }
+
     #[test]
     fn steady_cruise_slips_by_the_road_load_over_the_slip_stiffness() {
         // A constant crank torque that balances the road load at 15 m/s: the car settles there
@@ -365,6 +376,24 @@ mod tyre_tests {
             ClutchDriveline::wheels_give_less(deficit, &mut b, &mut t);
             assert_eq!((b, t), (brakes, to_tyres), "{deficit} J");
         }
+    }
+
+    #[test]
+    fn a_sliding_car_that_stops_before_mid_sub_step_gives_its_energy_to_what_resists() {
+        // 1 mm/s on locked, sliding wheels (slip -1): the tyres' pull back, F_z mu(-1), stops
+        // it within 0.1 ms, before the first sub-step's middle; its kinetic energy goes to the
+        // tyres and the rolling resistance in proportion to their forces, and the books close.
+        let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Open, 1e-3);
+        (d.wheel_v, d.tyre_slip) = (0.0, -1.0);
+        let tyre = d.tyre.unwrap();
+        let pull = -d.normal_load() * tyre.mu(-1.0);
+        let rolling = d.car.resistances_on(1e-3, &d.slope).rolling;
+        let e = run_one(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 30_000.0 }, 0.005);
+        assert_eq!(d.v, 0.0);
+        let car = 0.5 * d.car.mass * 1e-6;
+        let share = car / (pull + rolling + d.car.resistances_on(1e-3, &d.slope).drag);
+        assert!((e.rolling - share * rolling).abs() < 1e-12 * car, "{e:?}");
+        assert!((e.tyre - share * pull).abs() < 1e-12 * car, "{e:?}");
     }
 
     #[test]
