@@ -31,6 +31,11 @@ impl ClutchDriveline {
         let spring = self.normal_load() * tyre.slip_stiffness() / tyre.relaxation;
         let rate = (spring * (1.0 / rim + 1.0 / m)).sqrt() + self.v.max(self.wheel_v) / tyre.relaxation;
         let n = ((dt * rate / 0.2).ceil() as usize).clamp(1, MAX_SUBSTEPS);
+        self.sub_steps(tyre, loads, mid, dt, n)
+    }
+
+    /// The step of dt in `n` equal sub-steps.
+    fn sub_steps(&mut self, tyre: Tyre, loads: &Loads, mid: Mid, dt: f64, n: usize) -> Energies {
         let h = dt / n as f64;
         let mut e = Energies { machines: loads.crank * mid.omega * dt, ..Energies::default() };
         let crank_in = e.machines / n as f64;
@@ -220,21 +225,171 @@ mod tyre_tests {
             let mid = d.predict_mid(&l, dt);
             let e = d.advance(&l, mid, dt);
             machines += e.machines;
-            spent += e.slip + e.gearbox + e.drag + e.rolling + e.grade + e.brakes + e.tyre;
+            spent += self::spent(&e);
             assert!(e.slip >= -1e-12 && e.brakes >= 0.0, "{e:?}");
         }
         (machines, spent)
     }
 
-    /// One step of dt; asserts that its books close to rounding.
-    fn run_one(d: &mut ClutchDriveline, l: Loads, dt: f64) -> Energies {
+    /// Every joule booked but the machines' and the stored energies.
+    fn spent(e: &Energies) -> f64 {
+        e.slip + e.gearbox + e.drag + e.rolling + e.grade + e.brakes + e.tyre
+    }
+
+    /// One step of dt, in the module's sub-steps or in `n`; asserts that its books close to
+    /// rounding.
+    fn run_one_in(d: &mut ClutchDriveline, l: Loads, dt: f64, n: Option<usize>) -> Energies {
         let k0 = stored(d);
         let mid = d.predict_mid(&l, dt);
-        let e = d.advance(&l, mid, dt);
-        let spent = e.slip + e.gearbox + e.drag + e.rolling + e.grade + e.brakes + e.tyre;
-        let residual = e.machines - spent - (stored(d) - k0);
+        let e = match n {
+            Some(n) => d.sub_steps(d.tyre.unwrap(), &l, mid, dt, n),
+            None => d.advance(&l, mid, dt),
+        };
+        let residual = e.machines - spent(&e) - (stored(d) - k0);
         assert!(residual.abs() < 1e-12 * k0.max(1e-12), "books off by {residual} J: {e:?}");
         e
+    }
+
+    fn run_one(d: &mut ClutchDriveline, l: Loads, dt: f64) -> Energies {
+        run_one_in(d, l, dt, None)
+    }
+
+    /// The state after `steps` of dt with `loads` held, each step in `n` sub-steps, as speeds:
+    /// the car's, the wheels' rim, the crankshaft's through the gears, the slip speed u V.
+    fn after(mut d: ClutchDriveline, loads: Loads, steps: usize, dt: f64, n: usize) -> [f64; 4] {
+        let tyre = d.tyre.unwrap();
+        for _ in 0..steps {
+            let mid = d.predict_mid(&loads, dt);
+            d.sub_steps(tyre, &loads, mid, dt, n);
+        }
+        [d.v, d.wheel_v, d.omega * d.car.radius / d.ratio(), d.tyre_slip * d.v]
+    }
+
+    #[test]
+    fn the_sub_steps_converge_at_second_order() {
+        // Explicit midpoint speeds, then each body's speed from the work booked at them: the
+        // error in the state after 10 ms falls by 4 each time the sub-step halves (3 allowed: the
+        // ratio is 3.6 to 4.1 here), against 2048 sub-steps a step as the answer. Locked and
+        // driving, declutched and braking, slipping; none stops or locks within the 10 ms.
+        let cases = [
+            (Clutch::Locked, 10.0, 0.0, Loads { crank: 60.0, clutch: 0.0, brake: 0.0 }),
+            (Clutch::Open, 10.0, 0.0, Loads { crank: 0.0, clutch: 0.0, brake: 800.0 }),
+            (Clutch::Slipping, 5.0, 60.0, Loads { crank: 50.0, clutch: 30.0, brake: 0.0 }),
+            (Clutch::Locked, 10.0, 0.0, Loads { crank: -10.0, clutch: 0.0, brake: 1500.0 }),
+        ];
+        for (clutch, v, slip, loads) in cases {
+            let mut d = on_tyres(TyreLaw::MagicFormula, clutch, v);
+            d.omega = d.gear_speed() + slip;
+            let exact = after(d.clone(), loads, 10, 1e-3, 2048);
+            let err = |n| {
+                let s = after(d.clone(), loads, 10, 1e-3, n);
+                [0, 1, 2, 3].map(|i| (s[i] - exact[i]).abs())
+            };
+            let (e4, e8, e16) = (err(4), err(8), err(16));
+            for i in 0..4 {
+                // a speed exact to rounding (the slipping crankshaft's, under constant torques)
+                // stays so
+                let order = e4[i] / e8[i] > 3.0 && e8[i] / e16[i] > 3.0;
+                assert!(
+                    order || e4[i].max(e8[i]) < 1e-12,
+                    "{clutch:?}, speed {i}: {:e} {:e} {:e} m/s",
+                    e4[i],
+                    e8[i],
+                    e16[i]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_slipping_clutch_on_tyres_books_the_crankshaft_apart_step_by_step_until_it_locks() {
+        // The crankshaft's own books: what the machines give less what the clutch takes is its
+        // kinetic energy's change, to rounding, slipping and through the step it locks in (at
+        // 0.22 s); the slip's loss is the clutch torque times the slip speed, within 2e-3 of the
+        // step's trapezoid (0.2 ms steps, one sub-step each: the wheels ring on the tyres at
+        // w_n h = 0.14, and the trapezoid and the midpoint differ by (w_n h)^2 / 12 of the
+        // ringing, 9e-4 of the slip at most here); the gearbox's, exactly its loss on the rest.
+        let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Slipping, 2.0);
+        d.gear = 1;
+        d.omega = d.gear_speed() + 40.0;
+        let eta = d.gearbox.efficiency(1);
+        let mut locked_in = None;
+        for k in 0..10_000 {
+            let (w0, gear0, crank0) = (d.omega, d.gear_speed(), d.kinetic_crank());
+            let slipping = d.clutch == Clutch::Slipping;
+            let l = Loads { crank: 20.0, clutch: 35.0, brake: 0.0 };
+            let e = run_one(&mut d, l, 2e-4);
+            let crank = e.machines - e.clutch - (d.kinetic_crank() - crank0);
+            assert!(crank.abs() < 1e-12 * crank0, "step {k}: the crankshaft's books off by {crank} J");
+            if slipping && d.clutch == Clutch::Slipping {
+                let slip = 0.5 * (w0 - gear0 + d.omega - d.gear_speed());
+                assert!((e.slip - 35.0 * slip * 2e-4).abs() < 2e-3 * e.slip, "step {k}: {e:?}");
+                let gearbox = (e.clutch - e.slip) * (1.0 - eta);
+                assert!((e.gearbox - gearbox).abs() < 1e-12 * e.clutch, "step {k}: {e:?}");
+            } else if slipping {
+                locked_in = Some(k);
+            }
+        }
+        let k = locked_in.expect("the clutch locks");
+        assert!(k > 10 && d.v > 2.0, "locked in step {k} at {} m/s", d.v);
+    }
+
+    #[test]
+    fn wheels_stopping_within_a_sub_step_give_the_brakes_their_share_of_what_they_had() {
+        // Wheels at 1 mm/s, the car at 1 m/s on, stop within the first sub-step of a
+        // millisecond's step: under 30 kN of brakes, locked (with the crankshaft) or declutched,
+        // in four sub-steps (the tyres' slip then moves by 0.03, too little to turn the wheels
+        // again); locked and driven by 20 N m against 50 N of brakes and tyres resisting with
+        // 11 kN (slip 0.1), in one sub-step: the step's mid-step speed, from the road load
+        // alone, is not nought, nor the machines' work. What the wheels had (and the machines'
+        // work of the sub-step when locked) goes to the brakes and the tyres in proportion to
+        // the forces resisting them (none from tyres pushing them on); the books close.
+        let cases = [
+            (Clutch::Locked, 0.02, 0.0, 30_000.0, 4),
+            (Clutch::Locked, -0.02, 0.0, 30_000.0, 4),
+            (Clutch::Open, 0.02, 0.0, 30_000.0, 4),
+            (Clutch::Open, -0.02, 0.0, 30_000.0, 4),
+            (Clutch::Locked, 0.1, 20.0, 50.0, 1),
+        ];
+        for (clutch, u0, crank, brake, n) in cases {
+            let mut d = on_tyres(TyreLaw::MagicFormula, clutch, 1.0);
+            d.wheel_v = 1e-3;
+            d.tyre_slip = u0;
+            let mut wheels = 0.5 * d.wheel_mass() * 1e-6;
+            if clutch == Clutch::Locked {
+                d.omega = d.gear_speed();
+                wheels += d.kinetic_crank();
+            }
+            let f0 = d.normal_load() * d.tyre.unwrap().mu(u0);
+            let share = brake / (brake + f0.max(0.0));
+            let e = run_one_in(&mut d, Loads { crank, clutch: 0.0, brake }, 1e-3, Some(n));
+            assert_eq!((d.wheel_v, d.omega), (0.0, 0.0), "{clutch:?}, {u0}: {e:?}");
+            assert_eq!(e.machines > 0.0, crank > 0.0, "{clutch:?}: {e:?}");
+            wheels += e.machines;
+            assert!(
+                (e.brakes - share * wheels).abs() < 1e-12 * wheels,
+                "{clutch:?}, {u0}: {e:?}, {wheels} J"
+            );
+            assert!(d.v > 0.9, "{clutch:?}: {} m/s", d.v);
+        }
+    }
+
+    #[test]
+    fn a_clutch_that_drains_the_crankshaft_passes_no_more_than_it_had() {
+        // 20 N m on the crankshaft at 0.2 rad/s, the clutch taking 50: the step's mid-step
+        // speed is nought, so the machines' work is, and the clutch's 50 N m drains the shaft
+        // in the second of four sub-steps; the car held by its brakes, all that the shaft had is
+        // lost in the clutch's slip, and no more.
+        let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Slipping, 0.0);
+        d.omega = 0.2;
+        let tyre = d.tyre.unwrap();
+        let had = d.kinetic_crank();
+        let l = Loads { crank: 20.0, clutch: 50.0, brake: 3000.0 };
+        let mid = d.predict_mid(&l, 0.005);
+        assert_eq!(mid.omega, 0.0);
+        let e = d.sub_steps(tyre, &l, mid, 0.005, 4);
+        assert_eq!((d.omega, d.v, d.wheel_v, e.machines), (0.0, 0.0, 0.0, 0.0));
+        assert!((e.clutch - had).abs() < 1e-15 && (e.slip - had).abs() < 1e-15, "{e:?} of {had} J");
     }
 
     #[test]
