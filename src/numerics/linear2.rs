@@ -113,6 +113,41 @@ mod tests {
     }
 
     #[test]
+    fn the_exponential_has_its_closed_forms_in_each_case() {
+        let close = |a: M2, t: f64, want: M2| {
+            let got = expm(&a, t);
+            for i in 0..2 {
+                for j in 0..2 {
+                    assert!((got[i][j] - want[i][j]).abs() < 1e-14, "{a:?} at {t}: {got:?} vs {want:?}");
+                }
+            }
+        };
+        for t in [0.0, 0.3, 2.0] {
+            let e = f64::exp;
+            // distinct real eigenvalues -1 and -3 (d t = 0.3 and 2: both forms), coupled by 5
+            // (the e^{-t} - e^{-3t} term, halved by the eigenvalue difference)
+            close([[-1.0, 5.0], [0.0, -3.0]], t, [[e(-t), 2.5 * (e(-t) - e(-3.0 * t))], [0.0, e(-3.0 * t)]]);
+            // a repeated eigenvalue: e^{-t} (I + t N)
+            close([[-1.0, 1.0], [0.0, -1.0]], t, [[e(-t), t * e(-t)], [0.0, e(-t)]]);
+            // imaginary ones, damped: e^{-t/2} times a rotation
+            let (c, s) = (t.cos(), t.sin());
+            close(
+                [[-0.5, 1.0], [-1.0, -0.5]],
+                t,
+                [[e(-t / 2.0) * c, e(-t / 2.0) * s], [-e(-t / 2.0) * s, e(-t / 2.0) * c]],
+            );
+        }
+    }
+
+    #[test]
+    fn a_singular_system_has_no_equilibrium() {
+        assert_eq!(equilibrium(&[[1.0, 2.0], [2.0, 4.0]], &[1.0, 1.0]), None);
+        assert_eq!(equilibrium(&[[-2.0, 0.0], [0.0, -4.0]], &[2.0, 8.0]), Some([1.0, 2.0]));
+        assert_eq!(equilibrium(&[[0.0, 1.0], [-2.0, 0.0]], &[3.0, -4.0]), Some([-2.0, -3.0]));
+        assert_eq!(state_at(&[[-2.0, 0.0], [0.0, -4.0]], &[1.0, 2.0], &[1.0, 2.0], 5.0), [1.0, 2.0]);
+    }
+
+    #[test]
     fn gauss_weights_integrate_polynomials_exactly() {
         let w: f64 = GAUSS5.iter().map(|g| g.1).sum();
         assert!((w - 1.0).abs() < 1e-14);

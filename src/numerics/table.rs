@@ -154,6 +154,10 @@ impl Csv {
     /// Reads a table file. Only a regular file of at most `MAX_FILE_BYTES` is read: a device,
     /// a pipe or a huge file named by mistake must not block or exhaust the host.
     pub fn read(path: &Path) -> Result<Csv, String> {
+        Self::read_at_most(path, MAX_FILE_BYTES)
+    }
+
+    fn read_at_most(path: &Path, max: u64) -> Result<Csv, String> {
         use std::io::Read;
         let shown = path.display().to_string();
         let cannot = |e: std::io::Error| format!("{shown}: cannot be read: {e}");
@@ -162,12 +166,11 @@ impl Csv {
             return Err(format!("{shown}: is not a regular file"));
         }
         let mut text = String::new();
-        file.take(MAX_FILE_BYTES + 1).read_to_string(&mut text).map_err(cannot)?;
-        if text.len() as u64 > MAX_FILE_BYTES {
-            return Err(format!(
-                "{shown}: larger than {} MiB, which no table of this kind needs",
-                MAX_FILE_BYTES >> 20
-            ));
+        file.take(max + 1).read_to_string(&mut text).map_err(cannot)?;
+        if text.len() as u64 > max {
+            let size =
+                if max % (1 << 20) == 0 { format!("{} MiB", max >> 20) } else { format!("{max} bytes") };
+            return Err(format!("{shown}: larger than {size}, which no table of this kind needs"));
         }
         Self::parse(&text, &shown)
     }
@@ -319,13 +322,110 @@ mod tests {
     }
 
     #[test]
+    fn axes_and_grids_that_are_no_tables_are_refused_naming_what_is_wrong() {
+        let axis = |a: &[f64]| check_axis(a, "x").err();
+        assert_eq!(axis(&[]).unwrap(), "axis x is empty");
+        assert_eq!(axis(&[0.0, f64::NAN]).unwrap(), "axis x value 2 is not a finite number");
+        assert_eq!(
+            axis(&[0.0, 1.0, 1.0]).unwrap(),
+            "axis x is not strictly increasing at value 3 (1 after 1)"
+        );
+        assert_eq!(
+            axis(&[0.0, 2.0, 1.5]).unwrap(),
+            "axis x is not strictly increasing at value 3 (1.5 after 2)"
+        );
+        assert_eq!(axis(&[7.0]), None);
+        assert_eq!(axis(&[0.0, 1e-300, 1.0]), None);
+        let one = "y must have one finite value per x";
+        assert_eq!(Table1::new(vec![0.0, 1.0], vec![1.0]).unwrap_err(), one);
+        assert_eq!(Table1::new(vec![0.0, 1.0], vec![1.0, f64::INFINITY]).unwrap_err(), one);
+        assert_eq!(
+            Table1::new(vec![f64::NAN], vec![1.0]).unwrap_err(),
+            "axis x value 1 is not a finite number"
+        );
+        let t2 = |z: Vec<Vec<f64>>| Table2::new(vec![0.0, 1.0], vec![0.0, 1.0, 2.0], z);
+        assert_eq!(t2(vec![vec![0.0; 3]]).unwrap_err(), "the grid must be 2 x 3");
+        assert_eq!(t2(vec![vec![0.0; 3], vec![0.0; 2]]).unwrap_err(), "the grid must be 2 x 3");
+        assert!(t2(vec![vec![0.0; 3]; 2]).is_ok());
+        assert_eq!(
+            Table2::new(vec![0.0], vec![1.0, 1.0], vec![vec![0.0; 2]]).unwrap_err(),
+            "axis y is not strictly increasing at value 2 (1 after 1)"
+        );
+        let t3 = |v: Vec<f64>| Table3::new(vec![0.0, 1.0], vec![0.0], vec![0.0, 1.0, 2.0], v);
+        let grid = "the grid must hold 2 x 1 x 3 finite values";
+        assert_eq!(t3(vec![0.0; 5]).unwrap_err(), grid);
+        assert_eq!(t3(vec![0.0, 0.0, 0.0, f64::NAN, 0.0, 0.0]).unwrap_err(), grid);
+        assert!(t3(vec![0.0; 6]).is_ok());
+        assert_eq!(Table3::new(vec![0.0], vec![0.0], vec![], vec![]).unwrap_err(), "axis z is empty");
+        assert_eq!(
+            Table3::new(vec![0.0], vec![0.0, -1.0], vec![0.0], vec![0.0; 2]).unwrap_err(),
+            "axis y is not strictly increasing at value 2 (-1 after 0)"
+        );
+    }
+
+    #[test]
+    fn one_point_axes_are_constant_along_them() {
+        let t1 = Table1::new(vec![5.0], vec![2.5]).unwrap();
+        assert_eq!((t1.eval(-1e9), t1.eval(5.0), t1.eval(1e9)), (2.5, 2.5, 2.5));
+        // z = 1 + 2 x along x, constant along a one-point y; and the other way round
+        let t2 = Table2::new(vec![0.0, 1.0], vec![7.0], vec![vec![1.0], vec![3.0]]).unwrap();
+        assert_eq!((t2.eval(0.25, -4.0), t2.eval(0.5, 99.0)), (1.5, 2.0));
+        let t2 = Table2::new(vec![7.0], vec![0.0, 1.0], vec![vec![1.0, 3.0]]).unwrap();
+        assert_eq!((t2.eval(-4.0, 0.25), t2.eval(99.0, 0.75)), (1.5, 2.5));
+        let t3 = Table3::new(vec![7.0], vec![0.0, 2.0], vec![1.0], vec![4.0, 8.0]).unwrap();
+        assert_eq!((t3.eval(0.0, 1.0, 0.0), t3.eval(-7.0, 3.0, 9.0)), (6.0, 8.0));
+    }
+
+    #[test]
+    fn a_table_file_is_read_whole_up_to_its_size_limit() {
+        // Files in the system's temporary directory, removed after: a small table; files of
+        // exactly a limit of 1 kB (read: its NUL bytes make one header line, no rows) and one
+        // byte over it (refused without parsing); a limit of whole MiB named in MiB.
+        let dir = std::env::temp_dir().join(format!("powertrain-table-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let small = dir.join("small.csv");
+        std::fs::write(&small, "# speed map\nx, y\n0, 1 # first\n\n2,3.5\n").unwrap();
+        let c = Csv::read(&small).unwrap();
+        assert_eq!(
+            (c.path.as_str(), c.header.clone()),
+            (small.to_str().unwrap(), vec!["x".into(), "y".into()])
+        );
+        assert_eq!(c.rows, vec![(3, vec![0.0, 1.0]), (5, vec![2.0, 3.5])]);
+        assert_eq!((c.column(0), c.column(1)), (vec![0.0, 2.0], vec![1.0, 3.5]));
+        assert_eq!(c.increasing(0), Ok(()));
+        let sized = |name: &str, len: u64, max: u64| {
+            let p = dir.join(name);
+            std::fs::File::create(&p).unwrap().set_len(len).unwrap();
+            let e = Csv::read_at_most(&p, max).unwrap_err();
+            std::fs::remove_file(&p).unwrap();
+            e
+        };
+        let at = sized("limit.csv", 1000, 1000);
+        assert!(at.ends_with(": no data rows"), "{at}");
+        let over = sized("over.csv", 1001, 1000);
+        assert!(over.ends_with(": larger than 1000 bytes, which no table of this kind needs"), "{over}");
+        let over = sized("over.csv", 3 << 20, 2 << 20);
+        assert!(over.ends_with(": larger than 2 MiB, which no table of this kind needs"), "{over}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
     fn bad_files_name_the_line() {
         let e = Csv::parse("a,b\n1,2\n3,x\n", "f.csv").err().unwrap();
         assert_eq!(e, "f.csv, line 3: field 2 'x' is not a finite number");
         let e = Csv::parse("a,b\n1,2\n3\n", "f.csv").err().unwrap();
         assert!(e.contains("line 3: 1 fields"), "{e}");
         let c = Csv::parse("# c\na,b\n1,2\n1,3\n", "f.csv").unwrap();
-        assert!(c.increasing(0).unwrap_err().contains("line 4"));
+        assert_eq!(c.increasing(0).unwrap_err(), "f.csv, line 4: a = 1 does not increase (previous 1)");
+        assert_eq!(c.increasing(1), Ok(()));
+        let c = Csv::parse("a,b\n1,2\n3,1\n", "f.csv").unwrap();
+        assert_eq!(c.increasing(1).unwrap_err(), "f.csv, line 3: b = 1 does not increase (previous 2)");
+        assert_eq!(Csv::parse("# only\n\n", "f.csv").unwrap_err(), "f.csv: no header line");
+        assert_eq!(Csv::parse("a,b\n# none\n", "f.csv").unwrap_err(), "f.csv: no data rows");
+        assert_eq!(
+            Csv::parse("a,b\n1,inf\n", "f.csv").unwrap_err(),
+            "f.csv, line 2: field 2 'inf' is not a finite number"
+        );
         assert!(Csv::parse("a,b\nnan,1\n", "f.csv").is_err());
         assert!(Table1::new(vec![0.0, 0.0], vec![1.0, 2.0]).is_err());
     }
