@@ -22,6 +22,13 @@ const MAX_SUBSTEPS: usize = 100_000;
 
 impl ClutchDriveline {
     pub(super) fn advance_on_tyres(&mut self, tyre: Tyre, loads: &Loads, mid: Mid, dt: f64) -> Energies {
+        let n = self.sub_step_count(tyre, dt);
+        self.sub_steps(tyre, loads, mid, dt, n)
+    }
+
+    /// The sub-steps a step of dt takes now: each at most 0.2 / (omega_n + V / a), omega_n the
+    /// wheels' (and the crankshaft's when locked) natural frequency on the tyres' spring.
+    fn sub_step_count(&self, tyre: Tyre, dt: f64) -> usize {
         let (r, tau, m) = (self.car.radius, self.ratio(), self.car.mass);
         let rim = if self.clutch == Clutch::Locked {
             self.wheel_mass() + self.j_p * (tau / r) * (tau / r)
@@ -30,8 +37,7 @@ impl ClutchDriveline {
         };
         let spring = self.normal_load() * tyre.slip_stiffness() / tyre.relaxation;
         let rate = (spring * (1.0 / rim + 1.0 / m)).sqrt() + self.v.max(self.wheel_v) / tyre.relaxation;
-        let n = ((dt * rate / 0.2).ceil() as usize).clamp(1, MAX_SUBSTEPS);
-        self.sub_steps(tyre, loads, mid, dt, n)
+        ((dt * rate / 0.2).ceil() as usize).clamp(1, MAX_SUBSTEPS)
     }
 
     /// The step of dt in `n` equal sub-steps.
@@ -451,7 +457,8 @@ mod tyre_tests {
         // sin w_d t), s = V / (2 a). The sub-steps' error is second order in h (declutched at
         // 2 m/s, 4.4e-4 at the rule's h = 2.6e-4 s, 2.8e-5 at a quarter of it), near the bound
         // the phase lag (w_n h)^2 / 24 a radian gives over T = 50 ms, u0 (w_n h)^2 / 24 w_n T,
-        // with h = dt / ceil(dt (w_n + V / a) / 0.2), the module's rule: the bound is 1.3 times it.
+        // with h = dt / ceil(dt (w_n + V / a) / 0.2), the module's rule (V the wheels' speed, the
+        // faster): the bound is 1.3 times it.
         for (clutch, v0) in [(Clutch::Open, 2.0), (Clutch::Locked, 2.0), (Clutch::Open, 20.0)] {
             let mut d = on_tyres(TyreLaw::Linear, clutch, v0);
             (d.car.f0, d.car.k, d.car.cx) = (0.0, 0.0, 0.0);
@@ -471,6 +478,10 @@ mod tyre_tests {
             let s = v0 / (2.0 * tyre.relaxation);
             let wd = (wn2 - s * s).sqrt();
             let (dt, mut worst) = (0.005, 0.0_f64);
+            // the module's sub-steps are this rule's, from the oscillator's own frequency and the
+            // faster of the wheels' and the car's speed
+            let n = (dt * (wn2.sqrt() + d.wheel_v / tyre.relaxation) / 0.2).ceil();
+            assert_eq!(d.sub_step_count(tyre, dt), n as usize, "{clutch:?} at {v0} m/s");
             for k in 1..=10 {
                 let l = Loads::default();
                 let mid = d.predict_mid(&l, dt);
@@ -480,7 +491,7 @@ mod tyre_tests {
                 worst = worst.max((d.tyre_slip - exact).abs());
             }
             let wn = wn2.sqrt();
-            let h = dt / (dt * (wn + v0 / tyre.relaxation) / 0.2).ceil();
+            let h = dt / n;
             let bound = 1.3 * u0 * (wn * h).powi(2) / 24.0 * wn * 0.05;
             assert!(worst < bound, "{clutch:?} at {v0} m/s: {worst} of {u0}, bound {bound}");
         }
@@ -589,6 +600,26 @@ mod tyre_tests {
         let measured = (v0 - d.v) / 0.1;
         assert!((d.tyre_slip + 1.0).abs() < 1e-3, "{}", d.tyre_slip);
         assert!((measured - expected).abs() < 1e-3 * expected, "{measured} vs {expected}");
+    }
+
+    #[test]
+    fn released_brakes_let_the_tyres_spin_locked_wheels_up_again() {
+        // Wheels locked at 20 m/s by 30 kN, then the brakes eased to 2 kN, below the tyres'
+        // sliding friction F_z |mu(-1)| (7 kN here): at rest, the tyres' force turns the wheels
+        // at once, against the brakes, and within 0.1 s they roll again with a slip within the
+        // grip of 2 kN (under 2 %); the books close step by step.
+        let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Open, 20.0);
+        run(&mut d, 100, 0.005, |_, _| Loads { crank: 0.0, clutch: 0.0, brake: 30_000.0 });
+        assert_eq!(d.wheel_v, 0.0);
+        let sliding = d.normal_load() * d.tyre.unwrap().mu(-1.0).abs();
+        assert!(sliding > 3.0 * 2000.0, "{sliding} N");
+        let eased = Loads { crank: 0.0, clutch: 0.0, brake: 2000.0 };
+        run_one(&mut d, eased, 0.005);
+        assert!(d.wheel_v > 0.0, "the wheels turn again");
+        for _ in 0..19 {
+            run_one(&mut d, eased, 0.005);
+        }
+        assert!(d.tyre_slip.abs() < 0.02 && d.v > 10.0, "slip {} at {} m/s", d.tyre_slip, d.v);
     }
 
     #[test]
