@@ -108,7 +108,13 @@ impl ClutchDriveline {
         } else {
             let twice_car = v0 * v0 + 2.0 * (into_car - car.drag - car.rolling - car.grade) / m;
             if twice_car < 0.0 {
-                Self::spend_less(&mut car, -0.5 * m * twice_car);
+                // Stopped within the sub-step: the forces against it did less than booked at
+                // mid-sub-step speed, the tyres' pull first (the brakes act through them), as
+                // the brakes of the rigid driveline, then the road's.
+                let deficit = -0.5 * m * twice_car;
+                let cut = deficit.min((-into_car).max(0.0));
+                into_car += cut;
+                Self::spend_less(&mut car, deficit - cut);
             }
             self.v = twice_car.max(0.0).sqrt();
         }
@@ -548,18 +554,38 @@ mod tyre_tests {
     fn a_sliding_car_that_stops_before_mid_sub_step_gives_its_energy_to_what_resists() {
         // 1 mm/s on locked, sliding wheels (slip -1): the tyres' pull back, F_z mu(-1), stops
         // it within 0.1 ms, before the first sub-step's middle; its kinetic energy goes to the
-        // tyres and the rolling resistance in proportion to their forces, and the books close.
-        let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Open, 1e-3);
-        (d.wheel_v, d.tyre_slip) = (0.0, -1.0);
-        let tyre = d.tyre.unwrap();
-        let pull = -d.normal_load() * tyre.mu(-1.0);
-        let rolling = d.car.resistances_on(1e-3, &d.slope).rolling;
-        let e = run_one(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 30_000.0 }, 0.005);
-        assert_eq!(d.v, 0.0);
-        let car = 0.5 * d.car.mass * 1e-6;
-        let share = car / (pull + rolling + d.car.resistances_on(1e-3, &d.slope).drag);
-        assert!((e.rolling - share * rolling).abs() < 1e-12 * car, "{e:?}");
-        assert!((e.tyre - share * pull).abs() < 1e-12 * car, "{e:?}");
+        // tyres, the rolling resistance and a climb in proportion to their forces (a descent
+        // takes none: it pushes), and the books close. Flat, 10 % up, 4 % down.
+        for grade in [0.0, 10.0, -4.0] {
+            let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Open, 1e-3);
+            d.set_grade(grade);
+            (d.wheel_v, d.tyre_slip) = (0.0, -1.0);
+            let pull = -d.normal_load() * d.tyre.unwrap().mu(-1.0);
+            let road = d.car.resistances_on(1e-3, &d.slope);
+            let e = run_one(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 30_000.0 }, 0.005);
+            assert_eq!(d.v, 0.0);
+            let car = 0.5 * d.car.mass * 1e-6;
+            let share = car / (pull + road.rolling + road.drag + road.grade.max(0.0));
+            assert!((e.rolling - share * road.rolling).abs() < 1e-12 * car, "{grade} %: {e:?}");
+            assert!((e.grade - share * road.grade.max(0.0)).abs() < 1e-12 * car, "{grade} %: {e:?}");
+            assert!((e.tyre - share * pull).abs() < 1e-12 * car, "{grade} %: {e:?}");
+        }
+    }
+
+    #[test]
+    fn a_car_that_stops_after_mid_sub_step_gives_the_tyres_less_first() {
+        // Wheels held, the car at 0.1 m/s, no slip yet: in one sub-step of 50 ms (far beyond
+        // the module's rule, to stop within it) the slip grows to -0.08 by mid-sub-step, and
+        // the tyres' pull booked at that speed would take 40 J of the car's 4.6. The car stops;
+        // the road's forces keep their work at mid-sub-step speed, the tyres took the rest of its
+        // kinetic energy (not the grade, nor any force that was not there).
+        let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Open, 0.1);
+        (d.wheel_v, d.tyre_slip) = (0.0, 0.0);
+        let car = d.kinetic_vehicle();
+        let e = run_one_in(&mut d, Loads { crank: 0.0, clutch: 0.0, brake: 30_000.0 }, 0.05, Some(1));
+        assert_eq!((d.v, d.wheel_v, e.grade), (0.0, 0.0, 0.0), "{e:?}");
+        assert!(e.rolling > 0.0 && e.drag > 0.0 && e.tyre > 0.8 * car, "{e:?}");
+        assert!((e.tyre - (car - e.rolling - e.drag)).abs() < 1e-12 * car, "{e:?} of {car} J");
     }
 
     #[test]
