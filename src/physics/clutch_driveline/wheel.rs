@@ -573,6 +573,28 @@ mod tyre_tests {
     }
 
     #[test]
+    fn wheels_that_stop_after_mid_sub_step_give_the_brakes_less_first() {
+        // Wheels at 0.1 m/s on a car at 0.05, no slip yet, light brakes (half their speed gone by
+        // mid-sub-step): in one sub-step of 50 ms the slip grows to 0.04 by its middle, and the
+        // tyres' force booked there would take ten times what the wheels had (and the
+        // crankshaft, locked). They stop; the brakes did nothing the wheels could pay for, the
+        // tyres took the rest; the books close. Locked and declutched.
+        for (clutch, brake) in [(Clutch::Locked, 140.0), (Clutch::Open, 23.0)] {
+            let mut d = on_tyres(TyreLaw::MagicFormula, clutch, 0.05);
+            (d.wheel_v, d.tyre_slip) = (0.1, 0.0);
+            let mut rim = d.wheel_mass();
+            if clutch == Clutch::Locked {
+                d.omega = d.gear_speed();
+                rim += d.j_p * (d.ratio() / d.car.radius).powi(2);
+            }
+            let by_mid = brake / rim * 0.025;
+            assert!(by_mid > 0.03 && by_mid < 0.07, "{clutch:?}: {by_mid} m/s by mid-sub-step");
+            let e = run_one_in(&mut d, Loads { crank: 0.0, clutch: 0.0, brake }, 0.05, Some(1));
+            assert_eq!((d.wheel_v, d.omega, e.brakes), (0.0, 0.0, 0.0), "{clutch:?}: {e:?}");
+        }
+    }
+
+    #[test]
     fn a_car_that_stops_after_mid_sub_step_gives_the_tyres_less_first() {
         // Wheels held, the car at 0.1 m/s, no slip yet: in one sub-step of 50 ms (far beyond
         // the module's rule, to stop within it) the slip grows to -0.08 by mid-sub-step, and
