@@ -316,34 +316,41 @@ mod tyre_tests {
     #[test]
     fn a_slipping_clutch_on_tyres_books_the_crankshaft_apart_step_by_step_until_it_locks() {
         // The crankshaft's own books: what the machines give less what the clutch takes is its
-        // kinetic energy's change, to rounding, slipping and through the step it locks in (at
-        // 0.22 s); the slip's loss is the clutch torque times the slip speed, within 2e-3 of the
-        // step's trapezoid (0.2 ms steps, one sub-step each: the wheels ring on the tyres at
-        // w_n h = 0.14, and the trapezoid and the midpoint differ by (w_n h)^2 / 12 of the
-        // ringing, 9e-4 of the slip at most here); the gearbox's, exactly its loss on the rest.
-        let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Slipping, 2.0);
-        d.gear = 1;
-        d.omega = d.gear_speed() + 40.0;
-        let eta = d.gearbox.efficiency(1);
-        let mut locked_in = None;
-        for k in 0..10_000 {
-            let (w0, gear0, crank0) = (d.omega, d.gear_speed(), d.kinetic_crank());
-            let slipping = d.clutch == Clutch::Slipping;
-            let l = Loads { crank: 20.0, clutch: 35.0, brake: 0.0 };
-            let e = run_one(&mut d, l, 2e-4);
-            let crank = e.machines - e.clutch - (d.kinetic_crank() - crank0);
-            assert!(crank.abs() < 1e-12 * crank0, "step {k}: the crankshaft's books off by {crank} J");
-            if slipping && d.clutch == Clutch::Slipping {
-                let slip = 0.5 * (w0 - gear0 + d.omega - d.gear_speed());
-                assert!((e.slip - 35.0 * slip * 2e-4).abs() < 2e-3 * e.slip, "step {k}: {e:?}");
-                let gearbox = (e.clutch - e.slip) * (1.0 - eta);
-                assert!((e.gearbox - gearbox).abs() < 1e-12 * e.clutch, "step {k}: {e:?}");
-            } else if slipping {
-                locked_in = Some(k);
+        // kinetic energy's change, to rounding, slipping and through the step it locks in; the
+        // slip's loss is the clutch torque times the slip speed, the step's trapezoid within
+        // 2e-3 of the loss at the first slip (0.2 ms steps, one sub-step each: the wheels ring on
+        // the tyres at w_n h = 0.14, and the trapezoid and the midpoint differ by (w_n h)^2 / 12
+        // of the ringing, 9e-4 of that loss at most in the launch); the gearbox's, exactly its loss on the rest, in the
+        // direction the clutch torque sends power. A launch, the crankshaft 40 rad/s ahead and
+        // driven, locking at 0.22 s; an engagement after a downshift, the crankshaft 40 rad/s
+        // behind and pulled up by the clutch alone, locking when it has caught up (not before).
+        for (ahead, crank, clutch) in [(40.0, 20.0, 35.0), (-40.0, 0.0, -35.0)] {
+            let mut d = on_tyres(TyreLaw::MagicFormula, Clutch::Slipping, 2.0);
+            d.gear = 1;
+            d.omega = d.gear_speed() + ahead;
+            let k_gear = d.gearbox.factor(1, clutch);
+            let mut locked_in = None;
+            for k in 0..10_000 {
+                let (w0, gear0, crank0) = (d.omega, d.gear_speed(), d.kinetic_crank());
+                let slipping = d.clutch == Clutch::Slipping;
+                let e = run_one(&mut d, Loads { crank, clutch, brake: 0.0 }, 2e-4);
+                let books = e.machines - e.clutch - (d.kinetic_crank() - crank0);
+                assert!(books.abs() < 1e-12 * crank0, "step {k}: the crankshaft's books off by {books} J");
+                if slipping && d.clutch == Clutch::Slipping {
+                    let slip = 0.5 * (w0 - gear0 + d.omega - d.gear_speed());
+                    assert!(slip * ahead > 0.0, "step {k}: still slipping at {slip} rad/s");
+                    let at_first = (clutch * ahead * 2e-4).abs();
+                    assert!((e.slip - clutch * slip * 2e-4).abs() < 2e-3 * at_first, "step {k}: {e:?}");
+                    let gearbox = (e.clutch - e.slip) * (1.0 - k_gear);
+                    assert!((e.gearbox - gearbox).abs() < 1e-12 * e.clutch.abs(), "step {k}: {e:?}");
+                } else if slipping {
+                    locked_in = Some(k);
+                    assert!((w0 - gear0).abs() < 0.1, "step {k}: locked {} rad/s apart", w0 - gear0);
+                }
             }
+            let k = locked_in.expect("the clutch locks");
+            assert!(k > 100 && d.v > 1.0, "{ahead}: locked in step {k} at {} m/s", d.v);
         }
-        let k = locked_in.expect("the clutch locks");
-        assert!(k > 10 && d.v > 2.0, "locked in step {k} at {} m/s", d.v);
     }
 
     #[test]
