@@ -320,8 +320,8 @@ mod tyre_tests {
         // slip's loss is the clutch torque times the slip speed, the step's trapezoid within
         // 2e-3 of the loss at the first slip (0.2 ms steps, one sub-step each: the wheels ring on
         // the tyres at w_n h = 0.14, and the trapezoid and the midpoint differ by (w_n h)^2 / 12
-        // of the ringing, 9e-4 of that loss at most in the launch); the gearbox's, exactly its loss on the rest, in the
-        // direction the clutch torque sends power. A launch, the crankshaft 40 rad/s ahead and
+        // of the ringing, 9e-4 of that loss at most in the launch); the gearbox's, exactly its
+        // loss on the rest, in the direction the clutch torque sends power. A launch, the crankshaft 40 rad/s ahead and
         // driven, locking at 0.22 s; an engagement after a downshift, the crankshaft 40 rad/s
         // behind and pulled up by the clutch alone, locking when it has caught up (not before).
         for (ahead, crank, clutch) in [(40.0, 20.0, 35.0), (-40.0, 0.0, -35.0)] {
