@@ -140,6 +140,25 @@ mod tests {
     }
 
     #[test]
+    fn each_real_form_is_used_where_the_other_would_fail() {
+        // Eigenvalues -1 -+ 1e-6 over 2 s: d t = 2e-6, where the difference of two exponentials
+        // would lose ten digits to cancellation (sinh(d t) / d keeps them); eigenvalues -1 and
+        // -17 over 100 s: d t = 800, where e^{st} cosh(d t) is 0 times infinity (the two
+        // decaying exponentials are not).
+        let delta = 1e-6;
+        let got = expm(&[[-1.0 + delta, 1.0], [0.0, -1.0 - delta]], 2.0);
+        let coupled = (-2.0_f64).exp() * (2.0 * delta).sinh() / delta;
+        assert!((got[0][1] - coupled).abs() < 1e-13 * coupled, "{got:?} against {coupled}");
+        let got = expm(&[[-1.0, 1.0], [0.0, -17.0]], 100.0);
+        let want = [[(-100.0_f64).exp(), (-100.0_f64).exp() / 16.0], [0.0, 0.0]];
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((got[i][j] - want[i][j]).abs() <= 1e-15 * want[0][0], "{got:?}");
+            }
+        }
+    }
+
+    #[test]
     fn a_singular_system_has_no_equilibrium() {
         assert_eq!(equilibrium(&[[1.0, 2.0], [2.0, 4.0]], &[1.0, 1.0]), None);
         assert_eq!(equilibrium(&[[-2.0, 0.0], [0.0, -4.0]], &[2.0, 8.0]), Some([1.0, 2.0]));
