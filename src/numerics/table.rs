@@ -35,8 +35,7 @@ fn locate(axis: &[f64], v: f64) -> (usize, f64) {
         return (n - 2, 1.0);
     }
     // axis[0] < v < axis[n - 1]: the guess is within 0..=n-2, and the walks stop inside.
-    let guess = ((v - axis[0]) / (axis[n - 1] - axis[0]) * (n - 1) as f64) as usize;
-    let mut i = guess.min(n - 2);
+    let mut i = guess(axis, v);
     while axis[i] > v {
         i -= 1;
     }
@@ -44,6 +43,14 @@ fn locate(axis: &[f64], v: f64) -> (usize, f64) {
         i += 1;
     }
     (i, (v - axis[i]) / (axis[i + 1] - axis[i]))
+}
+
+/// Where `locate` starts: the interval v would be in on an evenly spaced axis from the same
+/// ends (`axis[0] < v < axis[n - 1]`, n >= 2).
+#[inline]
+fn guess(axis: &[f64], v: f64) -> usize {
+    let n = axis.len();
+    (((v - axis[0]) / (axis[n - 1] - axis[0]) * (n - 1) as f64) as usize).min(n - 2)
 }
 
 impl Table1 {
@@ -268,6 +275,23 @@ mod tests {
                 };
                 assert_eq!(locate(axis, v).0, binary, "{v} on {axis:?}");
             }
+        }
+    }
+
+    #[test]
+    fn the_guess_is_the_interval_on_an_even_axis_and_next_to_it_on_a_near_even_one() {
+        // What makes the lookup one or two comparisons: an evenly spaced axis (from 100, by
+        // 1.5) guessed exactly at the midpoints of its intervals; the motor map's speed axis,
+        // spaced within 1.5 % of even, guessed within one interval everywhere.
+        let even: Vec<f64> = (0..9).map(|k| 100.0 + 1.5 * k as f64).collect();
+        for k in 0..8 {
+            assert_eq!(guess(&even, 100.75 + 1.5 * k as f64), k, "interval {k}");
+        }
+        let near = [104.5, 149.2, 193.9, 238.6, 283.4, 328.1, 372.8, 417.5, 462.2, 506.9, 551.6, 596.9];
+        for k in 0..1100 {
+            let v = 105.0 + 0.447 * k as f64;
+            let at = near.partition_point(|a| *a <= v) - 1;
+            assert!(guess(&near, v).abs_diff(at) <= 1, "{v}: {} for {at}", guess(&near, v));
         }
     }
 
