@@ -293,6 +293,10 @@ mod tests {
             let at = near.partition_point(|a| *a <= v) - 1;
             assert!(guess(&near, v).abs_diff(at) <= 1, "{v}: {} for {at}", guess(&near, v));
         }
+        // the last interval at most, when rounding puts v - axis[0] on the axis' whole span
+        // (1 - 2^-53 + 1000 rounds to 1001)
+        let below_one = 1.0 - f64::EPSILON / 2.0;
+        assert_eq!((below_one + 1000.0, guess(&[-1000.0, 1.0], below_one)), (1001.0, 0));
     }
 
     #[test]
