@@ -511,6 +511,27 @@ mod tyre_tests {
     }
 
     #[test]
+    fn the_sub_step_count_is_the_rule_at_every_speed() {
+        // ceil(dt (w_n + V / a) / 0.2), w_n of the wheels (with the crankshaft when locked) and
+        // the car on the tyres' spring, V the faster of the wheels and the car: from rest to
+        // 40 m/s in steps of 1 cm/s (the count of a 5-ms step rises by one every 1.3 m/s).
+        for clutch in [Clutch::Open, Clutch::Locked] {
+            let mut d = on_tyres(TyreLaw::MagicFormula, clutch, 0.0);
+            let (r, tau) = (d.car.radius, d.ratio());
+            let tyre = d.tyre.unwrap();
+            let m_w = d.wheel_mass() + if clutch == Clutch::Locked { d.j_p * (tau / r).powi(2) } else { 0.0 };
+            let spring = d.normal_load() * tyre.slip_stiffness() / tyre.relaxation;
+            let wn = (spring * (1.0 / m_w + 1.0 / d.car.mass)).sqrt();
+            for k in 0..4000 {
+                let v = 0.01 * k as f64;
+                (d.v, d.wheel_v) = if k % 2 == 0 { (v, 0.99 * v) } else { (0.99 * v, v) };
+                let n = (0.005 * (wn + v / tyre.relaxation) / 0.2).ceil() as usize;
+                assert_eq!(d.sub_step_count(tyre, 0.005), n, "{clutch:?} at {v} m/s");
+            }
+        }
+    }
+
+    #[test]
     fn on_a_grade_the_books_close_rolling_down_declutched_and_climbing_locked() {
         // The grade's work is booked with the road's: 4 % down, declutched and braking lightly;
         // 4 % up, locked, the machines driving.
