@@ -175,8 +175,11 @@ impl Csv {
         let mut text = String::new();
         file.take(max + 1).read_to_string(&mut text).map_err(cannot)?;
         if text.len() as u64 > max {
-            let size =
-                if max % (1 << 20) == 0 { format!("{} MiB", max >> 20) } else { format!("{max} bytes") };
+            let size = if max.is_multiple_of(1 << 20) {
+                format!("{} MiB", max >> 20)
+            } else {
+                format!("{max} bytes")
+            };
             return Err(format!("{shown}: larger than {size}, which no table of this kind needs"));
         }
         Self::parse(&text, &shown)
