@@ -112,16 +112,19 @@ mod tests {
         }
     }
 
+    /// Asserts e^{At} is `want`, each entry within `tol`.
+    fn expm_is(a: M2, t: f64, want: M2, tol: f64) {
+        let got = expm(&a, t);
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((got[i][j] - want[i][j]).abs() <= tol, "{a:?} at {t}: {got:?} vs {want:?}");
+            }
+        }
+    }
+
     #[test]
     fn the_exponential_has_its_closed_forms_in_each_case() {
-        let close = |a: M2, t: f64, want: M2| {
-            let got = expm(&a, t);
-            for i in 0..2 {
-                for j in 0..2 {
-                    assert!((got[i][j] - want[i][j]).abs() < 1e-14, "{a:?} at {t}: {got:?} vs {want:?}");
-                }
-            }
-        };
+        let close = |a: M2, t: f64, want: M2| expm_is(a, t, want, 1e-14);
         for t in [0.0, 0.3, 2.0] {
             let e = f64::exp;
             // distinct real eigenvalues -1 and -3 (d t = 0.3 and 2: both forms), coupled by 5
@@ -149,13 +152,8 @@ mod tests {
         let got = expm(&[[-1.0 + delta, 1.0], [0.0, -1.0 - delta]], 2.0);
         let coupled = (-2.0_f64).exp() * (2.0 * delta).sinh() / delta;
         assert!((got[0][1] - coupled).abs() < 1e-13 * coupled, "{got:?} against {coupled}");
-        let got = expm(&[[-1.0, 1.0], [0.0, -17.0]], 100.0);
-        let want = [[(-100.0_f64).exp(), (-100.0_f64).exp() / 16.0], [0.0, 0.0]];
-        for i in 0..2 {
-            for j in 0..2 {
-                assert!((got[i][j] - want[i][j]).abs() <= 1e-15 * want[0][0], "{got:?}");
-            }
-        }
+        let e100 = (-100.0_f64).exp();
+        expm_is([[-1.0, 1.0], [0.0, -17.0]], 100.0, [[e100, e100 / 16.0], [0.0, 0.0]], 1e-15 * e100);
     }
 
     #[test]

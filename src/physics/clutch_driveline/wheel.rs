@@ -223,6 +223,19 @@ mod tyre_tests {
         d.kinetic_crank() + d.kinetic_vehicle()
     }
 
+    /// The mass at the wheels' rim: theirs, and the crankshaft's through the gears when locked.
+    fn rim_mass(d: &ClutchDriveline) -> f64 {
+        let through = d.ratio() / d.car.radius;
+        d.wheel_mass() + if d.clutch == Clutch::Locked { d.j_p * through * through } else { 0.0 }
+    }
+
+    /// w_n^2 of the rim and the car on the tyres' spring, F_z B C D / a (1/m_rim + 1/M).
+    fn natural_frequency_squared(d: &ClutchDriveline) -> f64 {
+        let tyre = d.tyre.unwrap();
+        let spring = d.normal_load() * tyre.slip_stiffness() / tyre.relaxation;
+        spring * (1.0 / rim_mass(d) + 1.0 / d.car.mass)
+    }
+
     /// Runs `steps` of dt with loads(d, k); returns (machines' work, every joule booked elsewhere
     /// but the stored energies).
     fn run(
@@ -478,16 +491,11 @@ mod tyre_tests {
             d.gearbox.efficiency = [1.0; 5];
             let u0 = 0.01;
             (d.tyre_slip, d.wheel_v) = (u0, v0 * (1.0 + u0));
-            let (r, tau) = (d.car.radius, d.ratio());
-            let m_w = if clutch == Clutch::Locked {
-                d.omega = d.wheel_v * tau / r;
-                d.wheel_mass() + d.j_p * (tau / r) * (tau / r)
-            } else {
-                d.wheel_mass()
-            };
+            if clutch == Clutch::Locked {
+                d.omega = d.wheel_v * d.ratio() / d.car.radius;
+            }
             let tyre = d.tyre.unwrap();
-            let spring = d.normal_load() * tyre.slip_stiffness() / tyre.relaxation;
-            let wn2 = spring * (1.0 / m_w + 1.0 / d.car.mass);
+            let wn2 = natural_frequency_squared(&d);
             let s = v0 / (2.0 * tyre.relaxation);
             let wd = (wn2 - s * s).sqrt();
             let (dt, mut worst) = (0.005, 0.0_f64);
@@ -517,11 +525,8 @@ mod tyre_tests {
         // 40 m/s in steps of 1 cm/s (the count of a 5-ms step rises by one every 1.3 m/s).
         for clutch in [Clutch::Open, Clutch::Locked] {
             let mut d = on_tyres(TyreLaw::MagicFormula, clutch, 0.0);
-            let (r, tau) = (d.car.radius, d.ratio());
             let tyre = d.tyre.unwrap();
-            let m_w = d.wheel_mass() + if clutch == Clutch::Locked { d.j_p * (tau / r).powi(2) } else { 0.0 };
-            let spring = d.normal_load() * tyre.slip_stiffness() / tyre.relaxation;
-            let wn = (spring * (1.0 / m_w + 1.0 / d.car.mass)).sqrt();
+            let wn = natural_frequency_squared(&d).sqrt();
             for k in 0..4000 {
                 let v = 0.01 * k as f64;
                 (d.v, d.wheel_v) = if k % 2 == 0 { (v, 0.99 * v) } else { (0.99 * v, v) };
@@ -610,11 +615,10 @@ mod tyre_tests {
         for (clutch, brake) in [(Clutch::Locked, 140.0), (Clutch::Open, 23.0)] {
             let mut d = on_tyres(TyreLaw::MagicFormula, clutch, 0.05);
             (d.wheel_v, d.tyre_slip) = (0.1, 0.0);
-            let mut rim = d.wheel_mass();
             if clutch == Clutch::Locked {
                 d.omega = d.gear_speed();
-                rim += d.j_p * (d.ratio() / d.car.radius).powi(2);
             }
+            let rim = rim_mass(&d);
             let by_mid = brake / rim * 0.025;
             assert!(by_mid > 0.03 && by_mid < 0.07, "{clutch:?}: {by_mid} m/s by mid-sub-step");
             let e = run_one_in(&mut d, Loads { crank: 0.0, clutch: 0.0, brake }, 0.05, Some(1));
