@@ -1,10 +1,12 @@
 //! Characterizes the two preset motors at thermal steady state and writes
-//!   data/motors/<motor>_torque.csv, _efficiency.csv  (the map-based model's default maps)
+//!   <out>/<motor>_torque.csv, _efficiency.csv        (the map-based model's maps; with
+//!                                                     --write-defaults into data/motors/, where
+//!                                                     the FMU's default maps live)
 //!   <out>/<motor>_map.csv                            (envelope, efficiency and temperature maps)
 //!   <out>/TMK0175-100_points.csv                     (transients at the thesis' points A, B, C)
-//! Plot them with scripts/plot_motor.py.
+//! Plot them with `powertrain plot-motor`.
 //!
-//!     cargo run --release --bin characterize_motor [-- --out out/motor]
+//!     cargo run --release --bin characterize_motor [-- --out out/motor] [--write-defaults]
 
 use powertrain::models::motor::MotorType;
 use powertrain::physics::pm_motor::{TMK0175_050, TMK0175_100};
@@ -22,9 +24,15 @@ fn main() {
         .and_then(|i| args.get(i + 1))
         .map(PathBuf::from)
         .unwrap_or_else(|| repository_root().join("out").join("motor"));
-    let maps = repository_root().join("data").join("motors");
+    // The source tree is written only when asked: the main job must leave `git status` clean,
+    // and a test fails when the committed defaults differ from a characterization.
+    let maps = if args.iter().any(|a| a == "--write-defaults") {
+        repository_root().join("data").join("motors")
+    } else {
+        out.clone()
+    };
     std::fs::create_dir_all(&out).expect("create the output folder");
-    std::fs::create_dir_all(&maps).expect("create data/motors");
+    std::fs::create_dir_all(&maps).expect("create the maps' folder");
     let write = |p: PathBuf, s: String| {
         std::fs::write(&p, s).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
         println!("wrote {}", p.display());

@@ -875,10 +875,10 @@ mod tests {
         for (name, m) in [("TMK0175-050", TMK0175_050), ("TMK0175-100", TMK0175_100)] {
             let c = characterize::characterize(&m);
             let read = |k: &str| std::fs::read_to_string(dir.join(format!("{name}_{k}.csv"))).unwrap();
-            assert!(read("torque") == c.torque_csv(), "{name}_torque.csv is stale: run characterize_motor");
+            assert!(read("torque") == c.torque_csv(), "{name}_torque.csv is stale: run `cargo run --release --bin characterize_motor -- --write-defaults`");
             assert!(
                 read("efficiency") == c.efficiency_csv(),
-                "{name}_efficiency.csv is stale: run characterize_motor"
+                "{name}_efficiency.csv is stale: run `cargo run --release --bin characterize_motor -- --write-defaults`"
             );
         }
     }
