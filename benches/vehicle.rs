@@ -1,5 +1,5 @@
 //! The ElectricVehicle FMU through its C API: a whole NEDC and FTP-75, one doStep per second and
-//! one doStep for the whole cycle (the comparison with FASTSim is scripts/bench_vehicle.py).
+//! one doStep for the whole cycle (the comparison with FASTSim is `powertrain bench`).
 //!     cargo bench --bench vehicle
 
 #[path = "../tests/common/mod.rs"]

@@ -7,4 +7,4 @@ scripts/setup.sh
 scripts/package.sh
 .venv/bin/pip install --quiet --disable-pip-version-check -r scripts/requirements-bench.txt
 cargo bench
-.venv/bin/python scripts/bench_vehicle.py "$@"
+.venv/bin/powertrain bench "$@"

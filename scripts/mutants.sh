@@ -72,4 +72,4 @@ if [[ ${#survivors[@]} -gt 0 ]]; then
     cargo mutants --no-shuffle "${jobs[@]}" --timeout 120 "${files[@]}" "${re[@]}" \
         --output "$out/full" || true
 fi
-.venv/bin/python scripts/mutants_table.py "$out/fast/mutants.out" "$out/full/mutants.out" | tee "$out/table.md"
+.venv/bin/powertrain mutants-table "$out/fast/mutants.out" "$out/full/mutants.out" | tee "$out/table.md"

@@ -4,7 +4,8 @@
 #   - Debian packages: python3-venv where the interpreter lacks venv (apt-get).
 #   - A Python virtual environment in .venv (git-ignored) with the pinned packages of
 #     scripts/requirements.txt: fmpy, libcosimpy (DNV's libcosim, a second importer), numpy,
-#     matplotlib, pytest, lxml.
+#     matplotlib, pytest, lxml; then this project's tools (scripts/pyproject.toml) in editable
+#     mode: the `powertrain` command.
 #   - cargo-zigbuild (crates.io, pinned) and zig (ziglang, PyPI, in .venv) for the glibc 2.17
 #     release build; binutils for objdump.
 #   - The Rust workspace in release mode (crates from crates.io, locked by Cargo.lock).
@@ -36,6 +37,15 @@ if [[ ! -x .venv/bin/python || ! -f $stamp || $(cat "$stamp") != "$want" ]]; the
     "$PY" -m venv .venv
     .venv/bin/pip install --quiet --disable-pip-version-check -r scripts/requirements.txt
     echo "$want" > "$stamp"
+fi
+# The project's own tools, the `powertrain` command (scripts/powertrain_tools/), installed in
+# editable mode so that a change of the code needs no reinstall; setuptools is pinned above.
+tools_want=$(sha256sum scripts/pyproject.toml | cut -d' ' -f1)
+tools_stamp=.venv/.tools.sha256
+if [[ ! -x .venv/bin/powertrain || ! -f $tools_stamp || $(cat "$tools_stamp") != "$tools_want" ]]; then
+    echo "setup: installing the powertrain command into .venv"
+    .venv/bin/pip install --quiet --disable-pip-version-check --no-build-isolation --no-deps -e scripts
+    echo "$tools_want" > "$tools_stamp"
 fi
 
 # The released FMU libraries are linked against glibc 2.17 by cargo-zigbuild (with zig from the

@@ -2,7 +2,7 @@
 Inputs are piecewise constant: `inputs(t)` gives the values held over the step that starts at t."""
 import numpy as np
 from fmpy import read_model_description
-from fmu import Slave
+from powertrain_tools.fmu import Slave
 
 def variables(fmu):
     md = read_model_description(fmu)

@@ -8,8 +8,7 @@ import numpy as np
 import pytest
 from lxml import etree
 
-import composite
-import ssp
+from powertrain_tools import composite, ssp
 
 # The first 1100 s of the NEDC, for the swaps: the motors stay below their voltage limit there.
 BELOW_THE_LIMIT = 1100.0

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from fmpy.cross_check.validate_vendor_repo import validate_cross_check_result, validate_test_fmu
 
-import cross_check as xc
+from powertrain_tools import cross_check as xc
 
 @pytest.fixture(scope="module")
 def replays(root, tmp_path_factory):

@@ -1,13 +1,14 @@
-"""scripts/fidelity.py from a fresh tree: its tables and plot, and its baseline row is the model's
+"""`powertrain fidelity` from a fresh tree: its tables and plot, and its baseline row is the model's
 own figures (issue 11's table: 107.2 and 78.7 Wh/km, 6.65 s, 97 km/h, 87 degC; before issue 13's
 second-order driver 107.3 and 6.7 s, the 0-60 km/h time then read at a step's end)."""
 import re
+from pathlib import Path
 import subprocess
 import sys
 
 
 def test_fidelity_tables_and_plot(root, tmp_path):
-    r = subprocess.run([sys.executable, str(root / "scripts" / "fidelity.py"), "--out", str(tmp_path)],
+    r = subprocess.run([str(Path(sys.executable).parent / "powertrain"), "fidelity", "--out", str(tmp_path)],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
     rows = (tmp_path / "sensitivity.md").read_text().splitlines()

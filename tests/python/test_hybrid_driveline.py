@@ -3,7 +3,7 @@ runs the NEDC's first 400 s with its books closed, and only the tyre options sli
 import pytest
 
 from conftest import fmu_path
-from fmu import Slave
+from powertrain_tools.fmu import Slave
 
 
 @pytest.mark.parametrize("driveline", ["rigid", "clutchCompliance", "tyreLinear", "tyreMagicFormula"])

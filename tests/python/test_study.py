@@ -6,7 +6,7 @@ import sys
 
 def test_study_on_two_ratios(root, tmp_path):
     out, cache = tmp_path / "out", tmp_path / "cache"
-    cmd = [sys.executable, str(root / "scripts" / "study.py"), "--ratios", "4.8:4.9:0.1", "--workers", "2",
+    cmd = [str(Path(sys.executable).parent / "powertrain"), "study", "--ratios", "4.8:4.9:0.1", "--workers", "2",
            "--out", str(out), "--cache", str(cache)]
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert first.returncode == 0, first.stdout + first.stderr
@@ -48,7 +48,7 @@ def test_study_on_a_cluster_whose_workers_have_no_checkout(root, tmp_path):
                                        "--nthreads", "1", "--no-dashboard"], cwd=bare, env=env,
                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True))
         out, cache = tmp_path / "out", tmp_path / "cache"
-        cmd = [sys.executable, str(root / "scripts" / "study.py"), "--ratios", "4.9:4.9:0.1", "--scheduler", address,
+        cmd = [str(Path(sys.executable).parent / "powertrain"), "study", "--ratios", "4.9:4.9:0.1", "--scheduler", address,
                "--out", str(out), "--cache", str(cache), "--no-nedc-plot"]
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
         assert r.returncode == 0, r.stdout + r.stderr
@@ -65,7 +65,7 @@ def test_hybrid_study_tables_and_cache(root, tmp_path):
     """The section 3.7 studies end to end (without the time-series plots): Dask runs, the cache,
     the tables, and figures a reader can check against the books: pure ICE is the reference."""
     out, cache = tmp_path / "out", tmp_path / "cache"
-    cmd = [sys.executable, str(root / "scripts" / "hybrid_study.py"), "--workers", "2", "--out", str(out),
+    cmd = [str(Path(sys.executable).parent / "powertrain"), "hybrid-study", "--workers", "2", "--out", str(out),
            "--cache", str(cache), "--no-traces"]
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert first.returncode == 0, first.stdout + first.stderr

@@ -12,6 +12,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .paths import ROOT
+
 RPM = 30 / np.pi
 POINTS = {"A": (164.0, 500.0, "^"), "B": (74.0, 2150.0, "o"), "C": (80.0, 3700.0, "s")}
 
@@ -57,21 +59,22 @@ def plot_points(csv, png):
     ax2.set_ylim(40, 100)
     ax.grid(alpha=0.3)
     ax.set_title("TMK0175-100 at points A, B, C from 20 degC")
-    fig.legend(loc="lower right", bbox_to_anchor=(0.88, 0.15), fontsize=8)
-    fig.tight_layout()
+    # below the axes, so that no legend covers a curve or its end marker
+    fig.legend(loc="lower center", ncol=3, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     fig.savefig(png, dpi=110)
     plt.close(fig)
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--dir", default=str(Path(__file__).resolve().parent.parent / "out" / "motor"))
-    a = ap.parse_args()
+    ap.add_argument("--dir", default=str(ROOT / "out" / "motor"))
+    a = ap.parse_args(argv)
     d = Path(a.dir)
     plot_map(d / "TMK0175-100_map.csv", d / "TMK0175-100_map.png", "ETEL TMK0175-100: steady-state torque and efficiency")
     plot_map(d / "TMK0175-050_map.csv", d / "TMK0175-050_map.png", "ETEL TMK0175-050: steady-state torque and efficiency", points=False)
     plot_points(d / "TMK0175-100_points.csv", d / "TMK0175-100_points.png")
     for p in sorted(d.glob("*.png")):
-        print(f"plot_motor: wrote {p}")
+        print(f"plot-motor: wrote {p}")
 
 if __name__ == "__main__":
     main()

@@ -20,9 +20,9 @@ from pathlib import Path
 
 import numpy as np
 
-import runs as runs_on_dask
+from . import runs as runs_on_dask
 
-ROOT = Path(__file__).resolve().parent.parent
+from .paths import ROOT
 FMU = ROOT / "build" / "HybridVehicle.fmu"
 STRATEGIES = ["pureIce", "startStop", "fullHybrid", "simpleHybrid", "fullHybridNoRegeneration"]
 LABELS = {"pureIce": "1 pure ICE", "startStop": "2 start&stop", "fullHybrid": "3 full hybrid",
@@ -90,7 +90,7 @@ def traces(out):
     """Time series of strategies 1, 3 and 4 on the NEDC (one local fmpy run each) for the SOC and
     temperature traces and the share of fuel in each region of the engine map."""
     from fmpy import simulate_fmu
-    from fmu import start_values
+    from .fmu import start_values
     series = {}
     for st in ["pureIce", "fullHybrid", "simpleHybrid"]:
         series[st] = simulate_fmu(str(FMU), stop_time=1180.0, output_interval=0.1,
@@ -189,14 +189,14 @@ def plots(out, results, series):
     fig.savefig(out / "fuel_on_the_engine_map.png", dpi=100)
     plt.close(fig)
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scheduler", help="address of a Dask scheduler (default: worker processes on this machine)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=str(ROOT / "out" / "hybrid_study"))
     ap.add_argument("--cache", default=str(ROOT / ".cache" / "hybrid_study"))
     ap.add_argument("--no-traces", action="store_true", help="skip the time-series runs and their plots")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     results = runs_on_dask.compute(list(tasks()), FMU, a.cache, a.scheduler, a.workers, label="hybrid study")

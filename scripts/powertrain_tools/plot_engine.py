@@ -55,12 +55,12 @@ def fuel_shares(result, speeds, torques):
     total = fuel.sum()
     return h / total if total > 0 else h, fuel[~burning].sum() / total if total > 0 else 0.0
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("fmu")
     ap.add_argument("--result", help="simulation CSV with time, speed, torque, fuelMassFlow")
     ap.add_argument("--out", default="out/engine")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     speeds, torques, bsfc, wot, lhv = fmu_data(a.fmu)

@@ -19,9 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-from fmu import start_values
+from .fmu import start_values
 
-ROOT = Path(__file__).resolve().parent.parent
+from .paths import ROOT
 FMU = ROOT / "build" / "ElectricVehicle.fmu"
 MAP = ROOT / "data" / "motors" / "TMK0175-100_efficiency.csv"
 RPM = 30 / np.pi
@@ -135,7 +135,7 @@ R_TH = 0.0352  # K/W, TMK0175-100, thesis Table 2.6.1
 def figures(values):
     """The row's four figures (and the temperature) for one reading: mean Wh/km over the four
     cycles without and with regeneration, 0-60 km/h, steady maximum speed, NEDC peak EM temperature."""
-    from fmu import Slave
+    from .fmu import Slave
     def once(extra, duration, *names):
         s = Slave(FMU, instance_name="fidelity")
         s.initialize(dict({"EM1": "TMK0175_100", "EM2": "none", "transmissionRatio": 5.1}, **values, **extra))
@@ -185,11 +185,11 @@ def sensitivity(out):
     print("\n".join(lines))
 
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--ratio", type=float, default=5.1)
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "fidelity")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     from fmpy import read_model_description
     md = read_model_description(str(FMU))

@@ -21,7 +21,7 @@ def simulate(fmu_name, fmu_bytes, run):
     """One run in a worker."""
     if fmu_name not in _slaves:
         import tempfile
-        from fmu import Slave  # shipped to every worker with client.upload_file
+        from .fmu import Slave  # on a Dask worker, from the zip that compute() uploads
         path = Path(tempfile.mkdtemp(prefix="study-fmu-")) / f"{fmu_name}.fmu"
         path.write_bytes(fmu_bytes)
         _slaves[fmu_name] = Slave(path, instance_name="study")
@@ -53,6 +53,17 @@ def _on_this_machine(fmu, batches, workers):
     pool = multiprocessing.get_context("fork").Pool(workers, _local_init, (fmu.stem, fmu.read_bytes()))
     with pool:
         yield from pool.imap_unordered(_local_batch, list(enumerate(batches)))
+
+def _package_zip():
+    """This package as a zip for Dask's upload_file, which puts a zip on the workers' sys.path:
+    the workers then import `powertrain_tools.runs` and `.fmu` without a checkout."""
+    import tempfile
+    import zipfile
+    path = Path(tempfile.mkdtemp(prefix="powertrain-tools-")) / "powertrain_tools.zip"
+    with zipfile.ZipFile(path, "w") as z:
+        for f in HERE.glob("*.py"):
+            z.write(f, f"powertrain_tools/{f.name}")
+    return path
 
 def guid(fmu):
     from fmpy import read_model_description
@@ -97,8 +108,7 @@ def compute(tasks, fmu, cache, scheduler=None, workers=2, label="study"):
         from dask.distributed import Client, as_completed
         logging.getLogger("distributed").setLevel(logging.ERROR)
         with Client(scheduler) as client:
-            for helper in ("fmu.py", "runs.py"):
-                client.upload_file(str(HERE / helper))
+            client.upload_file(str(_package_zip()))
             fmu_bytes = client.scatter(fmu.read_bytes(), broadcast=True)
             futures = {client.submit(simulate_batch, fmu.stem, fmu_bytes, [r for _, r, _ in b], pure=False): b
                        for b in batches}

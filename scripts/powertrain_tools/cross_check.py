@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
+from .paths import ROOT
 TOOL = "powertrain"
 RTOL = 1e-6
 
@@ -268,10 +268,10 @@ def summary(rows, validated):
     lines += [f"- {p}" for p in problems]
     return "\n".join(lines)
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", type=Path, default=ROOT / "build")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     if not list(a.build.glob("*.fmu")) or not (a.build / "cross-check/fmus").exists():
         print("cross_check: no FMUs or no build/cross-check/fmus: run scripts/package.sh first")
         return 1

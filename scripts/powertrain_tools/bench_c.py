@@ -17,7 +17,7 @@ from pathlib import Path
 import fmpy
 from fmpy import read_model_description
 
-ROOT = Path(__file__).resolve().parent.parent
+from .paths import ROOT
 # FMU: (step, inputs set each time, outputs read; the first ten Real outputs when None)
 CASES = {
     "Battery": (1e-3, ["current", "ambientTemperature"], None),
@@ -27,11 +27,11 @@ CASES = {
 }
 RESOURCES = {"Motor": "data/motors", "Engine": "data/engines", "ElectricVehicle": "data/cycles"}
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=100000)
     ap.add_argument("--libraries", help="folder of lib<Name>.so to measure instead of the FMUs' binaries")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp())
     exe = tmp / "bench"
     subprocess.run(["gcc", "-O2", "-std=c99", "-D_POSIX_C_SOURCE=199309L", "-Wall", "-Werror", "-I",

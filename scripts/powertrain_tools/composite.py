@@ -12,9 +12,9 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(Path(__file__).parent))
-import ssp  # noqa: E402
+from .paths import ROOT
+from . import ssp
+from .errors import UserError
 
 # What each configuration of Table 2.6.1 puts at EM1 and EM2 (ElectricVehicle's MotorChoice
 # items) and its torque split; the system files are generated from the same table in Rust.
@@ -30,7 +30,7 @@ NEDC = 1180.0
 def system(k):
     path = ROOT / "build" / "ssp" / f"ElectricCar{k}.ssp"
     if not path.exists():
-        raise SystemExit(f"{path} is missing: scripts/package.sh builds it")
+        raise UserError(f"{path} is missing: scripts/package.sh builds it")
     return path
 
 
@@ -75,7 +75,7 @@ def hybrid_system(strategy, motor="TMK0175_050"):
     suffix = "" if motor == "TMK0175_050" else "-" + motor.replace("_", "-")
     path = ROOT / "build" / "ssp" / f"HybridCar{strategy}{suffix}.ssp"
     if not path.exists():
-        raise SystemExit(f"{path} is missing: scripts/package.sh builds it")
+        raise UserError(f"{path} is missing: scripts/package.sh builds it")
     return path
 
 
@@ -132,14 +132,14 @@ def hybrid_table(strategies, steps, stop):
                   f"| {starts} | {books:.1e} | {el:.1f} s |", flush=True)
 
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=float, nargs="*", default=[0.1, 0.01, 0.001])
     ap.add_argument("--configurations", type=int, nargs="*", default=[1, 4])
     ap.add_argument("--stop", type=float, default=NEDC, help="end of the run, s (1100: below the voltage limit)")
     ap.add_argument("--hybrid", action="store_true", help="the hybrid's systems instead of the electric car's")
     ap.add_argument("--strategies", type=int, nargs="*", default=[3, 4])
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     if a.hybrid:
         return hybrid_table(a.strategies, a.steps, a.stop)
     print("| configuration | step | consumption, composite | monolithic | difference | EM1 final, composite "

@@ -11,9 +11,9 @@ import statistics
 import time
 from pathlib import Path
 
-from fmu import Slave
+from .fmu import Slave
 
-ROOT = Path(__file__).resolve().parent.parent
+from .paths import ROOT
 # item of the 'cycle' enumeration, file in data/cycles
 CYCLES = {"FTP75": "ftp75.csv", "NEDC": "nedc.csv"}
 
@@ -58,10 +58,10 @@ def theirs(cycle, runs, vehicle="2022_Renault_Zoe_ZE50_R135.yaml"):
         times.append(time.perf_counter() - t0)
     return statistics.median(times)
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--runs", type=int, default=9)
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     fmu = str(ROOT / "build" / "ElectricVehicle.fmu")
     print(f"machine: {platform.processor() or platform.machine()}, {platform.system()} {platform.release()}, "
           f"Python {platform.python_version()}; median of {a.runs} runs")

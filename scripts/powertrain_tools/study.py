@@ -24,9 +24,9 @@ import os
 import sys
 from pathlib import Path
 
-import runs as runs_on_dask
+from . import runs as runs_on_dask
 
-ROOT = Path(__file__).resolve().parent.parent
+from .paths import ROOT
 FMU = ROOT / "build" / "ElectricVehicle.fmu"
 CACHE = ROOT / ".cache" / "study"
 OUT = ROOT / "out" / "study"
@@ -162,7 +162,7 @@ def third_nedc(rows):
     """Temperatures and efficiency along the third of three NEDCs, configurations 3 and 5, at their
     chosen ratio (thesis section 2.6): (label, time in the third NEDC, EM1 and EM2 in degC,
     cumulative efficiency in %) for each."""
-    from fmu import Slave
+    from .fmu import Slave
     slave, curves = None, []
     for row in rows:
         label = row["configuration"]
@@ -234,7 +234,7 @@ def drawer(inbox):
     if status != 0:
         sys.exit(f"study: drawing the missions' or the three NEDCs' figure failed (status {status})")
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scheduler", help="address of a Dask scheduler (default: worker processes on this machine)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 2)
@@ -244,7 +244,7 @@ def main():
     # With the thesis' 850 V bus the TMK0175-100 loses its torque at 4018 rpm, so 100 km/h needs
     # tau_T below 5.0, while the 25 % hill start needs more than 4.66: a fine step is needed.
     ap.add_argument("--ratios", default="2.5:7:0.1", help="first:last:step of tau_T")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     configure(a.out, a.cache)
     import multiprocessing
     inbox, drawing_inbox = multiprocessing.Pipe(duplex=False)

@@ -22,6 +22,8 @@ import zipfile
 from pathlib import Path
 from xml.etree import ElementTree
 
+from .errors import UserError
+
 SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
 SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
 
@@ -45,6 +47,32 @@ def parameter_sets(ssp):
         return sets
 
 
+def component_descriptions(ssp):
+    """{component: model description} of the FMUs inside an SSP archive."""
+    from fmpy import read_model_description
+    with zipfile.ZipFile(ssp) as z, tempfile.TemporaryDirectory() as tmp:
+        root = ElementTree.fromstring(z.read("SystemStructure.ssd"))
+        out = {}
+        for comp in root.iter(f"{SSD}Component"):
+            path = Path(tmp) / f"{comp.get('name')}.fmu"
+            path.write_bytes(z.read(comp.get("source")))
+            out[comp.get("name")] = read_model_description(str(path))
+        return out
+
+
+def check_names(ssp, names):
+    """Each name is <component>.<variable> of the system, or a UserError naming the closest."""
+    from .fmu import closest
+    mds = component_descriptions(ssp)
+    known = [f"{c}.{v.name}" for c, md in mds.items() for v in md.modelVariables]
+    for n in names:
+        comp, _, var = n.partition(".")
+        if comp not in mds or n not in known:
+            raise UserError(f"{ssp} has no variable '{n}' (names are <component>.<variable>, components: "
+                            f"{', '.join(mds)}){closest(n, known)}")
+    return mds
+
+
 def uses_enumerations(ssp):
     return any(t == "Enumeration" for ps in parameter_sets(ssp).values() for _, t, _ in ps)
 
@@ -55,8 +83,8 @@ def run_libcosim(ssp, step, stop, names, every=1.0):
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
     if uses_enumerations(ssp):
-        raise SystemExit(f"ssp: {ssp} sets an Enumeration parameter, which libcosim 0.0.6 cannot take: "
-                         "run it with --engine fmpy")
+        raise UserError(f"{ssp} sets an Enumeration parameter, which libcosim 0.0.6 cannot take: "
+                        "run it with --engine fmpy")
     log_output_level(CosimLogLevel.ERROR)
     ex = CosimExecution.from_ssp_file(str(ssp), step_size=round(step * 1e9))
     obs = CosimObserver.create_last_value()
@@ -77,7 +105,7 @@ def run_libcosim(ssp, step, stop, names, every=1.0):
     n = round(stop / every)
     for k in range(1, n + 1):
         if not ex.simulate_until(round(k * every * 1e9)):
-            raise SystemExit(f"ssp: libcosim stopped at {(k - 1) * every} s")
+            raise UserError(f"libcosim stopped at {(k - 1) * every} s")
         sample(k * every)
     return times, series
 
@@ -114,7 +142,7 @@ def run_fmpy(ssp, step, stop, names, every=1.0):
     # fmpy records the connectors only, each row after the step that starts at its time
     missing = [n for n in names if n not in result.dtype.names]
     if missing:
-        raise SystemExit(f"ssp: fmpy records the connectors only, and these are not: {missing}")
+        raise UserError(f"fmpy records the connectors only, and these are not: {missing}")
     stride = max(1, round(every / step))
     rows = result[stride - 1::stride]
     return list(rows["time"] + step), {n: list(rows[n]) for n in names}
@@ -162,7 +190,7 @@ def rewrite(src, dst, fmus=None, parameters=None):
     return dst
 
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("ssp")
     ap.add_argument("--engine", choices=["libcosim", "fmpy"], default="libcosim")
@@ -172,11 +200,15 @@ def main():
     ap.add_argument("--outputs", nargs="*", default=DEFAULT_OUTPUTS)
     ap.add_argument("--csv")
     ap.add_argument("--plot")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
+    path = Path(a.ssp)
+    if not path.is_file():
+        raise UserError(f"no such file: {a.ssp}")
+    if not zipfile.is_zipfile(path):
+        raise UserError(f"{a.ssp} is not an SSP archive (not a zip)")
+    mds = check_names(path, a.outputs)
     run = run_libcosim if a.engine == "libcosim" else run_fmpy
-    t, series = run(Path(a.ssp), a.step, a.stop, a.outputs, a.every)
-    for n in a.outputs:
-        print(f"{n} = {series[n][-1]:.6g}")
+    t, series = run(path, a.step, a.stop, a.outputs, a.every)
     if a.csv:
         Path(a.csv).parent.mkdir(parents=True, exist_ok=True)
         with open(a.csv, "w", newline="") as f:
@@ -184,21 +216,22 @@ def main():
             w.writerow(["time"] + a.outputs)
             w.writerows(zip(t, *(series[n] for n in a.outputs)))
     if a.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(len(a.outputs), 1, sharex=True, figsize=(9, 1.7 * len(a.outputs) + 0.8),
-                                 squeeze=False)
-        for ax, n in zip(axes[:, 0], a.outputs):
-            ax.plot(t, series[n], lw=1.0)
-            ax.set_ylabel(n, fontsize=8)
-            ax.grid(alpha=0.3)
-        axes[-1, 0].set_xlabel("time [s]")
-        fig.suptitle(f"{Path(a.ssp).name} in {a.engine}, communication step {a.step * 1e3:g} ms", fontsize=10)
-        fig.tight_layout()
-        Path(a.plot).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(a.plot, dpi=110)
+        from . import plotting
+        specs = []
+        for n in a.outputs:
+            comp, _, var = n.partition(".")
+            specs.append(plotting.Series.of(mds[comp], var, label=n))
+        plotting.plot_series(specs, {"time": t, **series}, a.plot,
+                             f"{path.name} in {a.engine}, communication step {a.step * 1e3:g} ms")
         print(f"wrote {a.plot}")
+    if not a.csv and not a.plot:
+        from .plotting import display_unit
+        width = max(map(len, a.outputs))
+        for n in a.outputs:
+            comp, _, var = n.partition(".")
+            label, scale, offset = display_unit(mds[comp], var)
+            print(f"  {n:<{width}}  {series[n][-1] * scale + offset:.6g} {label}".rstrip())
+    return 0
 
 
 if __name__ == "__main__":

@@ -13,7 +13,7 @@ falls as the gearbox warms. The format is the point: replace it with your gearbo
 import math
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from .paths import ROOT
 TEMPERATURES = [253.15, 293.15, 333.15, 373.15]
 TORQUES = [2.0, 5.0, 10.0, 20.0, 40.0, 60.0, 80.0, 120.0]
 SPEEDS = [0.0, 50.0, 100.0, 200.0, 300.0, 400.0, 500.0, 600.0]
@@ -23,7 +23,7 @@ def efficiency(gear, theta, torque, speed):
     drag = (0.3 + 0.0015 * speed) * math.exp(-0.02 * (theta - 353.15))
     return min(max(mesh - drag / torque, 0.30), 0.999)
 
-def main():
+def main(argv=None):
     out = ROOT / "data" / "gearbox" / "efficiency_example.csv"
     lines = ["# Example only: made by scripts/gearbox_example.py from a loss model, not measured (see its docstring).",
              "gear,temperature_K,torque_Nm,speed_rad_s,efficiency"]

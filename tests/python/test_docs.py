@@ -1,0 +1,42 @@
+"""The README is a front page and the docs hold together: every relative link resolves, the
+README stays short, and the pages speak of the project as it is (no issue numbers, no dated
+lab notes)."""
+import re
+
+import pytest
+
+from conftest import ROOT
+
+PAGES = [ROOT / "README.md", ROOT / "ARCHITECTURE.md", *sorted((ROOT / "docs").glob("*.md"))]
+LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
+
+
+def links(page):
+    for target in LINK.findall(page.read_text()):
+        if re.match(r"^[a-z]+:", target) or target.startswith("#"):
+            continue
+        yield target
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_every_relative_link_resolves(page):
+    missing = [t for t in links(page) if not (page.parent / t.split("#")[0]).exists()]
+    assert not missing, f"{page.name}: links to nothing: {missing}"
+
+
+def test_every_docs_page_is_reached_from_the_readme_or_another_page():
+    reached = {(p.parent / t.split("#")[0]).resolve() for p in PAGES for t in links(p)}
+    orphans = [p.name for p in (ROOT / "docs").glob("*.md") if p.resolve() not in reached]
+    assert not orphans, f"no page links to {orphans}"
+
+
+def test_the_readme_is_a_front_page():
+    lines = (ROOT / "README.md").read_text().splitlines()
+    assert len(lines) <= 200, f"README.md has {len(lines)} lines; the rest belongs in docs/"
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_no_issue_numbers_or_dated_notes(page):
+    text = page.read_text()
+    assert not re.search(r"\bissues? \d+", text, re.I), re.search(r".{0,40}\bissues? \d+.{0,40}", text, re.I).group(0)
+    assert not re.search(r"\b20\d\d-\d\d-\d\d\b", text), re.search(r".{0,40}\b20\d\d-\d\d-\d\d\b.{0,40}", text).group(0)
