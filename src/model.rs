@@ -148,16 +148,58 @@ pub fn internal_steps(h: f64, max: f64) -> f64 {
     }
 }
 
+/// The internal steps (start, length) of the communication step [t, t + h] in `n` equal pieces:
+/// their boundaries computed from t and h each time, so that the last ends at t + h exactly; a
+/// piece shorter than the clock's resolution at t (h below half an ulp of t, as a host's last
+/// step to stopTime can be) moves no time, has nothing to integrate and is left out, so a model
+/// is never handed a zero step to divide by. The FMI layer's doStep and `step_over` both step so.
+pub fn sub_steps(t: f64, h: f64, n: u64) -> impl Iterator<Item = (f64, f64)> {
+    (0..n).filter_map(move |k| {
+        let t0 = if k == 0 { t } else { t + h * (k as f64) / (n as f64) };
+        let t1 = if k + 1 == n { t + h } else { t + h * ((k + 1) as f64) / (n as f64) };
+        (t1 > t0).then_some((t0, t1 - t0))
+    })
+}
+
 /// Steps `m` over [t, t + h] in its internal steps and updates its outputs, as the FMI layer's
 /// doStep does without the layer's checks: for tools and tests that couple models in one
 /// process.
 pub fn step_over<M: Model>(m: &mut M, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
     let n = internal_steps(h, m.max_internal_step()) as u64;
-    for k in 0..n {
-        let t0 = t + h * k as f64 / n as f64;
-        let t1 = if k + 1 == n { t + h } else { t + h * (k + 1) as f64 / n as f64 };
-        m.step(t0, t1 - t0, env)?;
+    for (t0, dt) in sub_steps(t, h, n) {
+        m.step(t0, dt, env)?;
     }
     m.update_outputs();
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sub_steps;
+
+    #[test]
+    fn sub_steps_are_equal_pieces_the_last_ending_at_t_plus_h_exactly() {
+        let (t, h) = (0.1, 0.3);
+        let pieces: Vec<_> = sub_steps(t, h, 3).collect();
+        assert_eq!(pieces.len(), 3);
+        assert_eq!(pieces[0].0, t);
+        let (t_last, dt_last) = pieces[2];
+        assert_eq!(t_last + dt_last, t + h);
+        for w in pieces.windows(2) {
+            assert_eq!(w[0].0 + w[0].1, w[1].0, "contiguous");
+        }
+        for (_, dt) in &pieces {
+            assert!((dt - 0.1).abs() < 1e-15, "{dt}");
+        }
+    }
+
+    #[test]
+    fn a_step_below_the_clocks_resolution_gives_no_piece() {
+        // 1e-17 s at t = 1 s: t + h == t, nothing to integrate
+        assert_eq!(sub_steps(1.0, 1e-17, 1).count(), 0);
+        // ten pieces of 1e-16 s at t = 1: only those that move the clock are kept
+        let pieces: Vec<_> = sub_steps(1.0, 1e-15, 10).collect();
+        assert!(!pieces.is_empty() && pieces.len() < 10, "{}", pieces.len());
+        assert!(pieces.iter().all(|&(_, dt)| dt > 0.0));
+    }
 }

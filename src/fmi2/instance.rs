@@ -392,16 +392,7 @@ impl<M: Model> Instance<M> {
         let n = n as u64;
         let before = self.model.clone();
         let mut result = Ok(());
-        for k in 0..n {
-            // Sub-step boundaries are computed from t and h each time, so the last one is t + h exactly.
-            let t0 = if k == 0 { t } else { t + h * (k as f64) / (n as f64) };
-            let t1 = if k + 1 == n { end } else { t + h * ((k + 1) as f64) / (n as f64) };
-            // A step shorter than the clock's resolution at t (h below half an ulp of t, as a
-            // host's last step to stopTime can be) moves no time: there is nothing to integrate,
-            // and a model must never be handed a zero step to divide by.
-            if t1 <= t0 {
-                continue;
-            }
+        for (t0, dt) in crate::model::sub_steps(t, h, n) {
             let env = ModelEnv {
                 logger: &self.logger,
                 resource_dir: self.resource_dir.as_deref(),
@@ -411,7 +402,7 @@ impl<M: Model> Instance<M> {
             };
             // Matched in place: moving the whole Result out first cost a store-forwarding stall
             // on its payload every step (a tenth of a Battery step's layer cost).
-            if let Err(e) = self.model.step(t0, t1 - t0, &env) {
+            if let Err(e) = self.model.step(t0, dt, &env) {
                 result = Err(e);
                 break;
             }
