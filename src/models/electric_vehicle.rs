@@ -235,6 +235,7 @@ mod tests {
     use crate::physics::pm_motor::PiGains;
     use crate::tools::packaging::repository_root;
     use crate::vehicle::dc_link::DcBus;
+    use crate::vehicle::machine::Bus;
     use crate::vehicle::reference::{Cycle, SpeedSource};
 
     fn env() -> Resources {

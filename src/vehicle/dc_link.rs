@@ -6,7 +6,7 @@ use crate::fmi_enum;
 use crate::model::{Env, Model, StepError};
 use crate::models::battery::BatteryFmu;
 use crate::physics::dc_source;
-use crate::vehicle::electric_car::Bus;
+use crate::vehicle::machine::Bus;
 use serde::{Deserialize, Serialize};
 
 fmi_enum! {
@@ -48,7 +48,7 @@ impl DcLink {
     }
 }
 
-impl crate::vehicle::hybrid_car::Pack for DcLink {
+impl crate::vehicle::machine::Pack for DcLink {
     #[inline]
     fn soc(&self) -> f64 {
         self.battery.soc

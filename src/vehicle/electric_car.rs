@@ -17,7 +17,7 @@ use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
 use crate::vehicle::ledger::{Account, Balance};
-use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::machine::{Bus, Surroundings, Traction};
 use crate::vehicle::mission::{Mission, MissionResults};
 use crate::vehicle::reference::Reference;
 use crate::{enumeration, fmi_enum, part, real};
@@ -38,47 +38,6 @@ impl From<TorqueSplit> for Strategy {
             TorqueSplit::Proportional => Strategy::Proportional,
         }
     }
-}
-
-/// A traction machine of the car: a Motor FMU model inside the car, or a port to a motor FMU
-/// outside it.
-pub trait Traction: ShaftMachine {
-    /// Whether the place holds a motor.
-    fn present(&self) -> bool;
-    /// The torque it gave at the end of its last step, N m (the predictor's guess for the next).
-    fn torque(&self) -> f64;
-    /// Electric energy it drew so far, J (negative: returned).
-    fn electric_energy(&self) -> f64;
-    /// The electric power it settles to at torque reference `torque`, shaft speed `omega` and
-    /// bus voltage `v_dc` (for a bus whose voltage depends on the draw).
-    fn settled_power(&self, torque: f64, omega: f64, v_dc: f64) -> f64;
-}
-
-/// What feeds the motors: a voltage for their inverters, and a store that takes the energy they
-/// drew or returned over a step.
-pub trait Bus {
-    fn voltage(&self) -> f64;
-    /// The voltage the motors see over the next step when they draw `draw(v)` at bus voltage v.
-    /// A bus whose voltage sags with the current returns the balance of the two, so that the
-    /// inverters are not held at a voltage the pack will not have: at a motor's voltage limit its
-    /// draw follows the voltage (4 N m per volt for the TMK0175-100), the pack's resistance seen
-    /// by its armature is several times its own, and passing the voltage from one step to the
-    /// next makes the two chatter. An ideal bus keeps its voltage.
-    fn voltage_for(&self, draw: &dyn Fn(f64) -> f64, regeneration: f64) -> f64 {
-        let _ = (draw, regeneration);
-        self.voltage()
-    }
-    /// The motors drew `energy` over dt (negative: returned); the store takes what is returned
-    /// only as far as `regeneration` says.
-    fn deliver(
-        &mut self,
-        energy: f64,
-        regeneration: f64,
-        ambient: f64,
-        t: f64,
-        dt: f64,
-        env: &dyn Env,
-    ) -> Result<(), StepError>;
 }
 
 /// The car's books: each flow an account, plus the bus energy counted three ways (thesis cases

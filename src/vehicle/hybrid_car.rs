@@ -10,21 +10,21 @@
 //! updates the speeds so that kinetic energy changes by exactly the work booked.
 
 use crate::model::{Env, StepError};
-use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Compliance, Loads};
+use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Compliance, Energies, Loads, Mid};
 use crate::physics::driver::SpeedPi;
-use crate::physics::fuzzy::MachineLimits;
+use crate::physics::fuzzy::{Factors, MachineLimits};
 use crate::physics::gearbox::{EfficiencyMaps, Gearbox};
 use crate::physics::road_load::CITY_CAR;
 use crate::physics::thermal::{Decay, ThermalNode};
 use crate::physics::tyre::{Tyre, TyreLaw};
 use crate::units::*;
 use crate::variables::{Text, Var};
+use crate::vehicle::clutch_mode::{self, Asked, ClutchInputs, ClutchMode, Commands, Context};
 use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
-use crate::vehicle::electric_car::{Bus, Traction};
 use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
-use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, SplitParameters};
+use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, Split, SplitParameters};
 use crate::vehicle::ledger::Balance;
-use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::machine::{BeltMotor, Crank, Pack, Surroundings};
 use crate::vehicle::reference::Reference;
 use crate::{boolean, enumeration, fmi_enum, integer, part, real};
 use serde::{Deserialize, Serialize};
@@ -38,37 +38,6 @@ pub const GEARBOX_RESOURCES: crate::model::ResourceList = &[
     ("gearbox_efficiency_example.csv", "data/gearbox/efficiency_example.csv"),
     ("gearbox.md", "data/gearbox/README.md"),
 ];
-
-/// The engine on the crankshaft as the car's controllers see it: the Engine FMU's model inside
-/// the car, or a port to an engine FMU outside it.
-pub trait Crank: ShaftMachine {
-    fn idle_speed(&self) -> f64;
-    /// Its wide-open-throttle torque at speed w, running or not (whether to start it depends on it).
-    fn full_load(&self, w: f64) -> f64;
-    /// The torque (<= 0) with which it resists being turned at w, throttle closed or switched off.
-    fn overrun(&mut self, w: f64) -> f64;
-    /// Its torque of best efficiency within [lo, hi] (0 < lo <= hi) at speed w (equation 3.6.14).
-    fn best_torque_within(&self, w: f64, lo: f64, hi: f64) -> f64;
-    fn running(&self) -> bool;
-    /// Switched on or off for the next step (start&stop).
-    fn set_running(&mut self, on: bool);
-    /// Running or not at the start of a run (no restart counted).
-    fn start_running(&mut self, on: bool);
-}
-
-/// The motor/alternator on the belt: what the fuzzy limits and the books need beyond a traction
-/// machine's.
-pub trait BeltMotor: Traction {
-    fn temperature(&self) -> f64;
-    /// Energy it dissipated so far, J.
-    fn losses(&self) -> f64;
-}
-
-/// The battery behind the motor: its voltage and books (a bus), and what the fuzzy limits read.
-pub trait Pack: Bus {
-    fn soc(&self) -> f64;
-    fn temperature(&self) -> f64;
-}
 
 fmi_enum! {
     pub enum ClutchState: CLUTCH_STATE = "ClutchState", "What the clutch does" {
@@ -298,6 +267,51 @@ impl Default for HybridCar {
     }
 }
 
+/// What the machines can give at the start of a step.
+struct Available {
+    soc: f64,
+    factors: Factors,
+    /// The motor's own positive limit, before the fuzzy factors and the belt, N m.
+    motor_peak: f64,
+    /// The motor's limits at the crankshaft after the fuzzy factors, N m.
+    motor_max: f64,
+    motor_min: f64,
+    idle: f64,
+    /// The speed at which the engine's full load and best torque are read: max(crankshaft, idle).
+    w_eval: f64,
+    wot: f64,
+    overrun: f64,
+}
+
+/// The driver's request as pedals, and the gear's ratio over the wheel radius and efficiency.
+struct Pedal {
+    throttle: f64,
+    brake_force: f64,
+    ratio_over_radius: f64,
+    gear_efficiency: f64,
+}
+
+/// What the machines did over a step.
+struct Driven {
+    mid: Mid,
+    energies: Energies,
+    /// The engine's impulse (N m s) and the motor's mean torque at its shaft (N m).
+    engine_impulse: f64,
+    motor_torque: f64,
+    /// The motor's losses over the step, and the electric energy it drew from the pack, J.
+    motor_loss: f64,
+    bus_energy: f64,
+}
+
+/// One step for the books: the driveline's energies (with a lock at the end of a gear change),
+/// what the machines did, the driver's speed error and the step's length.
+struct StepRecord<'a> {
+    energies: Energies,
+    driven: &'a Driven,
+    error: f64,
+    dt: f64,
+}
+
 impl HybridCar {
     /// The internal step the strategy needs when `internalStep` is 0: on the NEDC against a 1 ms
     /// run, strategies 1, 2 and 4 are within 8e-5 of the fuel at 10 ms; the full hybrids' engine
@@ -421,8 +435,8 @@ impl HybridCar {
         self.ledger.kinetic0 = d.kinetic_crank();
     }
 
-    /// One internal step from t: the driver, the strategy, the clutch and gear control, the
-    /// machines, the driveline, the battery, the books.
+    /// One internal step from t: reference -> driver -> the machines' limits -> split -> clutch
+    /// mode -> machines -> driveline -> gear change -> books.
     pub fn advance<E: Crank, M: BeltMotor, B: Pack>(
         &mut self,
         engine: &mut E,
@@ -434,163 +448,215 @@ impl HybridCar {
     ) -> Result<(), StepError> {
         let since = t - self.start;
         let v_ref = self.reference.stepping(since);
-        let (v0, w0) = (self.driveline.v, self.driveline.omega);
+        let v0 = self.driveline.v;
         let error = v_ref - v0;
         let force = self.driver.request_at(v_ref, v0);
         if v0 <= 0.0 && v_ref <= 0.0 {
             self.started_since_stop = false;
         }
+        let a = self.available(engine, motor, bus);
+        let pedal = self.pedal(force, a.wot);
+        self.driver.integrate(error, dt, pedal.throttle >= 1.0, false);
+        let situation = Situation {
+            throttle: pedal.throttle,
+            brake_force: pedal.brake_force,
+            speed: v0,
+            soc: a.soc,
+            engine_max: a.wot,
+            engine_overrun: a.overrun,
+            motor_max: a.motor_max,
+            motor_min: a.motor_min,
+            coupled: self.driveline.clutch == Clutch::Locked,
+            ratio_over_radius: pedal.ratio_over_radius,
+            gear_efficiency: pedal.gear_efficiency,
+            started_since_stop: self.started_since_stop,
+        };
+        let w_eval = a.w_eval;
+        let s = split(&self.split, &situation, |lo, hi| engine.best_torque_within(w_eval, lo, hi));
+        let c = self.clutch_commands(engine, &a, &pedal, &s, t);
+        self.update_gearbox_table();
+        let driven = self.drive_machines(engine, motor, bus, &c, a.overrun, t, dt, env)?;
+        let mut e = driven.energies;
+        self.shift_gears(&mut e, dt);
+        self.book(&StepRecord { energies: e, driven: &driven, error, dt });
+        let o = &mut self.out;
+        (o.throttle, o.brake_request, o.requested, o.electric_limit) =
+            (pedal.throttle, pedal.brake_force, s.requested, s.electric_limit);
+        (o.motor_max, o.motor_min, o.factor_drive, o.factor_brake) =
+            (a.motor_max, a.motor_min, a.factors.drive, a.factors.brake);
+        o.clutch_torque = if self.driveline.clutch == Clutch::Locked {
+            e.clutch / (driven.mid.omega * dt).max(1e-12)
+        } else {
+            c.clutch_torque
+        };
+        self.now = t + dt;
+        Ok(())
+    }
 
-        // What the machines can give now: the motor's limits through the fuzzy factors and the belt.
+    /// What the machines can give now: the motor's limits through the fuzzy factors and the belt,
+    /// the engine's full load and over-running torque.
+    fn available<E: Crank, M: BeltMotor, B: Pack>(&self, engine: &mut E, motor: &M, bus: &B) -> Available {
+        let w0 = self.driveline.omega;
         let (soc, theta_batt) = (bus.soc(), bus.temperature());
-        let f = self.limits.factors(soc, motor.temperature(), theta_batt);
+        let factors = self.limits.factors(soc, motor.temperature(), theta_batt);
         let (m_max, m_min) = motor.limits();
-        let motor_max = self.belt.to_crank(m_max.max(0.0) * f.drive);
-        let motor_min = self.belt.to_crank(m_min.min(0.0) * f.brake);
         let idle = engine.idle_speed();
         let w_eval = w0.max(idle);
-        let wot = engine.full_load(w_eval);
-        let overrun = engine.overrun(w0);
+        Available {
+            soc,
+            factors,
+            motor_peak: m_max,
+            motor_max: self.belt.to_crank(m_max.max(0.0) * factors.drive),
+            motor_min: self.belt.to_crank(m_min.min(0.0) * factors.brake),
+            idle,
+            w_eval,
+            wot: engine.full_load(w_eval),
+            overrun: engine.overrun(w0),
+        }
+    }
 
-        // The driver's force as a throttle (equation 3.6.2 read backwards) or a braking request.
+    /// The driver's force as a throttle (equation 3.6.2 read backwards) or a braking request, in
+    /// the gear engaged (or being engaged).
+    fn pedal(&self, force: f64, wot: f64) -> Pedal {
         let gear = if self.shift.active { self.shift.to } else { self.driveline.gear };
         let k = self.driveline.gearbox.ratio(gear) / self.driveline.car.radius;
         let eta = self.driveline.gearbox.efficiency(gear);
         let (throttle, brake_force) =
             if force > 0.0 { ((force / (k * eta) / wot.max(1e-9)).min(1.0), 0.0) } else { (0.0, -force) };
-        self.driver.integrate(error, dt, throttle >= 1.0, false);
-        let situation = Situation {
-            throttle,
-            brake_force,
-            speed: v0,
-            soc,
-            engine_max: wot,
-            engine_overrun: overrun,
-            motor_max,
-            motor_min,
-            coupled: self.driveline.clutch == Clutch::Locked,
-            ratio_over_radius: k,
-            gear_efficiency: eta,
-            started_since_stop: self.started_since_stop,
-        };
-        let s = split(&self.split, &situation, |lo, hi| engine.best_torque_within(w_eval, lo, hi));
+        Pedal { throttle, brake_force, ratio_over_radius: k, gear_efficiency: eta }
+    }
 
-        // The clutch and the engine's state, then the torques asked of the machines.
-        let jp = self.driveline.j_p;
-        let (mut engine_on, mut t_engine, mut t_motor, mut brakes) =
-            (s.engine_on, s.engine, s.motor, s.brakes);
-        if !engine_on && engine.running() && v0 > 0.0 && t - self.engine_started < self.launch.min_run {
-            engine_on = true;
+    /// The clutch's mode from the car's state and the commands it gives the machines, applied to
+    /// the clutch (`clutch_mode`).
+    fn clutch_commands<E: Crank>(
+        &mut self,
+        engine: &E,
+        a: &Available,
+        pedal: &Pedal,
+        s: &Split,
+        t: f64,
+    ) -> Commands {
+        let (v0, w0) = (self.driveline.v, self.driveline.omega);
+        let mut engine_wanted = s.engine_on;
+        if !engine_wanted && engine.running() && v0 > 0.0 && t - self.engine_started < self.launch.min_run {
+            engine_wanted = true;
         }
-        let mut t_clutch = 0.0;
+        let d = &self.driveline;
+        let gear_speed = d.gear_speed();
+        let inputs = ClutchInputs {
+            shifting: self.shift.active,
+            shift_open_phase: self.shift.open_phase(&self.schedule),
+            engine_wanted,
+            engine_running: engine.running(),
+            crank_speed: w0,
+            idle: a.idle,
+            car_speed: v0,
+            clutch: d.clutch,
+            gear: d.gear,
+            gear_speed,
+            throttle: pedal.throttle,
+        };
+        let mode = clutch_mode::decide(&inputs, &self.launch);
+        let asked = Asked {
+            engine_on: engine_wanted,
+            engine: s.engine,
+            motor: s.motor,
+            brakes: s.brakes,
+            requested: s.requested,
+        };
+        let context = Context {
+            brake_request: pedal.brake_force,
+            engine_running: engine.running(),
+            motor_max: a.motor_max,
+            starter_max: self.belt.to_crank(a.motor_peak.max(0.0)),
+            j_p: d.j_p,
+            slip: w0 - gear_speed,
+            crank_speed: w0,
+            shift_remaining: self.shift.remaining(&self.schedule),
+        };
+        let c =
+            clutch_mode::commands(mode, &asked, &context, &self.launch, || engine.full_load(w0.max(a.idle)));
+        self.cranking = mode == ClutchMode::Cranking;
         let d = &mut self.driveline;
-        let slip = w0 - d.gear_speed();
-        // A slipping clutch closing in `left` seconds onto the gearbox: the torque that brings the
-        // crankshaft to the gearbox's speed then, signed as the slip (it can only oppose it).
-        let engage = |t_machines: f64, left: f64| {
-            let t = t_machines + jp * slip / left.max(1e-3);
-            if slip >= 0.0 {
-                t.max(0.0)
-            } else {
-                t.min(0.0)
-            }
-        };
-        self.cranking = false;
-        if self.shift.active {
-            engine_on = engine.running();
-            t_motor = 0.0;
-            brakes = brake_force;
-            if self.shift.open_phase(&self.schedule) {
-                d.clutch = Clutch::Open;
-                t_engine = 0.0;
-            } else {
-                d.clutch = Clutch::Slipping;
-                t_clutch = engage(t_engine, self.shift.remaining(&self.schedule));
-            }
-        } else if engine_on && !engine.running() && w0 < idle {
-            engine_on = false;
-            if v0 <= 0.0 || d.clutch != Clutch::Locked {
-                // The belt motor cranks the engine to idle speed, declutched (a starter: no fuzzy limit).
-                self.cranking = true;
-                d.clutch = Clutch::Open;
-                t_motor = self.belt.to_crank(m_max.max(0.0));
-                t_engine = 0.0;
-            } else {
-                // Rolling electric below idle speed: the motor alone until the crankshaft gets there.
-                t_motor = s.requested.min(motor_max);
-                t_engine = 0.0;
-            }
-        } else if engine_on
-            && d.gear == 1
-            && ((d.clutch != Clutch::Locked && d.gear_speed() < self.launch.speed)
-                || (d.clutch == Clutch::Locked && w0 < self.launch.declutch))
-        {
-            t_motor = 0.0;
-            if throttle > 0.0 {
-                // Launch: the clutch passes the request, the governor holds the launch speed.
-                d.clutch = Clutch::Slipping;
-                t_clutch = s.requested.min(0.9 * engine.full_load(w0.max(idle)));
-                let hold = jp * (self.launch.speed - w0) / self.launch.governor;
-                t_engine = (t_clutch + hold).clamp(0.0, engine.full_load(w0.max(idle)));
-            } else {
-                d.clutch = Clutch::Open;
-                t_engine = 0.0;
-                brakes = brake_force;
-            }
-        } else if d.clutch != Clutch::Locked {
-            if !engine_on && v0 <= 0.0 {
-                // At a stop with the engine switched off: the crankshaft stops, the clutch closes.
-                self.ledger.engine_stop_loss += d.kinetic_crank();
-                d.omega = 0.0;
-                d.lock();
-            } else {
-                d.clutch = Clutch::Slipping;
-                t_clutch = engage(t_engine + t_motor, self.launch.engage);
-            }
+        if mode == ClutchMode::StopAndLock {
+            // The crankshaft's kinetic energy is lost as the engine stops declutched.
+            self.ledger.engine_stop_loss += d.kinetic_crank();
+            d.omega = 0.0;
+            d.lock();
+        } else if let Some(clutch) = c.clutch {
+            d.clutch = clutch;
         }
+        c
+    }
 
+    /// The gearbox table's efficiency at the last step's clutch torque, held over this one.
+    fn update_gearbox_table(&mut self) {
         if let Some(maps) = &self.gearbox_maps {
-            // The table's efficiency at the last step's clutch torque, held over this one.
+            let d = &mut self.driveline;
             let g = d.gear;
             d.gearbox.efficiency[(g - 1) as usize] =
                 maps.efficiency(g, self.gearbox_temperature, self.out.clutch_torque, d.gear_speed());
         }
+    }
 
-        // The machines run at the mid-step speeds predicted with the torques asked for.
-        let predicted = if engine_on && t_engine > 0.0 { t_engine } else { overrun };
-        let loads = Loads { crank: predicted + t_motor, clutch: t_clutch, brake: brakes };
+    /// The machines driven at the mid-step speeds predicted with the torques asked for, the
+    /// driveline advanced with what they gave, the pack paid, the gearbox's node heated.
+    #[allow(clippy::too_many_arguments)]
+    fn drive_machines<E: Crank, M: BeltMotor, B: Pack>(
+        &mut self,
+        engine: &mut E,
+        motor: &mut M,
+        bus: &mut B,
+        c: &Commands,
+        overrun: f64,
+        t: f64,
+        dt: f64,
+        env: &dyn Env,
+    ) -> Result<Driven, StepError> {
+        let predicted = if c.engine_on && c.engine > 0.0 { c.engine } else { overrun };
+        let loads = Loads { crank: predicted + c.motor, clutch: c.clutch_torque, brake: c.brakes };
+        let d = &mut self.driveline;
         d.set_grade(100.0 * self.grade);
         let mid = d.predict_mid(&loads, dt);
-        if engine_on && !engine.running() {
+        if c.engine_on && !engine.running() {
             self.engine_started = t;
         }
-        engine.set_running(engine_on);
-        if engine_on {
+        engine.set_running(c.engine_on);
+        if c.engine_on {
             self.started_since_stop = true;
         }
         let at = Surroundings { omega: mid.omega, v_dc: 0.0, ambient: self.ambient };
-        let engine_impulse = engine.drive(t_engine, at, t, dt, env)?;
-        let tau_b = self.belt.ratio;
-        let motor_at = Surroundings { omega: mid.omega / tau_b, v_dc: bus.voltage(), ambient: self.ambient };
+        let engine_impulse = engine.drive(c.engine, at, t, dt, env)?;
+        let motor_at =
+            Surroundings { omega: mid.omega / self.belt.ratio, v_dc: bus.voltage(), ambient: self.ambient };
         let (e0, l0) = (motor.electric_energy(), motor.losses());
-        let motor_impulse = motor.drive(self.belt.to_motor(t_motor), motor_at, t, dt, env)?;
+        let motor_impulse = motor.drive(self.belt.to_motor(c.motor), motor_at, t, dt, env)?;
         let t_em = motor_impulse / dt;
         let loads = Loads { crank: engine_impulse / dt + self.belt.to_crank(t_em), ..loads };
-        let e = self.driveline.advance(&loads, mid, dt);
-        let e_bus = motor.electric_energy() - e0;
-        bus.deliver(e_bus, 1.0, self.ambient, t, dt, env)?;
-
+        let energies = self.driveline.advance(&loads, mid, dt);
+        let bus_energy = motor.electric_energy() - e0;
+        bus.deliver(bus_energy, 1.0, self.ambient, t, dt, env)?;
         self.gearbox_temperature = self.gearbox_thermal.step_cached(
             &mut self.gearbox_decay,
             self.gearbox_temperature,
             self.ambient,
-            e.gearbox / dt,
+            energies.gearbox / dt,
             dt,
         );
+        Ok(Driven {
+            mid,
+            energies,
+            engine_impulse,
+            motor_torque: t_em,
+            motor_loss: motor.losses() - l0,
+            bus_energy,
+        })
+    }
 
-        // The gear change under way, or the next one.
+    /// The gear change under way, or the next one (a change that ends locks the clutch, and
+    /// what that lock passes and dissipates joins the step's energies).
+    fn shift_gears(&mut self, e: &mut Energies, dt: f64) {
         let d = &mut self.driveline;
-        let mut e = e;
         if self.shift.active {
             self.shift.elapsed += dt;
             if self.shift.elapsed >= self.schedule.duration - 1e-9 {
@@ -608,18 +674,21 @@ impl HybridCar {
                 d.clutch = Clutch::Open;
             }
         }
+    }
 
-        // The books.
+    /// The step's energies into the books of sections 3.6.3 to 3.6.11: the motor's and the
+    /// belt's losses on the side the power flowed, the clutch's work by its sign, the road's.
+    fn book(&mut self, step: &StepRecord) {
+        let (e, m, dt) = (&step.energies, step.driven, step.dt);
         let l = &mut self.ledger;
-        let p_em = t_em * mid.omega / tau_b * dt;
+        let p_em = m.motor_torque * m.mid.omega / self.belt.ratio * dt;
         let eta_b = self.belt.efficiency;
-        let motor_loss = motor.losses() - l0;
         if p_em >= 0.0 {
             l.belt_drive_loss += (1.0 - eta_b) * p_em;
-            l.motor_drive_loss += motor_loss;
+            l.motor_drive_loss += m.motor_loss;
         } else {
             l.belt_brake_loss += (1.0 - eta_b) / eta_b * -p_em;
-            l.motor_brake_loss += motor_loss;
+            l.motor_brake_loss += m.motor_loss;
         }
         if e.clutch >= 0.0 {
             l.clutch_positive += e.clutch;
@@ -633,25 +702,15 @@ impl HybridCar {
         l.grade += e.grade;
         l.brakes += e.brakes;
         l.tyre_work += e.tyre;
-        l.bus += e_bus;
-        l.engine_work += engine_impulse * mid.omega;
+        l.bus += m.bus_energy;
+        l.engine_work += m.engine_impulse * m.mid.omega;
         l.motor_work += p_em;
-        l.distance += mid.v * dt;
-        l.error_max = l.error_max.max(error.abs());
-        l.error_sq_time += error * error * dt;
+        l.distance += m.mid.v * dt;
+        l.error_max = l.error_max.max(step.error.abs());
+        l.error_sq_time += step.error * step.error * dt;
         l.time += dt;
-        let o = &mut self.out;
-        (o.throttle, o.brake_request, o.requested, o.electric_limit) =
-            (throttle, brake_force, s.requested, s.electric_limit);
-        (o.motor_max, o.motor_min, o.factor_drive, o.factor_brake) = (motor_max, motor_min, f.drive, f.brake);
-        o.clutch_torque = if self.driveline.clutch == Clutch::Locked {
-            e.clutch / (mid.omega * dt).max(1e-12)
-        } else {
-            t_clutch
-        };
-        self.now = t + dt;
-        Ok(())
     }
+
     /// The car side: what crossed the clutch against the road, the brakes and the kinetic energy.
     pub fn vehicle_balance(&self) -> Balance {
         let l = &self.ledger;
@@ -1124,3 +1183,235 @@ pub const ROAD_ENERGIES: &[&str] = &[
 ];
 /// The car side's residual, the trace and the mass.
 pub const CAR_RESULTS: &[&str] = &["vehicleBalanceResidual", "traceErrorMax", "traceErrorRms", "mass"];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Resources, Silent};
+    use crate::physics::torque_split::Limits;
+    use crate::vehicle::machine::{Bus, ShaftMachine, Traction};
+
+    /// An engine of round numbers: 100 N m at full load at any speed, -5 N m over-running, idle
+    /// at 80 rad/s; it gives what it is asked within them.
+    #[derive(Default)]
+    struct Engine {
+        on: bool,
+        impulses: f64,
+    }
+
+    impl ShaftMachine for Engine {
+        fn limits(&self) -> Limits {
+            (if self.on { 100.0 } else { 0.0 }, -5.0)
+        }
+        fn inertia(&self) -> f64 {
+            0.1
+        }
+        fn drive(
+            &mut self,
+            torque: f64,
+            _: Surroundings,
+            _: f64,
+            dt: f64,
+            _: &dyn Env,
+        ) -> Result<f64, StepError> {
+            let t = if self.on && torque > 0.0 { torque.min(100.0) } else { -5.0 };
+            self.impulses += t * dt;
+            Ok(t * dt)
+        }
+    }
+
+    impl Crank for Engine {
+        fn idle_speed(&self) -> f64 {
+            80.0
+        }
+        fn full_load(&self, _: f64) -> f64 {
+            100.0
+        }
+        fn overrun(&mut self, _: f64) -> f64 {
+            -5.0
+        }
+        fn best_torque_within(&self, _: f64, _: f64, hi: f64) -> f64 {
+            hi
+        }
+        fn running(&self) -> bool {
+            self.on
+        }
+        fn set_running(&mut self, on: bool) {
+            self.on = on;
+        }
+        fn start_running(&mut self, on: bool) {
+            self.on = on;
+        }
+    }
+
+    /// A motor of 90 % efficiency both ways within +-50 N m, 1 % of its electric energy lost.
+    #[derive(Default)]
+    struct Motor {
+        torque: f64,
+        electric: f64,
+        losses: f64,
+    }
+
+    impl ShaftMachine for Motor {
+        fn limits(&self) -> Limits {
+            (50.0, -50.0)
+        }
+        fn inertia(&self) -> f64 {
+            0.02
+        }
+        fn drive(
+            &mut self,
+            torque: f64,
+            at: Surroundings,
+            _: f64,
+            dt: f64,
+            _: &dyn Env,
+        ) -> Result<f64, StepError> {
+            self.torque = torque.clamp(-50.0, 50.0);
+            let p = self.torque * at.omega;
+            let drawn = if p >= 0.0 { p / 0.9 } else { p * 0.9 } * dt;
+            self.losses += (drawn - p * dt).abs();
+            self.electric += drawn;
+            Ok(self.torque * dt)
+        }
+    }
+
+    impl Traction for Motor {
+        fn present(&self) -> bool {
+            true
+        }
+        fn torque(&self) -> f64 {
+            self.torque
+        }
+        fn electric_energy(&self) -> f64 {
+            self.electric
+        }
+        fn settled_power(&self, torque: f64, omega: f64, _: f64) -> f64 {
+            torque * omega
+        }
+    }
+
+    impl BeltMotor for Motor {
+        fn temperature(&self) -> f64 {
+            ZERO_CELSIUS + 40.0
+        }
+        fn losses(&self) -> f64 {
+            self.losses
+        }
+    }
+
+    /// A pack that records what it was paid.
+    #[derive(Default)]
+    struct Pack {
+        paid: f64,
+    }
+
+    impl Bus for Pack {
+        fn voltage(&self) -> f64 {
+            350.0
+        }
+        fn deliver(
+            &mut self,
+            energy: f64,
+            _: f64,
+            _: f64,
+            _: f64,
+            _: f64,
+            _: &dyn Env,
+        ) -> Result<(), StepError> {
+            self.paid += energy;
+            Ok(())
+        }
+    }
+
+    impl super::Pack for Pack {
+        fn soc(&self) -> f64 {
+            0.6
+        }
+        fn temperature(&self) -> f64 {
+            ZERO_CELSIUS + 25.0
+        }
+    }
+
+    fn env() -> Resources {
+        Resources(crate::tools::packaging::spec("HybridVehicle").unwrap().resource_dir().unwrap())
+    }
+
+    /// The car with the fake machines, started on the NEDC.
+    fn car(strategy: HybridStrategy) -> (HybridCar, Engine, Motor, Pack) {
+        let mut car = HybridCar::default();
+        car.split.strategy = strategy;
+        car.prepare(&env()).unwrap();
+        let (mut engine, motor) = (Engine::default(), Motor::default());
+        car.finish_start(&mut engine, &motor, 30.0);
+        (car, engine, motor, Pack::default())
+    }
+
+    #[test]
+    fn any_engine_motor_and_pack_behind_the_traits_drive_the_car_and_the_books_close() {
+        for strategy in [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid] {
+            let (mut car, mut engine, mut motor, mut pack) = car(strategy);
+            let dt = car.step_length();
+            // the NEDC's first hill: launch, 15 km/h, braking to a stop
+            for k in 0..(30.0 / dt) as usize {
+                car.advance(&mut engine, &mut motor, &mut pack, k as f64 * dt, dt, &Silent).unwrap();
+            }
+            car.update_outputs();
+            let l = &car.ledger;
+            assert!(l.distance > 20.0, "{strategy:?}: the car moved off ({} m)", l.distance);
+            // the pack was paid exactly what the motor drew, and the books say so
+            assert_eq!(pack.paid, motor.electric, "{strategy:?}");
+            assert_eq!(l.bus, motor.electric, "{strategy:?}");
+            // the motor's own losses, split between driving and braking
+            assert!(
+                (l.motor_drive_loss + l.motor_brake_loss - motor.losses).abs() < 1e-9 * motor.losses.max(1.0)
+            );
+            let scale = l.engine_work.abs() + l.motor_work.abs();
+            assert!(car.out.shaft_balance.abs() < 1e-9 * scale, "{strategy:?}: {}", car.shaft_balance());
+            assert!(car.out.vehicle_balance.abs() < 1e-9 * scale, "{strategy:?}: {}", car.vehicle_balance());
+        }
+    }
+
+    #[test]
+    fn the_books_take_each_energy_on_the_side_its_power_flowed() {
+        let (mut car, ..) = car(HybridStrategy::SimpleHybrid);
+        let mid = Mid { omega: 200.0, v: 10.0 };
+        let energies = Energies {
+            clutch: 300.0,
+            slip: 2.0,
+            gearbox: 3.0,
+            drag: 4.0,
+            rolling: 5.0,
+            brakes: 6.0,
+            ..Default::default()
+        };
+        // the motor driving at 12 N m on its shaft (200 / 1.2 rad/s) for 0.01 s
+        let driving = Driven {
+            mid,
+            energies,
+            engine_impulse: 0.5,
+            motor_torque: 12.0,
+            motor_loss: 1.5,
+            bus_energy: 21.0,
+        };
+        car.book(&StepRecord { energies, driven: &driving, error: -0.2, dt: 0.01 });
+        let p_em = 12.0 * 200.0 / 1.2 * 0.01;
+        let l = car.ledger.clone();
+        assert_eq!((l.motor_work, l.motor_drive_loss, l.motor_brake_loss), (p_em, 1.5, 0.0));
+        assert_eq!((l.belt_drive_loss, l.belt_brake_loss), ((1.0 - 0.95) * p_em, 0.0));
+        assert_eq!((l.clutch_positive, l.clutch_negative, l.clutch_slip, l.gearbox), (300.0, 0.0, 2.0, 3.0));
+        assert_eq!((l.drag, l.rolling, l.brakes, l.bus, l.engine_work), (4.0, 5.0, 6.0, 21.0, 0.5 * 200.0));
+        assert_eq!((l.distance, l.error_max, l.time), (10.0 * 0.01, 0.2, 0.01));
+        assert!((l.error_sq_time - 0.04 * 0.01).abs() < 1e-18);
+        // braking: the motor's loss on the braking side, the belt's as (1 - eta) / eta of its
+        // power, the clutch's energy as taken from it
+        let braking_energies = Energies { clutch: -100.0, ..Default::default() };
+        let braking = Driven { motor_torque: -12.0, energies: braking_energies, ..driving };
+        car.book(&StepRecord { energies: braking_energies, driven: &braking, error: 0.1, dt: 0.01 });
+        let l = &car.ledger;
+        assert_eq!((l.motor_drive_loss, l.motor_brake_loss), (1.5, 1.5));
+        assert_eq!(l.belt_brake_loss, (1.0 - 0.95) / 0.95 * p_em);
+        assert_eq!((l.clutch_positive, l.clutch_negative), (300.0, 100.0));
+        assert_eq!((l.motor_work, l.error_max), (0.0, 0.2));
+    }
+}

@@ -3,6 +3,7 @@
 //! compose physics components and component FMU models (Motor, Battery) unchanged, and know
 //! nothing about C.
 
+pub mod clutch_mode;
 pub mod dc_link;
 pub mod declarations;
 pub mod electric_car;

@@ -5,7 +5,7 @@ use crate::fmi_enum;
 use crate::model::{Env, Model, StepError};
 use crate::models::motor::{MotorFmu, MotorType};
 use crate::physics::torque_split::Limits;
-use crate::vehicle::electric_car::Traction;
+use crate::vehicle::machine::Traction;
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use serde::{Deserialize, Serialize};
 
@@ -165,7 +165,7 @@ impl Traction for Slot {
     }
 }
 
-impl crate::vehicle::hybrid_car::BeltMotor for Slot {
+impl crate::vehicle::machine::BeltMotor for Slot {
     #[inline]
     fn temperature(&self) -> f64 {
         self.motor.theta
