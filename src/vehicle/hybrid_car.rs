@@ -590,6 +590,7 @@ impl HybridCar {
     }
 
     /// The gearbox table's efficiency at the last step's clutch torque, held over this one.
+    #[inline]
     fn update_gearbox_table(&mut self) {
         if let Some(maps) = &self.gearbox_maps {
             let d = &mut self.driveline;

@@ -40,3 +40,16 @@ def test_no_issue_numbers_or_dated_notes(page):
     text = page.read_text()
     assert not re.search(r"\bissues? \d+", text, re.I), re.search(r".{0,40}\bissues? \d+.{0,40}", text, re.I).group(0)
     assert not re.search(r"\b20\d\d-\d\d-\d\d\b", text), re.search(r".{0,40}\b20\d\d-\d\d-\d\d\b.{0,40}", text).group(0)
+
+
+def test_the_architecture_map_names_every_module_and_only_modules_that_exist():
+    """Every source file of src/ is named in ARCHITECTURE.md's map (its layers diagram), and every
+    file the map names exists: the map cannot drift from the code."""
+    block = (ROOT / "ARCHITECTURE.md").read_text().split("```")[1]
+    words = set(re.findall(r"\w+", block))
+    sources = [p for p in (ROOT / "src").rglob("*.rs") if p.stem not in ("mod", "lib")]
+    unnamed = [p.relative_to(ROOT).as_posix() for p in sources if p.stem not in words]
+    assert not unnamed, f"ARCHITECTURE.md's map does not name {unnamed}"
+    stems = {p.name for p in sources} | {"mod.rs", "lib.rs"}
+    stale = [f for f in set(re.findall(r"[\w/]+\.rs\b", block)) if f.split("/")[-1] not in stems]
+    assert not stale, f"ARCHITECTURE.md's map names files that do not exist: {stale}"
