@@ -40,7 +40,7 @@ FAST_SKIP=(
 globs=()
 while [[ $# -gt 0 && "$1" != "--" ]]; do globs+=("$1"); shift; done
 [[ "${1:-}" == "--" ]] && shift
-[[ ${#globs[@]} -eq 0 ]] && globs=('src/fmi2/**' 'src/physics/**' 'src/numerics/**')
+[[ ${#globs[@]} -eq 0 ]] && globs=('src/fmi2/**' 'src/physics/**' 'src/numerics/**' 'src/vehicle/torque_split.rs' 'src/vehicle/clutch_mode.rs')
 files=()
 targets=(--cargo-arg=--lib)
 for g in "${globs[@]}"; do

@@ -13,6 +13,5 @@ pub mod motor_map;
 pub mod pm_motor;
 pub mod road_load;
 pub mod thermal;
-pub mod torque_split;
 pub mod tremblay;
 pub mod tyre;

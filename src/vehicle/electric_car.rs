@@ -12,14 +12,14 @@ use crate::model::{Env, StepError};
 use crate::physics::driveline::Driveline;
 use crate::physics::driver::SpeedPi;
 use crate::physics::road_load::{Slope, CITY_CAR};
-use crate::physics::torque_split::{split, Limits, Strategy};
 use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
 use crate::vehicle::ledger::{Account, Balance};
-use crate::vehicle::machine::{Bus, Surroundings, Traction};
+use crate::vehicle::machine::{Bus, Limits, Surroundings, Traction};
 use crate::vehicle::mission::{Mission, MissionResults};
 use crate::vehicle::reference::Reference;
+use crate::vehicle::torque_split::split;
 use crate::{enumeration, fmi_enum, part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
@@ -28,15 +28,6 @@ fmi_enum! {
     pub enum TorqueSplit: STRATEGY = "TorqueSplit", "Torque split between EM1 and EM2 (thesis section 2.4)" {
         Em1First = 1, "em1First", "strategy 1: saturate EM1 first, then EM2";
         Proportional = 2, "proportional", "strategy 2: in proportion to each motor's maximum torque";
-    }
-}
-
-impl From<TorqueSplit> for Strategy {
-    fn from(s: TorqueSplit) -> Strategy {
-        match s {
-            TorqueSplit::Em1First => Strategy::Em1First,
-            TorqueSplit::Proportional => Strategy::Proportional,
-        }
     }
 }
 
@@ -210,7 +201,7 @@ impl ElectricCar {
         let dt = self.last_step;
         let v_ref_mid = self.reference_at(self.now - self.start + 0.5 * dt);
         let (request, _) = Self::request(&self.driveline, self.k_request, &mut driver, v_ref_mid, dt);
-        split(request, limits, self.strategy.into())
+        split(request, limits, self.strategy)
     }
 
     /// The driver's total torque request over a step of dt towards the reference at mid-step,
@@ -254,8 +245,8 @@ impl ElectricCar {
         let (request, error_mid) =
             Self::request(&self.driveline, self.k_request, &mut self.driver, v_ref_mid, dt);
         let limits = [motors[0].limits(), motors[1].limits()];
-        let (torques, friction_request) = split(request, limits, self.strategy.into());
-        let up = request > limits[0].0.max(0.0) + limits[1].0.max(0.0);
+        let (torques, friction_request) = split(request, limits, self.strategy);
+        let up = request > limits[0].drive.max(0.0) + limits[1].drive.max(0.0);
         self.driver.integrate(error_mid, dt, up, false);
 
         // The motors run at the mid-step speed predicted with last step's torque.

@@ -5,16 +5,15 @@
 
 use crate::model::{Env, Model, StepError};
 use crate::models::engine::EngineFmu;
-use crate::physics::torque_split::Limits;
 use crate::vehicle::machine::Crank;
-use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::machine::{Limits, ShaftMachine, Surroundings};
 
 impl ShaftMachine for EngineFmu {
     fn limits(&self) -> Limits {
         if self.on {
-            (self.wot_at(self.omega), self.overrun_now())
+            Limits::new(self.wot_at(self.omega), self.overrun_now())
         } else {
-            (0.0, self.overrun_now())
+            Limits::new(0.0, self.overrun_now())
         }
     }
 
@@ -86,6 +85,6 @@ mod tests {
         // a negative torque closes the throttle: over-running at 10 % of WOT
         let impulse = e.drive(-5.0, at, 0.1, 0.1, &Silent).unwrap();
         assert!((impulse / 0.1 + 0.1 * e.wot_at(300.0)).abs() < 1e-12);
-        assert_eq!(e.limits().1, e.overrun_now());
+        assert_eq!(e.limits().brake, e.overrun_now());
     }
 }

@@ -24,7 +24,7 @@ use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAME
 use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
 use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, Split, SplitParameters};
 use crate::vehicle::ledger::Balance;
-use crate::vehicle::machine::{BeltMotor, Crank, Pack, Surroundings};
+use crate::vehicle::machine::{BeltMotor, Crank, Limits, Pack, Surroundings};
 use crate::vehicle::reference::Reference;
 use crate::{boolean, enumeration, fmi_enum, integer, part, real};
 use serde::{Deserialize, Serialize};
@@ -499,7 +499,7 @@ impl HybridCar {
         let w0 = self.driveline.omega;
         let (soc, theta_batt) = (bus.soc(), bus.temperature());
         let factors = self.limits.factors(soc, motor.temperature(), theta_batt);
-        let (m_max, m_min) = motor.limits();
+        let Limits { drive: m_max, brake: m_min } = motor.limits();
         let idle = engine.idle_speed();
         let w_eval = w0.max(idle);
         Available {
@@ -1189,7 +1189,6 @@ pub const CAR_RESULTS: &[&str] = &["vehicleBalanceResidual", "traceErrorMax", "t
 mod tests {
     use super::*;
     use crate::model::{Resources, Silent};
-    use crate::physics::torque_split::Limits;
     use crate::vehicle::machine::{Bus, ShaftMachine, Traction};
 
     /// An engine of round numbers: 100 N m at full load at any speed, -5 N m over-running, idle
@@ -1202,7 +1201,7 @@ mod tests {
 
     impl ShaftMachine for Engine {
         fn limits(&self) -> Limits {
-            (if self.on { 100.0 } else { 0.0 }, -5.0)
+            Limits::new(if self.on { 100.0 } else { 0.0 }, -5.0)
         }
         fn inertia(&self) -> f64 {
             0.1
@@ -1255,7 +1254,7 @@ mod tests {
 
     impl ShaftMachine for Motor {
         fn limits(&self) -> Limits {
-            (50.0, -50.0)
+            Limits::new(50.0, -50.0)
         }
         fn inertia(&self) -> f64 {
             0.02

@@ -7,7 +7,20 @@
 //! models implement them inside a car, the chassis' ports (`vehicle::ports`) outside it.
 
 use crate::model::{Env, StepError};
-use crate::physics::torque_split::Limits;
+
+/// What a machine can give now: its largest driving torque and its largest braking torque
+/// (negative); above its voltage limit a motor can only brake, and its `drive` is negative too.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Limits {
+    pub drive: f64,
+    pub brake: f64,
+}
+
+impl Limits {
+    pub const fn new(drive: f64, brake: f64) -> Limits {
+        Limits { drive, brake }
+    }
+}
 
 /// What a machine runs in over a step, held: the shaft speed, the bus voltage (for an electric
 /// machine), the air around it.

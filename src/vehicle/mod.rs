@@ -17,3 +17,4 @@ pub mod mission;
 pub mod motors;
 pub mod ports;
 pub mod reference;
+pub mod torque_split;

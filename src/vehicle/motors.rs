@@ -4,9 +4,8 @@
 use crate::fmi_enum;
 use crate::model::{Env, Model, StepError};
 use crate::models::motor::{MotorFmu, MotorType};
-use crate::physics::torque_split::Limits;
 use crate::vehicle::machine::Traction;
-use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::machine::{Limits, ShaftMachine, Surroundings};
 use serde::{Deserialize, Serialize};
 
 fmi_enum! {
@@ -109,7 +108,7 @@ impl ShaftMachine for Slot {
     /// What the motor can give now (nothing for an empty place).
     #[inline]
     fn limits(&self) -> Limits {
-        self.active().map_or((0.0, 0.0), |m| (m.out.max_torque, m.out.min_torque))
+        self.active().map_or(Limits::default(), |m| Limits::new(m.out.max_torque, m.out.min_torque))
     }
 
     /// Runs the motor over dt with torque reference `torque`; returns the torque impulse it

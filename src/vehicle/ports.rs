@@ -6,13 +6,12 @@
 
 use crate::model::{Env, StepError};
 use crate::physics::pm_motor::TMK0175_100;
-use crate::physics::torque_split::Limits;
 use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::dc_link::DcBus;
 use crate::vehicle::machine::{BeltMotor, Crank, Pack};
 use crate::vehicle::machine::{Bus, Traction};
-use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::machine::{Limits, ShaftMachine, Surroundings};
 use crate::{boolean, enumeration, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
@@ -73,9 +72,9 @@ impl Default for MotorPort {
 impl ShaftMachine for MotorPort {
     fn limits(&self) -> Limits {
         if self.connected {
-            (self.max_torque, self.min_torque)
+            Limits::new(self.max_torque, self.min_torque)
         } else {
-            (0.0, 0.0)
+            Limits::default()
         }
     }
 
@@ -284,7 +283,7 @@ impl Default for EnginePort {
 
 impl ShaftMachine for EnginePort {
     fn limits(&self) -> Limits {
-        (if self.on { self.full_load_torque } else { 0.0 }, self.overrun_torque)
+        Limits::new(if self.on { self.full_load_torque } else { 0.0 }, self.overrun_torque)
     }
 
     fn inertia(&self) -> f64 {

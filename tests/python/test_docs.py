@@ -53,3 +53,20 @@ def test_the_architecture_map_names_every_module_and_only_modules_that_exist():
     stems = {p.name for p in sources} | {"mod.rs", "lib.rs"}
     stale = [f for f in set(re.findall(r"[\w/]+\.rs\b", block)) if f.split("/")[-1] not in stems]
     assert not stale, f"ARCHITECTURE.md's map names files that do not exist: {stale}"
+
+
+def test_the_layers_depend_on_each_other_as_the_map_says():
+    """physics and numerics use no FMI type and no car; the component models (Battery, Motor,
+    Engine) never reach into vehicle: ARCHITECTURE.md's rule by role, held by the code."""
+    banned = re.compile(r"\buse crate::(vehicle|models|fmi2|variables|model)\b|fmi_enum!|crate::(vehicle|models|fmi2)::")
+    crossing = []
+    for layer in ("physics", "numerics"):
+        for p in (ROOT / "src" / layer).rglob("*.rs"):
+            code = "\n".join(line for line in p.read_text().splitlines() if not line.lstrip().startswith("//"))
+            if banned.search(code):
+                crossing.append(p.relative_to(ROOT).as_posix())
+    for name in ("battery", "motor", "engine"):
+        p = ROOT / "src" / "models" / f"{name}.rs"
+        if "crate::vehicle" in p.read_text():
+            crossing.append(p.relative_to(ROOT).as_posix())
+    assert not crossing, f"against the layers' rule: {crossing}"
