@@ -14,6 +14,8 @@ cargo fmt --all --check
 cargo clippy --workspace --all-targets --release --quiet -- -D warnings
 echo "== cargo test"
 cargo test --workspace --release
+echo "== the library's unit tests without the build tools (the physics needs none of them)"
+cargo test --release --lib --no-default-features --quiet
 echo "== fmpy validation"
 .venv/bin/powertrain validate
 echo "== cross-check: every reference case replayed in fmpy and libcosim, then fmpy's validators"

@@ -17,6 +17,8 @@ pub mod model;
 pub mod models;
 pub mod numerics;
 pub mod physics;
+#[cfg(test)]
+pub mod test_support;
 #[cfg(feature = "tools")]
 pub mod tools;
 pub mod units;

@@ -133,7 +133,7 @@ fn a_car_without_motors_or_with_a_bad_cycle_file_is_refused() {
 /// edited between two runs must still be read again, and one left alone gives the same run.
 #[test]
 fn a_cycle_file_edited_between_runs_of_one_instance_is_read_again() {
-    let dir = powertrain::tools::scratch::ScratchDir::new("ev_cycle_edited");
+    let dir = common::ScratchDir::new("ev_cycle_edited");
     let file = dir.file("cycle.csv", "time_s,speed_kmh\n0,0\n10,36\n20,36\n");
     let inst = SCENARIO.instance("edited");
     let run = |inst: &Instance| {

@@ -58,7 +58,7 @@ fn missing_resources_and_bad_maps_fail_initialization_with_the_reason() {
         OK,
         "after the error, back in initialization mode"
     );
-    let dir = powertrain::tools::scratch::ScratchDir::new("engine_bad");
+    let dir = common::ScratchDir::new("engine_bad");
     let bsfc = dir.file("bsfc.csv", "speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,280\n");
     let wot = format!("{}/data/engines/fc_si41_max_torque.csv", env!("CARGO_MANIFEST_DIR"));
     assert_eq!(inst.set_string("map.torqueFile", &wot), OK);

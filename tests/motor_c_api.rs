@@ -105,7 +105,7 @@ fn a_map_model_without_its_files_fails_initialization_with_the_reason() {
         "after the error, back in initialization mode"
     );
     // A malformed user file: the message names the file and the line.
-    let dir = powertrain::tools::scratch::ScratchDir::new("motor_bad_map");
+    let dir = common::ScratchDir::new("motor_bad_map");
     let bad = dir.file("torque.csv", "speed_rad_s,max_torque_Nm,min_torque_Nm\n0,100,-100\n50,1e999,-90\n");
     let eff = format!("{}/data/motors/TMK0175-100_efficiency.csv", env!("CARGO_MANIFEST_DIR"));
     assert_eq!(inst.set_string("map.efficiencyFile", &eff), OK);

@@ -75,7 +75,7 @@ impl Tables {
 mod tests {
     use super::*;
 
-    use crate::tools::scratch::ScratchDir;
+    use crate::test_support::ScratchDir;
 
     fn write(path: &Path, text: &str) {
         std::fs::write(path, text).unwrap();

@@ -199,7 +199,7 @@ impl Model for ElectricChassis {
 mod tests {
     use super::*;
     use crate::model::Resources;
-    use crate::tools::packaging::repository_root;
+    use crate::test_support::repository_root;
     use crate::vehicle::reference::SpeedSource;
 
     fn env() -> Resources {

@@ -233,7 +233,7 @@ mod tests {
     use super::*;
     use crate::model::Resources;
     use crate::physics::pm_motor::PiGains;
-    use crate::tools::packaging::repository_root;
+    use crate::test_support::repository_root;
     use crate::vehicle::dc_link::DcBus;
     use crate::vehicle::machine::Bus;
     use crate::vehicle::reference::{Cycle, SpeedSource};

@@ -573,7 +573,7 @@ impl EngineFmu {
 mod accounting_tests {
     use super::*;
     use crate::model::{Resources, Silent};
-    use crate::tools::packaging::repository_root;
+    use crate::test_support::repository_root;
 
     #[test]
     fn overrun_energy_and_fuel_volume_are_what_their_definitions_say() {
@@ -606,7 +606,7 @@ mod tests {
     use super::*;
     use crate::model::Resources;
     use crate::physics::combustion::G_PER_KWH;
-    use crate::tools::packaging::repository_root;
+    use crate::test_support::repository_root;
 
     /// The shipped data, as the FMU finds them in its resources.
     fn env() -> Resources {
@@ -779,7 +779,7 @@ mod tests {
 #[cfg(test)]
 mod reach_tests {
     use super::*;
-    use crate::tools::packaging::repository_root;
+    use crate::test_support::repository_root;
 
     fn engine() -> EngineFmu {
         crate::model::initialized(&crate::model::Resources(repository_root().join("data/engines")), |_| {})

@@ -183,7 +183,8 @@ impl Model for HybridChassis {
     }
 }
 
-#[cfg(test)]
+// These tests gather the FMU's resources (or characterize a motor) with the build tools.
+#[cfg(all(test, feature = "tools"))]
 mod tests {
     use super::*;
     use crate::model::{step_over, Resources};

@@ -324,7 +324,8 @@ const HYBRID_RESOURCES: ResourceList =
 
 const MOTOR_RESOURCES: ResourceList = <MotorFmu as Model>::INFO.resources;
 
-#[cfg(test)]
+// These tests gather the FMU's resources (or characterize a motor) with the build tools.
+#[cfg(all(test, feature = "tools"))]
 mod tests_support {
     use super::*;
     use crate::model::Resources;
@@ -342,7 +343,8 @@ mod tests_support {
     }
 }
 
-#[cfg(test)]
+// These tests gather the FMU's resources (or characterize a motor) with the build tools.
+#[cfg(all(test, feature = "tools"))]
 mod tests {
     use super::tests_support::*;
     use super::*;
@@ -727,7 +729,7 @@ mod tests {
     #[test]
     fn the_gearbox_table_and_its_thermal_node() {
         // A table holding 95 % everywhere is the constant gearbox, bit for bit.
-        let dir = crate::tools::scratch::ScratchDir::new("hybrid_gearbox");
+        let dir = crate::test_support::ScratchDir::new("hybrid_gearbox");
         let mut flat = String::from("gear,temperature_K,torque_Nm,speed_rad_s,efficiency\n");
         for g in 1..=5 {
             for (th, t, w) in

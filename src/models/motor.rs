@@ -578,12 +578,13 @@ impl Model for MotorFmu {
     }
 }
 
-#[cfg(test)]
+// These tests gather the FMU's resources (or characterize a motor) with the build tools.
+#[cfg(all(test, feature = "tools"))]
 mod tests {
     use super::*;
     use crate::model::Silent;
+    use crate::test_support::repository_root;
     use crate::tools::characterize;
-    use crate::tools::packaging::repository_root;
 
     const C: f64 = ZERO_CELSIUS;
     const RPM: f64 = std::f64::consts::PI / 30.0;

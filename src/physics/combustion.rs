@@ -125,7 +125,7 @@ impl FuelModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tools::packaging::repository_root;
+    use crate::test_support::repository_root;
 
     fn maps() -> EngineMaps {
         let d = repository_root().join("data/engines");
@@ -170,7 +170,7 @@ mod tests {
 
     #[test]
     fn malformed_files_name_the_file_and_line() {
-        let dir = crate::tools::scratch::ScratchDir::new("engine_maps");
+        let dir = crate::test_support::ScratchDir::new("engine_maps");
         let wot = dir.file("wot.csv", "speed_rad_s,max_torque_Nm\n100,60\n200,70\n");
         let cases = [
             ("speed_rad_s,torque_10_Nm,torque_20_Nm\n100,300,250\n200,300\n", "line 3"),

@@ -113,7 +113,7 @@ impl DriveCycle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tools::packaging::repository_root;
+    use crate::test_support::repository_root;
 
     #[test]
     fn shipped_cycles_have_the_published_figures() {
@@ -193,7 +193,7 @@ mod tests {
 
     #[test]
     fn malformed_cycles_name_the_line() {
-        let dir = crate::tools::scratch::ScratchDir::new("cycles");
+        let dir = crate::test_support::ScratchDir::new("cycles");
         for (text, want) in [
             ("time_s,speed_kmh\n0,0\n1,-3\n", "line 3"),
             ("time_s,speed_kmh\n0,0\n0,3\n", "line 3"),

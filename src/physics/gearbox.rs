@@ -190,7 +190,7 @@ mod tests {
 
     #[test]
     fn efficiency_maps_read_per_gear_and_refuse_holes() {
-        let dir = crate::tools::scratch::ScratchDir::new("gearbox_maps");
+        let dir = crate::test_support::ScratchDir::new("gearbox_maps");
         let text = grid_text();
         let m = EfficiencyMaps::read(&dir.file("ok.csv", &text)).unwrap();
         assert_eq!(m.gears.len(), 2);

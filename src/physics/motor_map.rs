@@ -136,7 +136,7 @@ impl MotorMap {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tools::scratch::ScratchDir;
+    use crate::test_support::ScratchDir;
 
     fn files(dir: &ScratchDir, torque: &str, eff: &str) -> (std::path::PathBuf, std::path::PathBuf) {
         (dir.file("t.csv", torque), dir.file("e.csv", eff))

@@ -7,5 +7,4 @@ pub mod characterize;
 pub mod cross_check;
 pub mod packaging;
 pub mod plot;
-pub mod scratch;
 pub mod ssp;

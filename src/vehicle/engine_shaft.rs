@@ -70,7 +70,7 @@ impl Crank for EngineFmu {
 mod tests {
     use super::*;
     use crate::model::{Resources, Silent};
-    use crate::tools::packaging::repository_root;
+    use crate::test_support::repository_root;
 
     fn engine() -> EngineFmu {
         crate::model::initialized(&Resources(repository_root().join("data/engines")), |_| {}).unwrap()

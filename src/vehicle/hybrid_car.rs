@@ -123,7 +123,7 @@ pub struct Launch {
 
 /// The books of sections 3.6.3 to 3.6.11, J.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
-pub struct Ledger {
+pub struct Books {
     pub motor_drive_loss: f64,
     pub motor_brake_loss: f64,
     pub belt_drive_loss: f64,
@@ -208,7 +208,7 @@ pub struct HybridCar {
     pub started_since_stop: bool,
     /// When the engine last started.
     pub engine_started: f64,
-    pub ledger: Ledger,
+    pub ledger: Books,
     // outputs
     pub out: Outputs,
 }
@@ -258,7 +258,7 @@ impl Default for HybridCar {
             cranking: false,
             started_since_stop: false,
             engine_started: 0.0,
-            ledger: Ledger::default(),
+            ledger: Books::default(),
             out: Outputs::default(),
         };
         c.split.strategy = HybridStrategy::SimpleHybrid;
@@ -431,7 +431,7 @@ impl HybridCar {
         self.cranking = false;
         self.started_since_stop = on;
         self.engine_started = self.start;
-        self.ledger = Ledger::default();
+        self.ledger = Books::default();
         self.ledger.kinetic0 = d.kinetic_crank();
     }
 
@@ -1185,7 +1185,8 @@ pub const ROAD_ENERGIES: &[&str] = &[
 /// The car side's residual, the trace and the mass.
 pub const CAR_RESULTS: &[&str] = &["vehicleBalanceResidual", "traceErrorMax", "traceErrorRms", "mass"];
 
-#[cfg(test)]
+// These tests gather the FMU's resources (or characterize a motor) with the build tools.
+#[cfg(all(test, feature = "tools"))]
 mod tests {
     use super::*;
     use crate::model::{Resources, Silent};

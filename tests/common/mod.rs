@@ -16,6 +16,12 @@ pub const FATAL: c_int = 4;
 
 pub mod host_logger;
 
+// The library's own test support (a scratch folder, the repository's folder), one file for both.
+#[path = "../../src/test_support.rs"]
+mod test_support;
+#[allow(unused_imports)]
+pub use test_support::ScratchDir;
+
 #[repr(C)]
 pub struct Callbacks {
     /// The variadic fmi2CallbackLogger: `host_logger::forward_logger`, written in C.

@@ -1,7 +1,15 @@
-//! A scratch folder for tests that need files of their own (a malformed map, a user's cycle):
-//! unique to the process and the test, removed when dropped, so tests run side by side.
+//! What tests need and the FMUs never do: the repository's folder (for the shipped data) and a
+//! scratch folder for tests that need files of their own (a malformed map, a user's cycle),
+//! unique to the process and the test, removed when dropped, so tests run side by side. The
+//! library's unit tests have it as `crate::test_support` (without the `tools` feature), the C-API
+//! tests through `tests/common`, which includes this file.
 
 use std::path::{Path, PathBuf};
+
+/// The repository's folder (the crate's manifest directory).
+pub fn repository_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
 
 pub struct ScratchDir(PathBuf);
 
