@@ -608,8 +608,41 @@ macro_rules! enumeration {
 /// ```
 ///
 /// The enum serializes as its i32, so an FMU state holds the same bytes as an integer would.
+///
+/// `fmi_enum! { impl path::Enum: TYPE = "Name", "description" { Variant = 0, "item", "..."; } }`
+/// gives an enum defined elsewhere (a component's state in `physics`, which knows no FMI) its
+/// FMI enumeration type, so that a car declares that state as it is, with no mirrored enum; the
+/// enum keeps its own serialization.
 #[macro_export]
 macro_rules! fmi_enum {
+    (
+        impl $name:path : $ty:ident = $fmi_name:literal, $description:literal {
+            $($variant:ident = $value:literal, $item:literal, $item_description:literal;)+
+        }
+    ) => {
+        pub static $ty: $crate::variables::EnumType = $crate::variables::EnumType {
+            name: $fmi_name,
+            description: $description,
+            items: &[$(($value, $item, $item_description),)+],
+        };
+
+        impl $crate::variables::FmiEnum for $name {
+            const TYPE: &'static $crate::variables::EnumType = &$ty;
+            fn to_i32(self) -> i32 {
+                use $name as E;
+                match self {
+                    $(E::$variant => $value,)+
+                }
+            }
+            fn from_i32(value: i32) -> Option<Self> {
+                use $name as E;
+                match value {
+                    $($value => Some(E::$variant),)+
+                    _ => None,
+                }
+            }
+        }
+    };
     (
         $(#[$meta:meta])*
         $vis:vis enum $name:ident : $ty:ident = $fmi_name:literal, $description:literal {

@@ -39,21 +39,12 @@ pub const GEARBOX_RESOURCES: crate::model::ResourceList = &[
     ("gearbox.md", "data/gearbox/README.md"),
 ];
 
+// The driveline's own clutch state is the "clutch" output (no mirrored enum).
 fmi_enum! {
-    pub enum ClutchState: CLUTCH_STATE = "ClutchState", "What the clutch does" {
+    impl Clutch: CLUTCH_STATE = "ClutchState", "What the clutch does" {
         Open = 0, "open", "passes no torque (a gear change, the engine idling at a stop, cranking)";
         Slipping = 1, "slipping", "passes the torque its controller sets (a launch, the end of a gear change)";
         Locked = 2, "locked", "crankshaft and gearbox turn as one";
-    }
-}
-
-impl From<Clutch> for ClutchState {
-    fn from(c: Clutch) -> Self {
-        match c {
-            Clutch::Open => ClutchState::Open,
-            Clutch::Slipping => ClutchState::Slipping,
-            Clutch::Locked => ClutchState::Locked,
-        }
     }
 }
 
@@ -959,7 +950,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
             .output()
             .describe("A gear change is under way (the strategy's gear-shift signal)"),
         integer!(V, "shifts", shift.count).output().describe("Gear changes begun so far"),
-        Var::<V>::enumeration("clutch", |v| ClutchState::from(v.driveline.clutch), |_, _| {})
+        Var::<V>::enumeration("clutch", |v| v.driveline.clutch, |_, _| {})
             .output()
             .describe("What the clutch does"),
         real!(V, "clutchTorque", out.clutch_torque)
