@@ -656,22 +656,9 @@ macro_rules! fmi_enum {
             $($(#[$vmeta])* $variant = $value,)+
         }
 
-        $vis static $ty: $crate::variables::EnumType = $crate::variables::EnumType {
-            name: $fmi_name,
-            description: $description,
-            items: &[$(($value, $item, $item_description),)+],
-        };
-
-        impl $crate::variables::FmiEnum for $name {
-            const TYPE: &'static $crate::variables::EnumType = &$ty;
-            fn to_i32(self) -> i32 {
-                self as i32
-            }
-            fn from_i32(value: i32) -> Option<Self> {
-                match value {
-                    $($value => Some($name::$variant),)+
-                    _ => None,
-                }
+        $crate::fmi_enum! {
+            impl $name: $ty = $fmi_name, $description {
+                $($variant = $value, $item, $item_description;)+
             }
         }
 
