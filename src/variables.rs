@@ -297,6 +297,11 @@ pub struct Var<M: 'static> {
     pub max: Option<f64>,
     /// Names of the inputs this output depends on directly (within the same instant).
     pub depends_on: &'static [&'static str],
+    /// Set on the first variable of a group of a shared table (a car's parameters, its signals,
+    /// its books...): the group runs to the next marked variable. An FMU takes whole groups
+    /// (`Var::group`), so a variable is named once, in its declaration, and its value reference
+    /// follows from where its group stands in the FMU.
+    pub begins: Option<&'static str>,
 }
 
 impl<M: 'static> Var<M> {
@@ -313,6 +318,7 @@ impl<M: 'static> Var<M> {
             min: None,
             max: None,
             depends_on: &[],
+            begins: None,
         }
     }
     pub fn real(name: &'static str, get: fn(&M) -> f64, set: fn(&mut M, f64)) -> Self {
@@ -377,6 +383,12 @@ impl<M: 'static> Var<M> {
             .iter()
             .find(|v| v.name == name)
             .unwrap_or_else(|| panic!("the component has no variable '{name}' for '{prefix}.{name}'"));
+        Self::child_of(prefix, part, c)
+    }
+
+    /// The container's view of the component's variable `c`.
+    fn child_of<C: 'static>(prefix: &str, part: Part<M, C>, c: &'static Var<C>) -> Self {
+        let name = &*c.name;
         let (get_part, set_part) = (part.get, part.get_mut);
         let access = match &c.access {
             Access::Real { get, set } => Access::Real { get: get.within(part), set: set.within(part) },
@@ -404,7 +416,35 @@ impl<M: 'static> Var<M> {
             // The dependencies name the component's inputs: the same variables only when the
             // name is kept (a component's inputs are not the car's).
             depends_on: if prefix.is_empty() { c.depends_on } else { &[] },
+            begins: None,
         }
+    }
+
+    /// `child` for every variable of the group `group` of a component's table, in declaration
+    /// order (see `begins`).
+    pub fn group<C: 'static>(
+        prefix: &str,
+        part: Part<M, C>,
+        of: &'static [Var<C>],
+        group: &str,
+    ) -> Vec<Self> {
+        let start = of
+            .iter()
+            .position(|v| v.begins == Some(group))
+            .unwrap_or_else(|| panic!("no group '{group}' in the table for '{prefix}'"));
+        let end = of[start + 1..].iter().position(|v| v.begins.is_some()).map_or(of.len(), |k| start + 1 + k);
+        of[start..end].iter().map(|c| Self::child_of(prefix, part, c)).collect()
+    }
+
+    /// `child` for every variable of a component's table, in declaration order.
+    pub fn all<C: 'static>(prefix: &str, part: Part<M, C>, of: &'static [Var<C>]) -> Vec<Self> {
+        of.iter().map(|c| Self::child_of(prefix, part, c)).collect()
+    }
+
+    /// Marks this variable as the first of the group `group` of its table.
+    pub fn begins(mut self, group: &'static str) -> Self {
+        self.begins = Some(group);
+        self
     }
 
     /// `child` for several names of one component, in the order given.

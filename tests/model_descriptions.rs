@@ -25,3 +25,48 @@ fn documentation_pages_generate() {
         assert!(html.contains("<table>") && html.contains(spec.name));
     }
 }
+
+/// No two variables of one FMU share a value reference within a base type (an Enumeration is
+/// read and written as an Integer), and every committed variable keeps its reference: the
+/// references follow from where each variable's group stands, so a slip in an FMU's order of
+/// groups shows here by name, besides the staleness test above.
+#[test]
+fn value_references_are_unique_and_unchanged() {
+    let parse = |xml: &str| -> Vec<(String, &'static str, u32)> {
+        xml.split("<ScalarVariable ")
+            .skip(1)
+            .map(|s| {
+                let attr = |a: &str| {
+                    s.split(&format!("{a}=\"")).nth(1).unwrap().split('"').next().unwrap().to_string()
+                };
+                let body = s.split('>').nth(1).unwrap_or("");
+                let kind = ["Real", "Integer", "Enumeration", "Boolean", "String"]
+                    .into_iter()
+                    .find(|k| body.trim_start().starts_with(&format!("<{k}")))
+                    .unwrap();
+                let base = if kind == "Enumeration" { "Integer" } else { kind };
+                (attr("name"), base, attr("valueReference").parse().unwrap())
+            })
+            .collect()
+    };
+    for spec in all() {
+        let generated = parse(&(spec.model_description)().unwrap());
+        let mut seen = std::collections::HashMap::new();
+        for (name, base, vr) in &generated {
+            if let Some(other) = seen.insert((*base, *vr), name) {
+                panic!("{}: {name} and {other} share {base} value reference {vr}", spec.name);
+            }
+        }
+        let path = repository_root().join("modelDescription").join(format!("{}.xml", spec.name));
+        let committed = parse(&std::fs::read_to_string(&path).unwrap());
+        for (name, base, vr) in &committed {
+            let now = generated.iter().find(|(n, ..)| n == name);
+            assert_eq!(
+                now.map(|(_, b, v)| (*b, *v)),
+                Some((*base, *vr)),
+                "{}: {name} moved or went",
+                spec.name
+            );
+        }
+    }
+}

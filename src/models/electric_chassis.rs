@@ -61,7 +61,7 @@ const PORT_INPUTS: &[&str] = &["torque", "maxTorque", "minTorque", "electricPowe
 
 static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
     type V = ElectricChassis;
-    let car = |names: &[&str]| Var::children("", part!(V, car), &CAR, names);
+    let car = |group: &str| Var::group("", part!(V, car), &CAR, group);
     let bus = |names: &[&str]| Var::children("", part!(V, bus), &BUS_PORT, names);
     let parts = [("EM1", part!(V, motors[0]: MotorPort)), ("EM2", part!(V, motors[1]: MotorPort))];
     let port = |names: &[&str]| -> Vec<Var<V>> {
@@ -81,11 +81,11 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
             .range(0.01, 100.0)
             .describe("N m of total torque per A of the driver's current request: the monolithic car takes EM1's Km (TMK0175-100: 2.02 N m/A)"),
     );
-    v.extend(car(CAR_PARAMETERS));
+    v.extend(car(groups::PARAMETERS));
     v.extend(bus(&["dcVoltage"]));
-    v.extend(car(DRIVER_PARAMETERS));
+    v.extend(car(groups::DRIVER));
     v.extend(bus(&["dcBus", "battery.voltageScale"]));
-    v.extend(car(MISSION_AND_INPUTS));
+    v.extend(car(groups::MISSION_AND_INPUTS));
     v.extend(port(PORT_INPUTS));
     v.extend(bus(&["battery.voltage"]));
     v.extend([
@@ -97,17 +97,17 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
         port_output(1, "dcVoltage", &["battery.voltage", "battery.openCircuitVoltage"]),
     ]);
     v.extend(bus(&["battery.current"]));
-    v.extend(car(CAR_OUTPUTS));
-    v.extend(car(&["energyShaft"]));
+    v.extend(car(groups::OUTPUTS));
+    v.extend(car(groups::SHAFT));
     v.extend(port(&["electricEnergy"]));
     v.extend(bus(&["energyBattery"]));
-    v.extend(car(CAR_CALCULATED));
+    v.extend(car(groups::CALCULATED));
     v.extend(bus(&["battery.resistance", "battery.openCircuitVoltage"]));
     v.extend([
         port_output(0, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
         port_output(1, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
     ]);
-    v.extend(car(&["internalStepInUse"]));
+    v.extend(car(groups::STEP));
     v
 });
 

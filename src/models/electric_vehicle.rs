@@ -80,12 +80,12 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         };
         var.output().display(&KELVIN, "degC").describe("Highest temperature of the motor so far")
     }
-    let car = |names: &[&str]| Var::children("", part!(V, car), &CAR, names);
+    let car = |group: &str| Var::group("", part!(V, car), &CAR, group);
     let mut v = vec![
         enumeration!(V, "EM1", motors[0].choice).parameter().describe("Motor EM1"),
         enumeration!(V, "EM2", motors[1].choice).parameter().describe("Motor EM2, on the same shaft"),
     ];
-    v.extend(car(CAR_PARAMETERS));
+    v.extend(car(groups::PARAMETERS));
     v.push(
         real!(V, "dcVoltage", dc.v_dc)
             .parameter()
@@ -93,7 +93,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
             .range(1.0, 10000.0)
             .describe("Voltage of the ideal DC bus (the thesis' infinite battery), mono-phase equivalent"),
     );
-    v.extend(car(DRIVER_PARAMETERS));
+    v.extend(car(groups::DRIVER));
     v.extend(vec![
         real!(V, "theta0", theta0).parameter().display(&KELVIN, "degC").range(173.15, 473.15)
             .describe("Initial temperature of the motors"),
@@ -105,8 +105,8 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         real!(V, "battery.voltageScale", dc.voltage_scale).parameter().unit(&ONE).range(0.01, 100.0)
             .describe("Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)"),
     ]);
-    v.extend(car(MISSION_AND_INPUTS));
-    v.extend(car(CAR_OUTPUTS));
+    v.extend(car(groups::MISSION_AND_INPUTS));
+    v.extend(car(groups::OUTPUTS));
     v.extend(vec![
         battery("SOC"),
         battery("voltage"),
@@ -117,7 +117,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         battery("temperature"),
         battery("energyLoss"),
     ]);
-    v.extend(car(CAR_CALCULATED));
+    v.extend(car(groups::CALCULATED));
     for (k, prefix) in [(0, "EM1"), (1, "EM2")] {
         v.extend(motor(k, prefix, MOTOR_PARAMETERS));
     }
@@ -126,7 +126,8 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
         v.push(peak_temperature(k));
         v.extend(motor(k, prefix, &MOTOR_OUTPUTS[7..]));
     }
-    v.extend(car(&["energyShaft", "internalStepInUse"]));
+    v.extend(car(groups::SHAFT));
+    v.extend(car(groups::STEP));
     v
 });
 

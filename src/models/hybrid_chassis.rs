@@ -56,22 +56,22 @@ impl HybridChassis {
 
 static VARS: LazyLock<Vec<Var<HybridChassis>>> = LazyLock::new(|| {
     type V = HybridChassis;
-    let car = |names: &[&str]| Var::children("", part!(V, car), &HYBRID_CAR, names);
+    let car = |group: &str| Var::group("", part!(V, car), &HYBRID_CAR, group);
     let engine = |names: &[&str]| Var::children("engine", part!(V, engine), &ENGINE_PORT, names);
     let motor = |names: &[&str]| Var::children("EM", part!(V, motor), &MOTOR_PORT, names);
     let bus = |names: &[&str]| Var::children("", part!(V, bus), &BUS_PORT, names);
-    let mut v = car(STRATEGY_PARAMETERS);
+    let mut v = car(groups::STRATEGY);
     v.extend(engine(&["J", "idleSpeed"]));
     v.extend(motor(&["J", "mass"]));
-    v.extend(car(CAR_PARAMETERS));
+    v.extend(car(groups::PARAMETERS));
     v.extend(bus(&["battery.voltageScale"]));
-    v.extend(car(CAR_SIGNALS));
+    v.extend(car(groups::SIGNALS));
     v.extend(engine(&["torque", "fullLoadTorque", "overrunTorque", "bestTorque"]));
     v.extend(motor(&["torque", "maxTorque", "minTorque", "electricPower", "temperature"]));
     v.extend(bus(&["battery.voltage", "battery.SOC", "battery.temperature"]));
     v.extend(engine(&["throttle", "engineOn"]));
     v.extend(
-        car(&["engine.speed"])
+        car(groups::ENGINE_SPEED)
             .into_iter()
             .map(|s| s.describe("Crankshaft speed (to the Engine FMU's speed)")),
     );
@@ -87,13 +87,13 @@ static VARS: LazyLock<Vec<Var<HybridChassis>>> = LazyLock::new(|| {
         s.depends_on(&["EM.electricPower", "battery.voltage"])
             .describe("Current the pack is to give, positive discharging: the motor's power over battery.voltage (to the Battery FMU's current)")
     }));
-    v.extend(car(MACHINE_ENERGIES));
-    v.extend(car(ROAD_ENERGIES));
-    v.extend(car(&["energyEngineShaft", "energyMotorShaft", "shaftBalanceResidual"]));
+    v.extend(car(groups::MACHINE_ENERGIES));
+    v.extend(car(groups::ROAD_ENERGIES));
+    v.extend(car(groups::SHAFTS));
     v.extend(motor(&["electricEnergy"]));
     v.extend(bus(&["energyBattery"]));
-    v.extend(car(CAR_RESULTS));
-    v.extend(car(DRIVELINE_VARIABLES));
+    v.extend(car(groups::RESULTS));
+    v.extend(car(groups::DRIVELINE));
     v
 });
 

@@ -122,15 +122,15 @@ impl HybridVehicle {
 
 static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
     type V = HybridVehicle;
-    let car = |names: &[&str]| Var::children("", part!(V, car), &HYBRID_CAR, names);
+    let car = |group: &str| Var::group("", part!(V, car), &HYBRID_CAR, group);
     let engine = |names: &[&str]| Var::children("engine", part!(V, engine), EngineFmu::variables(), names);
     let motor = |names: &[&str]| Var::children("EM", part!(V, motor.motor), MotorFmu::variables(), names);
     let battery =
         |names: &[&str]| Var::children("battery", part!(V, dc.battery), BatteryFmu::variables(), names);
     let wh = |var: Var<V>, what: &'static str| var.output().display(&JOULE, "Wh").describe(what);
-    let mut v = car(STRATEGY_PARAMETERS);
+    let mut v = car(groups::STRATEGY);
     v.push(enumeration!(V, "EM", motor.choice).parameter().describe("The motor/alternator on the belt"));
-    v.extend(car(CAR_PARAMETERS));
+    v.extend(car(groups::PARAMETERS));
     v.extend(vec![
         real!(V, "theta0", theta0)
             .parameter()
@@ -158,13 +158,13 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
     v.extend(motor(&["modelType", "map.torqueFile", "map.efficiencyFile"]));
     v.extend(motor(crate::vehicle::motors::MOTOR_PARAMETERS));
     v.extend(battery(&["SOC0", "pack.nSeries", "pack.nParallel", "thermal.enabled"]));
-    v.extend(car(CAR_SIGNALS));
+    v.extend(car(groups::SIGNALS));
     v.push(
         boolean!(V, "engine.on", engine.on)
             .output()
             .describe("The engine runs (false: stopped, or turned by the car or the motor)"),
     );
-    v.extend(car(&["engine.speed"]));
+    v.extend(car(groups::ENGINE_SPEED));
     v.extend(engine(&[
         "torque",
         "maxTorque",
@@ -200,12 +200,12 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
         wh(real!(V, "energyEngineDriving", out.engine_loss), "E_diss ICE, drive: fuel energy less positive brake work (3.6.7)"),
         wh(real!(V, "energyEngineOverrunning", engine.overrun_energy), "E_diss ICE, brake: work absorbed over-running (3.6.7)"),
     ]);
-    v.extend(car(MACHINE_ENERGIES));
+    v.extend(car(groups::MACHINE_ENERGIES));
     v.extend([
         wh(real!(V, "energyBattery", dc.battery.energy_loss), "E_diss batt, equation 3.6.3"),
         wh(real!(V, "energyPowertrain", out.powertrain_dissipated), "E_diss pwt, equation 3.6.8"),
     ]);
-    v.extend(car(ROAD_ENERGIES));
+    v.extend(car(groups::ROAD_ENERGIES));
     v.extend([
         real!(V, "engineMeanEfficiency", out.engine_efficiency).output().display(&ONE, "%")
             .describe("Positive brake work over fuel energy so far"),
@@ -214,8 +214,8 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
         real!(V, "balanceResidual", out.balance).output().unit(&JOULE)
             .describe("Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged"),
     ]);
-    v.extend(car(CAR_RESULTS));
-    v.extend(car(DRIVELINE_VARIABLES));
+    v.extend(car(groups::RESULTS));
+    v.extend(car(groups::DRIVELINE));
     v
 });
 

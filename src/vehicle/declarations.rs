@@ -39,14 +39,14 @@ pub static BODY: LazyLock<Vec<Var<Vehicle>>> = LazyLock::new(|| {
     ]
 });
 
-/// The body's parameter names, in their declared order.
-pub const BODY_NAMES: &[&str] = &["wheelInertia", "radius", "frontalArea", "cx", "f0", "K", "airDensity"];
-
 /// Where the reference speed comes from, and the input for it.
 pub static REFERENCE: LazyLock<Vec<Var<Reference>>> = LazyLock::new(|| {
     type R = Reference;
     vec![
-        enumeration!(R, "speedSource", source).parameter().describe("Where the reference speed comes from"),
+        enumeration!(R, "speedSource", source)
+            .parameter()
+            .describe("Where the reference speed comes from")
+            .begins(REFERENCE_PARAMETERS),
         enumeration!(R, "cycle", cycle_choice).parameter().describe("Standard driving cycle"),
         string!(R, "cycleFile", cycle_file)
             .parameter()
@@ -59,9 +59,11 @@ pub static REFERENCE: LazyLock<Vec<Var<Reference>>> = LazyLock::new(|| {
             .input()
             .display(&METRE_PER_SECOND, "km/h")
             .range(0.0, 100.0)
-            .describe("Reference speed from outside (speedSource = input)"),
+            .describe("Reference speed from outside (speedSource = input)")
+            .begins(REFERENCE_INPUT),
     ]
 });
 
-/// The reference's parameters, in their declared order (the input is declared among the inputs).
-pub const REFERENCE_PARAMETERS: &[&str] = &["speedSource", "cycle", "cycleFile", "repetitions"];
+/// The reference's groups: its parameters, and its input (which a car declares among its inputs).
+pub const REFERENCE_PARAMETERS: &str = "reference parameters";
+pub const REFERENCE_INPUT: &str = "reference input";

@@ -14,7 +14,7 @@ use crate::physics::driver::SpeedPi;
 use crate::physics::road_load::{Slope, CITY_CAR};
 use crate::units::*;
 use crate::variables::Var;
-use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
+use crate::vehicle::declarations::{BODY, REFERENCE, REFERENCE_INPUT, REFERENCE_PARAMETERS};
 use crate::vehicle::ledger::{Account, Balance};
 use crate::vehicle::machine::{Bus, Limits, Surroundings, Traction};
 use crate::vehicle::mission::{Mission, MissionResults};
@@ -339,7 +339,10 @@ fn electric_energy<M: Traction>(motors: &[M; 2]) -> f64 {
 pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
     type V = ElectricCar;
     let mut v = vec![
-        enumeration!(V, "strategy", strategy).parameter().describe("Torque split between EM1 and EM2"),
+        enumeration!(V, "strategy", strategy)
+            .parameter()
+            .describe("Torque split between EM1 and EM2")
+            .begins(groups::PARAMETERS),
         real!(V, "transmissionRatio", driveline.ratio)
             .parameter()
             .unit(&ONE)
@@ -351,11 +354,16 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
             .range(100.0, 10000.0)
             .describe("Vehicle mass with three passengers, without the motors (thesis: 901 kg)"),
     ];
-    v.extend(Var::children("vehicle", part!(V, driveline.car), &BODY, BODY_NAMES));
+    v.extend(Var::all("vehicle", part!(V, driveline.car), &BODY));
     v.extend(vec![
-        real!(V, "regeneration", regeneration).parameter().display(&ONE, "%").range(0.0, 1.0).describe(
-            "Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)",
-        ),
+        real!(V, "regeneration", regeneration)
+            .parameter()
+            .display(&ONE, "%")
+            .range(0.0, 1.0)
+            .describe(
+                "Share of the braking energy the motors return that is stored (thesis cases a: 0, b: 1)",
+            )
+            .begins(groups::DRIVER),
         real!(V, "driver.Kp", driver.kp)
             .parameter()
             .unit(&AMPERE_SECOND_PER_METRE)
@@ -367,23 +375,27 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
             .min(0.0)
             .describe("Driver PI integral gain (thesis: 0.25 A/m)"),
     ]);
-    v.extend(Var::children("", part!(V, reference), &REFERENCE, REFERENCE_PARAMETERS));
+    v.extend(Var::group("", part!(V, reference), &REFERENCE, REFERENCE_PARAMETERS));
     v.extend(vec![
         real!(V, "internalStep", internal_step).parameter().unit(&SECOND).range(0.0, 0.1)
             .describe("Internal step of the vehicle, its driver and its motors; 0: chosen from the dynamics (see the documentation), else at least 1e-4 s"),
         enumeration!(V, "mission", mission).parameter()
-            .describe("A mission of section 2.5 (it sets the slope and the reference), or none"),
+            .describe("A mission of section 2.5 (it sets the slope and the reference), or none").begins(groups::MISSION_AND_INPUTS),
         real!(V, "grade", grade).input().display(&ONE, "%").range(-1.0, 1.0)
             .describe("Road grade as a slope: 0.25 means tan(alpha) = 0.25 (25 %); ignored by the missions, which set their own"),
     ]);
-    v.push(Var::child("", part!(V, reference), &REFERENCE, "speedReference"));
+    v.extend(Var::group("", part!(V, reference), &REFERENCE, REFERENCE_INPUT));
     v.extend(vec![
         real!(V, "ambientTemperature", ambient)
             .input()
             .display(&KELVIN, "degC")
             .range(173.15, 473.15)
             .describe("Ambient temperature of the motors"),
-        real!(V, "speed", out.speed).output().display(&METRE_PER_SECOND, "km/h").describe("Vehicle speed"),
+        real!(V, "speed", out.speed)
+            .output()
+            .display(&METRE_PER_SECOND, "km/h")
+            .describe("Vehicle speed")
+            .begins(groups::OUTPUTS),
         real!(V, "referenceSpeed", out.reference)
             .output()
             .display(&METRE_PER_SECOND, "km/h")
@@ -477,14 +489,20 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
         real!(V, "energyShaft", ledger.shaft.energy)
             .output()
             .display(&JOULE, "Wh")
-            .describe("Work of the motors on the shaft (at the mid-step speed of each internal step)"),
-        real!(V, "internalStepInUse", step).calculated_parameter().unit(&SECOND).describe(
-            "The internal step in use: internalStep, or the one chosen from the dynamics when it is 0",
-        ),
+            .describe("Work of the motors on the shaft (at the mid-step speed of each internal step)")
+            .begins(groups::SHAFT),
+        real!(V, "internalStepInUse", step)
+            .calculated_parameter()
+            .unit(&SECOND)
+            .describe(
+                "The internal step in use: internalStep, or the one chosen from the dynamics when it is 0",
+            )
+            .begins(groups::STEP),
         real!(V, "mass", out.mass)
             .calculated_parameter()
             .unit(&KILOGRAM)
-            .describe("Vehicle mass with its motors"),
+            .describe("Vehicle mass with its motors")
+            .begins(groups::CALCULATED),
         real!(V, "equivalentInertia", driveline.j_eq)
             .calculated_parameter()
             .unit(&KG_M2)
@@ -493,58 +511,17 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
     v
 });
 
-/// The car's declarations before the energy store's, in the order the cars declare them.
-pub const CAR_PARAMETERS: &[&str] = &[
-    "strategy",
-    "transmissionRatio",
-    "vehicle.massWithoutMotors",
-    "vehicle.wheelInertia",
-    "vehicle.radius",
-    "vehicle.frontalArea",
-    "vehicle.cx",
-    "vehicle.f0",
-    "vehicle.K",
-    "vehicle.airDensity",
-];
-/// The driver's and the reference's parameters.
-pub const DRIVER_PARAMETERS: &[&str] = &[
-    "regeneration",
-    "driver.Kp",
-    "driver.KI",
-    "speedSource",
-    "cycle",
-    "cycleFile",
-    "repetitions",
-    "internalStep",
-];
-/// The mission and the inputs.
-pub const MISSION_AND_INPUTS: &[&str] = &["mission", "grade", "speedReference", "ambientTemperature"];
-/// The car's outputs.
-pub const CAR_OUTPUTS: &[&str] = &[
-    "speed",
-    "referenceSpeed",
-    "distance",
-    "acceleration",
-    "frictionBrakePower",
-    "busPower",
-    "energyBus",
-    "energyDrawn",
-    "energyNet",
-    "consumption",
-    "consumptionNoRegeneration",
-    "consumptionFullRegeneration",
-    "energyFrictionBrakes",
-    "energyDrag",
-    "energyRolling",
-    "energyGrade",
-    "kineticEnergy",
-    "powertrainEfficiency",
-    "traceErrorMax",
-    "traceErrorRms",
-    "mission.maxSpeed",
-    "mission.steadySpeed",
-    "mission.timeAtTarget",
-    "mission.time0to60",
-];
-/// Calculated from the parameters.
-pub const CAR_CALCULATED: &[&str] = &["mass", "equivalentInertia"];
+/// The groups of `CAR`, each begun by its first declaration there (`Var::begins`): the electric
+/// FMUs take them whole (`Var::group`), in the order their value references need.
+pub mod groups {
+    /// The split, the ratio and the body: the declarations before the energy store's.
+    pub const PARAMETERS: &str = "car parameters";
+    /// The driver's and the reference's parameters.
+    pub const DRIVER: &str = "driver parameters";
+    pub const MISSION_AND_INPUTS: &str = "mission and inputs";
+    pub const OUTPUTS: &str = "car outputs";
+    pub const SHAFT: &str = "shaft work";
+    pub const STEP: &str = "internal step in use";
+    /// Calculated from the parameters.
+    pub const CALCULATED: &str = "calculated";
+}

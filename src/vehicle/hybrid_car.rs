@@ -20,7 +20,7 @@ use crate::physics::tyre::{Tyre, TyreLaw};
 use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::vehicle::clutch_mode::{self, Asked, ClutchInputs, ClutchMode, Commands, Context};
-use crate::vehicle::declarations::{BODY, BODY_NAMES, REFERENCE, REFERENCE_PARAMETERS};
+use crate::vehicle::declarations::{BODY, REFERENCE, REFERENCE_INPUT, REFERENCE_PARAMETERS};
 use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
 use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, Split, SplitParameters};
 use crate::vehicle::ledger::Balance;
@@ -758,7 +758,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
     let mut v = vec![
         enumeration!(V, "strategy", split.strategy)
             .parameter()
-            .describe("Torque-split strategy of section 3.6.2.2"),
+            .describe("Torque-split strategy of section 3.6.2.2").begins(groups::STRATEGY),
         real!(V, "strategy.alphaBoost", split.alpha_boost)
             .parameter()
             .display(&ONE, "%")
@@ -837,7 +837,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
             .parameter()
             .unit(&ONE)
             .range(0.1, 10.0)
-            .describe("tau_belt = w_ICE / w_EM (equation 3.2.4)"),
+            .describe("tau_belt = w_ICE / w_EM (equation 3.2.4)").begins(groups::PARAMETERS),
         real!(V, "belt.efficiency", belt.efficiency)
             .parameter()
             .display(&ONE, "%")
@@ -913,14 +913,14 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         real!(V, "vehicle.massWithoutMotor", base_mass).parameter().unit(&KILOGRAM).range(100.0, 10000.0)
             .describe("Vehicle mass with three passengers, without the belt motor (Table 2.2.1: 901 kg)"),
     ]);
-    v.extend(Var::children("vehicle", part!(V, driveline.car), &BODY, BODY_NAMES));
+    v.extend(Var::all("vehicle", part!(V, driveline.car), &BODY));
     v.extend(vec![
         real!(V, "driver.Kp", driver.kp).parameter().unit(&N_S_PER_M).min(0.0)
             .describe("Driver PI proportional gain, force at the wheels per speed error (the chapter-2 driver's 400 A s/m times 27.55 N/A)"),
         real!(V, "driver.KI", driver.ki).parameter().unit(&N_PER_M).min(0.0)
             .describe("Driver PI integral gain (the chapter-2 driver's 0.25 A/m times 27.55 N/A)"),
     ]);
-    v.extend(Var::children("", part!(V, reference), &REFERENCE, REFERENCE_PARAMETERS));
+    v.extend(Var::group("", part!(V, reference), &REFERENCE, REFERENCE_PARAMETERS));
     v.extend(vec![real!(V, "internalStep", internal_step)
         .parameter()
         .unit(&SECOND)
@@ -930,8 +930,9 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .input()
         .display(&ONE, "%")
         .range(-1.0, 1.0)
-        .describe("Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)")]);
-    v.push(Var::child("", part!(V, reference), &REFERENCE, "speedReference"));
+        .describe("Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)")
+        .begins(groups::SIGNALS)]);
+    v.extend(Var::group("", part!(V, reference), &REFERENCE, REFERENCE_INPUT));
     v.extend(vec![
         real!(V, "ambientTemperature", ambient)
             .input()
@@ -1000,14 +1001,15 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         real!(V, "engine.speed", driveline.omega)
             .output()
             .display(&RAD_PER_SECOND, "rpm")
-            .describe("Crankshaft speed"),
+            .describe("Crankshaft speed")
+            .begins(groups::ENGINE_SPEED),
     ]);
     v.extend([
-        wh(real!(V, "energyMotorDriving", ledger.motor_drive_loss), "E_diss EM, drive (3.6.6)"),
+        wh(real!(V, "energyMotorDriving", ledger.motor_drive_loss), "E_diss EM, drive (3.6.6)").begins(groups::MACHINE_ENERGIES),
         wh(real!(V, "energyMotorBraking", ledger.motor_brake_loss), "E_diss EM, brake (3.6.6)"),
         wh(real!(V, "energyBeltDriving", ledger.belt_drive_loss), "E_diss belt, EM drive (3.6.4)"),
         wh(real!(V, "energyBeltBraking", ledger.belt_brake_loss), "E_diss belt, EM brake (3.6.4)"),
-        wh(real!(V, "energyClutchPositive", ledger.clutch_positive), "E_clutch pos: work given to the clutch while driving"),
+        wh(real!(V, "energyClutchPositive", ledger.clutch_positive), "E_clutch pos: work given to the clutch while driving").begins(groups::ROAD_ENERGIES),
         wh(real!(V, "energyClutchNegative", ledger.clutch_negative), "|E_clutch neg|: work taken from the clutch while braking"),
         wh(real!(V, "energyClutchSlip", ledger.clutch_slip), "Dissipated in the slipping clutch (launches, gear changes)"),
         wh(real!(V, "energyGearbox", ledger.gearbox), "Dissipated in the gearbox and final drive"),
@@ -1017,20 +1019,20 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         wh(real!(V, "energyGrade", ledger.grade), "Work against the grade"),
         wh(real!(V, "kineticEnergy", out.kinetic_vehicle), "Kinetic energy of the car and its wheels"),
         real!(V, "vehicleBalanceResidual", out.vehicle_balance).output().unit(&JOULE)
-            .describe("Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy"),
+            .describe("Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy").begins(groups::RESULTS),
         real!(V, "traceErrorMax", ledger.error_max).output().display(&METRE_PER_SECOND, "km/h").describe("Largest |v - v_ref| so far"),
         real!(V, "traceErrorRms", out.error_rms).output().display(&METRE_PER_SECOND, "km/h").describe("Root mean square of v - v_ref so far"),
         real!(V, "mass", out.mass).calculated_parameter().unit(&KILOGRAM).describe("Vehicle mass with the belt motor"),
     ]);
     v.extend([
-        wh(real!(V, "energyEngineShaft", ledger.engine_work), "Work of the engine on the crankshaft (at the mid-step speed of each internal step)"),
+        wh(real!(V, "energyEngineShaft", ledger.engine_work), "Work of the engine on the crankshaft (at the mid-step speed of each internal step)").begins(groups::SHAFTS),
         wh(real!(V, "energyMotorShaft", ledger.motor_work), "Work of the motor on its shaft, before the belt (at the mid-step speed of each internal step)"),
         real!(V, "shaftBalanceResidual", out.shaft_balance).output().unit(&JOULE)
             .describe("Residual of the shafts' side: the engine's and the motor's shaft work against the belt, the crankshaft's kinetic energy and everything after the clutch"),
     ]);
     v.extend([
         enumeration!(V, "driveline", driveline_model).parameter()
-            .describe("The driveline's degrees of freedom (thesis Figure 3.2.1)"),
+            .describe("The driveline's degrees of freedom (thesis Figure 3.2.1)").begins(groups::DRIVELINE),
         real!(V, "clutch.stiffness", clutch_compliance.stiffness).parameter().unit(&N_M_PER_RAD).range(1.0, 1e9)
             .describe("k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)"),
         real!(V, "clutch.damping", clutch_compliance.damping).parameter().unit(&N_M_S_PER_RAD).range(0.0, 1e6)
@@ -1055,126 +1057,28 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
     v
 });
 
-/// The driveline option and its parameters, and what the wheels' own degree of freedom shows;
-/// last in both hybrids (added after their other variables: no value reference moved).
-pub const DRIVELINE_VARIABLES: &[&str] = &[
-    "driveline",
-    "clutch.stiffness",
-    "clutch.damping",
-    "tyre.B",
-    "tyre.C",
-    "tyre.D",
-    "tyre.E",
-    "tyre.relaxationLength",
-    "wheelSpeed",
-    "tyre.slip",
-    "tyre.force",
-    "energyTyreSlip",
-];
-
-/// The strategy's and the fuzzy limits' parameters, first in both hybrids.
-pub const STRATEGY_PARAMETERS: &[&str] = &[
-    "strategy",
-    "strategy.alphaBoost",
-    "strategy.deltaTLinear",
-    "electricMode.maxSpeed",
-    "electricMode.fullSpeed",
-    "electricMode.socFull",
-    "electricMode.socNone",
-    "limits.socDriveFull",
-    "limits.socDriveNone",
-    "limits.socBrakeFull",
-    "limits.socBrakeNone",
-    "limits.motorTemperatureFull",
-    "limits.motorTemperatureNone",
-    "limits.batteryTemperatureFull",
-    "limits.batteryTemperatureNone",
-];
-/// The belt, gearbox, shifting, launch, body, driver and reference parameters.
-pub const CAR_PARAMETERS: &[&str] = &[
-    "belt.ratio",
-    "belt.efficiency",
-    "gearbox.efficiencyModel",
-    "gearbox.efficiencyFile",
-    "gearbox.Rth",
-    "gearbox.tauTh",
-    "gearbox.gears",
-    "gearbox.ratio1",
-    "gearbox.efficiency1",
-    "gearbox.ratio2",
-    "gearbox.efficiency2",
-    "gearbox.ratio3",
-    "gearbox.efficiency3",
-    "gearbox.ratio4",
-    "gearbox.efficiency4",
-    "gearbox.ratio5",
-    "gearbox.efficiency5",
-    "gearbox.finalDrive",
-    "shift.upshiftSpeed",
-    "shift.downshiftSpeed",
-    "shift.duration",
-    "launch.speed",
-    "launch.declutchSpeed",
-    "launch.governorTime",
-    "launch.engageTime",
-    "strategy.minEngineRunTime",
-    "vehicle.massWithoutMotor",
-    "vehicle.wheelInertia",
-    "vehicle.radius",
-    "vehicle.frontalArea",
-    "vehicle.cx",
-    "vehicle.f0",
-    "vehicle.K",
-    "vehicle.airDensity",
-    "driver.Kp",
-    "driver.KI",
-    "speedSource",
-    "cycle",
-    "cycleFile",
-    "repetitions",
-    "internalStep",
-];
-/// The inputs and the driver's, the strategy's and the driveline's outputs.
-pub const CAR_SIGNALS: &[&str] = &[
-    "grade",
-    "speedReference",
-    "ambientTemperature",
-    "speed",
-    "referenceSpeed",
-    "distance",
-    "gear",
-    "shifting",
-    "shifts",
-    "clutch",
-    "clutchTorque",
-    "throttle",
-    "brakeRequest",
-    "requestedTorque",
-    "electricLimit",
-    "motorMaxTorque",
-    "motorMinTorque",
-    "limits.driveFactor",
-    "limits.brakeFactor",
-    "gearbox.temperature",
-    "gearbox.efficiency",
-];
-/// The losses of the motor and the belt as the car books them.
-pub const MACHINE_ENERGIES: &[&str] =
-    &["energyMotorDriving", "energyMotorBraking", "energyBeltDriving", "energyBeltBraking"];
-/// What happens after the clutch.
-pub const ROAD_ENERGIES: &[&str] = &[
-    "energyClutchPositive",
-    "energyClutchNegative",
-    "energyClutchSlip",
-    "energyGearbox",
-    "energyFrictionBrakes",
-    "energyDrag",
-    "energyRolling",
-    "energyGrade",
-    "kineticEnergy",
-];
-/// The car side's residual, the trace and the mass.
-pub const CAR_RESULTS: &[&str] = &["vehicleBalanceResidual", "traceErrorMax", "traceErrorRms", "mass"];
+/// The groups of `HYBRID_CAR`, each begun by its first declaration there (`Var::begins`): a
+/// hybrid FMU takes them whole (`Var::group`), in the order its value references need.
+pub mod groups {
+    /// The strategies' parameters.
+    pub const STRATEGY: &str = "strategy parameters";
+    /// The belt's, gearbox's, driver's, launch's and body's parameters and the reference.
+    pub const PARAMETERS: &str = "car parameters";
+    /// The inputs and the driver's, the strategy's and the driveline's outputs.
+    pub const SIGNALS: &str = "signals";
+    pub const ENGINE_SPEED: &str = "engine speed";
+    /// The losses of the motor and the belt as the car books them.
+    pub const MACHINE_ENERGIES: &str = "machine energies";
+    /// What happens after the clutch.
+    pub const ROAD_ENERGIES: &str = "road energies";
+    /// The car side's residual, the trace and the mass.
+    pub const RESULTS: &str = "results";
+    /// The machines' shaft work and the shafts' residual.
+    pub const SHAFTS: &str = "shafts";
+    /// The driveline option and its parameters, and what the wheels' own degree of freedom
+    /// shows; last in both hybrids (added after their other variables: no value reference moved).
+    pub const DRIVELINE: &str = "driveline";
+}
 
 // These tests gather the FMU's resources (or characterize a motor) with the build tools.
 #[cfg(all(test, feature = "tools"))]
