@@ -47,8 +47,8 @@ def typed_start(md, items):
     for name, text in parse_start(items).items():
         v = variable(md, name)
         if v.causality not in SETTABLE or v.variability == "constant":
-            kind = "a calculated parameter" if v.causality == "calculatedParameter" else f"an {v.causality}" \
-                if v.causality in ("output", "input", "independent") else f"a {v.causality} variable"
+            kind = {"calculatedParameter": "a calculated parameter", "output": "an output",
+                    "independent": "the independent variable"}.get(v.causality, f"a {v.causality} variable")
             raise UserError(f"{name} is {kind} of {md.modelName}; --start sets parameters and inputs")
         values[name] = parse_value(md, name, text)
     return values
@@ -147,7 +147,7 @@ def default_stop(md, fmu, start, input_end):
         if "mission" in names:
             missions = {int(i.value): i.name for i in names["mission"].declaredType.items}
             if missions.get(int(value("mission"))) not in (None, "none"):
-                return md.defaultExperiment.stopTime and float(md.defaultExperiment.stopTime), "the default experiment"
+                source = None  # a mission sets its own course: the stop time is the experiment's
         if source == "cycle":
             cycles = {int(i.value): i.name for i in names["cycle"].declaredType.items}
             cycle = cycles[int(value("cycle"))]
