@@ -17,7 +17,7 @@ use crate::vehicle::electric_car::*;
 use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::{ShaftMachine, Surroundings};
 use crate::vehicle::mission::Mission;
-use crate::vehicle::motors::{MotorChoice, Slot, MOTOR_OUTPUTS, MOTOR_PARAMETERS};
+use crate::vehicle::motors::{MotorChoice, Slot, MOTOR_OUTPUTS};
 use crate::vehicle::reference::CYCLE_RESOURCES;
 use crate::{enumeration, part, real};
 use serde::{Deserialize, Serialize};
@@ -67,10 +67,15 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
     // The car's battery.* variables are the Battery FMU's own (the pack of dcBus = battery).
     let battery = |name| Var::child("battery", part!(V, dc.battery), BatteryFmu::variables(), name);
     // EMk.* are the Motor FMU's variables of motor place k.
+    fn place(k: usize) -> crate::variables::Part<V, MotorFmu> {
+        if k == 0 {
+            part!(V, motors[0]: Slot => motor)
+        } else {
+            part!(V, motors[1]: Slot => motor)
+        }
+    }
     fn motor(k: usize, prefix: &str, names: &[&str]) -> Vec<Var<V>> {
-        let part =
-            if k == 0 { part!(V, motors[0]: Slot => motor) } else { part!(V, motors[1]: Slot => motor) };
-        Var::children(prefix, part, MotorFmu::variables(), names)
+        Var::children(prefix, place(k), MotorFmu::variables(), names)
     }
     fn peak_temperature(k: usize) -> Var<V> {
         let var = if k == 0 {
@@ -119,7 +124,7 @@ static VARS: LazyLock<Vec<Var<ElectricVehicle>>> = LazyLock::new(|| {
     ]);
     v.extend(car(groups::CALCULATED));
     for (k, prefix) in [(0, "EM1"), (1, "EM2")] {
-        v.extend(motor(k, prefix, MOTOR_PARAMETERS));
+        v.extend(Var::group(prefix, place(k), MotorFmu::variables(), crate::models::motor::CUSTOM));
     }
     for (k, prefix) in [(0, "EM1"), (1, "EM2")] {
         v.extend(motor(k, prefix, &MOTOR_OUTPUTS[..7]));

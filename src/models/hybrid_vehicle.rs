@@ -156,7 +156,7 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
         "map.torqueFile",
     ]));
     v.extend(motor(&["modelType", "map.torqueFile", "map.efficiencyFile"]));
-    v.extend(motor(crate::vehicle::motors::MOTOR_PARAMETERS));
+    v.extend(Var::group("EM", part!(V, motor.motor), MotorFmu::variables(), crate::models::motor::CUSTOM));
     v.extend(battery(&["SOC0", "pack.nSeries", "pack.nParallel", "thermal.enabled"]));
     v.extend(car(groups::SIGNALS));
     v.push(

@@ -310,6 +310,11 @@ impl MotorFmu {
     }
 }
 
+/// The custom motor's data (`custom.*`): the group a car passes on to each of its motor places.
+pub const CUSTOM: &str = "custom";
+/// What follows it: the controller, the run's settings, the inputs and the outputs.
+const CONTROL: &str = "control";
+
 static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
     type M = MotorFmu;
     const INPUTS: &[&str] = &["torqueReference", "currentReference", "speed", "dcVoltage", "dcResistance"];
@@ -320,7 +325,7 @@ static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
             .describe("Analytic model (thesis 2.3) or map-based model (thesis 3.5)"),
         enumeration!(M, "referenceType", reference_type).parameter()
             .describe("Follow torqueReference (shaft torque) or currentReference (torque-producing current)"),
-        real!(M, "custom.Km", custom.k_m).parameter().unit(&N_M_PER_A).min(0.0)
+        real!(M, "custom.Km", custom.k_m).parameter().unit(&N_M_PER_A).min(0.0).begins(CUSTOM)
             .describe("Torque and back-EMF constant of the mono-phase equivalent (custom motor)"),
         real!(M, "custom.Ra0", custom.r_a0).parameter().unit(&OHM).min(0.0)
             .describe("Armature resistance at 20 degC (custom motor)"),
@@ -346,7 +351,7 @@ static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
             .describe("Mass (custom motor)"),
         real!(M, "custom.omegaMax", custom.omega_max).parameter().display(&RAD_PER_SECOND, "rpm").min(0.0)
             .describe("Maximum speed (custom motor)"),
-        real!(M, "control.bandwidth", bandwidth).parameter().unit(&HERTZ).range(0.1, 10000.0)
+        real!(M, "control.bandwidth", bandwidth).begins(CONTROL).parameter().unit(&HERTZ).range(0.1, 10000.0)
             .describe("Bandwidth of the current loop: Kp = La 2 pi f, Ki = Kp Ra0 / La"),
         real!(M, "control.thetaMax", theta_max).parameter().display(&KELVIN, "degC").range(273.15, 573.15)
             .describe("Temperature above which the current limit is zero (thesis: 130 degC)"),

@@ -28,23 +28,6 @@ impl MotorChoice {
     }
 }
 
-/// The Motor FMU's parameters a car passes on to a motor place (its custom motor's data).
-pub const MOTOR_PARAMETERS: &[&str] = &[
-    "custom.Km",
-    "custom.Ra0",
-    "custom.La",
-    "custom.Rf",
-    "custom.Lf",
-    "custom.T0",
-    "custom.T2",
-    "custom.Rth",
-    "custom.tauTh",
-    "custom.iPeak",
-    "custom.J",
-    "custom.mass",
-    "custom.omegaMax",
-];
-
 /// The Motor FMU's outputs a car reports for a motor place.
 pub const MOTOR_OUTPUTS: &[&str] = &[
     "torque",
