@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Battery" guid="{e0a04c1b-b568-6388-96e9-70e8b09a6ff6}" description="Tremblay&apos;s generic battery model: a pack of Li-ion cells with SOC, open-circuit voltage, internal resistance, dissipation and an optional thermal node" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Battery" guid="{bac5a128-a8f2-57ad-50ca-769016538ca3}" description="Tremblay&apos;s generic battery model: a pack of Li-ion cells with SOC, open-circuit voltage, internal resistance, dissipation and an optional thermal node" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Battery" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -153,6 +153,24 @@
     <ScalarVariable name="pack.voltageFull" valueReference="25" description="Open-circuit voltage of the full pack, nSeries * (E0 - K + A)" causality="calculatedParameter" variability="fixed">
       <Real unit="V"/>
     </ScalarVariable>
+    <ScalarVariable name="cell.iMaxDischarge" valueReference="26" description="Largest discharge current of one cell (datasheet)" causality="parameter" variability="fixed">
+      <Real unit="A" min="0" start="6.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="cell.iMaxCharge" valueReference="27" description="Largest charge current of one cell, a magnitude (datasheet)" causality="parameter" variability="fixed">
+      <Real unit="A" min="0" start="3.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="cell.Vmax" valueReference="28" description="Charge voltage of one cell: its terminal voltage is not taken above it" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="4.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cell.Vmin" valueReference="29" description="Discharge cut-off voltage of one cell: its terminal voltage is not taken below it" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="maxPower" valueReference="30" description="Largest terminal power the pack can give now: the cells&apos; discharge current, the cut-off voltage and 0.9 of E^2 / 4R, whichever is tightest" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="minPower" valueReference="31" description="Largest terminal power it can take now, negative: the cells&apos; charge current and the charge voltage (0 when full)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -168,6 +186,8 @@
       <Unknown index="27" dependencies="17" dependenciesKind="dependent"/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="18"/>
@@ -185,6 +205,8 @@
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricChassis" guid="{beee2a95-03e9-73f4-fac3-8ba0c1e1bb90}" description="The ElectricVehicle without its motors and its battery, for composite cars: driver, torque split, friction brakes, 1-DOF car and DC link, wired to Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricChassis" guid="{0b1fbde6-2451-7543-4018-6f89edd69132}" description="The ElectricVehicle without its motors and its battery, for composite cars: driver, torque split, friction brakes, 1-DOF car and DC link, wired to Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricChassis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -386,6 +386,24 @@
     <ScalarVariable name="internalStepInUse" valueReference="73" description="The internal step in use: internalStep, or the one chosen from the dynamics when it is 0" causality="calculatedParameter" variability="fixed">
       <Real unit="s"/>
     </ScalarVariable>
+    <ScalarVariable name="battery.maxPower" valueReference="74" description="Largest power the pack can give now (from the Battery FMU&apos;s maxPower); 1 GW, no limit, when not connected" causality="input" variability="continuous">
+      <Real unit="W" displayUnit="kW" min="0" max="1000000000" start="1000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.minPower" valueReference="75" description="Largest power it can take now, negative (from the Battery FMU&apos;s minPower); -1 GW, no limit, when not connected" causality="input" variability="continuous">
+      <Real unit="W" displayUnit="kW" min="-1000000000" max="0" start="-1000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.maxElectricPower" valueReference="76" description="Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU&apos;s maxElectricPower)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM1.minElectricPower" valueReference="77" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.maxElectricPower" valueReference="78" description="Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU&apos;s maxElectricPower)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="EM2.minElectricPower" valueReference="79" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -426,6 +444,10 @@
       <Unknown index="76" dependencies=""/>
       <Unknown index="81" dependencies="41 80" dependenciesKind="dependent dependent"/>
       <Unknown index="82" dependencies="41 80" dependenciesKind="dependent dependent"/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="42"/>
@@ -468,6 +490,10 @@
       <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{46ee8f41-b593-d34e-c71d-640e3d7e3ad1}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{0ff0b75b-b6ab-7b51-7ec3-b4f30674dd53}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -28,6 +28,15 @@
       <BaseUnit kg="1" m="2" s="-2"/>
       <DisplayUnit name="Wh" factor="0.0002777777777777778"/>
       <DisplayUnit name="kWh" factor="2.7777777777777776e-7"/>
+    </Unit>
+    <Unit name="C">
+      <BaseUnit s="1" A="1"/>
+      <DisplayUnit name="Ah" factor="0.0002777777777777778"/>
+      <DisplayUnit name="mAh" factor="0.2777777777777778"/>
+    </Unit>
+    <Unit name="1/C">
+      <BaseUnit s="-1" A="-1"/>
+      <DisplayUnit name="1/Ah" factor="3600"/>
     </Unit>
     <Unit name="K">
       <BaseUnit K="1"/>
@@ -377,7 +386,7 @@
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
     <ScalarVariable name="battery.voltageScale" valueReference="49" description="Mono-phase-equivalent volts at the motor per battery terminal volt" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.01" max="100" start="2.4594907407407405"/>
+      <Real unit="1" min="0.01" max="100" start="4.292929292929293"/>
     </ScalarVariable>
     <ScalarVariable name="engine.overrun.model" valueReference="7" description="Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve" causality="parameter" variability="fixed">
       <Enumeration declaredType="OverrunModel" start="1"/>
@@ -458,13 +467,13 @@
       <Real unit="rad/s" displayUnit="rpm" min="0" start="541.401133968641"/>
     </ScalarVariable>
     <ScalarVariable name="battery.SOC0" valueReference="68" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0" max="1" start="0.7"/>
+      <Real unit="1" displayUnit="%" min="0" max="1" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="battery.pack.nSeries" valueReference="10" description="Number of cells in series" causality="parameter" variability="fixed">
-      <Integer min="1" max="10000" start="96"/>
+      <Integer min="1" max="10000" start="60"/>
     </ScalarVariable>
     <ScalarVariable name="battery.pack.nParallel" valueReference="11" description="Number of cells in parallel" causality="parameter" variability="fixed">
-      <Integer min="1" max="10000" start="4"/>
+      <Integer min="1" max="10000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="battery.thermal.enabled" valueReference="1" description="Use the thermal node; when false the temperature follows the ambient temperature" causality="parameter" variability="fixed">
       <Boolean start="true"/>
@@ -742,6 +751,63 @@
     <ScalarVariable name="energyTyreSlip" valueReference="152" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
+    <ScalarVariable name="battery.cell.E0" valueReference="153" description="Battery constant voltage E0 of one cell" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="3.336156164621851"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.K" valueReference="154" description="Polarization voltage K of one cell" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="0.01710094840344388"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.Q" valueReference="155" description="Maximum capacity Q of one cell" causality="parameter" variability="fixed">
+      <Real unit="C" displayUnit="Ah" min="0" start="9360"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.A" valueReference="156" description="Exponential zone amplitude A of one cell" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="0.15594478378159266"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.B" valueReference="157" description="Exponential zone time constant inverse B of one cell" causality="parameter" variability="fixed">
+      <Real unit="1/C" displayUnit="1/Ah" min="0" start="0.0033333333333333335"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.R" valueReference="158" description="Internal resistance R of one cell (constant, as the thesis assumes)" causality="parameter" variability="fixed">
+      <Real unit="Ohm" displayUnit="mOhm" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.Ecutoff" valueReference="159" description="Open-circuit voltage of one cell at which it counts as empty and the model stops; 0 V is the model&apos;s own limit" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cellName" valueReference="6" description="Name of the cell the parameters describe (a label only)" causality="parameter" variability="fixed">
+      <String start="A123 Systems ANR26650M1-B"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.iMaxDischarge" valueReference="160" description="Largest discharge current of one cell (datasheet)" causality="parameter" variability="fixed">
+      <Real unit="A" min="0" start="120"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.iMaxCharge" valueReference="161" description="Largest charge current of one cell, a magnitude (datasheet)" causality="parameter" variability="fixed">
+      <Real unit="A" min="0" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.Vmax" valueReference="162" description="Charge voltage of one cell: its terminal voltage is not taken above it" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="3.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.cell.Vmin" valueReference="163" description="Discharge cut-off voltage of one cell: its terminal voltage is not taken below it" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.thermal.T0" valueReference="164" description="Initial pack temperature" causality="parameter" variability="fixed">
+      <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.thermal.Rth" valueReference="165" description="Thermal resistance from the pack to the ambient" causality="parameter" variability="fixed">
+      <Real unit="K/W" min="0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.thermal.tau" valueReference="166" description="Thermal time constant of the pack" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.maxPower" valueReference="167" description="Largest terminal power the pack can give now: the cells&apos; discharge current, the cut-off voltage and 0.9 of E^2 / 4R, whichever is tightest" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.minPower" valueReference="168" description="Largest terminal power it can take now, negative: the cells&apos; charge current and the charge voltage (0 when full)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.pack.capacity" valueReference="169" description="Capacity of the pack, nParallel * Q" causality="calculatedParameter" variability="fixed">
+      <Real unit="C" displayUnit="Ah"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.pack.resistance" valueReference="170" description="Internal resistance of the pack, nSeries / nParallel * R" causality="calculatedParameter" variability="fixed">
+      <Real unit="Ohm" displayUnit="mOhm"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -824,6 +890,8 @@
       <Unknown index="178" dependencies=""/>
       <Unknown index="179" dependencies=""/>
       <Unknown index="180" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="93"/>
@@ -906,6 +974,10 @@
       <Unknown index="178"/>
       <Unknown index="179"/>
       <Unknown index="180"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

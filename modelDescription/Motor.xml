@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Motor" guid="{da4844aa-115d-8b2a-8e76-5617dd7fb339}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Motor" guid="{dc087575-e063-a683-2ca5-fbf10b2d2bcc}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Motor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -268,32 +268,38 @@
     <ScalarVariable name="busVoltage" valueReference="51" description="Voltage the inverter works with: dcVoltage less the source&apos;s drop (dcVoltage for a stiff bus)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
+    <ScalarVariable name="maxElectricPower" valueReference="52" description="Electric power the source allows the motor to draw now (a pack&apos;s maxPower); the current is held where the steady power meets it. 1 GW: no limit" causality="input" variability="continuous">
+      <Real unit="W" displayUnit="kW" min="0" max="1000000000" start="1000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="minElectricPower" valueReference="53" description="Electric power the source allows the motor to return now, negative (a pack&apos;s minPower). -1 GW: no limit" causality="input" variability="continuous">
+      <Real unit="W" displayUnit="kW" min="-1000000000" max="0" start="-1000000000"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="29" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
-      <Unknown index="57" dependencies="24 25 26 27 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>

@@ -181,3 +181,5 @@ pub static ALL: &[&Unit] = &[
 
 /// 0 degC in kelvin, for start values written in degrees.
 pub const ZERO_CELSIUS: f64 = 273.15;
+/// One revolution per minute, in rad/s.
+pub const RPM: f64 = std::f64::consts::PI / 30.0;

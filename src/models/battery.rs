@@ -3,8 +3,9 @@
 
 use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::physics::pack_power::{self, Ratings, Window};
 use crate::physics::thermal::{Decay, ThermalNode};
-use crate::physics::tremblay::{Cell, NCR18650B};
+use crate::physics::tremblay::{Cell, NCR18650B, NCR18650B_RATINGS};
 use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::{boolean, integer, real, string};
@@ -15,6 +16,7 @@ use std::sync::LazyLock;
 pub struct BatteryFmu {
     // parameters
     pub cell: Cell,
+    pub ratings: Ratings,
     pub n_series: i32,
     pub n_parallel: i32,
     pub soc0: f64,
@@ -50,6 +52,8 @@ pub struct BatteryFmu {
     pub pack_capacity: f64,
     pub pack_resistance: f64,
     pub pack_voltage_full: f64,
+    /// What the pack allows now (a battery-management system's limits).
+    pub window: Window,
 }
 
 impl Default for BatteryFmu {
@@ -57,6 +61,7 @@ impl Default for BatteryFmu {
         let cell = NCR18650B.identify().expect("the default datasheet identifies (unit-tested)");
         let mut b = BatteryFmu {
             cell,
+            ratings: NCR18650B_RATINGS,
             n_series: 96,
             n_parallel: 10,
             soc0: 0.9,
@@ -85,6 +90,7 @@ impl Default for BatteryFmu {
             pack_capacity: 0.0,
             pack_resistance: 0.0,
             pack_voltage_full: 0.0,
+            window: Window::default(),
         };
         b.reset_states();
         b.update_outputs();
@@ -93,6 +99,14 @@ impl Default for BatteryFmu {
 }
 
 impl BatteryFmu {
+    /// This pack with its states and outputs at the start of a run, for a pack built from another's
+    /// parameters.
+    pub fn started(mut self) -> Self {
+        self.reset_states();
+        self.update_outputs();
+        self
+    }
+
     /// The current that delivers the terminal power `p` (W, negative charging) with the
     /// open-circuit voltage and resistance of now: P = (E - R i) i, on the root that tends to
     /// p / E for small p. A power above E^2 / 4R cannot be delivered at all.
@@ -141,6 +155,13 @@ impl BatteryFmu {
             self.temperature =
                 self.thermal.step_cached(&mut self.decay, self.temperature, self.ambient, p, dt);
         }
+    }
+
+    /// What the pack can give and take at its state of now.
+    pub fn window_now(&self) -> Window {
+        let (n_s, n_p) = (self.n_series as f64, self.n_parallel as f64);
+        let (left, room) = (n_p * (self.x_empty - self.x), n_p * self.x);
+        pack_power::window(self.ocv, self.pack_resistance(), n_s, n_p, &self.ratings, left, room)
     }
 
     fn pack_resistance(&self) -> f64 {
@@ -221,6 +242,19 @@ static VARS: LazyLock<Vec<Var<BatteryFmu>>> = LazyLock::new(|| {
             .describe("Internal resistance of the pack, nSeries / nParallel * R"),
         real!(B, "pack.voltageFull", pack_voltage_full).calculated_parameter().unit(&VOLT)
             .describe("Open-circuit voltage of the full pack, nSeries * (E0 - K + A)"),
+        // the cell's ratings and the window they give the pack now
+        real!(B, "cell.iMaxDischarge", ratings.i_discharge).parameter().unit(&AMPERE).min(0.0)
+            .describe("Largest discharge current of one cell (datasheet)"),
+        real!(B, "cell.iMaxCharge", ratings.i_charge).parameter().unit(&AMPERE).min(0.0)
+            .describe("Largest charge current of one cell, a magnitude (datasheet)"),
+        real!(B, "cell.Vmax", ratings.v_max).parameter().unit(&VOLT).min(0.0)
+            .describe("Charge voltage of one cell: its terminal voltage is not taken above it"),
+        real!(B, "cell.Vmin", ratings.v_min).parameter().unit(&VOLT).min(0.0)
+            .describe("Discharge cut-off voltage of one cell: its terminal voltage is not taken below it"),
+        real!(B, "maxPower", window.max).output().display(&WATT, "kW")
+            .describe("Largest terminal power the pack can give now: the cells' discharge current, the cut-off voltage and 0.9 of E^2 / 4R, whichever is tightest"),
+        real!(B, "minPower", window.min).output().display(&WATT, "kW")
+            .describe("Largest terminal power it can take now, negative: the cells' charge current and the charge voltage (0 when full)"),
     ]
 });
 
@@ -273,6 +307,7 @@ impl Model for BatteryFmu {
 
     fn initialize(&mut self, _env: &dyn Env) -> Result<(), String> {
         self.cell.check()?;
+        self.ratings.check()?;
         if self.thermal_on {
             self.thermal.check()?;
         }
@@ -308,6 +343,7 @@ impl Model for BatteryFmu {
         self.pack_capacity = self.n_parallel as f64 * self.cell.q;
         self.pack_resistance = self.pack_resistance();
         self.pack_voltage_full = n * self.cell.ocv_full();
+        self.window = self.window_now();
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {

@@ -108,6 +108,14 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
         port_output(1, "dcResistance", &["battery.voltage", "battery.openCircuitVoltage"]),
     ]);
     v.extend(car(groups::STEP));
+    // the pack's power window, shared between the motors
+    v.extend(bus(&["battery.maxPower", "battery.minPower"]));
+    v.extend([
+        port_output(0, "maxElectricPower", &[]),
+        port_output(0, "minElectricPower", &[]),
+        port_output(1, "maxElectricPower", &[]),
+        port_output(1, "minElectricPower", &[]),
+    ]);
     v
 });
 

@@ -15,7 +15,7 @@ use crate::variables::Var;
 use crate::vehicle::dc_link::DcLink;
 use crate::vehicle::electric_car::*;
 use crate::vehicle::ledger::Balance;
-use crate::vehicle::machine::{ShaftMachine, Surroundings};
+use crate::vehicle::machine::{PowerWindow, ShaftMachine, Surroundings};
 use crate::vehicle::mission::Mission;
 use crate::vehicle::motors::{MotorChoice, Slot, MOTOR_OUTPUTS};
 use crate::vehicle::reference::CYCLE_RESOURCES;
@@ -195,7 +195,12 @@ impl Model for ElectricVehicle {
         let (mut j_motors, mut motor_mass) = (0.0, 0.0);
         self.car.k_request = 0.0;
         // Each current loop starts holding the back-EMF of the initial speed.
-        let at = Surroundings { omega, v_dc: self.dc.v_dc, ambient: self.car.ambient };
+        let at = Surroundings {
+            omega,
+            v_dc: self.dc.v_dc,
+            power: PowerWindow::UNLIMITED,
+            ambient: self.car.ambient,
+        };
         for (k, s) in self.motors.iter_mut().enumerate() {
             s.initialize(self.theta0, self.car.internal_step, at, env)
                 .map_err(|e| format!("EM{}: {e}", k + 1))?;
@@ -546,10 +551,10 @@ mod tests {
     }
 
     #[test]
-    fn a_pack_too_small_for_the_demand_holds_the_car_back_at_its_best_power() {
-        // One cell (E^2 / 4R of an NCR18650B is about 100 W) behind the 80 N m start: the bus
-        // voltage falls to where the pack gives what the motor then draws, never below E / 2
-        // (the pack's most power), so the car crawls instead of asking the impossible.
+    fn a_pack_too_small_for_the_demand_holds_the_car_back_at_its_window() {
+        // One cell behind the 80 N m start: its window is its 6.5 A rating, about 24 W (E^2 / 4R
+        // is about 100 W), and the motor draws what the window allows over each step, so the
+        // car crawls instead of asking the impossible.
         let mut v = car(|v| {
             v.dc.kind = DcBus::Battery;
             v.dc.battery.n_series = 1;
@@ -558,13 +563,16 @@ mod tests {
         let dt = v.car.step;
         let mut worst = 0.0f64;
         for k in 0..(100.0 / dt) as usize {
+            let window = v.dc.battery.window;
             v.step(k as f64 * dt, dt, &env()).unwrap();
             let b = &v.dc.battery;
-            worst = worst.max(b.power / (b.ocv * b.ocv / (4.0 * b.pack_resistance)));
+            worst = worst.max(b.power / window.max);
             assert!(b.voltage >= 0.5 * b.ocv * (1.0 - 1e-6), "{} V of {} V", b.voltage, b.ocv);
+            assert!(b.current <= window.i_max * (1.0 + 1e-3), "{} A against {} A", b.current, window.i_max);
         }
         v.update_outputs();
-        assert!(worst <= 1.0 + 1e-6 && worst > 0.5, "{worst} of the most the pack gives");
+        // the window's edge, reached within what the step's current moves (its bound is steady)
+        assert!(worst <= 1.0 + 1e-3 && worst > 0.9, "{worst} of the window");
         assert!(v.car.out.speed < 0.5 * v.car.out.reference.max(1.0) && v.car.ledger.distance > 0.0);
     }
 

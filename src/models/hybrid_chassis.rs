@@ -94,6 +94,9 @@ static VARS: LazyLock<Vec<Var<HybridChassis>>> = LazyLock::new(|| {
     v.extend(bus(&["energyBattery"]));
     v.extend(car(groups::RESULTS));
     v.extend(car(groups::DRIVELINE));
+    // the pack's power window, through the fuzzy factors, to the motor
+    v.extend(bus(&["battery.maxPower", "battery.minPower"]));
+    v.extend(motor(&["maxElectricPower", "minElectricPower"]));
     v
 });
 
@@ -219,6 +222,7 @@ mod tests {
             let env = env();
             let chassis = crate::model::initialized(&env, |c: &mut HybridChassis| {
                 c.car.split.strategy = strategy;
+                c.bus.voltage_scale = mono.dc.voltage_scale;
             })
             .unwrap();
             let engine = crate::model::initialized(&env, |e: &mut EngineFmu| {
@@ -232,7 +236,7 @@ mod tests {
             })
             .unwrap();
             let battery = crate::model::initialized(&env, |b: &mut BatteryFmu| {
-                (b.n_parallel, b.soc0) = (mono.dc.battery.n_parallel, mono.dc.battery.soc0);
+                *b = mono.dc.battery.clone();
             })
             .unwrap();
             Composite { chassis, engine, motor, battery }
@@ -243,6 +247,7 @@ mod tests {
             let (c, e, m, b) = (&mut self.chassis, &mut self.engine, &mut self.motor, &mut self.battery);
             (e.throttle, e.omega, e.on) = (c.engine.throttle, c.engine.speed, c.engine.on);
             (m.torque_ref, m.omega, m.v_dc) = (c.motor.torque_reference, c.motor.speed, c.motor.dc_voltage);
+            (m.p_max, m.p_min) = (c.motor.max_electric_power, c.motor.min_electric_power);
             b.current = c.bus.current;
             let p = &mut c.engine;
             (p.torque, p.full_load_torque, p.overrun_torque, p.best_torque) =
@@ -252,6 +257,7 @@ mod tests {
                 (m.out.torque, m.out.max_torque, m.out.min_torque, m.out.p_elec, m.theta);
             (c.bus.battery_voltage, c.bus.battery_soc, c.bus.battery_temperature) =
                 (b.voltage, b.soc, b.temperature);
+            (c.bus.battery_max_power, c.bus.battery_min_power) = (b.window.max, b.window.min);
         }
 
         fn run(&mut self, until: f64, h: f64) {

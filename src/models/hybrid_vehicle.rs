@@ -14,7 +14,7 @@ use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{join_resources, Env, Model, ModelInfo, ResourceList, StepError};
 use crate::models::battery::BatteryFmu;
 use crate::models::engine::EngineFmu;
-use crate::models::motor::MotorFmu;
+use crate::models::motor::{MotorFmu, NO_POWER_LIMIT};
 use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::dc_link::{DcBus, DcLink};
@@ -66,11 +66,12 @@ pub struct HybridVehicle {
 
 impl Default for HybridVehicle {
     fn default() -> Self {
-        let mut dc = DcLink { kind: DcBus::Battery, ..DcLink::default() };
-        // A hybrid's pack: 96 cells in series (345.6 V nominal, standing for the motors' 850 V
-        // as in the electric car) and 4 in parallel, 4.6 kWh; half way up its SOC window.
-        dc.battery.n_parallel = 4;
-        dc.battery.soc0 = 0.7;
+        let dc = DcLink {
+            kind: DcBus::Battery,
+            battery: hybrid_pack(),
+            voltage_scale: HYBRID_VOLTAGE_SCALE,
+            ..DcLink::default()
+        };
         let mut v = HybridVehicle {
             engine: EngineFmu::default(),
             motor: Slot::new(MotorChoice::Tmk0175_050),
@@ -86,6 +87,28 @@ impl Default for HybridVehicle {
     }
 }
 
+/// The hybrid's pack (the HybridVehicle page gives the argument): 60 high-power LiFePO4 cells in
+/// series, one string, 198 V nominal and 0.5 kWh, sized to the belt motor's power (the pack
+/// gives 14.8 kW at SOC 0.8, the motor's peak is 15.9 kW) rather than to an energy; it starts in
+/// the upper part of the fuzzy limits' window, at the ambient's temperature.
+pub fn hybrid_pack() -> BatteryFmu {
+    use crate::physics::tremblay::{ANR26650M1B, ANR26650M1B_RATINGS};
+    BatteryFmu {
+        cell: ANR26650M1B.identify().expect("the cell's datasheet identifies (unit-tested)"),
+        ratings: ANR26650M1B_RATINGS,
+        cell_name: "A123 Systems ANR26650M1-B".into(),
+        n_series: 60,
+        n_parallel: 1,
+        soc0: 0.8,
+        t0: ZERO_CELSIUS + 20.0,
+        ..BatteryFmu::default()
+    }
+    .started()
+}
+
+/// The pack's nominal 198 V (60 x 3.3 V) stands for the motor's 850 V, as in the electric car.
+pub const HYBRID_VOLTAGE_SCALE: f64 = 850.0 / 198.0;
+
 impl HybridVehicle {
     fn motor(&self) -> &MotorFmu {
         &self.motor.motor
@@ -93,6 +116,51 @@ impl HybridVehicle {
 
     fn battery(&self) -> &BatteryFmu {
         &self.dc.battery
+    }
+
+    /// The belt motor is the engine's starter: a pack that cannot give what the motor draws to
+    /// hold the engine at its idle speed against its over-running torque would leave the car
+    /// cranking for ever.
+    fn check_pack_cranks_engine(&mut self) -> Result<(), String> {
+        use crate::vehicle::machine::Crank;
+        let idle = self.engine.idle_speed();
+        let crank = -self.engine.overrun(idle).min(0.0);
+        let belt = self.car.belt;
+        // what the motor draws, not what the pack's window lets it draw
+        let free = MotorFmu { p_max: NO_POWER_LIMIT, p_min: -NO_POWER_LIMIT, ..self.motor.motor.clone() };
+        let need = free.settled_power(belt.to_motor(crank), idle / belt.ratio, self.dc.voltage());
+        let can = self.dc.power_window().max;
+        if can < need {
+            return Err(format!(
+                "the pack cannot crank the engine: the motor draws {need:.0} W to hold it at its idle speed ({:.0} rpm, over-running torque {crank:.1} N m), the pack gives at most {can:.0} W now (battery.maxPower). Use more cells or a cell with a higher current",
+                idle / crate::units::RPM
+            ));
+        }
+        Ok(())
+    }
+
+    /// A pack whose voltage is below the motor's back-EMF at the speeds the run needs cannot
+    /// hold the motor: its inverter would pass the current the back-EMF drives (a PM machine
+    /// without field weakening, as the thesis' is), charging the pack past every limit. Checked
+    /// at the lowest charge the fuzzy limits let the motor drive to.
+    fn check_bus_holds_motor(&self) -> Result<(), String> {
+        let Some(w_crank) = self.car.highest_crank_speed() else { return Ok(()) };
+        let (m, b) = (&self.motor.motor.data, &self.dc.battery);
+        let w = w_crank / self.car.belt.ratio;
+        let emf = m.k_m * w * (1.0 + m.r_a(self.theta0) / m.r_f);
+        let soc = self.car.limits.soc_drive.zero;
+        let e = b.n_series as f64 * b.cell.ocv((1.0 - soc) * b.cell.q);
+        let bus = self.dc.voltage_scale * e;
+        if bus < emf {
+            return Err(format!(
+                "the pack cannot hold the motor: at {:.0} rpm of the engine (the highest this reference needs) the motor's back-EMF is {emf:.0} V, above the {bus:.0} V the pack gives at SOC {:.0} % (battery.voltageScale {} times its open-circuit voltage {e:.1} V with {} cells in series); the motor would charge the pack with no control. Raise battery.pack.nSeries or battery.voltageScale",
+                w_crank / crate::units::RPM,
+                soc * 100.0,
+                self.dc.voltage_scale,
+                b.n_series
+            ));
+        }
+        Ok(())
     }
 
     /// The books of section 3.6 over the run: equation 3.6.10 with the stored energies that the
@@ -216,6 +284,28 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
     ]);
     v.extend(car(groups::RESULTS));
     v.extend(car(groups::DRIVELINE));
+    // the pack's cell, its ratings and the power window they give it, its initial temperature
+    v.extend(battery(&[
+        "cell.E0",
+        "cell.K",
+        "cell.Q",
+        "cell.A",
+        "cell.B",
+        "cell.R",
+        "cell.Ecutoff",
+        "cellName",
+        "cell.iMaxDischarge",
+        "cell.iMaxCharge",
+        "cell.Vmax",
+        "cell.Vmin",
+        "thermal.T0",
+        "thermal.Rth",
+        "thermal.tau",
+        "maxPower",
+        "minPower",
+        "pack.capacity",
+        "pack.resistance",
+    ]));
     v
 });
 
@@ -263,11 +353,20 @@ impl Model for HybridVehicle {
         self.engine.initialize(env).map_err(|e| format!("engine: {e}"))?;
         self.dc.kind = DcBus::Battery;
         self.dc.initialize(ambient, env).map_err(|e| format!("battery: {e}"))?;
-        let at = Surroundings { omega: 0.0, v_dc: self.dc.voltage(), ambient };
+        let at = Surroundings { omega: 0.0, v_dc: self.dc.voltage(), power: self.dc.power_window(), ambient };
         let step = self.car.step_length();
         self.motor.initialize(self.theta0, step, at, env).map_err(|e| format!("EM: {e}"))?;
+        self.check_bus_holds_motor()?;
+        self.check_pack_cranks_engine()?;
         let mass = self.motor.motor.data.mass;
         self.car.finish_start(&mut self.engine, &self.motor, mass);
+        let w0 = self.car.driveline.omega;
+        if w0 != 0.0 {
+            // an engine idling from the start (pure ICE, a cycle that starts moving): the motor's
+            // current loop starts holding the back-EMF of the speed it turns at
+            let at = Surroundings { omega: w0 / self.car.belt.ratio, ..at };
+            self.motor.initialize(self.theta0, step, at, env).map_err(|e| format!("EM: {e}"))?;
+        }
         self.update_outputs();
         Ok(())
     }
@@ -329,6 +428,7 @@ const MOTOR_RESOURCES: ResourceList = <MotorFmu as Model>::INFO.resources;
 mod tests_support {
     use super::*;
     use crate::model::Resources;
+    use crate::vehicle::hybrid_strategy::HybridStrategy;
 
     /// The cycles and the engine maps, gathered as the FMU's resources/ holds them.
     pub struct Both;
@@ -341,7 +441,27 @@ mod tests_support {
     pub fn car(f: impl FnOnce(&mut HybridVehicle)) -> HybridVehicle {
         crate::model::initialized(&Both::env(), f).unwrap()
     }
+
+    pub const EVERY_STRATEGY: [HybridStrategy; 5] = [
+        HybridStrategy::PureIce,
+        HybridStrategy::StartStop,
+        HybridStrategy::FullHybrid,
+        HybridStrategy::SimpleHybrid,
+        HybridStrategy::FullHybridNoRegeneration,
+    ];
+
+    /// The bound on the books, 1e-6 of the fuel energy: 3.6.10 and the car side.
+    pub fn assert_books_close(v: &HybridVehicle, what: &str) {
+        assert!((v.out.balance / v.engine.fuel_energy).abs() < 1e-6, "{what}: {}", v.balance());
+        let car = v.car.out.vehicle_balance / v.engine.fuel_energy;
+        assert!(car.abs() < 1e-6, "{what}: {}", v.vehicle_balance());
+    }
 }
+
+// The pack in the motor's limits, packs of every size, the thesis' text with the default pack.
+#[cfg(all(test, feature = "tools"))]
+#[path = "hybrid_pack_tests.rs"]
+mod pack_tests;
 
 // These tests gather the FMU's resources (or characterize a motor) with the build tools.
 #[cfg(all(test, feature = "tools"))]
@@ -357,14 +477,6 @@ mod tests {
         crate::description::check_declarations::<HybridVehicle>().unwrap();
     }
 
-    const ALL: [HybridStrategy; 5] = [
-        HybridStrategy::PureIce,
-        HybridStrategy::StartStop,
-        HybridStrategy::FullHybrid,
-        HybridStrategy::SimpleHybrid,
-        HybridStrategy::FullHybridNoRegeneration,
-    ];
-
     /// Steps the car over a cycle, calling `each` after every internal step.
     fn run(
         f: impl FnOnce(&mut HybridVehicle),
@@ -379,13 +491,6 @@ mod tests {
         }
         v.update_outputs();
         v
-    }
-
-    /// Issue 9's bound on the books, 1e-6 of the fuel energy: 3.6.10 and the car side.
-    fn assert_books_close(v: &HybridVehicle, what: &str) {
-        assert!((v.out.balance / v.engine.fuel_energy).abs() < 1e-6, "{what}: {}", v.balance());
-        let car = v.car.out.vehicle_balance / v.engine.fuel_energy;
-        assert!(car.abs() < 1e-6, "{what}: {}", v.vehicle_balance());
     }
 
     /// The worst |v - v_ref| where the car should follow: not where the throttle is wide open
@@ -418,7 +523,7 @@ mod tests {
 
     #[test]
     fn the_books_of_3_6_10_close_on_the_nedc_for_every_strategy() {
-        for st in ALL {
+        for st in EVERY_STRATEGY {
             let v = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
             let (o, e, m, b) = (&v.out, &v.engine, v.motor(), v.battery());
             println!(
@@ -486,7 +591,7 @@ mod tests {
 
     #[test]
     fn start_stop_stops_the_engine_at_every_stop_with_strategies_2_to_5_and_never_with_1() {
-        for st in ALL {
+        for st in EVERY_STRATEGY {
             let (mut standing, mut checked, mut wrong) = (0.0, 0, 0);
             let v = run(
                 |v| v.car.split.strategy = st,
@@ -559,7 +664,7 @@ mod tests {
 
     #[test]
     fn the_trace_stays_within_2_kmh_of_the_nedc_where_the_powertrain_can_follow_it() {
-        for st in ALL {
+        for st in EVERY_STRATEGY {
             let mut trace = SettledTrace::default();
             let v = run(|v| v.car.split.strategy = st, 1180.0, |v| trace.see(v));
             let SettledTrace { worst, checked, total, .. } = trace;
@@ -613,7 +718,9 @@ mod tests {
                     em - c,
                     batt - c
                 );
-                assert!(soc.0 >= 0.5 && soc.1 <= 0.9, "{what} {st:?}: SOC {soc:?}");
+                // the starter is not held by the fuzzy limits: an engine start below 50 % takes
+                // a few joules more
+                assert!(soc.0 >= 0.5 - 1e-4 && soc.1 <= 0.9, "{what} {st:?}: SOC {soc:?}");
                 assert!(em <= c + 130.0 && batt <= c + 60.0, "{what} {st:?}: {em} K, {batt} K");
             }
         }
@@ -622,7 +729,7 @@ mod tests {
     #[test]
     fn with_the_clutch_compliance_the_books_close_and_a_stiff_clutch_gives_the_rigid_answer() {
         let stiff = Compliance { stiffness: 1e6, damping: 2.0 * 0.3 * (1e6f64 * 0.1).sqrt() };
-        for st in ALL {
+        for st in EVERY_STRATEGY {
             let rigid = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
             let mut trace = SettledTrace::default();
             let soft = run(
@@ -683,7 +790,7 @@ mod tests {
         };
         // B C D ten times the default on a tenth of its relaxation length: a hundredth of the slip
         let stiff = Tyre { b: 100.0, relaxation: 0.0033, ..Tyre::DRY_TARMAC };
-        for st in ALL {
+        for st in EVERY_STRATEGY {
             let rigid = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
             let fuel = |v: &HybridVehicle| v.engine.fuel_mass;
             for model in [DrivelineModel::TyreLinear, DrivelineModel::TyreMagicFormula] {
@@ -826,7 +933,7 @@ mod tests {
     fn fuel_converges_with_the_internal_step() {
         // Against 1 ms: within issue 9's 0.1 % at the default step of every strategy (internalStep
         // 0: 10 ms, 5 ms for the full hybrids; measured 2.6e-5, 2.0e-5, 4.8e-4, 6.1e-5, 1.7e-4).
-        for st in ALL {
+        for st in EVERY_STRATEGY {
             let fuel = |dt: f64| {
                 run(
                     |v| {

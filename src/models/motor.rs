@@ -62,6 +62,10 @@ pub struct MotorFmu {
     pub ambient: f64,
     /// Resistance of the source behind v_dc (0: a stiff bus).
     pub r_source: f64,
+    /// The electric power the source allows now: drawn at most `p_max`, returned at most
+    /// `-p_min` (a battery-management system's limits); NO_POWER_LIMIT when none is given.
+    pub p_max: f64,
+    pub p_min: f64,
     // from the parameters, at initialization
     pub data: MotorData,
     pub gains: PiGains,
@@ -130,6 +134,8 @@ impl Default for MotorFmu {
             v_dc: 850.0,
             ambient: ZERO_CELSIUS + 20.0,
             r_source: 0.0,
+            p_max: NO_POWER_LIMIT,
+            p_min: -NO_POWER_LIMIT,
             v_bus: 850.0,
             data: TMK0175_100,
             gains: PiGains { kp: 0.0, ki: 0.0 },
@@ -171,6 +177,9 @@ fn check_motor(d: &MotorData) -> Result<(), String> {
     d.thermal.check()
 }
 
+/// The power limit an unconnected maxElectricPower input holds, 1 GW: none for any motor here.
+pub const NO_POWER_LIMIT: f64 = 1e9;
+
 impl MotorFmu {
     fn selected(&self) -> MotorData {
         match self.motor_type {
@@ -198,7 +207,128 @@ impl MotorFmu {
             ReferenceType::Current => self.current_ref,
             ReferenceType::Torque => (self.torque_ref + self.data.loss_torque(self.omega)) / self.data.k_m,
         };
-        raw.clamp(-limit, limit)
+        let raw = raw.clamp(-limit, limit);
+        if !self.power_limited() {
+            return raw;
+        }
+        let (hi, lo) = self.data.power_range(self.omega, self.theta, self.p_max, self.p_min);
+        raw.clamp(lo, hi)
+    }
+
+    /// The reference held so that the step's electric energy stays within the window: the
+    /// steady bound, with the energy the armature's inductance takes or gives as the current
+    /// moves from i1 to its new value over h, L (i^2 - i1^2) / 2: that is the steady bound for a
+    /// resistance R + L / 2h and a power P + L i1^2 / 2h, so the same closed form holds.
+    fn within_power_over(&self, i_ref: f64, h: f64) -> f64 {
+        if !self.power_limited() {
+            return i_ref;
+        }
+        let d = &self.data;
+        let (i1, stored) = (self.arm.i1, d.l_a / (2.0 * h));
+        // a step so short that the current cannot move in it: the steady bound (already on i_ref)
+        if !(stored < 1e12) {
+            return i_ref;
+        }
+        let offset = stored * i1 * i1;
+        let r = d.r_a(self.theta) + stored;
+        let (hi, lo) =
+            pm_motor::power_current_range(r, d.k_m * self.omega, self.p_max + offset, self.p_min + offset);
+        let i2 = d.iron_current(self.omega);
+        i_ref.clamp(lo - i2, hi - i2)
+    }
+
+    /// One exact step of the current loop whose electric energy stays within the window: the
+    /// reference's closed-form bound is steady, and the loop's current lags a back-EMF that
+    /// moves from step to step (the PI's ramp error, Km (dw/dt) / Ki) and the energy its
+    /// inductance gives back as the current falls; a step that still leaves the window is taken
+    /// again with a reference between this one and the present current's that meets its edge.
+    fn advance_within_window(&mut self, held: Held, h: f64) -> Energies {
+        let run = |i_ref: f64| {
+            let mut arm = self.arm;
+            let e = self.data.advance(self.gains, Held { i_ref, ..held }, &mut arm, h);
+            (e, arm)
+        };
+        let (mut e, mut arm) = run(held.i_ref);
+        let (top, bottom) = (self.p_max * h, self.p_min * h);
+        let goal = if !self.power_limited() {
+            None
+        } else if e.electric > top {
+            Some(top)
+        } else if e.electric < bottom {
+            Some(bottom)
+        } else {
+            None
+        };
+        if let Some(goal) = goal {
+            // Holding the present current keeps the step at its steady power, inside the window
+            // when the last step was: the edge lies between that reference and this one (the
+            // energy need not be monotonic between them, the inductance's share falling as the
+            // copper's rises, but it is continuous): bisection, to 1e-3 of the edge.
+            let hold = self.arm.i1 - self.data.iron_current(self.omega);
+            let inside = |e: &Energies| e.electric <= top && e.electric >= bottom;
+            let (held_e, held_arm) = run(hold);
+            if inside(&held_e) {
+                let (mut good, mut bad) = (hold, held.i_ref);
+                (e, arm) = (held_e, held_arm);
+                for _ in 0..24 {
+                    let mid = 0.5 * (good + bad);
+                    let (m, m_arm) = run(mid);
+                    if inside(&m) {
+                        (good, e, arm) = (mid, m, m_arm);
+                        if (m.electric - goal).abs() <= 1e-3 * goal.abs() {
+                            break;
+                        }
+                    } else {
+                        bad = mid;
+                    }
+                }
+            }
+        }
+        self.arm = arm;
+        e
+    }
+
+    /// Whether the source has said what it allows.
+    #[inline]
+    fn power_limited(&self) -> bool {
+        self.p_max < NO_POWER_LIMIT || self.p_min > -NO_POWER_LIMIT
+    }
+
+    /// The analytic model's range of the torque-producing current at speed w and bus voltage
+    /// v_dc: the current limit, the voltage's reach and the power window. (driving, braking)
+    fn window(&self, w: f64, v_dc: f64, limit: f64) -> (f64, f64) {
+        let (hi, lo) = self.data.current_range(w, self.theta, v_dc, limit);
+        if !self.power_limited() {
+            return (hi, lo);
+        }
+        let (p_hi, p_lo) = self.data.power_range(w, self.theta, self.p_max, self.p_min);
+        (hi.min(p_hi), lo.max(p_lo))
+    }
+
+    /// The map model's torque range at speed w within the power window: where the
+    /// map's electric power, T w + losses(T, w), meets its bounds (increasing in |T|: bisection).
+    fn map_range(&self, map: &MotorMap, w: f64, derate: f64) -> (f64, f64) {
+        let (hi, lo) = map.limits(w);
+        let (hi, lo) = (hi * derate, lo * derate);
+        if !self.power_limited() {
+            return (hi, lo);
+        }
+        let power = |t: f64| t * w + map.losses(t, w);
+        let meet = |end: f64, p: f64| {
+            let (mut a, mut b) = (0.0, end);
+            for _ in 0..50 {
+                let mid = 0.5 * (a + b);
+                if (power(mid) - p) * (power(end) - p) > 0.0 {
+                    b = mid
+                } else {
+                    a = mid
+                }
+            }
+            a
+        };
+        let hi = if power(hi) > self.p_max { meet(hi, self.p_max) } else { hi };
+        let lo = if power(lo) < self.p_min { meet(lo, self.p_min) } else { lo };
+        (hi, lo)
     }
 
     fn held(&self, limit: f64) -> Held {
@@ -211,8 +341,8 @@ impl MotorFmu {
             ReferenceType::Current => self.data.k_m * self.current_ref,
             ReferenceType::Torque => self.torque_ref,
         };
-        let (hi, lo) = map.limits(self.omega);
-        wanted.clamp(lo * derate, hi * derate)
+        let (hi, lo) = self.map_range(map, self.omega, derate);
+        wanted.clamp(lo, hi)
     }
 
     /// The electric power the motor settles to at shaft-torque reference `torque`, speed `omega`
@@ -224,14 +354,13 @@ impl MotorFmu {
         let d = &self.data;
         if let Some(map) = &self.map {
             // the map model has no voltage: its power is the map's at the torque it gives
-            let (hi, lo) = map.limits(omega);
-            let derate = self.current_limit().1;
-            let t = torque.clamp(lo * derate, hi * derate);
+            let (hi, lo) = self.map_range(map, omega, self.current_limit().1);
+            let t = torque.clamp(lo, hi);
             return t * omega + map.losses(t, omega);
         }
         let (limit, _) = self.current_limit();
         let wanted = (torque + d.loss_torque(omega)) / d.k_m;
-        let (hi, lo) = d.current_range(omega, self.theta, v_dc, limit);
+        let (hi, lo) = self.window(omega, v_dc, limit);
         // above the bus voltage's reach both bounds cross: the inverter then gives what it can
         let i_t = if hi >= lo { wanted.clamp(lo, hi) } else { 0.5 * (hi + lo) };
         let i1 = i_t + d.iron_current(omega);
@@ -264,12 +393,12 @@ impl MotorFmu {
         let (limit, derate) = self.current_limit();
         let d = &self.data;
         if let Some(map) = &self.map {
-            let (hi, lo) = map.limits(self.omega);
+            let (hi, lo) = self.map_range(map, self.omega, derate);
             let torque = self.map_torque(map, derate);
-            return Drive { torque, max_torque: hi * derate, min_torque: lo * derate, limit, derate };
+            return Drive { torque, max_torque: hi, min_torque: lo, limit, derate };
         }
         let t_loss = d.loss_torque(self.omega);
-        let (hi, lo) = d.current_range(self.omega, self.theta, self.v_bus, limit);
+        let (hi, lo) = self.window(self.omega, self.v_bus, limit);
         Drive {
             torque: d.k_m * (self.arm.i1 - d.iron_current(self.omega)) - t_loss,
             max_torque: d.k_m * hi - t_loss,
@@ -317,7 +446,15 @@ const CONTROL: &str = "control";
 
 static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
     type M = MotorFmu;
-    const INPUTS: &[&str] = &["torqueReference", "currentReference", "speed", "dcVoltage", "dcResistance"];
+    const INPUTS: &[&str] = &[
+        "torqueReference",
+        "currentReference",
+        "speed",
+        "dcVoltage",
+        "dcResistance",
+        "maxElectricPower",
+        "minElectricPower",
+    ];
     vec![
         enumeration!(M, "motorType", motor_type).parameter()
             .describe("Which motor: a preset of thesis Table 2.6.1, or the custom.* parameters"),
@@ -433,6 +570,10 @@ static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
             .describe("Resistance of the DC source behind dcVoltage, mono-phase equivalent: 0 for a stiff bus; above 0 dcVoltage is the source's open-circuit voltage and the inverter works at the voltage where the source gives what the motor draws"),
         real!(M, "busVoltage", v_bus).output().unit(&VOLT).depends_on(INPUTS)
             .describe("Voltage the inverter works with: dcVoltage less the source's drop (dcVoltage for a stiff bus)"),
+        real!(M, "maxElectricPower", p_max).input().display(&WATT, "kW").range(0.0, NO_POWER_LIMIT)
+            .describe("Electric power the source allows the motor to draw now (a pack's maxPower); the current is held where the steady power meets it. 1 GW: no limit"),
+        real!(M, "minElectricPower", p_min).input().display(&WATT, "kW").range(-NO_POWER_LIMIT, 0.0)
+            .describe("Electric power the source allows the motor to return now, negative (a pack's minPower). -1 GW: no limit"),
     ]
 });
 
@@ -573,8 +714,9 @@ impl Model for MotorFmu {
                 impulse: torque * h,
             }
         } else {
-            let held = self.held(limit);
-            self.data.advance(self.gains, held, &mut self.arm, h)
+            let mut held = self.held(limit);
+            held.i_ref = self.within_power_over(held.i_ref, h);
+            self.advance_within_window(held, h)
         };
         self.theta =
             self.data.thermal.step_cached(&mut self.decay, self.theta, self.ambient, e.losses() / h, h);
@@ -592,7 +734,6 @@ mod tests {
     use crate::tools::characterize;
 
     const C: f64 = ZERO_CELSIUS;
-    const RPM: f64 = std::f64::consts::PI / 30.0;
 
     fn motor(f: impl FnOnce(&mut MotorFmu)) -> MotorFmu {
         crate::model::initialized(&Silent, f).unwrap()

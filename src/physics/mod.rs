@@ -10,6 +10,7 @@ pub mod driver;
 pub mod fuzzy;
 pub mod gearbox;
 pub mod motor_map;
+pub mod pack_power;
 pub mod pm_motor;
 pub mod road_load;
 pub mod thermal;

@@ -582,7 +582,43 @@ impl MotorData {
     }
 }
 
+/// The range of the armature current i1 in which the steady electric power (Ra i1 + Km w) i1
+/// stays within [p_min, p_max] (p_min <= 0 <= p_max), the piece that holds i1 = 0: what the
+/// inverter may take while the pack allows drawing p_max and returning -p_min. The power is a
+/// parabola in i1 with its least value -(Km w)^2 / 4Ra at i1 = -Km w / 2Ra; a return beyond it
+/// does not bind. The roots near zero are taken in the form 2P / (b + sqrt(b^2 + 4aP)), exact
+/// for a small resistance and at Ra = 0. (hi, lo)
+pub fn power_current_range(r: f64, emf: f64, p_max: f64, p_min: f64) -> (f64, f64) {
+    // in the frame where the back-EMF b is not negative; mirrored back at the end
+    let b = emf.abs();
+    let d_max = b * b + 4.0 * r * p_max;
+    let hi = if p_max.is_infinite() || (b == 0.0 && r == 0.0) {
+        f64::INFINITY
+    } else if p_max <= 0.0 {
+        0.0
+    } else {
+        2.0 * p_max / (b + d_max.sqrt())
+    };
+    // the other root of p_max, where the current reverses against the back-EMF
+    let far = if r > 0.0 && p_max.is_finite() { -(b + d_max.sqrt()) / (2.0 * r) } else { f64::NEG_INFINITY };
+    let d_min = b * b + 4.0 * r * p_min;
+    let lo = if b > 0.0 && d_min > 0.0 { 2.0 * p_min / (b + d_min.sqrt()) } else { far };
+    if emf >= 0.0 {
+        (hi, lo)
+    } else {
+        (-lo, -hi)
+    }
+}
+
 impl MotorData {
+    /// The range of the torque-producing current i3 = i1 - i2 within the power window at speed
+    /// w and temperature theta (steady state). (driving, braking)
+    pub fn power_range(&self, w: f64, theta: f64, p_max: f64, p_min: f64) -> (f64, f64) {
+        let (hi, lo) = power_current_range(self.r_a(theta), self.k_m * w, p_max, p_min);
+        let i2 = self.iron_current(w);
+        (hi - i2, lo - i2)
+    }
+
     /// The steady-state envelope of thesis Figure 2.3.4a at speed w: the peak current, the
     /// datasheet's maximum steady power and the DC-bus voltage (at the point's own steady
     /// temperature); the temperature reached on it is the thermal node's business, as at point A.
@@ -606,6 +642,35 @@ pub const FIGURE_2_3_4_POINTS: [(f64, f64, f64, Option<f64>); 3] =
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn the_power_window_bounds_the_armature_current_where_the_steady_power_meets_it() {
+        // R = 0.1 ohm, back-EMF 100 V: P(i) = 0.1 i^2 + 100 i
+        let p = |i: f64| 0.1 * i * i + 100.0 * i;
+        // 10 kW drawn: 0.1 i^2 + 100 i = 1e4 -> i = (-100 + sqrt(1e4 + 4e3)) / 0.2 = 91.6080 A
+        // 5 kW returned: i = (-100 + sqrt(1e4 - 2e3)) / 0.2 = -52.7864 A
+        let (hi, lo) = power_current_range(0.1, 100.0, 1e4, -5e3);
+        assert!((hi - 91.60797831).abs() < 1e-6 && (lo + 52.78640450).abs() < 1e-6, "{hi} {lo}");
+        assert!((p(hi) - 1e4).abs() < 1e-9 && (p(lo) + 5e3).abs() < 1e-9);
+        // reversed: the same window mirrored
+        let (hi_r, lo_r) = power_current_range(0.1, -100.0, 1e4, -5e3);
+        assert_eq!((hi_r, lo_r), (-lo, -hi));
+        // a return beyond the most the machine can generate, b^2 / 4R = 25 kW, does not bind:
+        // the bound is the far root of the drawn power, (-100 - sqrt(14000)) / 0.2
+        let (_, lo) = power_current_range(0.1, 100.0, 1e4, -30e3);
+        assert!((lo + (100.0 + 14000f64.sqrt()) / 0.2).abs() < 1e-9, "{lo}");
+        // at standstill: +-sqrt(P / R); without resistance: P / b; no window: no bound
+        let (hi, lo) = power_current_range(0.1, 0.0, 1e4, -5e3);
+        assert!((hi - 316.227766).abs() < 1e-5 && (lo + hi).abs() < 1e-12 * hi);
+        let (hi, lo) = power_current_range(0.0, 100.0, 1e4, -5e3);
+        assert_eq!((hi, lo), (100.0, -50.0));
+        let (hi, lo) = power_current_range(0.1, 100.0, f64::INFINITY, f64::NEG_INFINITY);
+        assert_eq!((hi, lo), (f64::INFINITY, f64::NEG_INFINITY));
+        // nothing allowed: no current either way, at speed and at standstill
+        assert_eq!(power_current_range(0.1, 100.0, 0.0, 0.0), (0.0, 0.0));
+        let (hi, lo) = power_current_range(0.1, 0.0, 0.0, 0.0);
+        assert!(hi == 0.0 && lo == 0.0, "{hi} {lo}");
+    }
     use super::*;
     const C: f64 = 273.15;
 

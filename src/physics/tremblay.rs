@@ -3,6 +3,7 @@
 //!   E(x) = E0 - K * Q / (Q - x) + A * exp(-B * x),   V = E - R * i,   SOC = 1 - x / Q.
 //! Charge in coulomb, B in 1/C: SI inside, Ah only at the edges.
 
+use crate::physics::pack_power::Ratings;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -49,6 +50,35 @@ pub const NCR18650B: Datasheet = Datasheet {
     r: 0.035,
     current: 0.65,
 };
+
+/// A high-power cell for a hybrid's pack: A123 Systems ANR26650M1-B (LiFePO4, 26650, 2.5 Ah
+/// rated, 3.3 V nominal, 3.6 V charge, 2.0 V cut-off, 6 mOhm at 1 kHz). Points of its 1 C
+/// discharge curve at 25 degC, rounded; the capacity at the cut-off a little above the rated
+/// 2.5 Ah, as measured cells give; the resistance a DC value of about 10 mOhm (the datasheet
+/// gives the 1 kHz impedance only, which is lower).
+pub const ANR26650M1B: Datasheet = Datasheet {
+    v_full: 3.45,
+    q_exp: 0.25 * 3600.0,
+    v_exp: 3.30,
+    q_nom: 2.2 * 3600.0,
+    v_nom: 3.20,
+    q_max: 2.6 * 3600.0,
+    r: 0.010,
+    current: 2.5,
+};
+
+/// The ANR26650M1-B's ratings: 3.6 V charge and 2.0 V cut-off; 120 A, its 10 s pulse discharge
+/// (a hybrid's boosts last seconds; its continuous rating is 50 A); 50 A on charge, the
+/// regenerative pulses of a hybrid (an assumption: the datasheet gives 10 A for a fast charge,
+/// a full charge in minutes, not pulses).
+pub const ANR26650M1B_RATINGS: Ratings =
+    Ratings { i_discharge: 120.0, i_charge: 50.0, v_max: 3.6, v_min: 2.0 };
+
+/// The NCR18650B's ratings: 4.2 V charge and 2.5 V cut-off; 6.5 A (2 C), the highest rate of
+/// its discharge curves; 3.25 A (1 C) on charge: twice its standard charge current of 0.5 C, the
+/// short charge pulses of regenerative braking (an assumption: the datasheet gives only the
+/// standard charge).
+pub const NCR18650B_RATINGS: Ratings = Ratings { i_discharge: 6.5, i_charge: 3.25, v_max: 4.2, v_min: 2.5 };
 
 impl Datasheet {
     /// Tremblay's procedure: B = 3 / Q_exp (the exponential term has decayed to e^-3 at the end of
@@ -164,6 +194,21 @@ mod tests {
         assert!((v(s.q_nom) - s.v_nom).abs() < 1e-12);
         assert!((c.b * s.q_exp - 3.0).abs() < 1e-15);
         assert_eq!(c.ocv_full().to_bits(), c.ocv(0.0).to_bits());
+    }
+
+    #[test]
+    fn the_hybrids_high_power_cell_identifies_through_its_points() {
+        let s = ANR26650M1B;
+        let c = s.identify().unwrap();
+        let v = |x: f64| c.ocv(x) - c.r * s.current;
+        for (x, want) in [(0.0, s.v_full), (s.q_exp, s.v_exp), (s.q_nom, s.v_nom)] {
+            assert!((v(x) - want).abs() < 1e-12, "{x}: {} against {want}", v(x));
+        }
+        // a flat LiFePO4 plateau: E within 0.1 V of 3.3 V from 20 % to 80 % SOC
+        for soc in [0.2, 0.5, 0.8] {
+            assert!((c.ocv((1.0 - soc) * c.q) - 3.3).abs() < 0.1, "{soc}: {}", c.ocv((1.0 - soc) * c.q));
+        }
+        assert!(ANR26650M1B_RATINGS.check().is_ok() && NCR18650B_RATINGS.check().is_ok());
     }
 
     #[test]

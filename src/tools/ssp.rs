@@ -168,16 +168,16 @@ pub fn electric_car(c: &Configuration) -> System {
     let mut pack = BatteryFmu::default();
     pack.initialize(&crate::model::Silent).expect("the default pack initializes (unit-tested)");
     components[0].parameters.push(("battery.resistance", Param::Real(pack.pack_resistance)));
-    let battery = vec![
-        ("pack.nSeries", Param::Integer(pack.n_series)),
-        ("pack.nParallel", Param::Integer(pack.n_parallel)),
-        ("SOC0", Param::Real(pack.soc0)),
-    ];
+    let battery = pack_parameters(&pack);
     components.push(Component { name: "battery", fmu: "Battery", parameters: battery });
     connections.push(Connection::new(("chassis", "battery.current"), ("battery", "current")));
     connections.push(Connection::new(("battery", "voltage"), ("chassis", "battery.voltage")));
     connections
         .push(Connection::new(("battery", "openCircuitVoltage"), ("chassis", "battery.openCircuitVoltage")));
+    for n in ["maxPower", "minPower"] {
+        connections
+            .push(Connection { from: ("battery", n.to_string()), to: ("chassis", format!("battery.{n}")) });
+    }
     let motors = match c.em2 {
         None => format!("one {}", label(c.em1)),
         Some(m2) => {
@@ -225,12 +225,8 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
     if motor != MotorType::Tmk0175_100 {
         em.push(("motorType", Param::Enumeration(motor_type(motor))));
     }
-    let b = &car.dc.battery;
-    let battery = vec![
-        ("pack.nSeries", Param::Integer(b.n_series)),
-        ("pack.nParallel", Param::Integer(b.n_parallel)),
-        ("SOC0", Param::Real(b.soc0)),
-    ];
+    chassis.push(("battery.voltageScale", Param::Real(car.dc.voltage_scale)));
+    let battery = pack_parameters(&car.dc.battery);
     let components = vec![
         Component { name: "chassis", fmu: "HybridChassis", parameters: chassis },
         Component { name: "engine", fmu: "Engine", parameters: Vec::new() },
@@ -246,10 +242,10 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
         ),
         (
             "EM",
-            &["torqueReference", "speed", "dcVoltage"],
+            &["torqueReference", "speed", "dcVoltage", "maxElectricPower", "minElectricPower"],
             &["torque", "maxTorque", "minTorque", "electricPower", "temperature"],
         ),
-        ("battery", &["current"], &["voltage", "SOC", "temperature"]),
+        ("battery", &["current"], &["voltage", "SOC", "temperature", "maxPower", "minPower"]),
     ];
     let mut connections = Vec::new();
     for (other, to, from) in wires {
@@ -295,6 +291,35 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
     }
 }
 
+/// A pack's parameters as the Battery FMU's SSV file sets them: those that differ from the
+/// Battery FMU's defaults, and always its size and initial charge.
+fn pack_parameters(b: &BatteryFmu) -> Vec<(&'static str, Param)> {
+    let d = BatteryFmu::default();
+    let mut p = vec![
+        ("pack.nSeries", Param::Integer(b.n_series)),
+        ("pack.nParallel", Param::Integer(b.n_parallel)),
+        ("SOC0", Param::Real(b.soc0)),
+    ];
+    let reals = [
+        ("cell.E0", b.cell.e0, d.cell.e0),
+        ("cell.K", b.cell.k, d.cell.k),
+        ("cell.Q", b.cell.q, d.cell.q),
+        ("cell.A", b.cell.a, d.cell.a),
+        ("cell.B", b.cell.b, d.cell.b),
+        ("cell.R", b.cell.r, d.cell.r),
+        ("cell.Ecutoff", b.e_cutoff, d.e_cutoff),
+        ("cell.iMaxDischarge", b.ratings.i_discharge, d.ratings.i_discharge),
+        ("cell.iMaxCharge", b.ratings.i_charge, d.ratings.i_charge),
+        ("cell.Vmax", b.ratings.v_max, d.ratings.v_max),
+        ("cell.Vmin", b.ratings.v_min, d.ratings.v_min),
+        ("thermal.Rth", b.thermal.r_th, d.thermal.r_th),
+        ("thermal.tau", b.thermal.tau, d.thermal.tau),
+        ("thermal.T0", b.t0, d.t0),
+    ];
+    p.extend(reals.into_iter().filter(|(_, v, default)| v != default).map(|(n, v, _)| (n, Param::Real(v))));
+    p
+}
+
 fn label(m: MotorType) -> &'static str {
     match m {
         MotorType::Tmk0175_050 => "TMK0175-050",
@@ -307,7 +332,8 @@ fn label(m: MotorType) -> &'static str {
 fn motor_connections(place: &'static str) -> Vec<Connection> {
     // the chassis' names are `<place>.<Motor FMU name>`
     let chassis = |name: &str| format!("{place}.{name}");
-    let to_motor = ["torqueReference", "speed", "dcVoltage", "dcResistance"];
+    let to_motor =
+        ["torqueReference", "speed", "dcVoltage", "dcResistance", "maxElectricPower", "minElectricPower"];
     let from_motor = ["torque", "maxTorque", "minTorque", "electricPower"];
     let mut c: Vec<Connection> = to_motor
         .iter()
@@ -631,8 +657,8 @@ mod tests {
     fn the_hybrid_is_wired_to_its_machines_and_pack_and_declares_what_fmpy_records() {
         let s = hybrid_car(HybridStrategy::FullHybrid, MotorType::Tmk0175_050);
         assert_eq!(s.name, "HybridCar3");
-        // 3 + 4 engine, 3 + 5 motor, 1 + 3 battery connectors, each input once (checked)
-        assert_eq!(s.connections.len(), 19);
+        // 3 + 4 engine, 5 + 5 motor, 1 + 5 battery connectors, each input once (checked)
+        assert_eq!(s.connections.len(), 23);
         s.check().unwrap();
         let chassis = &s.components[0].parameters;
         assert!(chassis.contains(&("strategy", Param::Enumeration("fullHybrid"))));

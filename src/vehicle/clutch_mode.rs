@@ -205,8 +205,8 @@ pub fn commands(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::units::RPM;
 
-    const RPM: f64 = std::f64::consts::PI / 30.0;
     const LAUNCH: Launch =
         Launch { speed: 1200.0 * RPM, declutch: 900.0 * RPM, governor: 0.1, engage: 0.25, min_run: 2.0 };
 

@@ -6,7 +6,7 @@ use crate::fmi_enum;
 use crate::model::{Env, Model, StepError};
 use crate::models::battery::BatteryFmu;
 use crate::physics::dc_source;
-use crate::vehicle::machine::Bus;
+use crate::vehicle::machine::{Bus, PowerWindow};
 use serde::{Deserialize, Serialize};
 
 fmi_enum! {
@@ -60,6 +60,15 @@ impl crate::vehicle::machine::Pack for DcLink {
 }
 
 impl Bus for DcLink {
+    /// What the pack allows now (its cells' ratings and voltages, a share of E^2 / 4R).
+    #[inline]
+    fn power_window(&self) -> PowerWindow {
+        match self.kind {
+            DcBus::Ideal => PowerWindow::UNLIMITED,
+            DcBus::Battery => PowerWindow { max: self.battery.window.max, min: self.battery.window.min },
+        }
+    }
+
     /// The voltage the motors' inverters see now.
     #[inline]
     fn voltage(&self) -> f64 {

@@ -16,7 +16,7 @@ use crate::units::*;
 use crate::variables::Var;
 use crate::vehicle::declarations::{BODY, REFERENCE, REFERENCE_INPUT, REFERENCE_PARAMETERS};
 use crate::vehicle::ledger::{Account, Balance};
-use crate::vehicle::machine::{Bus, Limits, Surroundings, Traction};
+use crate::vehicle::machine::{Bus, Limits, PowerWindow, Surroundings, Traction};
 use crate::vehicle::mission::{Mission, MissionResults};
 use crate::vehicle::reference::Reference;
 use crate::vehicle::torque_split::split;
@@ -261,10 +261,18 @@ impl ElectricCar {
                 .sum()
         };
         let v_dc = bus.voltage_for(&draw, self.regeneration);
-        let at = Surroundings { omega: w_mid, v_dc, ambient: self.ambient };
+        let asks = [0, 1].map(|k| {
+            if motors[k].present() {
+                motors[k].settled_power(torques[k], w_mid, v_dc)
+            } else {
+                0.0
+            }
+        });
+        let windows = share_window(bus.power_window(), self.regeneration, asks);
         let before = electric_energy(motors);
         let mut impulse = 0.0;
-        for (m, torque) in motors.iter_mut().zip(torques) {
+        for ((m, torque), power) in motors.iter_mut().zip(torques).zip(windows) {
+            let at = Surroundings { omega: w_mid, v_dc, power, ambient: self.ambient };
             impulse += m.drive(torque, at, t, dt, env)?;
         }
         let motion = self.driveline.advance(impulse / dt, friction_request, w_mid, dt);
@@ -329,6 +337,30 @@ impl ElectricCar {
             .spent("friction brakes", l.friction.energy)
             .spent("kinetic", self.out.kinetic)
     }
+}
+
+/// The pack's window shared between the two motors from what each asks this step (its settled
+/// power at the torque the split gives it): when the asks fit, each may use what the other
+/// leaves; when they do not, each gets the window in proportion to its ask, so that together
+/// they stay within it. The pack keeps `regeneration` of what is returned, so the motors may
+/// return the pack's limit over it. An unlimited bus gives unlimited windows.
+pub fn share_window(pack: PowerWindow, regeneration: f64, asks: [f64; 2]) -> [PowerWindow; 2] {
+    if pack == PowerWindow::UNLIMITED {
+        return [PowerWindow::UNLIMITED; 2];
+    }
+    let unlimited = PowerWindow::UNLIMITED.min;
+    let returned = if regeneration > 0.0 { (pack.min / regeneration).max(unlimited) } else { unlimited };
+    let share = |limit: f64, parts: [f64; 2], k: usize| {
+        let total = parts[0] + parts[1];
+        if total.abs() > limit.abs() {
+            limit * parts[k] / total
+        } else {
+            limit - (total - parts[k])
+        }
+    };
+    let drawn = asks.map(|a| a.max(0.0));
+    let given = asks.map(|a| a.min(0.0));
+    [0, 1].map(|k| PowerWindow { max: share(pack.max, drawn, k), min: share(returned, given, k) })
 }
 
 fn electric_energy<M: Traction>(motors: &[M; 2]) -> f64 {
@@ -524,4 +556,41 @@ pub mod groups {
     pub const STEP: &str = "internal step in use";
     /// Calculated from the parameters.
     pub const CALCULATED: &str = "calculated";
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PACK: PowerWindow = PowerWindow { max: 30e3, min: -10e3 };
+
+    #[test]
+    fn asks_that_fit_leave_each_motor_what_the_other_does_not_use() {
+        let [a, b] = share_window(PACK, 1.0, [12e3, 8e3]);
+        assert_eq!((a.max, b.max), (22e3, 18e3));
+        assert_eq!((a.min, b.min), (-10e3, -10e3));
+        // one motor braking, one driving: each side shares its own limit
+        let [a, b] = share_window(PACK, 1.0, [12e3, -4e3]);
+        assert_eq!((a.max, b.max, a.min, b.min), (30e3, 18e3, -6e3, -10e3));
+    }
+
+    #[test]
+    fn asks_beyond_the_window_share_it_in_proportion_and_sum_to_it() {
+        let [a, b] = share_window(PACK, 1.0, [30e3, 10e3]);
+        assert_eq!((a.max, b.max), (22.5e3, 7.5e3));
+        assert_eq!(a.max + b.max, PACK.max);
+        // returned power: the pack keeps 0.8 of it, so the motors may return 12.5 kW together
+        let [a, b] = share_window(PACK, 0.8, [-15e3, -5e3]);
+        assert_eq!((a.min, b.min), (-12.5e3 * 0.75, -12.5e3 * 0.25));
+        // a motor that asks nothing of an exhausted side gets nothing of it
+        let [a, b] = share_window(PACK, 1.0, [40e3, 0.0]);
+        assert_eq!((a.max, b.max), (30e3, 0.0));
+    }
+
+    #[test]
+    fn an_unlimited_bus_or_no_regeneration_gives_no_limit() {
+        assert_eq!(share_window(PowerWindow::UNLIMITED, 1.0, [5e3, 1e3]), [PowerWindow::UNLIMITED; 2]);
+        let [a, _] = share_window(PACK, 0.0, [-20e3, 0.0]);
+        assert_eq!(a.min, PowerWindow::UNLIMITED.min);
+    }
 }

@@ -71,6 +71,7 @@ mod tests {
     use super::*;
     use crate::model::{Resources, Silent};
     use crate::test_support::repository_root;
+    use crate::vehicle::machine::PowerWindow;
 
     fn engine() -> EngineFmu {
         crate::model::initialized(&Resources(repository_root().join("data/engines")), |_| {}).unwrap()
@@ -79,7 +80,7 @@ mod tests {
     #[test]
     fn driving_the_engine_sets_the_throttle_for_the_torque() {
         let mut e = engine();
-        let at = Surroundings { omega: 300.0, v_dc: 0.0, ambient: 293.15 };
+        let at = Surroundings { omega: 300.0, v_dc: 0.0, power: PowerWindow::UNLIMITED, ambient: 293.15 };
         let impulse = e.drive(40.0, at, 0.0, 0.1, &Silent).unwrap();
         assert!((impulse / 0.1 - 40.0).abs() < 1e-12, "{impulse}");
         // a negative torque closes the throttle: over-running at 10 % of WOT

@@ -5,9 +5,8 @@
 //! thresholds and the duration; the two halves are this project's design.
 
 use crate::physics::gearbox::Gearbox;
+use crate::units::RPM;
 use serde::{Deserialize, Serialize};
-
-const RPM: f64 = std::f64::consts::PI / 30.0;
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ShiftSchedule {

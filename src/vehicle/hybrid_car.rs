@@ -24,14 +24,12 @@ use crate::vehicle::declarations::{BODY, REFERENCE, REFERENCE_INPUT, REFERENCE_P
 use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
 use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, Split, SplitParameters};
 use crate::vehicle::ledger::Balance;
-use crate::vehicle::machine::{BeltMotor, Crank, Limits, Pack, Surroundings};
+use crate::vehicle::machine::{BeltMotor, Crank, Limits, Pack, PowerWindow, Surroundings};
 use crate::vehicle::reference::Reference;
 use crate::{boolean, enumeration, fmi_enum, integer, part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::sync::LazyLock;
-
-const RPM: f64 = std::f64::consts::PI / 30.0;
 
 /// The example gearbox table (gearbox.efficiencyModel = table with no file of one's own).
 pub const GEARBOX_RESOURCES: crate::model::ResourceList = &[
@@ -315,6 +313,16 @@ impl HybridCar {
         }
     }
 
+    /// The highest crankshaft speed the run needs: the up-shift speed in the lower gears, and in
+    /// top gear the speed at the reference's highest (None when the reference is an input).
+    pub fn highest_crank_speed(&self) -> Option<f64> {
+        let cycle = self.reference.cycle.as_ref()?;
+        let v_max = cycle.speed.iter().fold(0.0f64, |m, &v| m.max(v));
+        let d = &self.driveline;
+        let top = d.gearbox.ratio(d.gearbox.gears) / d.car.radius * v_max;
+        Some(top.max(self.schedule.up))
+    }
+
     /// The internal step in use: `internalStep`, or the strategy's when it is 0.
     pub fn step_length(&self) -> f64 {
         if self.internal_step > 0.0 {
@@ -466,7 +474,7 @@ impl HybridCar {
         let s = split(&self.split, &situation, |lo, hi| engine.best_torque_within(w_eval, lo, hi));
         let c = self.clutch_commands(engine, &a, &pedal, &s, t);
         self.update_gearbox_table();
-        let driven = self.drive_machines(engine, motor, bus, &c, a.overrun, t, dt, env)?;
+        let driven = self.drive_machines(engine, motor, bus, &c, &a, t, dt, env)?;
         let mut e = driven.energies;
         self.shift_gears(&mut e, dt);
         self.book(&StepRecord { energies: e, driven: &driven, error, dt });
@@ -600,12 +608,12 @@ impl HybridCar {
         motor: &mut M,
         bus: &mut B,
         c: &Commands,
-        overrun: f64,
+        a: &Available,
         t: f64,
         dt: f64,
         env: &dyn Env,
     ) -> Result<Driven, StepError> {
-        let predicted = if c.engine_on && c.engine > 0.0 { c.engine } else { overrun };
+        let predicted = if c.engine_on && c.engine > 0.0 { c.engine } else { a.overrun };
         let loads = Loads { crank: predicted + c.motor, clutch: c.clutch_torque, brake: c.brakes };
         let d = &mut self.driveline;
         d.set_grade(100.0 * self.grade);
@@ -617,10 +625,19 @@ impl HybridCar {
         if c.engine_on {
             self.started_since_stop = true;
         }
-        let at = Surroundings { omega: mid.omega, v_dc: 0.0, ambient: self.ambient };
+        let at = Surroundings {
+            omega: mid.omega,
+            v_dc: 0.0,
+            power: PowerWindow::UNLIMITED,
+            ambient: self.ambient,
+        };
         let engine_impulse = engine.drive(c.engine, at, t, dt, env)?;
-        let motor_at =
-            Surroundings { omega: mid.omega / self.belt.ratio, v_dc: bus.voltage(), ambient: self.ambient };
+        let motor_at = Surroundings {
+            omega: mid.omega / self.belt.ratio,
+            v_dc: bus.voltage(),
+            power: bus.power_window(),
+            ambient: self.ambient,
+        };
         let (e0, l0) = (motor.electric_energy(), motor.losses());
         let motor_impulse = motor.drive(self.belt.to_motor(c.motor), motor_at, t, dt, env)?;
         let t_em = motor_impulse / dt;

@@ -22,12 +22,27 @@ impl Limits {
     }
 }
 
-/// What a machine runs in over a step, held: the shaft speed, the bus voltage (for an electric
-/// machine), the air around it.
+/// The electric power a bus allows a machine now: drawn at most `max`, returned at most `-min`
+/// (a battery-management system's limits, shared out among the machines on the bus).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PowerWindow {
+    pub max: f64,
+    pub min: f64,
+}
+
+impl PowerWindow {
+    /// What the Motor model holds when nobody says otherwise.
+    pub const UNLIMITED: PowerWindow =
+        PowerWindow { max: crate::models::motor::NO_POWER_LIMIT, min: -crate::models::motor::NO_POWER_LIMIT };
+}
+
+/// What a machine runs in over a step, held: the shaft speed, the bus voltage and the power the
+/// bus allows it (for an electric machine), the air around it.
 #[derive(Clone, Copy, Debug)]
 pub struct Surroundings {
     pub omega: f64,
     pub v_dc: f64,
+    pub power: PowerWindow,
     pub ambient: f64,
 }
 
@@ -66,6 +81,11 @@ pub trait Traction: ShaftMachine {
 /// drew or returned over a step.
 pub trait Bus {
     fn voltage(&self) -> f64;
+    /// The electric power the bus can give the motors and take from them now (returned power
+    /// as the store sees it, before `regeneration`). An ideal bus: unlimited.
+    fn power_window(&self) -> PowerWindow {
+        PowerWindow::UNLIMITED
+    }
     /// The voltage the motors see over the next step when they draw `draw(v)` at bus voltage v.
     /// A bus whose voltage sags with the current returns the balance of the two, so that the
     /// inverters are not held at a voltage the pack will not have: at a motor's voltage limit its

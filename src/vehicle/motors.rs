@@ -79,6 +79,7 @@ impl Slot {
         m.internal_step = internal_step;
         m.ambient = at.ambient;
         m.v_dc = at.v_dc;
+        (m.p_max, m.p_min) = (at.power.max, at.power.min);
         m.omega = at.omega;
         m.torque_ref = 0.0;
         m.initialize(env)?;
@@ -112,6 +113,7 @@ impl ShaftMachine for Slot {
         m.torque_ref = torque;
         m.omega = at.omega;
         m.v_dc = at.v_dc;
+        (m.p_max, m.p_min) = (at.power.max, at.power.min);
         m.ambient = at.ambient;
         let i0 = m.total.impulse;
         m.step(t, dt, env)?;

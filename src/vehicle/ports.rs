@@ -11,7 +11,7 @@ use crate::variables::Var;
 use crate::vehicle::dc_link::DcBus;
 use crate::vehicle::machine::{BeltMotor, Crank, Pack};
 use crate::vehicle::machine::{Bus, Traction};
-use crate::vehicle::machine::{Limits, ShaftMachine, Surroundings};
+use crate::vehicle::machine::{Limits, PowerWindow, ShaftMachine, Surroundings};
 use crate::{boolean, enumeration, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
@@ -34,6 +34,9 @@ pub struct MotorPort {
     pub speed: f64,
     pub dc_voltage: f64,
     pub dc_resistance: f64,
+    /// What the pack lets this motor draw and return (to the Motor FMU's max/minElectricPower).
+    pub max_electric_power: f64,
+    pub min_electric_power: f64,
     // states
     pub electric_energy: f64,
     /// What the motor dissipated: its electric power less its shaft power, held over each step.
@@ -56,6 +59,8 @@ impl MotorPort {
             speed: 0.0,
             dc_voltage: 0.0,
             dc_resistance: 0.0,
+            max_electric_power: PowerWindow::UNLIMITED.max,
+            min_electric_power: PowerWindow::UNLIMITED.min,
             electric_energy: 0.0,
             losses: 0.0,
         }
@@ -101,6 +106,7 @@ impl ShaftMachine for MotorPort {
             return Ok(0.0);
         }
         self.torque_reference = torque;
+        (self.max_electric_power, self.min_electric_power) = (at.power.max, at.power.min);
         self.electric_energy += self.electric_power * dt;
         self.losses += (self.electric_power - self.torque * at.omega) * dt;
         Ok(self.torque * dt)
@@ -153,6 +159,10 @@ pub struct BusPort {
     pub battery_ocv: f64,
     pub battery_soc: f64,
     pub battery_temperature: f64,
+    /// What the pack allows now (from the Battery FMU's maxPower and minPower; unlimited when
+    /// not connected).
+    pub battery_max_power: f64,
+    pub battery_min_power: f64,
     // output, to the battery FMU
     pub current: f64,
     // states: the energy the pack was asked for (current times voltage at the communication
@@ -172,6 +182,8 @@ impl Default for BusPort {
             battery_ocv: 0.0,
             battery_soc: 0.7,
             battery_temperature: crate::units::ZERO_CELSIUS + 20.0,
+            battery_max_power: PowerWindow::UNLIMITED.max,
+            battery_min_power: PowerWindow::UNLIMITED.min,
             current: 0.0,
             energy_requested: 0.0,
         }
@@ -217,6 +229,13 @@ impl BusPort {
 }
 
 impl Bus for BusPort {
+    fn power_window(&self) -> PowerWindow {
+        match self.kind {
+            DcBus::Ideal => PowerWindow::UNLIMITED,
+            DcBus::Battery => PowerWindow { max: self.battery_max_power, min: self.battery_min_power },
+        }
+    }
+
     fn voltage(&self) -> f64 {
         match self.kind {
             DcBus::Ideal => self.ideal_voltage,
@@ -394,6 +413,14 @@ pub static MOTOR_PORT: LazyLock<Vec<Var<MotorPort>>> = LazyLock::new(|| {
             .display(&KELVIN, "degC")
             .range(0.0, 673.15)
             .describe("Temperature of the motor (from the Motor FMU's temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)"),
+        real!(P, "maxElectricPower", max_electric_power)
+            .output()
+            .display(&WATT, "kW")
+            .describe("Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU's maxElectricPower)"),
+        real!(P, "minElectricPower", min_electric_power)
+            .output()
+            .display(&WATT, "kW")
+            .describe("Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU's minElectricPower)"),
         ]
 });
 
@@ -445,6 +472,16 @@ pub static BUS_PORT: LazyLock<Vec<Var<BusPort>>> = LazyLock::new(|| {
             .display(&KELVIN, "degC")
             .range(0.0, 673.15)
             .describe("Temperature of the pack (from the Battery FMU's temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)"),
+        real!(B, "battery.maxPower", battery_max_power)
+            .input()
+            .display(&WATT, "kW")
+            .range(0.0, PowerWindow::UNLIMITED.max)
+            .describe("Largest power the pack can give now (from the Battery FMU's maxPower); 1 GW, no limit, when not connected"),
+        real!(B, "battery.minPower", battery_min_power)
+            .input()
+            .display(&WATT, "kW")
+            .range(PowerWindow::UNLIMITED.min, 0.0)
+            .describe("Largest power it can take now, negative (from the Battery FMU's minPower); -1 GW, no limit, when not connected"),
     ]
 });
 
