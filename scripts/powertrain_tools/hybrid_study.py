@@ -56,10 +56,30 @@ def custom_thermal():
     start = {v.name: float(v.start) for v in md.modelVariables if v.name in ("EM.custom.Rth", "EM.custom.tauTh")}
     return start["EM.custom.Rth"], start["EM.custom.tauTh"]
 
+BATTERY_FMU = ROOT / "build" / "Battery.fmu"
+# the Battery FMU's own cell and ratings (the NCR18650B) make the first pack
+CELL = ["cell.E0", "cell.K", "cell.Q", "cell.A", "cell.B", "cell.R", "cell.Ecutoff", "cell.iMaxDischarge",
+        "cell.iMaxCharge", "cell.Vmax", "cell.Vmin"]
+
+def first_pack():
+    """The hybrid's first pack: the Battery FMU's default NCR18650B energy cells, 96 in series and 4
+    in parallel (4.6 kWh), at 70 % SOC, its 345.6 V nominal standing for the motor's 850 V."""
+    from fmpy import read_model_description
+    md = read_model_description(str(BATTERY_FMU))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.name in CELL}
+    pack = {f"battery.{n}": start[n] for n in CELL}
+    pack.update({"battery.pack.nSeries": 96, "battery.pack.nParallel": 4, "battery.SOC0": 0.7,
+                 "battery.voltageScale": 850.0 / 345.6})
+    return pack
+
 def tasks():
+    first = first_pack()
     for st in STRATEGIES:
         for f in OVERRUN:
             yield ("overrun", st, f), run(st, overrun=f)
+            r = run(st, overrun=f)
+            r["set"].update(first)
+            yield ("first pack", st, f), r
         for c in CYCLES:
             yield ("cycle", st, c), run(st, cycle=c)
     for st in ["fullHybrid", "simpleHybrid"]:
@@ -213,6 +233,18 @@ def main(argv=None):
     print(table(out / "strategies", ["strategy", "over-running", "fuel [g]", "l/100 km", "corrected l/100 km",
                                      "corrected vs pure ICE", "SOC change", "engine efficiency", "powertrain efficiency",
                                      "max motor temperature [degC]", "3.6.10 residual / fuel"], rows))
+    rows = []
+    for st in STRATEGIES:
+        for f in OVERRUN:
+            cells = []
+            for pack in ("overrun", "first pack"):
+                r = g(pack, st, f)
+                cells += [f"{r['engine.fuelMass'] * 1e3:.1f}", f"{100 * r['socChange']:+.1f} %",
+                          f"{r['fuelCorrected'] * 1e3:.1f}", f"{r['energyBattery'] / 3600:.1f}"]
+            rows.append([LABELS[st], f"{f:.0%}"] + cells)
+    print(table(out / "packs", ["strategy", "over-running", "fuel [g]", "SOC change", "corrected fuel [g]",
+                                "battery loss [Wh]", "first pack: fuel [g]", "SOC change", "corrected fuel [g]",
+                                "battery loss [Wh]"], rows))
     rows = [[LABELS[st]] + [f"{g('cycle', st, c)['fuelConsumptionCorrected'] * 1e8:.2f}" for c in CYCLES]
             for st in STRATEGIES]
     print(table(out / "cycles", ["strategy (corrected l/100 km)"] + list(CYCLES), rows))

@@ -288,6 +288,12 @@ impl MotorFmu {
         e
     }
 
+    /// The driving torque its current limit allows at the speed of now, before the voltage's
+    /// reach and the source's window: what it is asked for as a starter.
+    pub fn starter_torque(&self) -> f64 {
+        self.data.k_m * self.current_limit().0 - self.data.loss_torque(self.omega)
+    }
+
     /// Whether the source has said what it allows.
     #[inline]
     fn power_limited(&self) -> bool {

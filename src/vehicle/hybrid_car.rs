@@ -260,7 +260,8 @@ impl Default for HybridCar {
 struct Available {
     soc: f64,
     factors: Factors,
-    /// The motor's own positive limit, before the fuzzy factors and the belt, N m.
+    /// The motor's torque as a starter, before the pack's window, the fuzzy factors and the
+    /// belt, N m.
     motor_peak: f64,
     /// The motor's limits at the crankshaft after the fuzzy factors, N m.
     motor_max: f64,
@@ -504,7 +505,7 @@ impl HybridCar {
         Available {
             soc,
             factors,
-            motor_peak: m_max,
+            motor_peak: motor.starter_torque(),
             motor_max: self.belt.to_crank(m_max.max(0.0) * factors.drive),
             motor_min: self.belt.to_crank(m_min.min(0.0) * factors.brake),
             idle,
@@ -588,6 +589,18 @@ impl HybridCar {
         c
     }
 
+    /// What the pack lets the motor draw and return, through the fuzzy factors that limit its
+    /// torques, except while it cranks the engine: where a factor is 0 the motor draws or returns
+    /// nothing, so that at the SOC limits it does not drain or fill the pack with its no-load
+    /// losses (it takes them from the crankshaft instead).
+    fn motor_window(&self, pack: PowerWindow, f: &Factors) -> PowerWindow {
+        if self.cranking {
+            pack
+        } else {
+            PowerWindow { max: pack.max * f.drive, min: pack.min * f.brake }
+        }
+    }
+
     /// The gearbox table's efficiency at the last step's clutch torque, held over this one.
     #[inline]
     fn update_gearbox_table(&mut self) {
@@ -635,7 +648,7 @@ impl HybridCar {
         let motor_at = Surroundings {
             omega: mid.omega / self.belt.ratio,
             v_dc: bus.voltage(),
-            power: bus.power_window(),
+            power: self.motor_window(bus.power_window(), &a.factors),
             ambient: self.ambient,
         };
         let (e0, l0) = (motor.electric_energy(), motor.losses());
@@ -1207,6 +1220,9 @@ mod tests {
     impl BeltMotor for Motor {
         fn temperature(&self) -> f64 {
             ZERO_CELSIUS + 40.0
+        }
+        fn starter_torque(&self) -> f64 {
+            self.limits().drive
         }
         fn losses(&self) -> f64 {
             self.losses

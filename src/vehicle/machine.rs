@@ -130,6 +130,9 @@ pub trait Crank: ShaftMachine {
 /// machine's.
 pub trait BeltMotor: Traction {
     fn temperature(&self) -> f64;
+    /// The torque it can give as the engine's starter: its own limit, before the pack's window
+    /// (which then holds its current) and the fuzzy factors (a start is not held by them).
+    fn starter_torque(&self) -> f64;
     /// Energy it dissipated so far, J.
     fn losses(&self) -> f64;
 }

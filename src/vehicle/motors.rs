@@ -151,6 +151,10 @@ impl Traction for Slot {
 
 impl crate::vehicle::machine::BeltMotor for Slot {
     #[inline]
+    fn starter_torque(&self) -> f64 {
+        self.active().map_or(0.0, |m| m.starter_torque())
+    }
+    #[inline]
     fn temperature(&self) -> f64 {
         self.motor.theta
     }

@@ -135,6 +135,14 @@ impl Traction for MotorPort {
 }
 
 impl BeltMotor for MotorPort {
+    /// What the motor FMU reported it can give (its maxTorque, within the window it was told).
+    fn starter_torque(&self) -> f64 {
+        if self.connected {
+            self.max_torque
+        } else {
+            0.0
+        }
+    }
     fn temperature(&self) -> f64 {
         self.temperature
     }
