@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Engine" guid="{36f2b02f-4533-4b5f-99a0-70b57c02cb65}" description="Map-based combustion engine: throttle-scaled wide-open-throttle torque, BSFC map in pme or Willans line, fuel accounting, idle, start&amp;stop and over-running torque" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Engine" guid="{8a0ed1c5-dbf0-c8fc-99bb-f599f82da49d}" description="Map-based combustion engine: throttle-scaled wide-open-throttle torque, BSFC map in pme or Willans line, fuel accounting, idle, start&amp;stop and over-running torque" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Engine" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -69,6 +69,12 @@
         <Item name="closedThrottle" value="2" description="ADVISOR&apos;s closed-throttle motoring correlation for this displacement"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="EngineMap" description="Which engine&apos;s maps the FMU reads from its resources when map.bsfcFile and map.torqueFile are empty">
+      <Enumeration>
+        <Item name="FC_SI41" value="1" description="ADVISOR&apos;s FC_SI41: 1991 Geo Metro 1.0 L, 41 kW, best BSFC 248 g/kWh (34 %)"/>
+        <Item name="FC_INSIGHT" value="2" description="ADVISOR&apos;s FC_INSIGHT: Honda Insight 1.0 L VTEC-E lean burn, 50 kW, best BSFC 213 g/kWh (40 %), ANL test data"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Model events: a limit reached, a mode changed"/>
@@ -129,10 +135,10 @@
     <ScalarVariable name="fuel.perRestart" valueReference="11" description="Fuel used by each restart (start&amp;stop); the thesis leaves it out for lack of data" causality="parameter" variability="fixed">
       <Real unit="kg" displayUnit="g" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="map.bsfcFile" valueReference="0" description="CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv" causality="parameter" variability="fixed">
+    <ScalarVariable name="map.bsfcFile" valueReference="0" description="CSV of the BSFC map (g/kWh over speed and torque); empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="map.torqueFile" valueReference="1" description="CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv" causality="parameter" variability="fixed">
+    <ScalarVariable name="map.torqueFile" valueReference="1" description="CSV of the wide-open-throttle torque; empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="throttle" valueReference="12" description="Throttle: 0 closed, 1 wide open" causality="input" variability="continuous">
@@ -200,6 +206,9 @@
     </ScalarVariable>
     <ScalarVariable name="bestTorque" valueReference="30" description="Torque of lowest BSFC at the speed of fullLoadTorque, up to fullLoadTorque (thesis 3.6.14; the Willans line: fullLoadTorque)" causality="output" variability="continuous">
       <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="map.engine" valueReference="4" description="The engine whose maps are read from resources/ when map.bsfcFile and map.torqueFile are empty" causality="parameter" variability="fixed">
+      <Enumeration declaredType="EngineMap" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{0ff0b75b-b6ab-7b51-7ec3-b4f30674dd53}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{d252d3c1-c215-4370-4228-d4272a9f266a}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -197,6 +197,12 @@
         <Item name="clutchCompliance" value="2" description="(b) the clutch&apos;s torsional stiffness and damping between the crankshaft and the gearbox"/>
         <Item name="tyreLinear" value="3" description="(c) the wheels on their own, on tyres of linear slip stiffness B C D (3.2.8 to 3.2.10)"/>
         <Item name="tyreMagicFormula" value="4" description="(c) the wheels on their own, on tyres of the longitudinal Magic Formula (3.2.5)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="EngineMap" description="Which engine&apos;s maps the FMU reads from its resources when map.bsfcFile and map.torqueFile are empty">
+      <Enumeration>
+        <Item name="FC_SI41" value="1" description="ADVISOR&apos;s FC_SI41: 1991 Geo Metro 1.0 L, 41 kW, best BSFC 248 g/kWh (34 %)"/>
+        <Item name="FC_INSIGHT" value="2" description="ADVISOR&apos;s FC_INSIGHT: Honda Insight 1.0 L VTEC-E lean burn, 50 kW, best BSFC 213 g/kWh (40 %), ANL test data"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -412,10 +418,10 @@
     <ScalarVariable name="engine.inertia" valueReference="54" description="Rotating inertia of the engine, for the driveline that owns the speed" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.map.bsfcFile" valueReference="2" description="CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.map.bsfcFile" valueReference="2" description="CSV of the BSFC map (g/kWh over speed and torque); empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="engine.map.torqueFile" valueReference="3" description="CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.map.torqueFile" valueReference="3" description="CSV of the wide-open-throttle torque; empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="EM.modelType" valueReference="9" description="Analytic model (thesis 2.3) or map-based model (thesis 3.5)" causality="parameter" variability="fixed">
@@ -807,6 +813,9 @@
     </ScalarVariable>
     <ScalarVariable name="battery.pack.resistance" valueReference="170" description="Internal resistance of the pack, nSeries / nParallel * R" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm" displayUnit="mOhm"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.map.engine" valueReference="17" description="The engine whose maps are read from resources/ when map.bsfcFile and map.torqueFile are empty" causality="parameter" variability="fixed">
+      <Enumeration declaredType="EngineMap" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

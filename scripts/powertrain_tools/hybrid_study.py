@@ -80,6 +80,13 @@ def tasks():
             r = run(st, overrun=f)
             r["set"].update(first)
             yield ("first pack", st, f), r
+            r = run(st, overrun=f)
+            r["set"]["engine.map.engine"] = "FC_INSIGHT"
+            yield ("insight", st, f), r
+            r = run(st, overrun=f)
+            r["set"].update(first)
+            r["set"]["engine.map.engine"] = "FC_INSIGHT"
+            yield ("insight, first pack", st, f), r
         for c in CYCLES:
             yield ("cycle", st, c), run(st, cycle=c)
     for st in ["fullHybrid", "simpleHybrid"]:
@@ -245,6 +252,18 @@ def main(argv=None):
     print(table(out / "packs", ["strategy", "over-running", "fuel [g]", "SOC change", "corrected fuel [g]",
                                 "battery loss [Wh]", "first pack: fuel [g]", "SOC change", "corrected fuel [g]",
                                 "battery loss [Wh]"], rows))
+    rows = []
+    for st in STRATEGIES:
+        for f in OVERRUN:
+            cells = []
+            for run_set in ("overrun", "insight", "first pack", "insight, first pack"):
+                r, pure = g(run_set, st, f), g(run_set, "pureIce", f)
+                cells += [f"{r['fuelCorrected'] * 1e3:.1f} ({100 * (r['fuelCorrected'] / pure['fuelCorrected'] - 1):+.1f} %)",
+                          f"{100 * r['engineMeanEfficiency']:.1f} %"]
+            rows.append([LABELS[st], f"{f:.0%}"] + cells)
+    print(table(out / "engines", ["strategy", "over-running", "FC_SI41: corrected fuel [g] (vs pure ICE)",
+                                  "engine efficiency", "FC_INSIGHT", "engine efficiency", "FC_SI41, first pack",
+                                  "engine efficiency", "FC_INSIGHT, first pack", "engine efficiency"], rows))
     rows = [[LABELS[st]] + [f"{g('cycle', st, c)['fuelConsumptionCorrected'] * 1e8:.2f}" for c in CYCLES]
             for st in STRATEGIES]
     print(table(out / "cycles", ["strategy (corrected l/100 km)"] + list(CYCLES), rows))

@@ -26,6 +26,23 @@ fmi_enum! {
     }
 }
 
+fmi_enum! {
+    pub enum EngineMap: ENGINE_MAP = "EngineMap", "Which engine's maps the FMU reads from its resources when map.bsfcFile and map.torqueFile are empty" {
+        Si41 = 1, "FC_SI41", "ADVISOR's FC_SI41: 1991 Geo Metro 1.0 L, 41 kW, best BSFC 248 g/kWh (34 %)";
+        Insight = 2, "FC_INSIGHT", "ADVISOR's FC_INSIGHT: Honda Insight 1.0 L VTEC-E lean burn, 50 kW, best BSFC 213 g/kWh (40 %), ANL test data";
+    }
+}
+
+impl EngineMap {
+    /// The stem of its resource files, `<stem>_bsfc.csv` and `<stem>_max_torque.csv`.
+    fn stem(self) -> &'static str {
+        match self {
+            EngineMap::Si41 => "fc_si41",
+            EngineMap::Insight => "fc_insight",
+        }
+    }
+}
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct EngineFmu {
     // parameters
@@ -45,6 +62,7 @@ pub struct EngineFmu {
     pub restart_fuel: f64,
     pub bsfc_file: Text,
     pub wot_file: Text,
+    pub map_choice: EngineMap,
     // inputs
     pub throttle: f64,
     pub omega: f64,
@@ -121,6 +139,7 @@ impl Default for EngineFmu {
             restart_fuel: 0.0,
             bsfc_file: "".into(),
             wot_file: "".into(),
+            map_choice: EngineMap::Si41,
             throttle: 0.0,
             omega: 800.0 * std::f64::consts::PI / 30.0,
             on: true,
@@ -207,13 +226,14 @@ impl EngineFmu {
             )?;
             Ok(dir.join(name))
         };
+        let stem = self.map_choice.stem();
         let bsfc = if self.bsfc_file.is_empty() {
-            resource("fc_si41_bsfc.csv")?
+            resource(&format!("{stem}_bsfc.csv"))?
         } else {
             PathBuf::from(&*self.bsfc_file)
         };
         let wot = if self.wot_file.is_empty() {
-            resource("fc_si41_max_torque.csv")?
+            resource(&format!("{stem}_max_torque.csv"))?
         } else {
             PathBuf::from(&*self.wot_file)
         };
@@ -298,10 +318,10 @@ static VARS: LazyLock<Vec<Var<EngineFmu>>> = LazyLock::new(|| {
             .describe("Fuel used by each restart (start&stop); the thesis leaves it out for lack of data"),
         string!(E, "map.bsfcFile", bsfc_file)
             .parameter()
-            .describe("CSV of the BSFC map (g/kWh over speed and torque); empty: resources/fc_si41_bsfc.csv"),
+            .describe("CSV of the BSFC map (g/kWh over speed and torque); empty: map.engine's from resources/"),
         string!(E, "map.torqueFile", wot_file)
             .parameter()
-            .describe("CSV of the wide-open-throttle torque; empty: resources/fc_si41_max_torque.csv"),
+            .describe("CSV of the wide-open-throttle torque; empty: map.engine's from resources/"),
         real!(E, "throttle", throttle)
             .input()
             .display(&ONE, "%")
@@ -401,6 +421,9 @@ static VARS: LazyLock<Vec<Var<EngineFmu>>> = LazyLock::new(|| {
             .unit(&NEWTON_METRE)
             .depends_on(&["speed"])
             .describe("Torque of lowest BSFC at the speed of fullLoadTorque, up to fullLoadTorque (thesis 3.6.14; the Willans line: fullLoadTorque)"),
+        enumeration!(E, "map.engine", map_choice)
+            .parameter()
+            .describe("The engine whose maps are read from resources/ when map.bsfcFile and map.torqueFile are empty"),
     ]
 });
 
@@ -418,6 +441,8 @@ impl Model for EngineFmu {
         resources: &[
             ("fc_si41_bsfc.csv", "data/engines/fc_si41_bsfc.csv"),
             ("fc_si41_max_torque.csv", "data/engines/fc_si41_max_torque.csv"),
+            ("fc_insight_bsfc.csv", "data/engines/fc_insight_bsfc.csv"),
+            ("fc_insight_max_torque.csv", "data/engines/fc_insight_max_torque.csv"),
             ("README.md", "data/engines/README.md"),
         ],
     };
@@ -622,6 +647,30 @@ mod tests {
         e.omega = w;
         e.update_outputs();
         e.out
+    }
+
+    #[test]
+    fn the_insight_map_is_read_from_the_resources_and_is_the_flatter_and_more_efficient() {
+        let geo = engine(|_| {});
+        let insight = engine(|e| e.map_choice = EngineMap::Insight);
+        // ANL's map: 213.1 g/kWh at 2218 rpm and 60.6 N m, an efficiency of 3600 / (213.1 x 42.6)
+        assert!(
+            (insight.best_efficiency - 3600.0 / (213.136 * 42.6)).abs() < 1e-4,
+            "{}",
+            insight.best_efficiency
+        );
+        assert!((geo.best_efficiency - 0.341).abs() < 1e-3, "{}", geo.best_efficiency);
+        // its WOT curve: 90.8 N m at 4582 rpm, 79.5 N m at 6000 rpm
+        let mut e = insight.clone();
+        assert!((at(&mut e, 1.0, 4582.0 * std::f64::consts::PI / 30.0).torque - 90.8).abs() < 0.05);
+        assert_eq!(e.w_max, 628.3);
+        // at a city car's part load, 2000 rpm and 30 N m, it burns less than the Geo's engine
+        let (mut a, mut b) = (geo.clone(), insight.clone());
+        let w = 2000.0 * std::f64::consts::PI / 30.0;
+        let (wot_a, wot_b) = (at(&mut a, 1.0, w).torque, at(&mut b, 1.0, w).torque);
+        let (pa, pb) = (at(&mut a, 30.0 / wot_a, w), at(&mut b, 30.0 / wot_b, w));
+        assert!((pa.torque - 30.0).abs() < 1e-9 && (pb.torque - 30.0).abs() < 1e-9);
+        assert!(pb.bsfc < 0.9 * pa.bsfc, "{} against {}", pb.bsfc, pa.bsfc);
     }
 
     #[test]

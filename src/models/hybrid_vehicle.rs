@@ -306,6 +306,7 @@ static VARS: LazyLock<Vec<Var<HybridVehicle>>> = LazyLock::new(|| {
         "pack.capacity",
         "pack.resistance",
     ]));
+    v.extend(engine(&["map.engine"]));
     v
 });
 
@@ -411,6 +412,8 @@ impl Model for HybridVehicle {
 const ENGINE_RESOURCES: ResourceList = &[
     ("fc_si41_bsfc.csv", "data/engines/fc_si41_bsfc.csv"),
     ("fc_si41_max_torque.csv", "data/engines/fc_si41_max_torque.csv"),
+    ("fc_insight_bsfc.csv", "data/engines/fc_insight_bsfc.csv"),
+    ("fc_insight_max_torque.csv", "data/engines/fc_insight_max_torque.csv"),
     ("README.md", "data/engines/README.md"),
 ];
 
@@ -927,6 +930,26 @@ mod tests {
         // they differ by its transients and its temperature, which the map does not follow.
         assert!(((m - a) / a).abs() < 2e-2, "{m} vs {a}");
         assert!((map.out.balance / map.engine.fuel_energy).abs() < 1e-6, "{}", map.balance());
+    }
+
+    #[test]
+    fn the_insight_engine_drives_every_strategy_on_less_fuel_and_the_books_close() {
+        use crate::models::engine::EngineMap;
+        for st in EVERY_STRATEGY {
+            let geo = run(|v| v.car.split.strategy = st, 1180.0, |_| {});
+            let insight = run(
+                |v| {
+                    v.car.split.strategy = st;
+                    v.engine.map_choice = EngineMap::Insight;
+                },
+                1180.0,
+                |_| {},
+            );
+            assert_books_close(&insight, &format!("{st:?} FC_INSIGHT"));
+            let (a, b) = (geo.out.corrected_fuel, insight.out.corrected_fuel);
+            println!("{st:?}: corrected fuel {:.1} g (FC_SI41) against {:.1} g (FC_INSIGHT)", a * 1e3, b * 1e3);
+            assert!(b < 0.95 * a, "{st:?}: {b} against {a}");
+        }
     }
 
     #[test]
