@@ -264,6 +264,26 @@ def main(argv=None):
     print(table(out / "engines", ["strategy", "over-running", "FC_SI41: corrected fuel [g] (vs pure ICE)",
                                   "engine efficiency", "FC_INSIGHT", "engine efficiency", "FC_SI41, first pack",
                                   "engine efficiency", "FC_INSIGHT, first pack", "engine efficiency"], rows))
+    # every engine and pack: the thesis' quantities and where the energy went (3.6.3 to 3.6.8), Wh
+    wh = lambda r, *names: f"{sum(r[n] for n in names) / 3600:.0f}"
+    for run_set, name in (("overrun", "FC_SI41, 60-cell pack"), ("insight", "FC_INSIGHT, 60-cell pack"),
+                          ("first pack", "FC_SI41, first pack"), ("insight, first pack", "FC_INSIGHT, first pack")):
+        rows = []
+        for st in STRATEGIES:
+            for f in OVERRUN:
+                r = g(run_set, st, f)
+                rows.append([LABELS[st], f"{f:.0%}", f"{r['engine.fuelMass'] * 1e3:.1f}", f"{100 * r['socChange']:+.1f} %",
+                             f"{r['fuelCorrected'] * 1e3:.1f}", f"{100 * r['engineMeanEfficiency']:.1f} %",
+                             f"{100 * r['powertrainEfficiency']:.1f} %", wh(r, "energyEngineDriving"),
+                             wh(r, "energyEngineOverrunning"), wh(r, "energyMotorDriving", "energyMotorBraking"),
+                             wh(r, "energyBeltDriving", "energyBeltBraking"), wh(r, "energyBattery"),
+                             wh(r, "energyClutchSlip", "energyGearbox"), wh(r, "energyFrictionBrakes")])
+        stem = name.replace(", ", "_").replace(" ", "_").replace("-", "_").lower()
+        print(f"{name}:")
+        print(table(out / f"detail_{stem}", ["strategy", "over-running", "fuel [g]", "SOC change", "corrected [g]",
+                                            "engine eff.", "powertrain eff.", "engine [Wh]", "over-running [Wh]",
+                                            "motor [Wh]", "belt [Wh]", "battery [Wh]", "clutch, gearbox [Wh]",
+                                            "brakes [Wh]"], rows))
     rows = [[LABELS[st]] + [f"{g('cycle', st, c)['fuelConsumptionCorrected'] * 1e8:.2f}" for c in CYCLES]
             for st in STRATEGIES]
     print(table(out / "cycles", ["strategy (corrected l/100 km)"] + list(CYCLES), rows))
