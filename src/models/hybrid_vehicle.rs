@@ -947,7 +947,11 @@ mod tests {
             );
             assert_books_close(&insight, &format!("{st:?} FC_INSIGHT"));
             let (a, b) = (geo.out.corrected_fuel, insight.out.corrected_fuel);
-            println!("{st:?}: corrected fuel {:.1} g (FC_SI41) against {:.1} g (FC_INSIGHT)", a * 1e3, b * 1e3);
+            println!(
+                "{st:?}: corrected fuel {:.1} g (FC_SI41) against {:.1} g (FC_INSIGHT)",
+                a * 1e3,
+                b * 1e3
+            );
             assert!(b < 0.95 * a, "{st:?}: {b} against {a}");
         }
     }
