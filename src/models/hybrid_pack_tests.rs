@@ -65,8 +65,9 @@ fn every_pack_in_range_drives_the_cycles_with_every_strategy_or_is_refused_with_
         Pack { series: 60, parallel: 1, ncr: false, scaled: false },
         // the energy cell of the first pack, one string: its 6.5 A rating holds the motor to 2 kW
         Pack { series: 96, parallel: 1, ncr: true, scaled: false },
-        // a small one (20 cells, 170 Wh), and the largest the ranges allow
-        Pack { series: 20, parallel: 1, ncr: false, scaled: true },
+        // a small one (ten cells, 86 Wh, which the pure-ICE car runs down to the 50 % limit and
+        // then stalls at idle and restarts), and the largest the ranges allow
+        Pack { series: 10, parallel: 1, ncr: false, scaled: true },
         Pack { series: 10000, parallel: 10000, ncr: false, scaled: true },
         Pack { series: 60, parallel: 10000, ncr: false, scaled: false },
     ];

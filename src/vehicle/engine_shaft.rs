@@ -54,8 +54,10 @@ impl Crank for EngineFmu {
     fn best_torque_within(&self, w: f64, lo: f64, hi: f64) -> f64 {
         self.best_torque(w, lo, hi)
     }
+    /// Switched on and turning: an engine that stalled (its crankshaft fell below the stall
+    /// speed) is not running, and needs the starter again.
     fn running(&self) -> bool {
-        self.on
+        self.on && !self.stalled
     }
     fn set_running(&mut self, on: bool) {
         self.on = on;

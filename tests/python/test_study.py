@@ -69,7 +69,9 @@ def test_hybrid_study_tables_and_cache(root, tmp_path):
            "--cache", str(cache), "--no-traces"]
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert first.returncode == 0, first.stdout + first.stderr
-    assert "hybrid study: 86 runs, 0 from the cache, 86 to compute" in first.stdout
+    # 15 strategy x over-running runs for each engine and pack, 5 x 5 cycles, 2 x 13 full-electric
+    # speeds, 2 x 4 ambients, 2 x 6 motor thermal variants
+    assert "hybrid study: 131 runs, 0 from the cache, 131 to compute" in first.stdout
     rows = list(csv.DictReader(open(out / "strategies.csv")))
     assert len(rows) == 15
     for r in rows:
@@ -77,5 +79,9 @@ def test_hybrid_study_tables_and_cache(root, tmp_path):
         if r["strategy"].startswith("1 "):
             assert r["corrected vs pure ICE"] == "+0.0 %", r
     assert (out / "fuel_by_strategy.png").stat().st_size > 10_000
+    engines = list(csv.DictReader(open(out / "engines.csv")))
+    assert len(engines) == 15 and all(e["FC_INSIGHT"] for e in engines), engines[0]
+    for stem in ["fc_si41_60_cell_pack", "fc_insight_60_cell_pack", "fc_si41_first_pack", "fc_insight_first_pack"]:
+        assert len(list(csv.DictReader(open(out / f"detail_{stem}.csv")))) == 15, stem
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    assert "86 runs, 86 from the cache, 0 to compute" in again.stdout
+    assert "131 runs, 131 from the cache, 0 to compute" in again.stdout
