@@ -291,32 +291,27 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
     }
 }
 
-/// A pack's parameters as the Battery FMU's SSV file sets them: those that differ from the
-/// Battery FMU's defaults, and always its size and initial charge.
+/// A pack's parameters as the Battery FMU's SSV file sets them: its size and initial charge
+/// always, and every other Real parameter of the Battery's declarations whose value differs from
+/// the Battery FMU's default (so a cell, its ratings or its thermal node come along by name).
 fn pack_parameters(b: &BatteryFmu) -> Vec<(&'static str, Param)> {
+    use crate::variables::{Access, Causality};
     let d = BatteryFmu::default();
     let mut p = vec![
         ("pack.nSeries", Param::Integer(b.n_series)),
         ("pack.nParallel", Param::Integer(b.n_parallel)),
         ("SOC0", Param::Real(b.soc0)),
     ];
-    let reals = [
-        ("cell.E0", b.cell.e0, d.cell.e0),
-        ("cell.K", b.cell.k, d.cell.k),
-        ("cell.Q", b.cell.q, d.cell.q),
-        ("cell.A", b.cell.a, d.cell.a),
-        ("cell.B", b.cell.b, d.cell.b),
-        ("cell.R", b.cell.r, d.cell.r),
-        ("cell.Ecutoff", b.e_cutoff, d.e_cutoff),
-        ("cell.iMaxDischarge", b.ratings.i_discharge, d.ratings.i_discharge),
-        ("cell.iMaxCharge", b.ratings.i_charge, d.ratings.i_charge),
-        ("cell.Vmax", b.ratings.v_max, d.ratings.v_max),
-        ("cell.Vmin", b.ratings.v_min, d.ratings.v_min),
-        ("thermal.Rth", b.thermal.r_th, d.thermal.r_th),
-        ("thermal.tau", b.thermal.tau, d.thermal.tau),
-        ("thermal.T0", b.t0, d.t0),
-    ];
-    p.extend(reals.into_iter().filter(|(_, v, default)| v != default).map(|(n, v, _)| (n, Param::Real(v))));
+    for v in BatteryFmu::variables() {
+        let (std::borrow::Cow::Borrowed(name), Causality::Parameter, Access::Real { get, .. }) =
+            (&v.name, v.causality, &v.access)
+        else {
+            continue;
+        };
+        if *name != "SOC0" && get.call(b) != get.call(&d) {
+            p.push((name, Param::Real(get.call(b))));
+        }
+    }
     p
 }
 
