@@ -13,6 +13,7 @@
 pub mod cases;
 pub mod description;
 pub mod fmi2;
+pub mod fmi3;
 pub mod model;
 pub mod models;
 pub mod numerics;

@@ -308,7 +308,7 @@ impl Host {
 
 impl Drop for Host {
     fn drop(&mut self) {
-        unsafe { abi::free_instance::<Probe>(self.c) }
+        unsafe { abi::free_instance::<Probe>(self.c, "fmi2FreeInstance") }
     }
 }
 
@@ -396,7 +396,10 @@ fn do_step_checks_its_arguments_against_the_clock_and_the_stop_time() {
     assert_eq!(stop.step(0.0, 1.0 + 1e-7), Status::Error, "past stopTime 1 s by 1e-7 s");
     assert!(stop.last_message().contains("goes past stopTime"), "{}", stop.last_message());
     assert_eq!(stop.step(0.0, 1.0), Status::Error, "the error state until reset");
-    assert_eq!(unsafe { abi::reset::<Probe>(stop.c) }, Status::Ok);
+    assert_eq!(
+        unsafe { abi::reset::<Probe>(stop.c, "fmi2Reset", powertrain::fmi2::state::RESET) },
+        Status::Ok
+    );
     assert_eq!(stop.setup(0.0, Some(1.0)), Status::Ok);
     assert_eq!(stop.enter(), Status::Ok);
     assert_eq!(stop.exit(), Status::Ok);
@@ -500,7 +503,7 @@ fn a_failed_step_keeps_the_last_good_state() {
     assert_eq!(h.y(), 2.0, "the state before the failed step");
     assert!(h.lines().last().unwrap().2.contains("probe asked to fail"));
     assert_eq!(h.step(1.0, 1.0), Status::Error, "error state: no more steps");
-    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c, "fmi2Reset", powertrain::fmi2::state::RESET) }, Status::Ok);
 }
 
 #[test]
@@ -516,7 +519,7 @@ fn tunable_parameters_change_between_steps_and_enumerations_are_checked() {
     assert!(h.lines().last().unwrap().2.contains("not an item of enumeration Mode"));
     assert_eq!(h.step(2.0, 1.0), Status::Error, "a refused value is the error state");
     assert!(h.lines().last().unwrap().2.contains("not allowed in state 'error'"));
-    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c, "fmi2Reset", powertrain::fmi2::state::RESET) }, Status::Ok);
     h.start();
     assert_eq!(h.set_real(2, 1.0), Status::Error, "an output");
     assert!(h.lines().last().unwrap().2.contains("'y' is an output"), "{:?}", h.lines().last());
@@ -535,7 +538,10 @@ fn logging_follows_logging_on_and_categories_but_errors_always_arrive() {
     assert!(chatty.lines().iter().any(|l| l.1 == "logCalls"), "every call with logging on");
     let calls = CString::new("logCalls").unwrap();
     let p = calls.as_ptr();
-    assert_eq!(unsafe { abi::set_debug_logging::<Probe>(chatty.c, 0, 1, &p) }, Status::Ok);
+    assert_eq!(
+        unsafe { abi::set_debug_logging::<Probe>(chatty.c, "fmi2SetDebugLogging", false, 1, &p) },
+        Status::Ok
+    );
     let before = chatty.lines().len();
     assert_eq!(chatty.step(0.0, 0.1), Status::Ok);
     assert_eq!(chatty.lines().len(), before, "logCalls switched off");
@@ -547,7 +553,10 @@ fn one_category_switches_on_that_category_only_and_events_arrive_in_theirs() {
     h.start();
     let events = CString::new("logEvents").unwrap();
     let p = events.as_ptr();
-    assert_eq!(unsafe { abi::set_debug_logging::<Probe>(h.c, 1, 1, &p) }, Status::Ok);
+    assert_eq!(
+        unsafe { abi::set_debug_logging::<Probe>(h.c, "fmi2SetDebugLogging", true, 1, &p) },
+        Status::Ok
+    );
     assert_eq!(h.set_real(1, 6.0), Status::Ok);
     assert_eq!(h.step(0.0, 0.1), Status::Ok);
     let lines = h.lines();
@@ -566,7 +575,9 @@ fn log_all_stands_for_every_category() {
     let set = |on: c_int, names: &[&str]| {
         let names: Vec<CString> = names.iter().map(|n| CString::new(*n).unwrap()).collect();
         let ptrs: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
-        unsafe { abi::set_debug_logging::<Probe>(h.c, on, ptrs.len(), ptrs.as_ptr()) }
+        unsafe {
+            abi::set_debug_logging::<Probe>(h.c, "fmi2SetDebugLogging", on != 0, ptrs.len(), ptrs.as_ptr())
+        }
     };
     assert_eq!(set(1, &["logAll"]), Status::Ok);
     assert_eq!(h.set_real(1, 6.0), Status::Ok);
@@ -586,10 +597,13 @@ fn log_all_stands_for_every_category() {
 #[test]
 fn reset_restores_the_logging_of_instantiation() {
     let h = Host::new(false);
-    assert_eq!(unsafe { abi::set_debug_logging::<Probe>(h.c, 1, 0, std::ptr::null()) }, Status::Ok);
+    assert_eq!(
+        unsafe { abi::set_debug_logging::<Probe>(h.c, "fmi2SetDebugLogging", true, 0, std::ptr::null()) },
+        Status::Ok
+    );
     h.start();
     assert!(h.lines().iter().any(|l| l.1 == "logCalls"), "all categories on");
-    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c, "fmi2Reset", powertrain::fmi2::state::RESET) }, Status::Ok);
     let before = h.lines().len();
     h.start();
     assert_eq!(h.lines().len(), before, "after fmi2Reset, logging is off again as at instantiation");
@@ -635,7 +649,7 @@ fn freeing_an_instance_frees_the_fmu_states_it_still_holds() {
         h.start();
         for _ in 0..3 {
             let mut s: fmi2FMUstate = std::ptr::null_mut();
-            assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
+            assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, "fmi2GetFMUstate", &mut s) }, Status::Ok);
         }
         assert_eq!(LIVE.with(|n| n.get()), before + 4, "the model and its three states");
     }
@@ -649,31 +663,31 @@ fn fmu_states_restore_and_only_this_instances_are_accepted() {
     assert_eq!(h.set_real(1, 1.0), Status::Ok);
     assert_eq!(h.step(0.0, 0.5), Status::Ok);
     let mut s: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
+    assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, "fmi2GetFMUstate", &mut s) }, Status::Ok);
     assert!(!s.is_null());
     let (y1, first) = (h.y(), s);
     assert_eq!(h.step(0.5, 0.5), Status::Ok);
     assert_ne!(h.y(), y1);
-    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(h.c, s) }, Status::Ok);
+    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(h.c, "fmi2SetFMUstate", s) }, Status::Ok);
     assert_eq!(h.y(), y1, "restored");
     // the same slot again: the state is updated where it is
     assert_eq!(h.step(0.5, 0.5), Status::Ok);
     let y2 = h.y();
-    assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
+    assert_eq!(unsafe { abi::get_fmu_state::<Probe>(h.c, "fmi2GetFMUstate", &mut s) }, Status::Ok);
     assert_eq!(s, first, "updated in place");
     assert_eq!(h.step(1.0, 0.5), Status::Ok);
-    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(h.c, s) }, Status::Ok);
+    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(h.c, "fmi2SetFMUstate", s) }, Status::Ok);
     assert_eq!(h.y(), y2);
     // another instance's state is refused, naming why
     let other = Host::new(false);
     other.start();
-    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(other.c, s) }, Status::Error);
+    assert_eq!(unsafe { abi::set_fmu_state::<Probe>(other.c, "fmi2SetFMUstate", s) }, Status::Error);
     assert!(
         other.last_message().contains("is not an FMU state of this instance"),
         "{}",
         other.last_message()
     );
-    assert_eq!(unsafe { abi::free_fmu_state::<Probe>(h.c, &mut s) }, Status::Ok);
+    assert_eq!(unsafe { abi::free_fmu_state::<Probe>(h.c, "fmi2FreeFMUstate", &mut s) }, Status::Ok);
     assert!(s.is_null());
 }
 
@@ -688,18 +702,18 @@ fn refused_values_are_explained_in_their_display_units() {
         h.last_message(),
         "fmi2SetReal: 'share' = 1.5 (150 %) rejected: outside its range [0, 1] ([0, 100] %)"
     );
-    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c, "fmi2Reset", powertrain::fmi2::state::RESET) }, Status::Ok);
     h.start();
     assert_eq!(h.set_real(SHARE, -0.25), Status::Error);
     assert!(h.last_message().contains("'share' = -0.25 (-25 %)"), "{}", h.last_message());
-    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c, "fmi2Reset", powertrain::fmi2::state::RESET) }, Status::Ok);
     h.start();
     assert_eq!(h.set_real(SHARE, 1.0), Status::Ok, "on the upper bound");
     assert_eq!(h.set_real(SHARE, 0.0), Status::Ok, "on the lower bound");
     assert_eq!(h.set_real(0, 11.0), Status::Error);
     assert_eq!(h.last_message(), "fmi2SetReal: 'gain' = 11 rejected: outside its range [0, 10]");
     // A display unit with an offset: kelvin shown in degC.
-    assert_eq!(unsafe { abi::reset::<Probe>(h.c) }, Status::Ok);
+    assert_eq!(unsafe { abi::reset::<Probe>(h.c, "fmi2Reset", powertrain::fmi2::state::RESET) }, Status::Ok);
     h.start();
     assert_eq!(h.set_real(HEAT, 500.0), Status::Error);
     assert_eq!(
@@ -854,7 +868,7 @@ fn free_instance_is_accepted_in_every_state_even_fatal() {
             assert_eq!(h.set_int(0, 2), Status::Ok);
             assert_eq!(h.step(0.0, 0.1), Status::Fatal);
         }
-        unsafe { abi::free_instance::<Probe>(h.c) };
+        unsafe { abi::free_instance::<Probe>(h.c, "fmi2FreeInstance") };
         let refused = h.lines().iter().any(|l| l.2.contains("fmi2FreeInstance is not allowed"));
         assert!(!refused, "fatal = {fatal}: {:?}", h.lines());
         h.c = std::ptr::null_mut(); // freed: the Host must not free it again

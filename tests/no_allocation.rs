@@ -122,7 +122,7 @@ fn check<M: Model>(folder: Option<&str>, h: f64, inputs: &[(&str, f64)]) {
             }
         });
         assert_eq!(n, 0, "{}: {n} heap allocations in 200 steps with SetReal and GetReal", M::INFO.name);
-        abi::free_instance::<M>(c);
+        abi::free_instance::<M>(c, "fmi2FreeInstance");
     }
 }
 

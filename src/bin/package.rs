@@ -1,6 +1,8 @@
-//! Builds the release shared library of every FMU and packs it into build/<Name>.fmu, with the
-//! cross-check's vendor layout of every FMU's first reference case under build/cross-check/;
-//! with `--descriptions`, only rewrites the committed copies in modelDescription/; with
+//! Builds the release shared library of every FMU and packs it into build/<Name>.fmu (FMI 2.0)
+//! and build/fmi3/<Name>.fmu (FMI 3.0, the same library), with the cross-check's vendor layout
+//! of every FMU's first reference case under build/cross-check/;
+//! with `--descriptions`, only rewrites the committed copies in modelDescription/ (and
+//! modelDescription/fmi3/); with
 //! `--references`, only reruns every reference case into data/reference/. Then the SSP system
 //! files of the composite cars (`tools::ssp`) into build/ssp/, from the FMUs just packed; with
 //! `--ssp`, only those, from the FMUs already in build/.
@@ -12,7 +14,9 @@
 //! on RHEL 7 and 8, Ubuntu 18.04 and 20.04 and everything newer. `--native` packs the host
 //! build instead (glibc 2.34 here), for development without zig.
 
-use powertrain::tools::packaging::{all, cross_check_layout, pack, repository_root, write_references};
+use powertrain::tools::packaging::{
+    all, cross_check_layout, pack, repository_root, write_references, Version,
+};
 use powertrain::tools::ssp;
 use std::path::Path;
 use std::path::PathBuf;
@@ -23,10 +27,14 @@ fn main() {
     let root = repository_root();
     if args.iter().any(|a| a == "--descriptions") {
         for spec in all() {
-            let xml = (spec.model_description)().unwrap_or_else(|e| fail(&e));
-            let path = root.join("modelDescription").join(format!("{}.xml", spec.name));
-            std::fs::write(&path, xml).unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
-            println!("wrote {}", path.display());
+            for version in [Version::Fmi2, Version::Fmi3] {
+                let xml = spec.description(version).unwrap_or_else(|e| fail(&e));
+                let path = spec.committed_description(version);
+                std::fs::create_dir_all(path.parent().unwrap_or(&root))
+                    .and_then(|_| std::fs::write(&path, xml))
+                    .unwrap_or_else(|e| fail(&format!("{}: {e}", path.display())));
+                println!("wrote {}", path.display());
+            }
         }
         return;
     }
@@ -73,12 +81,14 @@ fn main() {
     }
     for spec in specs {
         let lib = dir.join(format!("lib{}.so", spec.library));
-        let fmu = pack(&spec, &lib, &out).unwrap_or_else(|e| fail(&e));
-        println!("{}", fmu.display());
-        if let Some(dir) =
-            cross_check_layout(&spec, &fmu, &out.join("cross-check")).unwrap_or_else(|e| fail(&e))
-        {
-            println!("{}", dir.display());
+        for version in [Version::Fmi2, Version::Fmi3] {
+            let fmu = pack(&spec, version, &lib, &out.join(version.folder())).unwrap_or_else(|e| fail(&e));
+            println!("{}", fmu.display());
+            if let Some(dir) = cross_check_layout(&spec, version, &fmu, &out.join("cross-check"))
+                .unwrap_or_else(|e| fail(&e))
+            {
+                println!("{}", dir.display());
+            }
         }
     }
     pack_systems(&out);

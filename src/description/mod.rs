@@ -1,9 +1,10 @@
-//! modelDescription.xml, the documentation page and the GUID, all generated from a model's
-//! declarations (`Model::INFO` and `Model::variables()`).
+//! modelDescription.xml (FMI 2.0 and 3.0), the documentation page and the GUID, all generated
+//! from a model's declarations (`Model::INFO` and `Model::variables()`).
 
 mod check;
 mod html;
 mod xml;
+pub mod xml3;
 
 pub use check::check_declarations;
 pub use html::documentation_html;

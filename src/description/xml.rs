@@ -24,7 +24,7 @@ pub fn model_description<M: Model>() -> Result<String, String> {
     render::<M>(&super::guid_of(&unguided))
 }
 
-fn causality(c: Causality) -> &'static str {
+pub(crate) fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -44,7 +44,7 @@ pub(crate) fn variability(v: Variability) -> &'static str {
     }
 }
 
-fn initial(i: Initial) -> &'static str {
+pub(crate) fn initial(i: Initial) -> &'static str {
     match i {
         Initial::Exact => "exact",
         Initial::Approx => "approx",
@@ -105,22 +105,10 @@ fn write_document<M: Model>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Result<(
                 .with_attribute(("canSerializeFMUstate", "true"))
                 .with_attribute(("providesDirectionalDerivative", "false"))
                 .write_empty()?;
-            write_units::<M>(w, vars)?;
+            write_units::<M>(w, vars, &[])?;
             write_types::<M>(w)?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, desc) in LOG_CATEGORIES_OF_LAYER.iter().chain(info.log_categories) {
-                    w.create_element("Category")
-                        .with_attribute(("name", *name))
-                        .with_attribute(("description", *desc))
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("DefaultExperiment")
-                .with_attribute(("startTime", format_real(info.default_start).as_str()))
-                .with_attribute(("stopTime", format_real(info.default_stop).as_str()))
-                .with_attribute(("stepSize", format_real(info.default_step).as_str()))
-                .write_empty()?;
+            write_log_categories::<M>(w)?;
+            write_default_experiment::<M>(w)?;
             w.create_element("ModelVariables").write_inner_content(|w| {
                 for (v, vr) in vars.iter().zip(&vrs) {
                     write_variable(w, v, *vr, &model)?;
@@ -133,11 +121,18 @@ fn write_document<M: Model>(w: &mut Writer<Vec<u8>>, guid: &str) -> io::Result<(
     Ok(())
 }
 
-fn write_units<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Result<()> {
+pub(crate) fn write_units<M: Model>(
+    w: &mut Writer<Vec<u8>>,
+    vars: &[Var<M>],
+    also: &[&'static Unit],
+) -> io::Result<()> {
     let used: Vec<&Unit> = units::ALL
         .iter()
         .copied()
-        .filter(|u| vars.iter().any(|v| v.unit.is_some_and(|vu| std::ptr::eq(vu, *u))))
+        .filter(|u| {
+            also.iter().any(|a| std::ptr::eq(*a, *u))
+                || vars.iter().any(|v| v.unit.is_some_and(|vu| std::ptr::eq(vu, *u)))
+        })
         .collect();
     if used.is_empty() {
         return Ok(());
@@ -169,9 +164,62 @@ fn write_units<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Result
     Ok(())
 }
 
+pub(crate) fn write_log_categories<M: Model>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for (name, desc) in LOG_CATEGORIES_OF_LAYER.iter().chain(M::INFO.log_categories) {
+            w.create_element("Category")
+                .with_attribute(("name", *name))
+                .with_attribute(("description", *desc))
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+pub(crate) fn write_default_experiment<M: Model>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let info = &M::INFO;
+    w.create_element("DefaultExperiment")
+        .with_attribute(("startTime", format_real(info.default_start).as_str()))
+        .with_attribute(("stopTime", format_real(info.default_stop).as_str()))
+        .with_attribute(("stepSize", format_real(info.default_step).as_str()))
+        .write_empty()?;
+    Ok(())
+}
+
+/// `initial`, where it differs from the default the standard derives from causality (the same
+/// rule in FMI 2.0 and 3.0).
+pub(crate) fn explicit_initial<M>(v: &Var<M>) -> Option<&'static str> {
+    let i = v.initial?;
+    let default = match v.causality {
+        Causality::Parameter => Some(Initial::Exact),
+        Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
+        _ => None,
+    };
+    (default != Some(i)).then(|| initial(i))
+}
+
+/// A min or max as written: integers without a decimal point.
+pub(crate) fn bound<M>(v: &Var<M>, x: f64) -> String {
+    if matches!(v.access, Access::Integer { .. }) {
+        format!("{}", x as i64)
+    } else {
+        format_real(x)
+    }
+}
+
+/// FMI 2.0, 2.2.8 and FMI 3.0, 2.4.8: the initial unknowns are the outputs with initial approx
+/// or calculated and all calculated parameters. No dependency list: each may depend on every
+/// parameter and input, which is the truth.
+pub(crate) fn is_initial_unknown<M>(v: &Var<M>) -> bool {
+    v.causality == Causality::CalculatedParameter
+        || (v.causality == Causality::Output
+            && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
+}
+
 /// The enumeration types the variables use, each once, in the order they first appear: the
 /// declarations are the only list of them.
-fn enum_types<M: Model>() -> Vec<&'static EnumType> {
+pub(crate) fn enum_types<M: Model>() -> Vec<&'static EnumType> {
     let mut types: Vec<&'static EnumType> = Vec::new();
     for v in M::variables() {
         if let Access::Enumeration { ty, .. } = &v.access {
@@ -220,16 +268,8 @@ fn write_variable<M: Model>(w: &mut Writer<Vec<u8>>, v: &Var<M>, vr: u32, model:
         .with_attribute(("description", v.description))
         .with_attribute(("causality", causality(v.causality)))
         .with_attribute(("variability", variability(v.variability)));
-    // `initial` is written only where it differs from the default FMI 2.0 derives from causality.
-    if let Some(i) = v.initial {
-        let default = match v.causality {
-            Causality::Parameter => Some(Initial::Exact),
-            Causality::CalculatedParameter | Causality::Output => Some(Initial::Calculated),
-            _ => None,
-        };
-        if default != Some(i) {
-            el = el.with_attribute(("initial", initial(i)));
-        }
+    if let Some(i) = explicit_initial(v) {
+        el = el.with_attribute(("initial", i));
     }
     let start = v.has_start().then(|| v.format_value(model));
     el.write_inner_content(|w| {
@@ -250,19 +290,11 @@ fn write_variable<M: Model>(w: &mut Writer<Vec<u8>>, v: &Var<M>, vr: u32, model:
         if let Some(d) = v.display_unit {
             t = t.with_attribute(("displayUnit", d));
         }
-        let int_like = matches!(v.access, Access::Integer { .. });
-        let num = |x: f64| {
-            if int_like {
-                format!("{}", x as i64)
-            } else {
-                format_real(x)
-            }
-        };
         if let Some(lo) = v.min {
-            t = t.with_attribute(("min", num(lo).as_str()));
+            t = t.with_attribute(("min", bound(v, lo).as_str()));
         }
         if let Some(hi) = v.max {
-            t = t.with_attribute(("max", num(hi).as_str()));
+            t = t.with_attribute(("max", bound(v, hi).as_str()));
         }
         if let Some(s) = &start {
             t = t.with_attribute(("start", s.as_str()));
@@ -296,18 +328,8 @@ fn write_structure<M: Model>(w: &mut Writer<Vec<u8>>, vars: &[Var<M>]) -> io::Re
                 Ok(())
             })?;
         }
-        // FMI 2.0, 2.2.8: outputs with initial approx/calculated and all calculated parameters.
-        // No dependency list: each may depend on every parameter and input, which is the truth.
-        let initial: Vec<usize> = vars
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| {
-                v.causality == Causality::CalculatedParameter
-                    || (v.causality == Causality::Output
-                        && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
-            })
-            .map(|(i, _)| i + 1)
-            .collect();
+        let initial: Vec<usize> =
+            vars.iter().enumerate().filter(|(_, v)| is_initial_unknown(v)).map(|(i, _)| i + 1).collect();
         if !initial.is_empty() {
             w.create_element("InitialUnknowns").write_inner_content(|w| {
                 for i in &initial {

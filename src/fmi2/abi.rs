@@ -1,8 +1,8 @@
 //! The C side of the FMI layer: pointer checks, panic guards and conversions around
 //! `Instance`. `export_fmi2!` turns these generic functions into the exported symbols of one FMU.
 
-use super::instance::{log_categories, Instance, Kind, MAGIC};
-use super::logger::Logger;
+use super::instance::{log_categories, Instance, Kind, Lookup, MAGIC};
+use super::logger::{Callback, Logger};
 use super::snapshot::Snapshot;
 use super::state::{self, FmiState};
 use super::types::*;
@@ -52,10 +52,10 @@ pub unsafe fn with_instance<M: Model>(
         return Status::Error;
     }
     if inst.logger.calls_on() {
-        inst.logger.log(Status::Ok, "logCalls", &format!("{func} in state '{}'", inst.state.name()));
+        inst.logger.log(Status::Ok, "logCalls", &format!("{func} in state '{}'", inst.state_name()));
     }
     if !inst.state.is_in(mask) {
-        inst.logger.error(&format!("{func} is not allowed in state '{}'", inst.state.name()));
+        inst.logger.error(&format!("{func} is not allowed in state '{}'", inst.state_name()));
         inst.enter_error_state();
         return Status::Error;
     }
@@ -77,7 +77,7 @@ pub unsafe fn with_instance<M: Model>(
     }
 }
 
-unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+pub(crate) unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
@@ -87,7 +87,7 @@ unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
 }
 
 /// The host's arrays as slices; `None` (an error) if a non-empty array is NULL.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -97,7 +97,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
         Some(unsafe { std::slice::from_raw_parts(p, n) })
     }
 }
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -108,7 +108,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-fn null_array<M: Model>(inst: &Instance<M>, func: &str) -> Status {
+pub(crate) fn null_array<M: Model>(inst: &Instance<M>, func: &str) -> Status {
     inst.logger.error(&format!("{func}: a NULL array was passed with a non-zero length"));
     Status::Error
 }
@@ -141,7 +141,7 @@ pub unsafe fn instantiate<M: Model>(
         // SAFETY: the standard requires the host's strings to be NULL or NUL-terminated.
         let name = unsafe { c_str(instance_name) }.unwrap_or("");
         let logger = Logger::new(
-            functions.logger,
+            Callback::Fmi2(functions.logger),
             functions.component_environment,
             name,
             &log_categories::<M>(),
@@ -206,7 +206,7 @@ pub unsafe fn instantiate<M: Model>(
 
 /// # Safety
 /// `c` NULL or from `instantiate::<M>`; it is invalid afterwards.
-pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+pub unsafe fn free_instance<M: Model>(c: fmi2Component, func: &str) {
     // SAFETY: `c` is NULL (handled above) or a live instance of M; after the check of its magic
     // number and state it is dropped once, here, and the host may not use it again.
     unsafe {
@@ -218,7 +218,7 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
             return;
         }
         if !(*p).state.is_in(state::FREE_INSTANCE) {
-            (*p).logger.error(&format!("fmi2FreeInstance is not allowed in state '{}'", (*p).state.name()));
+            (*p).logger.error(&format!("{func} is not allowed in state '{}'", (*p).state_name()));
             return;
         }
         let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(p))));
@@ -229,35 +229,36 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
 /// `categories` holds `n` valid strings when n > 0.
 pub unsafe fn set_debug_logging<M: Model>(
     c: fmi2Component,
-    logging_on: fmi2Boolean,
+    func: &str,
+    logging_on: bool,
     n: usize,
     categories: *const fmi2String,
 ) -> Status {
     // SAFETY: `c` as `with_instance` requires; `categories` holds n strings, as the standard
     // requires of the host.
     unsafe {
-        with_instance::<M>(c, "fmi2SetDebugLogging", state::SET_DEBUG_LOGGING, |inst| {
+        with_instance::<M>(c, func, state::SET_DEBUG_LOGGING, |inst| {
             if n == 0 {
-                inst.logger.set_all(logging_on != 0);
+                inst.logger.set_all(logging_on);
                 return Status::Ok;
             }
             let Some(list) = slice(categories, n) else {
-                return null_array(inst, "fmi2SetDebugLogging");
+                return null_array(inst, func);
             };
             let mut names = Vec::with_capacity(n);
             for p in list {
                 match c_str(*p) {
                     Some(s) => names.push(s.to_string()),
                     None => {
-                        inst.logger.error("fmi2SetDebugLogging: a category is NULL or not UTF-8");
+                        inst.logger.error(&format!("{func}: a category is NULL or not UTF-8"));
                         return Status::Error;
                     }
                 }
             }
-            match inst.logger.set_categories(logging_on != 0, &names) {
+            match inst.logger.set_categories(logging_on, &names) {
                 Ok(()) => Status::Ok,
                 Err(e) => {
-                    inst.logger.error(&format!("fmi2SetDebugLogging: {e}"));
+                    inst.logger.error(&format!("{func}: {e}"));
                     Status::Error
                 }
             }
@@ -319,10 +320,10 @@ pub unsafe fn terminate<M: Model>(c: fmi2Component) -> Status {
 }
 /// # Safety
 /// See `with_instance`.
-pub unsafe fn reset<M: Model>(c: fmi2Component) -> Status {
+pub unsafe fn reset<M: Model>(c: fmi2Component, func: &str, mask: u16) -> Status {
     // SAFETY: `c` is NULL or a live instance of M, as `with_instance` requires and the caller
     // promises.
-    unsafe { with_instance::<M>(c, "fmi2Reset", state::RESET, |i| i.reset()) }
+    unsafe { with_instance::<M>(c, func, mask, |i| i.reset()) }
 }
 
 // ---- values ------------------------------------------------------------------------------------
@@ -347,7 +348,7 @@ pub unsafe fn get_values<M: Model, K: Kind>(
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0.
-pub unsafe fn get_string<M: Model>(
+pub unsafe fn get_string<M: Model, K: Lookup>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -355,11 +356,9 @@ pub unsafe fn get_string<M: Model>(
 ) -> Status {
     // SAFETY: `c` as `with_instance` requires; the arrays are the host's, of length n.
     unsafe {
-        with_instance::<M>(c, "fmi2GetString", state::GET_VALUES, |inst| {
-            match (slice(vr, n), slice_mut(v, n)) {
-                (Some(vr), Some(v)) => inst.get_string(vr, v),
-                _ => null_array(inst, "fmi2GetString"),
-            }
+        with_instance::<M>(c, K::GET, state::GET_VALUES, |inst| match (slice(vr, n), slice_mut(v, n)) {
+            (Some(vr), Some(v)) => inst.get_string::<K>(vr, v),
+            _ => null_array(inst, K::GET),
         })
     }
 }
@@ -383,7 +382,7 @@ pub unsafe fn set_values<M: Model, K: Kind>(
 }
 /// # Safety
 /// Arrays of length `n` or NULL with n = 0; each string NUL-terminated.
-pub unsafe fn set_string<M: Model>(
+pub unsafe fn set_string<M: Model, K: Lookup>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -392,7 +391,7 @@ pub unsafe fn set_string<M: Model>(
     // SAFETY: `c` as `with_instance` requires; the arrays are the host's, of length n, each string
     // NUL-terminated.
     unsafe {
-        with_instance::<M>(c, "fmi2SetString", state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
+        with_instance::<M>(c, K::SET, state::SET_VALUES, |inst| match (slice(vr, n), slice(v, n)) {
             (Some(vr), Some(v)) => {
                 let mut texts = Vec::with_capacity(n);
                 for (k, p) in v.iter().enumerate() {
@@ -400,16 +399,17 @@ pub unsafe fn set_string<M: Model>(
                         Some(s) => texts.push(s),
                         None => {
                             inst.logger.error(&format!(
-                                "fmi2SetString: value {k} (value reference {}) is NULL or not UTF-8",
+                                "{}: value {k} (value reference {}) is NULL or not UTF-8",
+                                K::SET,
                                 vr[k]
                             ));
                             return Status::Error;
                         }
                     }
                 }
-                inst.set_string(vr, &texts)
+                inst.set_string::<K>(vr, &texts)
             }
-            _ => null_array(inst, "fmi2SetString"),
+            _ => null_array(inst, K::SET),
         })
     }
 }
@@ -444,13 +444,13 @@ fn owned<M: Model>(inst: &Instance<M>, s: fmi2FMUstate, func: &str) -> Option<*m
 
 /// # Safety
 /// `state` points to a writable fmi2FMUstate.
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, func: &str, state: *mut fmi2FMUstate) -> Status {
     // SAFETY: `c` as `with_instance` requires; `state` is checked for NULL and then points to the
     // host's writable fmi2FMUstate.
     unsafe {
-        with_instance::<M>(c, "fmi2GetFMUstate", state::FMU_STATE, |inst| {
+        with_instance::<M>(c, func, state::FMU_STATE, |inst| {
             if state.is_null() {
-                return null_array(inst, "fmi2GetFMUstate");
+                return null_array(inst, func);
             }
             let snap = inst.snapshot();
             store(inst, state, snap);
@@ -461,35 +461,33 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 
 /// # Safety
 /// See `with_instance`.
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> Status {
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, func: &str, state: fmi2FMUstate) -> Status {
     // SAFETY: `c` as `with_instance` requires; `state` is dereferenced only after `owned` found it
     // in this instance's list of live states.
     unsafe {
-        with_instance::<M>(c, "fmi2SetFMUstate", state::FMU_STATE, |inst| {
-            match owned(inst, state, "fmi2SetFMUstate") {
-                Some(p) => {
-                    let snap = (*p).clone();
-                    inst.restore(&snap);
-                    Status::Ok
-                }
-                None => Status::Error,
+        with_instance::<M>(c, func, state::FMU_STATE, |inst| match owned(inst, state, func) {
+            Some(p) => {
+                let snap = (*p).clone();
+                inst.restore(&snap);
+                Status::Ok
             }
+            None => Status::Error,
         })
     }
 }
 
 /// # Safety
 /// `state` points to a writable fmi2FMUstate.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, func: &str, state: *mut fmi2FMUstate) -> Status {
     // SAFETY: `c` as `with_instance` requires; `*state` is read after the NULL check, and freed
     // only when `owned` found it in this instance's list (it is then removed from the list, so
     // never freed twice).
     unsafe {
-        with_instance::<M>(c, "fmi2FreeFMUstate", state::FMU_STATE, |inst| {
+        with_instance::<M>(c, func, state::FMU_STATE, |inst| {
             if state.is_null() || (*state).is_null() {
                 return Status::Ok;
             }
-            match owned(inst, *state, "fmi2FreeFMUstate") {
+            match owned(inst, *state, func) {
                 Some(p) => {
                     inst.snapshots.retain(|q| *q != p);
                     drop(Box::from_raw(p));
@@ -506,18 +504,19 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 /// `size` points to a writable size_t.
 pub unsafe fn serialized_fmu_state_size<M: Model>(
     c: fmi2Component,
+    func: &str,
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> Status {
     // SAFETY: `c` as `with_instance` requires; the state is one of this instance's (`owned`),
     // `size` is checked for NULL.
     unsafe {
-        with_instance::<M>(c, "fmi2SerializedFMUstateSize", state::FMU_STATE, |inst| {
-            let Some(p) = owned(inst, state, "fmi2SerializedFMUstateSize") else {
+        with_instance::<M>(c, func, state::FMU_STATE, |inst| {
+            let Some(p) = owned(inst, state, func) else {
                 return Status::Error;
             };
             if size.is_null() {
-                return null_array(inst, "fmi2SerializedFMUstateSize");
+                return null_array(inst, func);
             }
             match (*p).serialize(&inst.guid) {
                 Ok(b) => {
@@ -525,7 +524,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
                     Status::Ok
                 }
                 Err(e) => {
-                    inst.logger.error(&format!("fmi2SerializedFMUstateSize: {e}"));
+                    inst.logger.error(&format!("{func}: {e}"));
                     Status::Error
                 }
             }
@@ -537,6 +536,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 /// `bytes` holds `size` writable bytes.
 pub unsafe fn serialize_fmu_state<M: Model>(
     c: fmi2Component,
+    func: &str,
     state: fmi2FMUstate,
     bytes: *mut fmi2Byte,
     size: usize,
@@ -544,26 +544,23 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     // SAFETY: `c` as `with_instance` requires; the state is one of this instance's (`owned`), and
     // `bytes` holds `size` bytes, as the standard requires of the host.
     unsafe {
-        with_instance::<M>(c, "fmi2SerializeFMUstate", state::FMU_STATE, |inst| {
-            let Some(p) = owned(inst, state, "fmi2SerializeFMUstate") else {
+        with_instance::<M>(c, func, state::FMU_STATE, |inst| {
+            let Some(p) = owned(inst, state, func) else {
                 return Status::Error;
             };
             let data = match (*p).serialize(&inst.guid) {
                 Ok(b) => b,
                 Err(e) => {
-                    inst.logger.error(&format!("fmi2SerializeFMUstate: {e}"));
+                    inst.logger.error(&format!("{func}: {e}"));
                     return Status::Error;
                 }
             };
             if size < data.len() {
-                inst.logger.error(&format!(
-                    "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
-                    data.len()
-                ));
+                inst.logger.error(&format!("{func}: buffer of {size} bytes, the state needs {}", data.len()));
                 return Status::Error;
             }
             let Some(out) = slice_mut(bytes as *mut u8, data.len()) else {
-                return null_array(inst, "fmi2SerializeFMUstate");
+                return null_array(inst, func);
             };
             out.copy_from_slice(&data);
             Status::Ok
@@ -575,6 +572,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 /// `bytes` holds `size` readable bytes; `state` points to a writable fmi2FMUstate.
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: fmi2Component,
+    func: &str,
     bytes: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
@@ -582,12 +580,12 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     // SAFETY: `c` as `with_instance` requires; `bytes` holds `size` readable bytes, `state` is
     // checked for NULL.
     unsafe {
-        with_instance::<M>(c, "fmi2DeSerializeFMUstate", state::FMU_STATE, |inst| {
+        with_instance::<M>(c, func, state::FMU_STATE, |inst| {
             if state.is_null() {
-                return null_array(inst, "fmi2DeSerializeFMUstate");
+                return null_array(inst, func);
             }
             let Some(data) = slice(bytes as *const u8, size) else {
-                return null_array(inst, "fmi2DeSerializeFMUstate");
+                return null_array(inst, func);
             };
             match Snapshot::<M>::deserialize(data, &inst.guid) {
                 Ok(snap) => {
@@ -595,7 +593,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                     Status::Ok
                 }
                 Err(e) => {
-                    inst.logger.error(&format!("fmi2DeSerializeFMUstate: {e}"));
+                    inst.logger.error(&format!("{func}: {e}"));
                     Status::Error
                 }
             }

@@ -32,7 +32,7 @@ macro_rules! export_fmi2 {
                 cats: *const fmi2String,
             ) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::set_debug_logging::<M>(c, on, n, cats) }
+                unsafe { a::set_debug_logging::<M>(c, "fmi2SetDebugLogging", on != 0, n, cats) }
             }
             static GUID: a::GuidCache = a::GuidCache::new();
 
@@ -52,7 +52,7 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::free_instance::<M>(c) }
+                unsafe { a::free_instance::<M>(c, "fmi2FreeInstance") }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -84,7 +84,7 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::reset::<M>(c) }
+                unsafe { a::reset::<M>(c, "fmi2Reset", $crate::fmi2::state::RESET) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -124,7 +124,7 @@ macro_rules! export_fmi2 {
                 v: *mut fmi2String,
             ) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::get_string::<M>(c, vr, n, v) }
+                unsafe { a::get_string::<M, $crate::fmi2::instance::String2>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetReal(
@@ -164,22 +164,22 @@ macro_rules! export_fmi2 {
                 v: *const fmi2String,
             ) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::set_string::<M>(c, vr, n, v) }
+                unsafe { a::set_string::<M, $crate::fmi2::instance::String2>(c, vr, n, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::get_fmu_state::<M>(c, s) }
+                unsafe { a::get_fmu_state::<M>(c, "fmi2GetFMUstate", s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::set_fmu_state::<M>(c, s) }
+                unsafe { a::set_fmu_state::<M>(c, "fmi2SetFMUstate", s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::free_fmu_state::<M>(c, s) }
+                unsafe { a::free_fmu_state::<M>(c, "fmi2FreeFMUstate", s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
@@ -188,7 +188,7 @@ macro_rules! export_fmi2 {
                 size: *mut usize,
             ) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::serialized_fmu_state_size::<M>(c, s, size) }
+                unsafe { a::serialized_fmu_state_size::<M>(c, "fmi2SerializedFMUstateSize", s, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
@@ -198,7 +198,7 @@ macro_rules! export_fmi2 {
                 size: usize,
             ) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::serialize_fmu_state::<M>(c, s, bytes, size) }
+                unsafe { a::serialize_fmu_state::<M>(c, "fmi2SerializeFMUstate", s, bytes, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
@@ -208,7 +208,7 @@ macro_rules! export_fmi2 {
                 s: *mut fmi2FMUstate,
             ) -> Status {
                 // SAFETY: the host's arguments, passed on unchanged under the same contract.
-                unsafe { a::deserialize_fmu_state::<M>(c, bytes, size, s) }
+                unsafe { a::deserialize_fmu_state::<M>(c, "fmi2DeSerializeFMUstate", bytes, size, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(

@@ -1,6 +1,7 @@
-//! One fmi2Component: the model, its FMI state, its logger and the buffers handed to the host.
-//! Every rule of the standard about *when* and *what* may be called is enforced here, once, for
-//! every model.
+//! One instance (an fmi2Component or an fmi3Instance): the model, its FMI state, its logger and
+//! the buffers handed to the host. Every rule about *when* and *what* may be called is enforced
+//! here, once, for every model and both standards; `Standard` holds where they differ (the names
+//! in messages, the value references, where an error leaves the instance).
 
 use super::logger::Logger;
 use super::snapshot::Snapshot;
@@ -44,8 +45,61 @@ impl Env for ModelEnv<'_> {
     }
 }
 
+/// The C API an instance was made through.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+impl Standard {
+    /// The prefix of its function names, for messages ("fmi2DoStep", "fmi3DoStep").
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "fmi2",
+            Standard::Fmi3 => "fmi3",
+        }
+    }
+
+    /// A state as this standard names it.
+    pub fn state_name(self, s: FmiState) -> &'static str {
+        match self {
+            Standard::Fmi2 => s.name(),
+            Standard::Fmi3 => super::super::fmi3::state::name(s),
+        }
+    }
+}
+
+/// The variables by value reference: FMI 2.0 numbers each base type from 0, FMI 3.0 numbers all
+/// variables together from 1 (0 is the independent variable, time).
+pub struct Index<M: 'static> {
+    by_type: [Vec<&'static Var<M>>; 4],
+    all: Vec<&'static Var<M>>,
+}
+
+impl<M: Model> Index<M> {
+    fn new() -> Self {
+        let mut by_type: [Vec<&'static Var<M>>; 4] = Default::default();
+        for v in M::variables() {
+            by_type[v.base_type() as usize].push(v);
+        }
+        Index { by_type, all: M::variables().iter().collect() }
+    }
+    /// FMI 2.0: the variable `vr` of base type `ty`.
+    #[inline(always)]
+    pub fn of_type(&self, ty: BaseType, vr: u32) -> Option<&'static Var<M>> {
+        self.by_type[ty as usize].get(vr as usize).copied()
+    }
+    /// FMI 3.0: the variable `vr`, of whatever type (None for 0, time, and unknown references).
+    #[inline(always)]
+    pub fn at(&self, vr: u32) -> Option<&'static Var<M>> {
+        self.all.get((vr as usize).wrapping_sub(1)).copied()
+    }
+}
+
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
+    pub(crate) standard: Standard,
     pub(crate) model: M,
     pub(crate) state: FmiState,
     pub(crate) time: f64,
@@ -61,9 +115,9 @@ pub struct Instance<M: Model> {
     /// The table files read so far, kept across initializations and fmi2Reset.
     tables: Tables,
     pub(crate) guid: String,
-    /// For each base type, value reference -> its declaration (resolved once: the declarations
-    /// sit behind a LazyLock, whose check would otherwise run for every value).
-    index: [Vec<&'static Var<M>>; 4],
+    /// Value reference -> its declaration (resolved once: the declarations sit behind a
+    /// LazyLock, whose check would otherwise run for every value).
+    index: Index<M>,
     /// The Real outputs, which must be finite after every step.
     real_outputs: Vec<&'static Var<M>>,
     /// Those of them that are plain fields, and the others (read through functions): the
@@ -82,10 +136,16 @@ pub(crate) fn log_categories<M: Model>() -> Vec<&'static str> {
 
 impl<M: Model> Instance<M> {
     pub fn new(logger: Logger, logging_on: bool, resource_dir: Option<PathBuf>, guid: String) -> Self {
-        let mut index: [Vec<&'static Var<M>>; 4] = Default::default();
-        for v in M::variables() {
-            index[v.base_type() as usize].push(v);
-        }
+        Self::of_standard(Standard::Fmi2, logger, logging_on, resource_dir, guid)
+    }
+
+    pub fn of_standard(
+        standard: Standard,
+        logger: Logger,
+        logging_on: bool,
+        resource_dir: Option<PathBuf>,
+        guid: String,
+    ) -> Self {
         let real_outputs: Vec<&'static Var<M>> = M::variables()
             .iter()
             .filter(|v| v.causality == Causality::Output && matches!(v.access, Access::Real { .. }))
@@ -100,6 +160,7 @@ impl<M: Model> Instance<M> {
         }
         Instance {
             magic: MAGIC,
+            standard,
             model: M::default(),
             state: FmiState::Instantiated,
             time: 0.0,
@@ -113,7 +174,7 @@ impl<M: Model> Instance<M> {
             resource_dir,
             tables: Tables::default(),
             guid,
-            index,
+            index: Index::new(),
             real_outputs,
             real_output_fields,
             real_output_others,
@@ -132,11 +193,23 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// After an fmi2Error: the standard's error state (a fatal instance stays fatal).
+    /// After an error: FMI 2.0's error state, FMI 3.0's Terminated (a fatal instance stays fatal).
     pub(crate) fn enter_error_state(&mut self) {
         if self.state != FmiState::Fatal {
-            self.state = FmiState::Error;
+            self.state = match self.standard {
+                Standard::Fmi2 => FmiState::Error,
+                Standard::Fmi3 => FmiState::Terminated,
+            };
         }
+    }
+
+    /// The current state as the instance's standard names it.
+    pub fn state_name(&self) -> &'static str {
+        self.standard.state_name(self.state)
+    }
+
+    fn func(&self, name: &str) -> String {
+        format!("{}{name}", self.standard.prefix())
     }
 
     fn fail(&self, message: String) -> Status {
@@ -148,13 +221,14 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
         if !start.is_finite() {
-            return self.fail(format!("fmi2SetupExperiment: startTime {start} is not finite"));
+            let f = self.func("SetupExperiment");
+            return self.fail(format!("{f}: startTime {start} is not finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.fail(format!(
-                    "fmi2SetupExperiment: stopTime {stop} is not a finite time after startTime {start}"
-                ));
+                let f = self.func("SetupExperiment");
+                return self
+                    .fail(format!("{f}: stopTime {stop} is not a finite time after startTime {start}"));
             }
         }
         if let Some(tol) = tolerance {
@@ -187,7 +261,7 @@ impl<M: Model> Instance<M> {
             start_time: self.start_time,
         };
         if let Err(e) = self.model.initialize(&env) {
-            return self.fail(format!("fmi2ExitInitializationMode: {e}"));
+            return self.fail(format!("{}: {e}", self.func("ExitInitializationMode")));
         }
         self.model.update_outputs();
         self.dirty = false;
@@ -217,17 +291,6 @@ impl<M: Model> Instance<M> {
     }
 
     // ---- getting and setting values ---------------------------------------------------------
-
-    fn lookup(&self, ty: BaseType, vr: u32, func: &str) -> Result<&'static Var<M>, String> {
-        match self.index[ty as usize].get(vr as usize) {
-            Some(v) => Ok(v),
-            None => Err(format!(
-                "{func}: value reference {vr} is not a {} variable of {}",
-                ty.name(),
-                M::INFO.name
-            )),
-        }
-    }
 
     /// May `v` be set in the current state (FMI 2.0, section 2.2.7, table of fmi2SetXXX)? The
     /// answer is on every value's path; the explanation, when it is no, is not.
@@ -263,49 +326,47 @@ impl<M: Model> Instance<M> {
             (Causality::CalculatedParameter, _) => "a calculated parameter".to_string(),
             (_, Variability::Constant) => "a constant".to_string(),
             (Causality::Parameter, Variability::Fixed) => {
-                format!("a fixed parameter, which cannot change in state '{}'", self.state.name())
+                format!("a fixed parameter, which cannot change in state '{}'", self.state_name())
             }
-            (c, _) => format!("{c:?} in state '{}'", self.state.name()),
+            (c, _) => format!("{c:?} in state '{}'", self.state_name()),
         };
         format!("{func}: '{}' is {what} and cannot be set", v.name)
     }
 
-    /// fmi2GetReal, fmi2GetInteger and fmi2GetBoolean: one path, `K` says which.
+    /// fmi2GetReal, fmi3GetFloat64, ...: one path, `K` says which.
     pub fn get_values<K: Kind>(&mut self, vrs: &[u32], out: &mut [K::C]) -> Status {
         if let Err(e) = self.refresh() {
             return self.fail(format!("{}: {e}", K::GET));
         }
-        let index = &self.index[K::BASE as usize];
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match index.get(*vr as usize) {
+            match K::find(&self.index, *vr) {
                 Some(v) => *o = K::read(&v.access, &self.model),
-                None => return self.unknown_reference(K::BASE, *vr, K::GET),
+                None => match K::independent(*vr, self.time) {
+                    Some(t) => *o = t,
+                    None => return self.unknown_reference::<K>(*vr, K::GET),
+                },
             }
         }
         Status::Ok
     }
 
     #[cold]
-    fn unknown_reference(&self, ty: BaseType, vr: u32, func: &str) -> Status {
-        match self.lookup(ty, vr, func) {
-            Err(e) => self.fail(e),
-            Ok(_) => unreachable!("called for a reference the index does not hold"),
-        }
+    fn unknown_reference<K: Lookup>(&self, vr: u32, func: &str) -> Status {
+        self.fail(format!("{func}: {}", K::unknown(&self.index, vr)))
     }
 
-    /// The returned pointers stay valid until the next fmi2GetString on this instance.
-    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const std::os::raw::c_char]) -> Status {
+    /// The returned pointers stay valid until the next get of strings on this instance.
+    pub fn get_string<K: Lookup>(&mut self, vrs: &[u32], out: &mut [*const std::os::raw::c_char]) -> Status {
         if let Err(e) = self.refresh() {
-            return self.fail(format!("fmi2GetString: {e}"));
+            return self.fail(format!("{}: {e}", K::GET));
         }
         let mut fresh = Vec::with_capacity(vrs.len());
         for vr in vrs {
-            match self.lookup(BaseType::String, *vr, "fmi2GetString") {
-                Ok(Var { access: Access::String { get, .. }, .. }) => {
+            match K::find(&self.index, *vr) {
+                Some(Var { access: Access::String { get, .. }, .. }) => {
                     fresh.push(CString::new(get.call(&self.model).replace('\0', " ")).unwrap_or_default())
                 }
-                Ok(_) => unreachable!("the String index holds only String variables"),
-                Err(e) => return self.fail(e),
+                _ => return self.unknown_reference::<K>(*vr, K::GET),
             }
         }
         self.strings = fresh;
@@ -317,40 +378,37 @@ impl<M: Model> Instance<M> {
 
     /// Every value is checked before any is applied: a refused call changes nothing. The second
     /// pass looks each variable up again rather than allocating a list of them.
-    fn set_checked<T: Copy>(
+    fn set_checked<K: Lookup, T: Copy>(
         &mut self,
-        ty: BaseType,
-        func: &str,
         vrs: &[u32],
         values: &[T],
         check: impl Fn(&Var<M>, T) -> Result<(), String>,
         apply: impl Fn(&Access<M>, &mut M, T),
     ) -> Status {
-        let index = &self.index[ty as usize];
         for (vr, x) in vrs.iter().zip(values) {
-            let Some(v) = index.get(*vr as usize) else {
-                return self.unknown_reference(ty, *vr, func);
+            let Some(v) = K::find(&self.index, *vr) else {
+                return self.unknown_reference::<K>(*vr, K::SET);
             };
-            if let Err(e) = self.check_settable(v, func).and_then(|_| check(v, *x)) {
+            if let Err(e) = self.check_settable(v, K::SET).and_then(|_| check(v, *x)) {
                 return self.fail(e);
             }
         }
         for (vr, x) in vrs.iter().zip(values) {
-            apply(&index[*vr as usize].access, &mut self.model, *x);
+            if let Some(v) = K::find(&self.index, *vr) {
+                apply(&v.access, &mut self.model, *x);
+            }
         }
         self.dirty = true;
         Status::Ok
     }
 
-    /// fmi2SetReal, fmi2SetInteger and fmi2SetBoolean: one path, `K` says which.
+    /// fmi2SetReal, fmi3SetFloat64, ...: one path, `K` says which.
     pub fn set_values<K: Kind>(&mut self, vrs: &[u32], values: &[K::C]) -> Status {
-        self.set_checked(K::BASE, K::SET, vrs, values, K::check, K::write)
+        self.set_checked::<K, K::C>(vrs, values, K::check, K::write)
     }
 
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Status {
-        self.set_checked(
-            BaseType::String,
-            "fmi2SetString",
+    pub fn set_string<K: Lookup>(&mut self, vrs: &[u32], values: &[&str]) -> Status {
+        self.set_checked::<K, &str>(
             vrs,
             values,
             |_, _| Ok(()),
@@ -367,27 +425,30 @@ impl<M: Model> Instance<M> {
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return self.fail(format!(
-                "fmi2DoStep: currentCommunicationPoint {t} and communicationStepSize {h} must be finite, the step positive"
+                "{}: currentCommunicationPoint {t} and communicationStepSize {h} must be finite, the step positive",
+                self.func("DoStep")
             ));
         }
         let tol = 1e-9 * self.time.abs().max(1.0);
         if (t - self.time).abs() > tol {
             return self.fail(format!(
-                "fmi2DoStep: currentCommunicationPoint {t} does not continue from the last communication point {}",
+                "{}: currentCommunicationPoint {t} does not continue from the last communication point {}",
+                self.func("DoStep"),
                 self.time
             ));
         }
         let end = t + h;
         if let Some(stop) = self.stop_time {
             if end > stop + 1e-9 * stop.abs().max(1.0) {
-                return self.fail(format!("fmi2DoStep: the step to {end} goes past stopTime {stop}"));
+                let f = self.func("DoStep");
+                return self.fail(format!("{f}: the step to {end} goes past stopTime {stop}"));
             }
         }
         let max = self.model.max_internal_step();
         let n = crate::model::internal_steps(h, max);
         if n > 1e9 {
-            return self
-                .fail(format!("fmi2DoStep: a step of {h} s would need {n} internal steps of {max} s"));
+            let f = self.func("DoStep");
+            return self.fail(format!("{f}: a step of {h} s would need {n} internal steps of {max} s"));
         }
         let n = n as u64;
         let before = self.model.clone();
@@ -425,11 +486,14 @@ impl<M: Model> Instance<M> {
                 self.time = at;
                 self.last_successful_time = at;
                 self.terminate_requested = true;
-                self.state = FmiState::StepFailed;
+                // FMI 2.0 has a state for it; FMI 3.0 stays in Step Mode with terminateSimulation.
+                if self.standard == Standard::Fmi2 {
+                    self.state = FmiState::StepFailed;
+                }
                 self.logger.log(
                     Status::Discard,
                     "logStatusDiscard",
-                    &format!("fmi2DoStep from {t} to {end}: stopped at t = {at} s: {reason}"),
+                    &format!("{} from {t} to {end}: stopped at t = {at} s: {reason}", self.func("DoStep")),
                 );
                 Status::Discard
             }
@@ -437,7 +501,8 @@ impl<M: Model> Instance<M> {
                 self.model = before;
                 self.state = FmiState::Error;
                 self.fail(format!(
-                    "fmi2DoStep from {t} to {end} failed: {reason}; the state before the step is kept"
+                    "{} from {t} to {end} failed: {reason}; the state before the step is kept",
+                    self.func("DoStep")
                 ))
             }
         }
@@ -499,7 +564,15 @@ impl<M: Model> Instance<M> {
 
     pub fn restore(&mut self, s: &Snapshot<M>) {
         self.model = s.model.clone();
-        self.state = s.state;
+        // A state saved through the other standard's API (the format is the same) enters the
+        // nearest state this one has.
+        self.state = match (self.standard, s.state) {
+            (Standard::Fmi3, FmiState::Error) => FmiState::Terminated,
+            (Standard::Fmi3, FmiState::StepFailed | FmiState::StepCanceled | FmiState::StepInProgress) => {
+                FmiState::StepComplete
+            }
+            (_, state) => state,
+        };
         self.time = s.time;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
@@ -523,8 +596,24 @@ impl<M: Model> Drop for Instance<M> {
     }
 }
 
+/// An enumeration's value must be one of its items.
+pub(crate) fn check_item<M>(v: &Var<M>, x: i64, func: &str) -> Result<(), String> {
+    let Access::Enumeration { ty, .. } = &v.access else {
+        return Ok(());
+    };
+    if i32::try_from(x).is_ok_and(|x| ty.item_name(x).is_some()) {
+        return Ok(());
+    }
+    Err(format!(
+        "{func}: '{}' = {x} rejected: not an item of enumeration {} ({})",
+        v.name,
+        ty.name,
+        ty.items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect::<Vec<_>>().join(", ")
+    ))
+}
+
 #[inline(always)]
-fn check_range<M>(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
+pub(crate) fn check_range<M>(v: &Var<M>, x: f64, func: &str) -> Result<(), String> {
     let inside = x.is_finite() && v.min.is_none_or(|lo| x >= lo) && v.max.is_none_or(|hi| x <= hi);
     if inside {
         Ok(())
@@ -580,27 +669,82 @@ fn in_display(d: &DisplayUnit, x: f64) -> String {
 
 /// An FMI base type as the C API passes it (fmi2Integer and fmi2Boolean are both C ints, so the
 /// kind is a marker type, not the C type): how a variable is read into it, checked and written.
-pub trait Kind {
+pub trait Kind: Lookup {
     type C: Copy;
-    const BASE: BaseType;
-    const GET: &'static str;
-    const SET: &'static str;
     fn read<M>(access: &Access<M>, model: &M) -> Self::C;
     fn check<M>(v: &Var<M>, x: Self::C) -> Result<(), String>;
     fn write<M>(access: &Access<M>, model: &mut M, x: Self::C);
+    /// The independent variable's value, where `vr` is its reference (FMI 3.0's `time`).
+    #[inline(always)]
+    fn independent(_vr: u32, _time: f64) -> Option<Self::C> {
+        None
+    }
 }
 
-pub struct Real;
-pub struct Integer;
-pub struct Boolean;
+/// How a get or set function finds its variables, and its name for messages.
+pub trait Lookup {
+    const GET: &'static str;
+    const SET: &'static str;
+    /// The variable `vr` if it is one this function reads and writes.
+    fn find<M: Model>(index: &Index<M>, vr: u32) -> Option<&'static Var<M>>;
+    /// Why `vr` is not one of them.
+    fn unknown<M: Model>(index: &Index<M>, vr: u32) -> String;
+}
+
+/// FMI 2.0's lookup: the reference's place among the variables of the base type `B`.
+pub struct Fmi2Lookup<const B: u8>;
+
+fn base_of(b: u8) -> BaseType {
+    [BaseType::Real, BaseType::Integer, BaseType::Boolean, BaseType::String][b as usize]
+}
+
+const fn fmi2_names(b: u8) -> (&'static str, &'static str) {
+    match b {
+        0 => ("fmi2GetReal", "fmi2SetReal"),
+        1 => ("fmi2GetInteger", "fmi2SetInteger"),
+        2 => ("fmi2GetBoolean", "fmi2SetBoolean"),
+        _ => ("fmi2GetString", "fmi2SetString"),
+    }
+}
+
+impl<const B: u8> Lookup for Fmi2Lookup<B> {
+    const GET: &'static str = fmi2_names(B).0;
+    const SET: &'static str = fmi2_names(B).1;
+    #[inline(always)]
+    fn find<M: Model>(index: &Index<M>, vr: u32) -> Option<&'static Var<M>> {
+        index.of_type(base_of(B), vr)
+    }
+    fn unknown<M: Model>(_: &Index<M>, vr: u32) -> String {
+        format!("value reference {vr} is not a {} variable of {}", base_of(B).name(), M::INFO.name)
+    }
+}
+
+/// fmi2GetString and fmi2SetString.
+pub type String2 = Fmi2Lookup<3>;
+
+impl<const B: u8> Lookup for Fmi2Kind<B> {
+    const GET: &'static str = Fmi2Lookup::<B>::GET;
+    const SET: &'static str = Fmi2Lookup::<B>::SET;
+    #[inline(always)]
+    fn find<M: Model>(index: &Index<M>, vr: u32) -> Option<&'static Var<M>> {
+        Fmi2Lookup::<B>::find(index, vr)
+    }
+    fn unknown<M: Model>(index: &Index<M>, vr: u32) -> String {
+        Fmi2Lookup::<B>::unknown(index, vr)
+    }
+}
+
+/// The FMI 2.0 kinds: `B` is the base type's index (Real 0, Integer 1, Boolean 2).
+pub struct Fmi2Kind<const B: u8>;
+
+pub type Real = Fmi2Kind<0>;
+pub type Integer = Fmi2Kind<1>;
+pub type Boolean = Fmi2Kind<2>;
 
 const WRONG_INDEX: &str = "a value-reference index holds only variables of its base type";
 
 impl Kind for Real {
     type C = f64;
-    const BASE: BaseType = BaseType::Real;
-    const GET: &'static str = "fmi2GetReal";
-    const SET: &'static str = "fmi2SetReal";
     fn read<M>(access: &Access<M>, model: &M) -> f64 {
         match access {
             Access::Real { get, .. } => get.call(model),
@@ -619,9 +763,6 @@ impl Kind for Real {
 
 impl Kind for Integer {
     type C = i32;
-    const BASE: BaseType = BaseType::Integer;
-    const GET: &'static str = "fmi2GetInteger";
-    const SET: &'static str = "fmi2SetInteger";
     fn read<M>(access: &Access<M>, model: &M) -> i32 {
         match access {
             Access::Integer { get, .. } | Access::Enumeration { get, .. } => get.call(model),
@@ -630,13 +771,7 @@ impl Kind for Integer {
     }
     fn check<M>(v: &Var<M>, x: i32) -> Result<(), String> {
         match &v.access {
-            Access::Enumeration { ty, .. } if ty.item_name(x).is_none() => Err(format!(
-                "{}: '{}' = {x} rejected: not an item of enumeration {} ({})",
-                Self::SET,
-                v.name,
-                ty.name,
-                ty.items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect::<Vec<_>>().join(", ")
-            )),
+            Access::Enumeration { .. } => check_item(v, x as i64, Self::SET),
             _ => check_range(v, x as f64, Self::SET),
         }
     }
@@ -649,9 +784,6 @@ impl Kind for Integer {
 
 impl Kind for Boolean {
     type C = i32;
-    const BASE: BaseType = BaseType::Boolean;
-    const GET: &'static str = "fmi2GetBoolean";
-    const SET: &'static str = "fmi2SetBoolean";
     fn read<M>(access: &Access<M>, model: &M) -> i32 {
         match access {
             Access::Boolean { get, .. } => get.call(model) as i32,

@@ -1,12 +1,23 @@
-//! The instance's logger: the host's callback, the categories the host switched on, and a
-//! message formatter that is safe against `%` in messages.
+//! The instance's logger: the host's callback (FMI 2.0's or FMI 3.0's), the categories the host
+//! switched on, and a message formatter that is safe against `%` in messages (FMI 2.0's callback
+//! is variadic) and against `#` (FMI 3.0 reads `#vr#` as a variable reference).
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
 use std::ffi::CString;
-use std::os::raw::c_int;
+use std::os::raw::{c_char, c_int, c_void};
+
+/// FMI 3.0's `fmi3LogMessageCallback`: no instance name, no format.
+pub type Fmi3LogMessage = Option<unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char)>;
+
+/// Where the messages go: the callback of the standard the instance was made through.
+#[derive(Clone, Copy)]
+pub enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(Fmi3LogMessage),
+}
 
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     categories: Vec<CString>,
@@ -27,7 +38,7 @@ fn c_string(s: &str) -> CString {
 
 impl Logger {
     pub fn new(
-        callback: fmi2CallbackLogger,
+        callback: Callback,
         environment: fmi2ComponentEnvironment,
         instance_name: &str,
         categories: &[&str],
@@ -89,25 +100,35 @@ impl Logger {
     /// Error and fatal messages always reach the host: they explain a failing return status.
     /// Everything else only when its category is switched on.
     pub fn log(&self, status: Status, category: &str, message: &str) {
-        let Some(cb) = self.callback else { return };
         let Some(i) = self.index(category) else {
             return;
         };
         if status < Status::Error && !self.is_on(i) {
             return;
         }
-        let msg = c_string(message);
-        // SAFETY: every pointer is a live NUL-terminated string; the format "%s" consumes exactly
-        // the one variadic argument we pass.
-        unsafe {
-            cb(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status as c_int,
-                self.categories[i].as_ptr(),
-                FORMAT.as_ptr().cast(),
-                msg.as_ptr(),
-            )
+        match self.callback {
+            Callback::Fmi2(Some(cb)) => {
+                let msg = c_string(message);
+                // SAFETY: every pointer is a live NUL-terminated string; the format "%s" consumes
+                // exactly the one variadic argument we pass.
+                unsafe {
+                    cb(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        status as c_int,
+                        self.categories[i].as_ptr(),
+                        FORMAT.as_ptr().cast(),
+                        msg.as_ptr(),
+                    )
+                }
+            }
+            Callback::Fmi3(Some(cb)) => {
+                // The host knows the instance by its environment pointer; '#' is escaped as '##'.
+                let msg = c_string(&message.replace('#', "##"));
+                // SAFETY: both pointers are live NUL-terminated strings for the call's duration.
+                unsafe { cb(self.environment, status as c_int, self.categories[i].as_ptr(), msg.as_ptr()) }
+            }
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 

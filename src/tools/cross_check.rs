@@ -8,7 +8,7 @@
 
 use crate::cases::{reference, same_instant, Case, Value, REL_TOL};
 use crate::fmi2::instance::{Boolean, Instance, Integer, Real};
-use crate::fmi2::logger::Logger;
+use crate::fmi2::logger::{Callback, Logger};
 use crate::fmi2::types::Status;
 use crate::model::Model;
 use crate::variables::BaseType;
@@ -87,7 +87,7 @@ fn run_with<M: Model>(
     };
     let look =
         |name: &str| reference::<M>(name).ok_or_else(|| format!("{}: no variable '{name}'", M::INFO.name));
-    let logger = Logger::new(None, std::ptr::null_mut(), "reference", &[], false);
+    let logger = Logger::new(Callback::Fmi2(None), std::ptr::null_mut(), "reference", &[], false);
     let guid = crate::description::guid::<M>()?;
     let mut inst = Instance::<M>::new(logger, false, resources.map(Path::to_path_buf), guid);
     let inputs: Vec<(BaseType, u32)> = case.inputs.iter().map(|s| look(s.name)).collect::<Result<_, _>>()?;

@@ -17,6 +17,8 @@ pub struct FmuSpec {
     pub library: &'static str,
     pub identifier: &'static str,
     pub model_description: fn() -> Result<String, String>,
+    /// The FMI 3.0 description of the same declarations.
+    pub model_description3: fn() -> Result<String, String>,
     pub documentation: fn() -> Result<String, String>,
     pub resources: &'static [(&'static str, &'static str)],
     pub cases: &'static [Case],
@@ -87,6 +89,7 @@ impl FmuSpec {
             library,
             identifier: M::INFO.identifier,
             model_description: description::model_description::<M>,
+            model_description3: description::xml3::model_description::<M>,
             documentation: description::documentation_html::<M>,
             resources: M::INFO.resources,
             cases: M::CASES,
@@ -164,14 +167,71 @@ pub fn case_index(spec: &FmuSpec) -> String {
     spec.cases.iter().map(|c| format!("{}\n", c.name)).collect()
 }
 
-/// The cross-check's vendor layout under `out`: `fmus/2.0/cs/linux64/<tool>/<version>/<Model>/`
+/// The two standards an FMU is packed for: the same library, a description and a binaries folder
+/// each.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+impl Version {
+    /// The platform folder under binaries/ (FMI 3.0 names platforms by architecture-OS).
+    pub fn platform(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "linux64",
+            Version::Fmi3 => "x86_64-linux",
+        }
+    }
+    /// The standard's version as the cross-check layout writes it.
+    pub fn number(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "2.0",
+            Version::Fmi3 => "3.0",
+        }
+    }
+    /// Where the packed FMUs go under the build folder, and the committed descriptions under
+    /// modelDescription/.
+    pub fn folder(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "",
+            Version::Fmi3 => "fmi3",
+        }
+    }
+}
+
+impl FmuSpec {
+    pub fn description(&self, version: Version) -> Result<String, String> {
+        match version {
+            Version::Fmi2 => (self.model_description)(),
+            Version::Fmi3 => (self.model_description3)(),
+        }
+    }
+    /// The committed copy of its description in modelDescription/.
+    pub fn committed_description(&self, version: Version) -> PathBuf {
+        repository_root().join("modelDescription").join(version.folder()).join(format!("{}.xml", self.name))
+    }
+}
+
+/// The cross-check's vendor layout under `out`: `fmus/<2.0|3.0>/cs/<platform>/<tool>/<version>/<Model>/`
 /// with the FMU and its first case (the cross-check has one experiment per model, without
 /// parameters; the others are in the FMU's resources/reference/).
-pub fn cross_check_layout(spec: &FmuSpec, fmu: &Path, out: &Path) -> Result<Option<PathBuf>, String> {
+pub fn cross_check_layout(
+    spec: &FmuSpec,
+    version: Version,
+    fmu: &Path,
+    out: &Path,
+) -> Result<Option<PathBuf>, String> {
     let Some(case) = spec.cases.first() else {
         return Ok(None);
     };
-    let dir = out.join(format!("fmus/2.0/cs/linux64/{TOOL}/{}/{}", env!("CARGO_PKG_VERSION"), spec.name));
+    let dir = out.join(format!(
+        "fmus/{}/cs/{}/{TOOL}/{}/{}",
+        version.number(),
+        version.platform(),
+        env!("CARGO_PKG_VERSION"),
+        spec.name
+    ));
     fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     fs::copy(fmu, dir.join(format!("{}.fmu", spec.name))).map_err(|e| format!("{}: {e}", fmu.display()))?;
     for (name, data) in spec.committed_case(case)? {
@@ -211,9 +271,10 @@ pub fn repository_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Writes `<out>/<Name>.fmu` from an already built shared library.
-pub fn pack(spec: &FmuSpec, library: &Path, out_dir: &Path) -> Result<PathBuf, String> {
-    let xml = (spec.model_description)()?;
+/// Writes `<out>/<Name>.fmu` for the standard `version` from an already built shared library
+/// (which exports both standards' functions).
+pub fn pack(spec: &FmuSpec, version: Version, library: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+    let xml = spec.description(version)?;
     let html = (spec.documentation)()?;
     let so = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
     fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
@@ -229,8 +290,9 @@ pub fn pack(spec: &FmuSpec, library: &Path, out_dir: &Path) -> Result<PathBuf, S
     let io = |e: std::io::Error| e.to_string();
     zip.start_file("modelDescription.xml", opts).map_err(err)?;
     zip.write_all(xml.as_bytes()).map_err(io)?;
-    zip.add_directory("binaries/linux64/", opts).map_err(err)?;
-    zip.start_file(format!("binaries/linux64/{}.so", spec.identifier), exe).map_err(err)?;
+    let platform = version.platform();
+    zip.add_directory(format!("binaries/{platform}/"), opts).map_err(err)?;
+    zip.start_file(format!("binaries/{platform}/{}.so", spec.identifier), exe).map_err(err)?;
     zip.write_all(&so).map_err(io)?;
     zip.add_directory("documentation/", opts).map_err(err)?;
     zip.start_file("documentation/index.html", opts).map_err(err)?;

@@ -1,3 +1,4 @@
 //! The HybridChassis FMU: this crate only names its model; everything else is the shared FMI layer.
 #![allow(non_snake_case)]
 powertrain::export_fmi2!(powertrain::models::hybrid_chassis::HybridChassis);
+powertrain::export_fmi3!(powertrain::models::hybrid_chassis::HybridChassis);

@@ -1,3 +1,4 @@
 //! The HybridVehicle FMU: this crate only names its model; everything else is the shared FMI layer.
 #![allow(non_snake_case)]
 powertrain::export_fmi2!(powertrain::models::hybrid_vehicle::HybridVehicle);
+powertrain::export_fmi3!(powertrain::models::hybrid_vehicle::HybridVehicle);
