@@ -19,7 +19,7 @@ fn current_at(t: f64) -> f64 {
     [45.0, -20.0, 80.0, 0.0][phase as usize]
 }
 
-fn drive(inst: &Instance, t: f64) {
+fn drive(inst: &dyn Host, t: f64) {
     assert_eq!(inst.set("current", current_at(t)), OK);
 }
 
@@ -37,6 +37,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 };
 
 conformance_tests!(SCENARIO);
+conformance3_tests!(SCENARIO);
 
 #[test]
 fn inconsistent_parameters_fail_initialization_and_a_restored_state_can_fix_them() {
@@ -79,6 +80,42 @@ fn empty_battery_ends_the_step_with_discard() {
     assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, ERROR, "and that error is the error state");
     assert_eq!(unsafe { (inst.api().SetFMUstate)(inst.c, failed) }, OK);
     assert_eq!(unsafe { (inst.api().Terminate)(inst.c) }, OK, "from step failed, terminate");
+}
+
+/// FMI 3.0: the same empty battery returns fmi3Discard from fmi3DoStep with terminateSimulation
+/// and the time it reached; the instance stays in Step Mode, refuses a further step and
+/// terminates.
+#[test]
+fn empty_battery_ends_the_fmi3_step_with_discard_and_terminate_simulation() {
+    use common::conformance3::instance3;
+    let inst = instance3(&SCENARIO, "empty3");
+    inst.start();
+    assert_eq!(inst.set("current", 335.0), OK);
+    let mut t = 0.0;
+    let r = loop {
+        let r = inst.do_step(t, 10.0);
+        if r.status != OK {
+            break r;
+        }
+        assert!(!r.terminate && r.last_successful_time == t + 10.0);
+        t += 10.0;
+    };
+    assert_eq!(r.status, DISCARD);
+    assert!(r.terminate && !r.event && !r.early, "{r:?}");
+    let at = r.last_successful_time;
+    assert!(at > t && at < t + 10.0, "{at} within the last step from {t}");
+    assert_eq!(inst.get_vr(0), (OK, at), "time is where the step stopped");
+    assert!(inst.get_bool("empty"));
+    assert_eq!(inst.step(at, 1.0), ERROR, "terminateSimulation: no further step");
+    assert!(inst.last_error().contains("call fmi3Terminate"), "{}", inst.last_error());
+    let again = instance3(&SCENARIO, "empty3b");
+    again.start();
+    assert_eq!(again.set("current", 335.0), OK);
+    let mut t = 0.0;
+    while again.do_step(t, 10.0).status == OK {
+        t += 10.0;
+    }
+    assert_eq!(again.terminate(), OK, "from Step Mode after the discard, terminate");
 }
 
 #[test]

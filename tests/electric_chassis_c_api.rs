@@ -8,7 +8,7 @@ const OUTPUTS: &[&str] =
     <powertrain::models::electric_chassis::ElectricChassis as powertrain::model::Model>::CASES[0].outputs;
 
 /// A motor that gives what it is asked within 164 N m, at 90 % efficiency, on a 350 V pack.
-fn drive(inst: &Instance, t: f64) {
+fn drive(inst: &dyn Host, t: f64) {
     let asked = inst.get("EM1.torqueReference").clamp(-164.0, 164.0);
     let omega = inst.get("EM1.speed");
     let p_mech = asked * omega;
@@ -34,6 +34,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 };
 
 conformance_tests!(SCENARIO);
+conformance3_tests!(SCENARIO);
 
 /// With an ideal motor played by the test, the chassis follows the NEDC as the monolithic car's
 /// driver does, and its books say where the motor's work went: the pack was asked for the motor's

@@ -9,7 +9,7 @@ const OUTPUTS: &[&str] =
     <powertrain::models::electric_vehicle::ElectricVehicle as powertrain::model::Model>::CASES[0].outputs;
 
 /// The NEDC (the default reference) over rolling hills.
-fn drive(inst: &Instance, t: f64) {
+fn drive(inst: &dyn Host, t: f64) {
     assert_eq!(inst.set("grade", 0.02 * (t / 40.0).sin()), OK);
 }
 
@@ -27,6 +27,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 };
 
 conformance_tests!(SCENARIO);
+conformance3_tests!(SCENARIO);
 
 /// Communication steps that are whole multiples of the internal step (chosen from the dynamics:
 /// 0.1 s for configuration 1 at tau_T 5) give the same internal steps at the same instants (up

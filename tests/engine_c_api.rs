@@ -9,7 +9,7 @@ const OUTPUTS: &[&str] =
     <powertrain::models::engine::EngineFmu as powertrain::model::Model>::CASES[0].outputs;
 
 /// Throttle steps with closed-throttle phases, over a speed sweep; a start&stop phase.
-fn drive(inst: &Instance, t: f64) {
+fn drive(inst: &dyn Host, t: f64) {
     let phase = (t / 3.7).floor() as usize % 5;
     assert_eq!(inst.set("throttle", [0.3, 0.8, 0.0, 1.0, 0.0][phase]), OK);
     assert_eq!(inst.set("speed", 250.0 + 150.0 * (t / 9.0).sin()), OK);
@@ -30,6 +30,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 };
 
 conformance_tests!(SCENARIO);
+conformance3_tests!(SCENARIO);
 
 #[test]
 fn throttle_and_speed_outside_their_range_are_refused() {

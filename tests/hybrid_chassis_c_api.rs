@@ -9,7 +9,7 @@ const OUTPUTS: &[&str] =
 
 /// An engine of 100 N m full load that over-runs at a tenth of it, a motor that gives what it
 /// is asked within 41 N m at 90 % efficiency and draws 50 W standing by, a pack at 350 V.
-fn drive(inst: &Instance, t: f64) {
+fn drive(inst: &dyn Host, t: f64) {
     let on = inst.get_bool("engine.engineOn");
     let turning = inst.get("engine.speed") > 0.0;
     let overrun = if turning { -10.0 } else { 0.0 };
@@ -52,6 +52,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 };
 
 conformance_tests!(SCENARIO);
+conformance3_tests!(SCENARIO);
 
 /// With machines played by the test, the chassis drives the NEDC with its strategy, starts and
 /// stops the engine, and its books say where the machines' work went; the pack was asked for

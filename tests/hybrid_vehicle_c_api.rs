@@ -8,7 +8,7 @@ const OUTPUTS: &[&str] =
     <powertrain::models::hybrid_vehicle::HybridVehicle as powertrain::model::Model>::CASES[0].outputs;
 
 /// The NEDC (the default reference) over rolling hills.
-fn drive(inst: &Instance, t: f64) {
+fn drive(inst: &dyn Host, t: f64) {
     assert_eq!(inst.set("grade", 0.02 * (t / 40.0).sin()), OK);
 }
 
@@ -26,6 +26,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 };
 
 conformance_tests!(SCENARIO);
+conformance3_tests!(SCENARIO);
 
 /// Communication steps that are whole multiples of the internal step (5 ms) give internal steps
 /// of the same length at the same instants up to the rounding of t0 + j h / n; but the driver's

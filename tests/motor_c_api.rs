@@ -8,7 +8,7 @@ use common::*;
 const OUTPUTS: &[&str] = <powertrain::models::motor::MotorFmu as powertrain::model::Model>::CASES[0].outputs;
 
 /// Torque steps, braking included, over a speed that rises and falls.
-fn drive(inst: &Instance, t: f64) {
+fn drive(inst: &dyn Host, t: f64) {
     let phase = (t / 0.37).floor() as usize % 4;
     assert_eq!(inst.set("torqueReference", [50.0, -30.0, 120.0, 0.0][phase]), OK);
     assert_eq!(inst.set("speed", 150.0 + 100.0 * (t / 3.0).sin()), OK);
@@ -28,6 +28,7 @@ static SCENARIO: common::conformance::Scenario = common::conformance::Scenario {
 };
 
 conformance_tests!(SCENARIO);
+conformance3_tests!(SCENARIO);
 
 fn fmu() -> &'static Fmu {
     SCENARIO.fmu()

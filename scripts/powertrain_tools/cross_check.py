@@ -1,5 +1,6 @@
-"""Replays the reference cases of every packaged FMU in two importers, fmpy and libcosim, as the
-FMI Cross-Check does, and checks them twice: with the cross-check's own test (fmpy's
+"""Replays the reference cases of every packaged FMU in two importers, fmpy and libcosim (the
+FMI 3.0 builds in fmpy only: libcosim 0.0.6 reads FMI 1.0 and 2.0, and crashes on a 3.0 FMU), as
+the FMI Cross-Check does, and checks them twice: with the cross-check's own test (fmpy's
 `validate_result`: no more than 10 % of the samples outside a band of 10 % of each output's
 range) and with ours (every output at every communication point within 1e-6 relative of the
 reference, with an absolute floor of 1e-6 of the output's largest magnitude).
@@ -10,6 +11,7 @@ layout beside the vendor layout the packager wrote, build/cross-check/:
 
     fmus/2.0/cs/linux64/powertrain/<version>/<Model>/                          (scripts/package.sh)
     results/2.0/cs/linux64/<importer>/<version>/powertrain/<version>/<Model>/  (this script)
+    fmus/3.0/cs/x86_64-linux/..., results/3.0/cs/x86_64-linux/...              (the same for FMI 3.0)
 
 and fmpy's validator of vendor repositories then checks the whole tree.
 
@@ -31,6 +33,9 @@ import numpy as np
 from .paths import ROOT
 TOOL = "powertrain"
 RTOL = 1e-6
+# The cross-check's platform folder of each standard, and the importers that read it here.
+PLATFORM = {"2.0": "linux64", "3.0": "x86_64-linux"}
+IMPORTERS_OF = {"2.0": ("fmpy", "libcosim"), "3.0": ("fmpy",)}
 
 @dataclass
 class Case:
@@ -42,6 +47,7 @@ class Case:
     options: dict
     parameters: dict = field(default_factory=dict)
     readme: str = ""
+    fmi: str = "2.0"
 
     @property
     def outputs(self):
@@ -60,6 +66,7 @@ def cases_of(fmu):
     with zipfile.ZipFile(fmu) as z:
         files = {n: z.read(n) for n in z.namelist() if n.startswith("resources/reference/") and not n.endswith("/")}
     model = Path(fmu).stem
+    fmi = fmi_version(fmu)
     by_case = {}
     for name, data in files.items():
         case, file = name.split("/")[2:4]
@@ -74,8 +81,18 @@ def cases_of(fmu):
         out.append(Case(model=model, name=case, fmu=str(fmu),
                         inputs=read_csv(f[f"{model}_in.csv"]) if f"{model}_in.csv" in f else None,
                         reference=read_csv(f[f"{model}_ref.csv"]), options=read_opt(f[f"{model}_ref.opt"].decode()),
-                        parameters=params, readme=f["ReadMe.txt"].decode()))
+                        parameters=params, readme=f["ReadMe.txt"].decode(), fmi=fmi))
     return out
+
+def fmi_version(fmu):
+    """The standard an FMU's description declares ("2.0" or "3.0")."""
+    with zipfile.ZipFile(fmu) as z:
+        head = z.read("modelDescription.xml")[:400].decode(errors="replace")
+    return "3.0" if 'fmiVersion="3.0"' in head else "2.0"
+
+def packaged_fmus(build):
+    """Every FMU the packager wrote: build/*.fmu (FMI 2.0) and build/fmi3/*.fmu (FMI 3.0)."""
+    return sorted(build.glob("*.fmu")) + sorted(build.glob("fmi3/*.fmu"))
 
 def input_at(inputs, name, t):
     """The cross-check's input semantics: linear between rows, the value after a jump (a
@@ -95,7 +112,8 @@ def typed_start_values(case):
     """Parameters in the types the FMU declares (an enumeration or Integer as int)."""
     from fmpy import read_model_description
     kinds = {v.name: v.type for v in read_model_description(case.fmu).modelVariables}
-    conv = {"Real": float, "Integer": int, "Enumeration": int, "Boolean": lambda x: bool(int(x))}
+    conv = {"Real": float, "Float64": float, "Integer": int, "Int32": int, "Enumeration": int,
+            "Boolean": lambda x: bool(int(x))}
     return {n: conv[kinds[n]](v) for n, v in case.parameters.items()}
 
 def replay_fmpy(case):
@@ -201,7 +219,8 @@ def write_result(out, importer, case, result, status):
     """The cross-check results layout of one replay of a model's cross-check case."""
     from fmpy.util import write_csv
     exporter_version = vendor_version(out)
-    d = out / "results/2.0/cs/linux64" / importer / importer_version(importer) / TOOL / exporter_version / case.model
+    d = (out / "results" / case.fmi / "cs" / PLATFORM[case.fmi] / importer / importer_version(importer) / TOOL
+         / exporter_version / case.model)
     d.mkdir(parents=True, exist_ok=True)
     for f in ("passed", "failed", "rejected"):
         (d / f).unlink(missing_ok=True)
@@ -214,9 +233,12 @@ def vendor_version(out):
     versions = sorted(p.name for p in (out / "fmus/2.0/cs/linux64" / TOOL).iterdir())
     return versions[-1]
 
+def vendor_dir(out, fmi):
+    return out / "fmus" / fmi / "cs" / PLATFORM[fmi] / TOOL
+
 def vendor_case(out, case):
     """Whether this case is the one the packager put in the vendor layout for its model."""
-    d = out / "fmus/2.0/cs/linux64" / TOOL / vendor_version(out) / case.model
+    d = vendor_dir(out, case.fmi) / vendor_version(out) / case.model
     ref = d / f"{case.model}_ref.csv"
     if not ref.exists():
         return False
@@ -238,10 +260,10 @@ def run_all(build):
     written in the results layout. Returns the rows of the summary and the validator's problems."""
     out = build / "cross-check"
     rows = []
-    for fmu in sorted(build.glob("*.fmu")):
+    for fmu in packaged_fmus(build):
         for case in cases_of(fmu):
             in_layout = vendor_case(out, case)
-            for importer in IMPORTERS:
+            for importer in IMPORTERS_OF[case.fmi]:
                 status, result, band, worst, where = replay(case, importer)
                 if in_layout:
                     write_result(out, importer, case, result, status)
@@ -260,7 +282,7 @@ def summary(rows, validated):
         label = f"{c.name}{' (cross-check case)' if r['cross_check'] else ''}"
         dev = f"{r['worst']:.2g} ({r['where']})" if np.isfinite(r["worst"]) else "-"
         band = "passed" if r["band"] is None else r["band"]
-        lines.append(f"| {c.model} | {label} | {steps} | {r['importer']} {importer_version(r['importer'])} | "
+        lines.append(f"| {c.model} (FMI {c.fmi}) | {label} | {steps} | {r['importer']} {importer_version(r['importer'])} | "
                      f"{r['status']} | {dev} | {band} |")
     n_fmus, n_results, problems = validated
     lines.append("")

@@ -12,7 +12,7 @@ pub struct Scenario {
     /// Real outputs compared between runs.
     pub outputs: &'static [&'static str],
     /// Sets the inputs held over the step that starts at t.
-    pub drive: fn(&Instance, f64),
+    pub drive: fn(&dyn Host, f64),
     /// A fixed Real parameter, a legal value for it, and a value outside its declared range.
     pub fixed: (&'static str, f64, f64),
     pub calculated: &'static str,

@@ -68,24 +68,49 @@ unsafe extern "C" fn sink_logger(
     sink.lines.lock().unwrap().push(LogLine { status, category: s(category), format, message });
 }
 
+/// A table of an FMU's exported functions, each looked up once by its name with `prefix`.
+#[macro_export]
 macro_rules! api {
-    ($($name:ident : fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
-        pub struct Api { $(pub $name: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)* }
-        impl Api {
-            unsafe fn load(lib: *mut c_void) -> Api {
-                Api { $($name: {
-                    let sym = CString::new(concat!("fmi2", stringify!($name))).unwrap();
+    ($api:ident, $prefix:literal, $($name:ident : fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
+        pub struct $api { $(pub $name: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)* }
+        impl $api {
+            pub unsafe fn load(lib: *mut std::ffi::c_void) -> $api {
+                $api { $($name: {
+                    let sym = std::ffi::CString::new(concat!($prefix, stringify!($name))).unwrap();
                     let p = libc::dlsym(lib, sym.as_ptr());
-                    assert!(!p.is_null(), "symbol fmi2{} is not exported", stringify!($name));
-                    std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
+                    assert!(!p.is_null(), "symbol {}{} is not exported", $prefix, stringify!($name));
+                    std::mem::transmute::<*mut std::ffi::c_void, unsafe extern "C" fn($($arg),*) $(-> $ret)?>(p)
                 },)* }
             }
         }
     };
 }
 
+/// What a scenario's inputs need of an instance, whichever standard it was made through.
+pub trait Host {
+    fn get(&self, name: &str) -> f64;
+    fn set(&self, name: &str, v: f64) -> c_int;
+    fn get_bool(&self, name: &str) -> bool;
+    fn set_bool(&self, name: &str, v: bool) -> c_int;
+}
+
+impl Host for Instance {
+    fn get(&self, name: &str) -> f64 {
+        Instance::get(self, name)
+    }
+    fn set(&self, name: &str, v: f64) -> c_int {
+        Instance::set(self, name, v)
+    }
+    fn get_bool(&self, name: &str) -> bool {
+        Instance::get_bool(self, name)
+    }
+    fn set_bool(&self, name: &str, v: bool) -> c_int {
+        Instance::set_bool(self, name, v)
+    }
+}
+
 type Vr = c_uint;
-api! {
+api! {Api, "fmi2",
     GetTypesPlatform: fn() -> *const c_char;
     GetVersion: fn() -> *const c_char;
     SetDebugLogging: fn(Component, c_int, usize, *const *const c_char) -> c_int;
@@ -145,13 +170,13 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Builds (once per test process) and loads the release library of an FMU crate.
-pub fn load(package: &str, library: &str, model: &str) -> &'static Fmu {
-    static LOADED: OnceLock<Mutex<Vec<(String, &'static Fmu)>>> = OnceLock::new();
-    let all = LOADED.get_or_init(|| Mutex::new(Vec::new()));
+/// Builds (once per test process) and opens the release library of an FMU crate.
+pub fn open_library(package: &str, library: &str) -> *mut c_void {
+    static OPENED: OnceLock<Mutex<Vec<(String, usize)>>> = OnceLock::new();
+    let all = OPENED.get_or_init(|| Mutex::new(Vec::new()));
     let mut all = all.lock().unwrap();
-    if let Some((_, f)) = all.iter().find(|(n, _)| n == library) {
-        return f;
+    if let Some((_, lib)) = all.iter().find(|(n, _)| n == library) {
+        return *lib as *mut c_void;
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let ok = std::process::Command::new(cargo)
@@ -167,6 +192,19 @@ pub fn load(package: &str, library: &str, model: &str) -> &'static Fmu {
     let cpath = CString::new(path.to_str().unwrap()).unwrap();
     let lib = unsafe { libc::dlopen(cpath.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
     assert!(!lib.is_null(), "dlopen {}", path.display());
+    all.push((library.to_string(), lib as usize));
+    lib
+}
+
+/// Builds (once per test process) and loads the release library of an FMU crate.
+pub fn load(package: &str, library: &str, model: &str) -> &'static Fmu {
+    static LOADED: OnceLock<Mutex<Vec<(String, &'static Fmu)>>> = OnceLock::new();
+    let all = LOADED.get_or_init(|| Mutex::new(Vec::new()));
+    let mut all = all.lock().unwrap();
+    if let Some((_, f)) = all.iter().find(|(n, _)| n == library) {
+        return f;
+    }
+    let lib = open_library(package, library);
     let xml = std::fs::read_to_string(root().join("modelDescription").join(format!("{model}.xml"))).unwrap();
     let guid = xml.split("guid=\"").nth(1).unwrap().split('"').next().unwrap().to_string();
     let fmu: &'static Fmu = Box::leak(Box::new(Fmu { api: unsafe { Api::load(lib) }, guid, xml }));
@@ -367,3 +405,5 @@ impl Instance {
     }
 }
 pub mod conformance;
+pub mod conformance3;
+pub mod fmi3;

@@ -1,6 +1,7 @@
 """The reference cases as the FMI Cross-Check sees them: the vendor layout the packager writes
-passes fmpy's validator, every replay in fmpy and libcosim passes both the cross-check's band test
-and our 1e-6 test, and the 1e-6 test does catch a reference moved by 1 %."""
+passes fmpy's validator, every replay in fmpy and libcosim (FMI 2.0) and in fmpy (FMI 3.0) passes
+both the cross-check's band test and our 1e-6 test, and the 1e-6 test does catch a reference
+moved by 1 %."""
 import shutil
 
 import numpy as np
@@ -15,6 +16,9 @@ def replays(root, tmp_path_factory):
     build = tmp_path_factory.mktemp("build")
     for fmu in (root / "build").glob("*.fmu"):
         shutil.copy(fmu, build)
+    (build / "fmi3").mkdir()
+    for fmu in (root / "build" / "fmi3").glob("*.fmu"):
+        shutil.copy(fmu, build / "fmi3")
     src = root / "build" / "cross-check" / "fmus"
     if not src.exists():
         pytest.fail("build/cross-check is missing: run scripts/package.sh first (scripts/test.sh does)")
@@ -22,9 +26,10 @@ def replays(root, tmp_path_factory):
     rows, validated = xc.run_all(build)
     return build, rows, validated
 
-def test_every_fmu_has_a_cross_check_case_the_validator_accepts(replays):
+@pytest.mark.parametrize("fmi", ["2.0", "3.0"])
+def test_every_fmu_has_a_cross_check_case_the_validator_accepts(replays, fmi):
     build, rows, _ = replays
-    layout = build / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / xc.TOOL
+    layout = build / "cross-check" / "fmus" / fmi / "cs" / xc.PLATFORM[fmi] / xc.TOOL
     dirs = sorted(p for p in layout.glob("*/*") if p.is_dir())
     assert [d.name for d in dirs] == sorted(p.stem for p in build.glob("*.fmu"))
     for d in dirs:
@@ -33,9 +38,11 @@ def test_every_fmu_has_a_cross_check_case_the_validator_accepts(replays):
 
 def test_every_replay_passes_both_tests(replays):
     build, rows, (n_fmus, n_results, problems) = replays
-    # every packaged FMU, its cross-check case replayed in both importers
+    # every packaged FMU, its FMI 2.0 cross-check case replayed in both importers, its FMI 3.0 one
+    # in fmpy
     fmus = len(list(build.glob("*.fmu")))
-    assert problems == [] and n_fmus == fmus and n_results == 2 * fmus
+    assert len(list(build.glob("fmi3/*.fmu"))) == fmus
+    assert problems == [] and n_fmus == 2 * fmus and n_results == 3 * fmus
     assert len({(r["case"].model, r["case"].name) for r in rows}) >= 5
     for r in rows:
         what = f"{r['case'].model} {r['case'].name} in {r['importer']}"
@@ -50,9 +57,9 @@ def test_every_replay_passes_both_tests(replays):
 
 def test_the_results_layout_is_what_the_validator_reads(replays):
     build, rows, _ = replays
-    results = build / "cross-check" / "results" / "2.0" / "cs" / "linux64"
-    dirs = [p for p in results.glob("*/*/*/*/*") if p.is_dir()]
-    assert len(dirs) == 2 * len(list(build.glob("*.fmu")))
+    results = build / "cross-check" / "results"
+    dirs = [p for p in results.glob("*/cs/*/*/*/*/*/*") if p.is_dir()]
+    assert len(dirs) == 3 * len(list(build.glob("*.fmu")))
     for d in dirs:
         assert (d / "passed").exists() and (d / f"{d.name}_out.csv").exists(), d
         assert validate_cross_check_result(str(d)) == [], d

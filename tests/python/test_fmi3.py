@@ -1,0 +1,76 @@
+"""The FMI 3.0 builds against the FMI 2.0 ones in fmpy: each validates without a problem, and its
+default experiment and every reference case give the FMI 2.0 build's outputs bit for bit (the
+same model code stepped the same way; only the C face differs). The comparison is exact, and a
+test shows it catches a change in the last bit of one value."""
+import io
+from contextlib import redirect_stdout
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+
+from powertrain_tools import cross_check as xc
+
+MODELS = ["Battery", "Motor", "Engine", "ElectricVehicle", "HybridVehicle", "ElectricChassis", "HybridChassis"]
+
+def paths(root, model):
+    fmi2, fmi3 = root / "build" / f"{model}.fmu", root / "build" / "fmi3" / f"{model}.fmu"
+    if not (fmi2.exists() and fmi3.exists()):
+        pytest.fail(f"{fmi2} or {fmi3} is missing: run scripts/package.sh first (scripts/test.sh does)")
+    return str(fmi2), str(fmi3)
+
+def differences(a, b):
+    """The outputs whose values differ in any bit (with the first time they do), or whose sample
+    grids differ."""
+    # fmpy orders the columns by value reference, which the two standards number differently
+    if set(a.dtype.names) != set(b.dtype.names) or len(a) != len(b):
+        return [("shape", None)]
+    out = []
+    for n in a.dtype.names:
+        x, y = np.ascontiguousarray(a[n]), np.ascontiguousarray(b[n])
+        if x.dtype.kind in "iu" and y.dtype.kind in "iu":
+            # an enumeration: an Int32 in FMI 2.0, an Int64 in FMI 3.0; the values must agree
+            x, y = x.astype(np.int64), y.astype(np.int64)
+        elif x.dtype != y.dtype:
+            out.append((n, None))
+            continue
+        same = x.view(np.uint8).reshape(len(x), -1) == y.view(np.uint8).reshape(len(y), -1)
+        rows = np.nonzero(~same.all(axis=1))[0]
+        if len(rows):
+            out.append((n, float(a[a.dtype.names[0]][rows[0]])))
+    return out
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmi3_fmu_validates(root, model):
+    _, fmi3 = paths(root, model)
+    assert validate_fmu(fmi3) == []
+
+@pytest.mark.parametrize("model", MODELS)
+def test_default_experiment_is_bit_identical(root, model):
+    fmi2, fmi3 = paths(root, model)
+    with redirect_stdout(io.StringIO()):
+        r2 = simulate_fmu(fmi2, fmi_type="CoSimulation")
+        r3 = simulate_fmu(fmi3, fmi_type="CoSimulation")
+    assert len(r2) > 10 and len(r2.dtype.names) > 5
+    assert differences(r2, r3) == []
+
+@pytest.mark.parametrize("model", MODELS)
+def test_every_reference_case_is_bit_identical(root, model):
+    fmi2, fmi3 = paths(root, model)
+    cases2, cases3 = xc.cases_of(fmi2), xc.cases_of(fmi3)
+    assert [c.name for c in cases2] == [c.name for c in cases3] and cases3
+    for c2, c3 in zip(cases2, cases3):
+        assert (c2.fmi, c3.fmi) == ("2.0", "3.0")
+        r2, r3 = xc.replay_fmpy(c2), xc.replay_fmpy(c3)
+        assert differences(r2, r3) == [], f"{model} {c2.name}"
+
+def test_one_changed_bit_is_caught(root):
+    fmi2, _ = paths(root, "Battery")
+    with redirect_stdout(io.StringIO()):
+        r = simulate_fmu(fmi2, fmi_type="CoSimulation")
+    moved = r.copy()
+    name = r.dtype.names[3]
+    moved[name][len(r) // 2] = np.nextafter(moved[name][len(r) // 2], np.inf)
+    assert differences(r, r.copy()) == []
+    assert differences(r, moved) == [(name, float(r["time"][len(r) // 2]))]
