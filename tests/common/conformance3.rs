@@ -329,7 +329,8 @@ pub fn value_references_and_types(s: &Scenario) {
     let (mut x, mut i32v, mut i64v, mut f32v) = (0.0f64, 0i32, 0i64, 0f32);
     let (x, i32v, i64v, f32v) =
         (&mut x as *mut f64, &mut i32v as *mut i32, &mut i64v as *mut i64, &mut f32v as *mut f32);
-    let checks: Vec<(&str, Box<dyn Fn() -> c_int + '_>, String)> = vec![
+    type Check<'a> = (&'a str, Box<dyn Fn() -> c_int + 'a>, String);
+    let checks: Vec<Check> = vec![
         ("set time", Box::new(|| inst.set_vr(0, 1.0)), "'time', the independent variable".into()),
         (
             "an Int32 read of a Float64",
