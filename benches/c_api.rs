@@ -1,4 +1,5 @@
-//! Cost of the C API of the Battery FMU, against its physics called directly.
+//! Cost of the C API of the Battery FMU (FMI 2.0 and FMI 3.0, the same library, in one run),
+//! against its physics called directly.
 //!     cargo bench --bench c_api
 
 #[path = "../tests/common/mod.rs"]
@@ -59,6 +60,32 @@ fn bench(c: &mut Criterion) {
     let values: Vec<f64> = (0..10).map(|k| if k % 2 == 0 { 1e-3 } else { 298.15 }).collect();
     c.bench_function("battery fmi2SetReal 10 values", |b| {
         b.iter(|| unsafe { (fmu.api.SetReal)(inst.c, inputs.as_ptr(), 10, values.as_ptr()) })
+    });
+    // The same through the FMI 3.0 functions of the same library, in the same run.
+    let fmu3 = common::fmi3::load3("battery-fmu", "Battery", "Battery");
+    for h in [1e-3, 1.0] {
+        let inst = fmu3.instantiate_quiet("bench3");
+        inst.start();
+        assert_eq!(common::Host::set(&inst, "current", 1e-3), common::OK);
+        let mut t = 0.0;
+        c.bench_function(&format!("battery fmi3DoStep h={h} s"), |b| {
+            b.iter(|| {
+                let s = inst.do_step(t, h);
+                t += h;
+                black_box(s)
+            })
+        });
+    }
+    let inst3 = fmu3.instantiate_quiet("bench3-values");
+    inst3.start();
+    let vrs3: Vec<u32> = TEN.iter().map(|n| fmu3.vr(n)).collect();
+    c.bench_function("battery fmi3GetFloat64 10 variables", |b| {
+        b.iter(|| unsafe { (fmu3.api.GetFloat64)(inst3.c, vrs3.as_ptr(), 10, out.as_mut_ptr(), 10) })
+    });
+    let inputs3: Vec<u32> =
+        (0..10).map(|k| fmu3.vr(if k % 2 == 0 { "current" } else { "ambientTemperature" })).collect();
+    c.bench_function("battery fmi3SetFloat64 10 values", |b| {
+        b.iter(|| unsafe { (fmu3.api.SetFloat64)(inst3.c, inputs3.as_ptr(), 10, values.as_ptr(), 10) })
     });
     c.bench_function("battery fmi2Instantiate+init+free", |b| {
         b.iter(|| {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Fuzzes, with cargo fuzz (libFuzzer, AddressSanitizer and LeakSanitizer), the FMI C API of each
-# FMU (calls_*), the FMU-state decoder (fmu_state) and the table readers (table_files); see
+# Fuzzes, with cargo fuzz (libFuzzer, AddressSanitizer and LeakSanitizer), the FMI 2.0 C API of each
+# FMU (calls_*), the FMI 3.0 C API of two (calls3_battery, calls3_vehicle), the FMU-state decoder
+# (fmu_state) and the table readers (table_files); see
 # fuzz/fuzz_targets/. The committed seeds are in fuzz/seeds/<target>; what the fuzzer adds goes
 # to fuzz/corpus/<target> (git-ignored), a crash to fuzz/artifacts/<target>.
 #
@@ -10,7 +11,7 @@ cd "$(dirname "$0")/.."
 total=${1:-60}
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -eq 0 ]] && targets=(calls_battery calls_motor calls_engine calls_vehicle fmu_state table_files)
+[[ ${#targets[@]} -eq 0 ]] && targets=(calls_battery calls_motor calls_engine calls_vehicle calls3_battery calls3_vehicle fmu_state table_files)
 
 CARGO_FUZZ_VERSION=0.13.2
 if ! rustup toolchain list | grep -q '^nightly'; then

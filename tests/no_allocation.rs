@@ -1,5 +1,6 @@
 //! Real-time hosts (hardware-in-the-loop rigs) need a bound, not an average: after
-//! initialization, fmi2DoStep, fmi2GetReal and fmi2SetReal must not touch the heap. This test
+//! initialization, fmi2DoStep, fmi2GetReal and fmi2SetReal (and FMI 3.0's fmi3DoStep,
+//! fmi3GetFloat64 and fmi3SetFloat64) must not touch the heap. This test
 //! binary counts every allocation of its process with a counting global allocator and drives each
 //! FMU's model through the layer's C functions in-process (a library loaded with dlopen would
 //! allocate through the system allocator, out of this count's sight).
@@ -123,6 +124,76 @@ fn check<M: Model>(folder: Option<&str>, h: f64, inputs: &[(&str, f64)]) {
         });
         assert_eq!(n, 0, "{}: {n} heap allocations in 200 steps with SetReal and GetReal", M::INFO.name);
         abi::free_instance::<M>(c, "fmi2FreeInstance");
+    }
+    check_fmi3::<M>(folder, h, inputs);
+}
+
+/// The same through the FMI 3.0 functions: fmi3SetFloat64, fmi3DoStep, fmi3GetFloat64.
+fn check_fmi3<M: Model>(folder: Option<&str>, h: f64, inputs: &[(&str, f64)]) {
+    use powertrain::fmi3::{abi as a3, kinds::Float64, state};
+    let cache: &'static GuidCache = Box::leak(Box::new(GuidCache::new()));
+    let name = CString::new("rt3").unwrap();
+    let token = CString::new(powertrain::description::guid::<M>().unwrap()).unwrap();
+    let path = folder.map(|f| CString::new(format!("{}/{f}/", env!("CARGO_MANIFEST_DIR"))).unwrap());
+    // FMI 3.0 value references: the declaration's place, from 1.
+    let vr = |n: &str| {
+        M::variables().iter().position(|v| v.name == n).unwrap_or_else(|| panic!("no {n}")) as u32 + 1
+    };
+    let in_vrs: Vec<u32> = inputs.iter().map(|(n, _)| vr(n)).collect();
+    let in_vals: Vec<f64> = inputs.iter().map(|(_, x)| *x).collect();
+    let outs: Vec<u32> = M::variables()
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.base_type() == BaseType::Real && v.causality == Causality::Output)
+        .map(|(k, _)| k as u32 + 1)
+        .collect();
+    let mut values = vec![0.0; outs.len()];
+    let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+    // SAFETY: valid strings and arrays of the lengths given; the instance is freed last.
+    unsafe {
+        let c = a3::instantiate_co_simulation::<M>(
+            cache,
+            name.as_ptr(),
+            token.as_ptr(),
+            path.as_ref().map_or(ptr::null(), |p| p.as_ptr()),
+            0,
+            0,
+            0,
+            0,
+            ptr::null(),
+            0,
+            ptr::null_mut(),
+            None,
+            None,
+        );
+        assert!(!c.is_null());
+        assert_eq!(a3::enter_initialization_mode::<M>(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+        assert_eq!(
+            a3::transition::<M>(c, "fmi3ExitInitializationMode", state::EXIT_INITIALIZATION_MODE, |i| {
+                i.exit_initialization_mode()
+            }),
+            Status::Ok
+        );
+        let mut t = 0.0;
+        let n = allocations(|| {
+            for _ in 0..200 {
+                let (vrs, n) = (in_vrs.as_ptr(), in_vrs.len());
+                assert_eq!(a3::set_values::<M, Float64>(c, vrs, n, in_vals.as_ptr(), n), Status::Ok);
+                let s = a3::do_step::<M>(c, t, h, 1, &mut event, &mut terminate, &mut early, &mut last);
+                assert_eq!(s, Status::Ok);
+                t += h;
+                let s = a3::get_values::<M, Float64>(
+                    c,
+                    outs.as_ptr(),
+                    outs.len(),
+                    values.as_mut_ptr(),
+                    outs.len(),
+                );
+                assert_eq!(s, Status::Ok);
+            }
+        });
+        assert_eq!(n, 0, "{}: {n} heap allocations in 200 FMI 3.0 steps with Set/GetFloat64", M::INFO.name);
+        abi::free_instance::<M>(c, "fmi3FreeInstance");
     }
 }
 

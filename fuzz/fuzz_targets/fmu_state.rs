@@ -90,14 +90,14 @@ impl<M: Model> Instance<M> {
         let mut size = 0usize;
         // SAFETY: a live instance; the buffer is as long as the size it reports.
         unsafe {
-            assert_eq!(abi::get_fmu_state::<M>(self.c, &mut st), Status::Ok);
-            assert_eq!(abi::serialized_fmu_state_size::<M>(self.c, st, &mut size), Status::Ok);
+            assert_eq!(abi::get_fmu_state::<M>(self.c, "fmi2GetFMUstate", &mut st), Status::Ok);
+            assert_eq!(abi::serialized_fmu_state_size::<M>(self.c, "fmi2SerializedFMUstateSize", st, &mut size), Status::Ok);
             let mut b = vec![0u8; size];
             assert_eq!(
-                abi::serialize_fmu_state::<M>(self.c, st, b.as_mut_ptr() as *mut c_char, size),
+                abi::serialize_fmu_state::<M>(self.c, "fmi2SerializeFMUstate", st, b.as_mut_ptr() as *mut c_char, size),
                 Status::Ok
             );
-            assert_eq!(abi::free_fmu_state::<M>(self.c, &mut st), Status::Ok);
+            assert_eq!(abi::free_fmu_state::<M>(self.c, "fmi2FreeFMUstate", &mut st), Status::Ok);
             b
         }
     }
@@ -107,7 +107,7 @@ impl<M: Model> Instance<M> {
         let mut st: fmi2FMUstate = ptr::null_mut();
         // SAFETY: a live instance; `bytes` is as long as the length given.
         let s = unsafe {
-            abi::deserialize_fmu_state::<M>(self.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut st)
+            abi::deserialize_fmu_state::<M>(self.c, "fmi2DeSerializeFMUstate", bytes.as_ptr() as *const c_char, bytes.len(), &mut st)
         };
         assert_ne!(s, Status::Fatal);
         if s != Status::Ok {
@@ -115,7 +115,7 @@ impl<M: Model> Instance<M> {
         }
         // SAFETY: a state this instance just made.
         unsafe {
-            let r = abi::set_fmu_state::<M>(self.c, st);
+            let r = abi::set_fmu_state::<M>(self.c, "fmi2SetFMUstate", st);
             assert!(!strict || r != Status::Fatal, "restoring an accepted state");
             let mut t = 0.0;
             abi::get_status_kind::<M, f64>(
@@ -135,7 +135,7 @@ impl<M: Model> Instance<M> {
             let mut out = vec![0.0; n];
             let g = abi::get_values::<M, Real>(self.c, vrs.as_ptr(), n, out.as_mut_ptr());
             assert!(!strict || g != Status::Fatal);
-            abi::free_fmu_state::<M>(self.c, &mut st);
+            abi::free_fmu_state::<M>(self.c, "fmi2FreeFMUstate", &mut st);
         }
         s
     }
@@ -144,7 +144,7 @@ impl<M: Model> Instance<M> {
 impl<M: Model> Drop for Instance<M> {
     fn drop(&mut self) {
         // SAFETY: the live instance, freed once.
-        unsafe { abi::free_instance::<M>(self.c) }
+        unsafe { abi::free_instance::<M>(self.c, "fmi2FreeInstance") }
     }
 }
 

@@ -8,3 +8,4 @@ pub mod cross_check;
 pub mod packaging;
 pub mod plot;
 pub mod ssp;
+pub mod terminals;

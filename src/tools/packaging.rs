@@ -294,6 +294,13 @@ pub fn pack(spec: &FmuSpec, version: Version, library: &Path, out_dir: &Path) ->
     zip.add_directory(format!("binaries/{platform}/"), opts).map_err(err)?;
     zip.start_file(format!("binaries/{platform}/{}.so", spec.identifier), exe).map_err(err)?;
     zip.write_all(&so).map_err(io)?;
+    if version == Version::Fmi3 {
+        if let Some(t) = super::terminals::xml(&super::terminals::terminals(spec.name)) {
+            zip.add_directory("terminalsAndIcons/", opts).map_err(err)?;
+            zip.start_file("terminalsAndIcons/terminalsAndIcons.xml", opts).map_err(err)?;
+            zip.write_all(t.as_bytes()).map_err(io)?;
+        }
+    }
     zip.add_directory("documentation/", opts).map_err(err)?;
     zip.start_file("documentation/index.html", opts).map_err(err)?;
     zip.write_all(html.as_bytes()).map_err(io)?;

@@ -174,6 +174,23 @@ impl Fmu3 {
         event_mode: bool,
         n_intermediate: usize,
     ) -> Result<Instance3, Vec<LogLine>> {
+        self.instantiate_logging(name, token, resources, event_mode, n_intermediate, true)
+    }
+
+    /// An instance with logging off, as importers run by default (the benchmarks).
+    pub fn instantiate_quiet(&'static self, name: &str) -> Instance3 {
+        self.instantiate_logging(name, &self.token, None, false, 0, false).expect("instantiate")
+    }
+
+    fn instantiate_logging(
+        &'static self,
+        name: &str,
+        token: &str,
+        resources: Option<&str>,
+        event_mode: bool,
+        n_intermediate: usize,
+        logging: bool,
+    ) -> Result<Instance3, Vec<LogLine>> {
         let sink = Box::new(Sink::default());
         let n = CString::new(name).unwrap();
         let t = CString::new(token).unwrap();
@@ -185,7 +202,7 @@ impl Fmu3 {
                 t.as_ptr(),
                 r.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
                 0,
-                1,
+                logging as B,
                 event_mode as B,
                 0,
                 required.as_ptr(),

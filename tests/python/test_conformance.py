@@ -40,9 +40,9 @@ def test_fmpy_and_libcosim_agree(scenario):
     assert rel < 1e-12, f"largest relative difference {rel}"
     assert np.ptp(a[:, 1:], axis=0).max() > 0, "the run did something"
 
-def standard_functions():
-    text = (HEADERS / "fmi2Functions.h").read_text()
-    return set(re.findall(r"FMI2_Export\s+fmi2\w+TYPE\s+(fmi2\w+)\s*;", text))
+def standard_functions(version=2):
+    text = (HEADERS / f"fmi{version}Functions.h").read_text()
+    return set(re.findall(rf"FMI{version}_Export\s+fmi{version}\w+TYPE\s+(fmi{version}\w+)\s*;", text))
 
 def extract_library(fmu, tmp_path):
     """The FMU unpacked as an importer unpacks it: the library and its resources/ folder."""
@@ -55,8 +55,10 @@ def test_exports_exactly_the_standard_functions(scenario, tmp_path):
     so, _ = extract_library(scenario[1], tmp_path)
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True, text=True).stdout
     exported = {line.split()[-1] for line in out.splitlines() if line.strip()}
-    expected = standard_functions()
-    assert len(expected) == 44
+    # one library, both standards: every function of fmi2Functions.h and of fmi3Functions.h
+    fmi2, fmi3 = standard_functions(2), standard_functions(3)
+    assert len(fmi2) == 44 and len(fmi3) == 75
+    expected = fmi2 | fmi3
     assert exported == expected, f"missing {expected - exported}, extra {exported - expected}"
 
 def test_depends_only_on_the_system_c_runtime(scenario, tmp_path):
@@ -95,6 +97,25 @@ def test_c_importer_built_with_the_standard_headers(scenario, tmp_path, root):
     resources = (tmp_path / "resources").as_uri()
     r = subprocess.run([str(exe), str(so), md.guid, str(var[s["c_in"]].valueReference),
                         str(var[s["c_out"]].valueReference), resources], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert " 0 failed" in r.stdout
+
+def test_fmi3_c_importer_built_with_the_standard_headers(scenario, tmp_path, root):
+    """The FMI 3.0 build driven by a C host compiled against fmi3Functions.h, from the FMI 3.0
+    archive as an importer unpacks it (binaries/x86_64-linux, a resource path)."""
+    name, _, s = scenario
+    fmu = root / "build" / "fmi3" / f"{name}.fmu"
+    md = read_model_description(str(fmu))
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(tmp_path)
+    so = tmp_path / f"binaries/x86_64-linux/{md.coSimulation.modelIdentifier}.so"
+    exe = tmp_path / "importer3"
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Werror", "-I", str(HEADERS), "-o", str(exe),
+                    str(root / "tests" / "c" / "importer3.c"), "-ldl"], check=True)
+    var = {v.name: v for v in md.modelVariables}
+    r = subprocess.run([str(exe), str(so), md.instantiationToken, str(var[s["c_in"]].valueReference),
+                        str(var[s["c_out"]].valueReference), str(tmp_path / "resources") + "/"],
+                       capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     assert " 0 failed" in r.stdout
 

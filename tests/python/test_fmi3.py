@@ -74,3 +74,32 @@ def test_one_changed_bit_is_caught(root):
     moved[name][len(r) // 2] = np.nextafter(moved[name][len(r) // 2], np.inf)
     assert differences(r, r.copy()) == []
     assert differences(r, moved) == [(name, float(r["time"][len(r) // 2]))]
+
+@pytest.mark.parametrize("model", MODELS)
+def test_terminals_are_schema_valid_and_name_real_variables(root, model):
+    """The FMUs with physical connectors carry terminalsAndIcons.xml; it passes FMI 3.0's schema
+    (fmpy ships it) and each member is a variable of the FMU's description with the causality a
+    connector has."""
+    import zipfile
+    from pathlib import Path
+    import fmpy
+    from lxml import etree
+    from fmpy import read_model_description
+    _, fmi3 = paths(root, model)
+    with zipfile.ZipFile(fmi3) as z:
+        names = z.namelist()
+        if model in ("ElectricVehicle", "HybridVehicle"):
+            assert "terminalsAndIcons/terminalsAndIcons.xml" not in names
+            return
+        text = z.read("terminalsAndIcons/terminalsAndIcons.xml")
+    xsd = Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd"
+    schema = etree.XMLSchema(etree.parse(str(xsd)))
+    doc = etree.fromstring(text)
+    schema.assertValid(doc)
+    variables = {v.name: v for v in read_model_description(fmi3).modelVariables}
+    members = doc.findall(".//TerminalMemberVariable")
+    assert len(members) >= 6
+    for m in members:
+        v = variables[m.get("variableName")]
+        assert v.causality in ("input", "output"), v.name
+        assert m.get("variableName").endswith(m.get("memberName"))
