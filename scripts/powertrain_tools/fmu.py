@@ -1,5 +1,5 @@
-"""One FMU instance through fmpy's FMU2Slave, its variables set and read by name, as every tool
-and test of this project drives our FMUs. Types come from the model description: Real, Integer,
+"""One FMU instance through fmpy's FMU2Slave (or FMU3Slave for an FMI 3.0 FMU), its variables
+set and read by name, as every tool and test of this project drives our FMUs. Types come from the model description: Real, Integer,
 Boolean and String by their own calls, an Enumeration by its item's name (or its number), so
 no tool repeats an enumeration's numbering. The FMU's log messages are kept (`Slave.messages`),
 so that a refused value can be reported with the FMU's own words.
@@ -45,9 +45,24 @@ def read_description(path):
         if "modelDescription.xml" not in z.namelist():
             raise UserError(f"{path} is not an FMU (no modelDescription.xml in the archive)")
     try:
-        return read_model_description(str(p))
+        return normalized(read_model_description(str(p)))
     except Exception as e:  # fmpy's parser: XML, schema or version errors
         raise UserError(f"{path}: its modelDescription.xml cannot be read ({e})") from None
+
+
+# FMI 3.0's names of the types FMI 2.0 calls Real and Integer; an Enumeration, a Boolean and a
+# String keep their names.
+_FMI2_NAME = {"Float64": "Real", "Int32": "Integer"}
+
+
+def normalized(md):
+    """An FMI 3.0 description read with FMI 2.0's type names and its token as `guid`, so that the
+    tools treat both standards' FMUs alike (the Slave makes each standard's calls)."""
+    if md.fmiVersion.startswith("3"):
+        for v in md.modelVariables:
+            v.type = _FMI2_NAME.get(v.type, v.type)
+        md.guid = md.instantiationToken
+    return md
 
 
 def closest(name, names):
@@ -108,7 +123,7 @@ def parse_value(md, name, text):
 def start_values(path, values):
     """`values` with every enumeration item given by name replaced by its number, for fmpy's
     simulate_fmu, which takes numbers only."""
-    md = read_model_description(str(path))
+    md = normalized(read_model_description(str(path)))
     return {n: parse_value(md, n, x) if variable(md, n).type == "Enumeration" else x for n, x in values.items()}
 
 
@@ -156,15 +171,29 @@ def _callbacks(key):
 class Slave:
     def __init__(self, path, instance_name="instance"):
         self.path = str(path)
-        self.md = read_model_description(self.path)
+        self.md = normalized(read_model_description(self.path))
         self.var = {v.name: v for v in self.md.modelVariables}
         self.messages = []  # (status, message) as the FMU logged them
         self._key = next(_keys)
         _sinks[self._key] = self.messages
-        self._callbacks = _callbacks(self._key)
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=_unzipped(self.path),
-                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
-        self.slave.instantiate(callbacks=self._callbacks)
+        self.fmi3 = self.md.fmiVersion.startswith("3")
+        if self.fmi3:
+            from fmpy.fmi3 import FMU3Slave
+
+            # FMI 3.0's logger is not variadic and fmpy passes no environment: a function per
+            # instance collects its messages.
+            def log3(env, status, category, message):
+                label = STATUS[status] if 0 <= status < len(STATUS) else str(status)
+                self.messages.append((label, message.decode("utf-8", "replace") if message else ""))
+
+            self.slave = FMU3Slave(guid=self.md.guid, unzipDirectory=_unzipped(self.path),
+                                   modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
+            self.slave.instantiate(loggingOn=True, logMessage=log3)
+        else:
+            self._callbacks = _callbacks(self._key)
+            self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=_unzipped(self.path),
+                                   modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
+            self.slave.instantiate(callbacks=self._callbacks)
         # Errors reach the logger always; discards and warnings only when asked for, and a tool
         # that reports why a step stopped needs them.
         wanted = [c for c in ("logStatusWarning", "logStatusDiscard")
@@ -184,12 +213,13 @@ class Slave:
         for name, value in values.items():
             v = self.var[name]
             vr = [v.valueReference]
+            f3 = self.fmi3
             if v.type == "Real":
-                self.slave.setReal(vr, [float(value)])
+                (self.slave.setFloat64 if f3 else self.slave.setReal)(vr, [float(value)])
             elif v.type == "Integer":
-                self.slave.setInteger(vr, [int(value)])
+                (self.slave.setInt32 if f3 else self.slave.setInteger)(vr, [int(value)])
             elif v.type == "Enumeration":
-                self.slave.setInteger(vr, [item_number(self.md, name, value)])
+                (self.slave.setInt64 if f3 else self.slave.setInteger)(vr, [item_number(self.md, name, value)])
             elif v.type == "Boolean":
                 self.slave.setBoolean(vr, [bool(value)])
             else:
@@ -197,29 +227,50 @@ class Slave:
 
     def get(self, *names):
         """The values of Real variables, one float or a list for several names."""
-        values = self.slave.getReal([self.var[n].valueReference for n in names])
+        get = self.slave.getFloat64 if self.fmi3 else self.slave.getReal
+        values = get([self.var[n].valueReference for n in names])
         return values[0] if len(names) == 1 else values
 
     def get_any(self, names):
         """The values of variables of any type, in the order of `names` (Booleans as 0/1, an
         Enumeration as its number)."""
         out = {}
-        for kind, call in (("Real", self.slave.getReal), ("Integer", self.slave.getInteger),
-                           ("Enumeration", self.slave.getInteger), ("Boolean", self.slave.getBoolean)):
+        sl = self.slave
+        calls = ((("Real", sl.getFloat64), ("Integer", sl.getInt32), ("Enumeration", sl.getInt64))
+                 if self.fmi3 else
+                 (("Real", sl.getReal), ("Integer", sl.getInteger), ("Enumeration", sl.getInteger)))
+        for kind, call in calls + (("Boolean", sl.getBoolean),):
             some = [n for n in names if self.var[n].type == kind]
             if some:
                 out.update(zip(some, call([self.var[n].valueReference for n in some])))
         return [float(out[n]) for n in names]
 
-    def initialize(self, values=None, start_time=0.0, stop_time=None):
-        """setupExperiment, the start values in initialization mode, then exitInitializationMode."""
-        self.slave.setupExperiment(startTime=start_time, stopTime=stop_time)
-        self.slave.enterInitializationMode()
-        self.set(values or {})
+    def enter(self, start_time=0.0, stop_time=None):
+        """Into initialization mode (FMI 2.0: setupExperiment first)."""
+        if self.fmi3:
+            self.slave.enterInitializationMode(startTime=start_time, stopTime=stop_time)
+        else:
+            self.slave.setupExperiment(startTime=start_time, stopTime=stop_time)
+            self.slave.enterInitializationMode()
+
+    def exit(self):
         self.slave.exitInitializationMode()
+
+    def initialize(self, values=None, start_time=0.0, stop_time=None):
+        """Into initialization mode, the start values, then exitInitializationMode."""
+        self.enter(start_time, stop_time)
+        self.set(values or {})
+        self.exit()
 
     def do_step(self, t, h):
         return self.slave.doStep(t, h)
+
+    def last_successful_time(self):
+        """Where the last step ended: FMI 2.0's fmi2LastSuccessfulTime, FMI 3.0's time."""
+        if self.fmi3:
+            return self.slave.getFloat64([0])[0]
+        from fmpy.fmi2 import fmi2LastSuccessfulTime
+        return self.slave.getRealStatus(fmi2LastSuccessfulTime)
 
     def reset(self):
         self.slave.reset()

@@ -181,11 +181,10 @@ def simulate(fmu, md, start, stop, step, outputs, inputs=None):
     first = {}
     if inputs:
         first = dict(zip(in_names, inputs_at(0.0, times, values, continuous)))
-    s.slave.setupExperiment(startTime=0.0, stopTime=stop)
-    s.slave.enterInitializationMode()
+    s.enter(0.0, stop)
     for name, value in {**start, **{n: v for n, v in first.items() if n not in start}}.items():
         _set(s, name, value)
-    _call(s, lambda: s.slave.exitInitializationMode(), "fmi2ExitInitializationMode")
+    _call(s, s.exit, "ExitInitializationMode")
     n = max(1, math.ceil(stop / step - 1e-9))
     rows = [[0.0] + s.get_any(outputs)]
     for k in range(n):
@@ -199,9 +198,8 @@ def simulate(fmu, md, start, stop, step, outputs, inputs=None):
         try:
             s.do_step(t, h)
         except Exception as e:
-            if getattr(e, "status", None) == 2:  # fmi2Discard: the FMU stopped early, as it may
-                from fmpy.fmi2 import fmi2LastSuccessfulTime
-                t_end = s.slave.getRealStatus(fmi2LastSuccessfulTime)
+            if getattr(e, "status", None) == 2:  # Discard: the FMU stopped early, as it may
+                t_end = s.last_successful_time()
                 rows.append([t_end] + s.get_any(outputs))
                 print(f"powertrain simulate: warning: the FMU stopped at t = {t_end:g} s: {s.last_error()}",
                       file=sys.stderr)

@@ -23,8 +23,9 @@ pub fn documentation_html<M: Model>() -> Result<String, String> {
     let guid = super::guid::<M>()?;
     let model = M::default();
     let vrs = super::xml::value_references::<M>();
+    let vrs3 = super::xml3::value_references::<M>();
     let mut rows = String::new();
-    for (v, vr) in M::variables().iter().zip(vrs) {
+    for ((v, vr), vr3) in M::variables().iter().zip(vrs).zip(vrs3) {
         let unit = match (v.unit, v.display_unit) {
             (Some(u), Some(d)) => format!("{} (shown in {})", u.name, d),
             (Some(u), None) => u.name.to_string(),
@@ -48,9 +49,10 @@ pub fn documentation_html<M: Model>() -> Result<String, String> {
         };
         let start = if v.has_start() { v.format_value(&model) } else { String::new() };
         rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr><td><code>{}</code></td><td>{} / {}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(&v.name),
             vr,
+            vr3,
             escape(&ty),
             causality(v),
             super::xml::variability(v.variability),
@@ -74,13 +76,13 @@ code {{ background: #f4f4f4; }}
 </style></head><body>
 <h1>{name}</h1>
 <p>{desc}</p>
-<p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, version {version}, GUID <code>{guid}</code>.</p>
+<p>FMI 2.0 and FMI 3.0 Co-Simulation from one library, model identifier <code>{id}</code>, version {version}, GUID (FMI 2.0) and instantiation token (FMI 3.0) <code>{guid}</code>. The two standards number the variables differently: FMI 2.0 from 0 within each base type, FMI 3.0 from 1 across all of them (0 is <code>time</code>); in FMI 3.0 an Enumeration is read and written as an Int64, an Integer as an Int32, a Real as a Float64.</p>
 {doc}
 <h2>Variables</h2>
 <p>Values are in SI units; the display unit is what importers may show. Value references count
 within each base type (Real, Integer, Boolean, String; enumerations count as Integer).</p>
 <table>
-<tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>range</th><th>start</th></tr>
+<tr><th>name</th><th>value reference (FMI 2.0 / 3.0)</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>range</th><th>start</th></tr>
 {rows}</table>
 <h2>Errors and the host</h2>
 <p>Every value is checked before any is applied: an unknown value reference, a value of the wrong

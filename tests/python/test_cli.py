@@ -177,3 +177,15 @@ def test_the_plot_draws_the_models_usual_set(tmp_path):
     assert r.returncode == 0, r.stderr
     from PIL import Image
     assert Image.open(out).size[1] < 2000
+
+
+def test_an_fmi3_fmu_runs_as_its_fmi2_twin(root, tmp_path):
+    """`simulate` takes the FMI 3.0 build as well: the same file, byte for byte, for the same run,
+    and its refusals in the same words (the FMI 3.0 function named)."""
+    args = ["--start", "cycle=NYCC", "EM2=TMK0175_050", "--stop", "200", "--outputs", "speed", "EM1.torque", "energyBus"]
+    a = run("simulate", fmu_path("ElectricVehicle"), *args, "--csv", tmp_path / "a.csv")
+    b = run("simulate", root / "build" / "fmi3" / "ElectricVehicle.fmu", *args, "--csv", tmp_path / "b.csv")
+    assert a.returncode == 0 and b.returncode == 0, a.stderr + b.stderr
+    assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "b.csv").read_bytes()
+    line = refused(run("simulate", root / "build" / "fmi3" / "Battery.fmu", "--start", "SOC0=1.5"), "SOC0")
+    assert "fmi3SetFloat64" in line and "outside its range" in line
