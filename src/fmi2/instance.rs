@@ -537,7 +537,7 @@ impl<M: Model> Instance<M> {
         self.last_successful_time = 0.0;
         self.terminate_requested = false;
         self.dirty = true;
-        self.logger.set_all(self.logging_on_at_instantiation);
+        self.logger.initial(self.logging_on_at_instantiation);
         Status::Ok
     }
 

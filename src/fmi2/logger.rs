@@ -54,8 +54,29 @@ impl Logger {
             logging_on: false,
             calls: false,
         };
-        l.set_all(logging_on);
+        l.initial(logging_on);
         l
+    }
+
+    /// The categories `loggingOn` at instantiation (and fmi2Reset / fmi3Reset) switches on:
+    /// FMI 2.0's every category; FMI 3.0's "vendor defined set", here the statuses' categories
+    /// (warnings, discards, errors, fatal errors), which explain a return status without the
+    /// per-call trace.
+    pub fn initial(&mut self, logging_on: bool) {
+        match self.callback {
+            Callback::Fmi2(_) => self.set_all(logging_on),
+            Callback::Fmi3(_) => {
+                self.set_all(false);
+                if logging_on {
+                    let statuses =
+                        ["logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal"];
+                    let names: Vec<String> =
+                        statuses.iter().filter(|c| self.index(c).is_some()).map(|c| c.to_string()).collect();
+                    // Every name is one of ours (filtered above), so this cannot fail.
+                    let _ = self.set_categories(true, &names);
+                }
+            }
+        }
     }
 
     pub fn set_all(&mut self, on: bool) {
@@ -97,13 +118,16 @@ impl Logger {
         self.logging_on && self.enabled & (1 << category) != 0
     }
 
-    /// Error and fatal messages always reach the host: they explain a failing return status.
-    /// Everything else only when its category is switched on.
+    /// FMI 2.0: error and fatal messages always reach the host, as they explain a failing return
+    /// status; everything else only when its category is switched on. FMI 3.0 says the FMU logs
+    /// "respecting the current logging settings", and with `loggingOn` false "the logMessage
+    /// callback function is not called": there every message follows its category.
     pub fn log(&self, status: Status, category: &str, message: &str) {
         let Some(i) = self.index(category) else {
             return;
         };
-        if status < Status::Error && !self.is_on(i) {
+        let always = matches!(self.callback, Callback::Fmi2(_)) && status >= Status::Error;
+        if !always && !self.is_on(i) {
             return;
         }
         match self.callback {

@@ -38,15 +38,14 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     let made = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: the standard requires the host's strings to be NULL or NUL-terminated.
         let name = unsafe { c_str(instance_name) }.unwrap_or("");
-        let logger = Logger::new(
-            Callback::Fmi3(log_message),
-            environment,
-            name,
-            &log_categories::<M>(),
-            logging_on != 0,
-        );
+        let categories = log_categories::<M>();
+        let logger =
+            Logger::new(Callback::Fmi3(log_message), environment, name, &categories, logging_on != 0);
+        // "If a null pointer is returned ... logMessage is called with detailed information about
+        // the reason", whatever loggingOn says.
         let refuse = |why: String| {
-            logger.error(&format!("fmi3InstantiateCoSimulation: {why}"));
+            Logger::new(Callback::Fmi3(log_message), environment, name, &categories, true)
+                .error(&format!("fmi3InstantiateCoSimulation: {why}"));
             ptr::null_mut()
         };
         if name.trim().is_empty() {

@@ -457,6 +457,30 @@ pub fn fmu_states(s: &Scenario) {
     assert_eq!(bits3(s, &a), expected, "and continues bit for bit");
 }
 
+/// FMI 3.0's logging rules: with loggingOn false the callback is never called, not even for an
+/// error; with it true the statuses' categories are on (a refusal is explained) and the per-call
+/// trace is not, until fmi3SetDebugLogging asks for it.
+pub fn logging_follows_the_settings(s: &Scenario) {
+    let f = fmu3(s);
+    let quiet = f.instantiate_quiet("quiet");
+    assert_eq!(quiet.exit(), ERROR);
+    assert!(quiet.logs().is_empty(), "loggingOn = false: {:?}", quiet.logs());
+    let told = instance3(s, "told");
+    assert_eq!(told.exit(), ERROR);
+    let logs = told.logs();
+    assert!(logs.iter().any(|l| l.status == ERROR && l.category == "logStatusError"), "{logs:?}");
+    assert!(logs.iter().all(|l| l.category != "logCalls"), "{logs:?}");
+    assert_eq!(told.reset(), OK);
+    let calls = CString::new("logCalls").unwrap();
+    let p = calls.as_ptr();
+    assert_eq!(unsafe { (told.api().SetDebugLogging)(told.c, 1, 1, &p) }, OK);
+    told.start();
+    assert!(told
+        .logs()
+        .iter()
+        .any(|l| l.category == "logCalls" && l.message.contains("fmi3ExitInitializationMode")));
+}
+
 /// fmi3Reset returns every variable to its start value.
 pub fn reset_returns_to_start(s: &Scenario) {
     let inst = instance3(s, "reset");
@@ -543,6 +567,10 @@ macro_rules! conformance3_tests {
             #[test]
             fn fmu_states() {
                 c::fmu_states(&$s)
+            }
+            #[test]
+            fn logging_follows_the_settings() {
+                c::logging_follows_the_settings(&$s)
             }
             #[test]
             fn reset_returns_to_start() {

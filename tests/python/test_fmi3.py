@@ -103,3 +103,16 @@ def test_terminals_are_schema_valid_and_name_real_variables(root, model):
         v = variables[m.get("variableName")]
         assert v.causality in ("input", "output"), v.name
         assert m.get("variableName").endswith(m.get("memberName"))
+
+@pytest.mark.parametrize("model", MODELS)
+def test_both_archives_carry_the_same_library_and_resources(root, model):
+    """One library for both standards (so the glibc 2.17 check of the FMI 2.0 build holds for the
+    FMI 3.0 one), the same documentation, resources and reference cases."""
+    import zipfile
+    fmi2, fmi3 = paths(root, model)
+    with zipfile.ZipFile(fmi2) as a, zipfile.ZipFile(fmi3) as b:
+        so = [n for n in b.namelist() if n.startswith("binaries/") and n.endswith(".so")]
+        assert so == [f"binaries/x86_64-linux/{model}.so"]
+        assert a.read(f"binaries/linux64/{model}.so") == b.read(so[0])
+        shared = [n for n in a.namelist() if n.startswith(("resources/", "documentation/")) and not n.endswith("/")]
+        assert shared and all(a.read(n) == b.read(n) for n in shared)
