@@ -4,8 +4,8 @@
 #   - Debian packages: python3-venv where the interpreter lacks venv (apt-get).
 #   - A Python virtual environment in .venv (git-ignored) with the pinned packages of
 #     scripts/requirements.txt: fmpy, libcosimpy (DNV's libcosim, a second importer), numpy,
-#     matplotlib, pytest, lxml; then this project's tools (scripts/pyproject.toml) in editable
-#     mode: the `powertrain` command.
+#     matplotlib, pytest, lxml, ecospy (NTNU's Ecos, with Debian's libtbb12); then this project's
+#     tools (scripts/pyproject.toml) in editable mode: the `powertrain` command.
 #   - cargo-zigbuild (crates.io, pinned) and zig (ziglang, PyPI, in .venv) for the glibc 2.17
 #     release build; binutils for objdump.
 #   - The Rust workspace in release mode (crates from crates.io, locked by Cargo.lock).
@@ -58,6 +58,13 @@ fi
 if ! command -v objdump >/dev/null; then
     echo "setup: installing binutils (objdump)"
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq binutils >/dev/null
+fi
+
+# Ecos (ecospy, a second co-simulation engine in the tests, and an FMI 3.0 importer) links
+# Debian's oneTBB runtime.
+if ! ldconfig -p | grep -q 'libtbb\.so\.12'; then
+    echo "setup: installing libtbb12 (for Ecos)"
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libtbb12 >/dev/null
 fi
 
 echo "setup: building the Rust workspace (release)"
