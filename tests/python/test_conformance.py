@@ -29,6 +29,14 @@ def test_committed_descriptions_validate_against_the_fmi2_schema(root):
     for f in files:
         assert schema.validate(etree.parse(str(f))), f"{f.name}: {schema.error_log}"
 
+def test_committed_descriptions_validate_against_the_fmi3_schema(root):
+    from lxml import etree
+    schema = etree.XMLSchema(etree.parse(str(Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3ModelDescription.xsd")))
+    files = sorted((root / "modelDescription" / "fmi3").glob("*.xml"))
+    assert len(files) == 7
+    for f in files:
+        assert schema.validate(etree.parse(str(f))), f"{f.name}: {schema.error_log}"
+
 def test_fmpy_and_libcosim_agree(scenario):
     _, fmu, s = scenario
     a = run_fmpy(fmu, s["t_end"], s["h"], s["outputs"], s["inputs"])[1:]  # libcosim observes after each step
