@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Motor" guid="{dc087575-e063-a683-2ca5-fbf10b2d2bcc}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Motor" guid="{843e0c97-bac1-d99d-3afb-4c097bfbf2ba}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Motor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -273,6 +273,9 @@
     </ScalarVariable>
     <ScalarVariable name="minElectricPower" valueReference="53" description="Electric power the source allows the motor to return now, negative (a pack&apos;s minPower). -1 GW: no limit" causality="input" variability="continuous">
       <Real unit="W" displayUnit="kW" min="-1000000000" max="0" start="-1000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="motorTypeNumber" valueReference="3" description="motorType as its item&apos;s number (1 TMK0175_050, 2 TMK0175_100, 3 custom), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

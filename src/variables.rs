@@ -372,6 +372,32 @@ impl<M: 'static> Var<M> {
         Self::new(name, access, Variability::Discrete)
     }
 
+    /// An Integer twin of an enumeration parameter: the same field, read and written as the
+    /// item's number, for importers that set no Enumeration variable (libcosim, Ecos) and for
+    /// system files they can load. Its range is the items' (which must be contiguous, so that
+    /// the range check refuses every number that is no item); setting either sets both.
+    pub fn enumeration_number<E: FmiEnum>(name: &'static str, get: fn(&M) -> E, set: fn(&mut M, E)) -> Self {
+        let numbers: Vec<i32> = E::TYPE.items.iter().map(|i| i.0).collect();
+        let (lo, hi) = (*numbers.iter().min().unwrap_or(&0), *numbers.iter().max().unwrap_or(&0));
+        assert!(
+            (lo..=hi).all(|n| numbers.contains(&n)),
+            "{name}: the items of {} are not contiguous, so a range cannot stand for them",
+            E::TYPE.name
+        );
+        let access = Access::Integer {
+            get: Get::Boxed(Box::new(move |m| get(m).to_i32())),
+            set: Set::Boxed(Box::new(move |m: &mut M, v: i32| {
+                if let Some(e) = E::from_i32(v) {
+                    set(m, e)
+                }
+            })),
+        };
+        let mut v = Self::new(name, access, Variability::Discrete);
+        v.min = Some(lo as f64);
+        v.max = Some(hi as f64);
+        v
+    }
+
     /// The variable `name` of a component `C` that the model holds at `part`, declared in the model as `prefix.name` with the component's own unit, range and
     /// description, so that a car and its component FMUs name a quantity alike. The component's
     /// direct dependencies are dropped: its inputs are driven inside the model.
@@ -631,6 +657,14 @@ macro_rules! string {
 macro_rules! enumeration {
     ($t:ty, $name:expr, $($f:tt)+) => {
         $crate::variables::Var::<$t>::enumeration($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
+    };
+}
+
+/// The Integer twin of an enumeration field (`Var::enumeration_number`).
+#[macro_export]
+macro_rules! enumeration_number {
+    ($t:ty, $name:expr, $($f:tt)+) => {
+        $crate::variables::Var::<$t>::enumeration_number($name, |m: &$t| m.$($f)+, |m: &mut $t, v| m.$($f)+ = v)
     };
 }
 

@@ -142,3 +142,22 @@ fn enumerations_refuse_values_that_are_not_items() {
     assert_eq!(inst.exit(), OK);
     assert!((inst.get("Km") - 1.93).abs() < 1e-12, "the TMK0175-050 preset");
 }
+
+/// motorTypeNumber is motorType as a number, for importers that set no Enumeration: setting it
+/// sets motorType (and the motor), a number that is no item is refused in its range.
+#[test]
+fn the_motor_type_number_sets_the_motor_type() {
+    let inst = fmu().instantiate("twin");
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.set_int("motorTypeNumber", 4), ERROR);
+    assert!(inst.last_error().contains("outside its range [1, 3]"), "{}", inst.last_error());
+    assert_eq!(unsafe { (inst.api().Reset)(inst.c) }, OK);
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter(), OK);
+    assert_eq!(inst.set_int("motorTypeNumber", 1), OK);
+    assert_eq!(inst.get_int("motorType"), 1);
+    assert_eq!(inst.exit(), OK);
+    assert!((inst.get("mass") - 15.0).abs() < 1e-12, "the TMK0175-050's 15 kg");
+    assert_eq!(inst.get_int("motorTypeNumber"), 1);
+}

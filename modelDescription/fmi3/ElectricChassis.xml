@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ElectricChassis" instantiationToken="{0b1fbde6-2451-7543-4018-6f89edd69132}" description="The ElectricVehicle without its motors and its battery, for composite cars: driver, torque split, friction brakes, 1-DOF car and DC link, wired to Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ElectricChassis" instantiationToken="{e89ec5ad-e21f-d484-6108-39e6fed9ae40}" description="The ElectricVehicle without its motors and its battery, for composite cars: driver, torque split, friction brakes, 1-DOF car and DC link, wired to Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ElectricChassis" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -219,6 +219,7 @@
     <Float64 name="EM1.minElectricPower" valueReference="87" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
     <Float64 name="EM2.maxElectricPower" valueReference="88" description="Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU&apos;s maxElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
     <Float64 name="EM2.minElectricPower" valueReference="89" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
+    <Int32 name="strategyNumber" valueReference="90" description="strategy as its item&apos;s number (1 em1First, 2 proportional), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both" causality="parameter" variability="fixed" min="1" max="2" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="42" dependencies="34 35 38 39 31" dependenciesKind="dependent dependent dependent dependent dependent"/>

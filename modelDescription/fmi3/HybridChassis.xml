@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HybridChassis" instantiationToken="{b12f4ebc-b7d2-8cb5-881a-4bd0e9cbedc9}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HybridChassis" instantiationToken="{8259d751-6504-634a-6fff-df25f631fe2a}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HybridChassis" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -277,6 +277,7 @@
     <Float64 name="battery.minPower" valueReference="137" description="Largest power it can take now, negative (from the Battery FMU&apos;s minPower); -1 GW, no limit, when not connected" causality="input" variability="continuous" unit="W" displayUnit="kW" min="-1000000000" max="0" start="-1000000000"/>
     <Float64 name="EM.maxElectricPower" valueReference="138" description="Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU&apos;s maxElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
     <Float64 name="EM.minElectricPower" valueReference="139" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
+    <Int32 name="strategyNumber" valueReference="140" description="strategy as its item&apos;s number (1 to 5 as in section 3.6.2.2), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both" causality="parameter" variability="fixed" min="1" max="5" start="4"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="65" dependencies=""/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Motor" instantiationToken="{dc087575-e063-a683-2ca5-fbf10b2d2bcc}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Motor" instantiationToken="{843e0c97-bac1-d99d-3afb-4c097bfbf2ba}" description="Permanent-magnet motor: analytic mono-phase model with copper, iron and mechanical losses, thermal node, current PI and temperature derating, or a map-based variant" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Motor" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -155,6 +155,7 @@
     <Float64 name="busVoltage" valueReference="57" description="Voltage the inverter works with: dcVoltage less the source&apos;s drop (dcVoltage for a stiff bus)" causality="output" variability="continuous" unit="V"/>
     <Float64 name="maxElectricPower" valueReference="58" description="Electric power the source allows the motor to draw now (a pack&apos;s maxPower); the current is held where the steady power meets it. 1 GW: no limit" causality="input" variability="continuous" unit="W" displayUnit="kW" min="0" max="1000000000" start="1000000000"/>
     <Float64 name="minElectricPower" valueReference="59" description="Electric power the source allows the motor to return now, negative (a pack&apos;s minPower). -1 GW: no limit" causality="input" variability="continuous" unit="W" displayUnit="kW" min="-1000000000" max="0" start="-1000000000"/>
+    <Int32 name="motorTypeNumber" valueReference="60" description="motorType as its item&apos;s number (1 TMK0175_050, 2 TMK0175_100, 3 custom), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both" causality="parameter" variability="fixed" min="1" max="3" start="2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="29" dependencies="24 25 26 27 56 58 59" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>

@@ -57,12 +57,15 @@ COMPOSITE = ["chassis.consumption", "chassis.traceErrorMax", "chassis.traceError
              "battery.SOC", "battery.voltage", "battery.energyTerminal"]
 
 
-def composite(k, step, stop=NEDC, path=None):
-    """The system file run by libcosim at communication step `step`: final values, and the
+ENGINES = {"libcosim": ssp.run_libcosim, "ecos": ssp.run_ecos, "fmpy": ssp.run_fmpy}
+
+
+def composite(k, step, stop=NEDC, path=None, engine="libcosim"):
+    """The system file run by `engine` at communication step `step`: final values, and the
     seconds it took."""
     names = COMPOSITE + (["EM2.temperature", "EM2.energyElectric"] if CONFIGURATIONS[k][1] != "none" else [])
     t0 = time.perf_counter()
-    _, s = ssp.run_libcosim(path or system(k), step, stop, names, every=stop)
+    _, s = ENGINES[engine](path or system(k), step, stop, names, every=stop)
     elapsed = time.perf_counter() - t0
     return {n: v[-1] for n, v in s.items()}, elapsed
 
@@ -101,7 +104,7 @@ def hybrid_composite(strategy, step, engine="fmpy", motor="TMK0175_050", stop=NE
     """A hybrid system file run by `engine` at communication step `step`: final values (fmpy adds
     the engine's restarts) with the charge-corrected fuel as the HybridVehicle computes it, and
     the seconds it took."""
-    run = ssp.run_fmpy if engine == "fmpy" else ssp.run_libcosim
+    run = ENGINES[engine]
     names = HYBRID + (["engine.restarts"] if engine == "fmpy" else [])
     t0 = time.perf_counter()
     _, s = run(hybrid_system(strategy, motor), step, stop, names, every=stop)

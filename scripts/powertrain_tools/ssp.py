@@ -1,5 +1,5 @@
-"""Runs an SSP system file (a composite car of build/ssp/) in libcosim or in fmpy, samples what it
-is asked for, and plots it.
+"""Runs an SSP system file (a composite car of build/ssp/) in libcosim, Ecos or fmpy, samples what
+it is asked for, and plots it.
 
     python scripts/ssp.py build/ssp/ElectricCar1.ssp --step 0.01 --plot out/composite/car1.png
     python scripts/ssp.py build/ssp/ElectricCar2.ssp --engine fmpy --csv out/composite/car2.csv
@@ -7,8 +7,11 @@ is asked for, and plots it.
 Variables are named <component>.<variable> (chassis.speed, EM1.temperature, battery.SOC). Both
 engines run the system as it is written: the connections, and each component's parameter set
 (its SSV file). libcosim 0.0.6 ignores FMI Enumeration variables and stops its host process on
-an ssv:Enumeration, so this script refuses such a system there; fmpy's simulate_ssp does not apply
-the SSD's parameter bindings itself, so this script reads the SSV files and hands them to it.
+an ssv:Enumeration, so this script refuses such a system there (ours choose a strategy or a motor
+by its Integer twin, strategyNumber or motorTypeNumber, and set none); Ecos 0.7.2 applies the
+parameter sets of the name it is given, and ours all carry the name "default"; fmpy's
+simulate_ssp does not apply the SSD's parameter bindings itself, so this script reads the SSV
+files and hands them to it.
 Both use a fixed communication step with every FMU stepped from the values of the step before
 (Jacobi).
 """
@@ -77,8 +80,10 @@ def uses_enumerations(ssp):
     return any(t == "Enumeration" for ps in parameter_sets(ssp).values() for _, t, _ in ps)
 
 
-def run_libcosim(ssp, step, stop, names, every=1.0):
-    """Samples `names` every `every` seconds; returns (time list, {name: list})."""
+def run_libcosim(ssp, step, stop, names, every=1.0, parameters=None):
+    """Samples `names` every `every` seconds; returns (time list, {name: list}). With `parameters`
+    a dict, each parameter of the SSV files is read back into it after the first step, as
+    {component.name: value}."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -107,7 +112,47 @@ def run_libcosim(ssp, step, stop, names, every=1.0):
         if not ex.simulate_until(round(k * every * 1e9)):
             raise UserError(f"libcosim stopped at {(k - 1) * every} s")
         sample(k * every)
+        if k == 1 and parameters is not None:
+            _read_back(ex, obs, index, ssp, parameters)
     return times, series
+
+
+def _read_back(ex, obs, index, ssp, out):
+    """Each parameter of the SSV files as libcosim's observer sees it (types: 0 Real, 1 Integer,
+    3 Boolean)."""
+    read = {0: obs.last_real_values, 1: obs.last_integer_values, 3: obs.last_boolean_values}
+    for comp, ps in parameter_sets(ssp).items():
+        variables = {v.name.decode(): v for v in ex.slave_variables(index[comp])}
+        for name, _, _ in ps:
+            v = variables[name]
+            out[f"{comp}.{name}"] = read[v.type](index[comp], [v.reference])[0]
+
+
+def run_ecos(ssp, step, stop, names, every=1.0, parameters=None):
+    """The same in NTNU's Ecos (ecospy), the parameter sets named "default" applied. With
+    `parameters` a dict, each parameter of the SSV files is read back into it after
+    initialization, as {component.name: value}."""
+    from ecospy import EcosSimulation
+    sim = EcosSimulation(ssp_path=str(ssp), step_size=step)
+    try:
+        sim.init(parameter_set="default")
+        if parameters is not None:
+            get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool}
+            for comp, ps in parameter_sets(ssp).items():
+                for name, kind, _ in ps:
+                    parameters[f"{comp}.{name}"] = get[kind](f"{comp}::{name}")
+        times, series = [], {n: [] for n in names}
+        per_sample = max(1, round(every / step))
+        for k in range(1, round(stop / every) + 1):
+            sim.step(per_sample)
+            times.append(k * every)
+            for n in names:
+                comp, _, var = n.partition(".")
+                series[n].append(sim.get_real(f"{comp}::{var}"))
+        return times, series
+    finally:
+        sim.terminate()
+        sim.free()
 
 
 class _Parameter:
@@ -193,7 +238,7 @@ def rewrite(src, dst, fmus=None, parameters=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("ssp")
-    ap.add_argument("--engine", choices=["libcosim", "fmpy"], default="libcosim")
+    ap.add_argument("--engine", choices=["libcosim", "ecos", "fmpy"], default="libcosim")
     ap.add_argument("--step", type=float, default=0.01, help="communication step, s")
     ap.add_argument("--stop", type=float, default=1180.0)
     ap.add_argument("--every", type=float, default=1.0, help="sampling interval of the output, s")
@@ -207,7 +252,7 @@ def main(argv=None):
     if not zipfile.is_zipfile(path):
         raise UserError(f"{a.ssp} is not an SSP archive (not a zip)")
     mds = check_names(path, a.outputs)
-    run = run_libcosim if a.engine == "libcosim" else run_fmpy
+    run = {"libcosim": run_libcosim, "ecos": run_ecos, "fmpy": run_fmpy}[a.engine]
     t, series = run(path, a.step, a.stop, a.outputs, a.every)
     if a.csv:
         Path(a.csv).parent.mkdir(parents=True, exist_ok=True)

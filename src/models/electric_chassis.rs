@@ -116,6 +116,7 @@ static VARS: LazyLock<Vec<Var<ElectricChassis>>> = LazyLock::new(|| {
         port_output(1, "maxElectricPower", &[]),
         port_output(1, "minElectricPower", &[]),
     ]);
+    v.extend(car(groups::NUMBERS));
     v
 });
 

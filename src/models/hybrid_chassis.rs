@@ -97,6 +97,7 @@ static VARS: LazyLock<Vec<Var<HybridChassis>>> = LazyLock::new(|| {
     // the pack's power window, through the fuzzy factors, to the motor
     v.extend(bus(&["battery.maxPower", "battery.minPower"]));
     v.extend(motor(&["maxElectricPower", "minElectricPower"]));
+    v.extend(car(groups::NUMBERS));
     v
 });
 

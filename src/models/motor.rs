@@ -11,7 +11,7 @@ use crate::physics::pm_motor::{
 use crate::physics::thermal::Decay;
 use crate::units::*;
 use crate::variables::{Text, Var};
-use crate::{enumeration, fmi_enum, real, string};
+use crate::{enumeration, enumeration_number, fmi_enum, real, string};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -580,6 +580,8 @@ static VARS: LazyLock<Vec<Var<MotorFmu>>> = LazyLock::new(|| {
             .describe("Electric power the source allows the motor to draw now (a pack's maxPower); the current is held where the steady power meets it. 1 GW: no limit"),
         real!(M, "minElectricPower", p_min).input().display(&WATT, "kW").range(-NO_POWER_LIMIT, 0.0)
             .describe("Electric power the source allows the motor to return now, negative (a pack's minPower). -1 GW: no limit"),
+        enumeration_number!(M, "motorTypeNumber", motor_type).parameter()
+            .describe("motorType as its item's number (1 TMK0175_050, 2 TMK0175_100, 3 custom), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both"),
     ]
 });
 

@@ -17,6 +17,7 @@ use crate::models::motor::MotorType;
 use crate::physics::pm_motor::{MotorData, TMK0175_050, TMK0175_100};
 use crate::tools::packaging::{self, FmuSpec, Port, PortType};
 use crate::variables::{format_real, Causality};
+use crate::vehicle::electric_car::TorqueSplit;
 use crate::vehicle::hybrid_strategy::HybridStrategy;
 use quick_xml::escape::escape;
 use std::fmt::Write as _;
@@ -123,21 +124,13 @@ fn data(m: MotorType) -> MotorData {
     }
 }
 
-fn motor_type(m: MotorType) -> &'static str {
-    match m {
-        MotorType::Tmk0175_050 => "TMK0175_050",
-        MotorType::Tmk0175_100 => "TMK0175_100",
-        MotorType::Custom => "custom",
-    }
-}
-
 /// The composite electric car of a configuration: the ElectricChassis, one Motor FMU per motor
 /// place, the Battery FMU; the chassis' internal step (20 ms) also for the motors, as the
 /// monolithic car passes its own.
 pub fn electric_car(c: &Configuration) -> System {
     let mut chassis = vec![("transmissionRatio", Param::Real(TRANSMISSION_RATIO))];
     if c.proportional {
-        chassis.push(("strategy", Param::Enumeration("proportional")));
+        chassis.push(("strategyNumber", Param::Integer(TorqueSplit::Proportional as i32)));
     }
     // The driver's current request is in amperes of EM1, as in the monolithic car.
     chassis.push(("driver.torquePerAmpere", Param::Real(data(c.em1).k_m)));
@@ -156,7 +149,7 @@ pub fn electric_car(c: &Configuration) -> System {
         chassis.push((mass, Param::Real(d.mass)));
         let mut parameters = vec![("internalStep", Param::Real(0.02))];
         if m != MotorType::Tmk0175_100 {
-            parameters.push(("motorType", Param::Enumeration(motor_type(m))));
+            parameters.push(("motorTypeNumber", Param::Integer(m as i32)));
         }
         components.push(Component { name: place, fmu: "Motor", parameters });
         connections.extend(motor_connections(place));
@@ -207,7 +200,7 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
     let car = HybridVehicle::default();
     let mut chassis = Vec::new();
     if strategy != car.car.split.strategy {
-        chassis.push(("strategy", Param::Enumeration(strategy.item())));
+        chassis.push(("strategyNumber", Param::Integer(strategy as i32)));
     }
     let (engine, d) = (&car.engine, data(motor));
     chassis.extend([
@@ -223,7 +216,7 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
     chassis.push(("internalStep", Param::Real(COMPOSITE_STEP)));
     let mut em = vec![("internalStep", Param::Real(COMPOSITE_STEP))];
     if motor != MotorType::Tmk0175_100 {
-        em.push(("motorType", Param::Enumeration(motor_type(motor))));
+        em.push(("motorTypeNumber", Param::Integer(motor as i32)));
     }
     chassis.push(("battery.voltageScale", Param::Real(car.dc.voltage_scale)));
     let battery = pack_parameters(&car.dc.battery);
@@ -350,14 +343,20 @@ pub const STRATEGIES: [HybridStrategy; 5] = [
 ];
 
 /// Every system the packager builds: the electric car's six configurations, the hybrid's five
-/// strategies, and the simple hybrid with the Motor FMU's default motor, TMK0175-100, which
-/// needs no enumeration parameter and so runs in libcosim 0.0.6 as well.
+/// strategies, and the simple hybrid with the Motor FMU's default motor, TMK0175-100. None sets
+/// an Enumeration: a strategy or a motor is chosen by its Integer twin (`strategyNumber`,
+/// `motorTypeNumber`), which libcosim and Ecos set as they set any Integer.
 pub fn all() -> Vec<System> {
     let mut systems: Vec<System> = CONFIGURATIONS.iter().map(electric_car).collect();
     systems.extend(STRATEGIES.iter().map(|s| hybrid_car(*s, MotorType::Tmk0175_050)));
     systems.push(hybrid_car(HybridStrategy::SimpleHybrid, MotorType::Tmk0175_100));
     systems
 }
+
+/// The name of every component's parameter set: Ecos applies the sets of the name given at
+/// initialization (`init(parameter_set="default")`), so one name gives it all of them; libcosim and
+/// fmpy apply every binding whatever its name.
+pub const PARAMETER_SET: &str = "default";
 
 impl System {
     /// Whether a system avoids what libcosim 0.0.6 cannot take (an ssv:Enumeration).
@@ -546,8 +545,7 @@ impl System {
         x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         let _ = writeln!(
             x,
-            "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\">",
-            comp.name
+            "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{PARAMETER_SET}\">"
         );
         x.push_str("  <ssv:Parameters>\n");
         for (name, value) in &comp.parameters {
@@ -615,10 +613,8 @@ mod tests {
                 if s.name.starts_with("Electric") { "EM1.torqueReference" } else { "EM.torqueReference" };
             assert!(ssd.contains(&format!("startConnector=\"{wire}\"")), "{ssd}");
         }
-        // libcosim can run the systems whose parameters need no enumeration: configurations 1
-        // and 4, and the simple hybrid with the Motor FMU's default motor.
-        let runs: Vec<String> = all().into_iter().filter(|s| s.runs_in_libcosim()).map(|s| s.name).collect();
-        assert_eq!(runs, ["ElectricCar1", "ElectricCar4", "HybridCar4-TMK0175-100"]);
+        // No system sets an Enumeration: libcosim and Ecos take every one.
+        assert!(all().iter().all(|s| s.runs_in_libcosim()));
     }
 
     #[test]
@@ -645,7 +641,7 @@ mod tests {
         assert!(chassis.contains(&("EM2.J", Param::Real(TMK0175_100.j))));
         assert!(chassis.contains(&("driver.torquePerAmpere", Param::Real(TMK0175_050.k_m))));
         let em1 = s.components.iter().find(|c| c.name == "EM1").unwrap();
-        assert!(em1.parameters.contains(&("motorType", Param::Enumeration("TMK0175_050"))));
+        assert!(em1.parameters.contains(&("motorTypeNumber", Param::Integer(MotorType::Tmk0175_050 as i32))));
     }
 
     #[test]
@@ -656,10 +652,10 @@ mod tests {
         assert_eq!(s.connections.len(), 23);
         s.check().unwrap();
         let chassis = &s.components[0].parameters;
-        assert!(chassis.contains(&("strategy", Param::Enumeration("fullHybrid"))));
+        assert!(chassis.contains(&("strategyNumber", Param::Integer(HybridStrategy::FullHybrid as i32))));
         assert!(chassis.contains(&("EM.J", Param::Real(TMK0175_050.j))));
         let em = s.components.iter().find(|c| c.name == "EM").unwrap();
-        assert!(em.parameters.contains(&("motorType", Param::Enumeration("TMK0175_050"))));
+        assert!(em.parameters.contains(&("motorTypeNumber", Param::Integer(MotorType::Tmk0175_050 as i32))));
         let ssd = s.ssd().unwrap();
         assert!(ssd.contains("<ssd:Connector name=\"fuelMass\" kind=\"output\">"), "{ssd}");
         assert!(ssd.contains("<ssd:Connector name=\"engineOn\" kind=\"input\"><ssc:Boolean/>"), "{ssd}");
@@ -668,7 +664,7 @@ mod tests {
         assert!(wrong.check().unwrap_err().contains("not an output"));
         // the default strategy is not written
         let simple = hybrid_car(HybridStrategy::SimpleHybrid, MotorType::Tmk0175_100);
-        assert!(!simple.components[0].parameters.iter().any(|(n, _)| *n == "strategy"));
+        assert!(!simple.components[0].parameters.iter().any(|(n, _)| *n == "strategyNumber"));
         assert!(simple.runs_in_libcosim());
     }
 }

@@ -20,7 +20,7 @@ use crate::vehicle::machine::{Bus, Limits, PowerWindow, Surroundings, Traction};
 use crate::vehicle::mission::{Mission, MissionResults};
 use crate::vehicle::reference::Reference;
 use crate::vehicle::torque_split::split;
-use crate::{enumeration, fmi_enum, part, real};
+use crate::{enumeration, enumeration_number, fmi_enum, part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -539,6 +539,10 @@ pub static CAR: LazyLock<Vec<Var<ElectricCar>>> = LazyLock::new(|| {
             .calculated_parameter()
             .unit(&KG_M2)
             .describe("J_eq of equation 2.2.2 at the motor shaft"),
+        enumeration_number!(V, "strategyNumber", strategy)
+            .parameter()
+            .describe("strategy as its item's number (1 em1First, 2 proportional), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both")
+            .begins(groups::NUMBERS),
     ]);
     v
 });
@@ -556,6 +560,8 @@ pub mod groups {
     pub const STEP: &str = "internal step in use";
     /// Calculated from the parameters.
     pub const CALCULATED: &str = "calculated";
+    /// The enumeration parameters' Integer twins (the composite's; after its other variables).
+    pub const NUMBERS: &str = "enumeration numbers";
 }
 
 #[cfg(test)]

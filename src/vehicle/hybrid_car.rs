@@ -26,7 +26,7 @@ use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, Split, S
 use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::{BeltMotor, Crank, Limits, Pack, PowerWindow, Surroundings};
 use crate::vehicle::reference::Reference;
-use crate::{boolean, enumeration, fmi_enum, integer, part, real};
+use crate::{boolean, enumeration, enumeration_number, fmi_enum, integer, part, real};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::sync::LazyLock;
@@ -1083,6 +1083,10 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
             .describe("The tyres' longitudinal force on the car"),
         Var::<V>::real("energyTyreSlip", |v| v.ledger.tyre_work - v.driveline.tyre_energy(), |_, _| {})
             .output().display(&JOULE, "Wh").describe("Dissipated in the tyres' slip"),
+        enumeration_number!(V, "strategyNumber", split.strategy)
+            .parameter()
+            .describe("strategy as its item's number (1 to 5 as in section 3.6.2.2), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both")
+            .begins(groups::NUMBERS),
     ]);
     v
 });
@@ -1108,6 +1112,8 @@ pub mod groups {
     /// The driveline option and its parameters, and what the wheels' own degree of freedom
     /// shows; last in both hybrids (added after their other variables: no value reference moved).
     pub const DRIVELINE: &str = "driveline";
+    /// The enumeration parameters' Integer twins (the composite's; after its other variables).
+    pub const NUMBERS: &str = "enumeration numbers";
 }
 
 // These tests gather the FMU's resources (or characterize a motor) with the build tools.

@@ -1,6 +1,6 @@
-"""The composite cars: the SSP system files the packager writes (build/ssp/), run by libcosim and
-fmpy, against the monolithic ElectricVehicle and HybridVehicle FMUs on the same packs, and with a
-component swapped."""
+"""The composite cars: the SSP system files the packager writes (build/ssp/), run by libcosim, Ecos
+and fmpy, against the monolithic ElectricVehicle and HybridVehicle FMUs on the same packs, and
+with a component swapped."""
 import os
 import zipfile
 
@@ -38,11 +38,62 @@ def test_every_system_file_is_valid_against_the_ssp_schemas_and_ships_the_packag
                 assert packed == (root / "build" / os.path.basename(comp.get("source"))).read_bytes()
 
 
-@pytest.mark.parametrize("configuration", [1, 4])
+SYSTEMS = [f"ElectricCar{k}" for k in range(1, 7)] + [f"HybridCar{k}" for k in range(1, 6)] + ["HybridCar4-TMK0175-100"]
+
+
+@pytest.mark.parametrize("name", SYSTEMS)
+def test_every_system_file_runs_in_libcosim_and_ecos_with_every_parameter_applied(root, name):
+    """Both engines load each system file we ship, read back every parameter of its SSV files as
+    it was set (a strategy and a motor by their Integer twins, strategyNumber and motorTypeNumber,
+    since neither engine sets an Enumeration; Ecos the sets named "default"), and give the same
+    car to 1e-9 over 30 s at 10 ms (measured: 3e-15)."""
+    path = root / "build" / "ssp" / f"{name}.ssp"
+    # States and integrals: an algebraic output such as the pack's voltage is read by Ecos after
+    # it has passed the step's values on (the current of the next step already set), by libcosim's
+    # observer before, so samples of it differ by what one exchange moves.
+    names = ["chassis.distance", "chassis.speed", "battery.SOC", "battery.energyChemical"]
+    pl, pe = {}, {}
+    tl, lc = ssp.run_libcosim(path, 0.01, 30.0, names, parameters=pl)
+    te, ec = ssp.run_ecos(path, 0.01, 30.0, names, parameters=pe)
+    assert tl == te
+    expected = {}
+    for comp, ps in ssp.parameter_sets(path).items():
+        for pname, kind, text in ps:
+            expected[f"{comp}.{pname}"] = {"Real": float, "Integer": int, "Boolean": lambda t: t == "true"}[kind](text)
+    assert len(expected) >= 8
+    assert pl == expected and pe == expected
+    assert not any(t == "Enumeration" for ps in ssp.parameter_sets(path).values() for _, t, _ in ps)
+    for n in names:
+        a, b = np.array(lc[n]), np.array(ec[n])
+        assert np.abs(a - b).max() <= 1e-9 * max(np.abs(a).max(), 1.0), n
+    assert lc["chassis.distance"][-1] > 40.0, "the car drove"
+
+
+def test_the_twins_choose_what_the_enumerations_choose():
+    """HybridCar1 (pure ICE, strategyNumber 1) and HybridCar3 (full hybrid, 3) differ where the
+    strategies do (the full hybrid launches on the motor: less fuel in the first 30 s), and the
+    FMU's enumeration reads what its twin set."""
+    from powertrain_tools.fmu import Slave
+    fuel = lambda k: ssp.run_ecos(composite.hybrid_system(k), 0.01, 30.0, ["engine.fuelMass"])[1]["engine.fuelMass"][-1]  # noqa: E731
+    pure, full = fuel(1), fuel(3)
+    assert pure > 1e-3 and full < 0.5 * pure, (pure, full)
+    s = Slave(ssp_fmu("HybridChassis"))
+    s.initialize({"strategyNumber": 3})
+    assert s.get_any(["strategy"]) == [3.0]
+    s.free()
+
+
+def ssp_fmu(name):
+    from conftest import fmu_path
+    return fmu_path(name)
+
+
+@pytest.mark.parametrize("configuration", range(1, 7))
 def test_composite_gives_the_monolithic_answer_over_the_nedc(configuration):
-    """10 ms in libcosim against the ElectricVehicle on the same pack (measured: consumption
-    0.1 %, motor temperatures 0.3 K, trace errors 0.2 %, SOC 1e-4 apart), the top of the EUDC
-    included, where the motors are voltage-limited and balance their draw against the pack."""
+    """10 ms in libcosim against the ElectricVehicle on the same pack (measured, the six
+    configurations: consumption within 0.1 %, motor temperatures 0.9 K, trace errors 1.1 %, SOC
+    1e-4 apart), the top of the EUDC included, where the motors are voltage-limited and balance
+    their draw against the pack."""
     m = composite.monolithic(configuration)
     c, _ = composite.composite(configuration, 0.01)
     rel = lambda n: abs(c[n] - m[n]) / abs(m[n])  # noqa: E731
@@ -124,16 +175,17 @@ def test_the_map_based_motor_in_place_of_the_analytic_one(tmp_path):
     assert not np.array_equal(np.array(analytic["EM1.electricPower"]), np.array(mapped["EM1.electricPower"]))
 
 
+@pytest.mark.parametrize("engine", ["fmpy", "libcosim", "ecos"])
 @pytest.mark.parametrize("strategy", [3, 4])
-def test_the_composite_hybrid_gives_the_monolithic_fuel_over_the_nedc(strategy):
-    """The full and the simple hybrid at 10 ms in fmpy (their belt motor, the TMK0175-050, is an
-    Enumeration parameter, which libcosim 0.0.6 cannot set) against the HybridVehicle, as the Rust
-    test measures them in one process (and fmpy gives the same digits): the commands reach the
-    machines a step late, the fuel moves against the charge (+2.2 % and -1.3 %), the
-    charge-corrected fuel stays within 0.6 % (issue 10: 2 %); at the car's own 5 ms both are
-    within 0.14 % (the Rust test). The SOC within 0.01, and the chassis' books closed to rounding."""
+def test_the_composite_hybrid_gives_the_monolithic_fuel_over_the_nedc(strategy, engine):
+    """The full and the simple hybrid at 10 ms in each engine (the belt motor, the TMK0175-050,
+    chosen by motorTypeNumber) against the HybridVehicle, as the Rust test measures them in one
+    process: the commands reach the machines a step late, the fuel moves against the charge
+    (+2.2 % and -1.3 %), the charge-corrected fuel stays within 0.6 %; at the car's own 5 ms
+    both are within 0.14 % (the Rust test). The SOC within 0.01, and the chassis' books closed to
+    rounding."""
     m = composite.hybrid_monolithic(strategy)
-    c, _ = composite.hybrid_composite(strategy, 0.01)
+    c, _ = composite.hybrid_composite(strategy, 0.01, engine)
     assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.01, (c, m)
     assert abs(c["engine.fuelMass"] / m["engine.fuelMass"] - 1.0) < 0.03, (c, m)
     assert abs(c["battery.SOC"] - m["battery.SOC"]) < 0.01, (c, m)
