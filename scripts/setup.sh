@@ -4,7 +4,8 @@
 #   - Debian packages: python3-venv where the interpreter lacks venv (apt-get).
 #   - A Python virtual environment in .venv (git-ignored) with the pinned packages of
 #     scripts/requirements.txt: fmpy, libcosimpy (DNV's libcosim, a second importer), numpy,
-#     matplotlib, pytest, lxml, ecospy (NTNU's Ecos, with Debian's libtbb12); then this project's
+#     matplotlib, pytest, lxml, ecospy (NTNU's Ecos, with Debian's libtbb12), pythonfmu (to build
+#     another team's FMU in the tests); then this project's
 #     tools (scripts/pyproject.toml) in editable mode: the `powertrain` command.
 #   - cargo-zigbuild (crates.io, pinned) and zig (ziglang, PyPI, in .venv) for the glibc 2.17
 #     release build; binutils for objdump.

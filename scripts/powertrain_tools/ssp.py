@@ -193,11 +193,12 @@ def run_fmpy(ssp, step, stop, names, every=1.0):
     return list(rows["time"] + step), {n: list(rows[n]) for n in names}
 
 
-def rewrite(src, dst, fmus=None, parameters=None):
+def rewrite(src, dst, fmus=None, parameters=None, drop=()):
     """A copy of system file `src` as `dst` with some components' FMUs replaced ({component: path
     of an .fmu}, packed as resources/<its file name>) and some parameters set ({component:
     {name: value}}: float, int, bool or an enumeration item's name as str; each component's SSV
-    file is rewritten, and bound if it was not)."""
+    file is rewritten, and bound if it was not). The components in `drop` lose the parameters
+    the file set (another team's FMU has none of ours) before `parameters` are set."""
     fmus, parameters = fmus or {}, parameters or {}
     ElementTree.register_namespace("ssd", SSD[1:-1])
     ElementTree.register_namespace("ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon")
@@ -208,6 +209,11 @@ def rewrite(src, dst, fmus=None, parameters=None):
     sets = parameter_sets(src)
     for comp in root.iter(f"{SSD}Component"):
         name = comp.get("name")
+        if name in drop:
+            sets[name] = []
+            bindings = comp.find(f"{SSD}ParameterBindings")
+            if bindings is not None and name not in parameters:
+                comp.remove(bindings)
         if name in fmus:
             target = f"resources/{Path(fmus[name]).name}"
             files[target] = Path(fmus[name]).read_bytes()
@@ -217,7 +223,8 @@ def rewrite(src, dst, fmus=None, parameters=None):
             merged = {n: (t, v) for n, t, v in sets.get(name, [])}
             for n, v in parameters[name].items():
                 merged[n] = (kinds[type(v)], str(v).lower() if isinstance(v, bool) else str(v))
-            ssv = ElementTree.Element(f"{SSV}ParameterSet", {"version": "1.0", "name": name})
+            # one name for every set: Ecos applies the sets of the name it is given ("default")
+            ssv = ElementTree.Element(f"{SSV}ParameterSet", {"version": "1.0", "name": "default"})
             params = ElementTree.SubElement(ssv, f"{SSV}Parameters")
             for n, (t, v) in merged.items():
                 p = ElementTree.SubElement(params, f"{SSV}Parameter", {"name": n})

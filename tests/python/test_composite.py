@@ -219,3 +219,34 @@ def test_the_hybrid_runs_in_libcosim_as_in_fmpy_and_as_the_monolithic_car():
     assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.01, (c, m)
     assert abs(c["engine.fuelMass"] / m["engine.fuelMass"] - 1.0) < 0.05, (c, m)
     assert abs(c["battery.SOC"] - m["battery.SOC"]) < 0.01, (c, m)
+
+
+def test_another_teams_battery_in_the_car_in_libcosim_and_ecos(root, tmp_path):
+    """A battery made the way another team would make one (PythonFMU 0.7.0, its own equations: a
+    constant open-circuit voltage E with no resistance and a charge counter; our connector
+    names, units and signs; none of our parameters) in ElectricCar1 in place of ours, over the
+    whole NEDC in both engines. By hand: the pack's voltage is E throughout, so the charge it
+    gave is the energy the chassis drew from it over E, and SOC_end = SOC0 - energyBattery /
+    (E Q); both integrate the same current held over the same steps, so the only error is
+    rounding (measured 6e-14 and 1e-12 of the SOC change)."""
+    import subprocess
+    import sys
+    script = root / "tests" / "python" / "other_team" / "battery.py"
+    pythonfmu = os.path.join(os.path.dirname(sys.executable), "pythonfmu")
+    subprocess.run([pythonfmu, "build", "-f", str(script), "-d", str(tmp_path)], check=True, capture_output=True)
+    fmu = tmp_path / "OtherTeamBattery.fmu"
+    e, q, soc0 = 345.6, 33.5 * 3600, 0.8
+    system = ssp.rewrite(root / "build" / "ssp" / "ElectricCar1.ssp", tmp_path / "ElectricCar1-other.ssp",
+                         fmus={"battery": fmu},
+                         parameters={"battery": {"E": e, "R": 0.0, "Q": q, "SOC0": soc0},
+                                     "chassis": {"battery.resistance": 0.0}},
+                         drop=("battery",))
+    names = ["battery.SOC", "battery.voltage", "chassis.energyBattery", "chassis.distance"]
+    for run in (ssp.run_libcosim, ssp.run_ecos):
+        _, v = run(system, 0.01, composite.NEDC, names, every=10.0)
+        soc, drawn = v["battery.SOC"][-1], v["chassis.energyBattery"][-1]
+        by_hand = soc0 - drawn / (e * q)
+        assert abs(soc - by_hand) < 1e-9 * (soc0 - by_hand), (run.__name__, soc, by_hand)
+        assert set(v["battery.voltage"]) == {e}, run.__name__
+        assert abs(v["chassis.distance"][-1] - 10946.4) < 1.0, (run.__name__, v["chassis.distance"][-1])
+        assert 0.05 < soc0 - soc < 0.15, "the car drew its NEDC's charge"
