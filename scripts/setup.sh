@@ -5,7 +5,8 @@
 #   - A Python virtual environment in .venv (git-ignored) with the pinned packages of
 #     scripts/requirements.txt: fmpy, libcosimpy (DNV's libcosim, a second importer), numpy,
 #     matplotlib, pytest, lxml, ecospy (NTNU's Ecos, with Debian's libtbb12), pythonfmu (to build
-#     another team's FMU in the tests); then this project's
+#     another team's FMU in the tests), fmu-manipulation-toolbox (fmucontainer, for the composite
+#     cars as single FMUs); then this project's
 #     tools (scripts/pyproject.toml) in editable mode: the `powertrain` command.
 #   - cargo-zigbuild (crates.io, pinned) and zig (ziglang, PyPI, in .venv) for the glibc 2.17
 #     release build; binutils for objdump.

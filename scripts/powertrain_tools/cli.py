@@ -18,7 +18,8 @@ from .errors import UserError
 COMMANDS = {
     "simulate": ("simulate", "run one FMU (its default experiment or as given) and write CSV, plot or a summary"),
     "validate": ("validate", "validate packaged FMUs with fmpy (default: every FMU in build/)"),
-    "ssp": ("ssp", "run a composite car's SSP system file in libcosim or fmpy"),
+    "ssp": ("ssp", "run a composite car's SSP system file in libcosim, Ecos or fmpy"),
+    "containers": ("container", "build each composite car of build/ssp/ as one FMU into build/containers/"),
     "composite": ("composite", "the composite cars against the monolithic ones"),
     "study": ("study", "the electric car's design study (thesis section 2.6)"),
     "hybrid-study": ("hybrid_study", "the hybrid's studies (thesis section 3.7)"),
