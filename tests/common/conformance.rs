@@ -559,11 +559,53 @@ pub fn leaks_nothing_inner(s: &Scenario) {
     assert!(after <= before + 1024, "heap grew from {before} to {after} bytes over {cycles} cycles");
 }
 
+/// What replaying a reference case needs of an instance, whichever standard made it.
+pub trait CaseHost {
+    /// Before the parameters are set (FMI 2.0's fmi2SetupExperiment).
+    fn prepare(&self, start: f64) -> c_int;
+    fn enter_at(&self, start: f64) -> c_int;
+    fn exit_init(&self) -> c_int;
+    /// A parameter or input by the type its declaration has, given as a number.
+    fn set_number(&self, name: &str, x: f64) -> c_int;
+    fn step_by(&self, t: f64, h: f64) -> c_int;
+    fn reals(&self, names: &[&str]) -> Vec<f64>;
+    fn error(&self) -> String;
+}
+
+impl CaseHost for Instance {
+    fn prepare(&self, start: f64) -> c_int {
+        self.setup(start)
+    }
+    fn enter_at(&self, _: f64) -> c_int {
+        self.enter()
+    }
+    fn exit_init(&self) -> c_int {
+        self.exit()
+    }
+    fn set_number(&self, name: &str, x: f64) -> c_int {
+        match self.fmu.kind(name) {
+            "Real" => self.set(name, x),
+            "Boolean" => self.set_bool(name, x != 0.0),
+            _ => self.set_int(name, x as i32),
+        }
+    }
+    fn step_by(&self, t: f64, h: f64) -> c_int {
+        self.step(t, h)
+    }
+    fn reals(&self, names: &[&str]) -> Vec<f64> {
+        self.get_reals(names)
+    }
+    fn error(&self) -> String {
+        self.last_error()
+    }
+}
+
 /// Every reference case of the FMU (data/reference/, as `package --references` made them from
-/// the model through the layer in-process) replayed through the exported C functions, as
-/// scripts/cross_check.py does in fmpy: the same numbers to the rounding of the CSV's shortest
-/// round-trip decimals, so 1e-12 of each output's largest magnitude.
-pub fn reproduces_its_reference_cases(s: &Scenario) {
+/// the model through the layer in-process) replayed through the exported C functions of an
+/// instance `make` gives, as scripts/cross_check.py does in fmpy: the same numbers to the
+/// rounding of the CSV's shortest round-trip decimals, so 1e-12 of each output's largest
+/// magnitude.
+pub fn replay_reference_cases<H: CaseHost>(s: &Scenario, make: impl Fn(&str) -> H) {
     use powertrain::tools::cross_check::Table;
     let spec = powertrain::tools::packaging::all().into_iter().find(|x| x.name == s.model).unwrap();
     assert!(!spec.cases.is_empty());
@@ -573,24 +615,19 @@ pub fn reproduces_its_reference_cases(s: &Scenario) {
             files.iter().find(|f| f.0.ends_with(suffix)).map(|f| String::from_utf8_lossy(&f.1).into_owned())
         };
         let reference = Table::from_csv(&text("_ref.csv").unwrap()).unwrap();
-        let inst = s.instance(case.name);
-        assert_eq!(inst.setup(case.start), OK);
-        let set = |name: &str, x: f64| match s.fmu().kind(name) {
-            "Real" => inst.set(name, x),
-            "Boolean" => inst.set_bool(name, x != 0.0),
-            _ => inst.set_int(name, x as i32),
-        };
+        let inst = make(case.name);
+        assert_eq!(inst.prepare(case.start), OK);
         for (name, value) in case.parameters {
-            assert_eq!(set(name, value.as_f64()), OK, "{}", inst.last_error());
+            assert_eq!(inst.set_number(name, value.as_f64()), OK, "{}", inst.error());
         }
-        assert_eq!(inst.enter(), OK);
+        assert_eq!(inst.enter_at(case.start), OK);
         let inputs = |t: f64| {
             for sig in case.inputs {
-                assert_eq!(set(sig.name, sig.at(t)), OK, "{}: {}", sig.name, inst.last_error());
+                assert_eq!(inst.set_number(sig.name, sig.at(t)), OK, "{}: {}", sig.name, inst.error());
             }
         };
         inputs(case.start);
-        assert_eq!(inst.exit(), OK, "{}", inst.last_error());
+        assert_eq!(inst.exit_init(), OK, "{}", inst.error());
         let scale: Vec<f64> = (0..reference.names.len())
             .map(|k| reference.column(k).fold(0.0, |m: f64, x| m.max(x.abs())))
             .collect();
@@ -599,14 +636,18 @@ pub fn reproduces_its_reference_cases(s: &Scenario) {
             if k > 0 {
                 let t = case.time(k - 1);
                 inputs(t);
-                assert_eq!(inst.step(t, case.step), OK, "{} at {t}: {}", case.name, inst.last_error());
+                assert_eq!(inst.step_by(t, case.step), OK, "{} at {t}: {}", case.name, inst.error());
             }
-            for (j, y) in inst.get_reals(&names).iter().enumerate() {
+            for (j, y) in inst.reals(&names).iter().enumerate() {
                 let (r, tol) = (row[j + 1], 1e-12 * scale[j + 1]);
                 assert!((y - r).abs() <= tol, "{} {}, t = {}: {y} vs {r}", case.name, names[j], row[0]);
             }
         }
     }
+}
+
+pub fn reproduces_its_reference_cases(s: &Scenario) {
+    replay_reference_cases(s, |name| s.instance(name));
 }
 
 #[macro_export]

@@ -492,46 +492,34 @@ pub fn reset_returns_to_start(s: &Scenario) {
     assert_eq!(bits3(s, &inst), start);
 }
 
+impl super::conformance::CaseHost for Instance3 {
+    fn prepare(&self, _: f64) -> c_int {
+        OK
+    }
+    fn enter_at(&self, start: f64) -> c_int {
+        self.enter(start)
+    }
+    fn exit_init(&self) -> c_int {
+        self.exit()
+    }
+    fn set_number(&self, name: &str, x: f64) -> c_int {
+        Instance3::set_number(self, name, x)
+    }
+    fn step_by(&self, t: f64, h: f64) -> c_int {
+        self.step(t, h)
+    }
+    fn reals(&self, names: &[&str]) -> Vec<f64> {
+        self.get_reals(names)
+    }
+    fn error(&self) -> String {
+        self.last_error()
+    }
+}
+
 /// Every reference case replayed through the FMI 3.0 functions: the committed results to 1e-12
 /// of each output's largest magnitude, as the FMI 2.0 suite checks them.
 pub fn reproduces_its_reference_cases(s: &Scenario) {
-    use powertrain::tools::cross_check::Table;
-    let spec = powertrain::tools::packaging::spec(s.model).unwrap();
-    for case in spec.cases {
-        let files = spec.committed_case(case).unwrap();
-        let text = files
-            .iter()
-            .find(|f| f.0.ends_with("_ref.csv"))
-            .map(|f| String::from_utf8_lossy(&f.1).into_owned());
-        let reference = Table::from_csv(&text.unwrap()).unwrap();
-        let inst = instance3(s, case.name);
-        for (name, value) in case.parameters {
-            assert_eq!(inst.set_number(name, value.as_f64()), OK, "{}", inst.last_error());
-        }
-        assert_eq!(inst.enter(case.start), OK);
-        let inputs = |t: f64| {
-            for sig in case.inputs {
-                assert_eq!(inst.set_number(sig.name, sig.at(t)), OK, "{}: {}", sig.name, inst.last_error());
-            }
-        };
-        inputs(case.start);
-        assert_eq!(inst.exit(), OK, "{}", inst.last_error());
-        let scale: Vec<f64> = (0..reference.names.len())
-            .map(|k| reference.column(k).fold(0.0, |m: f64, x| m.max(x.abs())))
-            .collect();
-        let names: Vec<&str> = reference.names[1..].iter().map(String::as_str).collect();
-        for (k, row) in reference.rows.iter().enumerate() {
-            if k > 0 {
-                let t = case.time(k - 1);
-                inputs(t);
-                assert_eq!(inst.step(t, case.step), OK, "{} at {t}: {}", case.name, inst.last_error());
-            }
-            for (j, y) in inst.get_reals(&names).iter().enumerate() {
-                let (r, tol) = (row[j + 1], 1e-12 * scale[j + 1]);
-                assert!((y - r).abs() <= tol, "{} {}, t = {}: {y} vs {r}", case.name, names[j], row[0]);
-            }
-        }
-    }
+    super::conformance::replay_reference_cases(s, |name| instance3(s, name));
 }
 
 #[macro_export]
