@@ -181,6 +181,34 @@ fn count_matches<M: Model>(inst: &Instance<M>, func: &str, n_vr: usize, n_values
     n_vr == n_values
 }
 
+/// The checks every FMI 3.0 value function shares (the state, `nValues`, a NULL array of
+/// references), then `f` with the references; `f` gives None when the values' array is NULL.
+///
+/// # Safety
+/// See `with_instance`; `vr` holds `n_vr` references, or is NULL with 0.
+unsafe fn with_values<M: Model>(
+    c: fmi3Instance,
+    func: &str,
+    mask: u16,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    n_values: usize,
+    f: impl FnOnce(&mut Instance<M>, &[fmi3ValueReference]) -> Option<Status>,
+) -> Status {
+    // SAFETY: `c` as the caller promises; `vr` is the host's array of `n_vr` references.
+    unsafe {
+        with_instance::<M>(c, func, mask, |inst| {
+            if !count_matches(inst, func, n_vr, n_values) {
+                return Status::Error;
+            }
+            match slice(vr, n_vr) {
+                Some(vr) => f(inst, vr).unwrap_or_else(|| null_array(inst, func)),
+                None => null_array(inst, func),
+            }
+        })
+    }
+}
+
 /// fmi3GetFloat64, fmi3GetInt32, ... : `K` says which.
 ///
 /// # Safety
@@ -192,16 +220,10 @@ pub unsafe fn get_values<M: Model, K: Kind>(
     values: *mut K::C,
     n_values: usize,
 ) -> Status {
-    // SAFETY: `c` as the caller promises; the arrays are the host's, of their stated lengths.
+    // SAFETY: `c` as the caller promises; `values` is the host's array of `n_values`.
     unsafe {
-        with_instance::<M>(c, K::GET, state::GET_VALUES, |inst| {
-            if !count_matches(inst, K::GET, n_vr, n_values) {
-                return Status::Error;
-            }
-            match (slice(vr, n_vr), slice_mut(values, n_values)) {
-                (Some(vr), Some(v)) => inst.get_values::<K>(vr, v),
-                _ => null_array(inst, K::GET),
-            }
+        with_values::<M>(c, K::GET, state::GET_VALUES, vr, n_vr, n_values, |inst, vr| {
+            slice_mut(values, n_values).map(|v| inst.get_values::<K>(vr, v))
         })
     }
 }
@@ -217,16 +239,10 @@ pub unsafe fn set_values<M: Model, K: Kind>(
     values: *const K::C,
     n_values: usize,
 ) -> Status {
-    // SAFETY: `c` as the caller promises; the arrays are the host's, of their stated lengths.
+    // SAFETY: `c` as the caller promises; `values` is the host's array of `n_values`.
     unsafe {
-        with_instance::<M>(c, K::SET, state::SET_VALUES, |inst| {
-            if !count_matches(inst, K::SET, n_vr, n_values) {
-                return Status::Error;
-            }
-            match (slice(vr, n_vr), slice(values, n_values)) {
-                (Some(vr), Some(v)) => inst.set_values::<K>(vr, v),
-                _ => null_array(inst, K::SET),
-            }
+        with_values::<M>(c, K::SET, state::SET_VALUES, vr, n_vr, n_values, |inst, vr| {
+            slice(values, n_values).map(|v| inst.set_values::<K>(vr, v))
         })
     }
 }
@@ -240,16 +256,10 @@ pub unsafe fn get_string<M: Model, K: Lookup>(
     values: *mut fmi3String,
     n_values: usize,
 ) -> Status {
-    // SAFETY: `c` as the caller promises; the arrays are the host's, of their stated lengths.
+    // SAFETY: `c` as the caller promises; `values` is the host's array of `n_values`.
     unsafe {
-        with_instance::<M>(c, K::GET, state::GET_VALUES, |inst| {
-            if !count_matches(inst, K::GET, n_vr, n_values) {
-                return Status::Error;
-            }
-            match (slice(vr, n_vr), slice_mut(values, n_values)) {
-                (Some(vr), Some(v)) => inst.get_string::<K>(vr, v),
-                _ => null_array(inst, K::GET),
-            }
+        with_values::<M>(c, K::GET, state::GET_VALUES, vr, n_vr, n_values, |inst, vr| {
+            slice_mut(values, n_values).map(|v| inst.get_string::<K>(vr, v))
         })
     }
 }
