@@ -13,7 +13,7 @@ use crate::vehicle::dc_link::{DcBus, DcLink};
 use crate::vehicle::hybrid_car::*;
 use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::Bus;
-use crate::vehicle::ports::{BusPort, EnginePort, MotorPort, BUS_PORT, ENGINE_PORT, MOTOR_PORT};
+use crate::vehicle::ports::{BusPort, EnginePort, Held, MotorPort, BUS_PORT, ENGINE_PORT, MOTOR_PORT};
 use crate::vehicle::reference::CYCLE_RESOURCES;
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
@@ -24,6 +24,9 @@ pub struct HybridChassis {
     pub motor: MotorPort,
     pub bus: BusPort,
     pub car: HybridCar,
+    /// The decision taken at the last communication point, which the machines were told and
+    /// the next step drives with.
+    pub decided: Option<Decision>,
 }
 
 impl Default for HybridChassis {
@@ -33,9 +36,10 @@ impl Default for HybridChassis {
         let bus = BusPort { voltage_scale: DcLink::default().voltage_scale, ..BusPort::default() };
         HybridChassis {
             engine: EnginePort::default(),
-            motor: MotorPort::new(true, TMK0175_050.j, TMK0175_050.mass),
+            motor: MotorPort { hold: true, ..MotorPort::new(true, TMK0175_050.j, TMK0175_050.mass) },
             bus,
             car: HybridCar::default(),
+            decided: None,
         }
     }
 }
@@ -124,10 +128,11 @@ impl Model for HybridChassis {
 
     /// The chassis alone, its machines played by inputs: an engine that gives 60 N m of its
     /// 100 N m for 20 s, then nothing, the motor helping with 10 N m, then braking with 5 N m, on
-    /// a pack at 350 V and SOC 0.7.
+    /// a pack at 350 V and SOC 0.7. Inputs that answer no command: the chassis' predictions of
+    /// the machines' torques are paid back to what the inputs say, a step late.
     const CASES: &'static [Case] = &[Case {
         name: "torque-steps",
-        description: "HybridChassis on its own: the engine's and the motor's connectors as inputs (60 N m and 10 N m drawing 2 kW for 20 s, then 0 N m and -5 N m returning 1 kW), the pack at 350 V, the NEDC as reference",
+        description: "HybridChassis on its own: the engine's and the motor's connectors as inputs (60 N m and 10 N m drawing 2 kW for 20 s, then 0 N m and -5 N m returning 1 kW), the pack at 350 V, the NEDC as reference; the chassis gives the crankshaft what the machines would give for its commands and pays back, a step later, what they report otherwise (here: inputs that answer no command)",
         start: 0.0,
         stop: 40.0,
         step: 0.1,
@@ -157,6 +162,7 @@ impl Model for HybridChassis {
     fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
         self.bus.kind = DcBus::Battery;
         self.car.prepare(env)?;
+        (self.decided, self.engine.held, self.motor.held) = (None, Held::default(), Held::default());
         let mass = self.motor.mass;
         (self.motor.electric_energy, self.motor.losses, self.bus.energy_requested) = (0.0, 0.0, 0.0);
         self.car.finish_start(&mut self.engine, &self.motor, mass);
@@ -165,10 +171,27 @@ impl Model for HybridChassis {
     }
 
     /// What the machines and the pack are told for the next step: the engine's throttle and
-    /// state and the motor's torque as the last internal step set them, the speeds now, and
-    /// the current that delivers the motor's power.
+    /// state and the motor's torque and power window as the car decides them now, at the
+    /// communication point, from what the machines and the pack last said (once per point: the
+    /// next step drives with that decision); the speeds now, and the current that delivers the
+    /// motor's power.
     fn update_outputs(&mut self) {
         self.car.update_outputs();
+        if self.decided.is_none() {
+            // The communication point's time to the nanosecond, as libcosim counts it: a master
+            // that adds its steps in floating point reaches a cycle's corner an ulp early or late
+            // (11.000000000000002 s for the NEDC's first start), and a decision taken there
+            // would move by a step from one master to the other.
+            let at = (self.car.now * 1e9).round() / 1e9;
+            let d = self.car.decide(&mut self.engine, &self.motor, &self.bus, at);
+            let (engine, motor) = d.machine_torques();
+            self.engine.command(engine);
+            let window = self.car.motor_window(self.bus.power_window(), d.factors());
+            self.motor.command(self.car.belt.to_motor(motor), window);
+            self.engine.held.close();
+            self.motor.held.close();
+            self.decided = Some(d);
+        }
         let omega = self.car.driveline.omega;
         self.engine.speed = omega;
         self.motor.speed = omega / self.car.belt.ratio;
@@ -183,7 +206,11 @@ impl Model for HybridChassis {
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
         self.bus.current = self.pack_current().map_err(StepError::Error)?;
-        self.car.advance(&mut self.engine, &mut self.motor, &mut self.bus, t, h, env)
+        let (engine, motor, bus) = (&mut self.engine, &mut self.motor, &mut self.bus);
+        match self.decided.take() {
+            Some(d) => self.car.drive(&d, engine, motor, bus, t, h, env),
+            None => self.car.advance(engine, motor, bus, t, h, env),
+        }
     }
 }
 
@@ -283,40 +310,42 @@ mod tests {
         }
     }
 
-    /// The composite against the monolithic car (measured on the NEDC):
+    /// The composite against the monolithic car at its own internal step (measured on the
+    /// NEDC; the Engine, the Motor and the pack as the SSP files have them):
     ///
     /// | strategy | step | fuel | charge-corrected fuel | SOC at the end | engine starts |
     /// |---|---|---|---|---|---|
-    /// | simple hybrid | 20 ms | -2.86 % | -0.36 % | 0.6641 against 0.6692 | 9 / 9 |
-    /// | | 10 ms | -1.29 % | -0.14 % | 0.6668 | 9 / 9 |
-    /// | | 5 ms | -0.02 % | +0.01 % | 0.6691 | 9 / 9 |
-    /// | | 1 ms | 0.00 % | 0.00 % | 0.6692 | 9 / 9 |
-    /// | full hybrid | 20 ms | +3.88 % | +0.99 % | 0.6575 against 0.6511 | 19 / 23 |
-    /// | | 10 ms | +2.20 % | +0.53 % | 0.6548 | 19 / 23 |
-    /// | | 5 ms | -0.14 % | -0.13 % | 0.6510 | 19 / 23 |
-    /// | | 1 ms | -0.14 % | -0.14 % | 0.6511 | 19 / 23 |
+    /// | simple hybrid | 20 ms | -0.37 % | -0.29 % | 0.5829 against 0.5843 | 9 / 9 |
+    /// | | 10 ms | -0.02 % | -0.02 % | 0.5842 | 9 / 9 |
+    /// | | 5 ms | -0.00 % | -0.00 % | 0.5843 | 9 / 9 |
+    /// | full hybrid | 20 ms | +1.61 % | +1.55 % | 0.6025 against 0.6020 | 37 / 31 |
+    /// | | 10 ms | +0.17 % | +0.18 % | 0.6017 | 31 / 31 |
+    /// | | 5 ms | -0.02 % | -0.01 % | 0.6018 | 31 / 31 |
     ///
-    /// The commands reach the machines a communication step late and their torques come back a
-    /// step later: above the car's own 5 ms the fuel moves against the charge (the corrected fuel
-    /// stays within 1 %). The full hybrid's remaining 0.14 % and its four fewer engine starts do
-    /// not shrink with the step: the strategy decides on the engine's full load and over-running
-    /// torque as the engine reported them at the last communication point, not at the speed of
-    /// the internal step, and its thresholds fall differently (not the best-torque search: held
-    /// within bounds it changes nothing on this cycle, checked).
+    /// The chassis decides at each communication point (what the machines are told is what it
+    /// drives with next) and gives the crankshaft the torques the machines give for what they
+    /// hold (`ports::Held`); before, with the commands of its last internal step going out and
+    /// the machines' torques of the step before coming in, the same runs were -0.59 % and +0.63 %
+    /// of fuel at 10 ms, the full hybrid with 47 engine starts (breaking either half brings
+    /// that back: the test fails). Below the car's own step the composite runs a shorter one
+    /// than the monolithic car and parts from it as the car itself does (at 1 ms: +0.3 % of
+    /// charge-corrected fuel).
     #[test]
     fn the_composite_gives_the_monolithic_hybrids_fuel_and_its_books_close() {
         use crate::models::hybrid_vehicle::charge_corrected_fuel;
+        let env = env();
         for st in [HybridStrategy::SimpleHybrid, HybridStrategy::FullHybrid] {
             let mut mono =
-                crate::model::initialized(&env(), |v: &mut HybridVehicle| v.car.split.strategy = st).unwrap();
+                crate::model::initialized(&env, |v: &mut HybridVehicle| v.car.split.strategy = st).unwrap();
             let dt = mono.car.step_length();
             for k in 0..(1180.0 / dt).round() as usize {
-                mono.step(k as f64 * dt, dt, &env()).unwrap();
+                mono.step(k as f64 * dt, dt, &env).unwrap();
             }
             mono.update_outputs();
             let (fuel_mono, corrected_mono, soc_mono) =
                 (mono.engine.fuel_mass, mono.out.corrected_fuel, mono.dc.battery.soc);
-            for (h, fuel_tolerance) in [(0.005, 2e-3), (0.01, 3e-2)] {
+            // at 10 ms the bounds (1 % of fuel, 0.5 % charge-corrected); at 5 ms a tenth
+            for (h, fuel_tolerance, corrected_tolerance) in [(0.005, 1e-3, 5e-4), (0.01, 1e-2, 5e-3)] {
                 let mut c = Composite::new(st);
                 c.run(1180.0, h);
                 let fuel = c.engine.fuel_mass;
@@ -330,9 +359,14 @@ mod tests {
                     mono.engine.restarts
                 );
                 println!("    {}", c.chassis.balance());
-                assert!((corrected / corrected_mono - 1.0).abs() < 1e-2, "{st:?} {h}: {corrected} kg");
+                assert!(
+                    (corrected / corrected_mono - 1.0).abs() < corrected_tolerance,
+                    "{st:?} {h}: {corrected} kg"
+                );
                 assert!((fuel / fuel_mono - 1.0).abs() < fuel_tolerance, "{st:?} {h}: {fuel} kg");
-                assert!((soc - soc_mono).abs() < 1e-2, "{st:?} {h}");
+                assert!((soc - soc_mono).abs() < 2e-3, "{st:?} {h}");
+                // the engine started as often as in the monolithic car, within one
+                assert!(c.engine.restarts.abs_diff(mono.engine.restarts) <= 1, "{st:?} {h}: starts");
                 // The chassis' books close to rounding, as the monolithic car's.
                 let b = c.chassis.balance();
                 assert!(b.residual().abs() < 1e-9 * c.engine.fuel_energy, "{st:?} {h}: {b}");

@@ -6,6 +6,7 @@
 
 use crate::physics::clutch_driveline::Clutch;
 use crate::vehicle::hybrid_car::Launch;
+use serde::{Deserialize, Serialize};
 
 /// What the clutch does over one internal step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -115,7 +116,7 @@ pub struct Context {
 
 /// The commands of one step: the engine on or off and its torque, the motor's torque at the
 /// crankshaft, the brakes, the torque a slipping clutch passes, and what the clutch becomes.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Commands {
     pub engine_on: bool,
     pub engine: f64,

@@ -257,6 +257,7 @@ impl Default for HybridCar {
 }
 
 /// What the machines can give at the start of a step.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct Available {
     soc: f64,
     factors: Factors,
@@ -274,11 +275,38 @@ struct Available {
 }
 
 /// The driver's request as pedals, and the gear's ratio over the wheel radius and efficiency.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct Pedal {
     throttle: f64,
     brake_force: f64,
     ratio_over_radius: f64,
     gear_efficiency: f64,
+}
+
+/// What the car decided at a step's start: what the machines could give, the pedals, the
+/// strategy's request and the commands (the clutch already set as they say, the engine started
+/// or stopped). The monolithic car decides and drives at once; a chassis decides at the
+/// communication point, so that the machines, other FMUs, are told then what it drives with
+/// over the step that follows.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct Decision {
+    available: Available,
+    pedal: Pedal,
+    requested: f64,
+    electric_limit: f64,
+    commands: Commands,
+    /// The driver's speed error at the decision.
+    error: f64,
+}
+
+impl Decision {
+    /// The engine's torque and the motor's at the crankshaft, as commanded.
+    pub fn machine_torques(&self) -> (f64, f64) {
+        (self.commands.engine, self.commands.motor)
+    }
+    pub fn factors(&self) -> &Factors {
+        &self.available.factors
+    }
 }
 
 /// What the machines did over a step.
@@ -436,7 +464,7 @@ impl HybridCar {
     }
 
     /// One internal step from t: reference -> driver -> the machines' limits -> split -> clutch
-    /// mode -> machines -> driveline -> gear change -> books.
+    /// mode (`decide`), then machines -> driveline -> gear change -> books (`drive`).
     pub fn advance<E: Crank, M: BeltMotor, B: Pack>(
         &mut self,
         engine: &mut E,
@@ -446,6 +474,20 @@ impl HybridCar {
         dt: f64,
         env: &dyn Env,
     ) -> Result<(), StepError> {
+        let d = self.decide(engine, motor, bus, t);
+        self.drive(&d, engine, motor, bus, t, dt, env)
+    }
+
+    /// The decision at t from the car's state and what the machines and the pack say they can
+    /// give: the reference and the driver's force, the pedals, the strategy's split, the clutch's
+    /// mode and the commands; the clutch set and the engine started or stopped as they say.
+    pub fn decide<E: Crank, M: BeltMotor, B: Pack>(
+        &mut self,
+        engine: &mut E,
+        motor: &M,
+        bus: &B,
+        t: f64,
+    ) -> Decision {
         let since = t - self.start;
         let v_ref = self.reference.stepping(since);
         let v0 = self.driveline.v;
@@ -456,7 +498,6 @@ impl HybridCar {
         }
         let a = self.available(engine, motor, bus);
         let pedal = self.pedal(force, a.wot);
-        self.driver.integrate(error, dt, pedal.throttle >= 1.0, false);
         let situation = Situation {
             throttle: pedal.throttle,
             brake_force: pedal.brake_force,
@@ -474,14 +515,46 @@ impl HybridCar {
         let w_eval = a.w_eval;
         let s = split(&self.split, &situation, |lo, hi| engine.best_torque_within(w_eval, lo, hi));
         let c = self.clutch_commands(engine, &a, &pedal, &s, t);
+        if c.engine_on && !engine.running() {
+            self.engine_started = t;
+        }
+        engine.set_running(c.engine_on);
+        if c.engine_on {
+            self.started_since_stop = true;
+        }
+        Decision {
+            available: a,
+            pedal,
+            requested: s.requested,
+            electric_limit: s.electric_limit,
+            commands: c,
+            error,
+        }
+    }
+
+    /// The step from t with decision `d`: the driver's integral, the machines, the driveline,
+    /// the gear change, the books.
+    #[allow(clippy::too_many_arguments)]
+    pub fn drive<E: Crank, M: BeltMotor, B: Pack>(
+        &mut self,
+        d: &Decision,
+        engine: &mut E,
+        motor: &mut M,
+        bus: &mut B,
+        t: f64,
+        dt: f64,
+        env: &dyn Env,
+    ) -> Result<(), StepError> {
+        let (a, pedal, c) = (&d.available, &d.pedal, &d.commands);
+        self.driver.integrate(d.error, dt, pedal.throttle >= 1.0, false);
         self.update_gearbox_table();
-        let driven = self.drive_machines(engine, motor, bus, &c, &a, t, dt, env)?;
+        let driven = self.drive_machines(engine, motor, bus, c, a, t, dt, env)?;
         let mut e = driven.energies;
         self.shift_gears(&mut e, dt);
-        self.book(&StepRecord { energies: e, driven: &driven, error, dt });
+        self.book(&StepRecord { energies: e, driven: &driven, error: d.error, dt });
         let o = &mut self.out;
         (o.throttle, o.brake_request, o.requested, o.electric_limit) =
-            (pedal.throttle, pedal.brake_force, s.requested, s.electric_limit);
+            (pedal.throttle, pedal.brake_force, d.requested, d.electric_limit);
         (o.motor_max, o.motor_min, o.factor_drive, o.factor_brake) =
             (a.motor_max, a.motor_min, a.factors.drive, a.factors.brake);
         o.clutch_torque = if self.driveline.clutch == Clutch::Locked {
@@ -593,7 +666,7 @@ impl HybridCar {
     /// torques, except while it cranks the engine: where a factor is 0 the motor draws or returns
     /// nothing, so that at the SOC limits it does not drain or fill the pack with its no-load
     /// losses (it takes them from the crankshaft instead).
-    fn motor_window(&self, pack: PowerWindow, f: &Factors) -> PowerWindow {
+    pub fn motor_window(&self, pack: PowerWindow, f: &Factors) -> PowerWindow {
         if self.cranking {
             pack
         } else {
@@ -631,13 +704,6 @@ impl HybridCar {
         let d = &mut self.driveline;
         d.set_grade(100.0 * self.grade);
         let mid = d.predict_mid(&loads, dt);
-        if c.engine_on && !engine.running() {
-            self.engine_started = t;
-        }
-        engine.set_running(c.engine_on);
-        if c.engine_on {
-            self.started_since_stop = true;
-        }
         let at = Surroundings {
             omega: mid.omega,
             v_dc: 0.0,

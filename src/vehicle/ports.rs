@@ -16,6 +16,55 @@ use crate::{boolean, enumeration, real};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
+/// A machine's torque on the shaft when the machine is another FMU, which holds the command it
+/// was given at a communication point over the whole step that follows and reports what it gave
+/// a step later. Over a step the shaft gets the torque the machine gives for the command it
+/// holds, predicted from what it reported (its limits, its full load), plus the payback of the
+/// last step's difference: what the machine reported it gave over that step less what the shaft
+/// got. So the chassis drives with the machine's response to its command without waiting a
+/// step for it, and over a run the shaft gets the machine's own impulse: only the last step's
+/// difference is left unpaid.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
+pub struct Held {
+    /// Impulse of the predicted torque since the communication point, N m s, and over how long, s.
+    given: f64,
+    time: f64,
+    /// The same at the last communication point, for the step the machine reports next.
+    closed: Option<(f64, f64)>,
+    /// The payback of the last difference, as a torque, and the time it still runs.
+    payback: f64,
+    remaining: f64,
+}
+
+impl Held {
+    /// At a communication point: the step just ended is the one the machine reports next.
+    pub fn close(&mut self) {
+        self.closed = Some((self.given, self.time));
+        (self.given, self.time) = (0.0, 0.0);
+    }
+
+    /// The torque over the next `dt`: `predicted` for the command held, plus the payback of the
+    /// difference between `reported` (the machine's torque over the last step) and what the
+    /// shaft got over it, spread over a step as long.
+    pub fn torque(&mut self, predicted: f64, reported: f64, dt: f64) -> f64 {
+        if let Some((given, time)) = self.closed.take() {
+            if time > 0.0 {
+                (self.payback, self.remaining) = ((reported * time - given) / time, time);
+            }
+        }
+        let mut torque = predicted;
+        if self.remaining > 0.0 {
+            let share = dt.min(self.remaining);
+            torque += self.payback * share / dt;
+            self.remaining -= share;
+        }
+        // the prediction's impulse alone: the payback already answers for the step before
+        self.given += predicted * dt;
+        self.time += dt;
+        torque
+    }
+}
+
 /// A motor place whose motor is an FMU outside the car.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct MotorPort {
@@ -41,6 +90,11 @@ pub struct MotorPort {
     pub electric_energy: f64,
     /// What the motor dissipated: its electric power less its shaft power, held over each step.
     pub losses: f64,
+    /// Whether the port holds its command from one communication point to the next and gives
+    /// the torque the motor will give for it (`Held`), as the hybrid's chassis does; otherwise
+    /// the torque the motor reported, and the car's last command goes out.
+    pub hold: bool,
+    pub held: Held,
 }
 
 impl MotorPort {
@@ -63,6 +117,17 @@ impl MotorPort {
             min_electric_power: PowerWindow::UNLIMITED.min,
             electric_energy: 0.0,
             losses: 0.0,
+            hold: false,
+            held: Held::default(),
+        }
+    }
+
+    /// The command the motor is told at a communication point: its torque reference and the
+    /// power the pack lets it draw and return.
+    pub fn command(&mut self, torque: f64, window: PowerWindow) {
+        if self.connected {
+            self.torque_reference = torque;
+            (self.max_electric_power, self.min_electric_power) = (window.max, window.min);
         }
     }
 }
@@ -105,10 +170,14 @@ impl ShaftMachine for MotorPort {
         if !self.connected {
             return Ok(0.0);
         }
-        self.torque_reference = torque;
-        (self.max_electric_power, self.min_electric_power) = (at.power.max, at.power.min);
         self.electric_energy += self.electric_power * dt;
         self.losses += (self.electric_power - self.torque * at.omega) * dt;
+        if self.hold {
+            // the reference it holds, within the limits it reported
+            let predicted = self.torque_reference.clamp(self.min_torque.min(0.0), self.max_torque.max(0.0));
+            return Ok(self.held.torque(predicted, self.torque, dt) * dt);
+        }
+        self.command(torque, at.power);
         Ok(self.torque * dt)
     }
 }
@@ -288,6 +357,8 @@ pub struct EnginePort {
     pub throttle: f64,
     pub speed: f64,
     pub on: bool,
+    // state: the torque on the crankshaft against the engine's (`Held`)
+    pub held: Held,
 }
 
 impl Default for EnginePort {
@@ -304,6 +375,31 @@ impl Default for EnginePort {
             throttle: 0.0,
             speed: 0.0,
             on: false,
+            held: Held::default(),
+        }
+    }
+}
+
+impl EnginePort {
+    /// The throttle that asks `torque` of the full load the engine reported, told at a
+    /// communication point (its on/off state is told as the car starts or stops it).
+    pub fn command(&mut self, torque: f64) {
+        let full = self.full_load_torque;
+        self.throttle = if torque > 0.0 && full > 0.0 { (torque / full).min(1.0) } else { 0.0 };
+    }
+
+    /// What the Engine FMU gives for the throttle and state it holds, from what it reported:
+    /// the throttle's share of its full load; closed, its over-running torque above idle and
+    /// nothing at or below; off, its over-running torque.
+    fn predicted(&self) -> f64 {
+        if !self.on {
+            self.overrun_torque
+        } else if self.throttle > 0.0 {
+            self.throttle * self.full_load_torque
+        } else if self.speed > self.idle_speed {
+            self.overrun_torque
+        } else {
+            0.0
         }
     }
 }
@@ -317,19 +413,11 @@ impl ShaftMachine for EnginePort {
         self.inertia
     }
 
-    /// The engine FMU runs on its own: over the car's step it gives the torque it reported; the
-    /// torque asked becomes the throttle it is told next, on the full load it reported.
-    fn drive(
-        &mut self,
-        torque: f64,
-        _: Surroundings,
-        _: f64,
-        dt: f64,
-        _: &dyn Env,
-    ) -> Result<f64, StepError> {
-        let full = self.full_load_torque;
-        self.throttle = if torque > 0.0 && full > 0.0 { (torque / full).min(1.0) } else { 0.0 };
-        Ok(self.torque * dt)
+    /// The engine FMU runs on its own with the throttle it was told at the communication point
+    /// (`command`): over the car's step it gives what it gives for that throttle (`Held`); a
+    /// torque asked between communication points changes nothing it is told.
+    fn drive(&mut self, _: f64, _: Surroundings, _: f64, dt: f64, _: &dyn Env) -> Result<f64, StepError> {
+        Ok(self.held.torque(self.predicted(), self.torque, dt) * dt)
     }
 }
 

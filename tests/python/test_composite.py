@@ -179,17 +179,19 @@ def test_the_map_based_motor_in_place_of_the_analytic_one(tmp_path):
 @pytest.mark.parametrize("strategy", [3, 4])
 def test_the_composite_hybrid_gives_the_monolithic_fuel_over_the_nedc(strategy, engine):
     """The full and the simple hybrid at 10 ms in each engine (the belt motor, the TMK0175-050,
-    chosen by motorTypeNumber) against the HybridVehicle, as the Rust test measures them in one
-    process: the commands reach the machines a step late, the fuel moves against the charge
-    (+2.2 % and -1.3 %), the charge-corrected fuel stays within 0.6 %; at the car's own 5 ms
-    both are within 0.14 % (the Rust test). The SOC within 0.01, and the chassis' books closed to
-    rounding."""
+    chosen by motorTypeNumber) against the HybridVehicle: the chassis decides at the
+    communication point and drives with what the machines give for it, so the fuel is within
+    1 % and the charge-corrected fuel within 0.5 % (measured: +0.17 % and -0.02 %, the same
+    digits as the Rust test in one process). The SOC within 0.002, the distance, the trace, and
+    the chassis' books closed to rounding."""
     m = composite.hybrid_monolithic(strategy)
     c, _ = composite.hybrid_composite(strategy, 0.01, engine)
-    assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.01, (c, m)
-    assert abs(c["engine.fuelMass"] / m["engine.fuelMass"] - 1.0) < 0.03, (c, m)
-    assert abs(c["battery.SOC"] - m["battery.SOC"]) < 0.01, (c, m)
+    assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.005, (c, m)
+    assert abs(c["engine.fuelMass"] / m["engine.fuelMass"] - 1.0) < 0.01, (c, m)
+    assert abs(c["battery.SOC"] - m["battery.SOC"]) < 0.002, (c, m)
     assert abs(c["chassis.distance"] / m["chassis.distance"] - 1.0) < 1e-3, (c, m)
+    if "engine.restarts" in c:  # fmpy's runs read the Integer too
+        assert abs(c["engine.restarts"] - m["engine.restarts"]) <= 1, (c, m)
     assert c["chassis.traceErrorMax"] < 1.5 * m["chassis.traceErrorMax"], (c, m)
     assert abs(c["chassis.shaftBalanceResidual"]) < 1e-9 * c["chassis.energyEngineShaft"], c
 
@@ -197,8 +199,8 @@ def test_the_composite_hybrid_gives_the_monolithic_fuel_over_the_nedc(strategy, 
 def test_the_hybrid_runs_in_libcosim_as_in_fmpy_and_as_the_monolithic_car():
     """The simple hybrid with the Motor FMU's default motor (TMK0175-100: no Enumeration
     parameter) in libcosim: the same values as fmpy at the same step (300 s, the connectors), and
-    over the NEDC the charge-corrected fuel of the HybridVehicle with the same motor within 1 %
-    (at 10 ms the fuel itself moves against the charge, as with the TMK0175-050)."""
+    over the NEDC at 10 ms the HybridVehicle's with the same motor: fuel within 1 %, charge-corrected
+    fuel within 0.5 % (measured -0.05 % and -0.04 %)."""
     system = composite.hybrid_system(4, "TMK0175_100")
     names = ["engine.fuelMass", "battery.SOC", "EM.torque", "chassis.engine.throttle", "engine.torque"]
     # A binary-fraction step: fmpy adds the step to a float time (at 10 ms it reads 58.91999999999685
@@ -216,8 +218,8 @@ def test_the_hybrid_runs_in_libcosim_as_in_fmpy_and_as_the_monolithic_car():
     assert np.array(lc["engine.fuelMass"])[-1] > 0.02, "the engine ran (32 g in 300 s)"
     m = composite.hybrid_monolithic(4, "TMK0175_100")
     c, _ = composite.hybrid_composite(4, 0.01, "libcosim", "TMK0175_100")
-    assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.01, (c, m)
-    assert abs(c["engine.fuelMass"] / m["engine.fuelMass"] - 1.0) < 0.05, (c, m)
+    assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.005, (c, m)
+    assert abs(c["engine.fuelMass"] / m["engine.fuelMass"] - 1.0) < 0.01, (c, m)
     assert abs(c["battery.SOC"] - m["battery.SOC"]) < 0.01, (c, m)
 
 
