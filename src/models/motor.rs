@@ -79,6 +79,9 @@ pub struct MotorFmu {
     pub decay: Decay,
     pub total: Energies,
     pub derating_on: bool,
+    /// Whether a step has been taken since initialization (until then the armature is at rest
+    /// at the speed the motor is given: `at_rest`).
+    pub stepped: bool,
     // outputs
     pub out: Outputs,
 }
@@ -145,6 +148,7 @@ impl Default for MotorFmu {
             decay: Decay::default(),
             total: Energies::default(),
             derating_on: false,
+            stepped: false,
             out: Outputs::default(),
         };
         m.data = m.selected();
@@ -181,6 +185,15 @@ fn check_motor(d: &MotorData) -> Result<(), String> {
 pub const NO_POWER_LIMIT: f64 = 1e9;
 
 impl MotorFmu {
+    /// The start: a running motor at zero current, its integrator holding the back-EMF of the
+    /// speed it is given at the start time, whether the importer gives that speed in
+    /// initialization mode or only before the first step (fmucontainer, and many masters that
+    /// set inputs after initialization): both start alike.
+    fn at_rest(&mut self) {
+        if self.gains.ki > 0.0 {
+            self.arm = Armature { i1: 0.0, z: self.data.k_m * self.omega / self.gains.ki };
+        }
+    }
     fn selected(&self) -> MotorData {
         match self.motor_type {
             MotorType::Tmk0175_050 => TMK0175_050,
@@ -643,14 +656,17 @@ impl Model for MotorFmu {
         self.map = if self.model_type == ModelType::Map { Some(Arc::new(self.load_map(env)?)) } else { None };
         self.theta = self.theta0;
         self.total = Energies::default();
-        // A running motor at zero current: the integrator holds the back-EMF.
-        self.arm = Armature { i1: 0.0, z: self.data.k_m * self.omega / self.gains.ki };
+        self.at_rest();
+        self.stepped = false;
         self.derating_on = false;
         self.update_outputs();
         Ok(())
     }
 
     fn update_outputs(&mut self) {
+        if !self.stepped {
+            self.at_rest();
+        }
         self.settle_bus();
         let drive = self.drive();
         let d = &self.data;
@@ -698,6 +714,10 @@ impl Model for MotorFmu {
     }
 
     fn step(&mut self, _t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
+        if !self.stepped {
+            self.at_rest();
+            self.stepped = true;
+        }
         self.settle_bus();
         let (limit, derate) = self.current_limit();
         let on = derate < 1.0;
@@ -755,6 +775,33 @@ mod tests {
             m.step(t, h, &Silent).unwrap();
         }
         m.update_outputs();
+    }
+
+    /// The speed given after initialization, before the first step (fmucontainer does so), starts
+    /// the motor as the same speed given in initialization mode: the same bits over 20 ms, a
+    /// spinning motor at its no-load draw. Settled at rest and then spun, it would brake with
+    /// 30 N m and return 2 kW in the first step (the TMK0175-050 at 667 rpm and 854 V).
+    #[test]
+    fn a_speed_given_after_initialization_starts_the_motor_as_in_it() {
+        let spin = |m: &mut MotorFmu| {
+            (m.motor_type, m.internal_step) = (MotorType::Tmk0175_050, 0.005);
+            (m.omega, m.v_dc, m.torque_ref) = (69.813, 853.9, 0.0);
+        };
+        let mut in_init = motor(spin);
+        let mut after = motor(|m| {
+            spin(m);
+            m.omega = 0.0;
+        });
+        spin(&mut after);
+        for k in 0..4 {
+            in_init.step(k as f64 * 0.005, 0.005, &Silent).unwrap();
+            after.step(k as f64 * 0.005, 0.005, &Silent).unwrap();
+            in_init.update_outputs();
+            after.update_outputs();
+            assert_eq!(in_init.out.p_elec.to_bits(), after.out.p_elec.to_bits(), "step {k}");
+            assert_eq!(in_init.out.torque.to_bits(), after.out.torque.to_bits(), "step {k}");
+            assert!(after.out.p_elec > 0.0 && after.out.p_elec < 100.0, "{}", after.out.p_elec);
+        }
     }
 
     /// A test cycle: accelerate, cruise, brake, with the speed following the torque roughly.

@@ -60,7 +60,7 @@ impl Slot {
     }
 
     /// Sets the motor up for a run: its type from the choice, the car's initial temperature,
-    /// internal step and bus voltage, its current loop holding the back-EMF of `omega`.
+    /// internal step and bus voltage, its current loop holding the back-EMF of `at.omega`.
     pub fn initialize(
         &mut self,
         theta0: f64,
@@ -83,6 +83,9 @@ impl Slot {
         m.omega = at.omega;
         m.torque_ref = 0.0;
         m.initialize(env)?;
+        // The car gave the motor its speed at the start: its armature starts from that one, not
+        // from the mid-step speed the first step passes.
+        m.stepped = true;
         self.peak_temperature = m.theta;
         Ok(())
     }

@@ -48,12 +48,10 @@ def test_a_container_is_the_system_as_one_fmu(root, name):
     with redirect_stdout(io.StringIO()):
         r = simulate_fmu(fmu, stop_time=stop, output_interval=1.0, output=NAMES)
     _, lc = ssp.run_libcosim(system, step, stop, NAMES)
-    # fmucontainer initializes a loop of links without exchanging its values (it says so), while
-    # libcosim passes the outputs to the inputs once in initialization; only the pure-ICE car feels
-    # it, whose engine is cranked at t = 0 with the chassis' start values instead of the machines'
-    # (measured after 60 s: the pack's chemical energy 1.3 % apart, 35 J, the SOC 1.9e-5): a
-    # known difference of that container, held to its measured size here
-    tolerance = 0.02 if name == "HybridCar1" else 1e-6
+    # fmucontainer gives the components their linked inputs only before the first step, not in
+    # initialization mode as libcosim does; our FMUs start alike either way (the Motor's armature
+    # starts at the speed it has when the first step begins), so every container is held to 1e-6
+    tolerance = 1e-6
     for n in NAMES:
         a, b = np.array(r[n][1:]), np.array(lc[n])
         assert a.shape == b.shape, n
