@@ -178,12 +178,8 @@ impl Model for HybridChassis {
     fn update_outputs(&mut self) {
         self.car.update_outputs();
         if self.decided.is_none() {
-            // The communication point's time to the nanosecond, as libcosim counts it: a master
-            // that adds its steps in floating point reaches a cycle's corner an ulp early or late
-            // (11.000000000000002 s for the NEDC's first start), and a decision taken there
-            // would move by a step from one master to the other.
-            let at = (self.car.now * 1e9).round() / 1e9;
-            let d = self.car.decide(&mut self.engine, &self.motor, &self.bus, at);
+            let d =
+                self.car.decide(&mut self.engine, &self.motor, &self.bus, to_the_nanosecond(self.car.now));
             let (engine, motor) = d.machine_torques();
             self.engine.command(engine);
             let window = self.car.motor_window(self.bus.power_window(), d.factors());
@@ -212,6 +208,14 @@ impl Model for HybridChassis {
             None => self.car.advance(engine, motor, bus, t, h, env),
         }
     }
+}
+
+/// A communication point's time to the nanosecond, as libcosim counts it: a master that adds its
+/// steps in floating point reaches a cycle's corner an ulp early or late (11.000000000000002 s for
+/// the NEDC's first start in fmucontainer), and a decision taken there would move by a step from
+/// one master to the other.
+fn to_the_nanosecond(t: f64) -> f64 {
+    (t * 1e9).round() / 1e9
 }
 
 // These tests gather the FMU's resources (or characterize a motor) with the build tools.
@@ -315,12 +319,12 @@ mod tests {
     ///
     /// | strategy | step | fuel | charge-corrected fuel | SOC at the end | engine starts |
     /// |---|---|---|---|---|---|
-    /// | simple hybrid | 20 ms | -0.37 % | -0.29 % | 0.5829 against 0.5843 | 9 / 9 |
-    /// | | 10 ms | -0.02 % | -0.02 % | 0.5842 | 9 / 9 |
+    /// | simple hybrid | 10 ms | -0.03 % | -0.02 % | 0.5842 against 0.5843 | 9 / 9 |
     /// | | 5 ms | -0.00 % | -0.00 % | 0.5843 | 9 / 9 |
-    /// | full hybrid | 20 ms | +1.61 % | +1.55 % | 0.6025 against 0.6020 | 37 / 31 |
-    /// | | 10 ms | +0.17 % | +0.18 % | 0.6017 | 31 / 31 |
+    /// | full hybrid | 10 ms | +0.17 % | +0.18 % | 0.6017 against 0.6020 | 31 / 31 |
     /// | | 5 ms | -0.02 % | -0.01 % | 0.6018 | 31 / 31 |
+    ///
+    /// (docs/composites.md has 20 ms, and the same runs in fmpy, libcosim and Ecos.)
     ///
     /// The chassis decides at each communication point (what the machines are told is what it
     /// drives with next) and gives the crankshaft the torques the machines give for what they
