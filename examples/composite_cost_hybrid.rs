@@ -1,17 +1,22 @@
 //! What the composite simple hybrid (HybridCar4.ssp: HybridChassis, Engine, Motor with the
 //! TMK0175-050, Battery) costs per NEDC in its FMUs alone, as `composite_cost` measures the
 //! electric car: the four shared libraries driven through their C API by the leanest Jacobi
-//! master (value references looked up once, one get and one set per connection).
+//! master (value references looked up once, one get and one set per connection), with the
+//! parameters and the wiring of the system file itself (`tools::ssp::hybrid_car`).
 //! `composite_cost_hybrid [step_s]`.
 #[path = "../tests/common/mod.rs"]
 mod common;
 use common::*;
+use powertrain::models::motor::MotorType;
+use powertrain::tools::ssp::{hybrid_car, Param};
+use powertrain::vehicle::hybrid_strategy::HybridStrategy;
 
 fn main() {
     let h: f64 = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(0.01);
     let root = env!("CARGO_MANIFEST_DIR");
     let uri = |dir: &str| format!("file://{root}/{dir}");
     powertrain::tools::packaging::spec("HybridChassis").and_then(|s| s.resource_dir()).unwrap();
+    let system = hybrid_car(HybridStrategy::SimpleHybrid, MotorType::Tmk0175_050);
     let fmus = [
         (
             "chassis",
@@ -26,43 +31,37 @@ fn main() {
         .iter()
         .map(|(n, f, dir)| f.instantiate_with(n, &f.guid, Some(&uri(dir)), false).unwrap())
         .collect();
-    let (chassis, engine, motor, battery) = (&inst[0], &inst[1], &inst[2], &inst[3]);
-    assert_eq!(motor.set("internalStep", 0.005), OK);
-    assert_eq!(motor.set_int("motorType", 1), OK, "TMK0175_050");
-    let d = powertrain::physics::pm_motor::TMK0175_050;
-    assert_eq!(chassis.set("EM.J", d.j), OK);
-    assert_eq!(chassis.set("EM.mass", d.mass), OK);
-    assert_eq!(battery.set_int("pack.nParallel", 4), OK);
-    assert_eq!(battery.set("SOC0", 0.7), OK);
+    let by_name =
+        |name: &str| &inst[fmus.iter().position(|f| f.0 == name).expect("a component of the system")];
+    for c in &system.components {
+        let i = by_name(c.name);
+        for (p, v) in &c.parameters {
+            let status = match v {
+                Param::Real(x) => i.set(p, *x),
+                Param::Integer(n) => i.set_int(p, *n),
+                Param::Boolean(b) => i.set_bool(p, *b),
+                Param::Enumeration(item) => panic!("{}.{p} = {item}: the hybrids' files set numbers", c.name),
+            };
+            assert_eq!(status, OK, "{}.{p}", c.name);
+        }
+    }
+    let (chassis, engine, battery) = (by_name("chassis"), by_name("engine"), by_name("battery"));
     for i in &inst {
         i.start();
     }
-    // (from, output, to, input): the wiring of build/ssp/HybridCar4.ssp, Reals
-    let wires: Vec<(&Instance, u32, &Instance, u32)> = [
-        (chassis, "engine.throttle", engine, "throttle"),
-        (chassis, "engine.speed", engine, "speed"),
-        (engine, "torque", chassis, "engine.torque"),
-        (engine, "fullLoadTorque", chassis, "engine.fullLoadTorque"),
-        (engine, "overrunTorque", chassis, "engine.overrunTorque"),
-        (engine, "bestTorque", chassis, "engine.bestTorque"),
-        (chassis, "EM.torqueReference", motor, "torqueReference"),
-        (chassis, "EM.speed", motor, "speed"),
-        (chassis, "EM.dcVoltage", motor, "dcVoltage"),
-        (motor, "torque", chassis, "EM.torque"),
-        (motor, "maxTorque", chassis, "EM.maxTorque"),
-        (motor, "minTorque", chassis, "EM.minTorque"),
-        (motor, "electricPower", chassis, "EM.electricPower"),
-        (motor, "temperature", chassis, "EM.temperature"),
-        (chassis, "battery.current", battery, "current"),
-        (battery, "voltage", chassis, "battery.voltage"),
-        (battery, "SOC", chassis, "battery.SOC"),
-        (battery, "temperature", chassis, "battery.temperature"),
-    ]
-    .into_iter()
-    .map(|(a, o, b, i)| (a, a.fmu.vr(o), b, b.fmu.vr(i)))
-    .collect();
-    // and the one Boolean: chassis.engine.engineOn to engine.engineOn
-    let (on_out, on_in) = (chassis.fmu.vr("engine.engineOn"), engine.fmu.vr("engineOn"));
+    // (from, output, to, input): the system's connections, Reals; and its one Boolean,
+    // chassis.engine.engineOn to engine.engineOn
+    let boolean = ("engine.engineOn", "engineOn");
+    let wires: Vec<(&Instance, u32, &Instance, u32)> = system
+        .connections
+        .iter()
+        .filter(|c| (c.from.1.as_str(), c.to.1.as_str()) != boolean)
+        .map(|c| {
+            let (a, b) = (by_name(c.from.0), by_name(c.to.0));
+            (a, a.fmu.vr(&c.from.1), b, b.fmu.vr(&c.to.1))
+        })
+        .collect();
+    let (on_out, on_in) = (chassis.fmu.vr(boolean.0), engine.fmu.vr(boolean.1));
     let n = (1180.0 / h).round() as usize;
     let mut values = vec![0.0; wires.len()];
     let mut on = 0;
