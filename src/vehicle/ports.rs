@@ -20,8 +20,8 @@ use std::sync::LazyLock;
 /// was given at a communication point over the whole step that follows and reports what it gave
 /// a step later. Over a step the shaft gets the torque the machine gives for the command it
 /// holds, predicted from what it reported (its limits, its full load), plus the payback of the
-/// last step's difference: what the machine reported it gave over that step less what the shaft
-/// got. So the chassis drives with the machine's response to its command without waiting a
+/// last step's difference: what the machine reported it gave over that step less what was
+/// predicted for it. So the chassis drives with the machine's response to its command without waiting a
 /// step for it, and over a run the shaft gets the machine's own impulse: only the last step's
 /// difference is left unpaid.
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
