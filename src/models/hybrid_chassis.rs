@@ -178,8 +178,9 @@ impl Model for HybridChassis {
     fn update_outputs(&mut self) {
         self.car.update_outputs();
         if self.decided.is_none() {
-            let d =
-                self.car.decide(&mut self.engine, &self.motor, &self.bus, to_the_nanosecond(self.car.now));
+            // for a step as long as the internal one (the host's step, not known yet, is split so)
+            let (t, dt) = (to_the_nanosecond(self.car.now), self.car.step_length());
+            let d = self.car.decide(&mut self.engine, &self.motor, &self.bus, t, dt);
             let (engine, motor) = d.machine_torques();
             self.engine.command(engine);
             let window = self.car.motor_window(self.bus.power_window(), d.factors());
@@ -369,8 +370,11 @@ mod tests {
                 );
                 assert!((fuel / fuel_mono - 1.0).abs() < fuel_tolerance, "{st:?} {h}: {fuel} kg");
                 assert!((soc - soc_mono).abs() < 2e-3, "{st:?} {h}");
-                // the engine started as often as in the monolithic car, within one
-                assert!(c.engine.restarts.abs_diff(mono.engine.restarts) <= 1, "{st:?} {h}: starts");
+                // the engine started as often as in the monolithic car, within one; the full
+                // hybrid's count is not a converged number (the monolithic car: 31 at 1 to 5 ms,
+                // 34 at 0.5 ms): within a tenth of it
+                let starts = if st == HybridStrategy::FullHybrid { 3 } else { 1 };
+                assert!(c.engine.restarts.abs_diff(mono.engine.restarts) <= starts, "{st:?} {h}: starts");
                 // The chassis' books close to rounding, as the monolithic car's.
                 let b = c.chassis.balance();
                 assert!(b.residual().abs() < 1e-9 * c.engine.fuel_energy, "{st:?} {h}: {b}");

@@ -75,6 +75,15 @@ pub struct MotorFmu {
     pub v_bus: f64,
     pub arm: Armature,
     pub theta: f64,
+    /// The temperature the armature's resistance is taken at: the copper's, moved only once it
+    /// has left a band of `COPPER_BAND` around it, so that the current loop's rates, and their
+    /// exponentials (`rates`), stay the same from step to step.
+    pub theta_copper: f64,
+    /// How long the resistance has been held, s, and the copper's temperature when it was taken.
+    pub copper_held: f64,
+    pub copper_from: f64,
+    #[serde(skip)]
+    pub rates: pm_motor::Rates,
     #[serde(skip)]
     pub decay: Decay,
     pub total: Energies,
@@ -145,6 +154,10 @@ impl Default for MotorFmu {
             map: None,
             arm: Armature::default(),
             theta: ZERO_CELSIUS + 20.0,
+            theta_copper: ZERO_CELSIUS + 20.0,
+            copper_held: 0.0,
+            copper_from: ZERO_CELSIUS + 20.0,
+            rates: pm_motor::Rates::default(),
             decay: Decay::default(),
             total: Energies::default(),
             derating_on: false,
@@ -182,6 +195,15 @@ fn check_motor(d: &MotorData) -> Result<(), String> {
 }
 
 /// The power limit an unconnected maxElectricPower input holds, 1 GW: none for any motor here.
+/// How far the copper's temperature moves before its resistance is taken anew, K: with the
+/// copper's 0.392 %/K, a relative error in the armature resistance of at most 1e-4, so in the
+/// copper losses (most of a loss that is itself a few per cent of the motor's energy) and in the
+/// loop's rates; across it the motor's energy moves well below 1e-5.
+pub const COPPER_BAND: f64 = 0.025;
+/// ... and at least this often, s, so that a motor that settles takes its resistance at the
+/// temperature it settled at (its steady state is then the one of the resistance it has).
+pub const COPPER_HOLD: f64 = 1.0;
+
 pub const NO_POWER_LIMIT: f64 = 1e9;
 
 impl MotorFmu {
@@ -224,7 +246,7 @@ impl MotorFmu {
         if !self.power_limited() {
             return raw;
         }
-        let (hi, lo) = self.data.power_range(self.omega, self.theta, self.p_max, self.p_min);
+        let (hi, lo) = self.data.power_range(self.omega, self.theta_copper, self.p_max, self.p_min);
         raw.clamp(lo, hi)
     }
 
@@ -243,9 +265,14 @@ impl MotorFmu {
             return i_ref;
         }
         let offset = stored * i1 * i1;
-        let r = d.r_a(self.theta) + stored;
-        let (hi, lo) =
-            pm_motor::power_current_range(r, d.k_m * self.omega, self.p_max + offset, self.p_min + offset);
+        let r = d.r_a(self.theta_copper) + stored;
+        let (hi, lo) = pm_motor::power_current_piece(
+            r,
+            d.k_m * self.omega,
+            self.p_max + offset,
+            self.p_min + offset,
+            i1,
+        );
         let i2 = d.iron_current(self.omega);
         i_ref.clamp(lo - i2, hi - i2)
     }
@@ -256,9 +283,10 @@ impl MotorFmu {
     /// inductance gives back as the current falls; a step that still leaves the window is taken
     /// again with a reference between this one and the present current's that meets its edge.
     fn advance_within_window(&mut self, held: Held, h: f64) -> Energies {
-        let run = |i_ref: f64| {
+        let mut rates = self.rates;
+        let mut run = |i_ref: f64| {
             let mut arm = self.arm;
-            let e = self.data.advance(self.gains, Held { i_ref, ..held }, &mut arm, h);
+            let e = self.data.advance_cached(self.gains, Held { i_ref, ..held }, &mut arm, h, &mut rates);
             (e, arm)
         };
         let (mut e, mut arm) = run(held.i_ref);
@@ -297,6 +325,7 @@ impl MotorFmu {
                 }
             }
         }
+        self.rates = rates;
         self.arm = arm;
         e
     }
@@ -316,11 +345,11 @@ impl MotorFmu {
     /// The analytic model's range of the torque-producing current at speed w and bus voltage
     /// v_dc: the current limit, the voltage's reach and the power window. (driving, braking)
     fn window(&self, w: f64, v_dc: f64, limit: f64) -> (f64, f64) {
-        let (hi, lo) = self.data.current_range(w, self.theta, v_dc, limit);
+        let (hi, lo) = self.data.current_range(w, self.theta_copper, v_dc, limit);
         if !self.power_limited() {
             return (hi, lo);
         }
-        let (p_hi, p_lo) = self.data.power_range(w, self.theta, self.p_max, self.p_min);
+        let (p_hi, p_lo) = self.data.power_range(w, self.theta_copper, self.p_max, self.p_min);
         (hi.min(p_hi), lo.max(p_lo))
     }
 
@@ -351,7 +380,12 @@ impl MotorFmu {
     }
 
     fn held(&self, limit: f64) -> Held {
-        Held { omega: self.omega, v_dc: self.v_bus, i_ref: self.current_reference(limit), theta: self.theta }
+        Held {
+            omega: self.omega,
+            v_dc: self.v_bus,
+            i_ref: self.current_reference(limit),
+            theta: self.theta_copper,
+        }
     }
 
     /// The map variant's torque now: the reference within the derated curves.
@@ -383,7 +417,7 @@ impl MotorFmu {
         // above the bus voltage's reach both bounds cross: the inverter then gives what it can
         let i_t = if hi >= lo { wanted.clamp(lo, hi) } else { 0.5 * (hi + lo) };
         let i1 = i_t + d.iron_current(omega);
-        (d.r_a(self.theta) * i1 + d.k_m * omega) * i1
+        (d.r_a(self.theta_copper) * i1 + d.k_m * omega) * i1
     }
 
     /// The inverter's voltage for the inputs of now: dcVoltage, or, behind a source resistance,
@@ -655,6 +689,9 @@ impl Model for MotorFmu {
         self.gains = PiGains::for_bandwidth(&self.data, self.bandwidth);
         self.map = if self.model_type == ModelType::Map { Some(Arc::new(self.load_map(env)?)) } else { None };
         self.theta = self.theta0;
+        self.theta_copper = self.theta0;
+        self.copper_held = 0.0;
+        self.copper_from = self.theta0;
         self.total = Energies::default();
         self.at_rest();
         self.stepped = false;
@@ -694,7 +731,7 @@ impl Model for MotorFmu {
             o.voltage = d.inverter_voltage(self.gains, held, &self.arm);
             o.p_elec = o.voltage * i1;
             o.p_mech = o.torque * self.omega;
-            o.p_copper = d.r_a(self.theta) * i1 * i1;
+            o.p_copper = d.r_a(self.theta_copper) * i1 * i1;
             o.p_iron = d.r_f * i2 * i2;
             o.p_mech_loss = self.omega * d.loss_torque(self.omega);
             o.p_loss = o.p_copper + o.p_iron + o.p_mech_loss;
@@ -748,6 +785,15 @@ impl Model for MotorFmu {
         };
         self.theta =
             self.data.thermal.step_cached(&mut self.decay, self.theta, self.ambient, e.losses() / h, h);
+        self.copper_held += h;
+        if (self.theta - self.theta_copper).abs() > COPPER_BAND || self.copper_held >= COPPER_HOLD {
+            // Taken half the last hold's rise ahead (within a band): over the next hold the
+            // resistance is then as often above the copper's as below it, not always behind.
+            let rise = (self.theta - self.copper_from).clamp(-COPPER_BAND, COPPER_BAND);
+            self.copper_from = self.theta;
+            self.theta_copper = self.theta + 0.5 * rise;
+            self.copper_held = 0.0;
+        }
         self.total.add(&e);
         Ok(())
     }

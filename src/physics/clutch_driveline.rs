@@ -220,6 +220,17 @@ impl ClutchDriveline {
         self.car.mass + 4.0 * self.car.wheel_inertia / (r * r)
     }
 
+    /// How the car's speed answers a force at the wheels through `gear` with the clutch locked:
+    /// the acceleration per newton, and the road load's deceleration now, m/s^2 (the force
+    /// drives the car and, through the gear, the crankshaft: M_eq + eta J_p (tau / r)^2).
+    /// What the driver's request over a step needs to be implicit.
+    #[inline]
+    pub fn response(&self, gear: i32) -> (f64, f64) {
+        let k = self.gearbox.ratio(gear) / self.car.radius;
+        let m = self.m_eq() + self.gearbox.efficiency(gear) * self.j_p * k * k;
+        (1.0 / m, self.resisting(self.v, 0.0) / m)
+    }
+
     /// Speed of the clutch's gearbox side for car speed v.
     #[inline]
     pub fn omega_gear(&self, v: f64) -> f64 {

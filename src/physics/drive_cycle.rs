@@ -83,14 +83,19 @@ impl DriveCycle {
         if t < 0.0 {
             return self.speed[0];
         }
-        // exact: within the first pass tp is t itself
-        let tp = t % self.period();
+        let period = self.period();
+        // exact: within the first pass tp is t itself (and the remainder, a libm call, is not needed)
+        let tp = if t < period { t } else { t % period };
         let h = *hint;
-        let i = match (self.time.get(h.wrapping_sub(1)), self.time.get(h)) {
-            (Some(&t0), Some(&t1)) if t0 <= tp && tp < t1 => h,
-            // the next interval (once a sample: a second of a cycle, a thousand 1 ms steps) or a
-            // step back: a search; at least 1 because a NaN time finds no sample before it
-            _ => self.time.partition_point(|x| *x <= tp).max(1),
+        let within = |i: usize| matches!((self.time.get(i.wrapping_sub(1)), self.time.get(i)), (Some(&t0), Some(&t1)) if t0 <= tp && tp < t1);
+        let i = if within(h) {
+            h
+        } else if within(h + 1) {
+            // the next interval: once a sample (a second of a cycle) for a caller stepping forward
+            h + 1
+        } else {
+            // a jump or a step back: a search; at least 1 because a NaN time finds no sample before it
+            self.time.partition_point(|x| *x <= tp).max(1)
         };
         *hint = i;
         let (t0, t1) = (self.time[i - 1], self.time[i]);

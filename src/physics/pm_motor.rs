@@ -419,10 +419,32 @@ impl Modal {
 
 /// Integrals over [0, d] of products of (c0 + c1 e^{l1 t} + c2 e^{l2 t}): the table of
 /// int e^{(r_j + r_k) t} dt for the rates r = (0, l1, l2) is made once per piece.
+#[derive(Clone, Copy, Debug, Default)]
 struct Products {
     e: [[f64; 3]; 3],
     /// e^{l1 d} and e^{l2 d}, for the state at the end of the piece.
     end: [f64; 2],
+}
+
+/// The last whole step's table, kept between steps: the rates depend only on the gains and the
+/// resistance, so a caller that holds the resistance (a motor whose temperature moved less than a
+/// band) and steps with one length reuses its two exponentials. Exact: a table is reused only for
+/// the very same rates and length.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Rates {
+    key: [f64; 3],
+    products: Products,
+}
+
+impl Rates {
+    fn products(&mut self, l: [f64; 2], d: f64) -> Products {
+        let key = [l[0], l[1], d];
+        if key != self.key {
+            self.products = Products::new(l, d);
+            self.key = key;
+        }
+        self.products
+    }
 }
 
 impl Products {
@@ -453,7 +475,7 @@ impl Products {
 
 impl Loop<'_> {
     /// The energies of one piece and its final state, in closed form where the regime allows.
-    fn piece(&self, reg: &Regime, x0: &Armature, left: f64) -> (f64, Armature, [f64; 3]) {
+    fn piece(&self, reg: &Regime, x0: &Armature, left: f64, rates: &mut Rates) -> (f64, Armature, [f64; 3]) {
         let kp = self.g.kp;
         let ki = self.g.ki;
         match reg {
@@ -469,7 +491,7 @@ impl Loop<'_> {
                     let i1 = [m.eq[0], m.u[0][0], m.u[1][0]];
                     let z = [m.eq[1], m.u[0][1], m.u[1][1]];
                     let v = [v_eq, p[0], p[1]];
-                    let whole = Products::new(m.l, left);
+                    let whole = rates.products(m.l, left);
                     // The output's only extremum, where p1 l1 e^{l1 t} + p2 l2 e^{l2 t} = 0.
                     // Both rates are negative, so |V| never exceeds |V*| + |p1| + |p2|: when that
                     // bound is inside the bus voltage (most steps), no crossing needs looking for.
@@ -531,6 +553,18 @@ impl MotorData {
     /// Advances the armature and its controller by h with `held` constant, and returns the
     /// energies of the step, integrated exactly over every piece between regime changes.
     pub fn advance(&self, g: PiGains, held: Held, x: &mut Armature, h: f64) -> Energies {
+        self.advance_cached(g, held, x, h, &mut Rates::default())
+    }
+
+    /// `advance` with the caller's table of the loop's rates, kept from its last step.
+    pub fn advance_cached(
+        &self,
+        g: PiGains,
+        held: Held,
+        x: &mut Armature,
+        h: f64,
+        rates: &mut Rates,
+    ) -> Energies {
         let lp = Loop { m: self, g, h: held, r: self.r_a(held.theta), i2: self.iron_current(held.omega) };
         let mut e = Energies::default();
         let t_loss = self.loss_torque(held.omega);
@@ -543,10 +577,10 @@ impl MotorData {
                 *x = lp.state(&reg, x, 0.0).0; // the integrator joins the tracked value
             }
             let (d, end, [vi, i1sq, i1]) = if pieces < 64 {
-                lp.piece(&reg, x, left)
+                lp.piece(&reg, x, left, rates)
             } else {
                 let (x1, _) = lp.state(&reg, x, left);
-                let (_, _, ints) = lp.piece(&reg, x, left);
+                let (_, _, ints) = lp.piece(&reg, x, left, rates);
                 (left, x1, ints)
             };
             e.add(&Energies {
@@ -607,6 +641,34 @@ pub fn power_current_range(r: f64, emf: f64, p_max: f64, p_min: f64) -> (f64, f6
         (hi, lo)
     } else {
         (-lo, -hi)
+    }
+}
+
+/// `power_current_range` for a current that moves from `now` over a step: the piece of the range
+/// that holds `now`. With the inductance's share of a short step (the resistance then R + L/2h)
+/// the return's parabola is narrow, and the return it allows can exclude an interval around
+/// its vertex: a braking current beyond that interval (larger, returning less as more of it
+/// goes into copper and the field) is in the window as well, and the piece that holds zero
+/// would pull it back across the excluded interval, giving the pack more than the window at
+/// the step's end and leaving the motor short of its braking torque the shorter the step.
+pub fn power_current_piece(r: f64, emf: f64, p_max: f64, p_min: f64, now: f64) -> (f64, f64) {
+    let (hi, lo) = power_current_range(r, emf, p_max, p_min);
+    let b = emf.abs();
+    let x = if emf >= 0.0 { now } else { -now };
+    let d_min = b * b + 4.0 * r * p_min;
+    if !(r > 0.0 && b > 0.0 && d_min > 0.0) {
+        return (hi, lo);
+    }
+    let far_min = -(b + d_min.sqrt()) / (2.0 * r);
+    if x > far_min {
+        return (hi, lo);
+    }
+    let d_max = b * b + 4.0 * r * p_max;
+    let far_max = if p_max.is_finite() { -(b + d_max.sqrt()) / (2.0 * r) } else { f64::NEG_INFINITY };
+    if emf >= 0.0 {
+        (far_min, far_max)
+    } else {
+        (-far_max, -far_min)
     }
 }
 

@@ -32,6 +32,8 @@ pub struct Shift {
     pub to: i32,
     /// Changes begun so far.
     pub count: i32,
+    /// The crankshaft's speed the change began at, rad/s.
+    pub speed: f64,
 }
 
 impl ShiftSchedule {
@@ -60,8 +62,8 @@ impl ShiftSchedule {
 }
 
 impl Shift {
-    pub fn begin(&mut self, from: i32, to: i32) {
-        *self = Shift { active: true, elapsed: 0.0, from, to, count: self.count + 1 };
+    pub fn begin(&mut self, from: i32, to: i32, speed: f64) {
+        *self = Shift { active: true, elapsed: 0.0, from, to, count: self.count + 1, speed };
     }
 
     /// In the first half the clutch is open.
@@ -91,7 +93,7 @@ mod tests {
         // 1000 rpm in 2nd is 1796 rpm in 1st: inside the band, so it goes down
         assert_eq!(s.next_gear(&g, 2, 999.0 * RPM), Some(1));
         let mut shift = Shift::default();
-        shift.begin(1, 2);
+        shift.begin(1, 2, 270.0);
         assert!(shift.open_phase(&s));
         shift.elapsed = 0.3;
         assert!(!shift.open_phase(&s) && (shift.remaining(&s) - 0.2).abs() < 1e-12);

@@ -197,6 +197,7 @@ pub struct HybridCar {
     pub started_since_stop: bool,
     /// When the engine last started.
     pub engine_started: f64,
+    pub last_thresholds: LastThresholds,
     pub ledger: Books,
     // outputs
     pub out: Outputs,
@@ -247,6 +248,7 @@ impl Default for HybridCar {
             cranking: false,
             started_since_stop: false,
             engine_started: 0.0,
+            last_thresholds: LastThresholds::default(),
             ledger: Books::default(),
             out: Outputs::default(),
         };
@@ -278,6 +280,8 @@ struct Available {
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct Pedal {
     throttle: f64,
+    /// What the driver's force asks of the engine's full load, before the throttle's stop at 1.
+    demand: f64,
     brake_force: f64,
     ratio_over_radius: f64,
     gear_efficiency: f64,
@@ -295,8 +299,11 @@ pub struct Decision {
     requested: f64,
     electric_limit: f64,
     commands: Commands,
-    /// The driver's speed error at the decision.
+    /// The driver's speed error at the decision, and the one its request answers at mid-step.
     error: f64,
+    error_mid: f64,
+    /// How far the car is from each threshold a decision turns on (`Thresholds`).
+    thresholds: Thresholds,
 }
 
 impl Decision {
@@ -328,6 +335,61 @@ struct StepRecord<'a> {
     driven: &'a Driven,
     error: f64,
     dt: f64,
+}
+
+/// The signed distances of the car's state from the thresholds at which the decisions change
+/// (a sign change between two steps is a decision taken): the up- and down-shift speeds, the
+/// throttle's stop, drive against brake, the full-electric limit and its transition band, and
+/// the crankshaft's idle, launch and declutch speeds. NaN where a threshold does not apply now.
+pub type Thresholds = [f64; 9];
+
+/// The thresholds of the last piece of a step, and how long that piece was: their rates, for the
+/// prediction of the next crossing.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct LastThresholds {
+    pub at: Thresholds,
+    pub dt: f64,
+}
+
+impl Default for LastThresholds {
+    fn default() -> Self {
+        LastThresholds { at: [f64::NAN; 9], dt: 0.0 }
+    }
+}
+
+/// The driver's force, N, of a throttle just open: the engine gives (nearly) no torque and does
+/// not over-run.
+const JUST_OPEN: f64 = 1e-6;
+
+/// The shortest piece a step is cut into at a predicted crossing, s: the decisions are then
+/// taken within a millisecond of their thresholds, as a 1 ms step takes them.
+pub const SHORTEST_PIECE: f64 = 1e-3;
+
+/// When, within dt, a decision's threshold is next crossed if each distance keeps its rate of
+/// the last piece (linear prediction), or when a timed phase ends: the gear change's open
+/// phase and its end, and the engine's least running time; dt when none is.
+pub fn next_crossing(
+    now: &Thresholds,
+    last: &LastThresholds,
+    timed: impl IntoIterator<Item = f64>,
+    dt: f64,
+) -> f64 {
+    let mut first = dt;
+    if last.dt > 0.0 {
+        for (&g, &g0) in now.iter().zip(&last.at) {
+            let rate = (g - g0) / last.dt;
+            // NaN on either side compares false: that threshold is skipped
+            if g != 0.0 && rate * g < 0.0 {
+                first = first.min(-g / rate);
+            }
+        }
+    }
+    for t in timed {
+        if t > 0.0 {
+            first = first.min(t);
+        }
+    }
+    first
 }
 
 impl HybridCar {
@@ -459,12 +521,15 @@ impl HybridCar {
         self.cranking = false;
         self.started_since_stop = on;
         self.engine_started = self.start;
+        self.last_thresholds = LastThresholds::default();
         self.ledger = Books::default();
         self.ledger.kinetic0 = d.kinetic_crank();
     }
 
     /// One internal step from t: reference -> driver -> the machines' limits -> split -> clutch
-    /// mode (`decide`), then machines -> driveline -> gear change -> books (`drive`).
+    /// mode (`decide`), then machines -> driveline -> gear change -> books (`drive`); cut into
+    /// pieces where a decision's threshold is predicted to be crossed within it (`piece`), so that
+    /// the decisions are taken where their thresholds are, not where the steps happen to end.
     pub fn advance<E: Crank, M: BeltMotor, B: Pack>(
         &mut self,
         engine: &mut E,
@@ -474,25 +539,70 @@ impl HybridCar {
         dt: f64,
         env: &dyn Env,
     ) -> Result<(), StepError> {
-        let d = self.decide(engine, motor, bus, t);
-        self.drive(&d, engine, motor, bus, t, dt, env)
+        let end = t + dt;
+        let mut t0 = t;
+        while t0 < end {
+            let left = end - t0;
+            let d = self.decide(engine, motor, bus, t0, left);
+            if let Some(closed) = self.coasting_share(&d, engine) {
+                // The rest of the step shared between the closed throttle and the throttle just
+                // open, as the driver's force would alternate between them (`coasting_share`).
+                let t1 = t0 + closed * left;
+                if t1 > t0 {
+                    self.drive(&d, engine, motor, bus, t0, t1 - t0, env)?;
+                }
+                let open = self.decide_with(engine, motor, bus, t1, end - t1, Some(JUST_OPEN));
+                if end > t1 {
+                    self.drive(&open, engine, motor, bus, t1, end - t1, env)?;
+                }
+                self.last_thresholds = LastThresholds { at: open.thresholds, dt: left };
+                break;
+            }
+            let piece = self.piece(&d, engine, t0, left);
+            let t1 = if piece >= left { end } else { t0 + piece };
+            self.drive(&d, engine, motor, bus, t0, t1 - t0, env)?;
+            self.last_thresholds = LastThresholds { at: d.thresholds, dt: t1 - t0 };
+            t0 = t1;
+        }
+        Ok(())
     }
 
     /// The decision at t from the car's state and what the machines and the pack say they can
     /// give: the reference and the driver's force, the pedals, the strategy's split, the clutch's
-    /// mode and the commands; the clutch set and the engine started or stopped as they say.
+    /// mode and the commands; the clutch set and the engine started or stopped as they say. The
+    /// driver's force is the one that meets the reference at mid-step of a step of dt, the car's
+    /// answer to it predicted in the gear engaged (`SpeedPi::request_over`: implicit, second
+    /// order, where the force from the error at t alone lags the car by a step).
     pub fn decide<E: Crank, M: BeltMotor, B: Pack>(
         &mut self,
         engine: &mut E,
         motor: &M,
         bus: &B,
         t: f64,
+        dt: f64,
+    ) -> Decision {
+        self.decide_with(engine, motor, bus, t, dt, None)
+    }
+
+    /// `decide`, with the driver's force `forced` instead of the driver's own when given.
+    fn decide_with<E: Crank, M: BeltMotor, B: Pack>(
+        &mut self,
+        engine: &mut E,
+        motor: &M,
+        bus: &B,
+        t: f64,
+        dt: f64,
+        forced: Option<f64>,
     ) -> Decision {
         let since = t - self.start;
         let v_ref = self.reference.stepping(since);
+        let v_ref_mid = self.reference.stepping(since + 0.5 * dt);
         let v0 = self.driveline.v;
         let error = v_ref - v0;
-        let force = self.driver.request_at(v_ref, v0);
+        let gear = if self.shift.active { self.shift.to } else { self.driveline.gear };
+        let (gain, drift) = self.driveline.response(gear);
+        let (force, error_mid) = self.driver.request_over(v_ref_mid, v0, drift, gain, dt);
+        let force = forced.unwrap_or(force);
         if v0 <= 0.0 && v_ref <= 0.0 {
             self.started_since_stop = false;
         }
@@ -529,6 +639,8 @@ impl HybridCar {
             electric_limit: s.electric_limit,
             commands: c,
             error,
+            error_mid,
+            thresholds: self.thresholds(force, &pedal, &a, &s),
         }
     }
 
@@ -546,7 +658,7 @@ impl HybridCar {
         env: &dyn Env,
     ) -> Result<(), StepError> {
         let (a, pedal, c) = (&d.available, &d.pedal, &d.commands);
-        self.driver.integrate(d.error, dt, pedal.throttle >= 1.0, false);
+        self.driver.integrate(d.error_mid, dt, pedal.throttle >= 1.0, false);
         self.update_gearbox_table();
         let driven = self.drive_machines(engine, motor, bus, c, a, t, dt, env)?;
         let mut e = driven.energies;
@@ -594,9 +706,71 @@ impl HybridCar {
         let gear = if self.shift.active { self.shift.to } else { self.driveline.gear };
         let k = self.driveline.gearbox.ratio(gear) / self.driveline.car.radius;
         let eta = self.driveline.gearbox.efficiency(gear);
-        let (throttle, brake_force) =
-            if force > 0.0 { ((force / (k * eta) / wot.max(1e-9)).min(1.0), 0.0) } else { (0.0, -force) };
-        Pedal { throttle, brake_force, ratio_over_radius: k, gear_efficiency: eta }
+        let demand = if force > 0.0 { force / (k * eta) / wot.max(1e-9) } else { 0.0 };
+        let (throttle, brake_force) = if force > 0.0 { (demand.min(1.0), 0.0) } else { (0.0, -force) };
+        Pedal { throttle, demand, brake_force, ratio_over_radius: k, gear_efficiency: eta }
+    }
+
+    /// The share of the step to drive with the throttle closed when the driver asks for less
+    /// braking than the over-running engine gives by itself (the friction brakes and the motor
+    /// idle, the clutch locked): the engine's torque jumps there from its over-running torque
+    /// (throttle closed) to 0 (throttle just open), so the driver's force would chatter about 0
+    /// at any step, with a share of closed throttle, and of fuel, that moves with the step. The
+    /// continuous solution (Filippov's) shares the time between the two so that the mean
+    /// torque is the one asked for: closed for wanted / overrun of it, just open for the rest.
+    fn coasting_share<E: Crank>(&self, d: &Decision, engine: &E) -> Option<f64> {
+        let (p, c) = (&d.pedal, &d.commands);
+        let coupled = self.driveline.clutch == Clutch::Locked && !self.shift.active && !self.cranking;
+        if !(coupled
+            && engine.running()
+            && c.engine_on
+            && p.brake_force > 0.0
+            && c.brakes <= 0.0
+            && c.motor == 0.0)
+        {
+            return None;
+        }
+        let overrun = d.available.overrun;
+        let wanted = -p.brake_force * p.gear_efficiency / p.ratio_over_radius;
+        let share = wanted / overrun;
+        (overrun < 0.0 && share > 0.0 && share < 1.0).then_some(share)
+    }
+
+    /// The distances from the decisions' thresholds now (`Thresholds`).
+    fn thresholds(&self, force: f64, pedal: &Pedal, a: &Available, s: &Split) -> Thresholds {
+        let d = &self.driveline;
+        let (w, nan) = (d.omega, f64::NAN);
+        let shifts = !self.shift.active && d.clutch == Clutch::Locked;
+        let up = if shifts && d.gear < d.gearbox.gears { w - self.schedule.up } else { nan };
+        let down = if shifts && d.gear > 1 { w - self.schedule.down } else { nan };
+        let wot = if force > 0.0 { pedal.demand - 1.0 } else { nan };
+        let electric = self.split.strategy.uses_motor() && s.electric_limit > 0.0;
+        let (full, band) = if electric {
+            (s.requested - (s.electric_limit - self.split.delta_linear), s.requested - s.electric_limit)
+        } else {
+            (nan, nan)
+        };
+        [up, down, wot, force, full, band, w - a.idle, w - self.launch.speed, w - self.launch.declutch]
+    }
+
+    /// When within dt the step is cut: the first predicted crossing of a threshold, or the end
+    /// of a timed phase; not into a piece shorter than `SHORTEST_PIECE`, nor leaving one.
+    fn piece<E: Crank>(&self, d: &Decision, engine: &E, t: f64, dt: f64) -> f64 {
+        if dt <= 2.0 * SHORTEST_PIECE {
+            return dt;
+        }
+        let sh = &self.shift;
+        let timed = [
+            if sh.active { 0.5 * self.schedule.duration - sh.elapsed } else { 0.0 },
+            if sh.active { self.schedule.duration - sh.elapsed } else { 0.0 },
+            if engine.running() { self.engine_started + self.launch.min_run - t } else { 0.0 },
+        ];
+        let cut = next_crossing(&d.thresholds, &self.last_thresholds, timed, dt);
+        if cut >= dt - SHORTEST_PIECE {
+            dt
+        } else {
+            cut.max(SHORTEST_PIECE)
+        }
     }
 
     /// The clutch's mode from the car's state and the commands it gives the machines, applied to
@@ -757,7 +931,7 @@ impl HybridCar {
             }
         } else if d.clutch == Clutch::Locked && !self.cranking {
             if let Some(g) = self.schedule.next_gear(&d.gearbox, d.gear, d.omega) {
-                self.shift.begin(d.gear, g);
+                self.shift.begin(d.gear, g, d.omega);
                 d.gear = g;
                 d.clutch = Clutch::Open;
             }
