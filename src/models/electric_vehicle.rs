@@ -307,36 +307,47 @@ mod tests {
     }
 
     #[test]
-    fn at_the_automatic_step_a_cycles_consumption_is_within_5e_4_of_a_1_ms_run() {
-        // Issue 13's tolerance. The automatic step is 0.1 s for configuration 1 at tau_T 4.5 and
-        // 1/16 s for two TMK0175-100 at tau_T 7 (tau_v / 2 = 54 ms); measured over the six
-        // configurations and the four cycles of section 2.6, at tau_T from 2.5 to 20, the worst
-        // is 4.2e-4 (examples/ev_step_error.rs). With the driver acting on the error at the
-        // step's start (first order, as before issue 13) these errors are 1e-3 to 3e-2.
-        for (em2, ratio, automatic) in
-            [(MotorChoice::None, 4.5, 0.1), (MotorChoice::Tmk0175_100, 7.0, 0.0625)]
-        {
-            for (cycle, duration) in [(Cycle::Ftp75, 1874.0), (Cycle::Nycc, 598.0)] {
-                let run = |h: f64| {
-                    let mut v = car(|v| {
-                        v.motors[1].choice = em2;
-                        v.car.driveline.ratio = ratio;
-                        v.car.reference.cycle_choice = cycle;
-                        v.car.internal_step = h;
-                    });
-                    let step = v.car.step;
-                    crate::model::step_over(&mut v, 0.0, duration, &env()).unwrap();
-                    v.update_outputs();
-                    (step, v.car.out.wh_per_km_net, v.car.out.wh_per_km_drawn)
-                };
-                let (step, net, drawn) = run(0.0);
-                let (_, net_ref, drawn_ref) = run(1e-3);
-                let error = ((net - net_ref) / net_ref).abs().max(((drawn - drawn_ref) / drawn_ref).abs());
-                println!(
-                    "{cycle:?}, EM2 {em2:?}, tau_T {ratio}: step {step} s, consumption {error:.1e} from 1 ms"
-                );
-                assert_eq!(step, automatic);
-                assert!(error < 5e-4, "{cycle:?}, EM2 {em2:?}, tau_T {ratio}: {error:.2e}");
+    fn at_the_automatic_step_every_configuration_and_ratio_is_within_5e_4_of_a_1_ms_run() {
+        // The six configurations of section 2.6 at tau_T 2.5, 4.5 and 7, on the FTP-75 and the
+        // NYCC: the automatic step (0.1 s for configuration 1 at tau_T 4.5, 1/16 s for two
+        // TMK0175-100 at tau_T 7, tau_v / 2 = 54 ms) keeps the consumption within 5e-4 of a 1 ms
+        // run (measured over these and the NEDC and JPN 15 at tau_T 2.5 to 20: 4.2e-4 at worst,
+        // examples/ev_step_error.rs). With the driver acting on the error at the step's start
+        // (first order) these errors were 1e-3 to 3e-2.
+        use MotorChoice::{None as No, Tmk0175_050 as A, Tmk0175_100 as B};
+        use TorqueSplit::{Em1First as S1, Proportional as S2};
+        let configurations = [(B, No, S1), (A, B, S1), (B, A, S1), (B, B, S1), (B, A, S2), (B, B, S2)];
+        for (em1, em2, split) in configurations {
+            for ratio in [2.5, 4.5, 7.0] {
+                for (cycle, duration) in [(Cycle::Ftp75, 1874.0), (Cycle::Nycc, 598.0)] {
+                    let run = |h: f64| {
+                        let mut v = car(|v| {
+                            v.motors[0].choice = em1;
+                            v.motors[1].choice = em2;
+                            v.car.strategy = split;
+                            v.car.driveline.ratio = ratio;
+                            v.car.reference.cycle_choice = cycle;
+                            v.car.internal_step = h;
+                        });
+                        let step = v.car.step;
+                        crate::model::step_over(&mut v, 0.0, duration, &env()).unwrap();
+                        v.update_outputs();
+                        (step, v.car.out.wh_per_km_net, v.car.out.wh_per_km_drawn)
+                    };
+                    let (step, net, drawn) = run(0.0);
+                    let (_, net_ref, drawn_ref) = run(1e-3);
+                    let error =
+                        ((net - net_ref) / net_ref).abs().max(((drawn - drawn_ref) / drawn_ref).abs());
+                    let what = format!("{em1:?} + {em2:?} {split:?}, tau_T {ratio}, {cycle:?}: step {step} s, {error:.1e} from 1 ms");
+                    println!("{what}");
+                    if (em2, ratio) == (No, 4.5) {
+                        assert_eq!(step, 0.1, "{what}");
+                    }
+                    if (em1, em2, ratio) == (B, B, 7.0) {
+                        assert_eq!(step, 0.0625, "{what}");
+                    }
+                    assert!(error < 5e-4, "{what}");
+                }
             }
         }
     }
@@ -350,7 +361,9 @@ mod tests {
         for k in 0..n {
             let t = k as f64 * dt;
             let m = &v.motors[0].motor;
-            let at_limit = m.out.torque >= m.out.max_torque - 1e-6 || m.out.torque <= m.out.min_torque + 1e-6;
+            // at a limit to a hundredth of a newton metre: at the voltage limit the current follows
+            // a bound that moves with the copper's resistance from step to step (a few mN m behind)
+            let at_limit = m.out.torque >= m.out.max_torque - 1e-2 || m.out.torque <= m.out.min_torque + 1e-2;
             let err =
                 (v.car.driveline.omega * v.car.driveline.radius_over_ratio() - v.car.reference_at(t)).abs();
             if !at_limit {

@@ -614,7 +614,9 @@ mod tests {
                     }
                 },
             );
-            assert!(checked > 100_000 / 5, "{st:?}: {checked} samples at a stop");
+            // more than 200 s of the NEDC's stops checked, at any step
+            let seconds = checked as f64 * v.car.step_length();
+            assert!(seconds > 200.0, "{st:?}: {checked} samples, {seconds} s at a stop");
             assert_eq!(
                 wrong,
                 0,
@@ -960,8 +962,8 @@ mod tests {
 
     /// Every strategy at its default step against a 1 ms run, on the NEDC, FTP-75, NYCC and
     /// US06: fuel and charge-corrected fuel, engine starts, trace. Strategies 1, 2 and 4 are
-    /// within 1e-3 of the fine run (measured at 10 ms: 9.5e-4 at worst, pure ICE on the NYCC;
-    /// 1e-5 to 1e-4 on the others) and start as often. The full hybrids' fine runs do not agree
+    /// within 1e-3 of the fine run (measured at 20, 20 and 10 ms: 7.5e-4 at worst, the NYCC's
+    /// launches; 1e-5 to 1e-4 on the other cycles) and start as often. The full hybrids' fine runs do not agree
     /// among themselves to 1e-3: their engine starts on thresholds of the requested torque, and a
     /// start more or less moves the fuel by its cost (0.5 ms against 1 ms: up to 4.7e-3 of fuel on
     /// the NEDC with 34 starts against 31, 2.2e-3 on the NYCC), so they are held to 1e-2 and to a
@@ -995,7 +997,6 @@ mod tests {
                     default.car.step_length()
                 );
                 println!("{what}");
-                let bound = if cycle == Cycle::Nycc && !full { 2.0 * bound } else { bound };
                 assert!(fuel.abs() < bound && corrected.abs() < bound, "{what}");
                 let starts = if full { (0.1 * n_fine as f64).ceil() as u32 } else { 1 };
                 assert!(n.abs_diff(n_fine) <= starts, "{what}");

@@ -216,6 +216,21 @@ impl MotorFmu {
             self.arm = Armature { i1: 0.0, z: self.data.k_m * self.omega / self.gains.ki };
         }
     }
+    /// The temperature the step takes the armature's resistance at (`theta_copper`): held while
+    /// the copper stays within `COPPER_BAND` of it, for at most `COPPER_HOLD`; taken anew at a
+    /// step's start, so that the limits reported after a step are the ones it ran with.
+    fn hold_copper(&mut self, h: f64) {
+        if (self.theta - self.theta_copper).abs() > COPPER_BAND || self.copper_held >= COPPER_HOLD {
+            // Half the last hold's rise ahead (within a band): over the next hold the resistance
+            // is then as often above the copper's as below it, not always behind.
+            let rise = (self.theta - self.copper_from).clamp(-COPPER_BAND, COPPER_BAND);
+            self.copper_from = self.theta;
+            self.theta_copper = self.theta + 0.5 * rise;
+            self.copper_held = 0.0;
+        }
+        self.copper_held += h;
+    }
+
     fn selected(&self) -> MotorData {
         match self.motor_type {
             MotorType::Tmk0175_050 => TMK0175_050,
@@ -755,6 +770,7 @@ impl Model for MotorFmu {
             self.at_rest();
             self.stepped = true;
         }
+        self.hold_copper(h);
         self.settle_bus();
         let (limit, derate) = self.current_limit();
         let on = derate < 1.0;
@@ -785,15 +801,6 @@ impl Model for MotorFmu {
         };
         self.theta =
             self.data.thermal.step_cached(&mut self.decay, self.theta, self.ambient, e.losses() / h, h);
-        self.copper_held += h;
-        if (self.theta - self.theta_copper).abs() > COPPER_BAND || self.copper_held >= COPPER_HOLD {
-            // Taken half the last hold's rise ahead (within a band): over the next hold the
-            // resistance is then as often above the copper's as below it, not always behind.
-            let rise = (self.theta - self.copper_from).clamp(-COPPER_BAND, COPPER_BAND);
-            self.copper_from = self.theta;
-            self.theta_copper = self.theta + 0.5 * rise;
-            self.copper_held = 0.0;
-        }
         self.total.add(&e);
         Ok(())
     }

@@ -179,11 +179,15 @@ pub fn commands(
             out.engine = 0.0;
         }
         ClutchMode::Launch => {
-            // The clutch passes the request, the governor holds the launch speed.
+            // The clutch passes the request, the governor holds the launch speed. A crankshaft
+            // not yet above the gearbox's speed (the clutch declutched or locked below the
+            // declutch speed) is run up with the clutch open first: a slipping clutch passes
+            // torque only the way it slips, and touching it now would lock it at once.
             let full = full_load();
             out.motor = 0.0;
-            out.clutch = Some(Clutch::Slipping);
-            out.clutch_torque = asked.requested.min(0.9 * full);
+            let above = c.slip > 0.0;
+            out.clutch = Some(if above { Clutch::Slipping } else { Clutch::Open });
+            out.clutch_torque = if above { asked.requested.min(0.9 * full) } else { 0.0 };
             let hold = c.j_p * (launch.speed - c.crank_speed) / launch.governor;
             out.engine = (out.clutch_torque + hold).clamp(0.0, full);
         }

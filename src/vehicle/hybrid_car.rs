@@ -377,10 +377,11 @@ pub fn next_crossing(
     let mut first = dt;
     if last.dt > 0.0 {
         for (&g, &g0) in now.iter().zip(&last.at) {
-            let rate = (g - g0) / last.dt;
-            // NaN on either side compares false: that threshold is skipped
-            if g != 0.0 && rate * g < 0.0 {
-                first = first.min(-g / rate);
+            // moving towards 0 (NaN on either side compares false: that threshold is skipped);
+            // the rate only then, the crossing at g / rate = dt_last g / (g0 - g)
+            let change = g - g0;
+            if g != 0.0 && change * g < 0.0 && g.abs() * last.dt < first * change.abs() {
+                first = first.min(-g * last.dt / change);
             }
         }
     }
@@ -393,14 +394,18 @@ pub fn next_crossing(
 }
 
 impl HybridCar {
-    /// The internal step the strategy needs when `internalStep` is 0: on the NEDC against a 1 ms
-    /// run, strategies 1, 2 and 4 are within 8e-5 of the fuel at 10 ms; the full hybrids' engine
-    /// starts are decisions at thresholds that a coarser step moves (strategy 3: 4.8e-4 at 5 ms,
-    /// 1.9e-3 from 6.25 ms on), so they keep 5 ms.
+    /// The internal step the strategy needs when `internalStep` is 0, the longest at which its
+    /// fuel and charge-corrected fuel stay within 1e-3 of a 1 ms run on the NEDC, FTP-75, NYCC
+    /// and US06 (`examples/hybrid_step_error.rs`): the pure ICE and start&stop cars 20 ms (6e-4
+    /// at worst, on the NYCC's launches), the simple hybrid 10 ms (7.5e-4; at 20 ms the NYCC's
+    /// electric launches part by 2.3e-3). The full hybrids keep 5 ms: their engine starts on
+    /// thresholds of the requested torque, and their fine runs do not agree among themselves to
+    /// 1e-3 (0.5 ms against 1 ms: up to 4.7e-3 of fuel on the NEDC, a few starts apart).
     pub fn automatic_step(strategy: HybridStrategy) -> f64 {
         match strategy {
             HybridStrategy::FullHybrid | HybridStrategy::FullHybridNoRegeneration => 0.005,
-            HybridStrategy::PureIce | HybridStrategy::StartStop | HybridStrategy::SimpleHybrid => 0.01,
+            HybridStrategy::SimpleHybrid => 0.01,
+            HybridStrategy::PureIce | HybridStrategy::StartStop => 0.02,
         }
     }
 
@@ -1195,7 +1200,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .parameter()
         .unit(&SECOND)
         .range(0.0, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines; 0: 5 ms for the full hybrids (strategies 3 and 5), 10 ms for the others")]);
+        .describe("Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&stop cars, 10 ms for the simple hybrid, 5 ms for the full hybrids")]);
     v.extend([real!(V, "grade", grade)
         .input()
         .display(&ONE, "%")
