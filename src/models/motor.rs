@@ -220,7 +220,11 @@ impl MotorFmu {
     /// the copper stays within `COPPER_BAND` of it, for at most `COPPER_HOLD`; taken anew at a
     /// step's start, so that the limits reported after a step are the ones it ran with.
     fn hold_copper(&mut self, h: f64) {
-        if (self.theta - self.theta_copper).abs() > COPPER_BAND || self.copper_held >= COPPER_HOLD {
+        // (the hold's end to a millionth: a host's steps that add up to it in floating point
+        // may fall an ulp short)
+        if (self.theta - self.theta_copper).abs() > COPPER_BAND
+            || self.copper_held >= COPPER_HOLD * (1.0 - 1e-6)
+        {
             // Half the last hold's rise ahead (within a band): over the next hold the resistance
             // is then as often above the copper's as below it, not always behind.
             let rise = (self.theta - self.copper_from).clamp(-COPPER_BAND, COPPER_BAND);
