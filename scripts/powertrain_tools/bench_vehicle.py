@@ -1,6 +1,7 @@
 """The car FMUs through their C API (fmpy's FMU2Slave) against NREL's FASTSim 3, side by side in one
 process, on FTP-75 and NEDC: the ElectricVehicle against FASTSim's demo BEV, the HybridVehicle
-(simple hybrid) against its demo HEV; median wall-clock of repeated runs.
+(each of its five strategies at its default step) against its demo HEV; median wall-clock of
+repeated runs.
 
     .venv/bin/python scripts/bench_vehicle.py [--runs 9]
 """
@@ -17,12 +18,12 @@ from .paths import ROOT
 # item of the 'cycle' enumeration, file in data/cycles
 CYCLES = {"FTP75": "ftp75.csv", "NEDC": "nedc.csv"}
 
-def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6):
+def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6, extra=None):
     duration = {"FTP75": 1874.0, "NEDC": 1180.0}[cycle]
     times, wh = [], None
     for _ in range(runs):
         s = Slave(fmu, instance_name="bench")
-        s.initialize({"cycle": cycle, "internalStep": internal_step})
+        s.initialize(dict({"cycle": cycle, "internalStep": internal_step}, **(extra or {})))
         step = duration if h is None else h
         n = int(round(duration / step))
         do_step = s.slave.doStep  # the bare fmpy call in the timed loop, as before
@@ -91,13 +92,16 @@ def main(argv=None):
             print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two) | - | fails: {why} | - | - |")
             continue
         print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
-        # internalStep 0: the strategy's own step, 10 ms for the simple hybrid
-        for dt in (0.0, 0.005):
-            step = "the default, 10 ms" if dt == 0.0 else f"{dt * 1e3:.0f} ms"
+        # internalStep 0: each strategy's own step
+        for strategy, (label_st, default_ms) in STRATEGIES.items():
             for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
-                el, litres = ours(hybrid, cycle, dt, h, a.runs, "fuelConsumption", 1e8)
-                print(f"| {cycle} | HybridVehicle (simple hybrid), internal step {step} | {label} | "
+                el, litres = ours(hybrid, cycle, 0.0, h, a.runs, "fuelConsumption", 1e8, {"strategy": strategy})
+                print(f"| {cycle} | HybridVehicle, {label_st}, its default {default_ms} ms | {label} | "
                       f"{el * 1e3:.1f} ms | {ref / el:.1f}x {'faster' if ref > el else 'slower'} | {litres:.2f} |")
+
+# strategy: (name, its default internal step in ms: HybridCar::automatic_step)
+STRATEGIES = {1: ("1 pure ICE", 20), 2: ("2 start&stop", 20), 3: ("3 full hybrid", 5), 4: ("4 simple hybrid", 10),
+              5: ("5 full hybrid, no regen.", 5)}
 
 if __name__ == "__main__":
     main()

@@ -116,11 +116,11 @@ def hybrid_composite(strategy, step, engine="fmpy", motor="TMK0175_050", stop=NE
     return c, time.perf_counter() - t0
 
 
-def hybrid_table(strategies, steps, stop):
+def hybrid_table(strategies, steps, stop, engines=("fmpy",)):
     print("| strategy | belt motor | engine | step | fuel, composite | monolithic | difference | charge-corrected "
           "| SOC, composite | monolithic | engine starts | chassis books | time |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    runs = [(st, "TMK0175_050", "fmpy") for st in strategies] + [(4, "TMK0175_100", "libcosim")]
+    runs = [(st, "TMK0175_050", e) for st in strategies for e in engines] + [(4, "TMK0175_100", "libcosim")]
     for st, motor, engine in runs:
         m = hybrid_monolithic(st, motor, stop)
         for h in steps:
@@ -142,9 +142,11 @@ def main(argv=None):
     ap.add_argument("--stop", type=float, default=NEDC, help="end of the run, s (1100: below the voltage limit)")
     ap.add_argument("--hybrid", action="store_true", help="the hybrid's systems instead of the electric car's")
     ap.add_argument("--strategies", type=int, nargs="*", default=[3, 4])
+    ap.add_argument("--engines", nargs="*", default=["fmpy"], choices=sorted(ENGINES),
+                    help="the engines that run the hybrid's systems with the TMK0175-050 (the TMK0175-100's run in libcosim)")
     a = ap.parse_args(argv)
     if a.hybrid:
-        return hybrid_table(a.strategies, a.steps, a.stop)
+        return hybrid_table(a.strategies, a.steps, a.stop, a.engines)
     print("| configuration | step | consumption, composite | monolithic | difference | EM1 final, composite "
           "| monolithic | trace error max, composite | monolithic | pack terminal vs asked | libcosim time |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")

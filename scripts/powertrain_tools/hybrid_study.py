@@ -142,7 +142,11 @@ def plots(out, results, series):
         a.set_xticks(x, [LABELS[s] for s in STRATEGIES], rotation=15, fontsize=8)
         a.set_title(title)
         a.grid(axis="y", alpha=0.3)
-        a.legend(fontsize=8)
+    # the legends where no bar reaches: above the fuel's bars, below the (negative) changes
+    ax[0].set_ylim(0, 1.3 * ax[0].get_ylim()[1])
+    ax[0].legend(fontsize=8, ncol=3, loc="upper center")
+    ax[1].set_ylim(1.35 * ax[1].get_ylim()[0], 0)
+    ax[1].legend(fontsize=8, ncol=3, loc="lower center")
     fig.tight_layout()
     fig.savefig(out / "fuel_by_strategy.png", dpi=100)
     plt.close(fig)

@@ -181,9 +181,11 @@ def test_the_composite_hybrid_gives_the_monolithic_fuel_over_the_nedc(strategy, 
     """The full and the simple hybrid at 10 ms in each engine (the belt motor, the TMK0175-050,
     chosen by motorTypeNumber) against the HybridVehicle: the chassis decides at the
     communication point and drives with what the machines give for it, so the fuel is within
-    1 % and the charge-corrected fuel within 0.5 % (measured: +0.17 % and -0.02 %, the same
-    digits as the Rust test in one process). The SOC within 0.002, the distance, the trace, and
-    the chassis' books closed to rounding."""
+    1 % and the charge-corrected fuel within 0.5 % (measured: +0.09 % and +0.17 %, simple hybrid
+    -0.02 %, the same digits as the Rust test in one process). The SOC within 0.002, the engine's
+    starts within one (the full hybrid's within three: its count is not a converged number, the
+    monolithic car's own runs give 31 at 1 to 5 ms and 34 at 0.5 ms), the distance, the trace,
+    and the chassis' books closed to rounding."""
     m = composite.hybrid_monolithic(strategy)
     c, _ = composite.hybrid_composite(strategy, 0.01, engine)
     assert abs(c["fuelCorrected"] / m["fuelCorrected"] - 1.0) < 0.005, (c, m)
@@ -191,7 +193,7 @@ def test_the_composite_hybrid_gives_the_monolithic_fuel_over_the_nedc(strategy, 
     assert abs(c["battery.SOC"] - m["battery.SOC"]) < 0.002, (c, m)
     assert abs(c["chassis.distance"] / m["chassis.distance"] - 1.0) < 1e-3, (c, m)
     if "engine.restarts" in c:  # fmpy's runs read the Integer too
-        assert abs(c["engine.restarts"] - m["engine.restarts"]) <= 1, (c, m)
+        assert abs(c["engine.restarts"] - m["engine.restarts"]) <= (3 if strategy == 3 else 1), (c, m)
     assert c["chassis.traceErrorMax"] < 1.5 * m["chassis.traceErrorMax"], (c, m)
     assert abs(c["chassis.shaftBalanceResidual"]) < 1e-9 * c["chassis.energyEngineShaft"], c
 
