@@ -834,6 +834,31 @@ mod tests {
         m.update_outputs();
     }
 
+    /// A braking motor asked for more than the pack takes settles at the window's edge at any
+    /// internal step: with a short step the inductance's share splits the allowed braking currents
+    /// in two pieces, and a bound taken from the piece that holds zero left the motor short of
+    /// its torque the shorter the step (at 0.25 ms it returned 3.5 kW of the 6.2 kW allowed).
+    #[test]
+    fn at_the_packs_edge_a_braking_motor_returns_what_it_allows_at_any_step() {
+        for h in [1e-3, 2.5e-4, 1e-4] {
+            let mut m = motor(|m| {
+                m.motor_type = MotorType::Tmk0175_050;
+                m.internal_step = h;
+                m.omega = 132.6;
+            });
+            m.p_min = -6167.0;
+            m.p_max = 14831.0;
+            m.torque_ref = -67.0;
+            run(&mut m, 0.0, 0.2, h, |_, _| {});
+            let p = m.out.p_elec;
+            assert!(
+                (p - m.p_min).abs() < 1e-3 * -m.p_min,
+                "h = {h}: {p} W against the window's {} W",
+                m.p_min
+            );
+        }
+    }
+
     /// The speed given after initialization, before the first step (fmucontainer does so), starts
     /// the motor as the same speed given in initialization mode: the same bits over 20 ms, a
     /// spinning motor at its no-load draw. Settled at rest and then spun, it would brake with
