@@ -180,7 +180,7 @@ impl Model for HybridChassis {
         if self.decided.is_none() {
             // for a step as long as the internal one (the host's step, not known yet, is split so)
             let (t, dt) = (to_the_nanosecond(self.car.now), self.car.step_length());
-            let d = self.car.decide(&mut self.engine, &self.motor, &self.bus, t, dt);
+            let d = self.car.decide(&mut self.engine, &self.motor, &self.bus, t, dt, None);
             let (engine, motor) = d.machine_torques();
             self.engine.command(engine);
             let window = self.car.motor_window(self.bus.power_window(), d.factors());

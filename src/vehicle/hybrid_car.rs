@@ -548,7 +548,7 @@ impl HybridCar {
         let mut t0 = t;
         while t0 < end {
             let left = end - t0;
-            let d = self.decide(engine, motor, bus, t0, left);
+            let d = self.decide(engine, motor, bus, t0, left, None);
             if let Some(closed) = self.coasting_share(&d, engine) {
                 // The rest of the step shared between the closed throttle and the throttle just
                 // open, as the driver's force would alternate between them (`coasting_share`).
@@ -556,7 +556,7 @@ impl HybridCar {
                 if t1 > t0 {
                     self.drive(&d, engine, motor, bus, t0, t1 - t0, env)?;
                 }
-                let open = self.decide_with(engine, motor, bus, t1, end - t1, Some(JUST_OPEN));
+                let open = self.decide(engine, motor, bus, t1, end - t1, Some(JUST_OPEN));
                 if end > t1 {
                     self.drive(&open, engine, motor, bus, t1, end - t1, env)?;
                 }
@@ -577,20 +577,9 @@ impl HybridCar {
     /// mode and the commands; the clutch set and the engine started or stopped as they say. The
     /// driver's force is the one that meets the reference at mid-step of a step of dt, the car's
     /// answer to it predicted in the gear engaged (`SpeedPi::request_over`: implicit, second
-    /// order, where the force from the error at t alone lags the car by a step).
+    /// order, where the force from the error at t alone lags the car by a step); with `forced`,
+    /// that force instead of the driver's (the coasting share's piece with the throttle just open).
     pub fn decide<E: Crank, M: BeltMotor, B: Pack>(
-        &mut self,
-        engine: &mut E,
-        motor: &M,
-        bus: &B,
-        t: f64,
-        dt: f64,
-    ) -> Decision {
-        self.decide_with(engine, motor, bus, t, dt, None)
-    }
-
-    /// `decide`, with the driver's force `forced` instead of the driver's own when given.
-    fn decide_with<E: Crank, M: BeltMotor, B: Pack>(
         &mut self,
         engine: &mut E,
         motor: &M,
