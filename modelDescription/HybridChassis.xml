@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{d7ceba35-626f-ff46-3035-cade9e85306a}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{86e18510-1c57-7f0d-1089-754717259ae4}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridChassis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -268,7 +268,7 @@
     <ScalarVariable name="launch.speed" valueReference="36" description="Engine speed held while the clutch slips from standstill" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="1" start="125.66370614359172"/>
     </ScalarVariable>
-    <ScalarVariable name="launch.declutchSpeed" valueReference="37" description="In first gear with the engine running, the clutch opens below this engine speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="launch.declutchSpeed" valueReference="37" description="In first gear with the engine running and the throttle closed, the clutch opens below this engine speed (open: below idle)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="1" start="94.24777960769379"/>
     </ScalarVariable>
     <ScalarVariable name="launch.governorTime" valueReference="38" description="Time constant of the engine-speed governor at idle and launch" causality="parameter" variability="fixed">
@@ -322,7 +322,7 @@
     <ScalarVariable name="repetitions" valueReference="5" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="51" description="Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&amp;stop cars, 10 ms for the simple hybrid, 5 ms for the full hybrids" causality="parameter" variability="fixed">
+    <ScalarVariable name="internalStep" valueReference="51" description="Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&amp;stop cars, 10 ms for the hybrids" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="0.05" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="battery.voltageScale" valueReference="52" description="Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)" causality="parameter" variability="fixed">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{50bede86-1bb9-a586-3a82-f23d2eb72c6c}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{2b6f68bb-3c42-e7ad-4f19-db36aebf980a}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -331,7 +331,7 @@
     <ScalarVariable name="launch.speed" valueReference="32" description="Engine speed held while the clutch slips from standstill" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="1" start="125.66370614359172"/>
     </ScalarVariable>
-    <ScalarVariable name="launch.declutchSpeed" valueReference="33" description="In first gear with the engine running, the clutch opens below this engine speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="launch.declutchSpeed" valueReference="33" description="In first gear with the engine running and the throttle closed, the clutch opens below this engine speed (open: below idle)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="1" start="94.24777960769379"/>
     </ScalarVariable>
     <ScalarVariable name="launch.governorTime" valueReference="34" description="Time constant of the engine-speed governor at idle and launch" causality="parameter" variability="fixed">
@@ -385,7 +385,7 @@
     <ScalarVariable name="repetitions" valueReference="6" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="47" description="Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&amp;stop cars, 10 ms for the simple hybrid, 5 ms for the full hybrids" causality="parameter" variability="fixed">
+    <ScalarVariable name="internalStep" valueReference="47" description="Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&amp;stop cars, 10 ms for the hybrids" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="0.05" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="theta0" valueReference="48" description="Initial temperature of the motor" causality="parameter" variability="fixed">

@@ -200,8 +200,12 @@ impl EngineFmu {
             p.pme = pme(p.torque, self.displacement, self.strokes);
             p.power = p.torque * w;
             let (flow, bsfc) = self.fuel_model().fuel(maps, p.torque, w, p.pme, self.lhv);
-            p.fuel_flow = flow;
-            p.bsfc = bsfc;
+            // Fired, it burns at least what it burns idling: below the map's lowest torque the
+            // map's power times BSFC falls to nothing with the torque, where the engine's own
+            // friction still has to be fed.
+            let floor = if self.idle_fuel_on { self.idle_fuel_rate } else { 0.0 };
+            p.fuel_flow = flow.max(floor);
+            p.bsfc = if flow >= floor { bsfc } else { p.fuel_flow / p.power };
         } else {
             p.max_torque = wot;
             // Closed throttle: idling at or below the idle speed, engine braking above it.
@@ -752,6 +756,24 @@ mod tests {
         assert!((e.idle_fuel_rate - willans).abs() < 5e-4 * willans, "{} vs {willans}", e.idle_fuel_rate);
         let mut no_idle = engine(|e| e.idle_fuel_on = false);
         assert_eq!(at(&mut no_idle, 0.0, 83.0).fuel_flow, 0.0);
+    }
+
+    #[test]
+    fn fired_it_burns_at_least_its_idle_fuel_where_the_map_would_give_less() {
+        let mut e = engine(|_| {});
+        let w = 150.0;
+        let wot = e.maps.clone().unwrap().wot.eval(w);
+        // a throttle just open: the map's power times BSFC is next to nothing, the floor holds
+        let just_open = at(&mut e, 1e-9 / wot, w);
+        assert_eq!(just_open.fuel_flow, e.idle_fuel_rate);
+        assert!((just_open.bsfc * just_open.power - e.idle_fuel_rate).abs() < 1e-12 * e.idle_fuel_rate);
+        // from the map's first torque row on, the map alone (0.19 g/s at 6.8 N m here)
+        let row = at(&mut e, 6.8 / wot, w);
+        assert!(row.fuel_flow > 2.0 * e.idle_fuel_rate, "{}", row.fuel_flow);
+        assert!((row.fuel_flow - row.power * row.bsfc).abs() < 1e-15);
+        // and without idle fuel, no floor
+        let mut no_idle = engine(|e| e.idle_fuel_on = false);
+        assert!(at(&mut no_idle, 1e-9 / wot, w).fuel_flow < 1e-12);
     }
 
     #[test]

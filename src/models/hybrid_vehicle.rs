@@ -961,21 +961,23 @@ mod tests {
     }
 
     /// Every strategy at its default step against a 1 ms run, on the NEDC, FTP-75, NYCC and
-    /// US06: fuel and charge-corrected fuel, engine starts, trace. Strategies 1, 2 and 4 are
-    /// within 1e-3 of the fine run (measured at 20, 20 and 10 ms: 7.5e-4 at worst, the NYCC's
-    /// launches; 1e-5 to 1e-4 on the other cycles) and start as often. The full hybrids' fine runs do not agree
-    /// among themselves to 1e-3: their engine starts on thresholds of the requested torque, and a
-    /// start more or less moves the fuel by its cost (0.5 ms against 1 ms: up to 4.7e-3 of fuel on
-    /// the NEDC with 34 starts against 31, 2.2e-3 on the NYCC), so they are held to 1e-2 and to a
-    /// tenth of the starts, the spread of those fine runs.
+    /// US06: fuel and charge-corrected fuel within 1e-3, engine starts within one, the trace
+    /// within 0.1 km/h of the fine run's (measured at 20, 20, 10, 10 and 10 ms: 1e-5 to 6e-4).
+    /// But the full hybrids on the NYCC, held to 3e-3: there their fine runs themselves part by
+    /// up to 1.8e-3 (0.5 ms against 1 ms, as many starts; 1.6e-3 at 10 ms): the pack's charge
+    /// sits in the ramp of the full-electric limit, the engine's starts move with the charge and
+    /// the charge with the starts. And the full hybrids' starts are held to 2 % of the count
+    /// (FTP-75: 170 against 167, the fuel 6e-5 apart): a start where the request grazes the
+    /// transition band's low edge runs the engine at almost no torque for its least running
+    /// time, and costs little more than its restart.
     #[test]
     fn at_its_default_step_each_strategy_gives_a_1_ms_runs_fuel_on_four_cycles() {
         let cycles =
             [(Cycle::Nedc, 1180.0), (Cycle::Ftp75, 1874.0), (Cycle::Nycc, 598.0), (Cycle::Us06, 600.0)];
         for st in EVERY_STRATEGY {
             let full = matches!(st, HybridStrategy::FullHybrid | HybridStrategy::FullHybridNoRegeneration);
-            let bound = if full { 1e-2 } else { 1e-3 };
             for (cycle, duration) in cycles {
+                let bound = if full && cycle == Cycle::Nycc { 3e-3 } else { 1e-3 };
                 let at = |dt: f64| {
                     run(
                         |v| {
@@ -998,7 +1000,7 @@ mod tests {
                 );
                 println!("{what}");
                 assert!(fuel.abs() < bound && corrected.abs() < bound, "{what}");
-                let starts = if full { (0.1 * n_fine as f64).ceil() as u32 } else { 1 };
+                let starts = if full { 1.max((0.02 * n_fine as f64) as u32) } else { 1 };
                 assert!(n.abs_diff(n_fine) <= starts, "{what}");
                 assert!(rms <= rms_fine + 0.1, "{what}");
             }

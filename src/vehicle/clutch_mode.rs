@@ -65,8 +65,13 @@ pub fn decide(s: &ClutchInputs, launch: &Launch) -> ClutchMode {
         }
     } else if s.engine_wanted
         && s.gear == 1
-        && ((!locked && s.gear_speed < launch.speed) || (locked && s.crank_speed < launch.declutch))
+        && ((!locked && s.gear_speed < launch.speed)
+            || (locked && s.crank_speed < if s.throttle > 0.0 { s.idle } else { launch.declutch }))
     {
+        // Locked, the clutch opens where the engine could not hold the crankshaft: below the
+        // declutch speed with the throttle closed (its over-run would drag it to a stall), below
+        // idle with it open. A launch that locked between the two drives on locked: opening it
+        // there would run the crankshaft up, lock again as the car caught it, and chatter.
         if s.throttle > 0.0 {
             ClutchMode::Launch
         } else {
@@ -125,6 +130,10 @@ pub struct Commands {
     pub clutch_torque: f64,
     /// The clutch's state for the step (None: as it is).
     pub clutch: Option<Clutch>,
+    /// The share of the step with the throttle closed, the rest at `engine` (`HybridCar`'s
+    /// coasting share); 0: all of it at `engine`.
+    #[serde(default)]
+    pub closed_share: f64,
 }
 
 /// The commands of `mode` from the strategy's split; `full_load` is the engine's full-load torque
@@ -143,6 +152,7 @@ pub fn commands(
         brakes: asked.brakes,
         clutch_torque: 0.0,
         clutch: None,
+        closed_share: 0.0,
     };
     // A slipping clutch closing in `left` seconds onto the gearbox: the torque that brings the
     // crankshaft to the gearbox's speed then, signed as the slip (it can only oppose it).
@@ -262,15 +272,26 @@ mod tests {
             ClutchInputs { gear: 1, clutch: Clutch::Slipping, gear_speed: 600.0 * RPM, ..cruising() };
         assert_eq!(decide(&moving_off, &LAUNCH), ClutchMode::Launch);
         assert_eq!(decide(&ClutchInputs { throttle: 0.0, ..moving_off }, &LAUNCH), ClutchMode::LaunchIdle);
-        // locked in first, the crankshaft falling below the declutch speed
-        let slowing =
-            ClutchInputs { gear: 1, crank_speed: 850.0 * RPM, gear_speed: 850.0 * RPM, ..cruising() };
-        assert_eq!(decide(&slowing, &LAUNCH), ClutchMode::Launch);
-        // locked in first above the declutch speed, or slipping at the launch speed: no launch
+        // locked in first, the crankshaft below the declutch speed with the throttle closed, or
+        // below idle with it open
+        let slowing = ClutchInputs {
+            gear: 1,
+            crank_speed: 850.0 * RPM,
+            gear_speed: 850.0 * RPM,
+            throttle: 0.0,
+            ..cruising()
+        };
+        assert_eq!(decide(&slowing, &LAUNCH), ClutchMode::LaunchIdle);
+        let below_idle = ClutchInputs { crank_speed: 780.0 * RPM, gear_speed: 780.0 * RPM, ..cruising() };
+        let below_idle = ClutchInputs { gear: 1, ..below_idle };
+        assert_eq!(decide(&below_idle, &LAUNCH), ClutchMode::Launch);
+        // locked in first above the declutch speed, above idle with the throttle open (a launch
+        // that locked there), or slipping at the launch speed: no launch
         assert_eq!(
             decide(&ClutchInputs { crank_speed: 950.0 * RPM, ..slowing }, &LAUNCH),
             ClutchMode::AsSplit
         );
+        assert_eq!(decide(&ClutchInputs { throttle: 0.3, ..slowing }, &LAUNCH), ClutchMode::AsSplit);
         let at_launch_speed = ClutchInputs { gear_speed: LAUNCH.speed, ..moving_off };
         assert_eq!(decide(&at_launch_speed, &LAUNCH), ClutchMode::Engaging);
         // in second gear there is no launch
@@ -319,7 +340,8 @@ mod tests {
                 motor: 0.0,
                 brakes: 300.0,
                 clutch_torque: 0.0,
-                clutch: Some(Clutch::Open)
+                clutch: Some(Clutch::Open),
+                closed_share: 0.0,
             }
         );
         let closing = commands(ClutchMode::Shifting { open: false }, &ASKED, &c, &LAUNCH, || unreachable!());

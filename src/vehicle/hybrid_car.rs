@@ -98,7 +98,8 @@ impl Belt {
 pub struct Launch {
     /// Engine speed held while the clutch slips from standstill, rad/s.
     pub speed: f64,
-    /// In first gear with the engine running the clutch opens below this crankshaft speed, rad/s.
+    /// In first gear with the engine running and the throttle closed the clutch opens below this
+    /// crankshaft speed, rad/s (with the throttle open, below idle).
     pub declutch: f64,
     /// Time constant of the engine-speed governor (idle and launch), s.
     pub governor: f64,
@@ -340,8 +341,9 @@ struct StepRecord<'a> {
 /// The signed distances of the car's state from the thresholds at which the decisions change
 /// (a sign change between two steps is a decision taken): the up- and down-shift speeds, the
 /// throttle's stop, drive against brake, the full-electric limit and its transition band, and
-/// the crankshaft's idle, launch and declutch speeds. NaN where a threshold does not apply now.
-pub type Thresholds = [f64; 9];
+/// the crankshaft's idle, launch and declutch speeds, and a slipping clutch's slip (where it locks).
+/// NaN where a threshold does not apply now.
+pub type Thresholds = [f64; 10];
 
 /// The thresholds of the last piece of a step, and how long that piece was: their rates, for the
 /// prediction of the next crossing.
@@ -353,13 +355,17 @@ pub struct LastThresholds {
 
 impl Default for LastThresholds {
     fn default() -> Self {
-        LastThresholds { at: [f64::NAN; 9], dt: 0.0 }
+        LastThresholds { at: [f64::NAN; 10], dt: 0.0 }
     }
 }
 
 /// The driver's force, N, of a throttle just open: the engine gives (nearly) no torque and does
 /// not over-run.
 const JUST_OPEN: f64 = 1e-6;
+
+/// The torque, N m, asked of an engine held running past the strategy's wish: its throttle just
+/// open, fired but giving (nearly) nothing.
+const HELD_TORQUE: f64 = 1e-9;
 
 /// The shortest piece a step is cut into at a predicted crossing, s: the decisions are then
 /// taken within a millisecond of their thresholds, as a 1 ms step takes them.
@@ -397,14 +403,17 @@ impl HybridCar {
     /// The internal step the strategy needs when `internalStep` is 0, the longest at which its
     /// fuel and charge-corrected fuel stay within 1e-3 of a 1 ms run on the NEDC, FTP-75, NYCC
     /// and US06 (`examples/hybrid_step_error.rs`): the pure ICE and start&stop cars 20 ms (6e-4
-    /// at worst, on the NYCC's launches), the simple hybrid 10 ms (7.5e-4; at 20 ms the NYCC's
-    /// electric launches part by 2.3e-3). The full hybrids keep 5 ms: their engine starts on
-    /// thresholds of the requested torque, and their fine runs do not agree among themselves to
-    /// 1e-3 (0.5 ms against 1 ms: up to 4.7e-3 of fuel on the NEDC, a few starts apart).
+    /// at worst, on the NYCC's launches), the simple hybrid 10 ms (6e-4; at 20 ms the NYCC's
+    /// electric launches part by 1.6e-3), the full hybrids 10 ms (2e-4 at worst but on the NYCC;
+    /// at 20 ms 1.6e-3 on the FTP-75). On the NYCC the full hybrids' fine runs themselves part by
+    /// up to 1.8e-3 (0.5 ms against 1 ms, as many starts), and 10 ms is within that: there the
+    /// pack's charge sits in the ramp of the full-electric limit, a start moves with the charge,
+    /// and the charge with it.
     pub fn automatic_step(strategy: HybridStrategy) -> f64 {
         match strategy {
-            HybridStrategy::FullHybrid | HybridStrategy::FullHybridNoRegeneration => 0.005,
-            HybridStrategy::SimpleHybrid => 0.01,
+            HybridStrategy::FullHybrid
+            | HybridStrategy::FullHybridNoRegeneration
+            | HybridStrategy::SimpleHybrid => 0.01,
             HybridStrategy::PureIce | HybridStrategy::StartStop => 0.02,
         }
     }
@@ -551,16 +560,19 @@ impl HybridCar {
             let d = self.decide(engine, motor, bus, t0, left, None);
             if let Some(closed) = self.coasting_share(&d, engine) {
                 // The rest of the step shared between the closed throttle and the throttle just
-                // open, as the driver's force would alternate between them (`coasting_share`).
-                let t1 = t0 + closed * left;
-                if t1 > t0 {
-                    self.drive(&d, engine, motor, bus, t0, t1 - t0, env)?;
-                }
-                let open = self.decide(engine, motor, bus, t1, end - t1, Some(JUST_OPEN));
-                if end > t1 {
-                    self.drive(&open, engine, motor, bus, t1, end - t1, env)?;
-                }
-                self.last_thresholds = LastThresholds { at: open.thresholds, dt: left };
+                // open, as the driver's force would alternate between them (`coasting_share`):
+                // one piece, the engine closed for its share and open for the rest, the motor at
+                // its mean (it could not follow the alternation, nor can the crankshaft).
+                let open = self.decide(engine, motor, bus, t0, left, Some(JUST_OPEN));
+                let mut shared = d;
+                shared.commands = Commands {
+                    engine: open.commands.engine,
+                    motor: (1.0 - closed) * open.commands.motor + closed * d.commands.motor,
+                    closed_share: closed,
+                    ..d.commands
+                };
+                self.drive(&shared, engine, motor, bus, t0, left, env)?;
+                self.last_thresholds = LastThresholds { at: d.thresholds, dt: left };
                 break;
             }
             let piece = self.piece(&d, engine, t0, left);
@@ -744,7 +756,8 @@ impl HybridCar {
         } else {
             (nan, nan)
         };
-        [up, down, wot, force, full, band, w - a.idle, w - self.launch.speed, w - self.launch.declutch]
+        let slip = if !self.shift.active && d.clutch == Clutch::Slipping { w - d.gear_speed() } else { nan };
+        [up, down, wot, force, full, band, w - a.idle, w - self.launch.speed, w - self.launch.declutch, slip]
     }
 
     /// When within dt the step is cut: the first predicted crossing of a threshold, or the end
@@ -778,9 +791,16 @@ impl HybridCar {
         t: f64,
     ) -> Commands {
         let (v0, w0) = (self.driveline.v, self.driveline.omega);
+        // An engine started less than its least running time ago runs on when the strategy would
+        // stop it; driving, it is held fired at no torque (the motor drives, as the split says)
+        // rather than with its throttle closed, over-running: closed, it would brake the car,
+        // the driver would press on, the split's request would climb back to the full-electric
+        // limit and sit there, the engine chattering between its throttle closed and just open.
         let mut engine_wanted = s.engine_on;
+        let mut held = false;
         if !engine_wanted && engine.running() && v0 > 0.0 && t - self.engine_started < self.launch.min_run {
             engine_wanted = true;
+            held = pedal.brake_force <= 0.0;
         }
         let d = &self.driveline;
         let gear_speed = d.gear_speed();
@@ -800,7 +820,7 @@ impl HybridCar {
         let mode = clutch_mode::decide(&inputs, &self.launch);
         let asked = Asked {
             engine_on: engine_wanted,
-            engine: s.engine,
+            engine: if held { HELD_TORQUE } else { s.engine },
             motor: s.motor,
             brakes: s.brakes,
             requested: s.requested,
@@ -867,7 +887,9 @@ impl HybridCar {
         dt: f64,
         env: &dyn Env,
     ) -> Result<Driven, StepError> {
-        let predicted = if c.engine_on && c.engine > 0.0 { c.engine } else { a.overrun };
+        let open = if c.engine_on && c.engine > 0.0 { c.engine } else { a.overrun };
+        let sigma = c.closed_share;
+        let predicted = sigma * a.overrun + (1.0 - sigma) * open;
         let loads = Loads { crank: predicted + c.motor, clutch: c.clutch_torque, brake: c.brakes };
         let d = &mut self.driveline;
         d.set_grade(100.0 * self.grade);
@@ -878,7 +900,13 @@ impl HybridCar {
             power: PowerWindow::UNLIMITED,
             ambient: self.ambient,
         };
-        let engine_impulse = engine.drive(c.engine, at, t, dt, env)?;
+        let engine_impulse = if sigma > 0.0 {
+            let closed = sigma * dt;
+            engine.drive(0.0, at, t, closed, env)?
+                + engine.drive(c.engine, at, t + closed, dt - closed, env)?
+        } else {
+            engine.drive(c.engine, at, t, dt, env)?
+        };
         let motor_at = Surroundings {
             omega: mid.omega / self.belt.ratio,
             v_dc: bus.voltage(),
@@ -1167,7 +1195,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         real!(V, "launch.speed", launch.speed).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
             .describe("Engine speed held while the clutch slips from standstill"),
         real!(V, "launch.declutchSpeed", launch.declutch).parameter().display(&RAD_PER_SECOND, "rpm").min(1.0)
-            .describe("In first gear with the engine running, the clutch opens below this engine speed"),
+            .describe("In first gear with the engine running and the throttle closed, the clutch opens below this engine speed (open: below idle)"),
         real!(V, "launch.governorTime", launch.governor).parameter().unit(&SECOND).range(0.001, 10.0)
             .describe("Time constant of the engine-speed governor at idle and launch"),
         real!(V, "launch.engageTime", launch.engage).parameter().unit(&SECOND).range(0.001, 10.0)
@@ -1189,7 +1217,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .parameter()
         .unit(&SECOND)
         .range(0.0, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&stop cars, 10 ms for the simple hybrid, 5 ms for the full hybrids")]);
+        .describe("Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&stop cars, 10 ms for the hybrids")]);
     v.extend([real!(V, "grade", grade)
         .input()
         .display(&ONE, "%")
@@ -1538,6 +1566,49 @@ mod tests {
             let scale = l.engine_work.abs() + l.motor_work.abs();
             assert!(car.out.shaft_balance.abs() < 1e-9 * scale, "{strategy:?}: {}", car.shaft_balance());
             assert!(car.out.vehicle_balance.abs() < 1e-9 * scale, "{strategy:?}: {}", car.vehicle_balance());
+        }
+    }
+
+    /// Down a slope at the NEDC's 15 km/h, in second gear with the engine running: the driver
+    /// asks for less braking than the engine's over-run gives. The step is one piece, the engine
+    /// closed for the share that makes the crankshaft's mean torque the one asked and just open
+    /// for the rest (the full hybrid's then at its best efficiency, the motor absorbing it), the
+    /// motor at its mean over the two.
+    #[test]
+    fn coasting_on_less_braking_than_the_overrun_shares_the_step_so_the_mean_torque_is_the_one_asked() {
+        for strategy in [HybridStrategy::PureIce, HybridStrategy::FullHybrid] {
+            let (mut car, mut engine, mut motor, mut pack) = car(strategy);
+            car.grade = -0.02;
+            let d = &mut car.driveline;
+            (d.gear, d.v) = (2, 15.0 / 3.6);
+            d.omega = d.gear_speed();
+            d.lock();
+            engine.on = true;
+            car.engine_started = -10.0;
+            let dt = 0.01;
+            let mut shared = 0;
+            for k in 0..200 {
+                let t = 15.0 + k as f64 * dt;
+                let impulse = engine.impulses;
+                let mut probe = car.clone();
+                let (mut e, m, b) =
+                    (Engine { on: engine.on, impulses: 0.0 }, Motor::default(), Pack::default());
+                let closed = probe.decide(&mut e, &m, &b, t, dt, None);
+                car.advance(&mut engine, &mut motor, &mut pack, t, dt, &Silent).unwrap();
+                let Some(share) = probe.coasting_share(&closed, &e) else { continue };
+                shared += 1;
+                let wanted =
+                    -closed.pedal.brake_force * closed.pedal.gear_efficiency / closed.pedal.ratio_over_radius;
+                let crank = (engine.impulses - impulse) / dt + car.belt.to_crank(motor.torque);
+                assert!(
+                    (crank - wanted).abs() < 1e-6,
+                    "{strategy:?} at {t}: {crank} N m against {wanted} asked"
+                );
+                assert!(share > 0.0 && share < 1.0 && wanted < 0.0 && wanted > -5.0);
+            }
+            assert!(shared > 100, "{strategy:?}: {shared} shared steps");
+            let v = car.driveline.v * 3.6;
+            assert!((v - 15.0).abs() < 0.05, "{strategy:?}: {v} km/h");
         }
     }
 

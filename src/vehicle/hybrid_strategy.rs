@@ -147,14 +147,19 @@ pub fn split(p: &SplitParameters, s: &Situation, best_engine: impl Fn(f64, f64) 
         }
     };
 
+    // Whether a request of zero is driven full-electric: the limit holds it below the band of
+    // equation 3.6.22, where the engine already takes a share.
+    let electric_at_zero =
+        electric_limit > 0.0 && (p.delta_linear <= 0.0 || electric_limit >= p.delta_linear);
     if s.brake_force > 0.0 {
         // Braking: the engine's throttle closed; a coupled crankshaft brakes with its
         // over-running torque, the motor regenerates what it can of the rest, the friction brakes
-        // take what is left.
+        // take what is left. The engine runs as it would at a request of zero, so that it neither
+        // stops nor starts where the driver's force changes sign.
         out.engine_on = match st {
             HybridStrategy::PureIce => true,
             HybridStrategy::StartStop => s.speed > 0.0,
-            _ => s.speed > 0.0 && electric_limit <= 0.0,
+            _ => s.speed > 0.0 && !electric_at_zero,
         };
         let k = s.ratio_over_radius / s.gear_efficiency;
         let wanted = -s.brake_force / k; // at the crankshaft
@@ -237,6 +242,26 @@ mod tests {
         let stand = Situation { throttle: 0.0, speed: 0.0, ..situation() };
         assert!(split(&with(HybridStrategy::PureIce), &stand, best).engine_on);
         assert!(!split(&with(HybridStrategy::StartStop), &stand, best).engine_on);
+    }
+
+    #[test]
+    fn braking_the_full_hybrid_runs_its_engine_as_a_request_of_zero_would() {
+        let p = with(HybridStrategy::FullHybrid);
+        let braking = |soc: f64| {
+            let s = Situation { throttle: 0.0, brake_force: 100.0, soc, ..situation() };
+            let driving = Situation { throttle: 1e-9, brake_force: 0.0, ..s };
+            (split(&p, &s, best), split(&p, &driving, best))
+        };
+        // SOC 0.603: T_PEmax = 60 N m x 0.06 = 3.6 N m, above the transition band's width: a
+        // request of zero is electric, and so is braking
+        let (b, d) = braking(0.603);
+        assert!((b.electric_limit - 3.6).abs() < 1e-9, "{}", b.electric_limit);
+        assert!(!b.engine_on && !d.engine_on);
+        // a little less charge: a request of zero is in the band, the engine takes a share, and
+        // braking it runs on, so that it neither stops nor starts where the force changes sign
+        let (b, d) = braking(0.602);
+        assert!(b.electric_limit > 0.0 && b.electric_limit < p.delta_linear);
+        assert!(b.engine_on && d.engine_on && d.engine > 0.0);
     }
 
     #[test]
