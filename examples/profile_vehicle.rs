@@ -1,6 +1,7 @@
 //! NEDCs of a car FMU, each in one doStep, for profiling (perf, or valgrind --tool=callgrind):
-//! `profile_vehicle [repeats] [hybrid] [per-second] [ftp75]` (the ElectricVehicle, or the
-//! HybridVehicle; one doStep, or one a second as a host's communication; the NEDC or the FTP-75);
+//! `profile_vehicle [repeats] [hybrid] [strategy=N] [per-second] [ftp75]` (the ElectricVehicle,
+//! or the HybridVehicle, with strategy N; one doStep, or one a second as a host's communication;
+//! the NEDC or the FTP-75);
 //! the build and the loading stay outside the loop.
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -31,6 +32,9 @@ fn main() {
         assert_eq!(inst.setup(0.0), common::OK);
         assert_eq!(inst.enter(), common::OK);
         assert_eq!(inst.set_int("cycle", cycle), common::OK);
+        if let Some(n) = args.iter().find_map(|a| a.strip_prefix("strategy=")) {
+            assert_eq!(inst.set_int("strategy", n.parse().unwrap()), common::OK);
+        }
         assert_eq!(inst.exit(), common::OK);
         let h = if per_second { 1.0 } else { duration };
         let t0 = std::time::Instant::now();

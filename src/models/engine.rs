@@ -572,13 +572,20 @@ impl EngineFmu {
             FuelModel::Willans { .. } => hi,
             FuelModel::Map => {
                 let per_torque = pme(1.0, self.displacement, self.strokes);
-                let bsfc = |t: f64| maps.bsfc.eval(w, t * per_torque);
-                let (mut best, mut best_bsfc) = (hi, bsfc(hi));
-                let inside = maps.bsfc.y.iter().map(|p| p / per_torque).filter(|t| *t > lo && *t < hi);
-                for t in std::iter::once(lo).chain(inside) {
-                    let b = bsfc(t);
-                    if b < best_bsfc {
-                        (best, best_bsfc) = (t, b);
+                // at this speed, searched along pme: the speed located once, the breakpoints read
+                let at_w = maps.bsfc.at_x(w);
+                let (mut best, mut best_bsfc) = (hi, at_w.eval(hi * per_torque));
+                let b = at_w.eval(lo * per_torque);
+                if b < best_bsfc {
+                    (best, best_bsfc) = (lo, b);
+                }
+                for (j, p) in maps.bsfc.y.iter().enumerate() {
+                    let t = p / per_torque;
+                    if t > lo && t < hi {
+                        let b = at_w.at_node(j);
+                        if b < best_bsfc {
+                            (best, best_bsfc) = (t, b);
+                        }
                     }
                 }
                 best

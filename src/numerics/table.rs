@@ -89,6 +89,39 @@ impl Table2 {
         let hi = z[i1][j] + wj * (z[i1][j1] - z[i1][j]);
         lo + wi * (hi - lo)
     }
+
+    /// The table at u, as a function of its second argument: for many lookups at one u (a search
+    /// along y at a fixed speed), the first axis located once.
+    pub fn at_x(&self, u: f64) -> Table2At<'_> {
+        let (i, wi) = if self.x.len() == 1 { (0, 0.0) } else { locate(&self.x, u) };
+        Table2At { t: self, i, i1: (i + 1).min(self.x.len() - 1), wi }
+    }
+}
+
+/// `Table2::at_x`: the table along y at one x.
+pub struct Table2At<'a> {
+    t: &'a Table2,
+    i: usize,
+    i1: usize,
+    wi: f64,
+}
+
+impl Table2At<'_> {
+    /// The same value as `Table2::eval(u, v)`.
+    pub fn eval(&self, v: f64) -> f64 {
+        let t = self.t;
+        let (j, wj) = if t.y.len() == 1 { (0, 0.0) } else { locate(&t.y, v) };
+        let j1 = (j + 1).min(t.y.len() - 1);
+        let (a, b) = (&t.z[self.i], &t.z[self.i1]);
+        let lo = a[j] + wj * (a[j1] - a[j]);
+        let hi = b[j] + wj * (b[j1] - b[j]);
+        lo + self.wi * (hi - lo)
+    }
+    /// The value at the grid's j-th y, without a search.
+    pub fn at_node(&self, j: usize) -> f64 {
+        let (lo, hi) = (self.t.z[self.i][j], self.t.z[self.i1][j]);
+        lo + self.wi * (hi - lo)
+    }
 }
 
 /// v(x, y, z) on a rectangular grid, trilinear between its points, clamped beyond the edges:
@@ -251,6 +284,23 @@ impl Csv {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_table_at_one_x_gives_the_tables_values_and_its_nodes_without_a_search() {
+        let x: Vec<f64> = vec![100.0, 150.0, 230.0];
+        let y: Vec<f64> = vec![0.1, 0.4, 0.5, 1.2];
+        let z: Vec<Vec<f64>> = x.iter().map(|a| y.iter().map(|b| a * b + (a - b).sin()).collect()).collect();
+        let t = Table2::new(x, y.clone(), z).unwrap();
+        for u in [90.0, 100.0, 120.5, 150.0, 229.9, 300.0] {
+            let at = t.at_x(u);
+            for v in [0.0, 0.1, 0.25, 0.4, 0.47, 1.2, 2.0] {
+                assert_eq!(at.eval(v), t.eval(u, v), "({u}, {v})");
+            }
+            for (j, v) in y.iter().enumerate() {
+                assert!((at.at_node(j) - t.eval(u, *v)).abs() < 1e-12, "({u}, node {j})");
+            }
+        }
+    }
 
     #[test]
     fn locate_finds_the_interval_a_binary_search_finds() {
