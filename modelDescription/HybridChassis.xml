@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{86e18510-1c57-7f0d-1089-754717259ae4}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{abf337f8-da4e-5c1f-c18b-baff196e6264}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridChassis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -325,25 +325,28 @@
     <ScalarVariable name="internalStep" valueReference="51" description="Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&amp;stop cars, 10 ms for the hybrids" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="0.05" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.voltageScale" valueReference="52" description="Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)" causality="parameter" variability="fixed">
+    <ScalarVariable name="internalStepInUse" valueReference="52" description="The internal step in use: internalStep, or the strategy&apos;s own when it is 0" causality="calculatedParameter" variability="fixed">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="battery.voltageScale" valueReference="53" description="Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="100" start="2.4594907407407405"/>
     </ScalarVariable>
-    <ScalarVariable name="grade" valueReference="53" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous">
+    <ScalarVariable name="grade" valueReference="54" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous">
       <Real unit="1" displayUnit="%" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="speedReference" valueReference="54" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
+    <ScalarVariable name="speedReference" valueReference="55" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ambientTemperature" valueReference="55" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous">
+    <ScalarVariable name="ambientTemperature" valueReference="56" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="speed" valueReference="56" description="Vehicle speed" causality="output" variability="continuous">
+    <ScalarVariable name="speed" valueReference="57" description="Vehicle speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="referenceSpeed" valueReference="57" description="Reference speed now" causality="output" variability="continuous">
+    <ScalarVariable name="referenceSpeed" valueReference="58" description="Reference speed now" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="distance" valueReference="58" description="Distance travelled" causality="output" variability="continuous">
+    <ScalarVariable name="distance" valueReference="59" description="Distance travelled" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="gear" valueReference="6" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete">
@@ -358,208 +361,208 @@
     <ScalarVariable name="clutch" valueReference="8" description="What the clutch does" causality="output" variability="discrete">
       <Enumeration declaredType="ClutchState"/>
     </ScalarVariable>
-    <ScalarVariable name="clutchTorque" valueReference="59" description="Torque through the clutch over the last internal step" causality="output" variability="continuous">
+    <ScalarVariable name="clutchTorque" valueReference="60" description="Torque through the clutch over the last internal step" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="throttle" valueReference="60" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous">
+    <ScalarVariable name="throttle" valueReference="61" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="brakeRequest" valueReference="61" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous">
+    <ScalarVariable name="brakeRequest" valueReference="62" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="requestedTorque" valueReference="62" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous">
+    <ScalarVariable name="requestedTorque" valueReference="63" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="electricLimit" valueReference="63" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous">
+    <ScalarVariable name="electricLimit" valueReference="64" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motorMaxTorque" valueReference="64" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
+    <ScalarVariable name="motorMaxTorque" valueReference="65" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motorMinTorque" valueReference="65" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
+    <ScalarVariable name="motorMinTorque" valueReference="66" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="limits.driveFactor" valueReference="66" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous">
+    <ScalarVariable name="limits.driveFactor" valueReference="67" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="limits.brakeFactor" valueReference="67" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous">
+    <ScalarVariable name="limits.brakeFactor" valueReference="68" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.temperature" valueReference="68" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous">
+    <ScalarVariable name="gearbox.temperature" valueReference="69" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency" valueReference="69" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous">
+    <ScalarVariable name="gearbox.efficiency" valueReference="70" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.torque" valueReference="70" description="Brake torque the engine gives the crankshaft, negative over-running (from the Engine FMU&apos;s torque)" causality="input" variability="continuous">
+    <ScalarVariable name="engine.torque" valueReference="71" description="Brake torque the engine gives the crankshaft, negative over-running (from the Engine FMU&apos;s torque)" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fullLoadTorque" valueReference="71" description="Wide-open-throttle torque, running or not (from the Engine FMU&apos;s fullLoadTorque)" causality="input" variability="continuous">
+    <ScalarVariable name="engine.fullLoadTorque" valueReference="72" description="Wide-open-throttle torque, running or not (from the Engine FMU&apos;s fullLoadTorque)" causality="input" variability="continuous">
       <Real unit="N.m" min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overrunTorque" valueReference="72" description="Torque with which the engine resists being turned, throttle closed or off (from the Engine FMU&apos;s overrunTorque)" causality="input" variability="continuous">
+    <ScalarVariable name="engine.overrunTorque" valueReference="73" description="Torque with which the engine resists being turned, throttle closed or off (from the Engine FMU&apos;s overrunTorque)" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.bestTorque" valueReference="73" description="Torque of best efficiency at this speed (from the Engine FMU&apos;s bestTorque); the full hybrids hold it within what the motor can balance" causality="input" variability="continuous">
+    <ScalarVariable name="engine.bestTorque" valueReference="74" description="Torque of best efficiency at this speed (from the Engine FMU&apos;s bestTorque); the full hybrids hold it within what the motor can balance" causality="input" variability="continuous">
       <Real unit="N.m" min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.torque" valueReference="74" description="Torque the motor gives the shaft, positive driving (from the Motor FMU&apos;s torque)" causality="input" variability="continuous">
+    <ScalarVariable name="EM.torque" valueReference="75" description="Torque the motor gives the shaft, positive driving (from the Motor FMU&apos;s torque)" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.maxTorque" valueReference="75" description="Largest driving torque the motor can give now (from the Motor FMU&apos;s maxTorque)" causality="input" variability="continuous">
+    <ScalarVariable name="EM.maxTorque" valueReference="76" description="Largest driving torque the motor can give now (from the Motor FMU&apos;s maxTorque)" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.minTorque" valueReference="76" description="Largest braking torque, negative (from the Motor FMU&apos;s minTorque)" causality="input" variability="continuous">
+    <ScalarVariable name="EM.minTorque" valueReference="77" description="Largest braking torque, negative (from the Motor FMU&apos;s minTorque)" causality="input" variability="continuous">
       <Real unit="N.m" min="-10000" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.electricPower" valueReference="77" description="Electric power the motor draws, positive drawn (from the Motor FMU&apos;s electricPower)" causality="input" variability="continuous">
+    <ScalarVariable name="EM.electricPower" valueReference="78" description="Electric power the motor draws, positive drawn (from the Motor FMU&apos;s electricPower)" causality="input" variability="continuous">
       <Real unit="W" displayUnit="kW" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.temperature" valueReference="78" description="Temperature of the motor (from the Motor FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous">
+    <ScalarVariable name="EM.temperature" valueReference="79" description="Temperature of the motor (from the Motor FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous">
       <Real unit="K" displayUnit="degC" min="0" max="673.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.voltage" valueReference="79" description="Terminal voltage of the pack (from the Battery FMU&apos;s voltage)" causality="input" variability="continuous">
+    <ScalarVariable name="battery.voltage" valueReference="80" description="Terminal voltage of the pack (from the Battery FMU&apos;s voltage)" causality="input" variability="continuous">
       <Real unit="V" min="0" max="10000" start="345.6"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC" valueReference="80" description="State of charge of the pack (from the Battery FMU&apos;s SOC), for the limits that depend on it" causality="input" variability="continuous">
+    <ScalarVariable name="battery.SOC" valueReference="81" description="State of charge of the pack (from the Battery FMU&apos;s SOC), for the limits that depend on it" causality="input" variability="continuous">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.temperature" valueReference="81" description="Temperature of the pack (from the Battery FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous">
+    <ScalarVariable name="battery.temperature" valueReference="82" description="Temperature of the pack (from the Battery FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous">
       <Real unit="K" displayUnit="degC" min="0" max="673.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.throttle" valueReference="82" description="Throttle the strategy asks of the engine: its torque over fullLoadTorque (to the Engine FMU&apos;s throttle)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.throttle" valueReference="83" description="Throttle the strategy asks of the engine: its torque over fullLoadTorque (to the Engine FMU&apos;s throttle)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="engine.engineOn" valueReference="1" description="Whether the strategy runs the engine (to the Engine FMU&apos;s engineOn): false when start&amp;stop switches it off" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="engine.speed" valueReference="83" description="Crankshaft speed (to the Engine FMU&apos;s speed)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.speed" valueReference="84" description="Crankshaft speed (to the Engine FMU&apos;s speed)" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.torqueReference" valueReference="84" description="Torque the driver&apos;s split asks of the motor (to the Motor FMU&apos;s torqueReference)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.torqueReference" valueReference="85" description="Torque the driver&apos;s split asks of the motor (to the Motor FMU&apos;s torqueReference)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.speed" valueReference="85" description="Motor shaft speed, the crankshaft&apos;s over belt.ratio (to the Motor FMU&apos;s speed)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.speed" valueReference="86" description="Motor shaft speed, the crankshaft&apos;s over belt.ratio (to the Motor FMU&apos;s speed)" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.dcVoltage" valueReference="86" description="battery.voltage times battery.voltageScale, the pack as the motor&apos;s inverter sees it (to the Motor FMU&apos;s dcVoltage)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.dcVoltage" valueReference="87" description="battery.voltage times battery.voltageScale, the pack as the motor&apos;s inverter sees it (to the Motor FMU&apos;s dcVoltage)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.current" valueReference="87" description="Current the pack is to give, positive discharging: the motor&apos;s power over battery.voltage (to the Battery FMU&apos;s current)" causality="output" variability="continuous">
+    <ScalarVariable name="battery.current" valueReference="88" description="Current the pack is to give, positive discharging: the motor&apos;s power over battery.voltage (to the Battery FMU&apos;s current)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorDriving" valueReference="88" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorDriving" valueReference="89" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorBraking" valueReference="89" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorBraking" valueReference="90" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBeltDriving" valueReference="90" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous">
+    <ScalarVariable name="energyBeltDriving" valueReference="91" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBeltBraking" valueReference="91" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous">
+    <ScalarVariable name="energyBeltBraking" valueReference="92" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchPositive" valueReference="92" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchPositive" valueReference="93" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchNegative" valueReference="93" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchNegative" valueReference="94" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchSlip" valueReference="94" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchSlip" valueReference="95" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGearbox" valueReference="95" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous">
+    <ScalarVariable name="energyGearbox" valueReference="96" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFrictionBrakes" valueReference="96" description="Dissipated in the friction brakes" causality="output" variability="continuous">
+    <ScalarVariable name="energyFrictionBrakes" valueReference="97" description="Dissipated in the friction brakes" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyDrag" valueReference="97" description="Work against aerodynamic drag" causality="output" variability="continuous">
+    <ScalarVariable name="energyDrag" valueReference="98" description="Work against aerodynamic drag" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyRolling" valueReference="98" description="Work against rolling resistance" causality="output" variability="continuous">
+    <ScalarVariable name="energyRolling" valueReference="99" description="Work against rolling resistance" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGrade" valueReference="99" description="Work against the grade" causality="output" variability="continuous">
+    <ScalarVariable name="energyGrade" valueReference="100" description="Work against the grade" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="kineticEnergy" valueReference="100" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous">
+    <ScalarVariable name="kineticEnergy" valueReference="101" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyEngineShaft" valueReference="101" description="Work of the engine on the crankshaft (at the mid-step speed of each internal step)" causality="output" variability="continuous">
+    <ScalarVariable name="energyEngineShaft" valueReference="102" description="Work of the engine on the crankshaft (at the mid-step speed of each internal step)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorShaft" valueReference="102" description="Work of the motor on its shaft, before the belt (at the mid-step speed of each internal step)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorShaft" valueReference="103" description="Work of the motor on its shaft, before the belt (at the mid-step speed of each internal step)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="shaftBalanceResidual" valueReference="103" description="Residual of the shafts&apos; side: the engine&apos;s and the motor&apos;s shaft work against the belt, the crankshaft&apos;s kinetic energy and everything after the clutch" causality="output" variability="continuous">
+    <ScalarVariable name="shaftBalanceResidual" valueReference="104" description="Residual of the shafts&apos; side: the engine&apos;s and the motor&apos;s shaft work against the belt, the crankshaft&apos;s kinetic energy and everything after the clutch" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.electricEnergy" valueReference="104" description="Electric energy the motor drew, its electricPower held over each step" causality="output" variability="continuous">
+    <ScalarVariable name="EM.electricEnergy" valueReference="105" description="Electric energy the motor drew, its electricPower held over each step" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBattery" valueReference="105" description="Energy asked of the pack: battery.current times battery.voltage over each step" causality="output" variability="continuous">
+    <ScalarVariable name="energyBattery" valueReference="106" description="Energy asked of the pack: battery.current times battery.voltage over each step" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicleBalanceResidual" valueReference="106" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous">
+    <ScalarVariable name="vehicleBalanceResidual" valueReference="107" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorMax" valueReference="107" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorMax" valueReference="108" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorRms" valueReference="108" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorRms" valueReference="109" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="109" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="mass" valueReference="110" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
     <ScalarVariable name="driveline" valueReference="9" description="The driveline&apos;s degrees of freedom (thesis Figure 3.2.1)" causality="parameter" variability="fixed">
       <Enumeration declaredType="DrivelineModel" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.stiffness" valueReference="110" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed">
+    <ScalarVariable name="clutch.stiffness" valueReference="111" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" min="1" max="1000000000" start="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.damping" valueReference="111" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed">
+    <ScalarVariable name="clutch.damping" valueReference="112" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" max="1000000" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.B" valueReference="112" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.B" valueReference="113" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="100000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.C" valueReference="113" description="C_x of 3.2.5" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.C" valueReference="114" description="C_x of 3.2.5" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="10" start="1.9"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.D" valueReference="114" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.D" valueReference="115" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="10" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.E" valueReference="115" description="E_x of 3.2.5" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.E" valueReference="116" description="E_x of 3.2.5" causality="parameter" variability="fixed">
       <Real unit="1" min="-10" max="1" start="0.97"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.relaxationLength" valueReference="116" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.relaxationLength" valueReference="117" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed">
       <Real unit="m" min="1e-5" max="1" start="0.033"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelSpeed" valueReference="117" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous">
+    <ScalarVariable name="wheelSpeed" valueReference="118" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.slip" valueReference="118" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous">
+    <ScalarVariable name="tyre.slip" valueReference="119" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.force" valueReference="119" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous">
+    <ScalarVariable name="tyre.force" valueReference="120" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="energyTyreSlip" valueReference="120" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous">
+    <ScalarVariable name="energyTyreSlip" valueReference="121" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.maxPower" valueReference="121" description="Largest power the pack can give now (from the Battery FMU&apos;s maxPower); 1 GW, no limit, when not connected" causality="input" variability="continuous">
+    <ScalarVariable name="battery.maxPower" valueReference="122" description="Largest power the pack can give now (from the Battery FMU&apos;s maxPower); 1 GW, no limit, when not connected" causality="input" variability="continuous">
       <Real unit="W" displayUnit="kW" min="0" max="1000000000" start="1000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.minPower" valueReference="122" description="Largest power it can take now, negative (from the Battery FMU&apos;s minPower); -1 GW, no limit, when not connected" causality="input" variability="continuous">
+    <ScalarVariable name="battery.minPower" valueReference="123" description="Largest power it can take now, negative (from the Battery FMU&apos;s minPower); -1 GW, no limit, when not connected" causality="input" variability="continuous">
       <Real unit="W" displayUnit="kW" min="-1000000000" max="0" start="-1000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.maxElectricPower" valueReference="123" description="Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU&apos;s maxElectricPower)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.maxElectricPower" valueReference="124" description="Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU&apos;s maxElectricPower)" causality="output" variability="continuous">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.minElectricPower" valueReference="124" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.minElectricPower" valueReference="125" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <ScalarVariable name="strategyNumber" valueReference="10" description="strategy as its item&apos;s number (1 to 5 as in section 3.6.2.2), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both" causality="parameter" variability="fixed">
@@ -568,9 +571,8 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies="63" dependenciesKind="dependent"/>
-      <Unknown index="67" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies="64" dependenciesKind="dependent"/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
@@ -586,14 +588,14 @@
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies="92" dependenciesKind="dependent"/>
-      <Unknown index="101" dependencies="90 92" dependenciesKind="dependent dependent"/>
-      <Unknown index="102" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies="93" dependenciesKind="dependent"/>
+      <Unknown index="102" dependencies="91 93" dependenciesKind="dependent dependent"/>
       <Unknown index="103" dependencies=""/>
       <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
@@ -614,15 +616,16 @@
       <Unknown index="120" dependencies=""/>
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
       <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="65"/>
+      <Unknown index="61"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
@@ -640,7 +643,7 @@
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
-      <Unknown index="95"/>
+      <Unknown index="83"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
@@ -669,12 +672,13 @@
       <Unknown index="121"/>
       <Unknown index="122"/>
       <Unknown index="123"/>
-      <Unknown index="132"/>
+      <Unknown index="124"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
       <Unknown index="135"/>
-      <Unknown index="138"/>
+      <Unknown index="136"/>
       <Unknown index="139"/>
+      <Unknown index="140"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

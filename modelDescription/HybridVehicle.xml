@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{2b6f68bb-3c42-e7ad-4f19-db36aebf980a}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{78e63d8d-6b7d-9f50-fdff-186628251e2d}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -388,34 +388,37 @@
     <ScalarVariable name="internalStep" valueReference="47" description="Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&amp;stop cars, 10 ms for the hybrids" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="0.05" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta0" valueReference="48" description="Initial temperature of the motor" causality="parameter" variability="fixed">
+    <ScalarVariable name="internalStepInUse" valueReference="48" description="The internal step in use: internalStep, or the strategy&apos;s own when it is 0" causality="calculatedParameter" variability="fixed">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta0" valueReference="49" description="Initial temperature of the motor" causality="parameter" variability="fixed">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.voltageScale" valueReference="49" description="Mono-phase-equivalent volts at the motor per battery terminal volt" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.voltageScale" valueReference="50" description="Mono-phase-equivalent volts at the motor per battery terminal volt" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="100" start="4.292929292929293"/>
     </ScalarVariable>
     <ScalarVariable name="engine.overrun.model" valueReference="7" description="Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve" causality="parameter" variability="fixed">
       <Enumeration declaredType="OverrunModel" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overrun.fraction" valueReference="50" description="Over-running resistant torque as a fraction of the wide-open-throttle torque" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.overrun.fraction" valueReference="51" description="Over-running resistant torque as a fraction of the wide-open-throttle torque" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="engine.idle.fuelOn" valueReference="0" description="Count idle fuel (engine on, no positive power): the thesis&apos; switch" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.idle.fuelRate" valueReference="51" description="Fuel flow with the engine on and no positive brake power" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.idle.fuelRate" valueReference="52" description="Fuel flow with the engine on and no positive brake power" causality="parameter" variability="fixed">
       <Real unit="kg/s" displayUnit="g/s" min="0" start="4.89e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.idle.speed" valueReference="52" description="Idle speed: with the throttle closed the engine idles at or below it and brakes above it" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.idle.speed" valueReference="53" description="Idle speed: with the throttle closed the engine idles at or below it and brakes above it" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="0" start="83.77580409572782"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuel.perRestart" valueReference="53" description="Fuel used by each restart (start&amp;stop); the thesis leaves it out for lack of data" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.fuel.perRestart" valueReference="54" description="Fuel used by each restart (start&amp;stop); the thesis leaves it out for lack of data" causality="parameter" variability="fixed">
       <Real unit="kg" displayUnit="g" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="engine.fuelModel" valueReference="8" description="BSFC map (thesis 3.4) or Willans line" causality="parameter" variability="fixed">
       <Enumeration declaredType="FuelModel" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.inertia" valueReference="54" description="Rotating inertia of the engine, for the driveline that owns the speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="engine.inertia" valueReference="55" description="Rotating inertia of the engine, for the driveline that owns the speed" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="engine.map.bsfcFile" valueReference="2" description="CSV of the BSFC map (g/kWh over speed and torque); empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
@@ -433,46 +436,46 @@
     <ScalarVariable name="EM.map.efficiencyFile" valueReference="5" description="CSV of the efficiency map for the map-based model; empty: the preset&apos;s file in resources/" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Km" valueReference="55" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Km" valueReference="56" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m/A" min="0" start="1.93"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Ra0" valueReference="56" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Ra0" valueReference="57" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="1.08"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.La" valueReference="57" description="Armature inductance (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.La" valueReference="58" description="Armature inductance (custom motor)" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="mH" min="0" start="0.00762"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Rf" valueReference="58" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Rf" valueReference="59" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="1750"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Lf" valueReference="59" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Lf" valueReference="60" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed">
       <Real unit="H" displayUnit="uH" min="0" start="7.62e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.T0" valueReference="60" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.T0" valueReference="61" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.T2" valueReference="61" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.T2" valueReference="62" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed">
       <Real unit="N.m.s2" min="0" start="1.0460455706195867e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.Rth" valueReference="62" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.Rth" valueReference="63" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed">
       <Real unit="K/W" min="0" start="0.0643"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.tauTh" valueReference="63" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.tauTh" valueReference="64" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.iPeak" valueReference="64" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.iPeak" valueReference="65" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="41.45077720207254"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.J" valueReference="65" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.J" valueReference="66" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.0078"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.mass" valueReference="66" description="Mass (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.mass" valueReference="67" description="Mass (custom motor)" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.custom.omegaMax" valueReference="67" description="Maximum speed (custom motor)" causality="parameter" variability="fixed">
+    <ScalarVariable name="EM.custom.omegaMax" valueReference="68" description="Maximum speed (custom motor)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="rpm" min="0" start="541.401133968641"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC0" valueReference="68" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.SOC0" valueReference="69" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" max="1" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="battery.pack.nSeries" valueReference="10" description="Number of cells in series" causality="parameter" variability="fixed">
@@ -484,22 +487,22 @@
     <ScalarVariable name="battery.thermal.enabled" valueReference="1" description="Use the thermal node; when false the temperature follows the ambient temperature" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="grade" valueReference="69" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous">
+    <ScalarVariable name="grade" valueReference="70" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous">
       <Real unit="1" displayUnit="%" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="speedReference" valueReference="70" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
+    <ScalarVariable name="speedReference" valueReference="71" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ambientTemperature" valueReference="71" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous">
+    <ScalarVariable name="ambientTemperature" valueReference="72" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="speed" valueReference="72" description="Vehicle speed" causality="output" variability="continuous">
+    <ScalarVariable name="speed" valueReference="73" description="Vehicle speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="referenceSpeed" valueReference="73" description="Reference speed now" causality="output" variability="continuous">
+    <ScalarVariable name="referenceSpeed" valueReference="74" description="Reference speed now" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="distance" valueReference="74" description="Distance travelled" causality="output" variability="continuous">
+    <ScalarVariable name="distance" valueReference="75" description="Distance travelled" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="gear" valueReference="12" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete">
@@ -514,304 +517,304 @@
     <ScalarVariable name="clutch" valueReference="14" description="What the clutch does" causality="output" variability="discrete">
       <Enumeration declaredType="ClutchState"/>
     </ScalarVariable>
-    <ScalarVariable name="clutchTorque" valueReference="75" description="Torque through the clutch over the last internal step" causality="output" variability="continuous">
+    <ScalarVariable name="clutchTorque" valueReference="76" description="Torque through the clutch over the last internal step" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="throttle" valueReference="76" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous">
+    <ScalarVariable name="throttle" valueReference="77" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="brakeRequest" valueReference="77" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous">
+    <ScalarVariable name="brakeRequest" valueReference="78" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="requestedTorque" valueReference="78" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous">
+    <ScalarVariable name="requestedTorque" valueReference="79" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="electricLimit" valueReference="79" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous">
+    <ScalarVariable name="electricLimit" valueReference="80" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motorMaxTorque" valueReference="80" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
+    <ScalarVariable name="motorMaxTorque" valueReference="81" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="motorMinTorque" valueReference="81" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
+    <ScalarVariable name="motorMinTorque" valueReference="82" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="limits.driveFactor" valueReference="82" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous">
+    <ScalarVariable name="limits.driveFactor" valueReference="83" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="limits.brakeFactor" valueReference="83" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous">
+    <ScalarVariable name="limits.brakeFactor" valueReference="84" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.temperature" valueReference="84" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous">
+    <ScalarVariable name="gearbox.temperature" valueReference="85" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="gearbox.efficiency" valueReference="85" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous">
+    <ScalarVariable name="gearbox.efficiency" valueReference="86" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="engine.on" valueReference="3" description="The engine runs (false: stopped, or turned by the car or the motor)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="engine.speed" valueReference="86" description="Crankshaft speed" causality="output" variability="continuous">
+    <ScalarVariable name="engine.speed" valueReference="87" description="Crankshaft speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.torque" valueReference="87" description="Brake torque; negative in over-running" causality="output" variability="continuous">
+    <ScalarVariable name="engine.torque" valueReference="88" description="Brake torque; negative in over-running" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.maxTorque" valueReference="88" description="Wide-open-throttle torque at this speed (0 when off or stalled)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.maxTorque" valueReference="89" description="Wide-open-throttle torque at this speed (0 when off or stalled)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.power" valueReference="89" description="Brake power, torque * speed" causality="output" variability="continuous">
+    <ScalarVariable name="engine.power" valueReference="90" description="Brake power, torque * speed" causality="output" variability="continuous">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelMassFlow" valueReference="90" description="Fuel mass flow, equation 3.4.2 (idle rate with no positive power)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.fuelMassFlow" valueReference="91" description="Fuel mass flow, equation 3.4.2 (idle rate with no positive power)" causality="output" variability="continuous">
       <Real unit="kg/s" displayUnit="g/s"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.BSFC" valueReference="91" description="Brake-specific fuel consumption in use (0 with no positive power)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.BSFC" valueReference="92" description="Brake-specific fuel consumption in use (0 with no positive power)" causality="output" variability="continuous">
       <Real unit="kg/J" displayUnit="g/kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.efficiency" valueReference="92" description="Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.efficiency" valueReference="93" description="Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelMass" valueReference="93" description="Cumulative fuel mass, equation 3.4.3" causality="output" variability="continuous">
+    <ScalarVariable name="engine.fuelMass" valueReference="94" description="Cumulative fuel mass, equation 3.4.3" causality="output" variability="continuous">
       <Real unit="kg" displayUnit="g"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelVolume" valueReference="94" description="Cumulative fuel volume" causality="output" variability="continuous">
+    <ScalarVariable name="engine.fuelVolume" valueReference="95" description="Cumulative fuel volume" causality="output" variability="continuous">
       <Real unit="m3" displayUnit="l"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.fuelEnergy" valueReference="95" description="Cumulative chemical energy of the fuel" causality="output" variability="continuous">
+    <ScalarVariable name="engine.fuelEnergy" valueReference="96" description="Cumulative chemical energy of the fuel" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.positiveEnergy" valueReference="96" description="Cumulative positive brake energy" causality="output" variability="continuous">
+    <ScalarVariable name="engine.positiveEnergy" valueReference="97" description="Cumulative positive brake energy" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="engine.overrunEnergy" valueReference="97" description="Cumulative energy absorbed in over-running (thesis 3.6.7)" causality="output" variability="continuous">
+    <ScalarVariable name="engine.overrunEnergy" valueReference="98" description="Cumulative energy absorbed in over-running (thesis 3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
     <ScalarVariable name="engine.restarts" valueReference="15" description="Number of restarts (engineOn from false to true)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="EM.torque" valueReference="98" description="Shaft torque, positive driving forward" causality="output" variability="continuous">
+    <ScalarVariable name="EM.torque" valueReference="99" description="Shaft torque, positive driving forward" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.current" valueReference="99" description="Armature current i1 (map model: torque / Km)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.current" valueReference="100" description="Armature current i1 (map model: torque / Km)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.temperature" valueReference="100" description="Motor temperature (thermal node, equation 2.3.9)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.temperature" valueReference="101" description="Motor temperature (thermal node, equation 2.3.9)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.lossPower" valueReference="101" description="All losses, the power heating the thermal node" causality="output" variability="continuous">
+    <ScalarVariable name="EM.lossPower" valueReference="102" description="All losses, the power heating the thermal node" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.energyCopper" valueReference="102" description="Integral of the copper loss" causality="output" variability="continuous">
+    <ScalarVariable name="EM.energyCopper" valueReference="103" description="Integral of the copper loss" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.energyIron" valueReference="103" description="Integral of the iron loss" causality="output" variability="continuous">
+    <ScalarVariable name="EM.energyIron" valueReference="104" description="Integral of the iron loss" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.energyMechanicalLoss" valueReference="104" description="Integral of friction and windage (map model: all losses are in energyCopper)" causality="output" variability="continuous">
+    <ScalarVariable name="EM.energyMechanicalLoss" valueReference="105" description="Integral of friction and windage (map model: all losses are in energyCopper)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.energyMagnetic" valueReference="105" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous">
+    <ScalarVariable name="EM.energyMagnetic" valueReference="106" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="EM.maxTemperature" valueReference="106" description="Highest temperature of the motor so far" causality="output" variability="continuous">
+    <ScalarVariable name="EM.maxTemperature" valueReference="107" description="Highest temperature of the motor so far" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.SOC" valueReference="107" description="State of charge (equation 3.3.5)" causality="output" variability="continuous">
+    <ScalarVariable name="battery.SOC" valueReference="108" description="State of charge (equation 3.3.5)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.voltage" valueReference="108" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous">
+    <ScalarVariable name="battery.voltage" valueReference="109" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.temperature" valueReference="109" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous">
+    <ScalarVariable name="battery.temperature" valueReference="110" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous">
       <Real unit="K" displayUnit="degC"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.energyLoss" valueReference="110" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous">
+    <ScalarVariable name="battery.energyLoss" valueReference="111" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.energyChemical" valueReference="111" description="Integral of E i: energy taken from the open-circuit source since the start" causality="output" variability="continuous">
+    <ScalarVariable name="battery.energyChemical" valueReference="112" description="Integral of E i: energy taken from the open-circuit source since the start" causality="output" variability="continuous">
       <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.current" valueReference="112" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
+    <ScalarVariable name="battery.current" valueReference="113" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelConsumption" valueReference="113" description="Fuel volume per distance" causality="output" variability="continuous">
+    <ScalarVariable name="fuelConsumption" valueReference="114" description="Fuel volume per distance" causality="output" variability="continuous">
       <Real unit="m3/m" displayUnit="l/100km"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelCorrected" valueReference="114" description="Fuel mass corrected to an unchanged battery: plus the net chemical energy drawn from it at the run&apos;s mean engine efficiency" causality="output" variability="continuous">
+    <ScalarVariable name="fuelCorrected" valueReference="115" description="Fuel mass corrected to an unchanged battery: plus the net chemical energy drawn from it at the run&apos;s mean engine efficiency" causality="output" variability="continuous">
       <Real unit="kg" displayUnit="g"/>
     </ScalarVariable>
-    <ScalarVariable name="fuelConsumptionCorrected" valueReference="115" description="fuelCorrected as volume per distance" causality="output" variability="continuous">
+    <ScalarVariable name="fuelConsumptionCorrected" valueReference="116" description="fuelCorrected as volume per distance" causality="output" variability="continuous">
       <Real unit="m3/m" displayUnit="l/100km"/>
     </ScalarVariable>
-    <ScalarVariable name="socChange" valueReference="116" description="SOC now minus SOC at the start" causality="output" variability="continuous">
+    <ScalarVariable name="socChange" valueReference="117" description="SOC now minus SOC at the start" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFuel" valueReference="117" description="E_fuel, equation 3.6.9 (restarts included)" causality="output" variability="continuous">
+    <ScalarVariable name="energyFuel" valueReference="118" description="E_fuel, equation 3.6.9 (restarts included)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyEngineDriving" valueReference="118" description="E_diss ICE, drive: fuel energy less positive brake work (3.6.7)" causality="output" variability="continuous">
+    <ScalarVariable name="energyEngineDriving" valueReference="119" description="E_diss ICE, drive: fuel energy less positive brake work (3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyEngineOverrunning" valueReference="119" description="E_diss ICE, brake: work absorbed over-running (3.6.7)" causality="output" variability="continuous">
+    <ScalarVariable name="energyEngineOverrunning" valueReference="120" description="E_diss ICE, brake: work absorbed over-running (3.6.7)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorDriving" valueReference="120" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorDriving" valueReference="121" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyMotorBraking" valueReference="121" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous">
+    <ScalarVariable name="energyMotorBraking" valueReference="122" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBeltDriving" valueReference="122" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous">
+    <ScalarVariable name="energyBeltDriving" valueReference="123" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBeltBraking" valueReference="123" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous">
+    <ScalarVariable name="energyBeltBraking" valueReference="124" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyBattery" valueReference="124" description="E_diss batt, equation 3.6.3" causality="output" variability="continuous">
+    <ScalarVariable name="energyBattery" valueReference="125" description="E_diss batt, equation 3.6.3" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyPowertrain" valueReference="125" description="E_diss pwt, equation 3.6.8" causality="output" variability="continuous">
+    <ScalarVariable name="energyPowertrain" valueReference="126" description="E_diss pwt, equation 3.6.8" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchPositive" valueReference="126" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchPositive" valueReference="127" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchNegative" valueReference="127" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchNegative" valueReference="128" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyClutchSlip" valueReference="128" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous">
+    <ScalarVariable name="energyClutchSlip" valueReference="129" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGearbox" valueReference="129" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous">
+    <ScalarVariable name="energyGearbox" valueReference="130" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyFrictionBrakes" valueReference="130" description="Dissipated in the friction brakes" causality="output" variability="continuous">
+    <ScalarVariable name="energyFrictionBrakes" valueReference="131" description="Dissipated in the friction brakes" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyDrag" valueReference="131" description="Work against aerodynamic drag" causality="output" variability="continuous">
+    <ScalarVariable name="energyDrag" valueReference="132" description="Work against aerodynamic drag" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyRolling" valueReference="132" description="Work against rolling resistance" causality="output" variability="continuous">
+    <ScalarVariable name="energyRolling" valueReference="133" description="Work against rolling resistance" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="energyGrade" valueReference="133" description="Work against the grade" causality="output" variability="continuous">
+    <ScalarVariable name="energyGrade" valueReference="134" description="Work against the grade" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="kineticEnergy" valueReference="134" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous">
+    <ScalarVariable name="kineticEnergy" valueReference="135" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="engineMeanEfficiency" valueReference="135" description="Positive brake work over fuel energy so far" causality="output" variability="continuous">
+    <ScalarVariable name="engineMeanEfficiency" valueReference="136" description="Positive brake work over fuel energy so far" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="powertrainEfficiency" valueReference="136" description="eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel" causality="output" variability="continuous">
+    <ScalarVariable name="powertrainEfficiency" valueReference="137" description="eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="balanceResidual" valueReference="137" description="Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged" causality="output" variability="continuous">
+    <ScalarVariable name="balanceResidual" valueReference="138" description="Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicleBalanceResidual" valueReference="138" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous">
+    <ScalarVariable name="vehicleBalanceResidual" valueReference="139" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorMax" valueReference="139" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorMax" valueReference="140" description="Largest |v - v_ref| so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="traceErrorRms" valueReference="140" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
+    <ScalarVariable name="traceErrorRms" valueReference="141" description="Root mean square of v - v_ref so far" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="141" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="mass" valueReference="142" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
     <ScalarVariable name="driveline" valueReference="16" description="The driveline&apos;s degrees of freedom (thesis Figure 3.2.1)" causality="parameter" variability="fixed">
       <Enumeration declaredType="DrivelineModel" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.stiffness" valueReference="142" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed">
+    <ScalarVariable name="clutch.stiffness" valueReference="143" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" min="1" max="1000000000" start="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="clutch.damping" valueReference="143" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed">
+    <ScalarVariable name="clutch.damping" valueReference="144" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" max="1000000" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.B" valueReference="144" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.B" valueReference="145" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="100000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.C" valueReference="145" description="C_x of 3.2.5" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.C" valueReference="146" description="C_x of 3.2.5" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="10" start="1.9"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.D" valueReference="146" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.D" valueReference="147" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="10" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.E" valueReference="147" description="E_x of 3.2.5" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.E" valueReference="148" description="E_x of 3.2.5" causality="parameter" variability="fixed">
       <Real unit="1" min="-10" max="1" start="0.97"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.relaxationLength" valueReference="148" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tyre.relaxationLength" valueReference="149" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed">
       <Real unit="m" min="1e-5" max="1" start="0.033"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelSpeed" valueReference="149" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous">
+    <ScalarVariable name="wheelSpeed" valueReference="150" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.slip" valueReference="150" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous">
+    <ScalarVariable name="tyre.slip" valueReference="151" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="tyre.force" valueReference="151" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous">
+    <ScalarVariable name="tyre.force" valueReference="152" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="energyTyreSlip" valueReference="152" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous">
+    <ScalarVariable name="energyTyreSlip" valueReference="153" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous">
       <Real unit="J" displayUnit="Wh"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.E0" valueReference="153" description="Battery constant voltage E0 of one cell" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.E0" valueReference="154" description="Battery constant voltage E0 of one cell" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="3.336156164621851"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.K" valueReference="154" description="Polarization voltage K of one cell" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.K" valueReference="155" description="Polarization voltage K of one cell" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="0.01710094840344388"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.Q" valueReference="155" description="Maximum capacity Q of one cell" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.Q" valueReference="156" description="Maximum capacity Q of one cell" causality="parameter" variability="fixed">
       <Real unit="C" displayUnit="Ah" min="0" start="9360"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.A" valueReference="156" description="Exponential zone amplitude A of one cell" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.A" valueReference="157" description="Exponential zone amplitude A of one cell" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="0.15594478378159266"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.B" valueReference="157" description="Exponential zone time constant inverse B of one cell" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.B" valueReference="158" description="Exponential zone time constant inverse B of one cell" causality="parameter" variability="fixed">
       <Real unit="1/C" displayUnit="1/Ah" min="0" start="0.0033333333333333335"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.R" valueReference="158" description="Internal resistance R of one cell (constant, as the thesis assumes)" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.R" valueReference="159" description="Internal resistance R of one cell (constant, as the thesis assumes)" causality="parameter" variability="fixed">
       <Real unit="Ohm" displayUnit="mOhm" min="0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.Ecutoff" valueReference="159" description="Open-circuit voltage of one cell at which it counts as empty and the model stops; 0 V is the model&apos;s own limit" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.Ecutoff" valueReference="160" description="Open-circuit voltage of one cell at which it counts as empty and the model stops; 0 V is the model&apos;s own limit" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="battery.cellName" valueReference="6" description="Name of the cell the parameters describe (a label only)" causality="parameter" variability="fixed">
       <String start="A123 Systems ANR26650M1-B"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.iMaxDischarge" valueReference="160" description="Largest discharge current of one cell (datasheet)" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.iMaxDischarge" valueReference="161" description="Largest discharge current of one cell (datasheet)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="120"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.iMaxCharge" valueReference="161" description="Largest charge current of one cell, a magnitude (datasheet)" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.iMaxCharge" valueReference="162" description="Largest charge current of one cell, a magnitude (datasheet)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.Vmax" valueReference="162" description="Charge voltage of one cell: its terminal voltage is not taken above it" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.Vmax" valueReference="163" description="Charge voltage of one cell: its terminal voltage is not taken above it" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="3.6"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.cell.Vmin" valueReference="163" description="Discharge cut-off voltage of one cell: its terminal voltage is not taken below it" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.cell.Vmin" valueReference="164" description="Discharge cut-off voltage of one cell: its terminal voltage is not taken below it" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.thermal.T0" valueReference="164" description="Initial pack temperature" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.thermal.T0" valueReference="165" description="Initial pack temperature" causality="parameter" variability="fixed">
       <Real unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.thermal.Rth" valueReference="165" description="Thermal resistance from the pack to the ambient" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.thermal.Rth" valueReference="166" description="Thermal resistance from the pack to the ambient" causality="parameter" variability="fixed">
       <Real unit="K/W" min="0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.thermal.tau" valueReference="166" description="Thermal time constant of the pack" causality="parameter" variability="fixed">
+    <ScalarVariable name="battery.thermal.tau" valueReference="167" description="Thermal time constant of the pack" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="2000"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.maxPower" valueReference="167" description="Largest terminal power the pack can give now: the cells&apos; discharge current, the cut-off voltage and 0.9 of E^2 / 4R, whichever is tightest" causality="output" variability="continuous">
+    <ScalarVariable name="battery.maxPower" valueReference="168" description="Largest terminal power the pack can give now: the cells&apos; discharge current, the cut-off voltage and 0.9 of E^2 / 4R, whichever is tightest" causality="output" variability="continuous">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.minPower" valueReference="168" description="Largest terminal power it can take now, negative: the cells&apos; charge current and the charge voltage (0 when full)" causality="output" variability="continuous">
+    <ScalarVariable name="battery.minPower" valueReference="169" description="Largest terminal power it can take now, negative: the cells&apos; charge current and the charge voltage (0 when full)" causality="output" variability="continuous">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.pack.capacity" valueReference="169" description="Capacity of the pack, nParallel * Q" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="battery.pack.capacity" valueReference="170" description="Capacity of the pack, nParallel * Q" causality="calculatedParameter" variability="fixed">
       <Real unit="C" displayUnit="Ah"/>
     </ScalarVariable>
-    <ScalarVariable name="battery.pack.resistance" valueReference="170" description="Internal resistance of the pack, nSeries / nParallel * R" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="battery.pack.resistance" valueReference="171" description="Internal resistance of the pack, nSeries / nParallel * R" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm" displayUnit="mOhm"/>
     </ScalarVariable>
     <ScalarVariable name="engine.map.engine" valueReference="17" description="The engine whose maps are read from resources/ when map.bsfcFile and map.torqueFile are empty" causality="parameter" variability="fixed">
@@ -820,9 +823,8 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies="91" dependenciesKind="dependent"/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies="92" dependenciesKind="dependent"/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
@@ -895,15 +897,16 @@
       <Unknown index="165" dependencies=""/>
       <Unknown index="166" dependencies=""/>
       <Unknown index="167" dependencies=""/>
-      <Unknown index="177" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
       <Unknown index="178" dependencies=""/>
       <Unknown index="179" dependencies=""/>
       <Unknown index="180" dependencies=""/>
-      <Unknown index="196" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
       <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="93"/>
+      <Unknown index="58"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
@@ -979,14 +982,15 @@
       <Unknown index="166"/>
       <Unknown index="167"/>
       <Unknown index="168"/>
-      <Unknown index="177"/>
+      <Unknown index="169"/>
       <Unknown index="178"/>
       <Unknown index="179"/>
       <Unknown index="180"/>
-      <Unknown index="196"/>
+      <Unknown index="181"/>
       <Unknown index="197"/>
       <Unknown index="198"/>
       <Unknown index="199"/>
+      <Unknown index="200"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HybridChassis" instantiationToken="{86e18510-1c57-7f0d-1089-754717259ae4}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HybridChassis" instantiationToken="{abf337f8-da4e-5c1f-c18b-baff196e6264}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HybridChassis" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -198,91 +198,91 @@
     </String>
     <Int32 name="repetitions" valueReference="59" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed" min="1" max="1000" start="1"/>
     <Float64 name="internalStep" valueReference="60" description="Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&amp;stop cars, 10 ms for the hybrids" causality="parameter" variability="fixed" unit="s" min="0" max="0.05" start="0"/>
-    <Float64 name="battery.voltageScale" valueReference="61" description="Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)" causality="parameter" variability="fixed" unit="1" min="0.01" max="100" start="2.4594907407407405"/>
-    <Float64 name="grade" valueReference="62" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous" unit="1" displayUnit="%" min="-1" max="1" start="0"/>
-    <Float64 name="speedReference" valueReference="63" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous" unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
-    <Float64 name="ambientTemperature" valueReference="64" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
-    <Float64 name="speed" valueReference="65" description="Vehicle speed" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="referenceSpeed" valueReference="66" description="Reference speed now" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="distance" valueReference="67" description="Distance travelled" causality="output" variability="continuous" unit="m"/>
-    <Int32 name="gear" valueReference="68" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete"/>
-    <Boolean name="shifting" valueReference="69" description="A gear change is under way (the strategy&apos;s gear-shift signal)" causality="output" variability="discrete"/>
-    <Int32 name="shifts" valueReference="70" description="Gear changes begun so far" causality="output" variability="discrete"/>
-    <Enumeration name="clutch" valueReference="71" description="What the clutch does" causality="output" variability="discrete" declaredType="ClutchState"/>
-    <Float64 name="clutchTorque" valueReference="72" description="Torque through the clutch over the last internal step" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="throttle" valueReference="73" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="brakeRequest" valueReference="74" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="requestedTorque" valueReference="75" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="electricLimit" valueReference="76" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="motorMaxTorque" valueReference="77" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="motorMinTorque" valueReference="78" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="limits.driveFactor" valueReference="79" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="limits.brakeFactor" valueReference="80" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="gearbox.temperature" valueReference="81" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
-    <Float64 name="gearbox.efficiency" valueReference="82" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="engine.torque" valueReference="83" description="Brake torque the engine gives the crankshaft, negative over-running (from the Engine FMU&apos;s torque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="10000" start="0"/>
-    <Float64 name="engine.fullLoadTorque" valueReference="84" description="Wide-open-throttle torque, running or not (from the Engine FMU&apos;s fullLoadTorque)" causality="input" variability="continuous" unit="N.m" min="0" max="10000" start="0"/>
-    <Float64 name="engine.overrunTorque" valueReference="85" description="Torque with which the engine resists being turned, throttle closed or off (from the Engine FMU&apos;s overrunTorque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="0" start="0"/>
-    <Float64 name="engine.bestTorque" valueReference="86" description="Torque of best efficiency at this speed (from the Engine FMU&apos;s bestTorque); the full hybrids hold it within what the motor can balance" causality="input" variability="continuous" unit="N.m" min="0" max="10000" start="0"/>
-    <Float64 name="EM.torque" valueReference="87" description="Torque the motor gives the shaft, positive driving (from the Motor FMU&apos;s torque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="10000" start="0"/>
-    <Float64 name="EM.maxTorque" valueReference="88" description="Largest driving torque the motor can give now (from the Motor FMU&apos;s maxTorque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="10000" start="0"/>
-    <Float64 name="EM.minTorque" valueReference="89" description="Largest braking torque, negative (from the Motor FMU&apos;s minTorque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="10000" start="0"/>
-    <Float64 name="EM.electricPower" valueReference="90" description="Electric power the motor draws, positive drawn (from the Motor FMU&apos;s electricPower)" causality="input" variability="continuous" unit="W" displayUnit="kW" min="-1000000" max="1000000" start="0"/>
-    <Float64 name="EM.temperature" valueReference="91" description="Temperature of the motor (from the Motor FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous" unit="K" displayUnit="degC" min="0" max="673.15" start="293.15"/>
-    <Float64 name="battery.voltage" valueReference="92" description="Terminal voltage of the pack (from the Battery FMU&apos;s voltage)" causality="input" variability="continuous" unit="V" min="0" max="10000" start="345.6"/>
-    <Float64 name="battery.SOC" valueReference="93" description="State of charge of the pack (from the Battery FMU&apos;s SOC), for the limits that depend on it" causality="input" variability="continuous" unit="1" displayUnit="%" min="0" max="1" start="0.7"/>
-    <Float64 name="battery.temperature" valueReference="94" description="Temperature of the pack (from the Battery FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous" unit="K" displayUnit="degC" min="0" max="673.15" start="293.15"/>
-    <Float64 name="engine.throttle" valueReference="95" description="Throttle the strategy asks of the engine: its torque over fullLoadTorque (to the Engine FMU&apos;s throttle)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Boolean name="engine.engineOn" valueReference="96" description="Whether the strategy runs the engine (to the Engine FMU&apos;s engineOn): false when start&amp;stop switches it off" causality="output" variability="discrete"/>
-    <Float64 name="engine.speed" valueReference="97" description="Crankshaft speed (to the Engine FMU&apos;s speed)" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
-    <Float64 name="EM.torqueReference" valueReference="98" description="Torque the driver&apos;s split asks of the motor (to the Motor FMU&apos;s torqueReference)" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="EM.speed" valueReference="99" description="Motor shaft speed, the crankshaft&apos;s over belt.ratio (to the Motor FMU&apos;s speed)" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
-    <Float64 name="EM.dcVoltage" valueReference="100" description="battery.voltage times battery.voltageScale, the pack as the motor&apos;s inverter sees it (to the Motor FMU&apos;s dcVoltage)" causality="output" variability="continuous" unit="V"/>
-    <Float64 name="battery.current" valueReference="101" description="Current the pack is to give, positive discharging: the motor&apos;s power over battery.voltage (to the Battery FMU&apos;s current)" causality="output" variability="continuous" unit="A"/>
-    <Float64 name="energyMotorDriving" valueReference="102" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyMotorBraking" valueReference="103" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyBeltDriving" valueReference="104" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyBeltBraking" valueReference="105" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyClutchPositive" valueReference="106" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyClutchNegative" valueReference="107" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyClutchSlip" valueReference="108" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyGearbox" valueReference="109" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyFrictionBrakes" valueReference="110" description="Dissipated in the friction brakes" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyDrag" valueReference="111" description="Work against aerodynamic drag" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyRolling" valueReference="112" description="Work against rolling resistance" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyGrade" valueReference="113" description="Work against the grade" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="kineticEnergy" valueReference="114" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyEngineShaft" valueReference="115" description="Work of the engine on the crankshaft (at the mid-step speed of each internal step)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyMotorShaft" valueReference="116" description="Work of the motor on its shaft, before the belt (at the mid-step speed of each internal step)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="shaftBalanceResidual" valueReference="117" description="Residual of the shafts&apos; side: the engine&apos;s and the motor&apos;s shaft work against the belt, the crankshaft&apos;s kinetic energy and everything after the clutch" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="EM.electricEnergy" valueReference="118" description="Electric energy the motor drew, its electricPower held over each step" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyBattery" valueReference="119" description="Energy asked of the pack: battery.current times battery.voltage over each step" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="vehicleBalanceResidual" valueReference="120" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="traceErrorMax" valueReference="121" description="Largest |v - v_ref| so far" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="traceErrorRms" valueReference="122" description="Root mean square of v - v_ref so far" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="mass" valueReference="123" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed" unit="kg"/>
-    <Enumeration name="driveline" valueReference="124" description="The driveline&apos;s degrees of freedom (thesis Figure 3.2.1)" causality="parameter" variability="fixed" declaredType="DrivelineModel" start="1"/>
-    <Float64 name="clutch.stiffness" valueReference="125" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed" unit="N.m/rad" min="1" max="1000000000" start="1000"/>
-    <Float64 name="clutch.damping" valueReference="126" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed" unit="N.m.s/rad" min="0" max="1000000" start="5"/>
-    <Float64 name="tyre.B" valueReference="127" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed" unit="1" min="0.01" max="100000" start="10"/>
-    <Float64 name="tyre.C" valueReference="128" description="C_x of 3.2.5" causality="parameter" variability="fixed" unit="1" min="0.01" max="10" start="1.9"/>
-    <Float64 name="tyre.D" valueReference="129" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed" unit="1" min="0.01" max="10" start="1"/>
-    <Float64 name="tyre.E" valueReference="130" description="E_x of 3.2.5" causality="parameter" variability="fixed" unit="1" min="-10" max="1" start="0.97"/>
-    <Float64 name="tyre.relaxationLength" valueReference="131" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed" unit="m" min="1e-5" max="1" start="0.033"/>
-    <Float64 name="wheelSpeed" valueReference="132" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="tyre.slip" valueReference="133" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="tyre.force" valueReference="134" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="energyTyreSlip" valueReference="135" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="battery.maxPower" valueReference="136" description="Largest power the pack can give now (from the Battery FMU&apos;s maxPower); 1 GW, no limit, when not connected" causality="input" variability="continuous" unit="W" displayUnit="kW" min="0" max="1000000000" start="1000000000"/>
-    <Float64 name="battery.minPower" valueReference="137" description="Largest power it can take now, negative (from the Battery FMU&apos;s minPower); -1 GW, no limit, when not connected" causality="input" variability="continuous" unit="W" displayUnit="kW" min="-1000000000" max="0" start="-1000000000"/>
-    <Float64 name="EM.maxElectricPower" valueReference="138" description="Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU&apos;s maxElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
-    <Float64 name="EM.minElectricPower" valueReference="139" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
-    <Int32 name="strategyNumber" valueReference="140" description="strategy as its item&apos;s number (1 to 5 as in section 3.6.2.2), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both" causality="parameter" variability="fixed" min="1" max="5" start="4"/>
+    <Float64 name="internalStepInUse" valueReference="61" description="The internal step in use: internalStep, or the strategy&apos;s own when it is 0" causality="calculatedParameter" variability="fixed" unit="s"/>
+    <Float64 name="battery.voltageScale" valueReference="62" description="Mono-phase-equivalent volts per battery terminal volt (default: 345.6 V nominal stands for 850 V)" causality="parameter" variability="fixed" unit="1" min="0.01" max="100" start="2.4594907407407405"/>
+    <Float64 name="grade" valueReference="63" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous" unit="1" displayUnit="%" min="-1" max="1" start="0"/>
+    <Float64 name="speedReference" valueReference="64" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous" unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
+    <Float64 name="ambientTemperature" valueReference="65" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
+    <Float64 name="speed" valueReference="66" description="Vehicle speed" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="referenceSpeed" valueReference="67" description="Reference speed now" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="distance" valueReference="68" description="Distance travelled" causality="output" variability="continuous" unit="m"/>
+    <Int32 name="gear" valueReference="69" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete"/>
+    <Boolean name="shifting" valueReference="70" description="A gear change is under way (the strategy&apos;s gear-shift signal)" causality="output" variability="discrete"/>
+    <Int32 name="shifts" valueReference="71" description="Gear changes begun so far" causality="output" variability="discrete"/>
+    <Enumeration name="clutch" valueReference="72" description="What the clutch does" causality="output" variability="discrete" declaredType="ClutchState"/>
+    <Float64 name="clutchTorque" valueReference="73" description="Torque through the clutch over the last internal step" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="throttle" valueReference="74" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="brakeRequest" valueReference="75" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="requestedTorque" valueReference="76" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="electricLimit" valueReference="77" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="motorMaxTorque" valueReference="78" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="motorMinTorque" valueReference="79" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="limits.driveFactor" valueReference="80" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="limits.brakeFactor" valueReference="81" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="gearbox.temperature" valueReference="82" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
+    <Float64 name="gearbox.efficiency" valueReference="83" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="engine.torque" valueReference="84" description="Brake torque the engine gives the crankshaft, negative over-running (from the Engine FMU&apos;s torque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="10000" start="0"/>
+    <Float64 name="engine.fullLoadTorque" valueReference="85" description="Wide-open-throttle torque, running or not (from the Engine FMU&apos;s fullLoadTorque)" causality="input" variability="continuous" unit="N.m" min="0" max="10000" start="0"/>
+    <Float64 name="engine.overrunTorque" valueReference="86" description="Torque with which the engine resists being turned, throttle closed or off (from the Engine FMU&apos;s overrunTorque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="0" start="0"/>
+    <Float64 name="engine.bestTorque" valueReference="87" description="Torque of best efficiency at this speed (from the Engine FMU&apos;s bestTorque); the full hybrids hold it within what the motor can balance" causality="input" variability="continuous" unit="N.m" min="0" max="10000" start="0"/>
+    <Float64 name="EM.torque" valueReference="88" description="Torque the motor gives the shaft, positive driving (from the Motor FMU&apos;s torque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="10000" start="0"/>
+    <Float64 name="EM.maxTorque" valueReference="89" description="Largest driving torque the motor can give now (from the Motor FMU&apos;s maxTorque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="10000" start="0"/>
+    <Float64 name="EM.minTorque" valueReference="90" description="Largest braking torque, negative (from the Motor FMU&apos;s minTorque)" causality="input" variability="continuous" unit="N.m" min="-10000" max="10000" start="0"/>
+    <Float64 name="EM.electricPower" valueReference="91" description="Electric power the motor draws, positive drawn (from the Motor FMU&apos;s electricPower)" causality="input" variability="continuous" unit="W" displayUnit="kW" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="EM.temperature" valueReference="92" description="Temperature of the motor (from the Motor FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous" unit="K" displayUnit="degC" min="0" max="673.15" start="293.15"/>
+    <Float64 name="battery.voltage" valueReference="93" description="Terminal voltage of the pack (from the Battery FMU&apos;s voltage)" causality="input" variability="continuous" unit="V" min="0" max="10000" start="345.6"/>
+    <Float64 name="battery.SOC" valueReference="94" description="State of charge of the pack (from the Battery FMU&apos;s SOC), for the limits that depend on it" causality="input" variability="continuous" unit="1" displayUnit="%" min="0" max="1" start="0.7"/>
+    <Float64 name="battery.temperature" valueReference="95" description="Temperature of the pack (from the Battery FMU&apos;s temperature), for the limits that depend on it (from 0 K: an importer may pass 0 before the first exchange)" causality="input" variability="continuous" unit="K" displayUnit="degC" min="0" max="673.15" start="293.15"/>
+    <Float64 name="engine.throttle" valueReference="96" description="Throttle the strategy asks of the engine: its torque over fullLoadTorque (to the Engine FMU&apos;s throttle)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Boolean name="engine.engineOn" valueReference="97" description="Whether the strategy runs the engine (to the Engine FMU&apos;s engineOn): false when start&amp;stop switches it off" causality="output" variability="discrete"/>
+    <Float64 name="engine.speed" valueReference="98" description="Crankshaft speed (to the Engine FMU&apos;s speed)" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="EM.torqueReference" valueReference="99" description="Torque the driver&apos;s split asks of the motor (to the Motor FMU&apos;s torqueReference)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="EM.speed" valueReference="100" description="Motor shaft speed, the crankshaft&apos;s over belt.ratio (to the Motor FMU&apos;s speed)" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="EM.dcVoltage" valueReference="101" description="battery.voltage times battery.voltageScale, the pack as the motor&apos;s inverter sees it (to the Motor FMU&apos;s dcVoltage)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="battery.current" valueReference="102" description="Current the pack is to give, positive discharging: the motor&apos;s power over battery.voltage (to the Battery FMU&apos;s current)" causality="output" variability="continuous" unit="A"/>
+    <Float64 name="energyMotorDriving" valueReference="103" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyMotorBraking" valueReference="104" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyBeltDriving" valueReference="105" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyBeltBraking" valueReference="106" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyClutchPositive" valueReference="107" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyClutchNegative" valueReference="108" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyClutchSlip" valueReference="109" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyGearbox" valueReference="110" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyFrictionBrakes" valueReference="111" description="Dissipated in the friction brakes" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyDrag" valueReference="112" description="Work against aerodynamic drag" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyRolling" valueReference="113" description="Work against rolling resistance" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyGrade" valueReference="114" description="Work against the grade" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="kineticEnergy" valueReference="115" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyEngineShaft" valueReference="116" description="Work of the engine on the crankshaft (at the mid-step speed of each internal step)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyMotorShaft" valueReference="117" description="Work of the motor on its shaft, before the belt (at the mid-step speed of each internal step)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="shaftBalanceResidual" valueReference="118" description="Residual of the shafts&apos; side: the engine&apos;s and the motor&apos;s shaft work against the belt, the crankshaft&apos;s kinetic energy and everything after the clutch" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="EM.electricEnergy" valueReference="119" description="Electric energy the motor drew, its electricPower held over each step" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyBattery" valueReference="120" description="Energy asked of the pack: battery.current times battery.voltage over each step" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="vehicleBalanceResidual" valueReference="121" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="traceErrorMax" valueReference="122" description="Largest |v - v_ref| so far" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="traceErrorRms" valueReference="123" description="Root mean square of v - v_ref so far" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="mass" valueReference="124" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed" unit="kg"/>
+    <Enumeration name="driveline" valueReference="125" description="The driveline&apos;s degrees of freedom (thesis Figure 3.2.1)" causality="parameter" variability="fixed" declaredType="DrivelineModel" start="1"/>
+    <Float64 name="clutch.stiffness" valueReference="126" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed" unit="N.m/rad" min="1" max="1000000000" start="1000"/>
+    <Float64 name="clutch.damping" valueReference="127" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed" unit="N.m.s/rad" min="0" max="1000000" start="5"/>
+    <Float64 name="tyre.B" valueReference="128" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed" unit="1" min="0.01" max="100000" start="10"/>
+    <Float64 name="tyre.C" valueReference="129" description="C_x of 3.2.5" causality="parameter" variability="fixed" unit="1" min="0.01" max="10" start="1.9"/>
+    <Float64 name="tyre.D" valueReference="130" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed" unit="1" min="0.01" max="10" start="1"/>
+    <Float64 name="tyre.E" valueReference="131" description="E_x of 3.2.5" causality="parameter" variability="fixed" unit="1" min="-10" max="1" start="0.97"/>
+    <Float64 name="tyre.relaxationLength" valueReference="132" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed" unit="m" min="1e-5" max="1" start="0.033"/>
+    <Float64 name="wheelSpeed" valueReference="133" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="tyre.slip" valueReference="134" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="tyre.force" valueReference="135" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="energyTyreSlip" valueReference="136" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="battery.maxPower" valueReference="137" description="Largest power the pack can give now (from the Battery FMU&apos;s maxPower); 1 GW, no limit, when not connected" causality="input" variability="continuous" unit="W" displayUnit="kW" min="0" max="1000000000" start="1000000000"/>
+    <Float64 name="battery.minPower" valueReference="138" description="Largest power it can take now, negative (from the Battery FMU&apos;s minPower); -1 GW, no limit, when not connected" causality="input" variability="continuous" unit="W" displayUnit="kW" min="-1000000000" max="0" start="-1000000000"/>
+    <Float64 name="EM.maxElectricPower" valueReference="139" description="Electric power the pack lets this motor draw now, its share of battery.maxPower (to the Motor FMU&apos;s maxElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
+    <Float64 name="EM.minElectricPower" valueReference="140" description="Electric power the pack lets this motor return now, negative, its share of battery.minPower (to the Motor FMU&apos;s minElectricPower)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
+    <Int32 name="strategyNumber" valueReference="141" description="strategy as its item&apos;s number (1 to 5 as in section 3.6.2.2), for importers and system files that set no Enumeration (libcosim, Ecos); setting either sets both" causality="parameter" variability="fixed" min="1" max="5" start="4"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="65" dependencies=""/>
-    <Output valueReference="66" dependencies="63" dependenciesKind="dependent"/>
-    <Output valueReference="67" dependencies=""/>
+    <Output valueReference="66" dependencies=""/>
+    <Output valueReference="67" dependencies="64" dependenciesKind="dependent"/>
     <Output valueReference="68" dependencies=""/>
     <Output valueReference="69" dependencies=""/>
     <Output valueReference="70" dependencies=""/>
@@ -298,14 +298,14 @@
     <Output valueReference="80" dependencies=""/>
     <Output valueReference="81" dependencies=""/>
     <Output valueReference="82" dependencies=""/>
-    <Output valueReference="95" dependencies=""/>
+    <Output valueReference="83" dependencies=""/>
     <Output valueReference="96" dependencies=""/>
     <Output valueReference="97" dependencies=""/>
     <Output valueReference="98" dependencies=""/>
     <Output valueReference="99" dependencies=""/>
-    <Output valueReference="100" dependencies="92" dependenciesKind="dependent"/>
-    <Output valueReference="101" dependencies="90 92" dependenciesKind="dependent dependent"/>
-    <Output valueReference="102" dependencies=""/>
+    <Output valueReference="100" dependencies=""/>
+    <Output valueReference="101" dependencies="93" dependenciesKind="dependent"/>
+    <Output valueReference="102" dependencies="91 93" dependenciesKind="dependent dependent"/>
     <Output valueReference="103" dependencies=""/>
     <Output valueReference="104" dependencies=""/>
     <Output valueReference="105" dependencies=""/>
@@ -326,13 +326,14 @@
     <Output valueReference="120" dependencies=""/>
     <Output valueReference="121" dependencies=""/>
     <Output valueReference="122" dependencies=""/>
-    <Output valueReference="132" dependencies=""/>
+    <Output valueReference="123" dependencies=""/>
     <Output valueReference="133" dependencies=""/>
     <Output valueReference="134" dependencies=""/>
     <Output valueReference="135" dependencies=""/>
-    <Output valueReference="138" dependencies=""/>
+    <Output valueReference="136" dependencies=""/>
     <Output valueReference="139" dependencies=""/>
-    <InitialUnknown valueReference="65"/>
+    <Output valueReference="140" dependencies=""/>
+    <InitialUnknown valueReference="61"/>
     <InitialUnknown valueReference="66"/>
     <InitialUnknown valueReference="67"/>
     <InitialUnknown valueReference="68"/>
@@ -350,7 +351,7 @@
     <InitialUnknown valueReference="80"/>
     <InitialUnknown valueReference="81"/>
     <InitialUnknown valueReference="82"/>
-    <InitialUnknown valueReference="95"/>
+    <InitialUnknown valueReference="83"/>
     <InitialUnknown valueReference="96"/>
     <InitialUnknown valueReference="97"/>
     <InitialUnknown valueReference="98"/>
@@ -379,11 +380,12 @@
     <InitialUnknown valueReference="121"/>
     <InitialUnknown valueReference="122"/>
     <InitialUnknown valueReference="123"/>
-    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="124"/>
     <InitialUnknown valueReference="133"/>
     <InitialUnknown valueReference="134"/>
     <InitialUnknown valueReference="135"/>
-    <InitialUnknown valueReference="138"/>
+    <InitialUnknown valueReference="136"/>
     <InitialUnknown valueReference="139"/>
+    <InitialUnknown valueReference="140"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HybridVehicle" instantiationToken="{2b6f68bb-3c42-e7ad-4f19-db36aebf980a}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HybridVehicle" instantiationToken="{78e63d8d-6b7d-9f50-fdff-186628251e2d}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -257,164 +257,164 @@
     </String>
     <Int32 name="repetitions" valueReference="56" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed" min="1" max="1000" start="1"/>
     <Float64 name="internalStep" valueReference="57" description="Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&amp;stop cars, 10 ms for the hybrids" causality="parameter" variability="fixed" unit="s" min="0" max="0.05" start="0"/>
-    <Float64 name="theta0" valueReference="58" description="Initial temperature of the motor" causality="parameter" variability="fixed" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
-    <Float64 name="battery.voltageScale" valueReference="59" description="Mono-phase-equivalent volts at the motor per battery terminal volt" causality="parameter" variability="fixed" unit="1" min="0.01" max="100" start="4.292929292929293"/>
-    <Enumeration name="engine.overrun.model" valueReference="60" description="Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve" causality="parameter" variability="fixed" declaredType="OverrunModel" start="1"/>
-    <Float64 name="engine.overrun.fraction" valueReference="61" description="Over-running resistant torque as a fraction of the wide-open-throttle torque" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="0" max="1" start="0.1"/>
-    <Boolean name="engine.idle.fuelOn" valueReference="62" description="Count idle fuel (engine on, no positive power): the thesis&apos; switch" causality="parameter" variability="fixed" start="true"/>
-    <Float64 name="engine.idle.fuelRate" valueReference="63" description="Fuel flow with the engine on and no positive brake power" causality="parameter" variability="fixed" unit="kg/s" displayUnit="g/s" min="0" start="4.89e-5"/>
-    <Float64 name="engine.idle.speed" valueReference="64" description="Idle speed: with the throttle closed the engine idles at or below it and brakes above it" causality="parameter" variability="fixed" unit="rad/s" displayUnit="rpm" min="0" start="83.77580409572782"/>
-    <Float64 name="engine.fuel.perRestart" valueReference="65" description="Fuel used by each restart (start&amp;stop); the thesis leaves it out for lack of data" causality="parameter" variability="fixed" unit="kg" displayUnit="g" min="0" start="0"/>
-    <Enumeration name="engine.fuelModel" valueReference="66" description="BSFC map (thesis 3.4) or Willans line" causality="parameter" variability="fixed" declaredType="FuelModel" start="1"/>
-    <Float64 name="engine.inertia" valueReference="67" description="Rotating inertia of the engine, for the driveline that owns the speed" causality="parameter" variability="fixed" unit="kg.m2" min="0" start="0.1"/>
-    <String name="engine.map.bsfcFile" valueReference="68" description="CSV of the BSFC map (g/kWh over speed and torque); empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
+    <Float64 name="internalStepInUse" valueReference="58" description="The internal step in use: internalStep, or the strategy&apos;s own when it is 0" causality="calculatedParameter" variability="fixed" unit="s"/>
+    <Float64 name="theta0" valueReference="59" description="Initial temperature of the motor" causality="parameter" variability="fixed" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
+    <Float64 name="battery.voltageScale" valueReference="60" description="Mono-phase-equivalent volts at the motor per battery terminal volt" causality="parameter" variability="fixed" unit="1" min="0.01" max="100" start="4.292929292929293"/>
+    <Enumeration name="engine.overrun.model" valueReference="61" description="Resistant torque in over-running: a fraction of the WOT torque, or the closed-throttle curve" causality="parameter" variability="fixed" declaredType="OverrunModel" start="1"/>
+    <Float64 name="engine.overrun.fraction" valueReference="62" description="Over-running resistant torque as a fraction of the wide-open-throttle torque" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="0" max="1" start="0.1"/>
+    <Boolean name="engine.idle.fuelOn" valueReference="63" description="Count idle fuel (engine on, no positive power): the thesis&apos; switch" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="engine.idle.fuelRate" valueReference="64" description="Fuel flow with the engine on and no positive brake power" causality="parameter" variability="fixed" unit="kg/s" displayUnit="g/s" min="0" start="4.89e-5"/>
+    <Float64 name="engine.idle.speed" valueReference="65" description="Idle speed: with the throttle closed the engine idles at or below it and brakes above it" causality="parameter" variability="fixed" unit="rad/s" displayUnit="rpm" min="0" start="83.77580409572782"/>
+    <Float64 name="engine.fuel.perRestart" valueReference="66" description="Fuel used by each restart (start&amp;stop); the thesis leaves it out for lack of data" causality="parameter" variability="fixed" unit="kg" displayUnit="g" min="0" start="0"/>
+    <Enumeration name="engine.fuelModel" valueReference="67" description="BSFC map (thesis 3.4) or Willans line" causality="parameter" variability="fixed" declaredType="FuelModel" start="1"/>
+    <Float64 name="engine.inertia" valueReference="68" description="Rotating inertia of the engine, for the driveline that owns the speed" causality="parameter" variability="fixed" unit="kg.m2" min="0" start="0.1"/>
+    <String name="engine.map.bsfcFile" valueReference="69" description="CSV of the BSFC map (g/kWh over speed and torque); empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
       <Start value=""/>
     </String>
-    <String name="engine.map.torqueFile" valueReference="69" description="CSV of the wide-open-throttle torque; empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
+    <String name="engine.map.torqueFile" valueReference="70" description="CSV of the wide-open-throttle torque; empty: map.engine&apos;s from resources/" causality="parameter" variability="fixed">
       <Start value=""/>
     </String>
-    <Enumeration name="EM.modelType" valueReference="70" description="Analytic model (thesis 2.3) or map-based model (thesis 3.5)" causality="parameter" variability="fixed" declaredType="MotorModel" start="1"/>
-    <String name="EM.map.torqueFile" valueReference="71" description="CSV of the maximum torque curves for the map-based model; empty: the preset&apos;s file in resources/" causality="parameter" variability="fixed">
+    <Enumeration name="EM.modelType" valueReference="71" description="Analytic model (thesis 2.3) or map-based model (thesis 3.5)" causality="parameter" variability="fixed" declaredType="MotorModel" start="1"/>
+    <String name="EM.map.torqueFile" valueReference="72" description="CSV of the maximum torque curves for the map-based model; empty: the preset&apos;s file in resources/" causality="parameter" variability="fixed">
       <Start value=""/>
     </String>
-    <String name="EM.map.efficiencyFile" valueReference="72" description="CSV of the efficiency map for the map-based model; empty: the preset&apos;s file in resources/" causality="parameter" variability="fixed">
+    <String name="EM.map.efficiencyFile" valueReference="73" description="CSV of the efficiency map for the map-based model; empty: the preset&apos;s file in resources/" causality="parameter" variability="fixed">
       <Start value=""/>
     </String>
-    <Float64 name="EM.custom.Km" valueReference="73" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed" unit="N.m/A" min="0" start="1.93"/>
-    <Float64 name="EM.custom.Ra0" valueReference="74" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed" unit="Ohm" min="0" start="1.08"/>
-    <Float64 name="EM.custom.La" valueReference="75" description="Armature inductance (custom motor)" causality="parameter" variability="fixed" unit="H" displayUnit="mH" min="0" start="0.00762"/>
-    <Float64 name="EM.custom.Rf" valueReference="76" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed" unit="Ohm" min="0" start="1750"/>
-    <Float64 name="EM.custom.Lf" valueReference="77" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed" unit="H" displayUnit="uH" min="0" start="7.62e-6"/>
-    <Float64 name="EM.custom.T0" valueReference="78" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed" unit="N.m" min="0" start="0.1"/>
-    <Float64 name="EM.custom.T2" valueReference="79" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed" unit="N.m.s2" min="0" start="1.0460455706195867e-5"/>
-    <Float64 name="EM.custom.Rth" valueReference="80" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed" unit="K/W" min="0" start="0.0643"/>
-    <Float64 name="EM.custom.tauTh" valueReference="81" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed" unit="s" min="0" start="100"/>
-    <Float64 name="EM.custom.iPeak" valueReference="82" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed" unit="A" min="0" start="41.45077720207254"/>
-    <Float64 name="EM.custom.J" valueReference="83" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed" unit="kg.m2" min="0" start="0.0078"/>
-    <Float64 name="EM.custom.mass" valueReference="84" description="Mass (custom motor)" causality="parameter" variability="fixed" unit="kg" min="0" start="15"/>
-    <Float64 name="EM.custom.omegaMax" valueReference="85" description="Maximum speed (custom motor)" causality="parameter" variability="fixed" unit="rad/s" displayUnit="rpm" min="0" start="541.401133968641"/>
-    <Float64 name="battery.SOC0" valueReference="86" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="0" max="1" start="0.8"/>
-    <Int32 name="battery.pack.nSeries" valueReference="87" description="Number of cells in series" causality="parameter" variability="fixed" min="1" max="10000" start="60"/>
-    <Int32 name="battery.pack.nParallel" valueReference="88" description="Number of cells in parallel" causality="parameter" variability="fixed" min="1" max="10000" start="1"/>
-    <Boolean name="battery.thermal.enabled" valueReference="89" description="Use the thermal node; when false the temperature follows the ambient temperature" causality="parameter" variability="fixed" start="true"/>
-    <Float64 name="grade" valueReference="90" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous" unit="1" displayUnit="%" min="-1" max="1" start="0"/>
-    <Float64 name="speedReference" valueReference="91" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous" unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
-    <Float64 name="ambientTemperature" valueReference="92" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
-    <Float64 name="speed" valueReference="93" description="Vehicle speed" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="referenceSpeed" valueReference="94" description="Reference speed now" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="distance" valueReference="95" description="Distance travelled" causality="output" variability="continuous" unit="m"/>
-    <Int32 name="gear" valueReference="96" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete"/>
-    <Boolean name="shifting" valueReference="97" description="A gear change is under way (the strategy&apos;s gear-shift signal)" causality="output" variability="discrete"/>
-    <Int32 name="shifts" valueReference="98" description="Gear changes begun so far" causality="output" variability="discrete"/>
-    <Enumeration name="clutch" valueReference="99" description="What the clutch does" causality="output" variability="discrete" declaredType="ClutchState"/>
-    <Float64 name="clutchTorque" valueReference="100" description="Torque through the clutch over the last internal step" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="throttle" valueReference="101" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="brakeRequest" valueReference="102" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="requestedTorque" valueReference="103" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="electricLimit" valueReference="104" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="motorMaxTorque" valueReference="105" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="motorMinTorque" valueReference="106" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="limits.driveFactor" valueReference="107" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="limits.brakeFactor" valueReference="108" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="gearbox.temperature" valueReference="109" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
-    <Float64 name="gearbox.efficiency" valueReference="110" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous" unit="1"/>
-    <Boolean name="engine.on" valueReference="111" description="The engine runs (false: stopped, or turned by the car or the motor)" causality="output" variability="discrete"/>
-    <Float64 name="engine.speed" valueReference="112" description="Crankshaft speed" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
-    <Float64 name="engine.torque" valueReference="113" description="Brake torque; negative in over-running" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="engine.maxTorque" valueReference="114" description="Wide-open-throttle torque at this speed (0 when off or stalled)" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="engine.power" valueReference="115" description="Brake power, torque * speed" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
-    <Float64 name="engine.fuelMassFlow" valueReference="116" description="Fuel mass flow, equation 3.4.2 (idle rate with no positive power)" causality="output" variability="continuous" unit="kg/s" displayUnit="g/s"/>
-    <Float64 name="engine.BSFC" valueReference="117" description="Brake-specific fuel consumption in use (0 with no positive power)" causality="output" variability="continuous" unit="kg/J" displayUnit="g/kWh"/>
-    <Float64 name="engine.efficiency" valueReference="118" description="Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="engine.fuelMass" valueReference="119" description="Cumulative fuel mass, equation 3.4.3" causality="output" variability="continuous" unit="kg" displayUnit="g"/>
-    <Float64 name="engine.fuelVolume" valueReference="120" description="Cumulative fuel volume" causality="output" variability="continuous" unit="m3" displayUnit="l"/>
-    <Float64 name="engine.fuelEnergy" valueReference="121" description="Cumulative chemical energy of the fuel" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
-    <Float64 name="engine.positiveEnergy" valueReference="122" description="Cumulative positive brake energy" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
-    <Float64 name="engine.overrunEnergy" valueReference="123" description="Cumulative energy absorbed in over-running (thesis 3.6.7)" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
-    <Int32 name="engine.restarts" valueReference="124" description="Number of restarts (engineOn from false to true)" causality="output" variability="discrete"/>
-    <Float64 name="EM.torque" valueReference="125" description="Shaft torque, positive driving forward" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="EM.current" valueReference="126" description="Armature current i1 (map model: torque / Km)" causality="output" variability="continuous" unit="A"/>
-    <Float64 name="EM.temperature" valueReference="127" description="Motor temperature (thermal node, equation 2.3.9)" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
-    <Float64 name="EM.lossPower" valueReference="128" description="All losses, the power heating the thermal node" causality="output" variability="continuous" unit="W"/>
-    <Float64 name="EM.energyCopper" valueReference="129" description="Integral of the copper loss" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="EM.energyIron" valueReference="130" description="Integral of the iron loss" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="EM.energyMechanicalLoss" valueReference="131" description="Integral of friction and windage (map model: all losses are in energyCopper)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="EM.energyMagnetic" valueReference="132" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="EM.maxTemperature" valueReference="133" description="Highest temperature of the motor so far" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
-    <Float64 name="battery.SOC" valueReference="134" description="State of charge (equation 3.3.5)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="battery.voltage" valueReference="135" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous" unit="V"/>
-    <Float64 name="battery.temperature" valueReference="136" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
-    <Float64 name="battery.energyLoss" valueReference="137" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
-    <Float64 name="battery.energyChemical" valueReference="138" description="Integral of E i: energy taken from the open-circuit source since the start" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
-    <Float64 name="battery.current" valueReference="139" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous" unit="A"/>
-    <Float64 name="fuelConsumption" valueReference="140" description="Fuel volume per distance" causality="output" variability="continuous" unit="m3/m" displayUnit="l/100km"/>
-    <Float64 name="fuelCorrected" valueReference="141" description="Fuel mass corrected to an unchanged battery: plus the net chemical energy drawn from it at the run&apos;s mean engine efficiency" causality="output" variability="continuous" unit="kg" displayUnit="g"/>
-    <Float64 name="fuelConsumptionCorrected" valueReference="142" description="fuelCorrected as volume per distance" causality="output" variability="continuous" unit="m3/m" displayUnit="l/100km"/>
-    <Float64 name="socChange" valueReference="143" description="SOC now minus SOC at the start" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="energyFuel" valueReference="144" description="E_fuel, equation 3.6.9 (restarts included)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyEngineDriving" valueReference="145" description="E_diss ICE, drive: fuel energy less positive brake work (3.6.7)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyEngineOverrunning" valueReference="146" description="E_diss ICE, brake: work absorbed over-running (3.6.7)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyMotorDriving" valueReference="147" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyMotorBraking" valueReference="148" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyBeltDriving" valueReference="149" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyBeltBraking" valueReference="150" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyBattery" valueReference="151" description="E_diss batt, equation 3.6.3" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyPowertrain" valueReference="152" description="E_diss pwt, equation 3.6.8" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyClutchPositive" valueReference="153" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyClutchNegative" valueReference="154" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyClutchSlip" valueReference="155" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyGearbox" valueReference="156" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyFrictionBrakes" valueReference="157" description="Dissipated in the friction brakes" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyDrag" valueReference="158" description="Work against aerodynamic drag" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyRolling" valueReference="159" description="Work against rolling resistance" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="energyGrade" valueReference="160" description="Work against the grade" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="kineticEnergy" valueReference="161" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="engineMeanEfficiency" valueReference="162" description="Positive brake work over fuel energy so far" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="powertrainEfficiency" valueReference="163" description="eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="balanceResidual" valueReference="164" description="Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="vehicleBalanceResidual" valueReference="165" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous" unit="J"/>
-    <Float64 name="traceErrorMax" valueReference="166" description="Largest |v - v_ref| so far" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="traceErrorRms" valueReference="167" description="Root mean square of v - v_ref so far" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="mass" valueReference="168" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed" unit="kg"/>
-    <Enumeration name="driveline" valueReference="169" description="The driveline&apos;s degrees of freedom (thesis Figure 3.2.1)" causality="parameter" variability="fixed" declaredType="DrivelineModel" start="1"/>
-    <Float64 name="clutch.stiffness" valueReference="170" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed" unit="N.m/rad" min="1" max="1000000000" start="1000"/>
-    <Float64 name="clutch.damping" valueReference="171" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed" unit="N.m.s/rad" min="0" max="1000000" start="5"/>
-    <Float64 name="tyre.B" valueReference="172" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed" unit="1" min="0.01" max="100000" start="10"/>
-    <Float64 name="tyre.C" valueReference="173" description="C_x of 3.2.5" causality="parameter" variability="fixed" unit="1" min="0.01" max="10" start="1.9"/>
-    <Float64 name="tyre.D" valueReference="174" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed" unit="1" min="0.01" max="10" start="1"/>
-    <Float64 name="tyre.E" valueReference="175" description="E_x of 3.2.5" causality="parameter" variability="fixed" unit="1" min="-10" max="1" start="0.97"/>
-    <Float64 name="tyre.relaxationLength" valueReference="176" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed" unit="m" min="1e-5" max="1" start="0.033"/>
-    <Float64 name="wheelSpeed" valueReference="177" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
-    <Float64 name="tyre.slip" valueReference="178" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
-    <Float64 name="tyre.force" valueReference="179" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="energyTyreSlip" valueReference="180" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
-    <Float64 name="battery.cell.E0" valueReference="181" description="Battery constant voltage E0 of one cell" causality="parameter" variability="fixed" unit="V" min="0" start="3.336156164621851"/>
-    <Float64 name="battery.cell.K" valueReference="182" description="Polarization voltage K of one cell" causality="parameter" variability="fixed" unit="V" min="0" start="0.01710094840344388"/>
-    <Float64 name="battery.cell.Q" valueReference="183" description="Maximum capacity Q of one cell" causality="parameter" variability="fixed" unit="C" displayUnit="Ah" min="0" start="9360"/>
-    <Float64 name="battery.cell.A" valueReference="184" description="Exponential zone amplitude A of one cell" causality="parameter" variability="fixed" unit="V" min="0" start="0.15594478378159266"/>
-    <Float64 name="battery.cell.B" valueReference="185" description="Exponential zone time constant inverse B of one cell" causality="parameter" variability="fixed" unit="1/C" displayUnit="1/Ah" min="0" start="0.0033333333333333335"/>
-    <Float64 name="battery.cell.R" valueReference="186" description="Internal resistance R of one cell (constant, as the thesis assumes)" causality="parameter" variability="fixed" unit="Ohm" displayUnit="mOhm" min="0" start="0.01"/>
-    <Float64 name="battery.cell.Ecutoff" valueReference="187" description="Open-circuit voltage of one cell at which it counts as empty and the model stops; 0 V is the model&apos;s own limit" causality="parameter" variability="fixed" unit="V" min="0" start="2.5"/>
-    <String name="battery.cellName" valueReference="188" description="Name of the cell the parameters describe (a label only)" causality="parameter" variability="fixed">
+    <Float64 name="EM.custom.Km" valueReference="74" description="Torque and back-EMF constant of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed" unit="N.m/A" min="0" start="1.93"/>
+    <Float64 name="EM.custom.Ra0" valueReference="75" description="Armature resistance at 20 degC (custom motor)" causality="parameter" variability="fixed" unit="Ohm" min="0" start="1.08"/>
+    <Float64 name="EM.custom.La" valueReference="76" description="Armature inductance (custom motor)" causality="parameter" variability="fixed" unit="H" displayUnit="mH" min="0" start="0.00762"/>
+    <Float64 name="EM.custom.Rf" valueReference="77" description="Iron-loss equivalent resistance (custom motor)" causality="parameter" variability="fixed" unit="Ohm" min="0" start="1750"/>
+    <Float64 name="EM.custom.Lf" valueReference="78" description="Iron-loss equivalent inductance (custom motor); its branch is quasi-static" causality="parameter" variability="fixed" unit="H" displayUnit="uH" min="0" start="7.62e-6"/>
+    <Float64 name="EM.custom.T0" valueReference="79" description="Dry-friction torque (custom motor)" causality="parameter" variability="fixed" unit="N.m" min="0" start="0.1"/>
+    <Float64 name="EM.custom.T2" valueReference="80" description="Windage coefficient: loss torque T0 + T2 w^2 (custom motor)" causality="parameter" variability="fixed" unit="N.m.s2" min="0" start="1.0460455706195867e-5"/>
+    <Float64 name="EM.custom.Rth" valueReference="81" description="Thermal resistance to the ambient (custom motor)" causality="parameter" variability="fixed" unit="K/W" min="0" start="0.0643"/>
+    <Float64 name="EM.custom.tauTh" valueReference="82" description="Thermal time constant (custom motor)" causality="parameter" variability="fixed" unit="s" min="0" start="100"/>
+    <Float64 name="EM.custom.iPeak" valueReference="83" description="Peak current of the mono-phase equivalent (custom motor)" causality="parameter" variability="fixed" unit="A" min="0" start="41.45077720207254"/>
+    <Float64 name="EM.custom.J" valueReference="84" description="Rotor inertia (custom motor)" causality="parameter" variability="fixed" unit="kg.m2" min="0" start="0.0078"/>
+    <Float64 name="EM.custom.mass" valueReference="85" description="Mass (custom motor)" causality="parameter" variability="fixed" unit="kg" min="0" start="15"/>
+    <Float64 name="EM.custom.omegaMax" valueReference="86" description="Maximum speed (custom motor)" causality="parameter" variability="fixed" unit="rad/s" displayUnit="rpm" min="0" start="541.401133968641"/>
+    <Float64 name="battery.SOC0" valueReference="87" description="Initial state of charge (equation 3.3.3); must be above the SOC at which E reaches 0" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="0" max="1" start="0.8"/>
+    <Int32 name="battery.pack.nSeries" valueReference="88" description="Number of cells in series" causality="parameter" variability="fixed" min="1" max="10000" start="60"/>
+    <Int32 name="battery.pack.nParallel" valueReference="89" description="Number of cells in parallel" causality="parameter" variability="fixed" min="1" max="10000" start="1"/>
+    <Boolean name="battery.thermal.enabled" valueReference="90" description="Use the thermal node; when false the temperature follows the ambient temperature" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="grade" valueReference="91" description="Road grade as a slope: 0.1 means tan(alpha) = 0.1 (10 %)" causality="input" variability="continuous" unit="1" displayUnit="%" min="-1" max="1" start="0"/>
+    <Float64 name="speedReference" valueReference="92" description="Reference speed from outside (speedSource = input)" causality="input" variability="continuous" unit="m/s" displayUnit="km/h" min="0" max="100" start="0"/>
+    <Float64 name="ambientTemperature" valueReference="93" description="Ambient temperature of the motor and the battery" causality="input" variability="continuous" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
+    <Float64 name="speed" valueReference="94" description="Vehicle speed" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="referenceSpeed" valueReference="95" description="Reference speed now" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="distance" valueReference="96" description="Distance travelled" causality="output" variability="continuous" unit="m"/>
+    <Int32 name="gear" valueReference="97" description="Engaged gear (during a change: the new one)" causality="output" variability="discrete"/>
+    <Boolean name="shifting" valueReference="98" description="A gear change is under way (the strategy&apos;s gear-shift signal)" causality="output" variability="discrete"/>
+    <Int32 name="shifts" valueReference="99" description="Gear changes begun so far" causality="output" variability="discrete"/>
+    <Enumeration name="clutch" valueReference="100" description="What the clutch does" causality="output" variability="discrete" declaredType="ClutchState"/>
+    <Float64 name="clutchTorque" valueReference="101" description="Torque through the clutch over the last internal step" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="throttle" valueReference="102" description="The driver&apos;s throttle alpha_driver" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="brakeRequest" valueReference="103" description="The driver&apos;s braking request at the wheels" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="requestedTorque" valueReference="104" description="T_req at the crankshaft, equation 3.6.23" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="electricLimit" valueReference="105" description="T_PEmax: full-electric mode while requestedTorque is below it (Figure 3.6.8)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="motorMaxTorque" valueReference="106" description="T_EMmax at the crankshaft after the fuzzy limits" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="motorMinTorque" valueReference="107" description="T_EMmin at the crankshaft after the fuzzy limits" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="limits.driveFactor" valueReference="108" description="Product of the fuzzy factors on the motor&apos;s driving torque" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="limits.brakeFactor" valueReference="109" description="Product of the fuzzy factors on the motor&apos;s braking torque" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="gearbox.temperature" valueReference="110" description="Temperature of the gearbox&apos;s thermal node" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
+    <Float64 name="gearbox.efficiency" valueReference="111" description="Efficiency of the engaged gear over the last internal step" causality="output" variability="continuous" unit="1"/>
+    <Boolean name="engine.on" valueReference="112" description="The engine runs (false: stopped, or turned by the car or the motor)" causality="output" variability="discrete"/>
+    <Float64 name="engine.speed" valueReference="113" description="Crankshaft speed" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="engine.torque" valueReference="114" description="Brake torque; negative in over-running" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="engine.maxTorque" valueReference="115" description="Wide-open-throttle torque at this speed (0 when off or stalled)" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="engine.power" valueReference="116" description="Brake power, torque * speed" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
+    <Float64 name="engine.fuelMassFlow" valueReference="117" description="Fuel mass flow, equation 3.4.2 (idle rate with no positive power)" causality="output" variability="continuous" unit="kg/s" displayUnit="g/s"/>
+    <Float64 name="engine.BSFC" valueReference="118" description="Brake-specific fuel consumption in use (0 with no positive power)" causality="output" variability="continuous" unit="kg/J" displayUnit="g/kWh"/>
+    <Float64 name="engine.efficiency" valueReference="119" description="Brake power / fuel chemical power, equation 3.4.4 (0 with no positive power)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="engine.fuelMass" valueReference="120" description="Cumulative fuel mass, equation 3.4.3" causality="output" variability="continuous" unit="kg" displayUnit="g"/>
+    <Float64 name="engine.fuelVolume" valueReference="121" description="Cumulative fuel volume" causality="output" variability="continuous" unit="m3" displayUnit="l"/>
+    <Float64 name="engine.fuelEnergy" valueReference="122" description="Cumulative chemical energy of the fuel" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
+    <Float64 name="engine.positiveEnergy" valueReference="123" description="Cumulative positive brake energy" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
+    <Float64 name="engine.overrunEnergy" valueReference="124" description="Cumulative energy absorbed in over-running (thesis 3.6.7)" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
+    <Int32 name="engine.restarts" valueReference="125" description="Number of restarts (engineOn from false to true)" causality="output" variability="discrete"/>
+    <Float64 name="EM.torque" valueReference="126" description="Shaft torque, positive driving forward" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="EM.current" valueReference="127" description="Armature current i1 (map model: torque / Km)" causality="output" variability="continuous" unit="A"/>
+    <Float64 name="EM.temperature" valueReference="128" description="Motor temperature (thermal node, equation 2.3.9)" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
+    <Float64 name="EM.lossPower" valueReference="129" description="All losses, the power heating the thermal node" causality="output" variability="continuous" unit="W"/>
+    <Float64 name="EM.energyCopper" valueReference="130" description="Integral of the copper loss" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="EM.energyIron" valueReference="131" description="Integral of the iron loss" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="EM.energyMechanicalLoss" valueReference="132" description="Integral of friction and windage (map model: all losses are in energyCopper)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="EM.energyMagnetic" valueReference="133" description="Energy stored in the armature inductance, La i1^2 / 2: closes the energy balance" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="EM.maxTemperature" valueReference="134" description="Highest temperature of the motor so far" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
+    <Float64 name="battery.SOC" valueReference="135" description="State of charge (equation 3.3.5)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="battery.voltage" valueReference="136" description="Terminal voltage of the pack, V = E - R i (equation 3.3.2)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="battery.temperature" valueReference="137" description="Pack temperature (thermal node, equation 2.3.9 heated by R i^2)" causality="output" variability="continuous" unit="K" displayUnit="degC"/>
+    <Float64 name="battery.energyLoss" valueReference="138" description="Integral of R i^2: energy dissipated since the start" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
+    <Float64 name="battery.energyChemical" valueReference="139" description="Integral of E i: energy taken from the open-circuit source since the start" causality="output" variability="continuous" unit="J" displayUnit="kWh"/>
+    <Float64 name="battery.current" valueReference="140" description="Battery current over the last internal step, positive discharging" causality="output" variability="continuous" unit="A"/>
+    <Float64 name="fuelConsumption" valueReference="141" description="Fuel volume per distance" causality="output" variability="continuous" unit="m3/m" displayUnit="l/100km"/>
+    <Float64 name="fuelCorrected" valueReference="142" description="Fuel mass corrected to an unchanged battery: plus the net chemical energy drawn from it at the run&apos;s mean engine efficiency" causality="output" variability="continuous" unit="kg" displayUnit="g"/>
+    <Float64 name="fuelConsumptionCorrected" valueReference="143" description="fuelCorrected as volume per distance" causality="output" variability="continuous" unit="m3/m" displayUnit="l/100km"/>
+    <Float64 name="socChange" valueReference="144" description="SOC now minus SOC at the start" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="energyFuel" valueReference="145" description="E_fuel, equation 3.6.9 (restarts included)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyEngineDriving" valueReference="146" description="E_diss ICE, drive: fuel energy less positive brake work (3.6.7)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyEngineOverrunning" valueReference="147" description="E_diss ICE, brake: work absorbed over-running (3.6.7)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyMotorDriving" valueReference="148" description="E_diss EM, drive (3.6.6)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyMotorBraking" valueReference="149" description="E_diss EM, brake (3.6.6)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyBeltDriving" valueReference="150" description="E_diss belt, EM drive (3.6.4)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyBeltBraking" valueReference="151" description="E_diss belt, EM brake (3.6.4)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyBattery" valueReference="152" description="E_diss batt, equation 3.6.3" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyPowertrain" valueReference="153" description="E_diss pwt, equation 3.6.8" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyClutchPositive" valueReference="154" description="E_clutch pos: work given to the clutch while driving" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyClutchNegative" valueReference="155" description="|E_clutch neg|: work taken from the clutch while braking" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyClutchSlip" valueReference="156" description="Dissipated in the slipping clutch (launches, gear changes)" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyGearbox" valueReference="157" description="Dissipated in the gearbox and final drive" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyFrictionBrakes" valueReference="158" description="Dissipated in the friction brakes" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyDrag" valueReference="159" description="Work against aerodynamic drag" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyRolling" valueReference="160" description="Work against rolling resistance" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="energyGrade" valueReference="161" description="Work against the grade" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="kineticEnergy" valueReference="162" description="Kinetic energy of the car and its wheels" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="engineMeanEfficiency" valueReference="163" description="Positive brake work over fuel energy so far" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="powertrainEfficiency" valueReference="164" description="eta_hyb pwt, equation 3.6.11: E_clutch pos over E_fuel" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="balanceResidual" valueReference="165" description="Residual of equation 3.6.10 with the battery, crankshaft and field energies it assumes unchanged" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="vehicleBalanceResidual" valueReference="166" description="Residual of the car side: net clutch work against slip, gearbox, road, brakes and kinetic energy" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="traceErrorMax" valueReference="167" description="Largest |v - v_ref| so far" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="traceErrorRms" valueReference="168" description="Root mean square of v - v_ref so far" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="mass" valueReference="169" description="Vehicle mass with the belt motor" causality="calculatedParameter" variability="fixed" unit="kg"/>
+    <Enumeration name="driveline" valueReference="170" description="The driveline&apos;s degrees of freedom (thesis Figure 3.2.1)" causality="parameter" variability="fixed" declaredType="DrivelineModel" start="1"/>
+    <Float64 name="clutch.stiffness" valueReference="171" description="k_c: torsional stiffness of the locked clutch (driveline = clutchCompliance; assumed, the thesis gives none)" causality="parameter" variability="fixed" unit="N.m/rad" min="1" max="1000000000" start="1000"/>
+    <Float64 name="clutch.damping" valueReference="172" description="c_c: torsional damping of the locked clutch (driveline = clutchCompliance)" causality="parameter" variability="fixed" unit="N.m.s/rad" min="0" max="1000000" start="5"/>
+    <Float64 name="tyre.B" valueReference="173" description="B_x of the longitudinal Magic Formula, 3.2.5 (dry tarmac, after MathWorks&apos; table)" causality="parameter" variability="fixed" unit="1" min="0.01" max="100000" start="10"/>
+    <Float64 name="tyre.C" valueReference="174" description="C_x of 3.2.5" causality="parameter" variability="fixed" unit="1" min="0.01" max="10" start="1.9"/>
+    <Float64 name="tyre.D" valueReference="175" description="D_x of 3.2.5: the peak force coefficient F_x / F_z" causality="parameter" variability="fixed" unit="1" min="0.01" max="10" start="1"/>
+    <Float64 name="tyre.E" valueReference="176" description="E_x of 3.2.5" causality="parameter" variability="fixed" unit="1" min="-10" max="1" start="0.97"/>
+    <Float64 name="tyre.relaxationLength" valueReference="177" description="a of 3.2.10: half the contact length, the slip&apos;s relaxation length (derived for the car&apos;s tyres)" causality="parameter" variability="fixed" unit="m" min="1e-5" max="1" start="0.033"/>
+    <Float64 name="wheelSpeed" valueReference="178" description="Speed of the wheels&apos; rim, w_W r_L (the car&apos;s speed unless driveline is tyre*)" causality="output" variability="continuous" unit="m/s" displayUnit="km/h"/>
+    <Float64 name="tyre.slip" valueReference="179" description="The tyres&apos; transient longitudinal slip (in steady rolling w_W r_L / V - 1, 3.2.6)" causality="output" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="tyre.force" valueReference="180" description="The tyres&apos; longitudinal force on the car" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="energyTyreSlip" valueReference="181" description="Dissipated in the tyres&apos; slip" causality="output" variability="continuous" unit="J" displayUnit="Wh"/>
+    <Float64 name="battery.cell.E0" valueReference="182" description="Battery constant voltage E0 of one cell" causality="parameter" variability="fixed" unit="V" min="0" start="3.336156164621851"/>
+    <Float64 name="battery.cell.K" valueReference="183" description="Polarization voltage K of one cell" causality="parameter" variability="fixed" unit="V" min="0" start="0.01710094840344388"/>
+    <Float64 name="battery.cell.Q" valueReference="184" description="Maximum capacity Q of one cell" causality="parameter" variability="fixed" unit="C" displayUnit="Ah" min="0" start="9360"/>
+    <Float64 name="battery.cell.A" valueReference="185" description="Exponential zone amplitude A of one cell" causality="parameter" variability="fixed" unit="V" min="0" start="0.15594478378159266"/>
+    <Float64 name="battery.cell.B" valueReference="186" description="Exponential zone time constant inverse B of one cell" causality="parameter" variability="fixed" unit="1/C" displayUnit="1/Ah" min="0" start="0.0033333333333333335"/>
+    <Float64 name="battery.cell.R" valueReference="187" description="Internal resistance R of one cell (constant, as the thesis assumes)" causality="parameter" variability="fixed" unit="Ohm" displayUnit="mOhm" min="0" start="0.01"/>
+    <Float64 name="battery.cell.Ecutoff" valueReference="188" description="Open-circuit voltage of one cell at which it counts as empty and the model stops; 0 V is the model&apos;s own limit" causality="parameter" variability="fixed" unit="V" min="0" start="2.5"/>
+    <String name="battery.cellName" valueReference="189" description="Name of the cell the parameters describe (a label only)" causality="parameter" variability="fixed">
       <Start value="A123 Systems ANR26650M1-B"/>
     </String>
-    <Float64 name="battery.cell.iMaxDischarge" valueReference="189" description="Largest discharge current of one cell (datasheet)" causality="parameter" variability="fixed" unit="A" min="0" start="120"/>
-    <Float64 name="battery.cell.iMaxCharge" valueReference="190" description="Largest charge current of one cell, a magnitude (datasheet)" causality="parameter" variability="fixed" unit="A" min="0" start="50"/>
-    <Float64 name="battery.cell.Vmax" valueReference="191" description="Charge voltage of one cell: its terminal voltage is not taken above it" causality="parameter" variability="fixed" unit="V" min="0" start="3.6"/>
-    <Float64 name="battery.cell.Vmin" valueReference="192" description="Discharge cut-off voltage of one cell: its terminal voltage is not taken below it" causality="parameter" variability="fixed" unit="V" min="0" start="2"/>
-    <Float64 name="battery.thermal.T0" valueReference="193" description="Initial pack temperature" causality="parameter" variability="fixed" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
-    <Float64 name="battery.thermal.Rth" valueReference="194" description="Thermal resistance from the pack to the ambient" causality="parameter" variability="fixed" unit="K/W" min="0" start="0.05"/>
-    <Float64 name="battery.thermal.tau" valueReference="195" description="Thermal time constant of the pack" causality="parameter" variability="fixed" unit="s" min="0" start="2000"/>
-    <Float64 name="battery.maxPower" valueReference="196" description="Largest terminal power the pack can give now: the cells&apos; discharge current, the cut-off voltage and 0.9 of E^2 / 4R, whichever is tightest" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
-    <Float64 name="battery.minPower" valueReference="197" description="Largest terminal power it can take now, negative: the cells&apos; charge current and the charge voltage (0 when full)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
-    <Float64 name="battery.pack.capacity" valueReference="198" description="Capacity of the pack, nParallel * Q" causality="calculatedParameter" variability="fixed" unit="C" displayUnit="Ah"/>
-    <Float64 name="battery.pack.resistance" valueReference="199" description="Internal resistance of the pack, nSeries / nParallel * R" causality="calculatedParameter" variability="fixed" unit="Ohm" displayUnit="mOhm"/>
-    <Enumeration name="engine.map.engine" valueReference="200" description="The engine whose maps are read from resources/ when map.bsfcFile and map.torqueFile are empty" causality="parameter" variability="fixed" declaredType="EngineMap" start="1"/>
+    <Float64 name="battery.cell.iMaxDischarge" valueReference="190" description="Largest discharge current of one cell (datasheet)" causality="parameter" variability="fixed" unit="A" min="0" start="120"/>
+    <Float64 name="battery.cell.iMaxCharge" valueReference="191" description="Largest charge current of one cell, a magnitude (datasheet)" causality="parameter" variability="fixed" unit="A" min="0" start="50"/>
+    <Float64 name="battery.cell.Vmax" valueReference="192" description="Charge voltage of one cell: its terminal voltage is not taken above it" causality="parameter" variability="fixed" unit="V" min="0" start="3.6"/>
+    <Float64 name="battery.cell.Vmin" valueReference="193" description="Discharge cut-off voltage of one cell: its terminal voltage is not taken below it" causality="parameter" variability="fixed" unit="V" min="0" start="2"/>
+    <Float64 name="battery.thermal.T0" valueReference="194" description="Initial pack temperature" causality="parameter" variability="fixed" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
+    <Float64 name="battery.thermal.Rth" valueReference="195" description="Thermal resistance from the pack to the ambient" causality="parameter" variability="fixed" unit="K/W" min="0" start="0.05"/>
+    <Float64 name="battery.thermal.tau" valueReference="196" description="Thermal time constant of the pack" causality="parameter" variability="fixed" unit="s" min="0" start="2000"/>
+    <Float64 name="battery.maxPower" valueReference="197" description="Largest terminal power the pack can give now: the cells&apos; discharge current, the cut-off voltage and 0.9 of E^2 / 4R, whichever is tightest" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
+    <Float64 name="battery.minPower" valueReference="198" description="Largest terminal power it can take now, negative: the cells&apos; charge current and the charge voltage (0 when full)" causality="output" variability="continuous" unit="W" displayUnit="kW"/>
+    <Float64 name="battery.pack.capacity" valueReference="199" description="Capacity of the pack, nParallel * Q" causality="calculatedParameter" variability="fixed" unit="C" displayUnit="Ah"/>
+    <Float64 name="battery.pack.resistance" valueReference="200" description="Internal resistance of the pack, nSeries / nParallel * R" causality="calculatedParameter" variability="fixed" unit="Ohm" displayUnit="mOhm"/>
+    <Enumeration name="engine.map.engine" valueReference="201" description="The engine whose maps are read from resources/ when map.bsfcFile and map.torqueFile are empty" causality="parameter" variability="fixed" declaredType="EngineMap" start="1"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="93" dependencies=""/>
-    <Output valueReference="94" dependencies="91" dependenciesKind="dependent"/>
-    <Output valueReference="95" dependencies=""/>
+    <Output valueReference="94" dependencies=""/>
+    <Output valueReference="95" dependencies="92" dependenciesKind="dependent"/>
     <Output valueReference="96" dependencies=""/>
     <Output valueReference="97" dependencies=""/>
     <Output valueReference="98" dependencies=""/>
@@ -487,13 +487,14 @@
     <Output valueReference="165" dependencies=""/>
     <Output valueReference="166" dependencies=""/>
     <Output valueReference="167" dependencies=""/>
-    <Output valueReference="177" dependencies=""/>
+    <Output valueReference="168" dependencies=""/>
     <Output valueReference="178" dependencies=""/>
     <Output valueReference="179" dependencies=""/>
     <Output valueReference="180" dependencies=""/>
-    <Output valueReference="196" dependencies=""/>
+    <Output valueReference="181" dependencies=""/>
     <Output valueReference="197" dependencies=""/>
-    <InitialUnknown valueReference="93"/>
+    <Output valueReference="198" dependencies=""/>
+    <InitialUnknown valueReference="58"/>
     <InitialUnknown valueReference="94"/>
     <InitialUnknown valueReference="95"/>
     <InitialUnknown valueReference="96"/>
@@ -569,13 +570,14 @@
     <InitialUnknown valueReference="166"/>
     <InitialUnknown valueReference="167"/>
     <InitialUnknown valueReference="168"/>
-    <InitialUnknown valueReference="177"/>
+    <InitialUnknown valueReference="169"/>
     <InitialUnknown valueReference="178"/>
     <InitialUnknown valueReference="179"/>
     <InitialUnknown valueReference="180"/>
-    <InitialUnknown valueReference="196"/>
+    <InitialUnknown valueReference="181"/>
     <InitialUnknown valueReference="197"/>
     <InitialUnknown valueReference="198"/>
     <InitialUnknown valueReference="199"/>
+    <InitialUnknown valueReference="200"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -18,9 +18,11 @@ from .paths import ROOT
 # item of the 'cycle' enumeration, file in data/cycles
 CYCLES = {"FTP75": "ftp75.csv", "NEDC": "nedc.csv"}
 
-def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6, extra=None):
+def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6, extra=None, in_use=None):
+    """Median wall-clock of `runs` runs, the output's last value times `scale`, and the value of
+    `in_use` (a variable the FMU reports, such as the internal step it chose) when named."""
     duration = {"FTP75": 1874.0, "NEDC": 1180.0}[cycle]
-    times, wh = [], None
+    times, wh, used = [], None, None
     for _ in range(runs):
         s = Slave(fmu, instance_name="bench")
         s.initialize(dict({"cycle": cycle, "internalStep": internal_step}, **(extra or {})))
@@ -32,8 +34,11 @@ def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6
             do_step(k * step, step)
         times.append(time.perf_counter() - t0)
         wh = s.get(output) * scale
+        used = s.get(in_use) if in_use else None
         s.terminate()
         s.free()
+    if in_use:
+        return statistics.median(times), wh, used
     return statistics.median(times), wh
 
 def fastsim_cycle(fsim, name):
@@ -93,15 +98,16 @@ def main(argv=None):
             continue
         print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
         # internalStep 0: each strategy's own step
-        for strategy, (label_st, default_ms) in STRATEGIES.items():
+        for strategy, label_st in STRATEGIES.items():
             for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
-                el, litres = ours(hybrid, cycle, 0.0, h, a.runs, "fuelConsumption", 1e8, {"strategy": strategy})
-                print(f"| {cycle} | HybridVehicle, {label_st}, its default {default_ms} ms | {label} | "
+                el, litres, used = ours(hybrid, cycle, 0.0, h, a.runs, "fuelConsumption", 1e8, {"strategy": strategy},
+                                        "internalStepInUse")
+                print(f"| {cycle} | HybridVehicle, {label_st}, its default {used * 1e3:.0f} ms | {label} | "
                       f"{el * 1e3:.1f} ms | {ref / el:.1f}x {'faster' if ref > el else 'slower'} | {litres:.2f} |")
 
-# strategy: (name, its default internal step in ms: HybridCar::automatic_step)
-STRATEGIES = {1: ("1 pure ICE", 20), 2: ("2 start&stop", 20), 3: ("3 full hybrid", 5), 4: ("4 simple hybrid", 10),
-              5: ("5 full hybrid, no regen.", 5)}
+# strategy: its name (its default internal step is the FMU's internalStepInUse)
+STRATEGIES = {1: "1 pure ICE", 2: "2 start&stop", 3: "3 full hybrid", 4: "4 simple hybrid",
+              5: "5 full hybrid, no regen."}
 
 if __name__ == "__main__":
     main()

@@ -960,6 +960,19 @@ mod tests {
         }
     }
 
+    #[test]
+    fn the_internal_step_in_use_is_the_one_given_or_the_strategys_own() {
+        for st in EVERY_STRATEGY {
+            let v = car(|v| v.car.split.strategy = st);
+            assert_eq!(v.car.step, HybridCar::automatic_step(st), "{st:?}");
+            let given = car(|v| {
+                v.car.split.strategy = st;
+                v.car.internal_step = 0.002;
+            });
+            assert_eq!(given.car.step, 0.002);
+        }
+    }
+
     /// Every strategy at its default step against a 1 ms run, on the NEDC, FTP-75, NYCC and
     /// US06: fuel and charge-corrected fuel within 1e-3, engine starts within one, the trace
     /// within 0.1 km/h of the fine run's (measured at 20, 20, 10, 10 and 10 ms: 1e-5 to 6e-4).

@@ -187,6 +187,8 @@ pub struct HybridCar {
     pub launch: Launch,
     pub reference: Reference,
     pub internal_step: f64,
+    /// The internal step in use (`step_length`), set at initialization.
+    pub step: f64,
     // inputs
     pub grade: f64,
     pub ambient: f64,
@@ -241,6 +243,7 @@ impl Default for HybridCar {
             reference: Reference::default(),
             // 0: chosen by the strategy (`step_length`).
             internal_step: 0.0,
+            step: 0.0,
             grade: 0.0,
             ambient: ZERO_CELSIUS + 20.0,
             now: 0.0,
@@ -490,6 +493,7 @@ impl HybridCar {
         };
         self.gearbox_temperature = self.ambient;
         self.start = env.start_time();
+        self.step = self.step_length();
         self.now = self.start;
         let d = &mut self.driveline;
         d.compliance =
@@ -1217,7 +1221,11 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .parameter()
         .unit(&SECOND)
         .range(0.0, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&stop cars, 10 ms for the hybrids")]);
+        .describe("Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&stop cars, 10 ms for the hybrids"),
+        real!(V, "internalStepInUse", step)
+            .calculated_parameter()
+            .unit(&SECOND)
+            .describe("The internal step in use: internalStep, or the strategy's own when it is 0")]);
     v.extend([real!(V, "grade", grade)
         .input()
         .display(&ONE, "%")
