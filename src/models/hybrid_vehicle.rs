@@ -637,7 +637,11 @@ mod tests {
             let (mut began, mut durations, mut starts) = (None::<f64>, vec![], vec![]);
             let (mut t, mut was) = (0.0, false);
             run(
-                |v| v.car.split.strategy = st,
+                |v| {
+                    v.car.split.strategy = st;
+                    // a step that divides the change's 0.5 s, so that counting steps measures it
+                    v.car.internal_step = 0.02;
+                },
                 1180.0,
                 |v| {
                     t += v.car.step_length();
@@ -975,7 +979,7 @@ mod tests {
 
     /// Every strategy at its default step against a 1 ms run, on the NEDC, FTP-75, NYCC and
     /// US06: fuel and charge-corrected fuel within 1e-3, engine starts within one, the trace
-    /// within 0.1 km/h of the fine run's (measured at 20, 20, 10, 10 and 10 ms: 1e-5 to 6e-4).
+    /// within 0.1 km/h of the fine run's (measured at 30, 30, 10, 10 and 10 ms: 1e-5 to 8.3e-4).
     /// But the full hybrids on the NYCC, held to 3e-3: there their fine runs themselves part by
     /// up to 1.8e-3 (0.5 ms against 1 ms, as many starts; 1.6e-3 at 10 ms): the pack's charge
     /// sits in the ramp of the full-electric limit, the engine's starts move with the charge and

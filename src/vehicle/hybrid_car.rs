@@ -405,8 +405,9 @@ pub fn next_crossing(
 impl HybridCar {
     /// The internal step the strategy needs when `internalStep` is 0, the longest at which its
     /// fuel and charge-corrected fuel stay within 1e-3 of a 1 ms run on the NEDC, FTP-75, NYCC
-    /// and US06 (`examples/hybrid_step_error.rs`): the pure ICE and start&stop cars 20 ms (6e-4
-    /// at worst, on the NYCC's launches), the simple hybrid 10 ms (6e-4; at 20 ms the NYCC's
+    /// and US06 (`examples/hybrid_step_error.rs`): the pure ICE and start&stop cars 30 ms (8.3e-4
+    /// at worst, the NYCC's launches, where the governor runs the engine up over a few steps; 1.2e-3
+    /// at 40 ms), the simple hybrid 10 ms (6e-4; at 20 ms the NYCC's
     /// electric launches part by 1.6e-3), the full hybrids 10 ms (2e-4 at worst but on the NYCC;
     /// at 20 ms 1.6e-3 on the FTP-75). On the NYCC the full hybrids' fine runs themselves part by
     /// up to 1.8e-3 (0.5 ms against 1 ms, as many starts), and 10 ms is within that: there the
@@ -417,7 +418,7 @@ impl HybridCar {
             HybridStrategy::FullHybrid
             | HybridStrategy::FullHybridNoRegeneration
             | HybridStrategy::SimpleHybrid => 0.01,
-            HybridStrategy::PureIce | HybridStrategy::StartStop => 0.02,
+            HybridStrategy::PureIce | HybridStrategy::StartStop => 0.03,
         }
     }
 
@@ -1221,7 +1222,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .parameter()
         .unit(&SECOND)
         .range(0.0, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines; 0: 20 ms for the pure ICE and start&stop cars, 10 ms for the hybrids"),
+        .describe("Internal step of the car, its driver, strategy and machines; 0: 30 ms for the pure ICE and start&stop cars, 10 ms for the hybrids"),
         real!(V, "internalStepInUse", step)
             .calculated_parameter()
             .unit(&SECOND)
