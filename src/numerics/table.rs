@@ -79,19 +79,14 @@ impl Table2 {
         }
         Ok(Table2 { x, y, z })
     }
+    #[inline]
     pub fn eval(&self, u: f64, v: f64) -> f64 {
-        let (i, wi) = if self.x.len() == 1 { (0, 0.0) } else { locate(&self.x, u) };
-        let (j, wj) = if self.y.len() == 1 { (0, 0.0) } else { locate(&self.y, v) };
-        let i1 = (i + 1).min(self.x.len() - 1);
-        let j1 = (j + 1).min(self.y.len() - 1);
-        let z = &self.z;
-        let lo = z[i][j] + wj * (z[i][j1] - z[i][j]);
-        let hi = z[i1][j] + wj * (z[i1][j1] - z[i1][j]);
-        lo + wi * (hi - lo)
+        self.at_x(u).eval(v)
     }
 
     /// The table at u, as a function of its second argument: for many lookups at one u (a search
     /// along y at a fixed speed), the first axis located once.
+    #[inline]
     pub fn at_x(&self, u: f64) -> Table2At<'_> {
         let (i, wi) = if self.x.len() == 1 { (0, 0.0) } else { locate(&self.x, u) };
         Table2At { t: self, i, i1: (i + 1).min(self.x.len() - 1), wi }
@@ -107,7 +102,8 @@ pub struct Table2At<'a> {
 }
 
 impl Table2At<'_> {
-    /// The same value as `Table2::eval(u, v)`.
+    /// The value at (u, v): bilinear between the grid's points, clamped beyond its edges.
+    #[inline]
     pub fn eval(&self, v: f64) -> f64 {
         let t = self.t;
         let (j, wj) = if t.y.len() == 1 { (0, 0.0) } else { locate(&t.y, v) };
