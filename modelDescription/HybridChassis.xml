@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{01115339-04fb-489c-5f86-d6dbc59d6a3e}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridChassis" guid="{6514e5f4-a0ef-ba8d-9676-1fc63d96acc1}" description="The HybridVehicle without its engine, motor and battery, for composite cars: shifting driver, torque-split strategies, fuzzy limits, clutch, belt, gearbox and 1-DOF car, wired to Engine, Motor and Battery FMUs (ours or another team&apos;s) by physical connectors" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridChassis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -322,7 +322,7 @@
     <ScalarVariable name="repetitions" valueReference="5" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="51" description="Internal step of the car, its driver, strategy and machines; 0: 30 ms for the pure ICE and start&amp;stop cars, 10 ms for the hybrids" causality="parameter" variability="fixed">
+    <ScalarVariable name="internalStep" valueReference="51" description="Internal step of the car, its driver, strategy and machines; 0: 30 ms for the pure ICE and start&amp;stop cars, 20 ms for the simple and the full hybrid, 15 ms for the full hybrid without regeneration" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="0.05" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="internalStepInUse" valueReference="52" description="The internal step in use: internalStep, or the strategy&apos;s own when it is 0" causality="calculatedParameter" variability="fixed">

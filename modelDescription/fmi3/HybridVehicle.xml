@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HybridVehicle" instantiationToken="{9dc218ac-1183-324c-61be-3ef7db9d651b}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HybridVehicle" instantiationToken="{12d6ef95-5410-fb67-946e-2d3d86f30f98}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -256,7 +256,7 @@
       <Start value=""/>
     </String>
     <Int32 name="repetitions" valueReference="56" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed" min="1" max="1000" start="1"/>
-    <Float64 name="internalStep" valueReference="57" description="Internal step of the car, its driver, strategy and machines; 0: 30 ms for the pure ICE and start&amp;stop cars, 10 ms for the hybrids" causality="parameter" variability="fixed" unit="s" min="0" max="0.05" start="0"/>
+    <Float64 name="internalStep" valueReference="57" description="Internal step of the car, its driver, strategy and machines; 0: 30 ms for the pure ICE and start&amp;stop cars, 20 ms for the simple and the full hybrid, 15 ms for the full hybrid without regeneration" causality="parameter" variability="fixed" unit="s" min="0" max="0.05" start="0"/>
     <Float64 name="internalStepInUse" valueReference="58" description="The internal step in use: internalStep, or the strategy&apos;s own when it is 0" causality="calculatedParameter" variability="fixed" unit="s"/>
     <Float64 name="theta0" valueReference="59" description="Initial temperature of the motor" causality="parameter" variability="fixed" unit="K" displayUnit="degC" min="173.15" max="473.15" start="293.15"/>
     <Float64 name="battery.voltageScale" valueReference="60" description="Mono-phase-equivalent volts at the motor per battery terminal volt" causality="parameter" variability="fixed" unit="1" min="0.01" max="100" start="4.292929292929293"/>

@@ -979,9 +979,9 @@ mod tests {
 
     /// Every strategy at its default step against a 1 ms run, on the NEDC, FTP-75, NYCC and
     /// US06: fuel and charge-corrected fuel within 1e-3, engine starts within one, the trace
-    /// within 0.1 km/h of the fine run's (measured at 30, 30, 10, 10 and 10 ms: 1e-5 to 8.3e-4).
+    /// within 0.1 km/h of the fine run's (measured at 30, 30, 20, 20 and 15 ms: 1e-5 to 8.2e-4).
     /// But the full hybrids on the NYCC, held to 3e-3: there their fine runs themselves part by
-    /// up to 1.8e-3 (0.5 ms against 1 ms, as many starts; 1.6e-3 at 10 ms): the pack's charge
+    /// up to 2e-3 (0.5, 2 and 5 ms against 1 ms, as many starts; 2.2e-3 at 20 ms): the pack's charge
     /// sits in the ramp of the full-electric limit, the engine's starts move with the charge and
     /// the charge with the starts. And the full hybrids' starts are held to 2 % of the count
     /// (FTP-75: 170 against 167, the fuel 6e-5 apart): a start where the request grazes the

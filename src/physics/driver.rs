@@ -61,6 +61,64 @@ impl SpeedPi {
         (if stopped { request.min(0.0) } else { request }, error)
     }
 
+    /// `request_over` for a powertrain that turns a request F into `delivered(F)`, nondecreasing
+    /// in F: a pedal map whose slope is not 1 (a boost above a throttle, which multiplies the
+    /// loop's gain there) or that saturates (full throttle). The mid-step error then solves
+    /// e = v_ref_mid - (v + dt/2 (gain delivered(Kp e + KI integral) - drift)), whose left side
+    /// minus its right rises with e at a slope of at least 1: one root, bracketed by the linear
+    /// solution and that solution moved by its residual, found to rounding by the Illinois rule.
+    /// Predicting the car with the request alone there, the loop's gain is underestimated by the
+    /// map's slope and a step beyond twice the time constant of the faster loop oscillates.
+    #[inline]
+    pub fn request_over_map(
+        &mut self,
+        v_ref_mid: f64,
+        v: f64,
+        drift: f64,
+        gain: f64,
+        dt: f64,
+        delivered: impl Fn(f64) -> f64,
+    ) -> (f64, f64) {
+        let (request, e0) = self.request_over(v_ref_mid, v, drift, gain, dt);
+        let half = 0.5 * dt;
+        let (kp, held) = (self.kp, self.ki * self.integral);
+        let residual = |e: f64| {
+            let f = kp * e + held;
+            e - (v_ref_mid - v) + half * (gain * delivered(f) - drift)
+        };
+        let f0 = kp * e0 + held;
+        let excess = delivered(f0) - f0;
+        // the linear solution is the root where the map gives the request (to rounding)
+        if Self::stopped(v_ref_mid, v) || !(excess.abs() > 1e-12 * (1.0 + f0.abs())) {
+            return (request, e0);
+        }
+        let r0 = residual(e0);
+        // h(e0) = dt/2 gain (delivered - request) at e0; h rises with slope >= 1, so the root
+        // lies between e0 and e0 - h(e0)
+        let (mut a, mut ha, mut b, mut hb) = (e0, r0, e0 - r0, residual(e0 - r0));
+        if hb == 0.0 {
+            return (self.request(b), b);
+        }
+        for _ in 0..60 {
+            if hb == ha {
+                break;
+            }
+            let c = b - hb * (b - a) / (hb - ha);
+            let hc = residual(c);
+            if hc * hb < 0.0 {
+                (a, ha) = (b, hb);
+            } else {
+                ha *= 0.5;
+            }
+            (b, hb) = (c, hc);
+            if hc == 0.0 || (b - a).abs() <= 1e-13 * (1.0 + b.abs()) {
+                return (self.request(b), b);
+            }
+        }
+        let e = if ha.abs() < hb.abs() { a } else { b };
+        (self.request(e), e)
+    }
+
     /// Integrates the error held over dt, except while the powertrain is saturated in the
     /// direction the error asks for (conditional integration: no wind-up on a hill the car
     /// cannot climb).
@@ -99,6 +157,35 @@ mod tests {
             let predicted = v + 0.5 * dt * (gain * request - drift);
             assert!((error - (v_ref - predicted)).abs() < 1e-12 * v_ref, "{error} vs {}", v_ref - predicted);
         }
+    }
+
+    #[test]
+    fn through_a_pedal_map_the_error_answered_is_the_one_the_delivered_force_predicts() {
+        // a map of slope 1 up to 400 N, 10 above it (a boost), saturating at 1500 N
+        let map = |f: f64| if f <= 400.0 { f } else { (400.0 + 10.0 * (f - 400.0)).min(1500.0) };
+        let (drift, gain, dt) = (0.3, 1e-3, 0.03);
+        for (v_ref, integral) in [(10.02, 0.0), (10.2, 5.0), (12.0, 30.0), (9.99, -2.0)] {
+            let mut pi = SpeedPi { kp: 11000.0, ki: 7.0, integral };
+            let (request, error) = pi.request_over_map(v_ref, 10.0, drift, gain, dt, map);
+            assert_eq!(request, pi.kp * error + pi.ki * integral);
+            let predicted = 10.0 + 0.5 * dt * (gain * map(request) - drift);
+            assert!(
+                (error - (v_ref - predicted)).abs() < 1e-12 * v_ref,
+                "{v_ref}: {error} vs {}",
+                v_ref - predicted
+            );
+            // where the map gives the request itself, the linear answer
+            let mut linear = pi;
+            if map(request) == request {
+                assert_eq!((request, error), linear.request_over(v_ref, 10.0, drift, gain, dt));
+            }
+        }
+        let mut pi = SpeedPi { kp: 11000.0, ki: 7.0, integral: 1.0 };
+        let mut same = pi;
+        assert_eq!(
+            pi.request_over_map(10.01, 10.0, drift, gain, dt, |f| f),
+            same.request_over(10.01, 10.0, drift, gain, dt)
+        );
     }
 
     #[test]

@@ -22,7 +22,9 @@ use crate::variables::{Text, Var};
 use crate::vehicle::clutch_mode::{self, Asked, ClutchInputs, ClutchMode, Commands, Context};
 use crate::vehicle::declarations::{BODY, REFERENCE, REFERENCE_INPUT, REFERENCE_PARAMETERS};
 use crate::vehicle::gear_shift::{Shift, ShiftSchedule};
-use crate::vehicle::hybrid_strategy::{split, HybridStrategy, Situation, Split, SplitParameters};
+use crate::vehicle::hybrid_strategy::{
+    requested_torque, split, HybridStrategy, Situation, Split, SplitParameters,
+};
 use crate::vehicle::ledger::Balance;
 use crate::vehicle::machine::{BeltMotor, Crank, Limits, Pack, PowerWindow, Surroundings};
 use crate::vehicle::reference::Reference;
@@ -405,19 +407,22 @@ pub fn next_crossing(
 impl HybridCar {
     /// The internal step the strategy needs when `internalStep` is 0, the longest at which its
     /// fuel and charge-corrected fuel stay within 1e-3 of a 1 ms run on the NEDC, FTP-75, NYCC
-    /// and US06 (`examples/hybrid_step_error.rs`): the pure ICE and start&stop cars 30 ms (8.3e-4
-    /// at worst, the NYCC's launches, where the governor runs the engine up over a few steps; 1.2e-3
-    /// at 40 ms), the simple hybrid 10 ms (6e-4; at 20 ms the NYCC's
-    /// electric launches part by 1.6e-3), the full hybrids 10 ms (2e-4 at worst but on the NYCC;
-    /// at 20 ms 1.6e-3 on the FTP-75). On the NYCC the full hybrids' fine runs themselves part by
-    /// up to 1.8e-3 (0.5 ms against 1 ms, as many starts), and 10 ms is within that: there the
-    /// pack's charge sits in the ramp of the full-electric limit, a start moves with the charge,
-    /// and the charge with it.
+    /// and US06, its engine starts within the test's count (`examples/hybrid_step_error.rs`):
+    /// the pure ICE and start&stop cars 30 ms (8.2e-4 at worst, the NYCC's launches, where the
+    /// governor runs the engine up over a few steps; 1.2e-3 at 40 ms); the simple hybrid and the
+    /// full hybrid 20 ms (7.4e-4 and 3.5e-4 at worst, the full hybrid's NYCC aside); the full
+    /// hybrid without regeneration 15 ms (1.8e-4; at 20 ms 1.2e-3 on the FTP-75). Their
+    /// electric launches and starts are decisions at a knife's edge (the throttle sits at
+    /// alpha_boost, where the request's slope jumps tenfold, or the request grazes the
+    /// full-electric limit): a step that moves one by a step changes the fuel by more than
+    /// 1e-3 on the NYCC (the simple hybrid at 15 and 25 ms, a start fewer or more). On the NYCC
+    /// the full hybrid's fine runs themselves part by up to 2e-3 (0.5, 2 and 5 ms within 2e-4
+    /// of each other, 1 ms 1.8e-3 below them): its pack's charge sits in the ramp of the
+    /// full-electric limit, a start moves with the charge and the charge with it.
     pub fn automatic_step(strategy: HybridStrategy) -> f64 {
         match strategy {
-            HybridStrategy::FullHybrid
-            | HybridStrategy::FullHybridNoRegeneration
-            | HybridStrategy::SimpleHybrid => 0.01,
+            HybridStrategy::FullHybrid | HybridStrategy::SimpleHybrid => 0.02,
+            HybridStrategy::FullHybridNoRegeneration => 0.015,
             HybridStrategy::PureIce | HybridStrategy::StartStop => 0.03,
         }
     }
@@ -612,12 +617,13 @@ impl HybridCar {
         let error = v_ref - v0;
         let gear = if self.shift.active { self.shift.to } else { self.driveline.gear };
         let (gain, drift) = self.driveline.response(gear);
-        let (force, error_mid) = self.driver.request_over(v_ref_mid, v0, drift, gain, dt);
+        let a = self.available(engine, motor, bus);
+        let delivered = self.delivered_force(&a, gear);
+        let (force, error_mid) = self.driver.request_over_map(v_ref_mid, v0, drift, gain, dt, delivered);
         let force = forced.unwrap_or(force);
         if v0 <= 0.0 && v_ref <= 0.0 {
             self.started_since_stop = false;
         }
-        let a = self.available(engine, motor, bus);
         let pedal = self.pedal(force, a.wot);
         let situation = Situation {
             throttle: pedal.throttle,
@@ -708,6 +714,24 @@ impl HybridCar {
             w_eval,
             wot: engine.full_load(w_eval),
             overrun: engine.overrun(w0),
+        }
+    }
+
+    /// The force at the wheels the powertrain gives for the driver's force, in the gear engaged
+    /// (or being engaged): the force itself below alpha_boost's throttle and when braking, the
+    /// request of equation 3.6.23 above it (the motor's boost, a slope up to ten times steeper),
+    /// that of full throttle beyond it. What the driver's implicit step predicts the car with.
+    fn delivered_force(&self, a: &Available, gear: i32) -> impl Fn(f64) -> f64 {
+        let d = &self.driveline;
+        let c = d.gearbox.ratio(gear) / d.car.radius * d.gearbox.efficiency(gear);
+        let motor_max = if self.split.strategy.uses_motor() { a.motor_max.max(0.0) } else { 0.0 };
+        let (wot, alpha) = (a.wot, self.split.alpha_boost);
+        move |force: f64| {
+            if force <= 0.0 {
+                force
+            } else {
+                c * requested_torque(force / (c * wot.max(1e-9)), wot, motor_max, alpha)
+            }
         }
     }
 
@@ -1222,7 +1246,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .parameter()
         .unit(&SECOND)
         .range(0.0, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines; 0: 30 ms for the pure ICE and start&stop cars, 10 ms for the hybrids"),
+        .describe("Internal step of the car, its driver, strategy and machines; 0: 30 ms for the pure ICE and start&stop cars, 20 ms for the simple and the full hybrid, 15 ms for the full hybrid without regeneration"),
         real!(V, "internalStepInUse", step)
             .calculated_parameter()
             .unit(&SECOND)
