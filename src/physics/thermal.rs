@@ -54,7 +54,7 @@ pub struct Decay {
 impl Decay {
     #[inline]
     pub fn of(&mut self, h: f64, tau: f64) -> f64 {
-        if h != self.h || tau != self.tau {
+        if tau != self.tau || !crate::numerics::same_length(h, self.h) {
             *self = Decay { h, tau, factor: (-h / tau).exp() };
         }
         self.factor
@@ -64,6 +64,23 @@ impl Decay {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_decay_is_kept_across_a_hosts_equal_steps_and_taken_anew_for_another_length() {
+        // 20 ms steps as differences of growing times: equal to their last bits only
+        let (t0, t1, t2) = (1000.04f64, 1000.06f64, 1000.08f64);
+        let (h1, h2) = (t1 - t0, t2 - t1);
+        assert_ne!(h1, h2);
+        // a time constant short enough that the two lengths' own factors differ
+        let tau = 0.002;
+        assert_ne!((-h1 / tau).exp(), (-h2 / tau).exp());
+        let mut d = Decay::default();
+        let f = d.of(h1, tau);
+        assert_eq!(d.of(h2, tau), f);
+        assert!((f / (-h2 / tau).exp() - 1.0).abs() < 1e-9);
+        assert_ne!(d.of(0.021, tau), f);
+        assert_ne!(d.of(0.021, 1400.0), d.of(0.021, tau));
+    }
 
     #[test]
     fn step_matches_closed_form_for_any_split() {
