@@ -429,8 +429,8 @@ struct Products {
 /// The last whole step's table, kept between steps: the rates depend only on the gains and the
 /// resistance, so a caller that holds the resistance (a motor whose temperature moved less than a
 /// band) and steps with one length reuses its two exponentials: a table is reused only for the
-/// very same rates and a length equal to 1e-9 (`numerics::same_length`: a host's equal steps
-/// differ by ulps of the time).
+/// very same rates and rounded length (`numerics::rounded_length`: a host's equal steps differ
+/// by ulps of the time), and the table is the one computed anew at that length.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rates {
     key: [f64; 3],
@@ -439,9 +439,10 @@ pub struct Rates {
 
 impl Rates {
     fn products(&mut self, l: [f64; 2], d: f64) -> Products {
-        if l[0] != self.key[0] || l[1] != self.key[1] || !crate::numerics::same_length(d, self.key[2]) {
-            self.products = Products::new(l, d);
-            self.key = [l[0], l[1], d];
+        let key = [l[0], l[1], crate::numerics::rounded_length(d)];
+        if key != self.key {
+            self.products = Products::new(l, key[2]);
+            self.key = key;
         }
         self.products
     }

@@ -43,7 +43,8 @@ impl ThermalNode {
     }
 }
 
-/// e^{-h/tau} for the last (h, tau) asked: a cache, not a state (an FMU state does not carry it).
+/// e^{-h/tau} for the last (h, tau) asked, h rounded (`numerics::rounded_length`): a cache, not a
+/// state (an FMU state does not carry it; the factor is the same computed anew).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Decay {
     h: f64,
@@ -54,7 +55,8 @@ pub struct Decay {
 impl Decay {
     #[inline]
     pub fn of(&mut self, h: f64, tau: f64) -> f64 {
-        if tau != self.tau || !crate::numerics::same_length(h, self.h) {
+        let h = crate::numerics::rounded_length(h);
+        if h != self.h || tau != self.tau {
             *self = Decay { h, tau, factor: (-h / tau).exp() };
         }
         self.factor
@@ -78,6 +80,8 @@ mod tests {
         let f = d.of(h1, tau);
         assert_eq!(d.of(h2, tau), f);
         assert!((f / (-h2 / tau).exp() - 1.0).abs() < 1e-9);
+        // and the same factor computed anew, as after a restored state
+        assert_eq!(Decay::default().of(h2, tau), f);
         assert_ne!(d.of(0.021, tau), f);
         assert_ne!(d.of(0.021, 1400.0), d.of(0.021, tau));
     }
