@@ -364,6 +364,13 @@ impl Default for LastThresholds {
     }
 }
 
+/// The throttle's demand for a driving force at the wheels (equation 3.6.2 read backwards): the
+/// share of the engine's full load `wot` it takes in a gear of ratio over radius `k` and
+/// efficiency `eta`; above 1 beyond full throttle.
+fn demand(force: f64, k: f64, eta: f64, wot: f64) -> f64 {
+    force / (k * eta) / wot.max(1e-9)
+}
+
 /// The driver's force, N, of a throttle just open: the engine gives (nearly) no torque and does
 /// not over-run.
 const JUST_OPEN: f64 = 1e-6;
@@ -722,26 +729,31 @@ impl HybridCar {
     /// request of equation 3.6.23 above it (the motor's boost, a slope up to ten times steeper),
     /// that of full throttle beyond it. What the driver's implicit step predicts the car with.
     fn delivered_force(&self, a: &Available, gear: i32) -> impl Fn(f64) -> f64 {
-        let d = &self.driveline;
-        let c = d.gearbox.ratio(gear) / d.car.radius * d.gearbox.efficiency(gear);
+        let (k, eta) = self.gear_factors(gear);
         let motor_max = if self.split.strategy.uses_motor() { a.motor_max.max(0.0) } else { 0.0 };
         let (wot, alpha) = (a.wot, self.split.alpha_boost);
         move |force: f64| {
             if force <= 0.0 {
                 force
             } else {
-                c * requested_torque(force / (c * wot.max(1e-9)), wot, motor_max, alpha)
+                k * eta * requested_torque(demand(force, k, eta, wot), wot, motor_max, alpha)
             }
         }
+    }
+
+    /// The gear's ratio over the wheel's radius (crankshaft torque to wheel force) and its
+    /// efficiency.
+    fn gear_factors(&self, gear: i32) -> (f64, f64) {
+        let d = &self.driveline;
+        (d.gearbox.ratio(gear) / d.car.radius, d.gearbox.efficiency(gear))
     }
 
     /// The driver's force as a throttle (equation 3.6.2 read backwards) or a braking request, in
     /// the gear engaged (or being engaged).
     fn pedal(&self, force: f64, wot: f64) -> Pedal {
         let gear = if self.shift.active { self.shift.to } else { self.driveline.gear };
-        let k = self.driveline.gearbox.ratio(gear) / self.driveline.car.radius;
-        let eta = self.driveline.gearbox.efficiency(gear);
-        let demand = if force > 0.0 { force / (k * eta) / wot.max(1e-9) } else { 0.0 };
+        let (k, eta) = self.gear_factors(gear);
+        let demand = if force > 0.0 { demand(force, k, eta, wot) } else { 0.0 };
         let (throttle, brake_force) = if force > 0.0 { (demand.min(1.0), 0.0) } else { (0.0, -force) };
         Pedal { throttle, demand, brake_force, ratio_over_radius: k, gear_efficiency: eta }
     }
