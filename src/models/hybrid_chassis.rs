@@ -162,6 +162,7 @@ impl Model for HybridChassis {
     fn initialize(&mut self, env: &dyn Env) -> Result<(), String> {
         self.bus.kind = DcBus::Battery;
         self.car.prepare(env)?;
+        self.car.step = self.car.transient_step();
         (self.decided, self.engine.held, self.motor.held) = (None, Held::default(), Held::default());
         let mass = self.motor.mass;
         (self.motor.electric_energy, self.motor.losses, self.bus.energy_requested) = (0.0, 0.0, 0.0);
@@ -179,7 +180,7 @@ impl Model for HybridChassis {
         self.car.update_outputs();
         if self.decided.is_none() {
             // for a step as long as the internal one (the host's step, not known yet, is split so)
-            let (t, dt) = (to_the_nanosecond(self.car.now), self.car.step_length());
+            let (t, dt) = (to_the_nanosecond(self.car.now), self.car.transient_step());
             let d = self.car.decide(&mut self.engine, &self.motor, &self.bus, t, dt, None);
             let (engine, motor) = d.machine_torques();
             self.engine.command(engine);
@@ -197,8 +198,10 @@ impl Model for HybridChassis {
         self.bus.current = self.pack_current().unwrap_or(0.0);
     }
 
+    // The transient step everywhere: the chassis decides once per communication point, for a
+    // step it cannot lengthen where the car cruises (the machines are other FMUs).
     fn max_internal_step(&self) -> f64 {
-        self.car.step_length()
+        self.car.transient_step()
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
@@ -232,6 +235,16 @@ mod tests {
 
     fn env() -> Resources {
         Resources(crate::tools::packaging::spec("HybridVehicle").unwrap().resource_dir().unwrap())
+    }
+
+    #[test]
+    fn the_chassis_steps_at_the_strategys_transient_step_everywhere_and_says_so() {
+        use crate::vehicle::hybrid_car::HybridCar;
+        for st in [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::FullHybridNoRegeneration] {
+            let c = crate::model::initialized(&env(), |c: &mut HybridChassis| c.car.split.strategy = st).unwrap();
+            assert_eq!(c.car.step, HybridCar::automatic_transient_step(st), "{st:?}");
+            assert_eq!(c.max_internal_step(), c.car.step, "{st:?}");
+        }
     }
 
     #[test]

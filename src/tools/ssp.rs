@@ -210,9 +210,9 @@ pub fn hybrid_car(strategy: HybridStrategy, motor: MotorType) -> System {
         ("EM.mass", Param::Real(d.mass)),
     ]);
     // The chassis and the motor step at 5 ms inside whatever communication step the master takes:
-    // the composite's figures (README, tests) were measured so. (The monolithic car's own step for
-    // strategies 1, 2 and 4 is 10 ms, HybridCar::automatic_step; at a 10 ms communication step one
-    // chassis step a communication step trails the pack's SOC by 1e-2 instead of 7e-3.)
+    // the composite's figures (README, tests) were measured so. (The monolithic car's own steps
+    // are longer, HybridCar::automatic_step and automatic_transient_step; at a 10 ms communication
+    // step one chassis step a communication step trails the pack's SOC by 1e-2 instead of 7e-3.)
     chassis.push(("internalStep", Param::Real(COMPOSITE_STEP)));
     let mut em = vec![("internalStep", Param::Real(COMPOSITE_STEP))];
     if motor != MotorType::Tmk0175_100 {

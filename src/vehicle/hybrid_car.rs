@@ -383,6 +383,9 @@ const HELD_TORQUE: f64 = 1e-9;
 /// taken within a millisecond of their thresholds, as a 1 ms step takes them.
 pub const SHORTEST_PIECE: f64 = 1e-3;
 
+/// The lowest gear the car cruises in at its longest step (`HybridCar::cruising`).
+const CRUISING_GEAR: i32 = 3;
+
 /// When, within dt, a decision's threshold is next crossed if each distance keeps its rate of
 /// the last piece (linear prediction), or when a timed phase ends: the gear change's open
 /// phase and its end, and the engine's least running time; dt when none is.
@@ -412,26 +415,86 @@ pub fn next_crossing(
 }
 
 impl HybridCar {
-    /// The internal step the strategy needs when `internalStep` is 0, the longest at which its
-    /// fuel and charge-corrected fuel stay within 1e-3 of a 1 ms run on the NEDC, FTP-75, NYCC
-    /// and US06, its engine starts within the test's count (`examples/hybrid_step_error.rs`):
-    /// the pure ICE and start&stop cars 30 ms (8.2e-4 at worst, the NYCC's launches, where the
-    /// governor runs the engine up over a few steps; 1.2e-3 at 40 ms); the simple hybrid and the
-    /// full hybrid 20 ms (7.4e-4 and 3.5e-4 at worst, the full hybrid's NYCC aside); the full
-    /// hybrid without regeneration 15 ms (1.8e-4; at 20 ms 1.2e-3 on the FTP-75). Their
-    /// electric launches and starts are decisions at a knife's edge (the throttle sits at
-    /// alpha_boost, where the request's slope jumps tenfold, or the request grazes the
-    /// full-electric limit): a step that moves one by a step changes the fuel by more than
-    /// 1e-3 on the NYCC (the simple hybrid at 15 and 25 ms, a start fewer or more). On the NYCC
-    /// the full hybrid's fine runs themselves part by up to 2e-3 (0.5, 2 and 5 ms within 2e-4
-    /// of each other, 1 ms 1.8e-3 below them): its pack's charge sits in the ramp of the
-    /// full-electric limit, a start moves with the charge and the charge with it.
+    /// The internal step the strategy takes when `internalStep` is 0 and the car cruises
+    /// (`cruising`): the longest at which its fuel and charge-corrected fuel stay within 1e-3 of
+    /// a 1 ms run on the NEDC, FTP-75, NYCC and US06 and its engine starts within the test's
+    /// count (`examples/hybrid_step_error.rs`). Elsewhere, in the first two gears, during a gear
+    /// change, a crank or a slipping clutch, it takes `transient_step`.
+    ///
+    /// The pure ICE and start&stop cars 30 ms everywhere (8.2e-4 at worst, the NYCC's launches,
+    /// where the governor runs the engine up over a few steps; 1.2e-3 at 40 ms). The simple and
+    /// the full hybrid 40 ms cruising, 20 ms transient (7.1e-4 and 6.6e-4 at worst, the full
+    /// hybrid's NYCC aside); the full hybrid without regeneration 30 and 15 ms (3.6e-4; at 40
+    /// and 15 ms its starts move by 4 of 167 on the FTP-75).
     pub fn automatic_step(strategy: HybridStrategy) -> f64 {
+        match strategy {
+            HybridStrategy::FullHybrid | HybridStrategy::SimpleHybrid => 0.04,
+            HybridStrategy::FullHybridNoRegeneration => 0.03,
+            HybridStrategy::PureIce | HybridStrategy::StartStop => 0.03,
+        }
+    }
+
+    /// The internal step in the first two gears and in the transients (`automatic_step`). The
+    /// hybrids' electric launches and starts there are decisions at a knife's edge: the
+    /// throttle sits at alpha_boost, where the request's slope jumps tenfold, or the request
+    /// grazes the full-electric limit, or the car launches from standstill by cranking the
+    /// engine or electrically depending on whether it has moved before the request crosses the
+    /// limit. A step that moves one by a step changes the fuel by more than 1e-3 on the NYCC
+    /// (the simple hybrid at 15 and 25 ms, a start fewer or more) or the FTP-75 (the full
+    /// hybrid without regeneration at 20 ms, 1.2e-3): 20 ms for the simple and the full
+    /// hybrid (the simple hybrid 1.45e-3 on the NYCC when its second gear cruises at 40 ms
+    /// too), 15 ms without regeneration. On the NYCC the full hybrid's fine runs themselves part
+    /// by up to 2e-3 (0.5, 2 and 5 ms within 2e-4 of each other, 1 ms 1.8e-3 below them, 45 to
+    /// 47 starts from 0.5 to 10 ms): its pack's charge sits in the ramp of the full-electric
+    /// limit, a start moves with the charge and the charge with it.
+    pub fn automatic_transient_step(strategy: HybridStrategy) -> f64 {
         match strategy {
             HybridStrategy::FullHybrid | HybridStrategy::SimpleHybrid => 0.02,
             HybridStrategy::FullHybridNoRegeneration => 0.015,
             HybridStrategy::PureIce | HybridStrategy::StartStop => 0.03,
         }
+    }
+
+    /// The transient step in use: `internalStep` (one step everywhere), or the strategy's.
+    pub fn transient_step(&self) -> f64 {
+        if self.internal_step > 0.0 {
+            self.internal_step
+        } else {
+            Self::automatic_transient_step(self.split.strategy)
+        }
+    }
+
+    /// How much of the `rest` of a host's internal step from t0 the next piece may take: all of
+    /// it when the car cruises or stands, else equal parts no longer than the transient step.
+    fn piece_limit<E: Crank>(&mut self, engine: &E, t0: f64, rest: f64) -> f64 {
+        let short = self.transient_step();
+        if rest <= short * (1.0 + 1e-9) || self.cruising(engine) || self.standing(engine, t0, rest) {
+            return rest;
+        }
+        rest / (rest / short - 1e-9).ceil()
+    }
+
+    /// In third gear or above, no gear change under way, no crank, the clutch locked or open
+    /// with the engine off: where no decision sits at a knife's edge (`automatic_transient_step`)
+    /// and the thresholds are located within the step (`piece`).
+    fn cruising<E: Crank>(&self, engine: &E) -> bool {
+        let d = &self.driveline;
+        let clutch = match d.clutch {
+            Clutch::Locked => true,
+            Clutch::Open => !engine.running(),
+            Clutch::Slipping => false,
+        };
+        d.gear >= CRUISING_GEAR && clutch && !self.shift.active && !self.cranking
+    }
+
+    /// The car at rest with its engine off and the reference at rest over the whole piece: only
+    /// the pack's and the machines' temperatures move, by exact decays, so any length is exact.
+    fn standing<E: Crank>(&mut self, engine: &E, t0: f64, rest: f64) -> bool {
+        let since = t0 - self.start;
+        !engine.running()
+            && self.driveline.v <= 0.0
+            && self.reference.stepping(since) <= 0.0
+            && self.reference.stepping(since + rest) <= 0.0
     }
 
     /// The highest crankshaft speed the run needs: the up-shift speed in the lower gears, and in
@@ -560,7 +623,9 @@ impl HybridCar {
     /// One internal step from t: reference -> driver -> the machines' limits -> split -> clutch
     /// mode (`decide`), then machines -> driveline -> gear change -> books (`drive`); cut into
     /// pieces where a decision's threshold is predicted to be crossed within it (`piece`), so that
-    /// the decisions are taken where their thresholds are, not where the steps happen to end.
+    /// the decisions are taken where their thresholds are, not where the steps happen to end,
+    /// and into equal pieces of the transient step unless the car cruises or stands
+    /// (`piece_limit`).
     pub fn advance<E: Crank, M: BeltMotor, B: Pack>(
         &mut self,
         engine: &mut E,
@@ -573,7 +638,8 @@ impl HybridCar {
         let end = t + dt;
         let mut t0 = t;
         while t0 < end {
-            let left = end - t0;
+            let rest = end - t0;
+            let left = self.piece_limit(engine, t0, rest);
             let d = self.decide(engine, motor, bus, t0, left, None);
             if let Some(closed) = self.coasting_share(&d, engine) {
                 // The rest of the step shared between the closed throttle and the throttle just
@@ -590,10 +656,14 @@ impl HybridCar {
                 };
                 self.drive(&shared, engine, motor, bus, t0, left, env)?;
                 self.last_thresholds = LastThresholds { at: d.thresholds, dt: left };
-                break;
+                if left >= rest {
+                    break;
+                }
+                t0 += left;
+                continue;
             }
             let piece = self.piece(&d, engine, t0, left);
-            let t1 = if piece >= left { end } else { t0 + piece };
+            let t1 = if piece >= rest { end } else { t0 + piece };
             self.drive(&d, engine, motor, bus, t0, t1 - t0, env)?;
             self.last_thresholds = LastThresholds { at: d.thresholds, dt: t1 - t0 };
             t0 = t1;
@@ -1258,11 +1328,11 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .parameter()
         .unit(&SECOND)
         .range(0.0, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines; 0: 30 ms for the pure ICE and start&stop cars, 20 ms for the simple and the full hybrid, 15 ms for the full hybrid without regeneration"),
+        .describe("Internal step of the car, its driver, strategy and machines, used everywhere; 0: the strategy's own, cruising (third gear and up) / elsewhere: 30 / 30 ms for the pure ICE and start&stop cars, 40 / 20 ms for the simple and the full hybrid, 30 / 15 ms for the full hybrid without regeneration (a HybridChassis takes the second everywhere)"),
         real!(V, "internalStepInUse", step)
             .calculated_parameter()
             .unit(&SECOND)
-            .describe("The internal step in use: internalStep, or the strategy's own when it is 0")]);
+            .describe("The longest internal step in use: internalStep, or the strategy's cruising step when it is 0")]);
     v.extend([real!(V, "grade", grade)
         .input()
         .display(&ONE, "%")
