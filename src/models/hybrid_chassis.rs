@@ -240,8 +240,11 @@ mod tests {
     #[test]
     fn the_chassis_steps_at_the_strategys_transient_step_everywhere_and_says_so() {
         use crate::vehicle::hybrid_car::HybridCar;
-        for st in [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::FullHybridNoRegeneration] {
-            let c = crate::model::initialized(&env(), |c: &mut HybridChassis| c.car.split.strategy = st).unwrap();
+        for st in
+            [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::FullHybridNoRegeneration]
+        {
+            let c =
+                crate::model::initialized(&env(), |c: &mut HybridChassis| c.car.split.strategy = st).unwrap();
             assert_eq!(c.car.step, HybridCar::automatic_transient_step(st), "{st:?}");
             assert_eq!(c.max_internal_step(), c.car.step, "{st:?}");
         }

@@ -1013,7 +1013,8 @@ mod tests {
                 let (fuel, corrected) = (rel(|v| v.engine.fuel_mass), rel(|v| v.out.corrected_fuel));
                 let (n, n_fine) = (default.engine.restarts, fine.engine.restarts);
                 let spread = if full && cycle == Cycle::Nycc { vec![at(0.0005), at(0.002)] } else { vec![] };
-                let nearest = spread.iter().map(|v| v.engine.restarts.abs_diff(n)).fold(n.abs_diff(n_fine), u32::min);
+                let nearest =
+                    spread.iter().map(|v| v.engine.restarts.abs_diff(n)).fold(n.abs_diff(n_fine), u32::min);
                 let (rms, rms_fine) = (default.car.out.error_rms * 3.6, fine.car.out.error_rms * 3.6);
                 let what = format!(
                     "{st:?} {cycle:?} at {} s: fuel {fuel:+.1e}, corrected {corrected:+.1e}, starts {n} against {n_fine}, trace rms {rms:.3} against {rms_fine:.3} km/h",
