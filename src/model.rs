@@ -79,6 +79,13 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
         f64::INFINITY
     }
 
+    /// The internal step the model's accuracy is stated at: its longest, or for a model that
+    /// cuts a communication step into pieces of its own (an infinite `max_internal_step`), the
+    /// longest of those.
+    fn nominal_step(&self) -> f64 {
+        self.max_internal_step()
+    }
+
     /// Advance from `t` to `t + h` with the inputs held constant.
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError>;
 }

@@ -400,6 +400,10 @@ impl Model for HybridVehicle {
     }
 
     fn max_internal_step(&self) -> f64 {
+        self.car.host_step()
+    }
+
+    fn nominal_step(&self) -> f64 {
         self.car.step_length()
     }
 
@@ -997,16 +1001,15 @@ mod tests {
             let full = matches!(st, HybridStrategy::FullHybrid | HybridStrategy::FullHybridNoRegeneration);
             for (cycle, duration) in cycles {
                 let bound = if full && cycle == Cycle::Nycc { 3e-3 } else { 1e-3 };
+                // in one doStep, as a host would step it (the car cuts it into its own pieces)
                 let at = |dt: f64| {
-                    run(
-                        |v| {
-                            v.car.split.strategy = st;
-                            v.car.reference.cycle_choice = cycle;
-                            v.car.internal_step = dt;
-                        },
-                        duration,
-                        |_| {},
-                    )
+                    let mut v = car(|v| {
+                        v.car.split.strategy = st;
+                        v.car.reference.cycle_choice = cycle;
+                        v.car.internal_step = dt;
+                    });
+                    crate::model::step_over(&mut v, 0.0, duration, &Both::env()).unwrap();
+                    v
                 };
                 let (fine, default) = (at(0.001), at(0.0));
                 let rel = |f: fn(&HybridVehicle) -> f64| (f(&default) - f(&fine)) / f(&fine);

@@ -103,6 +103,26 @@ impl DriveCycle {
         v0 + (v1 - v0) * (tp - t0) / (t1 - t0)
     }
 
+    /// When the reference, at rest at t, next moves: the end of the run of samples at 0 that
+    /// holds t (within its pass; a pass's end ends it, and after the last pass it never moves).
+    /// None when the reference moves at t.
+    pub fn at_rest_until(&self, t: f64, hint: &mut usize) -> Option<f64> {
+        if self.speed_near(t, hint) > 0.0 {
+            return None;
+        }
+        if t >= self.duration() {
+            return Some(f64::INFINITY);
+        }
+        // t's interval [time[i - 1], time[i]) is at rest: speed[i - 1] = 0, and speed[i] = 0
+        // unless t is time[i - 1] itself, where the run ends.
+        let start = t - if t < self.period() { t } else { t % self.period() };
+        let mut k = *hint - 1;
+        while k + 1 < self.speed.len() && self.speed[k + 1] <= 0.0 {
+            k += 1;
+        }
+        Some(start + self.time[k])
+    }
+
     /// Distance of the whole cycle, m (the integral of the piecewise-linear speed, exact).
     pub fn distance(&self) -> f64 {
         let one: f64 = self
@@ -151,6 +171,42 @@ mod tests {
         let (ftp, udds) = (read("ftp75.csv"), read("udds.csv"));
         assert_eq!(ftp.speed[..1370], udds.speed[..]);
         assert_eq!(ftp.speed[1369..], udds.speed[..506]);
+    }
+
+    #[test]
+    fn the_rest_ends_where_the_reference_leaves_zero() {
+        // the ECE-15: at rest to 11 s, then moving; 195 s a pass
+        let c = DriveCycle::read(&repository_root().join("data/cycles/ece15.csv"), 2).unwrap();
+        let until = |t: f64| c.at_rest_until(t, &mut 1);
+        assert_eq!(until(0.0), Some(11.0));
+        assert_eq!(until(10.99), Some(11.0));
+        assert_eq!(until(11.0), Some(11.0), "at the corner the run ends at once");
+        assert_eq!(until(11.5), None);
+        // the second stop: from the first sample at 0 after the first motion to the last before the next
+        let moving = c.speed.iter().position(|&v| v > 0.0).unwrap();
+        let stop = moving + c.speed[moving..].iter().position(|&v| v == 0.0).unwrap();
+        let go = stop + c.speed[stop..].iter().position(|&v| v > 0.0).unwrap() - 1;
+        let (stop, go) = (c.time[stop], c.time[go]);
+        assert!(go > stop, "{stop} {go}");
+        assert_eq!(until(stop + 0.5), Some(go), "from {stop} s");
+        // the last samples of a pass are at rest: the run ends with the pass, then the next one's
+        let last_go = c.time[c.speed.iter().rposition(|&v| v > 0.0).unwrap() + 1];
+        assert_eq!(until(last_go + 0.1), Some(195.0));
+        assert_eq!(until(195.0 + 1.0), Some(195.0 + 11.0));
+        assert_eq!(until(400.0), Some(f64::INFINITY), "after the last pass");
+        // a probe against the definition: every 0.1 s, the reference is at rest up to the answer
+        for k in 0..3900 {
+            let t = k as f64 * 0.1;
+            if let Some(end) = until(t) {
+                let end = end.min(390.0);
+                let mut s = t;
+                while s < end {
+                    assert_eq!(c.speed_at(s), 0.0, "{t}: at rest to {end}, not at {s}");
+                    s += 0.01;
+                }
+                assert!(end >= 390.0 || c.speed_at(end + 0.01) > 0.0 || end % 195.0 == 0.0, "{t}: {end}");
+            }
+        }
     }
 
     #[test]

@@ -307,7 +307,7 @@ fn fine_step_deviation<M: Model>(
     }
     let given = case.parameters.iter().find(|p| p.0 == "internalStep").map(|p| p.1.as_f64());
     // Not given: the step the model uses by default (an internalStep of 0 may mean "its own").
-    let step = given.unwrap_or_else(|| M::default().max_internal_step()) / 10.0;
+    let step = given.unwrap_or_else(|| M::default().nominal_step()) / 10.0;
     let mut params: Vec<(&str, Value)> =
         case.parameters.iter().filter(|p| p.0 != "internalStep").copied().collect();
     params.push(("internalStep", Value::Real(step)));

@@ -464,14 +464,41 @@ impl HybridCar {
         }
     }
 
-    /// How much of the `rest` of a host's internal step from t0 the next piece may take: all of
-    /// it when the car cruises or stands, else equal parts no longer than the transient step.
+    /// The host's internal step: `internalStep`, or with the strategy's own steps the whole
+    /// communication step, which the car cuts itself (`piece_limit`).
+    pub fn host_step(&self) -> f64 {
+        if self.internal_step > 0.0 {
+            self.internal_step
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// How much of the `rest` of a host's internal step from t0 the next piece may take: with
+    /// `internalStep` given all of it (one step everywhere); standing, up to where the reference
+    /// next moves; else up to the next point of the cruising or the transient step's grid, laid
+    /// from the run's start (the transient step divides the cruising one), so that where the
+    /// car cruises its pieces are those of a host stepping at the cruising step, whatever the
+    /// host's communication steps.
     fn piece_limit<E: Crank>(&mut self, engine: &E, t0: f64, rest: f64) -> f64 {
-        let short = self.transient_step();
-        if rest <= short * (1.0 + 1e-9) || self.cruising(engine) || self.standing(engine, t0, rest) {
+        if self.internal_step > 0.0 {
             return rest;
         }
-        rest / (rest / short - 1e-9).ceil()
+        if let Some(still) = self.standing(engine, t0) {
+            if still >= SHORTEST_PIECE {
+                return rest.min(still);
+            }
+        }
+        let grid = if self.cruising(engine) { self.step_length() } else { self.transient_step() };
+        let since = t0 - self.start;
+        // the grid point after t0; one within a nanosecond of t0 is t0's own
+        let next = (((since + 1e-9) / grid).floor() + 1.0) * grid;
+        let piece = next - since;
+        if piece >= rest - 1e-9 {
+            rest
+        } else {
+            piece
+        }
     }
 
     /// In third gear or above, no gear change under way, no crank, the clutch locked or open
@@ -487,14 +514,15 @@ impl HybridCar {
         d.gear >= CRUISING_GEAR && clutch && !self.shift.active && !self.cranking
     }
 
-    /// The car at rest with its engine off and the reference at rest over the whole piece: only
-    /// the pack's and the machines' temperatures move, by exact decays, so any length is exact.
-    fn standing<E: Crank>(&mut self, engine: &E, t0: f64, rest: f64) -> bool {
+    /// How long the car may stand in one piece from t0: at rest with its engine off, for as long
+    /// as the reference stays at rest. Only the pack's and the machines' temperatures move then,
+    /// by exact decays, so any length is exact. None when it does not stand.
+    fn standing<E: Crank>(&mut self, engine: &E, t0: f64) -> Option<f64> {
+        if engine.running() || self.driveline.v > 0.0 {
+            return None;
+        }
         let since = t0 - self.start;
-        !engine.running()
-            && self.driveline.v <= 0.0
-            && self.reference.stepping(since) <= 0.0
-            && self.reference.stepping(since + rest) <= 0.0
+        self.reference.at_rest_until(since).map(|until| until - since)
     }
 
     /// The highest crankshaft speed the run needs: the up-shift speed in the lower gears, and in

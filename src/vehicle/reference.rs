@@ -120,6 +120,16 @@ impl Reference {
     }
 
     /// `at` for a caller moving forward in time.
+    /// When the reference, at rest at t, next moves (`DriveCycle::at_rest_until`); an input is
+    /// held over the host's step, so at rest it stays so to the step's end. None when moving.
+    pub fn at_rest_until(&mut self, t: f64) -> Option<f64> {
+        match (&self.cycle, self.source) {
+            (Some(c), SpeedSource::Cycle | SpeedSource::File) => c.at_rest_until(t, &mut self.cursor),
+            (_, SpeedSource::Input) => (self.input <= 0.0).then_some(f64::INFINITY),
+            (None, _) => None,
+        }
+    }
+
     #[inline]
     pub fn stepping(&mut self, t: f64) -> f64 {
         match (&self.cycle, self.source) {
