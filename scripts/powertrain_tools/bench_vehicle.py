@@ -102,7 +102,7 @@ def main(argv=None):
             for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
                 el, litres, used = ours(hybrid, cycle, 0.0, h, a.runs, "fuelConsumption", 1e8, {"strategy": strategy},
                                         "internalStepInUse")
-                print(f"| {cycle} | HybridVehicle, {label_st}, its default {used * 1e3:.0f} ms | {label} | "
+                print(f"| {cycle} | HybridVehicle, {label_st}, its default steps, cruising {used * 1e3:.0f} ms | {label} | "
                       f"{el * 1e3:.1f} ms | {ref / el:.1f}x {'faster' if ref > el else 'slower'} | {litres:.2f} |")
 
 # strategy: its name (its default internal step is the FMU's internalStepInUse)

@@ -421,11 +421,11 @@ impl HybridCar {
     /// count (`examples/hybrid_step_error.rs`). Elsewhere, in the first two gears, during a gear
     /// change, a crank or a slipping clutch, it takes `transient_step`.
     ///
-    /// The pure ICE and start&stop cars 30 ms everywhere (8.2e-4 at worst, the NYCC's launches,
+    /// The pure ICE and start&stop cars 30 ms everywhere (7.9e-4 at worst, the NYCC's launches,
     /// where the governor runs the engine up over a few steps; 1.2e-3 at 40 ms). The simple and
-    /// the full hybrid 40 ms cruising, 20 ms transient (7.1e-4 and 6.6e-4 at worst, the full
-    /// hybrid's NYCC aside); the full hybrid without regeneration 30 and 15 ms (3.6e-4; at 40
-    /// and 15 ms its starts move by 4 of 167 on the FTP-75).
+    /// the full hybrid 40 ms cruising, 20 ms transient (7.3e-4 and 6.5e-4 at worst, the full
+    /// hybrid's NYCC aside); the full hybrid without regeneration 30 and 15 ms (9.2e-4 on the
+    /// FTP-75; 1.0e-3 to 1.3e-3 there with 36 / 18, 40 / 20 or 45 / 15 ms).
     pub fn automatic_step(strategy: HybridStrategy) -> f64 {
         match strategy {
             HybridStrategy::FullHybrid | HybridStrategy::SimpleHybrid => 0.04,
