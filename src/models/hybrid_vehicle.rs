@@ -968,6 +968,26 @@ mod tests {
         }
     }
 
+    /// The car lays its pieces on a grid from the run's start: a host whose communication points
+    /// are on that grid (a second is 25 of the full and simple hybrids' 40 ms) gets the same
+    /// pieces in one doStep or in one a second, and the same fuel to rounding (before, an equal
+    /// split of each host step into internal steps made the pieces follow the host's steps).
+    #[test]
+    fn the_pieces_do_not_follow_the_hosts_communication_steps_on_the_grid() {
+        for st in [HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid] {
+            let fuel = |h: f64| {
+                let mut v = car(|v| v.car.split.strategy = st);
+                for k in 0..(1180.0 / h).round() as usize {
+                    crate::model::step_over(&mut v, k as f64 * h, h, &Both::env()).unwrap();
+                }
+                (v.engine.fuel_mass, v.engine.restarts)
+            };
+            let ((one, n1), (per_second, n2)) = (fuel(1180.0), fuel(1.0));
+            assert!(((per_second - one) / one).abs() < 1e-9, "{st:?}: {per_second} against {one}");
+            assert_eq!(n1, n2, "{st:?}");
+        }
+    }
+
     #[test]
     fn the_internal_step_in_use_is_the_one_given_or_the_strategys_own() {
         for st in EVERY_STRATEGY {
