@@ -491,10 +491,13 @@ impl HybridCar {
         }
         let grid = if self.cruising(engine) { self.step_length() } else { self.transient_step() };
         let since = t0 - self.start;
-        // the grid point after t0; one within a nanosecond of t0 is t0's own
+        // The grid's next point after t0 (one within a nanosecond of t0 is t0's own). As `piece`
+        // does at a step's end, no piece is left shorter than the shortest: a point closer than
+        // that to t0 (after a cut at a threshold) is passed, and so is the end of the host's step
+        // closer than that beyond the point.
         let next = (((since + 1e-9) / grid).floor() + 1.0) * grid;
-        let piece = next - since;
-        if piece >= rest - 1e-9 {
+        let piece = if next - since < SHORTEST_PIECE { next - since + grid } else { next - since };
+        if piece >= rest - SHORTEST_PIECE {
             rest
         } else {
             piece
