@@ -69,6 +69,18 @@ impl DriveCycle {
         self.period() * self.repetitions as f64
     }
 
+    /// t's time within its pass; exact within the first pass, where it is t itself (and the
+    /// remainder, a libm call, is not needed).
+    #[inline]
+    fn within_pass(&self, t: f64) -> f64 {
+        let period = self.period();
+        if t < period {
+            t
+        } else {
+            t % period
+        }
+    }
+
     /// The reference speed at time t, m/s: linear between samples, 0 after the last pass.
     pub fn speed_at(&self, t: f64) -> f64 {
         self.speed_near(t, &mut 1)
@@ -83,9 +95,7 @@ impl DriveCycle {
         if t < 0.0 {
             return self.speed[0];
         }
-        let period = self.period();
-        // exact: within the first pass tp is t itself (and the remainder, a libm call, is not needed)
-        let tp = if t < period { t } else { t % period };
+        let tp = self.within_pass(t);
         let h = *hint;
         let within = |i: usize| matches!((self.time.get(i.wrapping_sub(1)), self.time.get(i)), (Some(&t0), Some(&t1)) if t0 <= tp && tp < t1);
         let i = if within(h) {
@@ -115,7 +125,7 @@ impl DriveCycle {
         }
         // t's interval [time[i - 1], time[i]) is at rest: speed[i - 1] = 0, and speed[i] = 0
         // unless t is time[i - 1] itself, where the run ends.
-        let start = t - if t < self.period() { t } else { t % self.period() };
+        let start = t - self.within_pass(t);
         let mut k = *hint - 1;
         while k + 1 < self.speed.len() && self.speed[k + 1] <= 0.0 {
             k += 1;

@@ -672,29 +672,27 @@ impl HybridCar {
             let rest = end - t0;
             let left = self.piece_limit(engine, t0, rest);
             let d = self.decide(engine, motor, bus, t0, left, None);
-            if let Some(closed) = self.coasting_share(&d, engine) {
-                // The rest of the step shared between the closed throttle and the throttle just
-                // open, as the driver's force would alternate between them (`coasting_share`):
-                // one piece, the engine closed for its share and open for the rest, the motor at
-                // its mean (it could not follow the alternation, nor can the crankshaft).
-                let open = self.decide(engine, motor, bus, t0, left, Some(JUST_OPEN));
-                let mut shared = d;
-                shared.commands = Commands {
-                    engine: open.commands.engine,
-                    motor: (1.0 - closed) * open.commands.motor + closed * d.commands.motor,
-                    closed_share: closed,
-                    ..d.commands
-                };
-                self.drive(&shared, engine, motor, bus, t0, left, env)?;
-                self.last_thresholds = LastThresholds { at: d.thresholds, dt: left };
-                if left >= rest {
-                    break;
+            let (d, length) = match self.coasting_share(&d, engine) {
+                // The piece shared between the closed throttle and the throttle just open, as the
+                // driver's force would alternate between them (`coasting_share`): the engine
+                // closed for its share and open for the rest, the motor at its mean (it could not
+                // follow the alternation, nor can the crankshaft).
+                Some(closed) => {
+                    let open = self.decide(engine, motor, bus, t0, left, Some(JUST_OPEN));
+                    let commands = Commands {
+                        engine: open.commands.engine,
+                        motor: (1.0 - closed) * open.commands.motor + closed * d.commands.motor,
+                        closed_share: closed,
+                        ..d.commands
+                    };
+                    (Decision { commands, ..d }, left)
                 }
-                t0 += left;
-                continue;
-            }
-            let piece = self.piece(&d, engine, t0, left);
-            let t1 = if piece >= rest { end } else { t0 + piece };
+                None => {
+                    let piece = self.piece(&d, engine, t0, left);
+                    (d, piece)
+                }
+            };
+            let t1 = if length >= rest { end } else { t0 + length };
             self.drive(&d, engine, motor, bus, t0, t1 - t0, env)?;
             self.last_thresholds = LastThresholds { at: d.thresholds, dt: t1 - t0 };
             t0 = t1;
