@@ -54,9 +54,10 @@ impl ElectricVehicle {
 
     /// The books over the run so far: what the bus gave against where it went.
     pub fn balance(&self) -> Balance {
-        let mut b = self.car.road_terms(Balance::default().supplied("bus", self.car.ledger.bus.energy));
+        let mut b = Balance::default();
+        self.car.road_terms(b.supplied("bus", self.car.ledger.bus.energy));
         for m in self.active_motors() {
-            b = b.spent("motor losses", m.total.losses()).spent("motor magnetic", m.out.e_magnetic);
+            b.spent("motor losses", m.total.losses()).spent("motor magnetic", m.out.e_magnetic);
         }
         b
     }

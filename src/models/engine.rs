@@ -3,6 +3,7 @@
 
 use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
+use crate::numerics::table::LastLookup;
 use crate::physics::combustion::{closed_throttle_torque, pme, EngineMaps, FuelModel};
 use crate::units::*;
 use crate::variables::{Text, Var};
@@ -69,6 +70,10 @@ pub struct EngineFmu {
     pub on: bool,
     // from the parameters
     pub maps: Option<Arc<EngineMaps>>,
+    /// The full-load curve's last lookup: the car asks it four to six times a piece, mostly at
+    /// one speed.
+    #[serde(skip)]
+    pub wot_lookup: LastLookup,
     pub w_max: f64,
     pub best_efficiency: f64,
     // states
@@ -144,6 +149,7 @@ impl Default for EngineFmu {
             omega: 800.0 * std::f64::consts::PI / 30.0,
             on: true,
             maps: None,
+            wot_lookup: LastLookup::default(),
             w_max: 596.9,
             best_efficiency: 0.0,
             was_on: true,
@@ -176,7 +182,7 @@ impl EngineFmu {
         }
         match self.overrun_model {
             OverrunModel::ClosedThrottle => closed_throttle_torque(self.omega, self.displacement, self.w_max),
-            OverrunModel::Fraction => -self.overrun_fraction * maps.wot.eval(self.omega),
+            OverrunModel::Fraction => -self.overrun_fraction * self.wot_lookup.eval(&maps.wot, self.omega),
         }
     }
 
@@ -186,7 +192,7 @@ impl EngineFmu {
             return Point::default();
         };
         let w = self.omega;
-        let wot = maps.wot.eval(w);
+        let wot = self.wot_lookup.eval(&maps.wot, w);
         let mut p = Point::default();
         if !self.on {
             // Switched off (start&stop, or driven through the belt): it only resists.
@@ -497,6 +503,7 @@ impl Model for EngineFmu {
             FuelModel::Willans { e, .. } => e,
         };
         self.maps = Some(Arc::new(maps));
+        self.wot_lookup.forget();
         self.was_on = self.on;
         self.stalled = false;
         self.restarts = 0;
@@ -549,7 +556,7 @@ impl EngineFmu {
     /// Wide-open-throttle torque at speed w (0 before the maps are read).
     #[inline]
     pub fn wot_at(&self, w: f64) -> f64 {
-        self.maps.as_ref().map_or(0.0, |m| m.wot.eval(w))
+        self.maps.as_ref().map_or(0.0, |m| self.wot_lookup.eval(&m.wot, w))
     }
 
     /// The resistant torque (<= 0) of the engine turned at its present speed with the throttle

@@ -167,7 +167,8 @@ impl HybridVehicle {
     /// thesis assumes unchanged (the battery's charge, the crankshaft's speed, the motor's field).
     pub fn balance(&self) -> Balance {
         let (l, e, m, b) = (&self.car.ledger, &self.engine, self.motor(), self.battery());
-        Balance::default()
+        let mut balance = Balance::default();
+        balance
             .supplied("fuel", e.fuel_energy)
             .supplied("battery (chemical)", b.energy_chemical)
             .supplied("clutch, negative", l.clutch_negative)
@@ -179,7 +180,8 @@ impl HybridVehicle {
             .spent("battery", b.energy_loss)
             .spent("motor magnetic", m.out.e_magnetic)
             .spent("crankshaft kinetic", self.car.driveline.kinetic_crank() - l.kinetic0)
-            .supplied("bus against pack", b.energy_terminal - l.bus)
+            .supplied("bus against pack", b.energy_terminal - l.bus);
+        balance
     }
 
     /// The car side: what crossed the clutch against the road, the brakes and the kinetic energy.

@@ -70,6 +70,38 @@ impl Table1 {
     }
 }
 
+/// A table's last lookup, kept by its user (a model's instance; the table itself is shared
+/// between instances and threads): a controller asks the same point several times a step, and
+/// the same point again costs a comparison. The value is the table's at that point, so the
+/// results do not change, and a copy (or a state restored without it) is as good as a new one.
+#[derive(Clone, Debug)]
+pub struct LastLookup(std::cell::Cell<(f64, f64)>);
+
+impl Default for LastLookup {
+    fn default() -> Self {
+        // NaN is equal to nothing: the first lookup evaluates
+        LastLookup(std::cell::Cell::new((f64::NAN, f64::NAN)))
+    }
+}
+
+impl LastLookup {
+    /// `table.eval(v)`; `table` must be the one the earlier lookups read (`forget` when it changes).
+    #[inline]
+    pub fn eval(&self, table: &Table1, v: f64) -> f64 {
+        let (at, value) = self.0.get();
+        if at == v {
+            return value;
+        }
+        let value = table.eval(v);
+        self.0.set((v, value));
+        value
+    }
+
+    pub fn forget(&self) {
+        self.0.set((f64::NAN, f64::NAN));
+    }
+}
+
 impl Table2 {
     pub fn new(x: Vec<f64>, y: Vec<f64>, z: Vec<Vec<f64>>) -> Result<Self, String> {
         check_axis(&x, "x")?;
@@ -379,6 +411,20 @@ mod tests {
         }
         let e = Csv::read(Path::new("/nonexistent/table.csv")).unwrap_err();
         assert!(e.contains("/nonexistent/table.csv: cannot be read"), "{e}");
+    }
+
+    #[test]
+    fn a_last_lookup_gives_the_tables_own_bits_and_forgets_a_table_replaced() {
+        let t = Table1::new(vec![0.0, 100.0, 300.0], vec![50.0, 90.0, 70.0]).unwrap();
+        let memo = LastLookup::default();
+        for v in [150.0, 150.0, -0.0, 0.0, 299.9, 1e9, 150.0, f64::NAN, f64::NAN] {
+            let (a, b) = (memo.eval(&t, v), t.eval(v));
+            assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()), "at {v}: {a} against {b}");
+        }
+        let other = Table1::new(vec![0.0, 100.0], vec![1.0, 2.0]).unwrap();
+        memo.eval(&t, 50.0);
+        memo.forget();
+        assert_eq!(memo.eval(&other, 50.0), 1.5);
     }
 
     #[test]

@@ -323,19 +323,21 @@ impl ElectricCar {
 
     /// Where the motors' work on the shaft went: road load, brakes, and the kinetic energy.
     pub fn body_balance(&self) -> Balance {
-        self.road_terms(Balance::default().supplied("motors' shaft work", self.ledger.shaft.energy))
+        let mut b = Balance::default();
+        self.road_terms(b.supplied("motors' shaft work", self.ledger.shaft.energy));
+        b
     }
 
     /// `b` with the car's own terms: the kinetic energy it started and ended with, the road load
     /// and the friction brakes.
-    pub fn road_terms(&self, b: Balance) -> Balance {
+    pub fn road_terms(&self, b: &mut Balance) {
         let l = &self.ledger;
         b.supplied("kinetic at start", l.kinetic_start)
             .spent("drag", l.drag.energy)
             .spent("rolling", l.rolling.energy)
             .spent("grade", l.grade.energy)
             .spent("friction brakes", l.friction.energy)
-            .spent("kinetic", self.out.kinetic)
+            .spent("kinetic", self.out.kinetic);
     }
 }
 

@@ -1138,7 +1138,9 @@ impl HybridCar {
     /// The car side: what crossed the clutch against the road, the brakes and the kinetic energy.
     pub fn vehicle_balance(&self) -> Balance {
         let l = &self.ledger;
-        self.road_terms(Balance::default().supplied("clutch, net", l.clutch_positive - l.clutch_negative))
+        let mut b = Balance::default();
+        self.road_terms(b.supplied("clutch, net", l.clutch_positive - l.clutch_negative));
+        b
     }
 
     /// The shafts' side: the engine's and the motor's work on their shafts against the belt,
@@ -1146,18 +1148,19 @@ impl HybridCar {
     /// book with the machines outside it.
     pub fn shaft_balance(&self) -> Balance {
         let l = &self.ledger;
-        let b = Balance::default()
-            .supplied("engine's shaft work", l.engine_work)
+        let mut b = Balance::default();
+        b.supplied("engine's shaft work", l.engine_work)
             .supplied("motor's shaft work", l.motor_work)
             .spent("belt", l.belt_drive_loss + l.belt_brake_loss)
             .spent("crankshaft stopped declutched", l.engine_stop_loss)
             .spent("crankshaft kinetic", self.driveline.kinetic_crank() - l.kinetic0);
-        self.road_terms(b)
+        self.road_terms(&mut b);
+        b
     }
 
     /// `b` with what happens after the clutch: its slip, the gearbox, the road, the brakes, the
     /// car's kinetic energy and the clutch spring's.
-    fn road_terms(&self, b: Balance) -> Balance {
+    fn road_terms(&self, b: &mut Balance) {
         let l = &self.ledger;
         b.spent("clutch slip", l.clutch_slip)
             .spent("gearbox", l.gearbox)
@@ -1168,7 +1171,7 @@ impl HybridCar {
             .spent("tyres' slip", l.tyre_work - self.driveline.tyre_energy())
             .spent("tyres' deflection", self.driveline.tyre_energy())
             .spent("car kinetic", self.driveline.kinetic_vehicle())
-            .spent("clutch spring", self.driveline.spring_energy())
+            .spent("clutch spring", self.driveline.spring_energy());
     }
 
     pub fn update_outputs(&mut self) {

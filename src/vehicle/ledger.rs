@@ -39,17 +39,19 @@ pub struct Balance {
     len: usize,
 }
 
+// The terms are written in place (`&mut self`): a balance moved by value through each term
+// copied its whole array every time, most of what a car's outputs cost.
 impl Balance {
-    fn push(mut self, name: &'static str, energy: f64) -> Self {
+    fn push(&mut self, name: &'static str, energy: f64) -> &mut Self {
         assert!(self.len < MAX_TERMS, "a balance holds at most {MAX_TERMS} terms");
         self.terms[self.len] = (name, energy);
         self.len += 1;
         self
     }
-    pub fn supplied(self, name: &'static str, energy: f64) -> Self {
+    pub fn supplied(&mut self, name: &'static str, energy: f64) -> &mut Self {
         self.push(name, energy)
     }
-    pub fn spent(self, name: &'static str, energy: f64) -> Self {
+    pub fn spent(&mut self, name: &'static str, energy: f64) -> &mut Self {
         self.push(name, -energy)
     }
     pub fn terms(&self) -> &[(&'static str, f64)] {
@@ -89,7 +91,8 @@ mod tests {
         a.book_power(100.0, 0.5);
         a.book_energy(30.0, 0.5);
         assert_eq!((a.power, a.energy), (60.0, 80.0));
-        let b = Balance::default().supplied("in", 80.0).spent("heat", 50.0).spent("kinetic", 29.0);
+        let mut b = Balance::default();
+        b.supplied("in", 80.0).spent("heat", 50.0).spent("kinetic", 29.0);
         assert_eq!(b.residual(), 1.0);
         assert_eq!(b.relative_residual(), 1.0 / 80.0);
         assert!(b.to_string().contains("heat -0.0 Wh"), "{b}");
