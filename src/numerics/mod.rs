@@ -1,7 +1,8 @@
-//! Numerical building blocks shared by the physics: lookup tables with checked CSV reading, and
-//! exact solutions of two-state linear systems.
+//! Numerical building blocks shared by the physics: lookup tables with checked CSV reading,
+//! exact solutions of two-state linear systems, and the pieces a car cuts a host's step into.
 
 pub mod linear2;
+pub mod pieces;
 pub mod table;
 
 /// A step length rounded to 32 significant bits (2.3e-10 of itself), the length the caches of

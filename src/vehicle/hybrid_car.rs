@@ -10,6 +10,7 @@
 //! updates the speeds so that kinetic energy changes by exactly the work booked.
 
 use crate::model::{Env, StepError};
+use crate::numerics::pieces::{self, SHORTEST_PIECE};
 use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Compliance, Energies, Loads, Mid};
 use crate::physics::driver::SpeedPi;
 use crate::physics::fuzzy::{Factors, MachineLimits};
@@ -379,10 +380,6 @@ const JUST_OPEN: f64 = 1e-6;
 /// open, fired but giving (nearly) nothing.
 const HELD_TORQUE: f64 = 1e-9;
 
-/// The shortest piece a step is cut into at a predicted crossing, s: the decisions are then
-/// taken within a millisecond of their thresholds, as a 1 ms step takes them.
-pub const SHORTEST_PIECE: f64 = 1e-3;
-
 /// The lowest gear the car cruises in at its longest step (`HybridCar::cruising`).
 const CRUISING_GEAR: i32 = 3;
 
@@ -490,18 +487,7 @@ impl HybridCar {
             }
         }
         let grid = if self.cruising(engine) { self.step_length() } else { self.transient_step() };
-        let since = t0 - self.start;
-        // The grid's next point after t0 (one within a nanosecond of t0 is t0's own). As `piece`
-        // does at a step's end, no piece is left shorter than the shortest: a point closer than
-        // that to t0 (after a cut at a threshold) is passed, and so is the end of the host's step
-        // closer than that beyond the point.
-        let next = (((since + 1e-9) / grid).floor() + 1.0) * grid;
-        let piece = if next - since < SHORTEST_PIECE { next - since + grid } else { next - since };
-        if piece >= rest - SHORTEST_PIECE {
-            rest
-        } else {
-            piece
-        }
+        pieces::on_grid(t0 - self.start, grid, rest)
     }
 
     /// In third gear or above, no gear change under way, no crank, the clutch locked or open

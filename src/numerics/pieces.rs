@@ -1,0 +1,42 @@
+//! Pieces of a host's communication step for a model that cuts it itself: on a grid laid from
+//! the run's start, so that any host whose communication points are on the grid gets the same
+//! pieces (one doStep, or one a second), and no piece is shorter than the shortest.
+
+/// The shortest piece a step is cut into, s: a cut at a threshold's predicted crossing takes
+/// the decision within a millisecond of it, as a 1 ms step takes it, and a grid point or a
+/// step's end closer than this is passed rather than leave a sliver.
+pub const SHORTEST_PIECE: f64 = 1e-3;
+
+/// The length of the next piece from `since` (s from the run's start) on the grid of spacing
+/// `grid`, at most `rest` (what is left of the host's step): to the grid's next point after
+/// `since` (a point within a nanosecond of `since` is its own); a point closer than the
+/// shortest piece to `since` (after a cut at a threshold) is passed, and so is the end of the
+/// host's step closer than that beyond the point.
+pub fn on_grid(since: f64, grid: f64, rest: f64) -> f64 {
+    let next = (((since + 1e-9) / grid).floor() + 1.0) * grid;
+    let piece = if next - since < SHORTEST_PIECE { next - since + grid } else { next - since };
+    if piece >= rest - SHORTEST_PIECE {
+        rest
+    } else {
+        piece
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_pieces_end_on_the_grid_from_the_runs_start_and_none_is_a_sliver() {
+        // from a grid point, and from just past one (a nanosecond of rounding is the point)
+        assert_eq!(on_grid(0.0, 0.1, 1.0), 0.1);
+        assert!((on_grid(0.3 + 1e-12, 0.1, 1.0) - 0.1).abs() < 1e-9);
+        // after a cut between points: to the next point, or past it when it is closer than 1 ms
+        assert!((on_grid(0.25, 0.1, 1.0) - 0.05).abs() < 1e-12);
+        assert!((on_grid(0.2995, 0.1, 1.0) - 0.1005).abs() < 1e-12);
+        // the host's step's end: taken when the grid's point is beyond it or within 1 ms of it
+        assert_eq!(on_grid(0.0, 0.1, 0.07), 0.07);
+        assert_eq!(on_grid(0.0, 0.1, 0.1005), 0.1005);
+        assert!((on_grid(0.0, 0.1, 0.102) - 0.1).abs() < 1e-12);
+    }
+}
