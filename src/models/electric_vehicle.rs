@@ -274,6 +274,26 @@ mod tests {
     }
 
     #[test]
+    fn a_car_at_rest_holds_no_current_and_draws_nothing_at_every_step() {
+        // The NYCC stands from 90 s to 95 s after a stop. With the motor's dry friction as a bare
+        // sign(w) T_0, every other step there held T_0 / K_m = 0.05 A against a mid-step speed of
+        // 1e-11 rad/s (a cycle of two steps); with it continuous through rest, the current decays
+        // and stays gone.
+        let mut v = car(|v| v.car.reference.cycle_choice = Cycle::Nycc);
+        drive(&mut v, 91.0);
+        let e0 = v.car.ledger.bus.energy;
+        while v.car.now < 95.0 - 1e-9 {
+            let t = v.car.now;
+            v.step(t, v.car.step, &env()).unwrap();
+            let m = v.active_motors().next().unwrap();
+            assert_eq!(v.car.driveline.omega, 0.0, "at {t} s");
+            assert!(m.arm.i1.abs() < 1e-6, "at {t} s: {} A", m.arm.i1);
+        }
+        let drawn = v.car.ledger.bus.energy - e0;
+        assert!(drawn.abs() < 1e-6, "{drawn} J drawn standing");
+    }
+
+    #[test]
     fn energy_balance_over_the_nedc() {
         let mut v = car(|_| {});
         drive(&mut v, 1180.0);
@@ -312,8 +332,9 @@ mod tests {
         // The six configurations of section 2.6 at tau_T 2.5, 4.5 and 7, on the FTP-75 and the
         // NYCC: the automatic step (0.1 s for configuration 1 at tau_T 4.5, 1/16 s for two
         // TMK0175-100 at tau_T 7, tau_v / 2 = 54 ms) keeps the consumption within 5e-4 of a 1 ms
-        // run (measured over these and the NEDC and JPN 15 at tau_T 2.5 to 20: 4.2e-4 at worst,
-        // examples/ev_step_error.rs). With the driver acting on the error at the step's start
+        // run (measured over these and the NEDC and JPN 15 at tau_T 2.5 to 7: 2.7e-4 at worst,
+        // examples/ev_step_error.rs; beyond the study, 1e-3 at 14 and 2.3e-3 at 20, where the fine
+        // runs themselves part by 6e-4). With the driver acting on the error at the step's start
         // (first order) these errors were 1e-3 to 3e-2.
         use MotorChoice::{None as No, Tmk0175_050 as A, Tmk0175_100 as B};
         use TorqueSplit::{Em1First as S1, Proportional as S2};

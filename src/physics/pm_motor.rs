@@ -4,12 +4,17 @@
 //! Armature: L_a di1/dt = V - R_a(T) i1 - K_m w, R_a(T) = R_a0 (1 + alpha (T - T_ref)).
 //! Iron branch: L_f di2/dt = K_m w - R_f i2. Its time constant L_f/R_f is below a nanosecond,
 //! so over any step this code takes its exact exponential is e^(-10^6): i2 = K_m w / R_f exactly.
-//! Torque: T = K_m (i1 - i2) - T_loss(w), T_loss = sign(w) (T_0 + T_2 w^2).
+//! Torque: T = K_m (i1 - i2) - T_loss(w), T_loss = sign(w) (T_0 + T_2 w^2), its dry friction
+//! linear in w below `DRY_FRICTION_BAND`.
 //! Thermal node: tau dT/dt + T - T_amb = R_th (R_a i1^2 + R_f i2^2 + w T_loss).
 
 use super::thermal::ThermalNode;
 use crate::numerics::linear2::{self, GAUSS5, M2};
 use serde::{Deserialize, Serialize};
+
+/// The speed below which the dry friction is linear in the speed, rad/s (0.01 rpm: a car at
+/// 6e-5 m/s through tau_T = 4.5; at any speed the models drive, the thesis' sign(w) T_0).
+pub const DRY_FRICTION_BAND: f64 = 1e-3;
 
 /// One motor's parameters in the mono-phase equivalent, SI units.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -164,9 +169,15 @@ impl MotorData {
     pub fn r_a(&self, theta: f64) -> f64 {
         self.r_a0 * (1.0 + ALPHA_COPPER * (theta - THETA_REF))
     }
+    /// T_loss(w): dry friction and windage, opposing the motion. Dry friction at rest is no
+    /// torque of its own (it holds what is applied, up to T_0), so below `DRY_FRICTION_BAND` it
+    /// is taken linear in w rather than as sign(w) T_0: with the sign, a car at rest whose
+    /// motors' residual torque predicted 1e-11 rad/s at mid-step engaged the whole T_0, the
+    /// current loop held T_0 / K_m against it, and the next step stood at 0 again: a cycle of two
+    /// steps at every stop, and a launch that depended on its phase.
     pub fn loss_torque(&self, w: f64) -> f64 {
-        if w == 0.0 {
-            0.0
+        if w.abs() < DRY_FRICTION_BAND {
+            self.t0 * w / DRY_FRICTION_BAND + w.signum() * self.t2 * w * w
         } else {
             w.signum() * (self.t0 + self.t2 * w * w)
         }
@@ -833,6 +844,10 @@ mod tests {
     fn losses_oppose_the_motion_and_efficiency_reads_the_power_flow() {
         let m = TMK0175_100;
         assert_eq!(m.loss_torque(0.0), 0.0);
+        // continuous through rest: a speed of 1e-11 rad/s engages no dry friction to speak of
+        assert!(m.loss_torque(1e-11).abs() <= 1e-8 * m.t0 * (1.0 + 1e-12) && m.loss_torque(-1e-11) < 0.0);
+        let edge = m.loss_torque(DRY_FRICTION_BAND * (1.0 - 1e-12));
+        assert!((edge - m.loss_torque(DRY_FRICTION_BAND)).abs() < 1e-9 * m.t0, "{edge}");
         assert_eq!(m.loss_torque(100.0), 0.1 + m.t2 * 1e4);
         assert_eq!(m.loss_torque(-100.0), -(0.1 + m.t2 * 1e4));
         assert!((m.iron_current(-97.2) + 2.02 * 0.1).abs() < 1e-15);

@@ -178,9 +178,10 @@ impl ElectricCar {
     /// TMK0175-100, tau_v = 107 ms, diverges from 0.2 s on). A quarter of that bound, tau_v / 2,
     /// and no more than 0.1 s, rounded down to a whole number of steps a second so that the
     /// cycles' points fall on step boundaries (a kink inside a step makes the mid-step reference
-    /// first order): every cycle's consumption then stays within 4.2e-4 of a 1 ms run for the
-    /// six configurations of section 2.6 at tau_T from 2.5 to 20 (`examples/ev_step_error.rs`;
-    /// half the bound gave up to 7.9e-4 at tau_T 14 to 20). Motors of unknown data: 20 ms.
+    /// first order): every cycle's consumption then stays within 2.7e-4 of a 1 ms run for the
+    /// six configurations of section 2.6 at tau_T from 2.5 to 7 (`examples/ev_step_error.rs`),
+    /// 3.2e-4 at 10; at 14 and 20 up to 1.0e-3 and 2.3e-3 with a TMK0175-050, where the 0.5, 1
+    /// and 2 ms runs part by up to 6e-4 themselves. Motors of unknown data: 20 ms.
     pub fn automatic_step(&self, stiffness: f64) -> f64 {
         if stiffness > 0.0 {
             let bound = (0.5 * self.driveline.j_eq / stiffness).min(0.1);
