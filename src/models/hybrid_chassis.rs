@@ -339,8 +339,10 @@ mod tests {
     /// |---|---|---|---|---|---|
     /// | simple hybrid | 10 ms | -0.02 % | -0.01 % | 0.5842 against 0.5843 | 9 / 9 |
     /// | | 5 ms | -0.00 % | +0.00 % | 0.5842 against 0.5844 | 9 / 9 |
+    /// | | 20 ms (not tested) | -0.05 % | -0.04 % | 0.5841 against 0.5843 | 9 / 9 |
     /// | full hybrid | 10 ms | -0.08 % | -0.05 % | 0.6016 against 0.6023 | 30 / 31 |
     /// | | 5 ms | -0.07 % | -0.05 % | 0.6018 against 0.6023 | 30 / 31 |
+    /// | | 20 ms (not tested) | -0.09 % | -0.05 % | 0.6014 against 0.6022 | 30 / 31 |
     ///
     /// The full hybrid's composite misses one start of the 31 (a request that grazes the
     /// transition band's edge for a moment, which the machines' values held over a
