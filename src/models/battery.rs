@@ -5,7 +5,7 @@ use crate::cases::{Case, Shape::*, Signal};
 use crate::model::{Env, Model, ModelInfo, StepError};
 use crate::physics::pack_power::{self, Ratings, Window};
 use crate::physics::thermal::{Decay, ThermalNode};
-use crate::physics::tremblay::{Cell, NCR18650B, NCR18650B_RATINGS};
+use crate::physics::tremblay::{Cell, LastExp, NCR18650B, NCR18650B_RATINGS};
 use crate::units::*;
 use crate::variables::{Text, Var};
 use crate::{boolean, integer, real, string};
@@ -26,6 +26,8 @@ pub struct BatteryFmu {
     pub thermal: ThermalNode,
     #[serde(skip)]
     pub decay: Decay,
+    #[serde(skip)]
+    pub last_exp: LastExp,
     pub t0: f64,
     pub cell_name: Text,
     // inputs
@@ -69,6 +71,7 @@ impl Default for BatteryFmu {
             thermal_on: true,
             thermal: ThermalNode { r_th: 0.05, tau: 2000.0 },
             decay: Decay::default(),
+            last_exp: LastExp::default(),
             t0: ZERO_CELSIUS + 25.0,
             cell_name: "Panasonic NCR18650B".into(),
             current: 0.0,
@@ -143,7 +146,7 @@ impl BatteryFmu {
     fn advance(&mut self, dt: f64) {
         let i_cell = self.cell_current();
         let dx = i_cell * dt;
-        let chemical = self.cells() * self.cell.ocv_energy(self.x, dx);
+        let chemical = self.cells() * self.cell.ocv_energy_kept(self.x, dx, &self.last_exp);
         let loss = self.pack_resistance() * self.current * self.current * dt;
         self.energy_chemical += chemical;
         self.energy_loss += loss;
@@ -328,7 +331,7 @@ impl Model for BatteryFmu {
     }
 
     fn update_outputs(&mut self) {
-        let e = self.cell.ocv(self.x);
+        let e = self.cell.ocv_kept(self.x, &self.last_exp);
         let n = self.n_series as f64;
         self.ocv = n * e;
         self.voltage = n * (e - self.cell.r * self.cell_current());

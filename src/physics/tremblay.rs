@@ -115,10 +115,43 @@ fn solve3(rows: [([f64; 3], f64); 3]) -> Option<[f64; 3]> {
     x.iter().all(|v| v.is_finite()).then(|| [x[0], x[1], x[2]])
 }
 
+/// The exponential zone's last e^(-B x), kept by the pack that asks: its open-circuit voltage at
+/// the end of one step and its energy over the next need it at the same charge, a car's pack
+/// twice in every piece. Keyed on the argument -B x itself, so a changed cell cannot be answered
+/// from it; NaN at first, which equals nothing.
+#[derive(Clone, Debug)]
+pub struct LastExp(std::cell::Cell<(f64, f64)>);
+
+impl Default for LastExp {
+    fn default() -> Self {
+        LastExp(std::cell::Cell::new((f64::NAN, f64::NAN)))
+    }
+}
+
+impl LastExp {
+    /// e^arg, the same bits as `arg.exp()`.
+    #[inline]
+    pub fn exp(&self, arg: f64) -> f64 {
+        let (at, value) = self.0.get();
+        if at == arg {
+            return value;
+        }
+        let value = arg.exp();
+        self.0.set((arg, value));
+        value
+    }
+}
+
 impl Cell {
     /// Open-circuit voltage at extracted charge x (equation 3.3.4).
     pub fn ocv(&self, x: f64) -> f64 {
-        self.e0 - self.k * self.q / (self.q - x) + self.a * (-self.b * x).exp()
+        self.ocv_kept(x, &LastExp::default())
+    }
+
+    /// `ocv`, with the exponential zone's term through `last`.
+    #[inline]
+    pub fn ocv_kept(&self, x: f64, last: &LastExp) -> f64 {
+        self.e0 - self.k * self.q / (self.q - x) + self.a * last.exp(-self.b * x)
     }
 
     /// ocv(0), the voltage of a full cell, without its exponential (e^0 = 1: the same bits).
@@ -133,10 +166,16 @@ impl Cell {
     /// Integral of E dx from x0 to x0 + dx: the energy E delivers while the charge dx leaves,
     /// in a form that keeps full relative precision when dx is small against x0.
     pub fn ocv_energy(&self, x0: f64, dx: f64) -> f64 {
+        self.ocv_energy_kept(x0, dx, &LastExp::default())
+    }
+
+    /// `ocv_energy`, with the exponential zone's term at x0 through `last`.
+    #[inline]
+    pub fn ocv_energy_kept(&self, x0: f64, dx: f64, last: &LastExp) -> f64 {
         let x1 = x0 + dx;
         self.e0 * dx
             - self.k * self.q * (dx / (self.q - x1)).ln_1p()
-            - self.a / self.b * (-self.b * x0).exp() * (-self.b * dx).exp_m1()
+            - self.a / self.b * last.exp(-self.b * x0) * (-self.b * dx).exp_m1()
     }
 
     /// The extracted charge at which E falls to `e_cut` (0 V is the model's own limit). E is
@@ -209,6 +248,26 @@ mod tests {
             assert!((c.ocv((1.0 - soc) * c.q) - 3.3).abs() < 0.1, "{soc}: {}", c.ocv((1.0 - soc) * c.q));
         }
         assert!(ANR26650M1B_RATINGS.check().is_ok() && NCR18650B_RATINGS.check().is_ok());
+    }
+
+    #[test]
+    fn the_kept_exponential_gives_exp_s_own_bits_and_follows_a_changed_argument() {
+        let last = LastExp::default();
+        for arg in [-0.5, -0.5, -0.0, 0.0, -1e-300, -745.2, 3.0, f64::NEG_INFINITY, f64::NAN, f64::NAN, -0.5]
+        {
+            let (kept, own) = (last.exp(arg), arg.exp());
+            assert!(
+                kept.to_bits() == own.to_bits() || (kept.is_nan() && own.is_nan()),
+                "at {arg}: {kept} against {own}"
+            );
+        }
+        // a cell whose B changed is asked a different argument at the same charge
+        let c = sheet().identify().unwrap();
+        let d = Cell { b: 2.0 * c.b, ..c };
+        let x = 0.3 * c.q;
+        assert_eq!(c.ocv_kept(x, &last).to_bits(), c.ocv(x).to_bits());
+        assert_eq!(d.ocv_kept(x, &last).to_bits(), d.ocv(x).to_bits());
+        assert_eq!(c.ocv_energy_kept(x, 5.0, &last).to_bits(), c.ocv_energy(x, 5.0).to_bits());
     }
 
     #[test]
