@@ -11,7 +11,7 @@ FMU's GUID and every parameter of a run, so a re-run only computes what changed.
 
 Choices the thesis leaves open, made here: every run starts with the motors at 20 degC in 20 degC
 air; missions start from standstill; the car's internal step is its automatic one (0.1 s for one
-TMK0175-100, 1/16 s for two at tau_T = 7; consumption within 4.2e-4 of 1 ms, see the FMU's page); hill start passes when 30 km/h is held within 1 km/h for 60 s without a break within a
+TMK0175-100, 1/16 s for two at tau_T = 7; consumption within 2.7e-4 of 1 ms over the study's ratios, see the FMU's page); hill start passes when 30 km/h is held within 1 km/h for 60 s without a break within a
 400 s mission (a marginal ratio accelerates slowly: 0.05 m/s^2 at tau_T = 4.75 for configuration 1); hill travel passes when 50 km/h is still held within 2 % after 1200 s on 15 % (thermal
 steady state: about ten motor time constants); the maximum speed is the speed once the
 acceleration stayed below 0.005 m/s^2 for 10 s on a 300 s full-request run; the 0-60 km/h time

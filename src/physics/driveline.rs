@@ -92,12 +92,17 @@ impl Driveline {
         } else if w0 < 0.0 {
             (w0 + dt * (active + passive) / self.j_eq).min(0.0)
         } else {
-            // At rest the tyres resist up to the full rolling force before the car breaks away.
+            // At rest the tyres resist up to the full rolling force before the car breaks away,
+            // and a car that breaks away rolls against that same force over the step: the road
+            // load as the speed leaves 0, not at 0, where its sign makes it none. (Taken at the
+            // mid-step speed, a launch step predicted at exactly 0 rolled free while one predicted
+            // at 1e-250 rad/s, from a motor's residual torque, did not: 0.12 rad/s apart after the
+            // step.)
             let hold = self.car.mass * G * self.slope.cos * self.car.f0 * rt - friction;
             if active > hold {
-                dt * (active - passive) / self.j_eq
+                dt * (active - hold) / self.j_eq
             } else if active < -hold {
-                dt * (active + passive) / self.j_eq
+                dt * (active + hold) / self.j_eq
             } else {
                 0.0
             }
@@ -151,22 +156,28 @@ mod tests {
         // backward down a 10 % climb, braking 10 N m: drag, rolling and brake push forward
         let (w1, j) = step(-20.0, 10.0, 0.0, -10.0);
         close(w1, -20.0 + 1e-3 * (10.0 + (against(20.0 * rt, 10.0) - grade(10.0)) * rt) / j);
-        // at rest on the flat the tyres hold 1 N m (rolling gives 8.7) and let 12 N m go
+        // at rest on the flat the tyres hold 1 N m (rolling gives 8.7) and let 12 N m go,
+        // less the rolling force they then roll against (at a mid-step speed of exactly 0, where
+        // the road load's sign gives none, and at one just above it alike)
+        let rolling = c.mass * G * c.f0 * rt;
         assert_eq!(step(0.0, 0.0, 1.0, 0.0).0, 0.0);
         let (w1, j) = step(0.0, 0.0, 12.0, 0.0);
-        close(w1, 1e-3 * 12.0 / j);
-        assert!(c.mass * G * c.f0 * rt > 1.0 && c.mass * G * c.f0 * rt < 12.0);
+        close(w1, 1e-3 * (12.0 - rolling) / j);
+        let mut d = Driveline::new(c, 4.5);
+        d.set_inertia(0.05);
+        assert_eq!(d.advance(12.0, 0.0, 1e-250, 1e-3).w1, w1);
+        assert!(rolling > 1.0 && rolling < 12.0);
         // at rest on a 10 % climb the tyres and a 5 N m brake hold the car until the torque
-        // beyond the grade's passes them (a millionth either side), then it goes, less the brake;
+        // beyond the grade's passes them (a millionth either side), then it goes, less both;
         // with no torque it rolls back as the grade beyond them pulls
         let hold = c.mass * G * (0.1f64).atan().cos() * c.f0 * rt + 5.0;
         let uphill = grade(10.0) * rt;
         assert_eq!(step(0.0, 10.0, uphill + hold * (1.0 - 1e-6), -5.0).0, 0.0);
         let t_m = uphill + hold * (1.0 + 1e-6);
         let (w1, j) = step(0.0, 10.0, t_m, -5.0);
-        close(w1, 1e-3 * (t_m - uphill - 5.0) / j);
+        close(w1, 1e-3 * (t_m - uphill - hold) / j);
         let (w1, j) = step(0.0, 10.0, 0.0, -5.0);
-        close(w1, 1e-3 * (-uphill + 5.0) / j);
+        close(w1, 1e-3 * (-uphill + hold) / j);
         assert!(uphill > hold);
     }
 

@@ -180,7 +180,7 @@ impl ElectricCar {
     /// cycles' points fall on step boundaries (a kink inside a step makes the mid-step reference
     /// first order): every cycle's consumption then stays within 2.7e-4 of a 1 ms run for the
     /// six configurations of section 2.6 at tau_T from 2.5 to 7 (`examples/ev_step_error.rs`),
-    /// 3.2e-4 at 10; at 14 and 20 up to 1.0e-3 and 2.3e-3 with a TMK0175-050, where the 0.5, 1
+    /// 3.1e-4 at 10; at 14 and 20 up to 1.0e-3 and 2.3e-3 with a TMK0175-050, where the 0.5, 1
     /// and 2 ms runs part by up to 6e-4 themselves. Motors of unknown data: 20 ms.
     pub fn automatic_step(&self, stiffness: f64) -> f64 {
         if stiffness > 0.0 {
