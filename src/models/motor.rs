@@ -206,6 +206,13 @@ pub const COPPER_HOLD: f64 = 1.0;
 
 pub const NO_POWER_LIMIT: f64 = 1e9;
 
+/// The armature current below which a motor at rest with nothing asked counts as standing, A.
+/// Its current loop decays towards zero by a factor of about 1e-4 each 0.1 s but reaches it only
+/// by underflow, seven seconds into a stop; at a nanoampere the current's copper loss and its
+/// field's energy are below 1e-18 W and 1e-20 J, so a standing step sets the loop to its rest
+/// and books nothing but the cooling (`MotorFmu::standing`).
+pub const REST_CURRENT: f64 = 1e-9;
+
 impl MotorFmu {
     /// The start: a running motor at zero current, its integrator holding the back-EMF of the
     /// speed it is given at the start time, whether the importer gives that speed in
@@ -396,6 +403,23 @@ impl MotorFmu {
         let hi = if power(hi) > self.p_max { meet(hi, self.p_max) } else { hi };
         let lo = if power(lo) < self.p_min { meet(lo, self.p_min) } else { lo };
         (hi, lo)
+    }
+
+    /// At rest, asked for nothing, its current loop within a nanoampere's command of its rest
+    /// (`REST_CURRENT`; the integral's share of the inverter voltage no more than the
+    /// proportional part's at that current): the exact step would leave the loop there and book
+    /// energies of 1e-18 J. A standing car's motors spend most of a stop so; the loop's step,
+    /// most of a motor's cost, is then not run. (The map model books its map's losses at rest.)
+    fn standing(&self) -> bool {
+        let asked = match self.reference_type {
+            ReferenceType::Current => self.current_ref,
+            ReferenceType::Torque => self.torque_ref,
+        };
+        self.omega == 0.0
+            && asked == 0.0
+            && self.arm.i1.abs() <= REST_CURRENT
+            && (self.gains.ki * self.arm.z).abs() <= self.gains.kp * REST_CURRENT
+            && self.map.is_none()
     }
 
     fn held(&self, limit: f64) -> Held {
@@ -786,7 +810,10 @@ impl Model for MotorFmu {
                 format!("temperature {:.2} degC: full current available again", self.theta - ZERO_CELSIUS)
             });
         }
-        let e = if let Some(map) = &self.map {
+        let e = if self.standing() {
+            self.arm = Armature::default();
+            Energies::default()
+        } else if let Some(map) = &self.map {
             let torque = self.map_torque(map, derate);
             let p_mech = torque * self.omega;
             let p_loss = map.losses(torque, self.omega);
@@ -1165,6 +1192,48 @@ mod tests {
                 "{name}_efficiency.csv is stale: run `cargo run --release --bin characterize_motor -- --write-defaults`"
             );
         }
+    }
+
+    #[test]
+    fn a_motor_at_rest_asked_nothing_stands_as_its_full_step_would_leave_it() {
+        // Hot, at rest, asked for nothing: one motor's loop 0.5 nA from rest (it stands at once:
+        // the loop set to rest, nothing booked), the other's 5 nA (a full step, which takes it
+        // below a nanoampere; it stands from then on). Both cool alike, and what the full step
+        // booked is below 1e-18 J.
+        let hot = |i1: f64| {
+            let mut m = motor(|m| m.theta0 = C + 100.0);
+            // as after its first step (which would set the loop to its rest itself)
+            m.stepped = true;
+            m.arm = Armature { i1, z: 0.0 };
+            m
+        };
+        let (mut standing, mut stepped) = (hot(0.5e-9), hot(5e-9));
+        assert!(standing.standing() && !stepped.standing());
+        standing.step(0.0, 0.1, &Silent).unwrap();
+        stepped.step(0.0, 0.1, &Silent).unwrap();
+        assert_eq!((standing.arm.i1, standing.arm.z, standing.total.electric), (0.0, 0.0, 0.0));
+        assert!(stepped.arm.i1 != 0.0 && stepped.arm.i1.abs() < REST_CURRENT, "{} A", stepped.arm.i1);
+        assert!(stepped.total.electric.abs() < 1e-18, "{:?}", stepped.total);
+        assert!(stepped.standing());
+        for k in 1..50 {
+            standing.step(k as f64 * 0.1, 0.1, &Silent).unwrap();
+            stepped.step(k as f64 * 0.1, 0.1, &Silent).unwrap();
+        }
+        assert!(standing.theta < C + 100.0 - 0.1, "{} K", standing.theta);
+        assert!(
+            (standing.theta - stepped.theta).abs() < 1e-12 * standing.theta,
+            "{} against {} K",
+            standing.theta,
+            stepped.theta
+        );
+        // asked for a torque, or turning, it does not stand
+        let mut asked = hot(0.0);
+        asked.torque_ref = 10.0;
+        let mut turning = hot(0.0);
+        turning.omega = 1e-6;
+        assert!(!asked.standing() && !turning.standing());
+        asked.step(0.0, 0.1, &Silent).unwrap();
+        assert!(asked.arm.i1 > 1.0, "{} A", asked.arm.i1);
     }
 
     #[test]
