@@ -77,7 +77,7 @@ def main(argv=None):
         ref = theirs(cycle, a.runs)
         print(f"| {cycle} | FASTSim 3.1 demo BEV (Renault Zoe), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
         # internalStep 0: the step chosen from the dynamics, 0.1 s for configuration 1; 20 ms was
-        # the default before issue 13
+        # the default before the step was chosen from the dynamics
         for dt in (0.0, 0.02):
             step = "the default (automatic, 100 ms)" if dt == 0.0 else f"{dt * 1e3:.0f} ms"
             for h, label in ((1.0, "doStep per second"), (None, "one doStep")):

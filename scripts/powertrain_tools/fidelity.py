@@ -1,5 +1,5 @@
 """Where every joule of the electric car goes on the thesis' four cycles, and where its motor runs
-on its efficiency map (issue 11, step 1: the tools to see the gap to thesis Table 2.6.2).
+on its efficiency map: the tools to see the gap to thesis Table 2.6.2.
 
 For configuration 1 of the thesis (one TMK0175-100, tau_T 5.1) on NEDC, NYCC, FTP-75 and JPN 15:
 the road's work (drag, rolling, grade), the friction brakes, the motor's copper, iron and
@@ -110,7 +110,7 @@ def plot(points, out):
     plt.close(fig)
 
 
-# Readings of the thesis' text that could explain the gap (issue 11, step 2), each as the
+# Readings of the thesis' text that could explain the gap, each as the
 # parameters that express it on top of configuration 1; measured on the four figures of the row.
 TMK100 = {"Km": 2.02, "Ra0": 0.483, "T2": 2910.0 / (4960 * np.pi / 30) ** 3, "iPeak": 164 / 2.02}
 CANDIDATES = [
