@@ -232,11 +232,15 @@ impl Model for ElectricVehicle {
     }
 
     fn max_internal_step(&self) -> f64 {
+        self.car.host_step()
+    }
+
+    fn nominal_step(&self) -> f64 {
         self.car.step
     }
 
     fn step(&mut self, t: f64, h: f64, env: &dyn Env) -> Result<(), StepError> {
-        self.car.advance(&mut self.motors, &mut self.dc, t, h, env)
+        self.car.drive_over(&mut self.motors, &mut self.dc, t, h, env)
     }
 }
 

@@ -410,16 +410,20 @@ impl MotorFmu {
     /// proportional part's at that current): the exact step would leave the loop there and book
     /// energies of 1e-18 J. A standing car's motors spend most of a stop so; the loop's step,
     /// most of a motor's cost, is then not run. (The map model books its map's losses at rest.)
-    fn standing(&self) -> bool {
+    pub fn standing(&self) -> bool {
+        self.idle()
+            && self.arm.i1.abs() <= REST_CURRENT
+            && (self.gains.ki * self.arm.z).abs() <= self.gains.kp * REST_CURRENT
+            && self.map.is_none()
+    }
+
+    /// At rest and asked for nothing (its loop perhaps still settling).
+    fn idle(&self) -> bool {
         let asked = match self.reference_type {
             ReferenceType::Current => self.current_ref,
             ReferenceType::Torque => self.torque_ref,
         };
-        self.omega == 0.0
-            && asked == 0.0
-            && self.arm.i1.abs() <= REST_CURRENT
-            && (self.gains.ki * self.arm.z).abs() <= self.gains.kp * REST_CURRENT
-            && self.map.is_none()
+        self.omega == 0.0 && asked == 0.0
     }
 
     fn held(&self, limit: f64) -> Held {
@@ -810,6 +814,7 @@ impl Model for MotorFmu {
                 format!("temperature {:.2} degC: full current available again", self.theta - ZERO_CELSIUS)
             });
         }
+        let idle = self.idle();
         let e = if self.standing() {
             self.arm = Armature::default();
             Energies::default()
@@ -832,6 +837,14 @@ impl Model for MotorFmu {
         };
         self.theta =
             self.data.thermal.step_cached(&mut self.decay, self.theta, self.ambient, e.losses() / h, h);
+        if idle {
+            // At rest and asked for nothing the loop only decays towards the same rest, whatever
+            // the resistance; the next step takes the copper's resistance anew at its temperature
+            // then (no rise ahead), so a stop hands the launch the same resistance however a
+            // host's steps cut it.
+            self.copper_from = self.theta;
+            self.copper_held = COPPER_HOLD;
+        }
         self.total.add(&e);
         Ok(())
     }

@@ -67,11 +67,20 @@ impl Driveline {
         (rt / self.j_eq, road0.total() * rt * rt / self.j_eq)
     }
 
-    /// The shaft speed at mid-step if `torque` were held over dt against the road load now.
+    /// The shaft speed at mid-step if `torque` were held over dt against the road load now. At
+    /// rest the tyres hold the car as `advance` has them hold it: it moves only if the torque
+    /// beyond the grade's passes the rolling force at rest, and then rolls against it. (Without
+    /// the hold a motor's residual torque of 1e-20 N m predicted a speed of 1e-22 rad/s for a
+    /// car the step then held at 0, and the motors, told they turned, never stood.)
     #[inline]
     pub fn predict_mid(&self, torque: f64, dt: f64) -> f64 {
         let rt = self.radius_over_ratio();
         let road0 = self.car.resistances_on(self.omega * rt, &self.slope);
+        if self.omega == 0.0 {
+            let hold = self.car.mass * G * self.slope.cos * self.car.f0 * rt;
+            let active = torque - road0.grade * rt;
+            return if active > hold { 0.5 * dt * (active - hold) / self.j_eq } else { 0.0 };
+        }
         let w_pred = self.omega + dt * (torque - road0.total() * rt) / self.j_eq;
         0.5 * (self.omega + w_pred.max(0.0))
     }
@@ -179,6 +188,21 @@ mod tests {
         let (w1, j) = step(0.0, 10.0, 0.0, -5.0);
         close(w1, 1e-3 * (-uphill + hold) / j);
         assert!(uphill > hold);
+    }
+
+    #[test]
+    fn at_rest_the_mid_step_prediction_holds_the_car_as_the_step_does() {
+        // a residual torque far below the hold, or one just below it: the car is held, and the
+        // prediction says so; beyond it the car goes, and the prediction is the step's mean speed
+        let mut d = Driveline::new(CITY_CAR, 4.5);
+        d.set_inertia(0.05);
+        let rolling = CITY_CAR.mass * G * CITY_CAR.f0 * d.radius_over_ratio();
+        for torque in [1e-20, rolling * (1.0 - 1e-9), -3.0] {
+            assert_eq!(d.predict_mid(torque, 0.1), 0.0, "{torque} N m");
+            assert_eq!(d.clone().advance(torque, 0.0, 0.0, 0.1).w1, 0.0, "{torque} N m");
+        }
+        let w1 = d.clone().advance(12.0, 0.0, 0.0, 0.1).w1;
+        assert!(w1 > 0.0 && (d.predict_mid(12.0, 0.1) - 0.5 * w1).abs() < 1e-15, "{w1}");
     }
 
     #[test]

@@ -9,6 +9,7 @@
 //! mid-step speed, so the books close up to the predictor's error, second order in the step.
 
 use crate::model::{Env, StepError};
+use crate::numerics::pieces::{self, SHORTEST_PIECE};
 use crate::physics::driveline::Driveline;
 use crate::physics::driver::SpeedPi;
 use crate::physics::road_load::{Slope, CITY_CAR};
@@ -220,6 +221,60 @@ impl ElectricCar {
         let (per_torque, drift) = driveline.response();
         let (amperes, error) = driver.request_over(v_ref_mid, v0, drift, per_torque * k_request, dt);
         (amperes * k_request, error)
+    }
+
+    /// The host's internal step: `internalStep`, or with the automatic step the whole
+    /// communication step, which the car cuts itself (`drive_over`).
+    pub fn host_step(&self) -> f64 {
+        if self.internal_step > 0.0 {
+            self.internal_step
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// A host's step from t over dt in the car's own pieces: with `internalStep` given, all of
+    /// it (the host's layer has cut it already); standing, up to where the reference next moves;
+    /// else to the next point of the step's grid, laid from the run's start, so that the pieces
+    /// are those of a host stepping at the automatic step, whatever the host's steps.
+    pub fn drive_over<M: Traction, B: Bus>(
+        &mut self,
+        motors: &mut [M; 2],
+        bus: &mut B,
+        t: f64,
+        dt: f64,
+        env: &dyn Env,
+    ) -> Result<(), StepError> {
+        let end = t + dt;
+        let mut t0 = t;
+        while t0 < end {
+            let rest = end - t0;
+            let length = match self.standing(motors, t0) {
+                Some(still) if self.internal_step == 0.0 && still >= SHORTEST_PIECE => rest.min(still),
+                _ if self.internal_step > 0.0 => rest,
+                _ => pieces::on_grid(t0 - self.start, self.step, rest),
+            };
+            let t1 = if length >= rest { end } else { t0 + length };
+            self.advance(motors, bus, t0, t1 - t0, env)?;
+            t0 = t1;
+        }
+        Ok(())
+    }
+
+    /// How long the car may stand in one piece from t0: at rest on a level road (where the
+    /// driver then asks for nothing and its integral stays 0), its motors standing, for as long
+    /// as the reference stays at rest. Only the motors' and the pack's temperatures move then,
+    /// by exact decays, so any length is exact. None when it does not stand.
+    fn standing<M: Traction>(&mut self, motors: &[M; 2], t0: f64) -> Option<f64> {
+        if self.driveline.omega != 0.0
+            || self.grade != 0.0
+            || self.mission.profile().is_some()
+            || !motors.iter().all(|m| m.standing())
+        {
+            return None;
+        }
+        let since = t0 - self.start;
+        self.reference.at_rest_until(since).map(|until| until - since)
     }
 
     /// One internal step of length dt from t: the thesis' block diagram, reference to road.

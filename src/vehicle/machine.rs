@@ -75,6 +75,11 @@ pub trait Traction: ShaftMachine {
     /// The electric power it settles to at torque reference `torque`, shaft speed `omega` and
     /// bus voltage `v_dc` (for a bus whose voltage depends on the draw).
     fn settled_power(&self, torque: f64, omega: f64, v_dc: f64) -> f64;
+    /// Whether it stands: at rest, asked for nothing, nothing left to settle, so that a step of
+    /// any length only cools it (a machine that cannot tell, another team's FMU: false).
+    fn standing(&self) -> bool {
+        false
+    }
 }
 
 /// What feeds the motors: a voltage for their inverters, and a store that takes the energy they

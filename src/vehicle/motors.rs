@@ -150,6 +150,9 @@ impl Traction for Slot {
             self.motor.settled_power(torque, omega, v_dc)
         }
     }
+    fn standing(&self) -> bool {
+        self.choice == MotorChoice::None || self.motor.standing()
+    }
 }
 
 impl crate::vehicle::machine::BeltMotor for Slot {
