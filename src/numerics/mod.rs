@@ -5,6 +5,37 @@ pub mod linear2;
 pub mod pieces;
 pub mod table;
 
+/// The last value of a function of one number, kept by the one who asks (a model's instance):
+/// the same argument again costs a comparison and gives the function's own bits, so results do
+/// not change, and a copy (or a state restored without it) is as good as a new one. NaN at first,
+/// which equals nothing. (-0.0 equals 0.0: for a function that tells them apart, key otherwise.)
+#[derive(Clone, Debug)]
+pub struct Last(std::cell::Cell<(f64, f64)>);
+
+impl Default for Last {
+    fn default() -> Self {
+        Last(std::cell::Cell::new((f64::NAN, f64::NAN)))
+    }
+}
+
+impl Last {
+    /// `f(x)`; `f` must be the function the earlier calls asked (`forget` when it changes).
+    #[inline]
+    pub fn get(&self, x: f64, f: impl FnOnce(f64) -> f64) -> f64 {
+        let (at, value) = self.0.get();
+        if at == x {
+            return value;
+        }
+        let value = f(x);
+        self.0.set((x, value));
+        value
+    }
+
+    pub fn forget(&self) {
+        self.0.set((f64::NAN, f64::NAN));
+    }
+}
+
 /// A step length rounded to 32 significant bits (2.3e-10 of itself), the length the caches of
 /// what depends on it (a decay factor, the current loop's exponentials) compute with. A host's
 /// steps of one length reach a model as differences of growing times (t1 - t0), which differ by

@@ -22,9 +22,53 @@ pub fn on_grid(since: f64, grid: f64, rest: f64) -> f64 {
     }
 }
 
+/// A host's step from t over dt, walked in pieces whose lengths the car chooses as it goes: a
+/// piece that reaches the step's end (or would pass it) ends exactly there.
+pub struct Walk {
+    t0: f64,
+    end: f64,
+}
+
+impl Walk {
+    pub fn new(t: f64, dt: f64) -> Self {
+        Walk { t0: t, end: t + dt }
+    }
+
+    /// Where the next piece starts and how much of the host's step is left; None once walked.
+    #[inline]
+    pub fn rest(&self) -> Option<(f64, f64)> {
+        (self.t0 < self.end).then(|| (self.t0, self.end - self.t0))
+    }
+
+    /// Takes the next piece, of `length` or the rest if that is shorter: its start and length.
+    #[inline]
+    pub fn take(&mut self, length: f64) -> (f64, f64) {
+        let t0 = self.t0;
+        let t1 = if length >= self.end - t0 { self.end } else { t0 + length };
+        self.t0 = t1;
+        (t0, t1 - t0)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_walk_takes_its_pieces_and_ends_on_the_hosts_step_end() {
+        let mut w = Walk::new(10.0, 0.25);
+        let mut taken = Vec::new();
+        while let Some((t0, rest)) = w.rest() {
+            taken.push(w.take(on_grid(t0, 0.1, rest)));
+        }
+        assert_eq!(taken.len(), 3);
+        assert_eq!(taken[2].0 + taken[2].1, 10.25);
+        assert!((taken[0].1 - 0.1).abs() < 1e-12 && (taken[2].1 - 0.05).abs() < 1e-12, "{taken:?}");
+        // a piece longer than the rest ends at the end itself
+        let mut w = Walk::new(1.0, 0.1);
+        assert_eq!(w.take(5.0), (1.0, 0.1 + 1.0 - 1.0));
+        assert!(w.rest().is_none());
+    }
 
     #[test]
     fn the_pieces_end_on_the_grid_from_the_runs_start_and_none_is_a_sliver() {

@@ -72,33 +72,19 @@ impl Table1 {
 
 /// A table's last lookup, kept by its user (a model's instance; the table itself is shared
 /// between instances and threads): a controller asks the same point several times a step, and
-/// the same point again costs a comparison. The value is the table's at that point, so the
-/// results do not change, and a copy (or a state restored without it) is as good as a new one.
-#[derive(Clone, Debug)]
-pub struct LastLookup(std::cell::Cell<(f64, f64)>);
-
-impl Default for LastLookup {
-    fn default() -> Self {
-        // NaN is equal to nothing: the first lookup evaluates
-        LastLookup(std::cell::Cell::new((f64::NAN, f64::NAN)))
-    }
-}
+/// the same point again costs a comparison (`numerics::Last`).
+#[derive(Clone, Debug, Default)]
+pub struct LastLookup(super::Last);
 
 impl LastLookup {
     /// `table.eval(v)`; `table` must be the one the earlier lookups read (`forget` when it changes).
     #[inline]
     pub fn eval(&self, table: &Table1, v: f64) -> f64 {
-        let (at, value) = self.0.get();
-        if at == v {
-            return value;
-        }
-        let value = table.eval(v);
-        self.0.set((v, value));
-        value
+        self.0.get(v, |v| table.eval(v))
     }
 
     pub fn forget(&self) {
-        self.0.set((f64::NAN, f64::NAN));
+        self.0.forget();
     }
 }
 

@@ -3,6 +3,7 @@
 //!   E(x) = E0 - K * Q / (Q - x) + A * exp(-B * x),   V = E - R * i,   SOC = 1 - x / Q.
 //! Charge in coulomb, B in 1/C: SI inside, Ah only at the edges.
 
+use crate::numerics::Last;
 use crate::physics::pack_power::Ratings;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -118,27 +119,15 @@ fn solve3(rows: [([f64; 3], f64); 3]) -> Option<[f64; 3]> {
 /// The exponential zone's last e^(-B x), kept by the pack that asks: its open-circuit voltage at
 /// the end of one step and its energy over the next need it at the same charge, a car's pack
 /// twice in every piece. Keyed on the argument -B x itself, so a changed cell cannot be answered
-/// from it; NaN at first, which equals nothing.
-#[derive(Clone, Debug)]
-pub struct LastExp(std::cell::Cell<(f64, f64)>);
-
-impl Default for LastExp {
-    fn default() -> Self {
-        LastExp(std::cell::Cell::new((f64::NAN, f64::NAN)))
-    }
-}
+/// from it (`numerics::Last`).
+#[derive(Clone, Debug, Default)]
+pub struct LastExp(Last);
 
 impl LastExp {
     /// e^arg, the same bits as `arg.exp()`.
     #[inline]
     pub fn exp(&self, arg: f64) -> f64 {
-        let (at, value) = self.0.get();
-        if at == arg {
-            return value;
-        }
-        let value = arg.exp();
-        self.0.set((arg, value));
-        value
+        self.0.get(arg, f64::exp)
     }
 }
 

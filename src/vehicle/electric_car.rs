@@ -9,7 +9,7 @@
 //! mid-step speed, so the books close up to the predictor's error, second order in the step.
 
 use crate::model::{Env, StepError};
-use crate::numerics::pieces::{self, SHORTEST_PIECE};
+use crate::numerics::pieces::{self, Walk, SHORTEST_PIECE};
 use crate::physics::driveline::Driveline;
 use crate::physics::driver::SpeedPi;
 use crate::physics::road_load::{Slope, CITY_CAR};
@@ -245,18 +245,15 @@ impl ElectricCar {
         dt: f64,
         env: &dyn Env,
     ) -> Result<(), StepError> {
-        let end = t + dt;
-        let mut t0 = t;
-        while t0 < end {
-            let rest = end - t0;
+        let mut walk = Walk::new(t, dt);
+        while let Some((t0, rest)) = walk.rest() {
             let length = match self.standing(motors, t0) {
-                Some(still) if self.internal_step == 0.0 && still >= SHORTEST_PIECE => rest.min(still),
+                Some(still) if self.internal_step == 0.0 && still >= SHORTEST_PIECE => still,
                 _ if self.internal_step > 0.0 => rest,
                 _ => pieces::on_grid(t0 - self.start, self.step, rest),
             };
-            let t1 = if length >= rest { end } else { t0 + length };
-            self.advance(motors, bus, t0, t1 - t0, env)?;
-            t0 = t1;
+            let (t0, length) = walk.take(length);
+            self.advance(motors, bus, t0, length, env)?;
         }
         Ok(())
     }

@@ -10,7 +10,7 @@
 //! updates the speeds so that kinetic energy changes by exactly the work booked.
 
 use crate::model::{Env, StepError};
-use crate::numerics::pieces::{self, SHORTEST_PIECE};
+use crate::numerics::pieces::{self, Walk, SHORTEST_PIECE};
 use crate::physics::clutch_driveline::{Clutch, ClutchDriveline, Compliance, Energies, Loads, Mid};
 use crate::physics::driver::SpeedPi;
 use crate::physics::fuzzy::{Factors, MachineLimits};
@@ -652,10 +652,8 @@ impl HybridCar {
         dt: f64,
         env: &dyn Env,
     ) -> Result<(), StepError> {
-        let end = t + dt;
-        let mut t0 = t;
-        while t0 < end {
-            let rest = end - t0;
+        let mut walk = Walk::new(t, dt);
+        while let Some((t0, rest)) = walk.rest() {
             let left = self.piece_limit(engine, t0, rest);
             let d = self.decide(engine, motor, bus, t0, left, None);
             let (d, length) = match self.coasting_share(&d, engine) {
@@ -678,10 +676,9 @@ impl HybridCar {
                     (d, piece)
                 }
             };
-            let t1 = if length >= rest { end } else { t0 + length };
-            self.drive(&d, engine, motor, bus, t0, t1 - t0, env)?;
-            self.last_thresholds = LastThresholds { at: d.thresholds, dt: t1 - t0 };
-            t0 = t1;
+            let (t0, length) = walk.take(length);
+            self.drive(&d, engine, motor, bus, t0, length, env)?;
+            self.last_thresholds = LastThresholds { at: d.thresholds, dt: length };
         }
         Ok(())
     }
