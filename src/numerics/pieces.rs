@@ -37,7 +37,7 @@ impl Walk {
     /// Where the next piece starts and how much of the host's step is left; None once walked.
     #[inline]
     pub fn rest(&self) -> Option<(f64, f64)> {
-        (self.t0 < self.end).then(|| (self.t0, self.end - self.t0))
+        (self.t0 < self.end).then_some((self.t0, self.end - self.t0))
     }
 
     /// Takes the next piece, of `length` or the rest if that is shorter: its start and length.
