@@ -247,10 +247,13 @@ impl ElectricCar {
     ) -> Result<(), StepError> {
         let mut walk = Walk::new(t, dt);
         while let Some((t0, rest)) = walk.rest() {
-            let length = match self.standing(motors, t0) {
-                Some(still) if self.internal_step == 0.0 && still >= SHORTEST_PIECE => still,
-                _ if self.internal_step > 0.0 => rest,
-                _ => pieces::on_grid(t0 - self.start, self.step, rest),
+            let length = if self.internal_step > 0.0 {
+                rest
+            } else {
+                match self.standing(motors, t0) {
+                    Some(still) if still >= SHORTEST_PIECE => still,
+                    _ => pieces::on_grid(t0 - self.start, self.step, rest),
+                }
             };
             let (t0, length) = walk.take(length);
             self.advance(motors, bus, t0, length, env)?;
