@@ -22,6 +22,18 @@ pub fn on_grid(since: f64, grid: f64, rest: f64) -> f64 {
     }
 }
 
+/// The internal step a car asks its host's layer for: `internal_step` when one is given (the
+/// layer cuts each communication step into equal steps), else none (infinite: the car cuts the
+/// whole communication step into pieces of its own).
+#[inline]
+pub fn host_step(internal_step: f64) -> f64 {
+    if internal_step > 0.0 {
+        internal_step
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// A host's step from t over dt, walked in pieces whose lengths the car chooses as it goes: a
 /// piece that reaches the step's end (or would pass it) ends exactly there.
 pub struct Walk {

@@ -226,11 +226,7 @@ impl ElectricCar {
     /// The host's internal step: `internalStep`, or with the automatic step the whole
     /// communication step, which the car cuts itself (`drive_over`).
     pub fn host_step(&self) -> f64 {
-        if self.internal_step > 0.0 {
-            self.internal_step
-        } else {
-            f64::INFINITY
-        }
+        pieces::host_step(self.internal_step)
     }
 
     /// A host's step from t over dt in the car's own pieces: with `internalStep` given, all of

@@ -464,11 +464,7 @@ impl HybridCar {
     /// The host's internal step: `internalStep`, or with the strategy's own steps the whole
     /// communication step, which the car cuts itself (`piece_limit`).
     pub fn host_step(&self) -> f64 {
-        if self.internal_step > 0.0 {
-            self.internal_step
-        } else {
-            f64::INFINITY
-        }
+        pieces::host_step(self.internal_step)
     }
 
     /// How much of the `rest` of a host's internal step from t0 the next piece may take: with
