@@ -580,18 +580,22 @@ impl EngineFmu {
             FuelModel::Map => {
                 let per_torque = pme(1.0, self.displacement, self.strokes);
                 // at this speed, searched along pme: the speed located once, the breakpoints read
+                // in order up to hi (the breakpoints rise), a torque taken only for the best
                 let at_w = maps.bsfc.at_x(w);
-                let (mut best, mut best_bsfc) = (hi, at_w.eval(hi * per_torque));
-                let b = at_w.eval(lo * per_torque);
+                let (p_lo, p_hi) = (lo * per_torque, hi * per_torque);
+                let (mut best, mut best_bsfc) = (hi, at_w.eval(p_hi));
+                let b = at_w.eval(p_lo);
                 if b < best_bsfc {
                     (best, best_bsfc) = (lo, b);
                 }
-                for (j, p) in maps.bsfc.y.iter().enumerate() {
-                    let t = p / per_torque;
-                    if t > lo && t < hi {
+                for (j, &p) in maps.bsfc.y.iter().enumerate() {
+                    if p >= p_hi {
+                        break;
+                    }
+                    if p > p_lo {
                         let b = at_w.at_node(j);
                         if b < best_bsfc {
-                            (best, best_bsfc) = (t, b);
+                            (best, best_bsfc) = (p / per_torque, b);
                         }
                     }
                 }

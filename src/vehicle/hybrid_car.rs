@@ -421,8 +421,9 @@ impl HybridCar {
     /// The pure ICE and start&stop cars 30 ms everywhere (7.9e-4 at worst, the NYCC's launches,
     /// where the governor runs the engine up over a few steps; 1.2e-3 at 40 ms). The simple and
     /// the full hybrid 40 ms cruising, 20 ms transient (7.3e-4 and 6.5e-4 at worst, the full
-    /// hybrid's NYCC aside); the full hybrid without regeneration 30 and 15 ms (9.2e-4 on the
-    /// FTP-75; 1.0e-3 to 1.3e-3 there with 36 / 18, 40 / 20 or 45 / 15 ms).
+    /// hybrid's NYCC aside); the full hybrid without regeneration 30 and 15 ms and 25 ms while
+    /// its engine pulls in the first two gears (`automatic_pulling_step`; 9.3e-4 on the FTP-75;
+    /// 1.0e-3 to 1.3e-3 there with 36 / 18, 40 / 20 or 45 / 15 ms and 15 ms pulling).
     pub fn automatic_step(strategy: HybridStrategy) -> f64 {
         match strategy {
             HybridStrategy::FullHybrid | HybridStrategy::SimpleHybrid => 0.04,
@@ -449,6 +450,33 @@ impl HybridCar {
             HybridStrategy::FullHybrid | HybridStrategy::SimpleHybrid => 0.02,
             HybridStrategy::FullHybridNoRegeneration => 0.015,
             HybridStrategy::PureIce | HybridStrategy::StartStop => 0.03,
+        }
+    }
+
+    /// The internal step in the first two gears while the engine pulls: running on the locked
+    /// clutch, no gear change under way, the request above the full-electric limit, so that
+    /// the engine's stop is a whole transition band away (`piece_limit`). No decision sits at
+    /// a knife's edge there, but the driver's loop is stiffer than in the upper gears by the
+    /// ratio. The full hybrid without regeneration 25 ms (9.3e-4 at worst, its FTP-75, 9.2e-4 at
+    /// its 15 ms transient step; at 30 ms 37 starts on the NEDC against the 1 ms run's 35; without
+    /// the request's condition 20 ms moved the NEDC with the FC_INSIGHT engine at 22 %
+    /// over-running torque by 2.9e-3, a start fewer). The others their transient step: on the
+    /// NYCC the simple hybrid pulling at its 40 ms cruising step is 1.7e-3 off (at 30 ms
+    /// within 9e-4, but its grids divide a second and 30 ms would not), the full hybrid 1.7e-3
+    /// and 2.3e-3 at 40 and 30 ms.
+    pub fn automatic_pulling_step(strategy: HybridStrategy) -> f64 {
+        match strategy {
+            HybridStrategy::FullHybridNoRegeneration => 0.025,
+            _ => Self::automatic_transient_step(strategy),
+        }
+    }
+
+    /// The pulling step in use: `internalStep`, or the strategy's.
+    fn pulling_step(&self) -> f64 {
+        if self.internal_step > 0.0 {
+            self.internal_step
+        } else {
+            Self::automatic_pulling_step(self.split.strategy)
         }
     }
 
@@ -482,21 +510,29 @@ impl HybridCar {
                 return rest.min(still);
             }
         }
-        let grid = if self.cruising(engine) { self.step_length() } else { self.transient_step() };
+        let grid = if !self.settled(engine) {
+            self.transient_step()
+        } else if self.driveline.gear >= CRUISING_GEAR {
+            self.step_length()
+        } else if engine.running() && self.out.requested > self.out.electric_limit {
+            self.pulling_step()
+        } else {
+            self.transient_step()
+        };
         pieces::on_grid(t0 - self.start, grid, rest)
     }
 
-    /// In third gear or above, no gear change under way, no crank, the clutch locked or open
-    /// with the engine off: where no decision sits at a knife's edge (`automatic_transient_step`)
-    /// and the thresholds are located within the step (`piece`).
-    fn cruising<E: Crank>(&self, engine: &E) -> bool {
-        let d = &self.driveline;
-        let clutch = match d.clutch {
+    /// No gear change under way, no crank, the clutch locked or open with the engine off: in
+    /// third gear or above the car cruises, where no decision sits at a knife's edge
+    /// (`automatic_transient_step`) and the thresholds are located within the step (`piece`);
+    /// below, with the engine running, it pulls (`automatic_pulling_step`).
+    fn settled<E: Crank>(&self, engine: &E) -> bool {
+        let clutch = match self.driveline.clutch {
             Clutch::Locked => true,
             Clutch::Open => !engine.running(),
             Clutch::Slipping => false,
         };
-        d.gear >= CRUISING_GEAR && clutch && !self.shift.active && !self.cranking
+        clutch && !self.shift.active && !self.cranking
     }
 
     /// How long the car may stand in one piece from t0: at rest with its engine off, for as long
@@ -1339,7 +1375,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .parameter()
         .unit(&SECOND)
         .range(0.0, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines, used everywhere; 0: the strategy's own, cruising (third gear and up) / elsewhere: 30 / 30 ms for the pure ICE and start&stop cars, 40 / 20 ms for the simple and the full hybrid, 30 / 15 ms for the full hybrid without regeneration (a HybridChassis takes the second everywhere)"),
+        .describe("Internal step of the car, its driver, strategy and machines, used everywhere; 0: the strategy's own, cruising (third gear and up) / elsewhere: 30 / 30 ms for the pure ICE and start&stop cars, 40 / 20 ms for the simple and the full hybrid, 30 / 15 ms for the full hybrid without regeneration (25 ms while its engine pulls in the first two gears) (a HybridChassis takes the second everywhere)"),
         real!(V, "internalStepInUse", step)
             .calculated_parameter()
             .unit(&SECOND)
