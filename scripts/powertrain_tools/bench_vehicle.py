@@ -1,7 +1,7 @@
 """The car FMUs through their C API (fmpy's FMU2Slave) against NREL's FASTSim 3, side by side in one
 process, on FTP-75 and NEDC: the ElectricVehicle against FASTSim's demo BEV, the HybridVehicle
 (each of its five strategies at its default step) against its demo HEV; median wall-clock of
-repeated runs.
+repeated runs, each of ours against FASTSim timed just before and just after it.
 
     .venv/bin/python scripts/bench_vehicle.py [--runs 9]
 """
@@ -41,6 +41,24 @@ def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6
         return statistics.median(times), wh, used
     return statistics.median(times), wh
 
+class Bracket:
+    """FASTSim timed before and after each of our rows: this machine's speed moves within seconds,
+    so each ratio is taken against the mean of the two FASTSim medians around it."""
+
+    def __init__(self, time_it):
+        self.time_it = time_it
+        self.last = time_it()
+        self.all = [self.last]
+
+    def around(self):
+        before, self.last = self.last, self.time_it()
+        self.all.append(self.last)
+        return 0.5 * (before + self.last)
+
+    def __str__(self):
+        return (f"{statistics.median(self.all) * 1e3:.1f} ms (median of {len(self.all)}, "
+                f"{min(self.all) * 1e3:.1f} to {max(self.all) * 1e3:.1f})")
+
 def fastsim_cycle(fsim, name):
     rows = list(csv.DictReader(open(ROOT / "data" / "cycles" / CYCLES[name])))
     t = [float(r["time_s"]) for r in rows]
@@ -74,36 +92,43 @@ def main(argv=None):
     print("| cycle | model | steps | time | vs FASTSim | Wh/km |")
     print("|---|---|---|---|---|---|")
     for cycle in CYCLES:
-        ref = theirs(cycle, a.runs)
-        print(f"| {cycle} | FASTSim 3.1 demo BEV (Renault Zoe), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
+        fastsim = Bracket(lambda: theirs(cycle, a.runs))
+        rows = []
         # internalStep 0: the step chosen from the dynamics, 0.1 s for configuration 1; 20 ms was
         # the default before the step was chosen from the dynamics
         for dt in (0.0, 0.02):
             step = "the default (automatic, 100 ms)" if dt == 0.0 else f"{dt * 1e3:.0f} ms"
             for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
                 el, wh = ours(fmu, cycle, dt, h, a.runs)
-                print(f"| {cycle} | ElectricVehicle, internal step {step} | {label} | {el * 1e3:.1f} ms | "
-                      f"{ref / el:.1f}x faster | {wh:.3f} |")
+                ref = fastsim.around()
+                rows.append(f"| {cycle} | ElectricVehicle, internal step {step} | {label} | {el * 1e3:.1f} ms | "
+                            f"{ref / el:.1f}x {'faster' if ref > el else 'slower'} | {wh:.3f} |")
+        print(f"| {cycle} | FASTSim 3.1 demo BEV (Renault Zoe), quasi-static 1 s | - | {fastsim} | 1.0 | - |")
+        print("\n".join(rows))
     hybrid = str(ROOT / "build" / "HybridVehicle.fmu")
     print()
     print("| cycle | model | steps | time | vs FASTSim | l/100 km |")
     print("|---|---|---|---|---|---|")
     for cycle in CYCLES:
         try:
-            ref = theirs(cycle, a.runs, "2016_TOYOTA_Prius_Two.yaml")
+            fastsim = Bracket(lambda: theirs(cycle, a.runs, "2016_TOYOTA_Prius_Two.yaml"))
         except RuntimeError as e:
             # FASTSim 3.1's Prius stops short of the NEDC's 120 km/h ("failed to meet speed trace").
             why = "failed to meet speed trace" if "failed to meet speed trace" in str(e) else str(e).splitlines()[0][:60]
             print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two) | - | fails: {why} | - | - |")
             continue
-        print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two), quasi-static 1 s | - | {ref * 1e3:.1f} ms | 1.0 | - |")
+        rows = []
         # internalStep 0: each strategy's own step
         for strategy, label_st in STRATEGIES.items():
             for h, label in ((1.0, "doStep per second"), (None, "one doStep")):
                 el, litres, used = ours(hybrid, cycle, 0.0, h, a.runs, "fuelConsumption", 1e8, {"strategy": strategy},
                                         "internalStepInUse")
-                print(f"| {cycle} | HybridVehicle, {label_st}, its default steps, cruising {used * 1e3:.0f} ms | {label} | "
-                      f"{el * 1e3:.1f} ms | {ref / el:.1f}x {'faster' if ref > el else 'slower'} | {litres:.2f} |")
+                ref = fastsim.around()
+                rows.append(f"| {cycle} | HybridVehicle, {label_st}, its default steps, cruising {used * 1e3:.0f} ms | "
+                            f"{label} | {el * 1e3:.1f} ms | {ref / el:.1f}x {'faster' if ref > el else 'slower'} | "
+                            f"{litres:.2f} |")
+        print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two), quasi-static 1 s | - | {fastsim} | 1.0 | - |")
+        print("\n".join(rows))
 
 # strategy: its name (its default internal step is the FMU's internalStepInUse)
 STRATEGIES = {1: "1 pure ICE", 2: "2 start&stop", 3: "3 full hybrid", 4: "4 simple hybrid",
