@@ -1706,6 +1706,47 @@ mod tests {
         (car, engine, motor, Pack::default())
     }
 
+    /// The full hybrid without regeneration pulls on its own grid only where its engine's stop
+    /// is out of reach: in the first two gears, the engine running on the locked clutch, no
+    /// gear change, the request above the full-electric limit; anywhere else below third gear
+    /// it takes its transient step, from third gear up its cruising step.
+    #[test]
+    fn the_pulling_step_is_taken_only_while_the_engine_pulls_clear_of_the_full_electric_limit() {
+        let (mut car, mut engine, _, _) = car(HybridStrategy::FullHybridNoRegeneration);
+        let (pulling, transient, cruising) = (0.025, 0.015, 0.03);
+        assert_eq!(HybridCar::automatic_pulling_step(car.split.strategy), pulling);
+        let t0 = car.start;
+        let piece = |car: &mut HybridCar, engine: &Engine| car.piece_limit(engine, t0, 1.0);
+        engine.on = true;
+        car.driveline.v = 5.0;
+        car.driveline.gear = 2;
+        car.driveline.clutch = Clutch::Locked;
+        (car.out.requested, car.out.electric_limit) = (40.0, 20.0);
+        assert_eq!(piece(&mut car, &engine), pulling);
+        car.driveline.gear = 1;
+        assert_eq!(piece(&mut car, &engine), pulling);
+        // the stop within reach: the request in (or below) the transition band
+        car.out.requested = 19.0;
+        assert_eq!(piece(&mut car, &engine), transient);
+        car.out.requested = 40.0;
+        // a slipping clutch, a gear change, the engine off
+        car.driveline.clutch = Clutch::Slipping;
+        assert_eq!(piece(&mut car, &engine), transient);
+        car.driveline.clutch = Clutch::Locked;
+        car.shift.active = true;
+        assert_eq!(piece(&mut car, &engine), transient);
+        car.shift.active = false;
+        engine.on = false;
+        assert_eq!(piece(&mut car, &engine), transient);
+        engine.on = true;
+        car.driveline.gear = 3;
+        assert_eq!(piece(&mut car, &engine), cruising);
+        // the other strategies keep their transient step there
+        for st in [HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid, HybridStrategy::PureIce] {
+            assert_eq!(HybridCar::automatic_pulling_step(st), HybridCar::automatic_transient_step(st));
+        }
+    }
+
     #[test]
     fn any_engine_motor_and_pack_behind_the_traits_drive_the_car_and_the_books_close() {
         for strategy in [HybridStrategy::PureIce, HybridStrategy::FullHybrid, HybridStrategy::SimpleHybrid] {
