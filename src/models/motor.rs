@@ -309,15 +309,19 @@ impl MotorFmu {
     /// inductance gives back as the current falls; a step that still leaves the window is taken
     /// again with a reference between this one and the present current's that meets its edge.
     fn advance_within_window(&mut self, held: Held, h: f64) -> Energies {
-        let mut rates = self.rates;
+        let (limited, top, bottom) = (self.power_limited(), self.p_max * h, self.p_min * h);
+        // the reference that holds the present current
+        let hold = self.arm.i1 - self.data.iron_current(self.omega);
+        // (the closure borrows the rates' table in place: copied out and back, it cost a copy of
+        // 14 numbers each way a step)
+        let (data, gains, arm0, rates) = (&self.data, self.gains, self.arm, &mut self.rates);
         let mut run = |i_ref: f64| {
-            let mut arm = self.arm;
-            let e = self.data.advance_cached(self.gains, Held { i_ref, ..held }, &mut arm, h, &mut rates);
+            let mut arm = arm0;
+            let e = data.advance_cached(gains, Held { i_ref, ..held }, &mut arm, h, rates);
             (e, arm)
         };
         let (mut e, mut arm) = run(held.i_ref);
-        let (top, bottom) = (self.p_max * h, self.p_min * h);
-        let goal = if !self.power_limited() {
+        let goal = if !limited {
             None
         } else if e.electric > top {
             Some(top)
@@ -331,7 +335,6 @@ impl MotorFmu {
             // when the last step was: the edge lies between that reference and this one (the
             // energy need not be monotonic between them, the inductance's share falling as the
             // copper's rises, but it is continuous): bisection, to 1e-3 of the edge.
-            let hold = self.arm.i1 - self.data.iron_current(self.omega);
             let inside = |e: &Energies| e.electric <= top && e.electric >= bottom;
             let (held_e, held_arm) = run(hold);
             if inside(&held_e) {
@@ -351,7 +354,6 @@ impl MotorFmu {
                 }
             }
         }
-        self.rates = rates;
         self.arm = arm;
         e
     }

@@ -687,26 +687,22 @@ impl HybridCar {
         let mut walk = Walk::new(t, dt);
         while let Some((t0, rest)) = walk.rest() {
             let left = self.piece_limit(engine, t0, rest);
-            let d = self.decide(engine, motor, bus, t0, left, None);
-            let (d, length) = match self.coasting_share(&d, engine) {
+            let mut d = self.decide(engine, motor, bus, t0, left, None);
+            // (the decision is amended in place: moved whole into a tuple, it was copied a piece)
+            let length = match self.coasting_share(&d, engine) {
                 // The piece shared between the closed throttle and the throttle just open, as the
                 // driver's force would alternate between them (`coasting_share`): the engine
                 // closed for its share and open for the rest, the motor at its mean (it could not
                 // follow the alternation, nor can the crankshaft).
                 Some(closed) => {
                     let open = self.decide(engine, motor, bus, t0, left, Some(JUST_OPEN));
-                    let commands = Commands {
-                        engine: open.commands.engine,
-                        motor: (1.0 - closed) * open.commands.motor + closed * d.commands.motor,
-                        closed_share: closed,
-                        ..d.commands
-                    };
-                    (Decision { commands, ..d }, left)
+                    let c = &mut d.commands;
+                    c.engine = open.commands.engine;
+                    c.motor = (1.0 - closed) * open.commands.motor + closed * c.motor;
+                    c.closed_share = closed;
+                    left
                 }
-                None => {
-                    let piece = self.piece(&d, engine, t0, left);
-                    (d, piece)
-                }
+                None => self.piece(&d, engine, t0, left),
             };
             let (t0, length) = walk.take(length);
             self.drive(&d, engine, motor, bus, t0, length, env)?;
