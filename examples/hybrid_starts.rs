@@ -13,8 +13,10 @@ use powertrain::vehicle::reference::Cycle;
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let usage = "hybrid_starts STRATEGY(1-5) STEP [nycc|ftp75|nedc] [overrun=F] [all]";
-    let overrun: Option<f64> = args.iter().find_map(|a| a.strip_prefix("overrun=")).map(|f| f.parse().expect(usage));
-    let strategy: usize = args.get(1).and_then(|s| s.parse().ok()).filter(|n| (1..=5).contains(n)).expect(usage);
+    let overrun: Option<f64> =
+        args.iter().find_map(|a| a.strip_prefix("overrun=")).map(|f| f.parse().expect(usage));
+    let strategy: usize =
+        args.get(1).and_then(|s| s.parse().ok()).filter(|n| (1..=5).contains(n)).expect(usage);
     let h: f64 = args.get(2).and_then(|s| s.parse().ok()).expect(usage);
     let (cycle, duration) = match args.get(3).map(String::as_str) {
         Some("nycc") => (Cycle::Nycc, 598.0),
