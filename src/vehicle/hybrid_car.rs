@@ -471,15 +471,6 @@ impl HybridCar {
         }
     }
 
-    /// The pulling step in use: `internalStep`, or the strategy's.
-    fn pulling_step(&self) -> f64 {
-        if self.internal_step > 0.0 {
-            self.internal_step
-        } else {
-            Self::automatic_pulling_step(self.split.strategy)
-        }
-    }
-
     /// The transient step in use: `internalStep` (one step everywhere), or the strategy's.
     pub fn transient_step(&self) -> f64 {
         if self.internal_step > 0.0 {
@@ -515,7 +506,8 @@ impl HybridCar {
         } else if self.driveline.gear >= CRUISING_GEAR {
             self.step_length()
         } else if engine.running() && self.out.requested > self.out.electric_limit {
-            self.pulling_step()
+            // (with `internalStep` given the piece was the whole rest above)
+            Self::automatic_pulling_step(self.split.strategy)
         } else {
             self.transient_step()
         };
