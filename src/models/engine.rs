@@ -588,15 +588,12 @@ impl EngineFmu {
                 if b < best_bsfc {
                     (best, best_bsfc) = (lo, b);
                 }
-                for (j, &p) in maps.bsfc.y.iter().enumerate() {
+                for (p, b) in at_w.nodes() {
                     if p >= p_hi {
                         break;
                     }
-                    if p > p_lo {
-                        let b = at_w.at_node(j);
-                        if b < best_bsfc {
-                            (best, best_bsfc) = (p / per_torque, b);
-                        }
+                    if p > p_lo && b < best_bsfc {
+                        (best, best_bsfc) = (p / per_torque, b);
                     }
                 }
                 best

@@ -131,10 +131,12 @@ impl Table2At<'_> {
         let hi = b[j] + wj * (b[j1] - b[j]);
         lo + self.wi * (hi - lo)
     }
-    /// The value at the grid's j-th y, without a search.
-    pub fn at_node(&self, j: usize) -> f64 {
-        let (lo, hi) = (self.t.z[self.i][j], self.t.z[self.i1][j]);
-        lo + self.wi * (hi - lo)
+    /// The grid's y values in order, each with the table's value there, without a search: the
+    /// two rows are taken once, so a scan along y reads two values a node.
+    #[inline]
+    pub fn nodes(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        let (a, b, wi) = (&self.t.z[self.i], &self.t.z[self.i1], self.wi);
+        self.t.y.iter().zip(a.iter().zip(b)).map(move |(&y, (&lo, &hi))| (y, lo + wi * (hi - lo)))
     }
 }
 
@@ -310,8 +312,11 @@ mod tests {
             for v in [0.0, 0.1, 0.25, 0.4, 0.47, 1.2, 2.0] {
                 assert_eq!(at.eval(v), t.eval(u, v), "({u}, {v})");
             }
-            for (j, v) in y.iter().enumerate() {
-                assert!((at.at_node(j) - t.eval(u, *v)).abs() < 1e-12, "({u}, node {j})");
+            let nodes: Vec<(f64, f64)> = at.nodes().collect();
+            assert_eq!(nodes.len(), y.len());
+            for (j, (v, z)) in nodes.into_iter().enumerate() {
+                assert_eq!(v, y[j]);
+                assert!((z - t.eval(u, v)).abs() < 1e-12, "({u}, node {j})");
             }
         }
     }
