@@ -7,16 +7,47 @@ use std::path::Path;
 /// y(x), linear between points, constant beyond the ends.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table1 {
-    pub x: Vec<f64>,
+    pub x: Axis,
     pub y: Vec<f64>,
 }
 
 /// z(x, y) on a rectangular grid: `z[i][j]` at (x[i], y[j]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table2 {
-    pub x: Vec<f64>,
-    pub y: Vec<f64>,
+    pub x: Axis,
+    pub y: Axis,
     pub z: Vec<Vec<f64>>,
+}
+
+/// A table's axis: its points, strictly increasing, and (n - 1) / (last - first), where `locate`
+/// starts its walk, kept so that a lookup multiplies instead of dividing. Serialized as its
+/// points alone; the factor follows from them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "Vec<f64>", into = "Vec<f64>")]
+pub struct Axis {
+    points: Vec<f64>,
+    per_unit: f64,
+}
+
+impl From<Vec<f64>> for Axis {
+    fn from(points: Vec<f64>) -> Axis {
+        let n = points.len();
+        let per_unit = if n > 1 { (n - 1) as f64 / (points[n - 1] - points[0]) } else { 0.0 };
+        Axis { points, per_unit }
+    }
+}
+
+impl From<Axis> for Vec<f64> {
+    fn from(a: Axis) -> Vec<f64> {
+        a.points
+    }
+}
+
+impl std::ops::Deref for Axis {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        &self.points
+    }
 }
 
 /// The interval of a sorted axis that holds v, and the weight of its upper end, clamped.
@@ -26,7 +57,7 @@ pub struct Table2 {
 /// or two comparisons instead of log2(n) unpredictable branches (a fifth of the hybrid's
 /// table time went into searching).
 #[inline]
-fn locate(axis: &[f64], v: f64) -> (usize, f64) {
+fn locate(axis: &Axis, v: f64) -> (usize, f64) {
     let n = axis.len();
     if n == 1 || v <= axis[0] {
         return (0, 0.0);
@@ -46,11 +77,11 @@ fn locate(axis: &[f64], v: f64) -> (usize, f64) {
 }
 
 /// Where `locate` starts: the interval v would be in on an evenly spaced axis from the same
-/// ends (`axis[0] < v < axis[n - 1]`, n >= 2).
+/// ends (`axis[0] < v < axis[n - 1]`, n >= 2). Only a start: the walks correct a guess that
+/// rounding puts one interval off.
 #[inline]
-fn guess(axis: &[f64], v: f64) -> usize {
-    let n = axis.len();
-    (((v - axis[0]) / (axis[n - 1] - axis[0]) * (n - 1) as f64) as usize).min(n - 2)
+fn guess(axis: &Axis, v: f64) -> usize {
+    (((v - axis[0]) * axis.per_unit) as usize).min(axis.len() - 2)
 }
 
 impl Table1 {
@@ -59,7 +90,7 @@ impl Table1 {
         if y.len() != x.len() || y.iter().any(|v| !v.is_finite()) {
             return Err("y must have one finite value per x".into());
         }
-        Ok(Table1 { x, y })
+        Ok(Table1 { x: x.into(), y })
     }
     pub fn eval(&self, v: f64) -> f64 {
         if self.x.len() == 1 {
@@ -95,7 +126,7 @@ impl Table2 {
         if z.len() != x.len() || z.iter().any(|r| r.len() != y.len()) {
             return Err(format!("the grid must be {} x {}", x.len(), y.len()));
         }
-        Ok(Table2 { x, y, z })
+        Ok(Table2 { x: x.into(), y: y.into(), z })
     }
     #[inline]
     pub fn eval(&self, u: f64, v: f64) -> f64 {
@@ -144,9 +175,9 @@ impl Table2At<'_> {
 /// `v[(i * y.len() + j) * z.len() + k]` at (x[i], y[j], z[k]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table3 {
-    pub x: Vec<f64>,
-    pub y: Vec<f64>,
-    pub z: Vec<f64>,
+    pub x: Axis,
+    pub y: Axis,
+    pub z: Axis,
     pub v: Vec<f64>,
 }
 
@@ -158,11 +189,11 @@ impl Table3 {
         if v.len() != x.len() * y.len() * z.len() || v.iter().any(|a| !a.is_finite()) {
             return Err(format!("the grid must hold {} x {} x {} finite values", x.len(), y.len(), z.len()));
         }
-        Ok(Table3 { x, y, z, v })
+        Ok(Table3 { x: x.into(), y: y.into(), z: z.into(), v })
     }
 
     pub fn eval(&self, a: f64, b: f64, c: f64) -> f64 {
-        let at = |axis: &[f64], u: f64| {
+        let at = |axis: &Axis, u: f64| {
             let (i, w) = if axis.len() == 1 { (0, 0.0) } else { locate(axis, u) };
             (i, (i + 1).min(axis.len() - 1), w)
         };
@@ -330,7 +361,7 @@ mod tests {
             vec![-3.0, -2.9, 0.0, 0.1, 0.2, 50.0, 1e3],
             (0..40).map(|k| (k as f64).powi(3)).collect(),
         ];
-        for axis in &axes {
+        for axis in axes.map(Axis::from) {
             let n = axis.len();
             let mut probes = vec![axis[0] - 1.0, axis[n - 1] + 1.0];
             for w in axis.windows(2) {
@@ -345,7 +376,7 @@ mod tests {
                 } else {
                     axis.partition_point(|a| *a <= v) - 1
                 };
-                assert_eq!(locate(axis, v).0, binary, "{v} on {axis:?}");
+                assert_eq!(locate(&axis, v).0, binary, "{v} on {axis:?}");
             }
         }
     }
@@ -355,11 +386,13 @@ mod tests {
         // What makes the lookup one or two comparisons: an evenly spaced axis (from 100, by
         // 1.5) guessed exactly at the midpoints of its intervals; the motor map's speed axis,
         // spaced within 1.5 % of even, guessed within one interval everywhere.
-        let even: Vec<f64> = (0..9).map(|k| 100.0 + 1.5 * k as f64).collect();
+        let even = Axis::from((0..9).map(|k| 100.0 + 1.5 * k as f64).collect::<Vec<f64>>());
         for k in 0..8 {
             assert_eq!(guess(&even, 100.75 + 1.5 * k as f64), k, "interval {k}");
         }
-        let near = [104.5, 149.2, 193.9, 238.6, 283.4, 328.1, 372.8, 417.5, 462.2, 506.9, 551.6, 596.9];
+        let near = Axis::from(vec![
+            104.5, 149.2, 193.9, 238.6, 283.4, 328.1, 372.8, 417.5, 462.2, 506.9, 551.6, 596.9,
+        ]);
         for k in 0..1100 {
             let v = 105.0 + 0.447 * k as f64;
             let at = near.partition_point(|a| *a <= v) - 1;
@@ -368,7 +401,7 @@ mod tests {
         // the last interval at most, when rounding puts v - axis[0] on the axis' whole span
         // (1 - 2^-53 + 1000 rounds to 1001)
         let below_one = 1.0 - f64::EPSILON / 2.0;
-        assert_eq!((below_one + 1000.0, guess(&[-1000.0, 1.0], below_one)), (1001.0, 0));
+        assert_eq!((below_one + 1000.0, guess(&Axis::from(vec![-1000.0, 1.0]), below_one)), (1001.0, 0));
     }
 
     #[test]
