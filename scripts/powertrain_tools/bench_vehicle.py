@@ -41,6 +41,27 @@ def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6
         return statistics.median(times), wh, used
     return statistics.median(times), wh
 
+def host_alone(fmu, cycle, runs):
+    """What fmpy itself costs a doStep per second: as many calls through the same FMU2Slave
+    wrapper as the cycle has seconds, of a call that does nothing (fmi2SetReal of no values), so
+    the part of a "doStep per second" row that is the host's, not the model's, is seen in the
+    same run."""
+    import ctypes
+    n = int({"FTP75": 1874.0, "NEDC": 1180.0}[cycle])
+    s = Slave(fmu, instance_name="bench")
+    s.initialize({"cycle": cycle})
+    f, c = s.slave.fmi2SetReal, s.slave.component
+    vr, values = (ctypes.c_uint * 0)(), (ctypes.c_double * 0)()
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        for _ in range(n):
+            f(c, vr, 0, values)
+        times.append(time.perf_counter() - t0)
+    s.terminate()
+    s.free()
+    return statistics.median(times), n
+
 class Bracket:
     """FASTSim timed before and after each of our rows: this machine's speed moves within seconds,
     so each ratio is taken against the mean of the two FASTSim medians around it."""
@@ -102,9 +123,12 @@ def main(argv=None):
                 el, wh = ours(fmu, cycle, dt, h, a.runs)
                 ref = fastsim.around()
                 rows.append(f"| {cycle} | ElectricVehicle, internal step {step} | {label} | {el * 1e3:.1f} ms | "
-                            f"{ref / el:.1f}x {'faster' if ref > el else 'slower'} | {wh:.3f} |")
+                            f"{ref / el:.2f}x {'faster' if ref > el else 'slower'} | {wh:.3f} |")
+        host, n = host_alone(fmu, cycle, a.runs)
         print(f"| {cycle} | FASTSim 3.1 demo BEV (Renault Zoe), quasi-static 1 s | - | {fastsim} | 1.0 | - |")
         print("\n".join(rows))
+        print(f"| {cycle} | fmpy alone: {n} calls that do nothing (fmi2SetReal of no values), the host's "
+              f"share of a doStep per second | - | {host * 1e3:.1f} ms | - | - |")
     hybrid = str(ROOT / "build" / "HybridVehicle.fmu")
     print()
     print("| cycle | model | steps | time | vs FASTSim | l/100 km |")
@@ -125,10 +149,12 @@ def main(argv=None):
                                         "internalStepInUse")
                 ref = fastsim.around()
                 rows.append(f"| {cycle} | HybridVehicle, {label_st}, its default steps, cruising {used * 1e3:.0f} ms | "
-                            f"{label} | {el * 1e3:.1f} ms | {ref / el:.1f}x {'faster' if ref > el else 'slower'} | "
+                            f"{label} | {el * 1e3:.1f} ms | {ref / el:.2f}x {'faster' if ref > el else 'slower'} | "
                             f"{litres:.2f} |")
+        host, n = host_alone(hybrid, cycle, a.runs)
         print(f"| {cycle} | FASTSim 3.1 demo HEV (2016 Toyota Prius Two), quasi-static 1 s | - | {fastsim} | 1.0 | - |")
         print("\n".join(rows))
+        print(f"| {cycle} | fmpy alone, as above | - | {host * 1e3:.1f} ms | - | - |")
 
 # strategy: its name (its default internal step is the FMU's internalStepInUse)
 STRATEGIES = {1: "1 pure ICE", 2: "2 start&stop", 3: "3 full hybrid", 4: "4 simple hybrid",
