@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{23df751d-88a0-9f67-286d-cde2b4558b93}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HybridVehicle" guid="{53490dcd-7d50-e2af-836a-2ccf9567410b}" description="The parallel hybrid city car of the thesis&apos; chapter 3: engine and belt motor/alternator on the crankshaft, clutch, five-speed gearbox, shifting PI driver, fuzzy motor limits, five torque-split strategies, every energy booked" version="0.1.0" generationTool="powertrain 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HybridVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -385,7 +385,7 @@
     <ScalarVariable name="repetitions" valueReference="6" description="Passes of the cycle back to back (the thesis drives three NEDCs)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStep" valueReference="47" description="Internal step of the car, its driver, strategy and machines, used everywhere; 0: the strategy&apos;s own, cruising (third gear and up) / elsewhere: 30 / 30 ms for the pure ICE and start&amp;stop cars, 40 / 20 ms for the simple and the full hybrid, 30 / 15 ms for the full hybrid without regeneration (25 ms while its engine pulls in the first two gears) (a HybridChassis takes the second everywhere)" causality="parameter" variability="fixed">
+    <ScalarVariable name="internalStep" valueReference="47" description="Internal step of the car, its driver, strategy and machines, used everywhere; 0: the strategy&apos;s own, cruising (third gear and up) / elsewhere: 30 / 30 ms for the pure ICE and start&amp;stop cars, 40 / 20 ms for the simple and the full hybrid, 30 / 15 ms for the full hybrid without regeneration (25 ms in the first two gears while its engine pulls, or is off and clear of its start) (a HybridChassis takes the second everywhere)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="0.05" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="internalStepInUse" valueReference="48" description="The longest internal step in use: internalStep, or the strategy&apos;s cruising step when it is 0" causality="calculatedParameter" variability="fixed">

@@ -383,6 +383,11 @@ const HELD_TORQUE: f64 = 1e-9;
 /// The lowest gear the car cruises in at its longest step (`HybridCar::cruising`).
 const CRUISING_GEAR: i32 = 3;
 
+/// How far, N m, a request with the engine off must be below the transition band's low edge
+/// (where the engine starts) for the car to take its pulling step in the lower gears: about
+/// seven bands at the default Delta T_linear of 3 N m (`HybridCar::pulling`).
+const START_CLEARANCE: f64 = 20.0;
+
 /// When, within dt, a decision's threshold is next crossed if each distance keeps its rate of
 /// the last piece (linear prediction), or when a timed phase ends: the gear change's open
 /// phase and its end, and the engine's least running time; dt when none is.
@@ -421,9 +426,10 @@ impl HybridCar {
     /// The pure ICE and start&stop cars 30 ms everywhere (7.9e-4 at worst, the NYCC's launches,
     /// where the governor runs the engine up over a few steps; 1.2e-3 at 40 ms). The simple and
     /// the full hybrid 40 ms cruising, 20 ms transient (7.3e-4 and 6.5e-4 at worst, the full
-    /// hybrid's NYCC aside); the full hybrid without regeneration 30 and 15 ms and 25 ms while
-    /// its engine pulls in the first two gears (`automatic_pulling_step`; 9.3e-4 on the FTP-75;
-    /// 1.0e-3 to 1.3e-3 there with 36 / 18, 40 / 20 or 45 / 15 ms and 15 ms pulling).
+    /// hybrid's NYCC aside); the full hybrid without regeneration 30 and 15 ms and 25 ms in the
+    /// first two gears while its engine's start or stop is out of reach (`pulling`,
+    /// `automatic_pulling_step`; 9.2e-4 on the FTP-75; 1.0e-3 to 1.3e-3 there with 36 / 18,
+    /// 40 / 20 or 45 / 15 ms and 15 ms pulling).
     pub fn automatic_step(strategy: HybridStrategy) -> f64 {
         match strategy {
             HybridStrategy::FullHybrid | HybridStrategy::SimpleHybrid => 0.04,
@@ -453,14 +459,17 @@ impl HybridCar {
         }
     }
 
-    /// The internal step in the first two gears while the engine pulls: running on the locked
-    /// clutch, no gear change under way, the request above the full-electric limit, so that
-    /// the engine's stop is a whole transition band away (`piece_limit`). No decision sits at
-    /// a knife's edge there, but the driver's loop is stiffer than in the upper gears by the
-    /// ratio. The full hybrid without regeneration 25 ms (9.3e-4 at worst, its FTP-75, 9.2e-4 at
-    /// its 15 ms transient step; at 30 ms 37 starts on the NEDC against the 1 ms run's 35; without
-    /// the request's condition 20 ms moved the NEDC with the FC_INSIGHT engine at 22 %
-    /// over-running torque by 2.9e-3, a start fewer). The others their transient step: on the
+    /// The internal step in the first two gears while the engine's start or stop is out of
+    /// reach (`pulling`): no gear change under way, and the engine running on the locked clutch
+    /// with the request above the full-electric limit (its stop a whole transition band away),
+    /// or off with the request not driving or `START_CLEARANCE` below the band. No decision sits
+    /// at a knife's edge there, but the driver's loop is stiffer than in the upper gears by the
+    /// ratio. The full hybrid without regeneration 25 ms (9.2e-4 at worst, its FTP-75, 9.2e-4 at
+    /// its 15 ms transient step; pulling at 30 ms gave 37 starts on the NEDC against the 1 ms
+    /// run's 35, and braking with the engine off at 30 ms 76 against 73 on the NEDC with the
+    /// FC_INSIGHT engine at 22 % over-running torque; without the request's condition on a
+    /// running engine 20 ms moved that NEDC by 2.9e-3, a start fewer; with the engine off and
+    /// the request within 10 N m of the band 37 NEDC starts). The others their transient step: on the
     /// NYCC the simple hybrid pulling at its 40 ms cruising step is 1.7e-3 off (at 30 ms
     /// within 9e-4, but its grids divide a second and 30 ms would not), the full hybrid 1.7e-3
     /// and 2.3e-3 at 40 and 30 ms.
@@ -505,7 +514,7 @@ impl HybridCar {
             self.transient_step()
         } else if self.driveline.gear >= CRUISING_GEAR {
             self.step_length()
-        } else if engine.running() && self.out.requested > self.out.electric_limit {
+        } else if self.pulling(engine) {
             // (with `internalStep` given the piece was the whole rest above)
             Self::automatic_pulling_step(self.split.strategy)
         } else {
@@ -514,10 +523,23 @@ impl HybridCar {
         pieces::on_grid(t0 - self.start, grid, rest)
     }
 
+    /// Settled below the cruising gears with the engine's start or stop clear of the request:
+    /// the engine running with the request above the full-electric limit (its stop a whole
+    /// transition band away), or the engine off with the request not driving or more than
+    /// `START_CLEARANCE` below the band's low edge, where the engine would start.
+    fn pulling<E: Crank>(&self, engine: &E) -> bool {
+        let (requested, limit) = (self.out.requested, self.out.electric_limit);
+        if engine.running() {
+            requested > limit
+        } else {
+            requested <= 0.0 || requested < limit - self.split.delta_linear.max(0.0) - START_CLEARANCE
+        }
+    }
+
     /// No gear change under way, no crank, the clutch locked or open with the engine off: in
     /// third gear or above the car cruises, where no decision sits at a knife's edge
     /// (`automatic_transient_step`) and the thresholds are located within the step (`piece`);
-    /// below, with the engine running, it pulls (`automatic_pulling_step`).
+    /// below, it pulls where the engine's start or stop is out of reach (`pulling`).
     fn settled<E: Crank>(&self, engine: &E) -> bool {
         let clutch = match self.driveline.clutch {
             Clutch::Locked => true,
@@ -1363,7 +1385,7 @@ pub static HYBRID_CAR: LazyLock<Vec<Var<HybridCar>>> = LazyLock::new(|| {
         .parameter()
         .unit(&SECOND)
         .range(0.0, 0.05)
-        .describe("Internal step of the car, its driver, strategy and machines, used everywhere; 0: the strategy's own, cruising (third gear and up) / elsewhere: 30 / 30 ms for the pure ICE and start&stop cars, 40 / 20 ms for the simple and the full hybrid, 30 / 15 ms for the full hybrid without regeneration (25 ms while its engine pulls in the first two gears) (a HybridChassis takes the second everywhere)"),
+        .describe("Internal step of the car, its driver, strategy and machines, used everywhere; 0: the strategy's own, cruising (third gear and up) / elsewhere: 30 / 30 ms for the pure ICE and start&stop cars, 40 / 20 ms for the simple and the full hybrid, 30 / 15 ms for the full hybrid without regeneration (25 ms in the first two gears while its engine pulls, or is off and clear of its start) (a HybridChassis takes the second everywhere)"),
         real!(V, "internalStepInUse", step)
             .calculated_parameter()
             .unit(&SECOND)
@@ -1695,11 +1717,12 @@ mod tests {
     }
 
     /// The full hybrid without regeneration pulls on its own grid only where its engine's stop
-    /// is out of reach: in the first two gears, the engine running on the locked clutch, no
-    /// gear change, the request above the full-electric limit; anywhere else below third gear
-    /// it takes its transient step, from third gear up its cruising step.
+    /// or start is out of reach: in the first two gears, no gear change, the engine running on
+    /// the locked clutch with the request above the full-electric limit, or off with the
+    /// request not driving or `START_CLEARANCE` below the band where it would start; anywhere
+    /// else below third gear it takes its transient step, from third gear up its cruising step.
     #[test]
-    fn the_pulling_step_is_taken_only_while_the_engine_pulls_clear_of_the_full_electric_limit() {
+    fn the_pulling_step_is_taken_only_while_the_engines_start_and_stop_are_out_of_reach() {
         let (mut car, mut engine, _, _) = car(HybridStrategy::FullHybridNoRegeneration);
         let (pulling, transient, cruising) = (0.025, 0.015, 0.03);
         assert_eq!(HybridCar::automatic_pulling_step(car.split.strategy), pulling);
@@ -1726,6 +1749,24 @@ mod tests {
         car.shift.active = false;
         engine.on = false;
         assert_eq!(piece(&mut car, &engine), transient);
+        // the engine off: braking or coasting, or driving electrically clear of the start
+        car.driveline.clutch = Clutch::Open;
+        (car.out.requested, car.out.electric_limit) = (-30.0, 40.0);
+        assert_eq!(piece(&mut car, &engine), pulling);
+        car.out.requested = 0.0;
+        assert_eq!(piece(&mut car, &engine), pulling);
+        let start = 40.0 - car.split.delta_linear;
+        car.out.requested = start - START_CLEARANCE - 0.5;
+        assert_eq!(piece(&mut car, &engine), pulling);
+        car.out.requested = start - START_CLEARANCE + 0.5;
+        assert_eq!(piece(&mut car, &engine), transient);
+        // no full-electric mode (a low charge): braking still pulls, driving starts the engine
+        (car.out.requested, car.out.electric_limit) = (-10.0, 0.0);
+        assert_eq!(piece(&mut car, &engine), pulling);
+        car.out.requested = 5.0;
+        assert_eq!(piece(&mut car, &engine), transient);
+        car.out.requested = 40.0;
+        car.driveline.clutch = Clutch::Locked;
         engine.on = true;
         car.driveline.gear = 3;
         assert_eq!(piece(&mut car, &engine), cruising);
