@@ -1006,7 +1006,7 @@ mod tests {
     /// Every strategy at its default steps against a 1 ms run, on the NEDC, FTP-75, NYCC and
     /// US06: fuel and charge-corrected fuel within 1e-3, engine starts within one, the trace
     /// within 0.1 km/h of the fine run's (measured at 30, 30, 40 / 20, 40 / 20 and 30 / 15 ms,
-    /// 25 ms pulling: 2e-6 to 9.3e-4). But the full hybrids on the NYCC, held to 3e-3 and their starts to
+    /// 25 ms pulling: 2e-6 to 9.2e-4). But the full hybrids on the NYCC, held to 3e-3 and their starts to
     /// within one of the nearest of 0.5, 1 and 2 ms runs: there the fine runs themselves part by
     /// up to 2e-3 (0.5, 2 and 5 ms against 1 ms; 2.2e-3 at the defaults) and by a start (45, 45,
     /// 46 and 45 starts at 0.5, 1, 2 and 5 ms, 47 at 10 ms and at the defaults): the pack's
