@@ -1,8 +1,10 @@
 //! How the HybridVehicle's fuel moves with its internal step: every strategy on the NEDC, FTP-75,
 //! NYCC and US06 against a 1 ms run (fuel, charge-corrected fuel, engine starts, trace error).
 //! `hybrid_step_error [step ...]` (default 0, the strategy's own): one line per run and the worst
-//! relative error per step.
+//! relative error per step. STRATEGY=N runs one strategy; ENGINE=FC_INSIGHT the other engine map
+//! and OVERRUN=F its over-running torque as a fraction of full load (the section 3.7 variants).
 use powertrain::model::{initialized, step_over, Model, Resources};
+use powertrain::models::engine::EngineMap;
 use powertrain::models::hybrid_vehicle::HybridVehicle;
 use powertrain::tools::packaging::spec;
 use powertrain::vehicle::hybrid_strategy::HybridStrategy;
@@ -21,6 +23,12 @@ fn main() {
             v.car.split.strategy = st;
             v.car.reference.cycle_choice = cycle.0;
             v.car.internal_step = h;
+            if std::env::var("ENGINE").is_ok_and(|e| e == "FC_INSIGHT") {
+                v.engine.map_choice = EngineMap::Insight;
+            }
+            if let Some(f) = std::env::var("OVERRUN").ok().and_then(|f| f.parse().ok()) {
+                v.engine.overrun_fraction = f;
+            }
         })
         .unwrap();
         let t0 = std::time::Instant::now();
