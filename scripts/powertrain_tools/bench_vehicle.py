@@ -17,11 +17,13 @@ from .fmu import Slave
 from .paths import ROOT
 # item of the 'cycle' enumeration, file in data/cycles
 CYCLES = {"FTP75": "ftp75.csv", "NEDC": "nedc.csv"}
+# their durations, s: a doStep per second makes as many calls
+DURATION = {"FTP75": 1874.0, "NEDC": 1180.0}
 
 def ours(fmu, cycle, internal_step, h, runs, output="consumption", scale=1 / 3.6, extra=None, in_use=None):
     """Median wall-clock of `runs` runs, the output's last value times `scale`, and the value of
     `in_use` (a variable the FMU reports, such as the internal step it chose) when named."""
-    duration = {"FTP75": 1874.0, "NEDC": 1180.0}[cycle]
+    duration = DURATION[cycle]
     times, wh, used = [], None, None
     for _ in range(runs):
         s = Slave(fmu, instance_name="bench")
@@ -47,7 +49,7 @@ def host_alone(fmu, cycle, runs):
     the part of a "doStep per second" row that is the host's, not the model's, is seen in the
     same run."""
     import ctypes
-    n = int({"FTP75": 1874.0, "NEDC": 1180.0}[cycle])
+    n = int(DURATION[cycle])
     s = Slave(fmu, instance_name="bench")
     s.initialize({"cycle": cycle})
     f, c = s.slave.fmi2SetReal, s.slave.component
